@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(morphox VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MORPHOX_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MORPHOX_BUILD_BENCH "Build tools/bench (needs Google Benchmark)" ON)
+
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(OpenImageIO 2.4 REQUIRED)
+# Debian 12's OpenImageIO config names /usr/include/opencv4 even when OpenCV is absent;
+# drop include paths that do not exist so CMake accepts the target.
+foreach(_prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+  get_target_property(_dirs OpenImageIO::OpenImageIO ${_prop})
+  if(_dirs)
+    set(_kept "")
+    foreach(_dir IN LISTS _dirs)
+      if(EXISTS "${_dir}")
+        list(APPEND _kept "${_dir}")
+      endif()
+    endforeach()
+    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${_prop} "${_kept}")
+  endif()
+endforeach()
+find_package(OpenEXR 3.1 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CGAL 5.5 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+
+# Warnings for the project's own targets only.
+add_library(morphox_warnings INTERFACE)
+target_compile_options(morphox_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-sign-compare)
+
+add_subdirectory(scene)
+add_subdirectory(renderer)
+add_subdirectory(tools)
+
+if(MORPHOX_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

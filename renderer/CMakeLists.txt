@@ -1,0 +1,19 @@
+add_library(morphox_renderer
+  coordinates/green.cpp
+  coordinates/mean_value.cpp
+  deform/coordinate_table.cpp
+  image/colour.cpp
+  image/image_io.cpp
+  mesh/rest_mesh.cpp
+  raster/rasterizer.cpp
+  raster/sampling.cpp
+  render/frame_renderer.cpp
+  render/parallel.cpp
+  render/prepare.cpp
+  render/sequence.cpp
+)
+target_include_directories(morphox_renderer PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(morphox_renderer
+  PUBLIC morphox_scene
+  PRIVATE OpenImageIO::OpenImageIO OpenEXR::OpenEXR TBB::tbb Eigen3::Eigen CGAL::CGAL
+          morphox_warnings)

@@ -1,0 +1,1 @@
+#include "renderer/coordinates/green.h"

@@ -1,0 +1,1 @@
+#include "renderer/coordinates/mean_value.h"

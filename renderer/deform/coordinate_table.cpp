@@ -1,0 +1,1 @@
+#include "renderer/deform/coordinate_table.h"

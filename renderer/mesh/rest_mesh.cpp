@@ -1,0 +1,1 @@
+#include "renderer/mesh/rest_mesh.h"

@@ -1,0 +1,59 @@
+#pragma once
+/// The rest-domain triangle mesh: a constrained Delaunay triangulation (CGAL) whose
+/// constraints are the cage edges, refined to a spacing and to a coordinate-interpolation
+/// tolerance. The same mesh serves rendering and the harmonic FEM solve.
+
+#include <array>
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "scene/vec2.h"
+
+namespace morphox {
+
+/// Where a mesh vertex sits on the cage: edge j = v_j → v_{j+1} (user order) at parameter
+/// t ∈ [0, 1) (t = 0 is the cage vertex j itself). edge = -1: not on the cage.
+struct CageLocation {
+  int edge = -1;
+  double t = 0.0;
+};
+
+struct RestMesh {
+  std::vector<Vec2> vertices;
+  /// Vertex indices; each triangle has cross(b − a, c − a) > 0 in pixel space.
+  std::vector<std::array<int, 3>> triangles;
+  /// Per vertex: its place on the cage, recorded at insertion (never re-found by tolerance).
+  std::vector<CageLocation> cage_location;
+  /// Per triangle: true if it lies inside the rest cage.
+  std::vector<bool> inside_cage;
+};
+
+/// Evaluates n coordinates at a point (used to drive error-based refinement).
+using CoordinateFunction = std::function<void(Vec2, std::span<double>)>;
+
+struct MeshOptions {
+  /// Longest edge allowed anywhere, pixels (> 0).
+  double spacing = 8.0;
+  /// With `coordinates` set: refine until Σ_i |c_i(p) − I_h c_i(p)| ≤ tolerance at each
+  /// triangle's edge midpoints and centroid (MATH.md §4.2).
+  double tolerance = 5e-4;
+  /// Smallest edge the refinement may create, pixels (stops refinement at singular corners).
+  double min_spacing = 0.25;
+  /// Mesh the rectangle [domain_min, domain_max] around the cage as well (cage edges remain
+  /// constraints); false = the cage interior only.
+  bool include_exterior = false;
+  Vec2 domain_min{0.0, 0.0};
+  Vec2 domain_max{0.0, 0.0};
+  /// Optional: the coordinates whose interpolation error drives refinement.
+  CoordinateFunction coordinates;
+  /// Interior angles above π (reflex vertices) get a graded mesh around them (harmonic).
+  bool grade_reflex_vertices = true;
+};
+
+/// Builds the mesh. cage: simple polygon, either orientation, user order.
+/// Every interior edge of the result is locally Delaunay (cot weights ≥ 0) except across
+/// constraint edges. Throws std::invalid_argument on bad options (checked in release builds).
+RestMesh build_rest_mesh(std::span<const Vec2> cage, const MeshOptions& options);
+
+}  // namespace morphox

@@ -1,0 +1,1 @@
+#include "renderer/raster/rasterizer.h"

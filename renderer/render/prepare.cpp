@@ -1,0 +1,1 @@
+#include "renderer/render/prepare.h"

@@ -1,0 +1,9 @@
+add_library(morphox_scene
+  diagnostic.cpp
+  frame_spec.cpp
+  polygon.cpp
+  scene_io.cpp
+  timeline.cpp
+)
+target_include_directories(morphox_scene PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(morphox_scene PRIVATE yaml-cpp morphox_warnings)

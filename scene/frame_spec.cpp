@@ -1,0 +1,1 @@
+#include "scene/frame_spec.h"

@@ -1,0 +1,151 @@
+#pragma once
+/// The scene description: plain data loaded from a YAML scene file (docs/scene-format.md).
+/// No behaviour lives here; `scene_io.h` loads it, `timeline.h` evaluates poses from it.
+/// All positions are in source pixel space (origin top-left, x right, y down).
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene/diagnostic.h"
+#include "scene/vec2.h"
+
+namespace morphox {
+
+enum class CoordinateMethod { mean_value, harmonic, green };
+enum class Mapping { forward, inverse };
+enum class Exterior { deform, clear };
+enum class Filter { nearest, bilinear, bicubic, ewa };
+enum class Interpolation { step, linear, catmull_rom, tcb, arap };
+enum class Pass { rgba, st, coverage, motion };
+enum class OutputDepth { uint8, uint16, half, float32 };
+
+/// A frame rate such as 24 or 24000/1001.
+struct Rational {
+  int numerator = 24;
+  int denominator = 1;
+};
+
+struct CanvasSettings {
+  /// Output size in pixels; unset = the source image's size.
+  std::optional<std::array<int, 2>> size;
+  /// Canvas position of source pixel space's origin.
+  Vec2 offset{0.0, 0.0};
+  /// Linear, premultiplied RGBA drawn where nothing is rendered.
+  std::array<float, 4> background{0.0f, 0.0f, 0.0f, 0.0f};
+};
+
+struct MeshSettings {
+  /// Longest edge of the rest-domain mesh, in pixels.
+  double spacing = 8.0;
+  /// Bound on the summed coordinate interpolation error Σ_i |c_i − I_h c_i| inside a triangle;
+  /// the rendered position error is at most this times the pose's largest non-affine
+  /// displacement (MATH.md §4.2). Triangles are refined until they meet it.
+  double tolerance = 5e-4;
+};
+
+struct GreenSettings {
+  /// Edges (j = v_j → v_{j+1}, user order) through which the map continues outside the cage.
+  std::vector<int> open_edges;
+};
+
+struct CoordinateSettings {
+  CoordinateMethod method = CoordinateMethod::mean_value;
+  Mapping mapping = Mapping::forward;
+  /// Resolved by the loader: deform for mean-value, clear for harmonic and green.
+  Exterior exterior = Exterior::deform;
+  MeshSettings mesh;
+  GreenSettings green;
+};
+
+struct SamplingSettings {
+  Filter filter = Filter::bilinear;
+};
+
+/// One step of a pose expression, applied in file order to the pose named by `from`.
+struct PoseOperation {
+  enum class Kind { translate, rotate, scale, move, circle, regular };
+  Kind kind = Kind::translate;
+  Vec2 offset{};                           ///< translate
+  double degrees = 0.0;                    ///< rotate (counter-clockwise on screen); regular
+  std::optional<Vec2> pivot;               ///< rotate, scale; unset = centroid of the vertices
+  Vec2 factor{1.0, 1.0};                   ///< scale
+  std::vector<std::pair<int, Vec2>> moves; ///< move: vertex index (user order) → offset
+  Vec2 center{};                           ///< circle, regular
+  double radius = 0.0;                     ///< circle, regular
+  std::string group;                       ///< vertex group the operation targets; "" = all
+  SourceLocation location;
+};
+
+struct PoseSpec {
+  enum class Base { rest, previous, key, vertices };
+  Base base = Base::rest;
+  int base_key_frame = 0;                  ///< Base::key: the frame of the key to start from
+  std::vector<Vec2> vertices;              ///< Base::vertices: one per cage vertex
+  std::vector<PoseOperation> operations;   ///< applied in order
+  SourceLocation location;
+};
+
+/// CSS-style easing of a segment's local time; linear = (0, 0, 1, 1).
+struct Easing {
+  std::array<double, 4> bezier{0.0, 0.0, 1.0, 1.0};
+  bool is_linear() const {
+    return bezier[0] == 0.0 && bezier[1] == 0.0 && bezier[2] == 1.0 && bezier[3] == 1.0;
+  }
+};
+
+struct TcbParameters {
+  double tension = 0.0;
+  double continuity = 0.0;
+  double bias = 0.0;
+};
+
+struct Key {
+  int frame = 1;
+  PoseSpec pose;
+  /// Interpolation of the segment that starts at this key; unset = the timeline's default.
+  std::optional<Interpolation> interpolation;
+  Easing ease;
+  TcbParameters tcb;
+  SourceLocation location;
+};
+
+struct Timeline {
+  Rational fps;
+  /// The frames `render` renders without --frames, in order, duplicates removed.
+  std::vector<int> frames;
+  std::string frames_spec = "";
+  Interpolation interpolation = Interpolation::linear;
+  std::vector<Key> keys;  ///< strictly increasing frames
+};
+
+struct OutputSettings {
+  /// Frame path pattern, resolved against the scene's folder (`#` = one digit, or `%04d`).
+  std::string path;
+  OutputDepth depth = OutputDepth::uint8;
+  std::vector<Pass> passes{Pass::rgba};
+};
+
+struct Scene {
+  std::string file = "-";      ///< the scene path as given ("-" = standard input)
+  std::string base_dir = ".";  ///< folder relative paths resolve against
+  int version = 1;
+
+  std::string image;           ///< source image path, resolved against base_dir
+  SourceLocation image_location;
+
+  CanvasSettings canvas;
+  std::vector<Vec2> cage;      ///< rest cage, user's vertex order
+  SourceLocation cage_location;
+  std::map<std::string, std::vector<int>> groups;  ///< named vertex groups (user order)
+
+  CoordinateSettings coordinates;
+  SamplingSettings sampling;
+  Timeline timeline;
+  OutputSettings output;
+  SourceLocation output_location;
+};
+
+}  // namespace morphox

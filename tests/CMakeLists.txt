@@ -1,0 +1,23 @@
+add_executable(morphox_tests
+  scene/frame_spec_test.cpp
+  scene/polygon_test.cpp
+  scene/scene_io_test.cpp
+  scene/timeline_test.cpp
+  renderer/coordinates/green_test.cpp
+  renderer/coordinates/mean_value_test.cpp
+  renderer/mesh/rest_mesh_test.cpp
+  renderer/raster/rasterizer_test.cpp
+  renderer/render/frame_renderer_test.cpp
+  renderer/render/sequence_test.cpp
+  tools/cli_test.cpp
+)
+target_link_libraries(morphox_tests PRIVATE morphox_renderer morphox_scene GTest::gtest_main
+                      morphox_warnings)
+target_compile_definitions(morphox_tests PRIVATE
+  MORPHOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MORPHOX_BINARY="$<TARGET_FILE:morphox>"
+  MORPHOX_MAKE_EXAMPLES="$<TARGET_FILE:morphox_make_examples>")
+add_dependencies(morphox_tests morphox morphox_make_examples)
+
+include(GoogleTest)
+gtest_discover_tests(morphox_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
