@@ -1,1 +1,133 @@
 #include "renderer/coordinates/mean_value.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+
+namespace morphox {
+namespace {
+
+// x is on edge i when D_i < 0 and |A_i| ≤ ε_e·r_i·r_{i+1}, i.e. |sin α_i| ≤ ε_e (MATH.md §1.2).
+// Relative, hence scale invariant; with the branch form this snap only avoids ÷0 and moves
+// results by < 1e-15.
+constexpr double kEdgeSine = 8.0 * 0x1p-53;
+
+// x is at vertex i when r_i ≤ ε_v·r_{i±1}. Any ε_v below u changes λ by less than rounding;
+// 1e-250 keeps 1/r_i (and so the weights, t_i ≤ 2/ε_e) far from overflow.
+constexpr double kVertexRatio = 1e-250;
+
+// |s| for the r_i. sqrt(x²+y²) is several times faster than std::hypot and accurate to about
+// one ulp while the squared length is a normal number; hypot covers |s| < 1e-145 (where the
+// square underflows, e.g. the 1e-300 boundary tests) and |s| > 1e145.
+inline double norm(Vec2 s) {
+  const double q = s.x * s.x + s.y * s.y;
+  if (q > 1e-290 && q < 1e290) return std::sqrt(q);
+  return std::hypot(s.x, s.y);
+}
+
+void check_sizes(std::span<const Vec2> cage, Vec2 x, std::span<double> out) {
+  if (cage.size() < 3) throw std::invalid_argument("mean value coordinates: cage needs n >= 3");
+  if (out.size() != cage.size()) {
+    throw std::invalid_argument("mean value coordinates: out.size() != cage.size()");
+  }
+  if (!std::isfinite(x.x) || !std::isfinite(x.y)) {
+    throw std::invalid_argument("mean value coordinates: query point is not finite");
+  }
+}
+
+[[noreturn]] void throw_not_finite() {
+  throw std::invalid_argument("mean value coordinates: cage vertex is not finite");
+}
+
+void set_vertex(std::span<double> out, std::size_t i) {
+  std::fill(out.begin(), out.end(), 0.0);
+  out[i] = 1.0;
+}
+
+// Hormann–Floater boundary rule: 1-D linear interpolation between v_i and v_j by distances.
+void set_edge(std::span<double> out, std::size_t i, std::size_t j, double r_i, double r_j) {
+  std::fill(out.begin(), out.end(), 0.0);
+  const double r_sum = r_i + r_j;
+  out[i] = r_j / r_sum;
+  out[j] = r_i / r_sum;
+}
+
+// Writes the weights w_i into `out` and returns W = Σw_i, or writes the boundary coordinates
+// and returns +∞. One pass over the edges, no scratch: w_i needs t_{i−1} (carried) and t_i;
+// w_0 is completed after the last edge.
+double weights_or_boundary(std::span<const Vec2> cage, Vec2 x, std::span<double> out) {
+  const std::size_t n = cage.size();
+  const Vec2 s_first = cage[0] - x;
+  const double r_first = norm(s_first);
+  if (!std::isfinite(r_first)) throw_not_finite();
+
+  Vec2 s_cur = s_first;
+  double r_cur = r_first;
+  double t_first = 0.0;
+  double t_prev = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t next = i + 1 == n ? 0 : i + 1;
+    const Vec2 s_next = next == 0 ? s_first : cage[next] - x;
+    const double r_next = next == 0 ? r_first : norm(s_next);
+    if (!std::isfinite(r_next)) throw_not_finite();
+    // Both endpoints are tested before anything divides by r_cur or r_next.
+    if (r_cur <= kVertexRatio * r_next) {
+      set_vertex(out, i);
+      return std::numeric_limits<double>::infinity();
+    }
+    if (r_next <= kVertexRatio * r_cur) {
+      set_vertex(out, next);
+      return std::numeric_limits<double>::infinity();
+    }
+
+    const double a = cross(s_cur, s_next);
+    const double d = dot(s_cur, s_next);
+    const double rr = r_cur * r_next;
+    double t;
+    if (d >= 0.0) {
+      // tan(α/2) = A / (r r' + D): denominator ≥ r r', no cancellation. A = 0 on the extension
+      // of an edge gives exactly 0, no special case needed.
+      t = a / (rr + d);
+    } else {
+      if (std::abs(a) <= kEdgeSine * rr) {
+        set_edge(out, i, next, r_cur, r_next);
+        return std::numeric_limits<double>::infinity();
+      }
+      // tan(α/2) = (r r' − D) / A: numerator ≥ r r', no cancellation as α → ±π.
+      t = (rr - d) / a;
+    }
+
+    if (i == 0) {
+      t_first = t;
+    } else {
+      out[i] = (t_prev + t) / r_cur;
+    }
+    t_prev = t;
+    s_cur = s_next;
+    r_cur = r_next;
+  }
+  out[0] = (t_prev + t_first) / r_first;
+
+  double w_sum = 0.0;
+  for (const double w : out) w_sum += w;
+  return w_sum;
+}
+
+}  // namespace
+
+double mean_value_weights(std::span<const Vec2> cage, Vec2 x, std::span<double> out) {
+  check_sizes(cage, x, out);
+  return weights_or_boundary(cage, x, out);
+}
+
+void mean_value_coordinates(std::span<const Vec2> cage, Vec2 x, std::span<double> out) {
+  check_sizes(cage, x, out);
+  const double w_sum = weights_or_boundary(cage, x, out);
+  if (std::isinf(w_sum)) return;  // boundary coordinates already written
+  // Division rather than multiplication by 1/W: one rounding per coordinate.
+  for (double& w : out) w /= w_sum;
+}
+
+}  // namespace morphox

@@ -13,7 +13,18 @@ namespace morphox {
 /// - x: any point of the plane (inside, outside, on the boundary).
 /// - out: n values, λ_i in the cage's vertex order; Σλ_i = 1 and Σλ_i v_i = x.
 /// Exact Lagrange values at vertices; linear along edges. Throws std::invalid_argument if
-/// out.size() != cage.size() or n < 3 (checked in release builds too).
+/// out.size() != cage.size(), n < 3, or x or a vertex is not finite (checked in release
+/// builds too). No heap allocation; safe to call concurrently.
 void mean_value_coordinates(std::span<const Vec2> cage, Vec2 x, std::span<double> out);
+
+/// Unnormalised mean value weights w_i = (t_{i−1} + t_i) / r_i of MATH.md §1.1, so that
+/// λ_i = w_i / W. Same inputs, conventions and exceptions as mean_value_coordinates.
+/// - out: n values w_i in the cage's vertex order.
+/// - returns W = Σ w_i: W > 0 inside and W < 0 outside when the cage has signed area > 0
+///   (both signs swap for the other orientation; λ does not change).
+/// On the boundary (x at a vertex or on an edge, within the §1.2 tolerances) the weights are
+/// unbounded: `out` then receives the boundary coordinates (Lagrange / edge-linear) and the
+/// function returns +infinity.
+double mean_value_weights(std::span<const Vec2> cage, Vec2 x, std::span<double> out);
 
 }  // namespace morphox
