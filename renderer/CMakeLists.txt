@@ -2,7 +2,6 @@ add_library(morphox_renderer
   coordinates/green.cpp
   coordinates/mean_value.cpp
   deform/coordinate_table.cpp
-  image/colour.cpp
   image/image_io.cpp
   mesh/rest_mesh.cpp
   raster/rasterizer.cpp
@@ -13,6 +12,7 @@ add_library(morphox_renderer
   render/sequence.cpp
 )
 target_include_directories(morphox_renderer PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(morphox_renderer PRIVATE MORPHOX_VERSION="${PROJECT_VERSION}")
 target_link_libraries(morphox_renderer
   PUBLIC morphox_scene
   PRIVATE OpenImageIO::OpenImageIO OpenEXR::OpenEXR TBB::tbb Eigen3::Eigen CGAL::CGAL

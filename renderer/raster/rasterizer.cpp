@@ -1,1 +1,123 @@
 #include "renderer/raster/rasterizer.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace morphox {
+namespace {
+
+constexpr double kMaxCoordinate = double(1 << 21);
+
+// Smallest pixel index whose centre (i + 0.5) · kSubpixel is ≥ v (fixed point).
+int first_centre_at_or_after(std::int64_t v) {
+  // centre(i) = i·S + S/2 ≥ v  ⇔  i ≥ (v − S/2) / S
+  const std::int64_t num = v - kSubpixel / 2;
+  std::int64_t q = num / kSubpixel;
+  if (q * kSubpixel < num) ++q;  // ceil for positive remainders
+  return int(q);
+}
+
+// One past the largest pixel index whose centre is ≤ v.
+int last_centre_before_or_at(std::int64_t v) {
+  const std::int64_t num = v - kSubpixel / 2;
+  std::int64_t q = num / kSubpixel;
+  if (q * kSubpixel > num) --q;  // floor for negative values
+  return int(q) + 1;
+}
+
+struct Edge {
+  // F(P) = a·P.x + b·P.y + c ≥ 0 ⇔ P is inside with respect to this edge (ties resolved).
+  std::int64_t a = 0, b = 0, c = 0;
+};
+
+// Edge u→v of a triangle whose third vertex is w, in a canonical direction so that the two
+// triangles sharing an edge evaluate exactly opposite functions.
+Edge make_edge(std::int64_t ux, std::int64_t uy, std::int64_t vx, std::int64_t vy,
+               std::int64_t wx, std::int64_t wy) {
+  // Canonical order: by y, then x.
+  if (vy < uy || (vy == uy && vx < ux)) {
+    std::swap(ux, vx);
+    std::swap(uy, vy);
+  }
+  const std::int64_t dx = vx - ux, dy = vy - uy;
+  // E(P) = dx·(P.y − u.y) − dy·(P.x − u.x)
+  Edge e{-dy, dx, dy * ux - dx * uy};
+  const std::int64_t ew = e.a * wx + e.b * wy + e.c;
+  const int side = ew > 0 ? 1 : -1;
+  // Top-left rule: a horizontal edge belongs to the triangle below it (side +1), any other
+  // edge to the triangle on its right (side −1).
+  const bool claims_ties = (dy == 0) ? side > 0 : side < 0;
+  if (side < 0) {
+    e.a = -e.a;
+    e.b = -e.b;
+    e.c = -e.c;
+  }
+  if (!claims_ties) e.c -= 1;  // E is an integer: E > 0 ⇔ E − 1 ≥ 0
+  return e;
+}
+
+}  // namespace
+
+bool snap_triangle(Vec2 a, Vec2 b, Vec2 c, std::int32_t index, int width, int height,
+                   SnappedTriangle& out) {
+  const Vec2 p[3] = {a, b, c};
+  for (int k = 0; k < 3; ++k) {
+    if (!(std::abs(p[k].x) < kMaxCoordinate && std::abs(p[k].y) < kMaxCoordinate)) return false;
+    out.x[k] = std::llround(p[k].x * double(kSubpixel));
+    out.y[k] = std::llround(p[k].y * double(kSubpixel));
+  }
+  const std::int64_t area2 = (out.x[1] - out.x[0]) * (out.y[2] - out.y[0]) -
+                             (out.y[1] - out.y[0]) * (out.x[2] - out.x[0]);
+  if (area2 == 0) return false;
+  out.key = index | (area2 < 0 ? kBackFacingBit : 0);
+  const auto [xmin, xmax] = std::minmax({out.x[0], out.x[1], out.x[2]});
+  const auto [ymin, ymax] = std::minmax({out.y[0], out.y[1], out.y[2]});
+  out.col_begin = std::max(0, first_centre_at_or_after(xmin));
+  out.col_end = std::min(width, last_centre_before_or_at(xmax));
+  out.row_begin = std::max(0, first_centre_at_or_after(ymin));
+  out.row_end = std::min(height, last_centre_before_or_at(ymax));
+  return out.col_begin < out.col_end && out.row_begin < out.row_end;
+}
+
+// Calls visit(pixel) for every pixel centre of rows [row_begin, row_end) inside t;
+// `pixels` holds those rows only, starting at row_begin.
+template <typename Visit>
+void for_each_covered_pixel(const SnappedTriangle& t, int width, int row_begin, int row_end,
+                            std::int32_t* pixels, Visit visit) {
+  const int r0 = std::max(row_begin, t.row_begin);
+  const int r1 = std::min(row_end, t.row_end);
+  if (r0 >= r1) return;
+  const Edge e[3] = {make_edge(t.x[0], t.y[0], t.x[1], t.y[1], t.x[2], t.y[2]),
+                     make_edge(t.x[1], t.y[1], t.x[2], t.y[2], t.x[0], t.y[0]),
+                     make_edge(t.x[2], t.y[2], t.x[0], t.y[0], t.x[1], t.y[1])};
+  const std::int64_t px0 = std::int64_t(t.col_begin) * kSubpixel + kSubpixel / 2;
+  for (int row = r0; row < r1; ++row) {
+    const std::int64_t py = std::int64_t(row) * kSubpixel + kSubpixel / 2;
+    std::int64_t f0 = e[0].a * px0 + e[0].b * py + e[0].c;
+    std::int64_t f1 = e[1].a * px0 + e[1].b * py + e[1].c;
+    std::int64_t f2 = e[2].a * px0 + e[2].b * py + e[2].c;
+    const std::int64_t s0 = e[0].a * kSubpixel, s1 = e[1].a * kSubpixel, s2 = e[2].a * kSubpixel;
+    std::int32_t* line = pixels + std::size_t(row - row_begin) * width;
+    for (int col = t.col_begin; col < t.col_end; ++col) {
+      if ((f0 | f1 | f2) >= 0) visit(line[col]);
+      f0 += s0;
+      f1 += s1;
+      f2 += s2;
+    }
+  }
+}
+
+void rasterize_triangle(const SnappedTriangle& t, int width, int row_begin, int row_end,
+                        std::span<std::int32_t> band_owners) {
+  const std::int32_t key = t.key;
+  for_each_covered_pixel(t, width, row_begin, row_end, band_owners.data(), [key](std::int32_t& owner) {
+    if (key < owner) owner = key;
+  });
+}
+
+void count_triangle_coverage(const SnappedTriangle& t, int width, int height,
+                             std::span<std::int32_t> counts) {
+  for_each_covered_pixel(t, width, 0, height, counts.data(), [](std::int32_t& c) { ++c; });
+}
+
+}  // namespace morphox

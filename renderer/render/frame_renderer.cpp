@@ -1,1 +1,187 @@
 #include "renderer/render/frame_renderer.h"
+
+#include <algorithm>
+#include <array>
+
+#include "renderer/coordinates/mean_value.h"
+#include "renderer/raster/rasterizer.h"
+#include "renderer/raster/sampling.h"
+#include "renderer/render/parallel.h"
+#include "scene/polygon.h"
+
+namespace morphox {
+namespace {
+
+constexpr int kBandRows = 32;
+
+// source = (a·x + b·y + c, d·x + e·y + f) for a canvas position (x, y).
+struct Affine {
+  double a = 1, b = 0, c = 0, d = 0, e = 1, f = 0;
+  Vec2 apply(double x, double y) const { return {a * x + b * y + c, d * x + e * y + f}; }
+};
+
+// The exact inverse of the piecewise-linear map on one triangle: canvas → source.
+Affine source_from_canvas(Vec2 y0, Vec2 y1, Vec2 y2, Vec2 x0, Vec2 x1, Vec2 x2) {
+  const Vec2 dy1 = y1 - y0, dy2 = y2 - y0, dx1 = x1 - x0, dx2 = x2 - x0;
+  const double det = cross(dy1, dy2);
+  Affine m;
+  if (det == 0.0) return m;
+  // M = X · Y⁻¹ with Y⁻¹ = [[dy2.y, −dy2.x], [−dy1.y, dy1.x]] / det.
+  m.a = (dx1.x * dy2.y - dx2.x * dy1.y) / det;
+  m.b = (dx2.x * dy1.x - dx1.x * dy2.x) / det;
+  m.d = (dx1.y * dy2.y - dx2.y * dy1.y) / det;
+  m.e = (dx2.y * dy1.x - dx1.y * dy2.x) / det;
+  m.c = x0.x - (m.a * y0.x + m.b * y0.y);
+  m.f = x0.y - (m.d * y0.x + m.e * y0.y);
+  return m;
+}
+
+inline void composite_over(const float sample[4], const std::array<float, 4>& background,
+                           float* out) {
+  const float k = 1.0f - sample[3];
+  for (int c = 0; c < 4; ++c) out[c] = sample[c] + k * background[c];
+}
+
+void fill_background(Image& image, const std::array<float, 4>& background) {
+  for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
+    for (int c = 0; c < 4; ++c) image.pixels[i + c] = background[c];
+  }
+}
+
+bool drawn(const PreparedScene& prepared, const Scene& scene, std::size_t triangle) {
+  return scene.coordinates.exterior == Exterior::deform || prepared.mesh.inside_cage[triangle];
+}
+
+std::vector<SnappedTriangle> snap_drawn_triangles(const PreparedScene& prepared,
+                                                  const Scene& scene,
+                                                  const std::vector<Vec2>& canvas_vertices,
+                                                  int width, int height) {
+  const auto& triangles = prepared.mesh.triangles;
+  std::vector<SnappedTriangle> snapped;
+  snapped.reserve(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    if (!drawn(prepared, scene, t)) continue;
+    const auto& tri = triangles[t];
+    SnappedTriangle s;
+    if (snap_triangle(canvas_vertices[tri[0]], canvas_vertices[tri[1]], canvas_vertices[tri[2]],
+                      std::int32_t(t), width, height, s)) {
+      snapped.push_back(s);
+    }
+  }
+  return snapped;
+}
+
+Image render_forward(const PreparedScene& prepared, const Scene& scene, const Pose& pose) {
+  const int width = prepared.canvas_width, height = prepared.canvas_height;
+  Image out(width, height);
+  const std::vector<Vec2> canvas_vertices = deformed_canvas_vertices(prepared, scene, pose);
+  const auto& mesh = prepared.mesh;
+
+  const std::vector<SnappedTriangle> snapped =
+      snap_drawn_triangles(prepared, scene, canvas_vertices, width, height);
+  std::vector<Affine> inverse(mesh.triangles.size());
+  for (const SnappedTriangle& s : snapped) {
+    const std::int32_t t = s.key & ~kBackFacingBit;
+    const auto& tri = mesh.triangles[t];
+    inverse[t] = source_from_canvas(canvas_vertices[tri[0]], canvas_vertices[tri[1]],
+                                    canvas_vertices[tri[2]], mesh.vertices[tri[0]],
+                                    mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
+  }
+
+  // Bin triangles into bands of rows; each band is then drawn independently.
+  const int bands = (height + kBandRows - 1) / kBandRows;
+  std::vector<std::vector<std::uint32_t>> band_triangles(bands);
+  for (std::size_t i = 0; i < snapped.size(); ++i) {
+    for (int b = snapped[i].row_begin / kBandRows; b <= (snapped[i].row_end - 1) / kBandRows; ++b) {
+      band_triangles[b].push_back(std::uint32_t(i));
+    }
+  }
+
+  const std::array<float, 4> background = scene.canvas.background;
+  const Filter filter = scene.sampling.filter;
+  parallel_for(0, std::size_t(bands), [&](std::size_t band) {
+    const int row0 = int(band) * kBandRows, row1 = std::min(height, row0 + kBandRows);
+    std::vector<std::int32_t> owners(std::size_t(row1 - row0) * width, kNoOwner);
+    for (std::uint32_t i : band_triangles[band]) {
+      rasterize_triangle(snapped[i], width, row0, row1, owners);
+    }
+    for (int row = row0; row < row1; ++row) {
+      const std::int32_t* line = owners.data() + std::size_t(row - row0) * width;
+      for (int col = 0; col < width; ++col) {
+        float* px = out.at(col, row);
+        if (line[col] == kNoOwner) {
+          for (int c = 0; c < 4; ++c) px[c] = background[c];
+          continue;
+        }
+        const Affine& m = inverse[line[col] & ~kBackFacingBit];
+        const Vec2 canvas_position{col + 0.5, row + 0.5};
+        const Vec2 src = m.apply(canvas_position.x, canvas_position.y);
+        float sample_rgba[4];
+        sample(prepared.source, filter, src, sample_rgba);
+        composite_over(sample_rgba, background, px);
+      }
+    }
+  });
+  return out;
+}
+
+Image render_inverse(const PreparedScene& prepared, const Scene& scene, const Pose& pose) {
+  const int width = prepared.canvas_width, height = prepared.canvas_height;
+  Image out(width, height);
+  fill_background(out, scene.canvas.background);
+  const std::size_t n = scene.cage.size();
+  const Vec2 offset = scene.canvas.offset;
+  const bool clear = scene.coordinates.exterior == Exterior::clear;
+  parallel_for(0, std::size_t(height), [&](std::size_t row) {
+    std::vector<double> lambda(n);
+    for (int col = 0; col < width; ++col) {
+      // Output pixel centre in source pixel space, where the poses live.
+      const Vec2 q = Vec2{col + 0.5, row + 0.5} - offset;
+      if (clear && !point_in_polygon(pose, q)) continue;
+      mean_value_coordinates(pose, q, lambda);
+      Vec2 src{0.0, 0.0};
+      for (std::size_t i = 0; i < n; ++i) src += lambda[i] * scene.cage[i];
+      float sample_rgba[4];
+      sample(prepared.source, scene.sampling.filter, src, sample_rgba);
+      float* px = out.at(col, int(row));
+      composite_over(sample_rgba, scene.canvas.background, px);
+    }
+  });
+  return out;
+}
+
+}  // namespace
+
+std::vector<Vec2> deformed_canvas_vertices(const PreparedScene& prepared, const Scene& scene,
+                                           const Pose& pose) {
+  std::vector<Vec2> vertices(prepared.mesh.vertices.size());
+  deform_points(prepared.table, scene.cage, pose, vertices);
+  for (Vec2& v : vertices) v += scene.canvas.offset;
+  return vertices;
+}
+
+std::vector<std::int32_t> coverage_counts(const PreparedScene& prepared, const Scene& scene,
+                                          const Pose& pose) {
+  const int width = prepared.canvas_width, height = prepared.canvas_height;
+  const std::vector<Vec2> canvas_vertices = deformed_canvas_vertices(prepared, scene, pose);
+  std::vector<std::int32_t> counts(std::size_t(width) * height, 0);
+  for (const SnappedTriangle& s :
+       snap_drawn_triangles(prepared, scene, canvas_vertices, width, height)) {
+    count_triangle_coverage(s, width, height, counts);
+  }
+  return counts;
+}
+
+Image render_pose(const PreparedScene& prepared, const Scene& scene, const Pose& pose) {
+  if (pose.size() != scene.cage.size()) {
+    throw std::invalid_argument("render_pose: the pose must have one vertex per cage vertex");
+  }
+  return scene.coordinates.mapping == Mapping::forward ? render_forward(prepared, scene, pose)
+                                                       : render_inverse(prepared, scene, pose);
+}
+
+Image render_frame(const PreparedScene& prepared, const Scene& scene, double frame) {
+  return render_pose(prepared, scene, pose_at(scene, prepared.key_poses, frame));
+}
+
+}  // namespace morphox

@@ -1,1 +1,31 @@
 #pragma once
+/// Rendering one frame: the deformed mesh rasterized with an exact per-triangle inverse
+/// (forward mapping), or coordinates of every output pixel against the deformed cage
+/// (inverse mapping, the seed's method).
+
+#include <cstdint>
+#include <vector>
+
+#include "renderer/image/image.h"
+#include "renderer/render/prepare.h"
+#include "scene/scene.h"
+#include "scene/timeline.h"
+
+namespace morphox {
+
+/// The canvas for the cage `pose` (source pixel space, user vertex order).
+Image render_pose(const PreparedScene& prepared, const Scene& scene, const Pose& pose);
+
+/// The canvas at `frame`: render_pose of the timeline's pose there.
+Image render_frame(const PreparedScene& prepared, const Scene& scene, double frame);
+
+/// Deformed mesh vertices for `pose` in canvas pixel space (forward mapping only).
+std::vector<Vec2> deformed_canvas_vertices(const PreparedScene& prepared, const Scene& scene,
+                                           const Pose& pose);
+
+/// How many drawn triangles claim each canvas pixel centre (forward mapping; diagnostics and
+/// tests: 1 everywhere inside an injectively deformed region).
+std::vector<std::int32_t> coverage_counts(const PreparedScene& prepared, const Scene& scene,
+                                          const Pose& pose);
+
+}  // namespace morphox

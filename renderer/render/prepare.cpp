@@ -1,1 +1,59 @@
 #include "renderer/render/prepare.h"
+
+#include <algorithm>
+
+#include "renderer/coordinates/mean_value.h"
+#include "renderer/image/image_io.h"
+
+namespace morphox {
+
+MeshOptions mesh_options_for(const Scene& scene, int source_width, int source_height) {
+  MeshOptions options;
+  options.spacing = scene.coordinates.mesh.spacing;
+  options.tolerance = scene.coordinates.mesh.tolerance;
+  options.include_exterior = scene.coordinates.exterior == Exterior::deform;
+  // The exterior domain is the source rectangle, grown to hold the whole cage.
+  Vec2 lo{0.0, 0.0}, hi{double(source_width), double(source_height)};
+  for (const Vec2& v : scene.cage) {
+    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
+    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
+  }
+  options.domain_min = lo;
+  options.domain_max = hi;
+  std::vector<Vec2> cage = scene.cage;
+  // Refinement is driven by mean value coordinates for every method: they share the
+  // singular behaviour at cage vertices that makes the mesh fine there.
+  options.coordinates = [cage](Vec2 p, std::span<double> out) {
+    mean_value_coordinates(cage, p, out);
+  };
+  options.grade_reflex_vertices = scene.coordinates.method == CoordinateMethod::harmonic;
+  return options;
+}
+
+PreparedScene prepare_scene(const Scene& scene) {
+  Image source;
+  try {
+    source = read_source_image(scene.image);
+  } catch (const ImageIoError& e) {
+    throw SceneError{{Diagnostic{scene.file, scene.image_location,
+                                 "cannot read image '" + scene.image + "': " + e.what()}}};
+  }
+  return prepare_scene(scene, std::move(source));
+}
+
+PreparedScene prepare_scene(const Scene& scene, Image source) {
+  PreparedScene prepared;
+  prepared.source = std::move(source);
+  prepared.canvas_width = scene.canvas.size ? (*scene.canvas.size)[0] : prepared.source.width;
+  prepared.canvas_height = scene.canvas.size ? (*scene.canvas.size)[1] : prepared.source.height;
+  prepared.key_poses = resolve_key_poses(scene);
+  if (scene.coordinates.mapping == Mapping::forward) {
+    prepared.mesh = build_rest_mesh(
+        scene.cage, mesh_options_for(scene, prepared.source.width, prepared.source.height));
+    prepared.table =
+        build_point_coordinates(scene.coordinates.method, scene.cage, prepared.mesh.vertices);
+  }
+  return prepared;
+}
+
+}  // namespace morphox

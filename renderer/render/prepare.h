@@ -1,1 +1,35 @@
 #pragma once
+/// Everything a render computes once and shares read-only between frames: the linearised
+/// source, the rest-domain mesh, the coordinate table and the resolved key poses.
+
+#include <string>
+#include <vector>
+
+#include "renderer/deform/coordinate_table.h"
+#include "renderer/image/image.h"
+#include "renderer/mesh/rest_mesh.h"
+#include "scene/scene.h"
+#include "scene/timeline.h"
+
+namespace morphox {
+
+struct PreparedScene {
+  Image source;                 ///< linear, premultiplied RGBA
+  int canvas_width = 0;
+  int canvas_height = 0;
+  RestMesh mesh;                ///< empty for mapping: inverse
+  CoordinateTable table;        ///< coordinates of the mesh vertices against the rest cage
+  std::vector<Pose> key_poses;  ///< resolved key poses (scene.timeline.keys order)
+};
+
+/// Mesh options the scene asks for (domain, spacing, tolerance, refinement driver).
+MeshOptions mesh_options_for(const Scene& scene, int source_width, int source_height);
+
+/// Reads the source and builds the mesh and table. A missing or unreadable image throws
+/// SceneError pointing at `image:`; other failures throw std::runtime_error.
+PreparedScene prepare_scene(const Scene& scene);
+
+/// Same, for an already-loaded source (tests, benchmarks).
+PreparedScene prepare_scene(const Scene& scene, Image source);
+
+}  // namespace morphox

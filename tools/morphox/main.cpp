@@ -1,1 +1,38 @@
-int main() { return 0; }
+// morphox: renders animations of an image deformed by a keyframed polygon cage.
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "tools/morphox/commands.h"
+#include "tools/morphox/common.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"morphox: animate an image with a keyframed polygon cage", "morphox"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "morphox " MORPHOX_VERSION);
+  std::vector<std::pair<CLI::App*, morphox::cli::Command>> commands;
+  using namespace morphox::cli;
+  for (auto add : {add_render_command, add_check_command, add_coords_command, add_poses_command}) {
+    const std::size_t before = app.get_subcommands({}).size();
+    Command run = add(app);
+    commands.emplace_back(app.get_subcommands({}).at(before), std::move(run));
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // CLI11's own codes are 100+; morphox promises 2 for every usage error.
+    app.exit(e);
+    return kExitUsage;
+  }
+  for (auto& [sub, run] : commands) {
+    if (sub->parsed()) return run();
+  }
+  return kExitUsage;
+}

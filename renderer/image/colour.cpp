@@ -1,1 +1,0 @@
-#include "renderer/image/colour.h"

@@ -1,0 +1,27 @@
+#pragma once
+// Helpers shared by the subcommands: loading a scene with its diagnostics, exit codes.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene/diagnostic.h"
+#include "scene/scene.h"
+
+namespace morphox::cli {
+
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitUsage = 2;
+
+/// Prints every diagnostic to stderr.
+void print_diagnostics(const std::vector<Diagnostic>& diagnostics);
+
+/// Loads and validates a scene ("-" = standard input); prints errors and returns nullopt
+/// on failure.
+std::optional<Scene> load_scene_or_report(const std::string& path);
+
+/// Prints `morphox: error: message` to stderr.
+void print_error(const std::string& message);
+
+}  // namespace morphox::cli

@@ -1,0 +1,51 @@
+// `morphox poses SCENE`: prints the interpolated cage of every frame.
+
+#include <cstdio>
+#include <memory>
+
+#include "scene/frame_spec.h"
+#include "scene/timeline.h"
+#include "tools/morphox/commands.h"
+#include "tools/morphox/common.h"
+
+namespace morphox::cli {
+namespace {
+
+struct PosesOptions {
+  std::string scene;
+  std::string frames;
+};
+
+int run_poses(const PosesOptions& o) {
+  std::optional<Scene> scene = load_scene_or_report(o.scene);
+  if (!scene) return kExitUsage;
+  std::vector<int> frames = scene->timeline.frames;
+  if (!o.frames.empty()) {
+    FrameSpecResult spec = parse_frame_spec(o.frames);
+    if (!spec.ok()) {
+      print_error("--frames: " + spec.error);
+      return kExitUsage;
+    }
+    frames = spec.frames;
+  }
+  const std::vector<Pose> keys = resolve_key_poses(*scene);
+  for (int frame : frames) {
+    std::printf("%d", frame);
+    for (const Vec2& v : pose_at(*scene, keys, frame)) std::printf(" %.17g %.17g", v.x, v.y);
+    std::printf("\n");
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_poses_command(CLI::App& app) {
+  auto options = std::make_shared<PosesOptions>();
+  CLI::App* sub = app.add_subcommand("poses", "Print the interpolated cage of every frame");
+  sub->add_option("scene", options->scene, "Scene file (YAML), or - for standard input")
+      ->required();
+  sub->add_option("--frames", options->frames, "Frames to print: N, A-B, A-BxS, comma lists");
+  return [options] { return run_poses(*options); };
+}
+
+}  // namespace morphox::cli

@@ -1,0 +1,53 @@
+#include "tools/morphox/progress.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+
+namespace morphox::cli {
+
+ProgressStyle resolve_progress_style(const std::string& name) {
+  if (name == "none") return ProgressStyle::none;
+  if (name == "bar") return ProgressStyle::bar;
+  if (name == "lines") return ProgressStyle::lines;
+  return ::isatty(STDERR_FILENO) ? ProgressStyle::bar : ProgressStyle::lines;
+}
+
+std::string progress_line(int frame, int done, int total) {
+  const int percent = total > 0 ? done * 100 / total : 100;
+  return "ALF_PROGRESS " + std::to_string(percent) + "% | Progress: " + std::to_string(percent) +
+         "% | frame " + std::to_string(frame) + " (" + std::to_string(done) + " of " +
+         std::to_string(total) + ")";
+}
+
+ProgressReporter::ProgressReporter(ProgressStyle style, bool verbose)
+    : style_(style), verbose_(verbose), start_(std::chrono::steady_clock::now()) {}
+
+void ProgressReporter::frame_done(int frame, int done, int total, double seconds) {
+  if (style_ == ProgressStyle::lines) {
+    std::cout << progress_line(frame, done, total);
+    if (verbose_) std::cout << " | " << seconds << " s";
+    std::cout << std::endl;  // flushed: farm parsers read it live
+  } else if (style_ == ProgressStyle::bar) {
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double rate = elapsed > 0 ? done / elapsed : 0.0;
+    const double left = rate > 0 ? (total - done) / rate : 0.0;
+    constexpr int kWidth = 30;
+    const int filled = total > 0 ? done * kWidth / total : kWidth;
+    char line[160];
+    std::snprintf(line, sizeof line, "\r[%-*s] %d/%d frames  %.1f fps  %.0f s left ", kWidth,
+                  std::string(filled, '#').c_str(), done, total, rate, left);
+    std::cerr << line << std::flush;
+    if (verbose_) std::cerr << "\nframe " << frame << ": " << seconds << " s\n";
+  } else if (verbose_) {
+    std::cerr << "frame " << frame << ": " << seconds << " s\n";
+  }
+}
+
+void ProgressReporter::finish() {
+  if (style_ == ProgressStyle::bar) std::cerr << "\n";
+}
+
+}  // namespace morphox::cli

@@ -1,0 +1,32 @@
+#pragma once
+// Progress reporting: a bar on a terminal, one parsable line per frame for farm managers.
+
+#include <chrono>
+#include <string>
+
+namespace morphox::cli {
+
+enum class ProgressStyle { none, bar, lines };
+
+/// "auto" → bar when stderr is a terminal, lines otherwise.
+ProgressStyle resolve_progress_style(const std::string& name);
+
+class ProgressReporter {
+ public:
+  ProgressReporter(ProgressStyle style, bool verbose);
+  /// Called once per finished frame (already serialised by the renderer).
+  void frame_done(int frame, int done, int total, double seconds);
+  /// Ends the bar line, if one is showing.
+  void finish();
+
+ private:
+  ProgressStyle style_;
+  bool verbose_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+/// `ALF_PROGRESS 42% | Progress: 42% | frame 1012 (12 of 100)`: Tractor, Deadline and
+/// Nuke-style parsers all read it.
+std::string progress_line(int frame, int done, int total);
+
+}  // namespace morphox::cli
