@@ -1,1 +1,97 @@
-int main() { return 0; }
+// Draws the example source images: a textured five-pointed star and a textured L shape on
+// transparent backgrounds, antialiased by 8×8 supersampling.
+//
+//   morphox_make_examples EXAMPLES_DIR
+//
+// writes EXAMPLES_DIR/01_star_to_circle/star.png and EXAMPLES_DIR/02_l_to_rectangle/l.png.
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "renderer/image/image_io.h"
+#include "scene/polygon.h"
+
+namespace {
+
+using morphox::Image;
+using morphox::Vec2;
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::vector<Vec2> star_outline(Vec2 c, double outer, double inner) {
+  std::vector<Vec2> star;
+  for (int k = 0; k < 10; ++k) {
+    // Tip 0 points straight up (−y on screen); vertices go clockwise on screen.
+    const double angle = -kPi / 2 + k * kPi / 5;
+    const double r = k % 2 == 0 ? outer : inner;
+    star.push_back({c.x + r * std::cos(angle), c.y + r * std::sin(angle)});
+  }
+  return star;
+}
+
+// Flat bands and grid lines: easy to read under deformation, small as a PNG.
+using Texture = std::function<void(Vec2, float rgb[3])>;
+
+void band_texture(Vec2 p, Vec2 centre, float rgb[3]) {
+  static const float kPalette[6][3] = {{0.90f, 0.20f, 0.15f}, {0.95f, 0.60f, 0.10f},
+                                       {0.95f, 0.85f, 0.20f}, {0.30f, 0.70f, 0.30f},
+                                       {0.20f, 0.45f, 0.85f}, {0.50f, 0.25f, 0.70f}};
+  const double r = std::hypot(p.x - centre.x, p.y - centre.y);
+  const float* c = kPalette[int(r / 24.0) % 6];
+  const bool grid = std::fmod(std::abs(p.x), 32.0) < 2.0 || std::fmod(std::abs(p.y), 32.0) < 2.0;
+  for (int k = 0; k < 3; ++k) rgb[k] = grid ? 0.05f : c[k];
+}
+
+// Linear-light premultiplied image of `shape` filled with `texture`.
+Image draw(int width, int height, const std::vector<Vec2>& shape, const Texture& texture) {
+  Image image(width, height);
+  constexpr int kSub = 8;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      float sum[4] = {0, 0, 0, 0};
+      for (int sy = 0; sy < kSub; ++sy) {
+        for (int sx = 0; sx < kSub; ++sx) {
+          const Vec2 p{x + (sx + 0.5) / kSub, y + (sy + 0.5) / kSub};
+          if (!morphox::point_in_polygon(shape, p)) continue;
+          float rgb[3];
+          texture(p, rgb);
+          for (int k = 0; k < 3; ++k) sum[k] += std::pow(rgb[k], 2.2f);  // sRGB-ish → linear
+          sum[3] += 1.0f;
+        }
+      }
+      float* px = image.at(x, y);
+      for (int k = 0; k < 4; ++k) px[k] = sum[k] / (kSub * kSub);
+    }
+  }
+  return image;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: morphox_make_examples EXAMPLES_DIR\n");
+    return 2;
+  }
+  const std::string dir = argv[1];
+  try {
+    const Vec2 centre{256, 256};
+    const Image star = draw(512, 512, star_outline(centre, 200, 84),
+                            [&](Vec2 p, float rgb[3]) { band_texture(p, centre, rgb); });
+    morphox::write_frame(dir + "/01_star_to_circle/star.png", star, {});
+
+    const std::vector<Vec2> l_shape = {{44, 44}, {106, 44}, {106, 154}, {212, 154},
+                                       {212, 212}, {44, 212}};
+    const Image l = draw(256, 256, l_shape, [&](Vec2 p, float rgb[3]) {
+      band_texture(p, Vec2{44, 212}, rgb);
+    });
+    morphox::write_frame(dir + "/02_l_to_rectangle/l.png", l, {});
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "morphox_make_examples: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
