@@ -20,6 +20,8 @@ struct CageLocation {
 };
 
 struct RestMesh {
+  /// Pixel space. The first cage.size() entries are the cage vertices, in user order, at their
+  /// exact input coordinates; the rest follow in a deterministic order.
   std::vector<Vec2> vertices;
   /// Vertex indices; each triangle has cross(b − a, c − a) > 0 in pixel space.
   std::vector<std::array<int, 3>> triangles;
