@@ -1,5 +1,6 @@
 add_library(morphox_scene
   diagnostic.cpp
+  easing.cpp
   frame_spec.cpp
   polygon.cpp
   scene_io.cpp

@@ -3,11 +3,15 @@
 namespace morphox {
 
 std::string format_diagnostic(const Diagnostic& d) {
+  // Appending piece by piece (rather than `":" + std::to_string(...)`) also avoids a GCC 12
+  // -Wrestrict false positive on operator+(const char*, std::string&&).
   std::string out = d.file;
   if (d.location.line > 0) {
-    out += ":" + std::to_string(d.location.line) + ":" + std::to_string(d.location.column);
+    out.append(":").append(std::to_string(d.location.line));
+    out.append(":").append(std::to_string(d.location.column));
   }
-  return out + ": error: " + d.message;
+  out.append(": error: ").append(d.message);
+  return out;
 }
 
 }  // namespace morphox

@@ -1,1 +1,166 @@
 #include "scene/frame_spec.h"
+
+#include <cctype>
+#include <charconv>
+#include <cstdint>
+#include <string_view>
+#include <unordered_set>
+
+namespace morphox {
+namespace {
+
+// A cap on the expanded list so that a typo such as `1-1000000000` fails with a message instead
+// of allocating gigabytes.
+constexpr std::int64_t max_frames = 1'000'000;
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+  return s;
+}
+
+// Reads an optionally negative integer at the front of `s`; advances `s` past it.
+bool read_int(std::string_view& s, int& out) {
+  std::size_t digits_start = (!s.empty() && s.front() == '-') ? 1 : 0;
+  std::size_t end = digits_start;
+  while (end < s.size() && std::isdigit(static_cast<unsigned char>(s[end]))) ++end;
+  if (end == digits_start) return false;
+  auto [ptr, ec] = std::from_chars(s.data(), s.data() + end, out);
+  if (ec != std::errc() || ptr != s.data() + end) return false;
+  s.remove_prefix(end);
+  return true;
+}
+
+struct Range {
+  int first = 0;
+  int last = 0;
+  int step = 1;
+};
+
+// One comma-separated item: `N`, `A-B` or `A-BxS`.
+bool parse_item(std::string_view item, Range& range) {
+  if (!read_int(item, range.first)) return false;
+  range.last = range.first;
+  range.step = 1;
+  if (item.empty()) return true;
+  if (item.front() != '-') return false;
+  item.remove_prefix(1);
+  if (!read_int(item, range.last)) return false;
+  if (item.empty()) return true;
+  if (item.front() != 'x') return false;
+  item.remove_prefix(1);
+  if (item.empty() || item.front() == '-') return false;
+  if (!read_int(item, range.step) || !item.empty()) return false;
+  return range.step > 0;
+}
+
+}  // namespace
+
+FrameSpecResult parse_frame_spec(const std::string& spec) {
+  FrameSpecResult result;
+  if (trim(spec).empty()) {
+    result.error = "empty frame list";
+    return result;
+  }
+  std::unordered_set<int> seen;
+  std::string_view rest = spec;
+  while (true) {
+    std::size_t comma = rest.find(',');
+    std::string_view item = trim(rest.substr(0, comma));
+    Range range;
+    if (item.empty()) {
+      result.error = "empty item in frame list '" + spec + "'";
+      break;
+    }
+    if (!parse_item(item, range)) {
+      result.error =
+          "invalid frame range '" + std::string(item) + "' (expected N, A-B or A-BxS with S > 0)";
+      break;
+    }
+    std::int64_t span = std::int64_t(range.last) - range.first;
+    std::int64_t count = (span < 0 ? -span : span) / range.step + 1;
+    if (count > max_frames || std::int64_t(result.frames.size()) + count > max_frames) {
+      result.error = "frame range '" + std::string(item) + "' makes more than " +
+                     std::to_string(max_frames) + " frames";
+      break;
+    }
+    // A reverse range (A > B) counts down by the step.
+    std::int64_t delta = span < 0 ? -range.step : range.step;
+    for (std::int64_t i = 0, f = range.first; i < count; ++i, f += delta) {
+      if (seen.insert(int(f)).second) result.frames.push_back(int(f));
+    }
+    if (comma == std::string_view::npos) break;
+    rest.remove_prefix(comma + 1);
+  }
+  if (!result.ok()) result.frames.clear();
+  return result;
+}
+
+namespace {
+
+// Frame number zero-padded to `width` digits; a negative frame gets '-' before the padded
+// magnitude, so `-5` with `####` is `-0005`.
+std::string padded(int frame, int width) {
+  std::int64_t magnitude = frame < 0 ? -std::int64_t(frame) : frame;
+  std::string digits = std::to_string(magnitude);
+  if (int(digits.size()) < width) digits.insert(0, width - digits.size(), '0');
+  return frame < 0 ? "-" + digits : digits;
+}
+
+// Recognises `%d` or `%0Nd` at `pos`; returns its length (0 if none) and the width.
+std::size_t printf_placeholder(const std::string& s, std::size_t pos, int& width) {
+  if (pos >= s.size() || s[pos] != '%') return 0;
+  std::size_t i = pos + 1;
+  width = 0;
+  if (i < s.size() && s[i] == '0') {
+    ++i;
+    std::size_t digits_start = i;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) {
+      width = width * 10 + (s[i] - '0');
+      ++i;
+    }
+    if (i == digits_start || width > 32) return 0;
+  }
+  if (i < s.size() && s[i] == 'd') return i + 1 - pos;
+  return 0;
+}
+
+}  // namespace
+
+std::string expand_frame_pattern(const std::string& pattern, int frame) {
+  std::string out;
+  std::size_t i = 0;
+  while (i < pattern.size()) {
+    if (pattern[i] == '#') {
+      std::size_t run = 0;
+      while (i + run < pattern.size() && pattern[i + run] == '#') ++run;
+      out += padded(frame, int(run));
+      i += run;
+      continue;
+    }
+    int width = 0;
+    if (std::size_t len = printf_placeholder(pattern, i, width)) {
+      out += padded(frame, width);
+      i += len;
+      continue;
+    }
+    if (pattern.compare(i, 2, "%%") == 0) {
+      out += '%';
+      i += 2;
+      continue;
+    }
+    out += pattern[i++];
+  }
+  return out;
+}
+
+bool has_frame_placeholder(const std::string& pattern) {
+  for (std::size_t i = 0; i < pattern.size(); ++i) {
+    int width = 0;
+    if (pattern[i] == '#' || printf_placeholder(pattern, i, width) > 0) return true;
+    if (pattern.compare(i, 2, "%%") == 0) ++i;
+  }
+  return false;
+}
+
+}  // namespace morphox

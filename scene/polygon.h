@@ -1,6 +1,8 @@
 #pragma once
 /// Small polygon predicates shared by validation and rendering.
 
+#include <array>
+#include <optional>
 #include <span>
 
 #include "scene/vec2.h"
@@ -17,5 +19,17 @@ bool is_simple_polygon(std::span<const Vec2> polygon);
 
 /// Even-odd point-in-polygon test (points on the boundary may go either way).
 bool point_in_polygon(std::span<const Vec2> polygon, Vec2 p);
+
+/// Why a polygon is not simple, for error messages. Edge j runs v_j → v_{j+1}.
+struct PolygonDefect {
+  enum class Kind { too_few_vertices, repeated_vertex, zero_area, edges_touch };
+  Kind kind = Kind::too_few_vertices;
+  /// repeated_vertex: the two vertex indices; edges_touch: the two edge indices (first < second).
+  std::array<int, 2> indices{0, 0};
+};
+
+/// The first defect found (in the order: vertex count, repeated vertices, touching or
+/// overlapping edges, zero area), or nothing for a simple polygon. O(n²).
+std::optional<PolygonDefect> find_polygon_defect(std::span<const Vec2> polygon);
 
 }  // namespace morphox

@@ -1,4 +1,5 @@
 add_executable(morphox_tests
+  scene/easing_test.cpp
   scene/frame_spec_test.cpp
   scene/polygon_test.cpp
   scene/scene_io_test.cpp
