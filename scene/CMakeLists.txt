@@ -4,6 +4,8 @@ add_library(morphox_scene
   frame_spec.cpp
   polygon.cpp
   scene_io.cpp
+  scene_support.cpp
+  scene_validate.cpp
   timeline.cpp
 )
 target_include_directories(morphox_scene PUBLIC ${PROJECT_SOURCE_DIR})

@@ -68,23 +68,23 @@ struct SamplingSettings {
 struct PoseOperation {
   enum class Kind { translate, rotate, scale, move, circle, regular };
   Kind kind = Kind::translate;
-  Vec2 offset{};                           ///< translate
-  double degrees = 0.0;                    ///< rotate (counter-clockwise on screen); regular
-  std::optional<Vec2> pivot;               ///< rotate, scale; unset = centroid of the vertices
-  Vec2 factor{1.0, 1.0};                   ///< scale
-  std::vector<std::pair<int, Vec2>> moves; ///< move: vertex index (user order) → offset
-  Vec2 center{};                           ///< circle, regular
-  double radius = 0.0;                     ///< circle, regular
-  std::string group;                       ///< vertex group the operation targets; "" = all
+  Vec2 offset{};                            ///< translate
+  double degrees = 0.0;                     ///< rotate (counter-clockwise on screen); regular
+  std::optional<Vec2> pivot;                ///< rotate, scale; unset = centroid of the vertices
+  Vec2 factor{1.0, 1.0};                    ///< scale
+  std::vector<std::pair<int, Vec2>> moves;  ///< move: vertex index (user order) → offset
+  Vec2 center{};                            ///< circle, regular
+  double radius = 0.0;                      ///< circle, regular
+  std::string group;                        ///< vertex group the operation targets; "" = all
   SourceLocation location;
 };
 
 struct PoseSpec {
   enum class Base { rest, previous, key, vertices };
   Base base = Base::rest;
-  int base_key_frame = 0;                  ///< Base::key: the frame of the key to start from
-  std::vector<Vec2> vertices;              ///< Base::vertices: one per cage vertex
-  std::vector<PoseOperation> operations;   ///< applied in order
+  int base_key_frame = 0;                 ///< Base::key: the frame of the key to start from
+  std::vector<Vec2> vertices;             ///< Base::vertices: one per cage vertex
+  std::vector<PoseOperation> operations;  ///< applied in order
   SourceLocation location;
 };
 
@@ -133,11 +133,11 @@ struct Scene {
   std::string base_dir = ".";  ///< folder relative paths resolve against
   int version = 1;
 
-  std::string image;           ///< source image path, resolved against base_dir
+  std::string image;  ///< source image path, resolved against base_dir
   SourceLocation image_location;
 
   CanvasSettings canvas;
-  std::vector<Vec2> cage;      ///< rest cage, user's vertex order
+  std::vector<Vec2> cage;  ///< rest cage, user's vertex order
   SourceLocation cage_location;
   std::map<std::string, std::vector<int>> groups;  ///< named vertex groups (user order)
 
@@ -146,6 +146,11 @@ struct Scene {
   Timeline timeline;
   OutputSettings output;
   SourceLocation output_location;
+
+  /// Where each field was written, by its path in the file: "coordinates.method",
+  /// "timeline.keys[2].pose.move.3", "output.passes[1]" (sequence indices count from 0).
+  /// Filled by the loader; empty for scenes built in code. See `location_of` (scene_io.h).
+  std::map<std::string, SourceLocation> locations;
 };
 
 }  // namespace morphox

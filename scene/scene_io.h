@@ -24,4 +24,18 @@ SceneLoadResult load_scene_file(const std::string& path);
 SceneLoadResult load_scene_string(const std::string& text, const std::string& file = "<string>",
                                   const std::string& base_dir = ".");
 
+/// The location recorded for `path` (see Scene::locations), or for its nearest recorded
+/// parent ("a.b[2].c" → "a.b[2]" → "a.b" → "a"); line 0 when nothing is recorded.
+SourceLocation location_of(const Scene& scene, const std::string& path);
+
+/// Cross-field checks on a scene: cage simplicity, vertex counts of poses, strictly increasing
+/// key frames, vertex / edge / group references. load_scene_* run it; scenes built in code can
+/// call it directly. Diagnostics are located through `location_of`.
+std::vector<Diagnostic> validate_scene(const Scene& scene);
+
+/// Refuses the fields that are parsed but not implemented yet, one diagnostic each, located at
+/// the field ("coordinates.method 'harmonic' is not supported yet"). load_scene_* run it. This is
+/// the single list of unsupported features: delete a line there when a feature lands.
+std::vector<Diagnostic> check_supported(const Scene& scene);
+
 }  // namespace morphox

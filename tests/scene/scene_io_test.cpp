@@ -1,1 +1,525 @@
+#include "scene/scene_io.h"
+
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace morphox {
+namespace {
+
+// Three lines every test scene starts with (a 100 px square cage).
+const std::string head =
+    "morphox: 1\n"
+    "image: star.png\n"
+    "cage: [[0, 0], [100, 0], [100, 100], [0, 100]]\n";
+
+SceneLoadResult load(const std::string& text) {
+  return load_scene_string(text, "s.yaml", "/shots/a");
+}
+
+std::string all_errors(const SceneLoadResult& r) {
+  std::string out;
+  for (const Diagnostic& d : r.errors) out += format_diagnostic(d) + "\n";
+  return out;
+}
+
+// Expects exactly one error, at line:column, whose message contains `fragment`.
+void expect_error(const std::string& text, int line, int column, const std::string& fragment) {
+  SceneLoadResult r = load(text);
+  ASSERT_EQ(r.errors.size(), 1u) << all_errors(r);
+  EXPECT_EQ(r.errors[0].location.line, line) << all_errors(r);
+  EXPECT_EQ(r.errors[0].location.column, column) << all_errors(r);
+  EXPECT_NE(r.errors[0].message.find(fragment), std::string::npos) << all_errors(r);
+  EXPECT_EQ(r.errors[0].file, "s.yaml");
+}
+
+TEST(SceneLoad, MinimalSceneAndDefaults) {
+  SceneLoadResult r = load(head);
+  ASSERT_TRUE(r.ok()) << all_errors(r);
+  const Scene& s = r.scene;
+  EXPECT_EQ(s.file, "s.yaml");
+  EXPECT_EQ(s.image, "/shots/a/star.png");
+  EXPECT_EQ(s.image_location.line, 2);
+  EXPECT_EQ(s.image_location.column, 8);
+  ASSERT_EQ(s.cage.size(), 4u);
+  EXPECT_EQ(s.cage[2], (Vec2{100, 100}));
+  EXPECT_FALSE(s.canvas.size);
+  EXPECT_EQ(s.coordinates.method, CoordinateMethod::mean_value);
+  EXPECT_EQ(s.coordinates.mapping, Mapping::forward);
+  EXPECT_EQ(s.coordinates.exterior, Exterior::deform);
+  EXPECT_EQ(s.sampling.filter, Filter::bilinear);
+  EXPECT_EQ(s.timeline.fps.numerator, 24);
+  EXPECT_EQ(s.timeline.fps.denominator, 1);
+  EXPECT_EQ(s.timeline.interpolation, Interpolation::linear);
+  EXPECT_TRUE(s.timeline.keys.empty());
+  EXPECT_EQ(s.timeline.frames, (std::vector<int>{1}));
+  EXPECT_TRUE(s.output.path.empty());  // not given: only `render` needs it
+  EXPECT_EQ(s.output.passes, (std::vector<Pass>{Pass::rgba}));
+}
+
+TEST(SceneLoad, FullDesignExample) {
+  SceneLoadResult r = load(R"(morphox: 1
+image: star.png
+canvas:
+  size: [512, 256]
+  offset: [3, -4.5]
+  background: [0, 0.5, 1, 1]
+cage: [[256, 40], [301, 180], [446, 186], [330, 272], [374, 410],
+       [256, 326], [138, 410], [182, 272], [66, 186], [211, 180]]
+coordinates:
+  method: mean-value
+  mapping: inverse
+  exterior: clear
+  mesh: {spacing: 4, tolerance: 0.001}
+sampling: {filter: nearest}
+timeline:
+  fps: 24000/1001
+  frames: 1-48
+  interpolation: step
+  keys:
+    - frame: 1
+      pose: rest
+      interpolation: linear
+    - frame: 48
+      pose:
+        from: rest
+        circle: {center: [256, 256], radius: 180}
+    - frame: 60
+      pose: {from: previous, rotate: {degrees: 30, pivot: [256, 256]}, translate: [10, 0],
+             scale: {by: [1.2, 1.0], pivot: [256, 256]}, move: {3: [5, -2]}}
+    - frame: 72
+      pose: [[250, 40], [301, 180], [446, 186], [330, 272], [374, 410],
+             [256, 326], [138, 410], [182, 272], [66, 186], [211, 180]]
+output:
+  path: out/star.####.exr
+  depth: float
+  passes: [rgba]
+)");
+  ASSERT_TRUE(r.ok()) << all_errors(r);
+  const Scene& s = r.scene;
+  EXPECT_EQ(s.canvas.size, (std::array<int, 2>{512, 256}));
+  EXPECT_EQ(s.canvas.offset, (Vec2{3, -4.5}));
+  EXPECT_EQ(s.canvas.background, (std::array<float, 4>{0, 0.5f, 1, 1}));
+  EXPECT_EQ(s.cage.size(), 10u);
+  EXPECT_EQ(s.coordinates.mapping, Mapping::inverse);
+  EXPECT_EQ(s.coordinates.exterior, Exterior::clear);
+  EXPECT_EQ(s.coordinates.mesh.spacing, 4.0);
+  EXPECT_EQ(s.coordinates.mesh.tolerance, 0.001);
+  EXPECT_EQ(s.sampling.filter, Filter::nearest);
+  EXPECT_EQ(s.timeline.fps.numerator, 24000);
+  EXPECT_EQ(s.timeline.fps.denominator, 1001);
+  EXPECT_EQ(s.timeline.frames.size(), 48u);
+  EXPECT_EQ(s.timeline.frames_spec, "1-48");
+  EXPECT_EQ(s.timeline.interpolation, Interpolation::step);
+  ASSERT_EQ(s.timeline.keys.size(), 4u);
+  EXPECT_EQ(s.timeline.keys[0].interpolation, Interpolation::linear);
+  EXPECT_EQ(s.timeline.keys[0].location.line, 20);
+  EXPECT_EQ(s.timeline.keys[1].pose.operations.size(), 1u);
+  const auto& ops = s.timeline.keys[2].pose.operations;
+  EXPECT_EQ(s.timeline.keys[2].pose.base, PoseSpec::Base::previous);
+  ASSERT_EQ(ops.size(), 4u);
+  EXPECT_EQ(ops[0].kind, PoseOperation::Kind::rotate);
+  EXPECT_EQ(ops[0].degrees, 30);
+  EXPECT_EQ(ops[0].pivot, (Vec2{256, 256}));
+  EXPECT_EQ(ops[1].kind, PoseOperation::Kind::translate);
+  EXPECT_EQ(ops[2].kind, PoseOperation::Kind::scale);
+  EXPECT_EQ(ops[2].factor, (Vec2{1.2, 1.0}));
+  EXPECT_EQ(ops[3].kind, PoseOperation::Kind::move);
+  ASSERT_EQ(ops[3].moves.size(), 1u);
+  EXPECT_EQ(ops[3].moves[0].first, 3);
+  EXPECT_EQ(ops[3].moves[0].second, (Vec2{5, -2}));
+  EXPECT_EQ(s.timeline.keys[3].pose.base, PoseSpec::Base::vertices);
+  EXPECT_EQ(s.output.path, "/shots/a/out/star.####.exr");
+  EXPECT_EQ(s.output.depth, OutputDepth::float32);
+}
+
+TEST(SceneLoad, RelativePathsResolveAgainstBaseDir) {
+  SceneLoadResult r =
+      load_scene_string(head + "output: {path: ../renders/f.####.png}\n", "x", "/shots/a");
+  ASSERT_TRUE(r.ok()) << all_errors(r);
+  EXPECT_EQ(r.scene.image, "/shots/a/star.png");
+  EXPECT_EQ(r.scene.output.path, "/shots/renders/f.####.png");
+  r = load_scene_string("morphox: 1\nimage: /abs/img.png\ncage: [[0,0],[1,0],[0,1]]\n", "x", "dir");
+  ASSERT_TRUE(r.ok()) << all_errors(r);
+  EXPECT_EQ(r.scene.image, "/abs/img.png");
+  r = load_scene_string(head, "x", ".");
+  EXPECT_EQ(r.scene.image, "star.png");
+}
+
+TEST(SceneLoad, FileLoadingUsesTheFilesFolder) {
+  auto dir =
+      std::filesystem::temp_directory_path() / ("morphox_scene_io_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "shot");
+  const std::string path = (dir / "shot" / "scene.yaml").string();
+  std::ofstream(path) << head;
+  SceneLoadResult r = load_scene_file(path);
+  ASSERT_TRUE(r.ok()) << all_errors(r);
+  EXPECT_EQ(r.scene.base_dir, (dir / "shot").string());
+  EXPECT_EQ(r.scene.image, (dir / "shot" / "star.png").string());
+  std::filesystem::remove_all(dir);
+
+  SceneLoadResult missing = load_scene_file((dir / "nope.yaml").string());
+  ASSERT_EQ(missing.errors.size(), 1u);
+  EXPECT_EQ(missing.errors[0].location.line, 0);
+  EXPECT_NE(missing.errors[0].message.find("cannot read"), std::string::npos);
+}
+
+TEST(SceneLoad, FpsForms) {
+  auto fps = [](const std::string& value) {
+    SceneLoadResult r = load(head + "timeline: {fps: " + value + "}\n");
+    EXPECT_TRUE(r.ok()) << value << "\n" << all_errors(r);
+    return std::pair(r.scene.timeline.fps.numerator, r.scene.timeline.fps.denominator);
+  };
+  EXPECT_EQ(fps("30"), std::pair(30, 1));
+  EXPECT_EQ(fps("12.5"), std::pair(25, 2));
+  EXPECT_EQ(fps("29.97"), std::pair(30000, 1001));
+  EXPECT_EQ(fps("23.976"), std::pair(24000, 1001));
+  EXPECT_EQ(fps("\"48/2\""), std::pair(24, 1));
+  expect_error(head + "timeline: {fps: 0}\n", 4, 17, "greater than 0");
+  expect_error(head + "timeline: {fps: -24}\n", 4, 17, "greater than 0");
+  expect_error(head + "timeline: {fps: 24/0}\n", 4, 17, "greater than 0");
+  expect_error(head + "timeline: {fps: fast}\n", 4, 17, "frame rate");
+}
+
+TEST(SceneLoad, DefaultFramesSpanTheKeys) {
+  SceneLoadResult r = load(head +
+                           "timeline:\n  keys:\n    - {frame: 3, pose: rest}\n"
+                           "    - {frame: 6, pose: rest}\n");
+  ASSERT_TRUE(r.ok()) << all_errors(r);
+  EXPECT_EQ(r.scene.timeline.frames, (std::vector<int>{3, 4, 5, 6}));
+}
+
+TEST(SceneLoad, ExteriorDefaultsDependOnMethod) {
+  for (const char* method : {"harmonic", "green"}) {
+    SceneLoadResult r = load(head + "coordinates: {method: " + method + "}\n");
+    EXPECT_EQ(r.scene.coordinates.exterior, Exterior::clear) << method;
+  }
+  SceneLoadResult r = load(head + "coordinates: {method: harmonic, exterior: deform}\n");
+  EXPECT_EQ(r.scene.coordinates.exterior, Exterior::deform);
+}
+
+TEST(SceneLoad, OutputDepthDefaultsPerFormat) {
+  SceneLoadResult r = load(head + "output: {path: a.####.exr}\n");
+  ASSERT_TRUE(r.ok()) << all_errors(r);
+  EXPECT_EQ(r.scene.output.depth, OutputDepth::half);
+  r = load(head + "output: {path: a.####.PNG, depth: 16}\n");
+  ASSERT_TRUE(r.ok()) << all_errors(r);
+  EXPECT_EQ(r.scene.output.depth, OutputDepth::uint16);
+  r = load(head + "output: {path: a.####.tif, depth: float}\n");
+  ASSERT_TRUE(r.ok()) << all_errors(r);
+}
+
+TEST(SceneLoad, PoseOperationDetails) {
+  SceneLoadResult r = load(head + R"(timeline:
+  keys:
+    - frame: 1
+      pose:
+        scale: {by: 2}
+        translate: {by: [1, 2]}
+        circle: {center: [50, 50], radius: 10}
+    - {frame: 2, pose: {from: previous}}
+    - {frame: 3, pose: previous, ease: linear}
+)");
+  ASSERT_TRUE(r.ok()) << all_errors(r);
+  const auto& ops = r.scene.timeline.keys[0].pose.operations;
+  ASSERT_EQ(ops.size(), 3u);
+  EXPECT_EQ(ops[0].factor, (Vec2{2, 2}));
+  EXPECT_FALSE(ops[0].pivot);
+  EXPECT_EQ(ops[1].offset, (Vec2{1, 2}));
+  EXPECT_EQ(ops[2].radius, 10);
+  EXPECT_EQ(ops[2].location.line, 10);
+  EXPECT_EQ(r.scene.timeline.keys[1].pose.base, PoseSpec::Base::previous);
+  EXPECT_EQ(r.scene.timeline.keys[2].pose.base, PoseSpec::Base::previous);
+}
+
+// ---- errors, one kind per test, each at its exact line and column ----
+
+TEST(SceneErrors, InvalidYaml) {
+  expect_error(head + "timeline: {fps: [24}\n", 4, 20, "invalid YAML");
+}
+
+TEST(SceneErrors, EmptyScene) {
+  expect_error("", 1, 1, "empty");
+}
+
+TEST(SceneErrors, UnknownKeys) {
+  expect_error(head + "colour: red\n", 4, 1, "unknown key 'colour'");
+  expect_error(head + "coordinates:\n  mesh: {spacing: 4, size: 3}\n", 5, 22,
+               "unknown key 'size' in coordinates.mesh");
+  expect_error(
+      head + "timeline:\n  keys:\n    - {frame: 1, pose: {rotate: {degrees: 3, pivt: [0, 0]}}}\n",
+      6, 46, "unknown key 'pivt'");
+}
+
+TEST(SceneErrors, DuplicateKeys) {
+  expect_error(head + "image: other.png\n", 4, 1, "duplicate key 'image'");
+  expect_error(head + "canvas: {size: [1, 1], size: [2, 2]}\n", 4, 24,
+               "duplicate key 'size' in canvas (first given at line 4)");
+}
+
+TEST(SceneErrors, WrongTypes) {
+  expect_error(head + "canvas: {offset: [1, x]}\n", 4, 22, "canvas.offset[1]: expected a number");
+  expect_error(head + "canvas: {offset: [1, '2']}\n", 4, 22, "expected a number, got '2'");
+  expect_error(head + "coordinates: fast\n", 4, 14, "coordinates: expected a map");
+  expect_error(head + "timeline:\n  keys:\n    - {frame: 1.5, pose: rest}\n", 6, 15,
+               "expected a whole number, got '1.5'");
+  expect_error(head + "timeline: {keys: {frame: 1}}\n", 4, 18, "timeline.keys: expected a list");
+  expect_error(head + "coordinates: {method: mvc}\n", 4, 23,
+               "expected mean-value, harmonic or green, got 'mvc'");
+}
+
+TEST(SceneErrors, Version) {
+  expect_error("morphox: 2\nimage: a.png\ncage: [[0, 0], [1, 0], [0, 1]]\n", 1, 10,
+               "version 2 is not supported");
+  expect_error("image: a.png\ncage: [[0, 0], [1, 0], [0, 1]]\n", 1, 1,
+               "missing required key 'morphox'");
+}
+
+TEST(SceneErrors, MissingRequiredKeysAtTheParentMap) {
+  expect_error("morphox: 1\ncage: [[0, 0], [1, 0], [0, 1]]\n", 1, 1,
+               "missing required key 'image'");
+  expect_error(head + "timeline:\n  keys:\n    - pose: rest\n", 6, 7,
+               "missing required key 'frame' in timeline.keys[0]");
+  expect_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {rotate: {pivot: [0, 0]}}}\n", 6,
+               33, "missing required key 'degrees' in timeline.keys[0].pose.rotate");
+}
+
+TEST(SceneErrors, EmptyValueReportedAtItsKey) {
+  expect_error(head + "image2:\n", 4, 1, "unknown key 'image2'");
+  expect_error(head + "sampling:\n  filter:\n", 5, 3, "sampling.filter: expected");
+}
+
+TEST(SceneErrors, CageProblems) {
+  expect_error("morphox: 1\nimage: a.png\ncage: [[0, 0], [1, 0]]\n", 3, 7,
+               "needs at least 3 vertices, got 2");
+  expect_error("morphox: 1\nimage: a.png\ncage: [[0, 0], [10, 10], [10, 0], [0, 10]]\n", 3, 7,
+               "edges 0 (vertex 0 → 1) and 2 (vertex 2 → 3)");
+  expect_error("morphox: 1\nimage: a.png\ncage: [[0, 0], [10, 0], [0, 10], [10, 0]]\n", 3, 7,
+               "vertices 1 and 3 are both at (10, 0)");
+  expect_error("morphox: 1\nimage: a.png\ncage: [[0, 0], [5, 5], [10, 10]]\n", 3, 7,
+               "not a simple polygon");
+  // A malformed cage is reported once, not again as "too few vertices".
+  expect_error("morphox: 1\nimage: a.png\ncage: [[0, 0], [1], [0, 1]]\n", 3, 16,
+               "cage[1]: expected a point [x, y], got a list of 1 values");
+  expect_error("morphox: 1\nimage: a.png\ncage: 5\n", 3, 7, "cage: expected a list of points");
+}
+
+TEST(SceneErrors, PoseVertexCountDiffersFromCage) {
+  expect_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: [[0, 0], [1, 0], [0, 1]]}\n", 6,
+               24, "has 3 vertices, but the cage has 4");
+}
+
+TEST(SceneErrors, KeyFramesMustIncreaseStrictly) {
+  expect_error(head +
+                   "timeline:\n  keys:\n    - {frame: 5, pose: rest}\n"
+                   "    - {frame: 5, pose: rest}\n",
+               7, 15, "frame 5 follows frame 5");
+  expect_error(head +
+                   "timeline:\n  keys:\n    - {frame: 5, pose: rest}\n"
+                   "    - {frame: 2, pose: rest}\n",
+               7, 15, "must increase strictly");
+}
+
+TEST(SceneErrors, FramesSpec) {
+  expect_error(head + "timeline: {frames: 1-10foo}\n", 4, 20, "'1-10foo'");
+  expect_error(head + "timeline: {frames: \"1,,2\"}\n", 4, 20, "empty item");
+}
+
+TEST(SceneErrors, CanvasChecks) {
+  expect_error(head + "canvas: {size: [0, 10]}\n", 4, 17, "must be greater than 0");
+  expect_error(head + "canvas: {size: [10, 1.5]}\n", 4, 21, "expected a whole number");
+  expect_error(head + "canvas: {background: [0, 0, 0]}\n", 4, 22,
+               "expected 4 numbers [r, g, b, a], got 3 values");
+}
+
+TEST(SceneErrors, OutputChecks) {
+  expect_error(head + "output: {path: out.gif}\n", 4, 16, "unsupported image format '.gif'");
+  expect_error(head + "output: {path: a.png, depth: half}\n", 4, 30,
+               "half is not valid for .png (expected 8 or 16)");
+  expect_error(head + "output: {path: a.exr, depth: 8}\n", 4, 30, "expected half or float");
+  expect_error(head + "output: {path: a.exr, depth: 12}\n", 4, 30, "expected 8, 16, half or float");
+  expect_error(head + "output: {path: a.png, passes: [rgba, st]}\n", 4, 38, "needs an .exr output");
+  expect_error(head + "output: {path: a.exr, passes: [rgba, rgba]}\n", 4, 38, "listed twice");
+}
+
+TEST(SceneErrors, PoseReferences) {
+  expect_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {move: {4: [1, 1]}}}\n", 6, 32,
+               "vertex 4 does not exist (the cage has 4 vertices, 0 to 3)");
+  expect_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {move: {x: [1, 1]}}}\n", 6, 32,
+               "keys must be vertex indices");
+  expect_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: previous}\n", 6, 24,
+               "'previous' on the first key");
+  expect_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {from: previous}}\n", 6, 31,
+               "'previous' on the first key");
+  expect_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {from: somewhere}}\n", 6, 31,
+               "expected rest, previous or 'key N'");
+}
+
+TEST(SceneErrors, NumericRanges) {
+  expect_error(head + "coordinates: {mesh: {spacing: 0}}\n", 4, 31, "must be greater than 0");
+  expect_error(head + "coordinates: {mesh: {spacing: -2}}\n", 4, 31, "must be greater than 0");
+  expect_error(head +
+                   "timeline:\n  keys:\n    - {frame: 1, pose: {circle: {center: [0, 0], "
+                   "radius: 0}}}\n",
+               6, 58, "must be greater than 0");
+  expect_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: rest, ease: [1.5, 0, 0.5, 1]}\n",
+               6, 37, "x1 must lie in [0, 1]");
+  expect_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: rest, ease: wobble}\n", 6, 36,
+               "expected linear, ease, ease-in");
+}
+
+TEST(SceneErrors, GreenOpenEdgesOutOfRange) {
+  SceneLoadResult r = load(head + "coordinates:\n  green: {open_edges: [1, 4]}\n");
+  // Also refused as not supported yet; both are reported.
+  ASSERT_EQ(r.errors.size(), 2u) << all_errors(r);
+  EXPECT_EQ(r.errors[0].location.line, 5);
+  EXPECT_EQ(r.errors[0].location.column, 10);
+  EXPECT_NE(r.errors[0].message.find("not supported yet"), std::string::npos);
+  EXPECT_EQ(r.errors[1].location.column, 27);
+  EXPECT_NE(r.errors[1].message.find("edge 4 does not exist"), std::string::npos);
+}
+
+TEST(SceneErrors, GroupsOutOfRangeAndUnknownGroupNames) {
+  SceneLoadResult r = load(head +
+                           "groups: {arm: [0, 9]}\n"
+                           "timeline:\n  keys:\n"
+                           "    - {frame: 1, pose: {translate: {by: [1, 0], group: leg}}}\n");
+  std::string text = all_errors(r);
+  EXPECT_NE(text.find("s.yaml:4:9: error: the groups block (vertex groups) is not supported yet"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("s.yaml:4:19: error: groups.arm: vertex 9 does not exist"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("s.yaml:7:56: error: timeline.keys[0].pose.translate: group 'leg' is not "
+                      "defined"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("s.yaml:7:56: error: 'group:' targets on pose operations is not supported"),
+            std::string::npos)
+      << text;
+}
+
+TEST(SceneErrors, EveryProblemIsReportedAtOnceInFileOrder) {
+  SceneLoadResult r = load(R"(morphox: 1
+image: [a]
+cage: [[0, 0], [1, 0]]
+sampling: {filter: bilinear, filter: nearest}
+timeline:
+  fps: 0
+  keys:
+    - {frame: 2, pose: rest, colour: red}
+    - {frame: 1, pose: [[0, 0]]}
+output: {path: out.bmp}
+)");
+  std::vector<std::string> expected = {
+      "s.yaml:2:8: error: image: expected text, got a list",
+      "s.yaml:3:7: error: cage: needs at least 3 vertices, got 2",
+      "s.yaml:4:30: error: duplicate key 'filter' in sampling (first given at line 4)",
+      "s.yaml:6:8: error: timeline.fps: frame rate must be greater than 0, got '0'",
+      "s.yaml:8:30: error: unknown key 'colour' in timeline.keys[0]",
+      "s.yaml:9:15: error: timeline.keys[1].frame: key frames must increase strictly, but frame 1 "
+      "follows frame 2",
+      "s.yaml:9:24: error: timeline.keys[1].pose: has 1 vertices, but the cage has 2",
+      "s.yaml:10:16: error: output.path: unsupported image format '.bmp'"};
+  ASSERT_EQ(r.errors.size(), expected.size()) << all_errors(r);
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(format_diagnostic(r.errors[i]).substr(0, expected[i].size()), expected[i])
+        << all_errors(r);
+  }
+}
+
+// ---- fields parsed fully but refused for now (check_supported) ----
+
+TEST(SceneNotSupportedYet, RefusedAtTheField) {
+  struct Case {
+    std::string text;
+    int line;
+    int column;
+    std::string message;
+  };
+  const std::string key = head + "timeline:\n  keys:\n    - {frame: 1, pose: ";
+  std::vector<Case> cases = {
+      {head + "coordinates: {method: harmonic}\n", 4, 23,
+       "coordinates.method 'harmonic' is not supported yet"},
+      {head + "coordinates: {method: green}\n", 4, 23, "coordinates.method 'green'"},
+      {head + "sampling: {filter: bicubic}\n", 4, 20, "sampling.filter 'bicubic'"},
+      {head + "sampling: {filter: ewa}\n", 4, 20, "sampling.filter 'ewa'"},
+      {head + "timeline: {interpolation: catmull-rom}\n", 4, 27,
+       "timeline.interpolation 'catmull-rom'"},
+      {head + "timeline: {interpolation: arap}\n", 4, 27, "'arap'"},
+      {head + "timeline: {interpolation: tcb}\n", 4, 27, "'tcb'"},
+      {key + "rest, interpolation: tcb}\n", 6, 45, "interpolation 'tcb'"},
+      {key + "rest, ease: ease-in}\n", 6, 36, "ease other than linear"},
+      {key + "rest, ease: [0.1, 0.2, 0.3, 0.4]}\n", 6, 36, "ease other than linear"},
+      {key + "rest, tension: 0.5}\n", 6, 39, "'tension'"},
+      {key + "rest, bias: -1}\n", 6, 36, "'bias'"},
+      {key + "{regular: {center: [0, 0], radius: 5, rotation: 10}}}\n", 6, 34, "'regular'"},
+      {head + "output: {path: a.exr, passes: [rgba, motion]}\n", 4, 38, "output pass 'motion'"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.text);
+    expect_error(c.text, c.line, c.column, c.message);
+  }
+}
+
+TEST(SceneNotSupportedYet, FromKeyIsParsedAndRefused) {
+  SceneLoadResult r = load(head +
+                           "timeline:\n  keys:\n    - {frame: 1, pose: rest}\n"
+                           "    - {frame: 5, pose: {from: key 1, translate: [1, 0]}}\n");
+  ASSERT_EQ(r.errors.size(), 1u) << all_errors(r);
+  EXPECT_EQ(format_diagnostic(r.errors[0]),
+            "s.yaml:7:31: error: pose 'from: key N' is not supported yet");
+  EXPECT_EQ(r.scene.timeline.keys[1].pose.base, PoseSpec::Base::key);
+  EXPECT_EQ(r.scene.timeline.keys[1].pose.base_key_frame, 1);
+}
+
+TEST(SceneNotSupportedYet, FromKeyMustNameAnEarlierKey) {
+  SceneLoadResult r = load(head + "timeline:\n  keys:\n    - {frame: 1, pose: {from: key 3}}\n");
+  ASSERT_EQ(r.errors.size(), 2u) << all_errors(r);
+  EXPECT_NE(all_errors(r).find("names no earlier key"), std::string::npos);
+}
+
+TEST(SceneNotSupportedYet, EasingParsedFully) {
+  SceneLoadResult r = load(head +
+                           "timeline:\n  keys:\n    - {frame: 1, pose: rest, ease: ease-in-out}\n"
+                           "    - {frame: 2, pose: rest, ease: [0.1, -0.5, 0.9, 1.5]}\n");
+  EXPECT_EQ(r.errors.size(), 2u);
+  EXPECT_EQ(r.scene.timeline.keys[0].ease.bezier, (std::array<double, 4>{0.42, 0, 0.58, 1}));
+  EXPECT_EQ(r.scene.timeline.keys[1].ease.bezier, (std::array<double, 4>{0.1, -0.5, 0.9, 1.5}));
+}
+
+TEST(SceneNotSupportedYet, SupportedChoicesAreAccepted) {
+  SceneLoadResult r = load(head +
+                           "coordinates: {mapping: inverse}\nsampling: {filter: nearest}\n"
+                           "timeline:\n  interpolation: step\n  keys:\n"
+                           "    - {frame: 1, pose: rest, interpolation: linear, ease: linear}\n");
+  EXPECT_TRUE(r.ok()) << all_errors(r);
+}
+
+TEST(SceneLocations, LocationOfFallsBackToParents) {
+  SceneLoadResult r = load(head + "timeline:\n  keys:\n    - {frame: 1, pose: rest}\n");
+  ASSERT_TRUE(r.ok());
+  SourceLocation frame = location_of(r.scene, "timeline.keys[0].frame");
+  EXPECT_EQ(frame.line, 6);
+  EXPECT_EQ(frame.column, 15);
+  SourceLocation unknown = location_of(r.scene, "timeline.keys[0].ease");
+  EXPECT_EQ(unknown.line, 6);
+  EXPECT_EQ(unknown.column, 7);
+  EXPECT_EQ(location_of(Scene{}, "cage").line, 0);
+}
+
+TEST(SceneValidate, WorksOnScenesBuiltInCode) {
+  Scene scene;
+  scene.cage = {{0, 0}, {1, 0}};
+  auto errors = validate_scene(scene);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].location.line, 0);
+  scene.cage.push_back({0, 1});
+  EXPECT_TRUE(validate_scene(scene).empty());
+  scene.coordinates.method = CoordinateMethod::harmonic;
+  EXPECT_EQ(check_supported(scene).size(), 1u);
+}
+
+}  // namespace
+}  // namespace morphox

@@ -1,0 +1,189 @@
+#include "scene/scene_validate.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "scene/polygon.h"
+#include "scene/scene_io.h"
+
+namespace morphox {
+namespace {
+
+std::string point_text(Vec2 p) {
+  std::ostringstream out;
+  out << "(" << p.x << ", " << p.y << ")";
+  return out.str();
+}
+
+class Checker {
+ public:
+  Checker(const Scene& scene, const UnparsedPaths& unparsed) : scene_(scene), unparsed_(unparsed) {}
+
+  bool parsed(const std::string& path) const { return !unparsed_.contains(path); }
+
+  void error(const std::string& path, std::string message) {
+    errors_.push_back({scene_.file, location_of(scene_, path), std::move(message)});
+  }
+
+  std::vector<Diagnostic> take() { return std::move(errors_); }
+
+ private:
+  const Scene& scene_;
+  const UnparsedPaths& unparsed_;
+  std::vector<Diagnostic> errors_;
+};
+
+void check_cage(const Scene& scene, Checker& c) {
+  const auto defect = find_polygon_defect(scene.cage);
+  if (!defect) return;
+  const auto [i, j] = defect->indices;
+  switch (defect->kind) {
+    case PolygonDefect::Kind::too_few_vertices:
+      c.error("cage", "cage: needs at least 3 vertices, got " + std::to_string(scene.cage.size()));
+      break;
+    case PolygonDefect::Kind::repeated_vertex:
+      c.error("cage", "cage: is not a simple polygon: vertices " + std::to_string(i) + " and " +
+                          std::to_string(j) + " are both at " + point_text(scene.cage[i]));
+      break;
+    case PolygonDefect::Kind::edges_touch: {
+      const int n = int(scene.cage.size());
+      auto edge = [&](int e) {
+        return std::to_string(e) + " (vertex " + std::to_string(e) + " → " +
+               std::to_string((e + 1) % n) + ")";
+      };
+      c.error("cage", "cage: is not a simple polygon: edges " + edge(i) + " and " + edge(j) +
+                          " cross, touch or overlap");
+      break;
+    }
+    case PolygonDefect::Kind::zero_area:
+      c.error("cage", "cage: encloses no area (all vertices on one line)");
+      break;
+  }
+}
+
+void check_groups(const Scene& scene, Checker& c, bool cage_ok) {
+  if (!cage_ok) return;
+  const int n = int(scene.cage.size());
+  for (const auto& [name, members] : scene.groups) {
+    const std::string path = "groups." + name;
+    for (std::size_t i = 0; i < members.size(); ++i) {
+      if (members[i] < 0 || members[i] >= n) {
+        c.error(path + "[" + std::to_string(i) + "]",
+                path + ": vertex " + std::to_string(members[i]) + " does not exist (the cage has " +
+                    std::to_string(n) + " vertices, 0 to " + std::to_string(n - 1) + ")");
+      }
+    }
+  }
+}
+
+void check_open_edges(const Scene& scene, Checker& c, bool cage_ok) {
+  if (!cage_ok) return;
+  const int n = int(scene.cage.size());
+  const auto& edges = scene.coordinates.green.open_edges;
+  const std::string path = "coordinates.green.open_edges";
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const std::string item = path + "[" + std::to_string(i) + "]";
+    if (edges[i] < 0 || edges[i] >= n) {
+      c.error(item, path + ": edge " + std::to_string(edges[i]) + " does not exist (the cage has " +
+                        std::to_string(n) + " edges, 0 to " + std::to_string(n - 1) + ")");
+    } else if (std::find(edges.begin(), edges.begin() + i, edges[i]) != edges.begin() + i) {
+      c.error(item, path + ": edge " + std::to_string(edges[i]) + " is listed twice");
+    }
+  }
+}
+
+void check_pose(const Scene& scene, Checker& c, bool cage_ok, std::size_t k) {
+  const Key& key = scene.timeline.keys[k];
+  const PoseSpec& pose = key.pose;
+  const std::string path = "timeline.keys[" + std::to_string(k) + "].pose";
+  if (!c.parsed(path)) return;
+  const int n = int(scene.cage.size());
+  if (pose.base == PoseSpec::Base::vertices && cage_ok && int(pose.vertices.size()) != n) {
+    c.error(path, path + ": has " + std::to_string(pose.vertices.size()) +
+                      " vertices, but the cage has " + std::to_string(n));
+  }
+  if (pose.base == PoseSpec::Base::previous && k == 0) {
+    c.error(path + ".from",
+            path + ": 'previous' on the first key has no previous pose to start from");
+  }
+  if (pose.base == PoseSpec::Base::key) {
+    bool found = false;
+    for (std::size_t j = 0; j < k; ++j)
+      found |= scene.timeline.keys[j].frame == pose.base_key_frame;
+    if (!found) {
+      c.error(path + ".from",
+              path + ": 'key " + std::to_string(pose.base_key_frame) +
+                  "' names no earlier key (keys can only start from keys before them)");
+    }
+  }
+  for (const PoseOperation& op : pose.operations) {
+    const std::string op_path = path + "." + pose_operation_name(op.kind);
+    if (!op.group.empty() && !scene.groups.contains(op.group)) {
+      c.error(op_path + ".group",
+              op_path + ": group '" + op.group + "' is not defined in 'groups'");
+    }
+    if (op.kind != PoseOperation::Kind::move || !cage_ok) continue;
+    for (const auto& [index, offset] : op.moves) {
+      if (index < 0 || index >= n) {
+        c.error(op_path + "." + std::to_string(index),
+                op_path + ": vertex " + std::to_string(index) + " does not exist (the cage has " +
+                    std::to_string(n) + " vertices, 0 to " + std::to_string(n - 1) + ")");
+      }
+    }
+  }
+}
+
+void check_key_order(const Scene& scene, Checker& c) {
+  const auto& keys = scene.timeline.keys;
+  auto frame_path = [](std::size_t k) { return "timeline.keys[" + std::to_string(k) + "].frame"; };
+  // Compare each key with the last well-formed one before it.
+  std::optional<std::size_t> previous;
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    if (!c.parsed(frame_path(k)) || !c.parsed("timeline.keys[" + std::to_string(k) + "]")) {
+      continue;
+    }
+    if (previous && keys[k].frame <= keys[*previous].frame) {
+      c.error(frame_path(k), frame_path(k) + ": key frames must increase strictly, but frame " +
+                                 std::to_string(keys[k].frame) + " follows frame " +
+                                 std::to_string(keys[*previous].frame));
+    }
+    previous = k;
+  }
+}
+
+}  // namespace
+
+const char* pose_operation_name(PoseOperation::Kind kind) {
+  switch (kind) {
+    case PoseOperation::Kind::translate:
+      return "translate";
+    case PoseOperation::Kind::rotate:
+      return "rotate";
+    case PoseOperation::Kind::scale:
+      return "scale";
+    case PoseOperation::Kind::move:
+      return "move";
+    case PoseOperation::Kind::circle:
+      return "circle";
+    case PoseOperation::Kind::regular:
+      return "regular";
+  }
+  return "?";
+}
+
+std::vector<Diagnostic> validate_scene(const Scene& scene, const UnparsedPaths& unparsed) {
+  Checker c(scene, unparsed);
+  const bool cage_ok = c.parsed("cage");
+  if (cage_ok) check_cage(scene, c);
+  check_groups(scene, c, cage_ok);
+  check_open_edges(scene, c, cage_ok);
+  for (std::size_t k = 0; k < scene.timeline.keys.size(); ++k) check_pose(scene, c, cage_ok, k);
+  check_key_order(scene, c);
+  return c.take();
+}
+
+std::vector<Diagnostic> validate_scene(const Scene& scene) {
+  return validate_scene(scene, {});
+}
+
+}  // namespace morphox
