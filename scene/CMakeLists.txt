@@ -3,6 +3,7 @@ add_library(morphox_scene
   easing.cpp
   frame_spec.cpp
   polygon.cpp
+  pose_ops.cpp
   scene_io.cpp
   scene_support.cpp
   scene_validate.cpp

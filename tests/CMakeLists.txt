@@ -2,6 +2,7 @@ add_executable(morphox_tests
   scene/easing_test.cpp
   scene/frame_spec_test.cpp
   scene/polygon_test.cpp
+  scene/pose_ops_test.cpp
   scene/scene_io_test.cpp
   scene/timeline_test.cpp
   renderer/coordinates/green_test.cpp
