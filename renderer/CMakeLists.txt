@@ -7,6 +7,7 @@ add_library(morphox_renderer
   raster/rasterizer.cpp
   raster/sampling.cpp
   render/frame_renderer.cpp
+  render/map_error.cpp
   render/parallel.cpp
   render/prepare.cpp
   render/sequence.cpp

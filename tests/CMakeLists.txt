@@ -10,9 +10,11 @@ add_executable(morphox_tests
   renderer/mesh/rest_mesh_test.cpp
   renderer/raster/rasterizer_test.cpp
   renderer/render/frame_renderer_test.cpp
+  renderer/render/map_error_test.cpp
   renderer/render/sequence_test.cpp
   tools/cli_test.cpp
 )
+target_include_directories(morphox_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(morphox_tests PRIVATE morphox_renderer morphox_scene GTest::gtest_main
                       morphox_warnings)
 target_compile_definitions(morphox_tests PRIVATE

@@ -1,1 +1,131 @@
+#include "renderer/raster/rasterizer.h"
+
 #include <gtest/gtest.h>
+
+#include <random>
+
+namespace morphox {
+namespace {
+
+// A jittered grid over [x0, x1] × [y0, y1] split into triangles; vertices include exact
+// pixel centres and pixel corners to exercise the tie rules.
+struct Grid {
+  std::vector<Vec2> vertices;
+  std::vector<std::array<int, 3>> triangles;
+};
+
+Grid jittered_grid(int cells, double x0, double y0, double size, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  std::uniform_int_distribution<int> snap(0, 3);
+  Grid g;
+  const double step = size / cells;
+  for (int j = 0; j <= cells; ++j) {
+    for (int i = 0; i <= cells; ++i) {
+      Vec2 p{x0 + i * step, y0 + j * step};
+      const bool border = i == 0 || j == 0 || i == cells || j == cells;
+      if (!border) {
+        switch (snap(rng)) {
+          case 0: p = {std::floor(p.x) + 0.5, std::floor(p.y) + 0.5}; break;  // on a centre
+          case 1: p = {std::floor(p.x), std::floor(p.y)}; break;              // on a corner
+          default: p = {p.x + jitter(rng) * step, p.y + jitter(rng) * step}; break;
+        }
+      }
+      g.vertices.push_back(p);
+    }
+  }
+  for (int j = 0; j < cells; ++j) {
+    for (int i = 0; i < cells; ++i) {
+      const int a = j * (cells + 1) + i, b = a + 1, c = a + cells + 1, d = c + 1;
+      if ((i + j) % 2) {
+        g.triangles.push_back({a, b, d});
+        g.triangles.push_back({a, d, c});
+      } else {
+        g.triangles.push_back({a, b, c});
+        g.triangles.push_back({b, d, c});
+      }
+    }
+  }
+  return g;
+}
+
+TEST(Rasterizer, SharedEdgesCoverEveryPixelCentreExactlyOnce) {
+  constexpr int kSize = 64;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    // The grid's outer boundary lies on pixel centres (x = 8.5 …) to test ties there too.
+    const Grid g = jittered_grid(12, 8.5, 8.5, 40.0, seed);
+    std::vector<std::int32_t> counts(kSize * kSize, 0);
+    for (std::size_t t = 0; t < g.triangles.size(); ++t) {
+      const auto& tri = g.triangles[t];
+      SnappedTriangle s;
+      if (snap_triangle(g.vertices[tri[0]], g.vertices[tri[1]], g.vertices[tri[2]], int(t), kSize,
+                        kSize, s)) {
+        count_triangle_coverage(s, kSize, kSize, counts);
+      }
+    }
+    for (int y = 0; y < kSize; ++y) {
+      for (int x = 0; x < kSize; ++x) {
+        const double cx = x + 0.5, cy = y + 0.5;
+        // Top-left rule on the outer square: its top and left edges are in, bottom/right out.
+        const bool inside = cx >= 8.5 && cx < 48.5 && cy >= 8.5 && cy < 48.5;
+        ASSERT_EQ(counts[y * kSize + x], inside ? 1 : 0)
+            << "seed " << seed << " pixel " << x << "," << y;
+      }
+    }
+  }
+}
+
+TEST(Rasterizer, BothWindingsCoverTheSamePixels) {
+  const Vec2 a{3.2, 1.7}, b{20.9, 6.5}, c{7.5, 18.5};
+  SnappedTriangle s1, s2;
+  ASSERT_TRUE(snap_triangle(a, b, c, 0, 32, 32, s1));  // cross(b − a, c − a) > 0
+  ASSERT_TRUE(snap_triangle(a, c, b, 0, 32, 32, s2));
+  EXPECT_EQ(s1.key & kBackFacingBit, 0);
+  EXPECT_NE(s2.key & kBackFacingBit, 0);
+  std::vector<std::int32_t> c1(32 * 32, 0), c2(32 * 32, 0);
+  count_triangle_coverage(s1, 32, 32, c1);
+  count_triangle_coverage(s2, 32, 32, c2);
+  EXPECT_EQ(c1, c2);
+}
+
+TEST(Rasterizer, OverlapsKeepFrontFacingThenLowestIndex) {
+  // Triangle 5 (front), triangle 2 (front), triangle 1 (flipped) over the same pixels.
+  const Vec2 a{0, 0}, b{16, 0}, c{0, 16};
+  SnappedTriangle front5, front2, back1;
+  ASSERT_TRUE(snap_triangle(a, b, c, 5, 16, 16, front5));  // cross(b − a, c − a) > 0
+  ASSERT_TRUE(snap_triangle(a, b, c, 2, 16, 16, front2));
+  ASSERT_TRUE(snap_triangle(a, c, b, 1, 16, 16, back1));
+  ASSERT_EQ(front5.key & kBackFacingBit, 0);
+  ASSERT_NE(back1.key & kBackFacingBit, 0);
+  const SnappedTriangle* orders[2][3] = {{&front5, &front2, &back1}, {&back1, &front2, &front5}};
+  for (auto& order : orders) {
+    std::vector<std::int32_t> owners(16 * 16, kNoOwner);
+    for (const SnappedTriangle* t : order) rasterize_triangle(*t, 16, 0, 16, owners);
+    EXPECT_EQ(owners[2 * 16 + 2], 2);   // inside all three
+    EXPECT_EQ(owners[15 * 16 + 15], kNoOwner);
+  }
+}
+
+TEST(Rasterizer, BandsMatchTheWholeCanvas) {
+  const Vec2 a{1.3, 2.2}, b{30.1, 9.7}, c{12.4, 29.9};
+  SnappedTriangle s;
+  ASSERT_TRUE(snap_triangle(a, b, c, 3, 32, 32, s));
+  std::vector<std::int32_t> whole(32 * 32, kNoOwner);
+  rasterize_triangle(s, 32, 0, 32, whole);
+  for (int band = 0; band < 32; band += 8) {
+    std::vector<std::int32_t> part(8 * 32, kNoOwner);
+    rasterize_triangle(s, 32, band, band + 8, part);
+    for (int i = 0; i < 8 * 32; ++i) ASSERT_EQ(part[i], whole[band * 32 + i]);
+  }
+}
+
+TEST(Rasterizer, CullsDegenerateAndFarAwayTriangles) {
+  SnappedTriangle s;
+  EXPECT_FALSE(snap_triangle({0, 0}, {10, 10}, {20, 20}, 0, 32, 32, s));        // collinear
+  EXPECT_FALSE(snap_triangle({0, 0}, {1e-4, 0}, {0, 1e-4}, 0, 32, 32, s));      // below 1/256
+  EXPECT_FALSE(snap_triangle({0, 0}, {1e7, 0}, {0, 10}, 0, 32, 32, s));         // beyond 2^21
+  EXPECT_FALSE(snap_triangle({100, 100}, {120, 100}, {100, 120}, 0, 32, 32, s)); // off canvas
+}
+
+}  // namespace
+}  // namespace morphox

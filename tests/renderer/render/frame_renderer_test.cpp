@@ -1,1 +1,191 @@
+#include "renderer/render/frame_renderer.h"
+
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "renderer/raster/sampling.h"
+#include "renderer/render/parallel.h"
+#include "scene/polygon.h"
+#include "tests/test_support.h"
+
+namespace morphox {
+namespace {
+
+using testing::make_scene;
+using testing::max_abs_difference;
+using testing::pattern_image;
+
+// A non-convex 8-vertex cage inside a 64 × 48 image.
+std::vector<Vec2> arrow_cage() {
+  return {{6, 8}, {30, 4}, {58, 10}, {50, 24}, {59, 42}, {32, 36}, {20, 44}, {10, 30}};
+}
+
+struct Affine2 {
+  double a, b, c, d, e, f;  // (a x + b y + c, d x + e y + f)
+  Vec2 operator()(Vec2 p) const { return {a * p.x + b * p.y + c, d * p.x + e * p.y + f}; }
+  Affine2 inverse() const {
+    const double det = a * e - b * d;
+    const double ia = e / det, ib = -b / det, id = -d / det, ie = a / det;
+    return {ia, ib, -(ia * c + ib * f), id, ie, -(id * c + ie * f)};
+  }
+};
+
+Pose transformed(const std::vector<Vec2>& cage, const Affine2& m) {
+  Pose pose;
+  for (Vec2 v : cage) pose.push_back(m(v));
+  return pose;
+}
+
+const Affine2 kRotateScaleShift{1.1 * std::cos(0.35), -1.1 * std::sin(0.35), 9.0,
+                                1.1 * std::sin(0.35), 1.1 * std::cos(0.35), -6.0};
+
+TEST(FrameRenderer, IdentityPoseNearestReproducesTheSourceExactly) {
+  for (Exterior exterior : {Exterior::deform, Exterior::clear}) {
+    const Scene scene = make_scene(arrow_cage(), exterior, Filter::nearest);
+    const PreparedScene prepared = prepare_scene(scene, pattern_image(64, 48));
+    const Image out = render_pose(prepared, scene, scene.cage);
+    for (int y = 0; y < 48; ++y) {
+      for (int x = 0; x < 64; ++x) {
+        const bool drawn = exterior == Exterior::deform || point_in_polygon(scene.cage, {x + 0.5, y + 0.5});
+        for (int c = 0; c < 4; ++c) {
+          if (drawn) {
+            ASSERT_EQ(out.at(x, y)[c], prepared.source.at(x, y)[c]) << x << "," << y;
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(FrameRenderer, IdentityPoseBilinearIsWithin1e6AtPixelCentres) {
+  const Scene scene = make_scene(arrow_cage(), Exterior::deform, Filter::bilinear);
+  const PreparedScene prepared = prepare_scene(scene, pattern_image(64, 48));
+  const Image out = render_pose(prepared, scene, scene.cage);
+  EXPECT_LE(max_abs_difference(out, prepared.source), 1e-6);
+}
+
+TEST(FrameRenderer, AffinePoseEqualsAnAffineWarpOfTheSource) {
+  const Scene scene = make_scene(arrow_cage(), Exterior::deform, Filter::bilinear);
+  const PreparedScene prepared = prepare_scene(scene, pattern_image(64, 48));
+  const Image out = render_pose(prepared, scene, transformed(scene.cage, kRotateScaleShift));
+  const Affine2 source_from_canvas = kRotateScaleShift.inverse();
+  int compared = 0;
+  for (int y = 0; y < 48; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      const Vec2 src = source_from_canvas({x + 0.5, y + 0.5});
+      // Stay a pixel away from the meshed rectangle's border, where coverage ends.
+      if (src.x < 1 || src.y < 1 || src.x > 63 || src.y > 47) continue;
+      float expected[4];
+      sample_bilinear(prepared.source, src, expected);
+      for (int c = 0; c < 4; ++c) ASSERT_NEAR(out.at(x, y)[c], expected[c], 1e-5) << x << "," << y;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 1500);
+}
+
+TEST(FrameRenderer, InjectivePoseWritesEveryCoveredPixelExactlyOnce) {
+  const Scene scene = make_scene(arrow_cage(), Exterior::clear, Filter::bilinear);
+  const PreparedScene prepared = prepare_scene(scene, pattern_image(64, 48));
+  Pose pose = scene.cage;
+  pose[2] = {61, 5};   // non-affine, still injective
+  pose[5] = {30, 30};
+  const std::vector<std::int32_t> counts = coverage_counts(prepared, scene, pose);
+  int inside = 0;
+  for (int y = 0; y < 48; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      const Vec2 p{x + 0.5, y + 0.5};
+      const int count = counts[y * 64 + x];
+      ASSERT_LE(count, 1) << x << "," << y;
+      if (point_in_polygon(pose, p)) {
+        // Pixel centres exactly on the deformed cage's boundary may go either way.
+        bool near_boundary = false;
+        for (std::size_t i = 0; i < pose.size(); ++i) {
+          const Vec2 a = pose[i], b = pose[(i + 1) % pose.size()];
+          const double d = std::abs(cross(b - a, p - a)) / length(b - a);
+          if (d < 0.01) near_boundary = true;
+        }
+        if (!near_boundary) {
+          ASSERT_EQ(count, 1) << x << "," << y;
+          ++inside;
+        }
+      } else {
+        ASSERT_EQ(count, 0) << x << "," << y;
+      }
+    }
+  }
+  EXPECT_GT(inside, 1000);
+}
+
+TEST(FrameRenderer, OneAndTwoThreadsGiveIdenticalBytesEvenWithFolds) {
+  const Scene scene = make_scene(arrow_cage(), Exterior::deform, Filter::bilinear);
+  const PreparedScene prepared = prepare_scene(scene, pattern_image(64, 48));
+  Pose folded = scene.cage;
+  folded[3] = {8, 30};  // drags a vertex across the cage: triangles flip and overlap
+  for (const Pose& pose : {Pose(scene.cage), folded}) {
+    Image one, two;
+    {
+      ThreadLimit limit(1);
+      one = render_pose(prepared, scene, pose);
+    }
+    {
+      ThreadLimit limit(2);
+      two = render_pose(prepared, scene, pose);
+    }
+    ASSERT_EQ(one.pixels.size(), two.pixels.size());
+    EXPECT_EQ(std::memcmp(one.pixels.data(), two.pixels.data(), one.pixels.size() * sizeof(float)),
+              0);
+  }
+}
+
+TEST(FrameRenderer, InverseMappingAgreesWithForwardForAffinePoses) {
+  Scene forward = make_scene(arrow_cage(), Exterior::clear, Filter::bilinear);
+  Scene inverse = forward;
+  inverse.coordinates.mapping = Mapping::inverse;
+  const Image source = pattern_image(64, 48);
+  const PreparedScene pf = prepare_scene(forward, source);
+  const PreparedScene pi = prepare_scene(inverse, source);
+  const Pose pose = transformed(forward.cage, kRotateScaleShift);
+  const Image a = render_pose(pf, forward, pose);
+  const Image b = render_pose(pi, inverse, pose);
+  int compared = 0;
+  for (int y = 0; y < 48; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      const Vec2 p{x + 0.5, y + 0.5};
+      if (!point_in_polygon(pose, p)) continue;
+      bool near_boundary = false;
+      for (std::size_t i = 0; i < pose.size(); ++i) {
+        const Vec2 u = pose[i], v = pose[(i + 1) % pose.size()];
+        if (std::abs(cross(v - u, p - u)) / length(v - u) < 0.01) near_boundary = true;
+      }
+      if (near_boundary) continue;
+      for (int c = 0; c < 4; ++c) ASSERT_NEAR(a.at(x, y)[c], b.at(x, y)[c], 1e-5) << x << "," << y;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 1000);
+}
+
+TEST(FrameRenderer, CanvasOffsetAndBackgroundAreApplied) {
+  Scene scene = make_scene(arrow_cage(), Exterior::clear, Filter::nearest);
+  scene.canvas.size = std::array<int, 2>{80, 60};
+  scene.canvas.offset = {10, 5};
+  scene.canvas.background = {0.0f, 0.0f, 0.25f, 1.0f};
+  const PreparedScene prepared = prepare_scene(scene, pattern_image(64, 48));
+  const Image out = render_pose(prepared, scene, scene.cage);
+  ASSERT_EQ(out.width, 80);
+  ASSERT_EQ(out.height, 60);
+  EXPECT_EQ(out.at(0, 0)[2], 0.25f);
+  EXPECT_EQ(out.at(0, 0)[3], 1.0f);
+  // Source pixel (30, 20) lies inside the cage and lands at canvas (40, 25), over the background.
+  const float* src = prepared.source.at(30, 20);
+  const float* dst = out.at(40, 25);
+  EXPECT_FLOAT_EQ(dst[0], src[0]);
+  EXPECT_FLOAT_EQ(dst[2], src[2] + (1 - src[3]) * 0.25f);
+  EXPECT_FLOAT_EQ(dst[3], src[3] + (1 - src[3]) * 1.0f);
+}
+
+}  // namespace
+}  // namespace morphox

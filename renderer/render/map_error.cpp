@@ -1,0 +1,55 @@
+#include "renderer/render/map_error.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "renderer/coordinates/mean_value.h"
+#include "renderer/render/parallel.h"
+
+namespace morphox {
+
+MapError measure_map_error(const PreparedScene& prepared, const Scene& scene, const Pose& pose) {
+  if (scene.coordinates.method != CoordinateMethod::mean_value) {
+    throw std::invalid_argument("measure_map_error: only mean-value maps are evaluated exactly");
+  }
+  const RestMesh& mesh = prepared.mesh;
+  const std::size_t n = scene.cage.size();
+  std::vector<Vec2> deformed(mesh.vertices.size());
+  deform_points(prepared.table, scene.cage, pose, deformed);
+
+  static constexpr double kBary[4][3] = {{1.0 / 3, 1.0 / 3, 1.0 / 3},
+                                         {2.0 / 3, 1.0 / 6, 1.0 / 6},
+                                         {1.0 / 6, 2.0 / 3, 1.0 / 6},
+                                         {1.0 / 6, 1.0 / 6, 2.0 / 3}};
+  std::vector<double> errors(mesh.triangles.size() * 4, -1.0);
+  const bool clear = scene.coordinates.exterior == Exterior::clear;
+  parallel_for_blocks(0, mesh.triangles.size(), 256, [&](std::size_t begin, std::size_t end) {
+    std::vector<double> c(n);
+    for (std::size_t t = begin; t < end; ++t) {
+      if (clear && !mesh.inside_cage[t]) continue;
+      const auto& tri = mesh.triangles[t];
+      for (int s = 0; s < 4; ++s) {
+        Vec2 rest{0, 0}, interpolated{0, 0};
+        for (int k = 0; k < 3; ++k) {
+          rest += kBary[s][k] * mesh.vertices[tri[k]];
+          interpolated += kBary[s][k] * deformed[tri[k]];
+        }
+        mean_value_coordinates(scene.cage, rest, c);
+        Vec2 exact{0, 0};
+        for (std::size_t i = 0; i < n; ++i) exact += c[i] * pose[i];
+        errors[t * 4 + s] = length(exact - interpolated);
+      }
+    }
+  });
+  errors.erase(std::remove(errors.begin(), errors.end(), -1.0), errors.end());
+  MapError result;
+  result.samples = errors.size();
+  if (errors.empty()) return result;
+  std::sort(errors.begin(), errors.end());
+  result.max_px = errors.back();
+  result.median_px = errors[errors.size() / 2];
+  result.p99_px = errors[std::min(errors.size() - 1, errors.size() * 99 / 100)];
+  return result;
+}
+
+}  // namespace morphox

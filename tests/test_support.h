@@ -1,0 +1,74 @@
+#pragma once
+// Shared helpers for renderer and end-to-end tests: synthetic images and scenes, temp folders.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <unistd.h>
+#include <string>
+#include <vector>
+
+#include "renderer/image/image.h"
+#include "scene/scene.h"
+
+namespace morphox::testing {
+
+/// A smooth, non-symmetric test image with varying alpha (linear, premultiplied).
+inline Image pattern_image(int width, int height) {
+  Image image(width, height);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      float* p = image.at(x, y);
+      const float a = 0.5f + 0.5f * float((x * 7 + y * 3) % 11) / 10.0f;
+      p[0] = a * float(x) / float(width);
+      p[1] = a * float(y) / float(height);
+      p[2] = a * float((x ^ y) & 15) / 15.0f;
+      p[3] = a;
+    }
+  }
+  return image;
+}
+
+/// A scene on a `width` × `height` source with the given rest cage; forward, mean value.
+inline Scene make_scene(std::vector<Vec2> cage, Exterior exterior = Exterior::deform,
+                        Filter filter = Filter::bilinear) {
+  Scene scene;
+  scene.cage = std::move(cage);
+  scene.coordinates.exterior = exterior;
+  scene.sampling.filter = filter;
+  scene.timeline.frames = {1};
+  return scene;
+}
+
+/// A fresh, empty folder for one test, removed when the object goes away.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = std::filesystem::temp_directory_path() /
+            ("morphox-test-" + std::string(info->test_suite_name()) + "-" + info->name() + "-" +
+             std::to_string(::getpid()));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  const std::filesystem::path& path() const { return path_; }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+inline double max_abs_difference(const Image& a, const Image& b) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    m = std::max(m, double(std::abs(a.pixels[i] - b.pixels[i])));
+  }
+  return m;
+}
+
+}  // namespace morphox::testing
