@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "renderer/coordinates/robust_length.h"
+
 namespace morphox {
 namespace {
 
@@ -18,14 +20,7 @@ constexpr double kEdgeSine = 8.0 * 0x1p-53;
 // 1e-250 keeps 1/r_i (and so the weights, t_i ≤ 2/ε_e) far from overflow.
 constexpr double kVertexRatio = 1e-250;
 
-// |s| for the r_i. sqrt(x²+y²) is several times faster than std::hypot and accurate to about
-// one ulp while the squared length is a normal number; hypot covers |s| < 1e-145 (where the
-// square underflows, e.g. the 1e-300 boundary tests) and |s| > 1e145.
-inline double norm(Vec2 s) {
-  const double q = s.x * s.x + s.y * s.y;
-  if (q > 1e-290 && q < 1e290) return std::sqrt(q);
-  return std::hypot(s.x, s.y);
-}
+using coordinates_detail::robust_length;
 
 void check_sizes(std::span<const Vec2> cage, Vec2 x, std::span<double> out) {
   if (cage.size() < 3) throw std::invalid_argument("mean value coordinates: cage needs n >= 3");
@@ -60,7 +55,7 @@ void set_edge(std::span<double> out, std::size_t i, std::size_t j, double r_i, d
 double weights_or_boundary(std::span<const Vec2> cage, Vec2 x, std::span<double> out) {
   const std::size_t n = cage.size();
   const Vec2 s_first = cage[0] - x;
-  const double r_first = norm(s_first);
+  const double r_first = robust_length(s_first);
   if (!std::isfinite(r_first)) throw_not_finite();
 
   Vec2 s_cur = s_first;
@@ -70,7 +65,7 @@ double weights_or_boundary(std::span<const Vec2> cage, Vec2 x, std::span<double>
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t next = i + 1 == n ? 0 : i + 1;
     const Vec2 s_next = next == 0 ? s_first : cage[next] - x;
-    const double r_next = next == 0 ? r_first : norm(s_next);
+    const double r_next = next == 0 ? r_first : robust_length(s_next);
     if (!std::isfinite(r_next)) throw_not_finite();
     // Both endpoints are tested before anything divides by r_cur or r_next.
     if (r_cur <= kVertexRatio * r_next) {

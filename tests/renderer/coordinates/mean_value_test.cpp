@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/renderer/coordinates/test_cages.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -17,120 +19,12 @@
 namespace morphox {
 namespace {
 
-using Cage = std::vector<Vec2>;
-
-// CGAL's test polygon (test_mv_special_points): non-convex, reflex vertex (1,2), Area = +2.375.
-const Cage kP7 = {{0, 0}, {1, 1}, {1.75, 0.5}, {1.75, 2.5}, {1, 2}, {0, 3}, {0.5, 1.5}};
-const Cage kUnitSquare = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-
-Cage reversed(const Cage& cage) {
-  return Cage(cage.rbegin(), cage.rend());
-}
-
-// Reverses coordinate vectors computed for reversed(cage) back to the user order of `cage`.
-std::vector<double> reversed(const std::vector<double>& values) {
-  return std::vector<double>(values.rbegin(), values.rend());
-}
+using namespace coordinate_test;
 
 std::vector<double> mvc(const Cage& cage, Vec2 x) {
   std::vector<double> out(cage.size());
   mean_value_coordinates(cage, x, out);
   return out;
-}
-
-double bbox_diameter(const Cage& cage) {
-  double x0 = cage[0].x, x1 = cage[0].x, y0 = cage[0].y, y1 = cage[0].y;
-  for (const Vec2 v : cage) {
-    x0 = std::min(x0, v.x);
-    x1 = std::max(x1, v.x);
-    y0 = std::min(y0, v.y);
-    y1 = std::max(y1, v.y);
-  }
-  return std::hypot(x1 - x0, y1 - y0);
-}
-
-// Crossing-number point-in-polygon; random test points are never on the boundary.
-bool inside(const Cage& cage, Vec2 p) {
-  bool in = false;
-  for (std::size_t i = 0, j = cage.size() - 1; i < cage.size(); j = i++) {
-    const Vec2 a = cage[i], b = cage[j];
-    if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)) {
-      in = !in;
-    }
-  }
-  return in;
-}
-
-double distance_to_boundary(const Cage& cage, Vec2 p) {
-  double d = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < cage.size(); ++i) {
-    const Vec2 a = cage[i], e = cage[(i + 1) % cage.size()] - a;
-    const double t = std::clamp(dot(p - a, e) / dot(e, e), 0.0, 1.0);
-    d = std::min(d, length(p - (a + t * e)));
-  }
-  return d;
-}
-
-double sum(const std::vector<double>& values) {
-  double s = 0.0;
-  for (const double v : values) s += v;
-  return s;
-}
-
-Vec2 combine(const Cage& cage, const std::vector<double>& lambda) {
-  Vec2 p;
-  for (std::size_t i = 0; i < cage.size(); ++i) p += lambda[i] * cage[i];
-  return p;
-}
-
-double max_abs_diff(const std::vector<double>& a, const std::vector<double>& b) {
-  double m = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
-  return m;
-}
-
-bool all_finite(const std::vector<double>& values) {
-  return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
-}
-
-// Star with alternating radii around a pixel-space centre (y down), `points` tips.
-Cage star(int points, Vec2 centre, double r_outer, double r_inner, double phase) {
-  Cage cage;
-  for (int k = 0; k < 2 * points; ++k) {
-    const double angle = phase + std::numbers::pi * k / points;
-    const double r = k % 2 == 0 ? r_outer : r_inner;
-    cage.push_back({centre.x + r * std::cos(angle), centre.y + r * std::sin(angle)});
-  }
-  return cage;
-}
-
-// Irregular 64-vertex star-ish cage filling a 1920×1080 canvas, like a render cage.
-Cage render_cage() {
-  Cage cage;
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> jitter(0.75, 1.0);
-  for (int k = 0; k < 64; ++k) {
-    const double angle = 2.0 * std::numbers::pi * k / 64;
-    const double r = (k % 4 == 1 ? 0.55 : 1.0) * jitter(rng);
-    cage.push_back({960.0 + 940.0 * r * std::cos(angle), 540.0 + 520.0 * r * std::sin(angle)});
-  }
-  return cage;
-}
-
-struct CageShape {
-  std::string name;
-  Cage cage;
-};
-
-std::vector<CageShape> cage_shapes() {
-  return {
-      {"P7", kP7},
-      {"UnitSquare", kUnitSquare},
-      {"UShape", {{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}}},
-      {"WeaklyConvexHexagon", {{0, 0}, {1, 0}, {1, 0.5}, {1, 1}, {0, 1}, {0, 0.5}}},
-      {"PixelStar16", star(8, {400, 300}, 300, 110, 0.3)},
-      {"RenderCage64", render_cage()},
-  };
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -144,21 +38,8 @@ class MeanValueCage : public ::testing::TestWithParam<std::tuple<CageShape, bool
     diameter_ = bbox_diameter(cage_);
   }
 
-  // Uniform points in the bounding box grown by half its size on each side.
   std::vector<Vec2> random_points(int count, std::uint64_t seed) const {
-    double x0 = cage_[0].x, x1 = cage_[0].x, y0 = cage_[0].y, y1 = cage_[0].y;
-    for (const Vec2 v : cage_) {
-      x0 = std::min(x0, v.x);
-      x1 = std::max(x1, v.x);
-      y0 = std::min(y0, v.y);
-      y1 = std::max(y1, v.y);
-    }
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> ux(x0 - 0.5 * (x1 - x0), x1 + 0.5 * (x1 - x0));
-    std::uniform_real_distribution<double> uy(y0 - 0.5 * (y1 - y0), y1 + 0.5 * (y1 - y0));
-    std::vector<Vec2> points(count);
-    for (Vec2& p : points) p = {ux(rng), uy(rng)};
-    return points;
+    return coordinate_test::random_points(cage_, count, seed);
   }
 
   Cage cage_;
