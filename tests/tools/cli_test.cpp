@@ -1,1 +1,165 @@
+// End-to-end tests of the morphox command line.
+
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tests/test_support.h"
+
+namespace morphox {
+namespace {
+
+using testing::TempDir;
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+CommandResult run(const std::string& args, const TempDir& dir, const std::string& stdin_text = "") {
+  const std::string in = dir.file("stdin.txt"), out = dir.file("stdout.txt"),
+                    err = dir.file("stderr.txt");
+  std::ofstream(in) << stdin_text;
+  const std::string command = std::string(MORPHOX_BINARY) + " " + args + " <" + in + " >" + out +
+                              " 2>" + err;
+  const int status = std::system(command.c_str());
+  CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+const std::string kExamples = std::string(MORPHOX_SOURCE_DIR) + "/examples";
+const std::string kStar = kExamples + "/01_star_to_circle/scene.yaml";
+
+TEST(Cli, RendersTheStarExample) {
+  TempDir dir;
+  const CommandResult r = run("render " + kStar + " --frames 1,24,48 -o " + dir.file("star.####.png") +
+                        " --progress lines",
+                    dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"star.0001.png", "star.0024.png", "star.0048.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir.file(f))) << f;
+  }
+  EXPECT_NE(r.out.find("ALF_PROGRESS 100% | Progress: 100% | frame"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(3 of 3)"), std::string::npos);
+}
+
+TEST(Cli, RenderRefusesToOverwriteAndRerunsAreByteIdentical) {
+  TempDir dir;
+  const std::string args = "render " + kStar + " --frames 48 -o " + dir.file("s.####.exr") +
+                           " --progress none";
+  ASSERT_EQ(run(args, dir).exit_code, 0);
+  const std::string first = slurp(dir.file("s.0048.exr"));
+  const CommandResult refused = run(args, dir);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("--overwrite"), std::string::npos) << refused.err;
+  ASSERT_EQ(run(args + " --overwrite --threads 1", dir).exit_code, 0);
+  EXPECT_EQ(slurp(dir.file("s.0048.exr")), first);
+}
+
+TEST(Cli, CheckReportsEveryErrorWithItsPositionAndExits2) {
+  TempDir dir;
+  std::ofstream(dir.file("broken.yaml")) << "morphox: 1\n"
+                                             "image: missing.png\n"
+                                             "cage: [[0, 0], [10, 0], [0, 10]]\n"
+                                             "colour: red\n"
+                                             "timeline:\n"
+                                             "  fps: fast\n";
+  const CommandResult r = run("check " + dir.file("broken.yaml"), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("broken.yaml:4:1: error:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("broken.yaml:6:8: error:"), std::string::npos) << r.err;
+}
+
+TEST(Cli, MissingImageIsASceneErrorAtImage) {
+  TempDir dir;
+  std::ofstream(dir.file("scene.yaml")) << "morphox: 1\n"
+                                            "image: missing.png\n"
+                                            "cage: [[0, 0], [10, 0], [0, 10]]\n"
+                                            "output: {path: out.#.png}\n";
+  const CommandResult check = run("check " + dir.file("scene.yaml"), dir);
+  EXPECT_EQ(check.exit_code, 2);
+  EXPECT_NE(check.err.find("scene.yaml:2:8: error: cannot read image"), std::string::npos)
+      << check.err;
+  const CommandResult render = run("render " + dir.file("scene.yaml"), dir);
+  EXPECT_EQ(render.exit_code, 2);
+  EXPECT_NE(render.err.find("scene.yaml:2:8: error:"), std::string::npos) << render.err;
+}
+
+TEST(Cli, CheckReadsTheSceneFromStandardInput) {
+  TempDir dir;
+  const std::string scene = "morphox: 1\nimage: " + kExamples +
+                            "/01_star_to_circle/star.png\n"
+                            "cage: [[100, 100], [400, 100], [250, 400]]\n";
+  const CommandResult r = run("check -", dir, scene);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("512x512"), std::string::npos) << r.out;
+}
+
+TEST(Cli, CoordsPrintsMeanValueCoordinatesPerPoint) {
+  TempDir dir;
+  std::ofstream(dir.file("cage.txt")) << "# unit square\n0 0\n1 0\n1 1\n0 1\n";
+  const CommandResult r = run("coords --method mean-value --cage " + dir.file("cage.txt"), dir,
+                    "0.5 0.5\n0.25 0.5\n");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream values(r.out);
+  const double expected[8] = {0.25, 0.25, 0.25, 0.25, 0.375, 0.125, 0.125, 0.375};
+  for (double e : expected) {
+    double v = -1;
+    values >> v;
+    EXPECT_NEAR(v, e, 1e-15);
+  }
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 2);
+  const CommandResult bad = run("coords --method mean-value --cage " + dir.file("cage.txt"), dir, "1 x\n");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("<stdin>:1:"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, PosesPrintsOneLinePerFrame) {
+  TempDir dir;
+  const CommandResult r = run("poses " + kStar + " --frames 1,48", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::string line;
+  int count = 0;
+  while (std::getline(lines, line)) {
+    std::istringstream fields(line);
+    int frame;
+    fields >> frame;
+    double v;
+    int values = 0;
+    while (fields >> v) ++values;
+    EXPECT_EQ(values, 80) << line;  // 40 vertices × (x, y)
+    EXPECT_EQ(frame, count == 0 ? 1 : 48);
+    ++count;
+  }
+  EXPECT_EQ(count, 2);
+}
+
+TEST(Cli, UsageErrorsExitWith2) {
+  TempDir dir;
+  EXPECT_EQ(run("render", dir).exit_code, 2);
+  EXPECT_EQ(run("frobnicate", dir).exit_code, 2);
+  EXPECT_EQ(run("render " + kStar + " --frames 1-x", dir).exit_code, 2);
+  EXPECT_EQ(run("render " + kStar + " -o " + dir.file("single.png") + " --frames 1-2", dir).exit_code,
+            2);
+  EXPECT_EQ(run("--help", dir).exit_code, 0);
+}
+
+}  // namespace
+}  // namespace morphox
