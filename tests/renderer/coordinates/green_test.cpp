@@ -142,7 +142,7 @@ TEST_P(GreenCage, PartitionOfUnityInsideZeroOutside) {
     EXPECT_LE(error, 1e-12) << eta.x << "," << eta.y;
     worst = std::max(worst, error);
   }
-  RecordProperty("max_partition_error", std::to_string(worst));
+  RecordProperty("max_partition_error", scientific(worst));
 }
 
 TEST_P(GreenCage, ReproductionInsideZeroOutside) {
@@ -153,7 +153,7 @@ TEST_P(GreenCage, ReproductionInsideZeroOutside) {
     EXPECT_LE(error, 1e-12 * diameter_) << eta.x << "," << eta.y;
     worst = std::max(worst, error / diameter_);
   }
-  RecordProperty("max_reproduction_error_over_L", std::to_string(worst));
+  RecordProperty("max_reproduction_error_over_L", scientific(worst));
 }
 
 TEST_P(GreenCage, BothOrientationsGiveTheSameResultsInUserOrder) {
@@ -238,7 +238,7 @@ TEST_P(GreenCage, CauchyGreenFormAgreesWithRealForm) {
     for (const Complex value : cg) total += value;
     EXPECT_LE(std::abs(total - (inside(cage_, eta) ? 1.0 : 0.0)), 1e-12);
   }
-  RecordProperty("max_complex_vs_real_difference", std::to_string(worst));
+  RecordProperty("max_complex_vs_real_difference", scientific(worst));
 }
 
 TEST_P(GreenCage, DeformedMapSatisfiesCauchyRiemann) {
@@ -273,7 +273,7 @@ TEST_P(GreenCage, AnalyticDerivativeMatchesFiniteDifferences) {
     EXPECT_LE(std::abs(analytic - Complex{fy.y, -fy.x}), 1e-8 * scale);
     worst = std::max(worst, error / scale);
   }
-  RecordProperty("max_derivative_relative_error", std::to_string(worst));
+  RecordProperty("max_derivative_relative_error", scientific(worst));
 }
 
 TEST_P(GreenCage, DerivativeOfSimilarityPoseIsItsFactorInside) {

@@ -63,8 +63,8 @@ TEST_P(MeanValueCage, PartitionOfUnityAndLinearReproduction) {
   // The sample must exercise both regions.
   EXPECT_GT(inside_count, 100);
   EXPECT_LT(inside_count, 1900);
-  RecordProperty("max_partition_error", std::to_string(worst_sum));
-  RecordProperty("max_reproduction_error_over_L", std::to_string(worst_position));
+  RecordProperty("max_partition_error", scientific(worst_sum));
+  RecordProperty("max_reproduction_error_over_L", scientific(worst_position));
 }
 
 TEST_P(MeanValueCage, OrientationDoesNotChangeCoordinates) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -141,6 +142,13 @@ inline std::vector<Vec2> random_points(const Cage& cage, int count, std::uint64_
   std::vector<Vec2> points(count);
   for (Vec2& p : points) p = {ux(rng), uy(rng)};
   return points;
+}
+
+// "1.23e-15": measured errors for RecordProperty (std::to_string would print 0.000000).
+inline std::string scientific(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2e", value);
+  return text;
 }
 
 }  // namespace morphox::coordinate_test
