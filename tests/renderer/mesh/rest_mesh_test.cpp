@@ -231,7 +231,7 @@ TEST_P(RestMeshShapes, MeshIsConformingDelaunayAndCoversDomain) {
   for (std::size_t j = 0; j < shape.cage.size(); ++j) EXPECT_EQ(mesh.vertices[j], shape.cage[j]);
 }
 
-INSTANTIATE_TEST_SUITE_P(Shapes, RestMeshShapes,
+INSTANTIATE_TEST_SUITE_P(RestMesh, RestMeshShapes,
                          ::testing::Combine(::testing::ValuesIn(shape_cases()), ::testing::Bool()),
                          [](const auto& info) {
                            return std::get<0>(info.param).name +
@@ -331,9 +331,9 @@ double max_interpolation_error(const RestMesh& mesh, const CoordinateFunction& f
   return worst;
 }
 
-class RestMeshCoordinates : public ::testing::TestWithParam<bool> {};
+class RestMeshCoordinateModes : public ::testing::TestWithParam<bool> {};
 
-TEST_P(RestMeshCoordinates, InterpolationErrorMeetsTolerance) {
+TEST_P(RestMeshCoordinateModes, InterpolationErrorMeetsTolerance) {
   const bool exterior = GetParam();
   const Cage cage = star_cage(5, {200, 180}, 150, 70);
   MeshOptions options;
@@ -355,7 +355,7 @@ TEST_P(RestMeshCoordinates, InterpolationErrorMeetsTolerance) {
   EXPECT_GT(fine.triangles.size(), coarse.triangles.size());
 }
 
-INSTANTIATE_TEST_SUITE_P(Modes, RestMeshCoordinates, ::testing::Bool(),
+INSTANTIATE_TEST_SUITE_P(RestMesh, RestMeshCoordinateModes, ::testing::Bool(),
                          [](const auto& info) { return info.param ? "exterior" : "interior"; });
 
 TEST(RestMeshCoordinates, MeanValueCoordinatesMeetTolerance) {
