@@ -1,5 +1,9 @@
 add_executable(morphox_bench
   bench_main.cpp
+  bench_render.cpp
+  bench_sequence.cpp
 )
+target_include_directories(morphox_bench PRIVATE ${PROJECT_SOURCE_DIR})
+# bench_sequence.cpp calls OpenImageIO directly for its reference measurement.
 target_link_libraries(morphox_bench PRIVATE morphox_renderer morphox_scene benchmark::benchmark
-                      morphox_warnings)
+                      OpenImageIO::OpenImageIO morphox_warnings)
