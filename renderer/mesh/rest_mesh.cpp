@@ -112,10 +112,11 @@ bool inside_polygon(std::span<const Vec2> cage, Vec2 p) {
 
 // Seeds the domain with an equilateral lattice of edge 0.95·spacing, kept half a lattice step
 // away from every constraint and out of the graded zones around cage vertices. Delaunay
-// refinement from scratch reaches the size bound with edges ~0.6× the bound; the lattice
-// meets it with about a third of the vertices, and the mesher only has to fill the boundary
-// strips and graded zones. Inserted row by row (serpentine, each insertion hinted by the
-// last) so the result is deterministic — CGAL's range insert shuffles randomly.
+// refinement from scratch meets the size bound with edges well below it; the lattice meets it
+// with fewer vertices (measured 113k → 79k, 1920×1080 exterior, 32-vertex star, spacing 8)
+// and the mesher only fills the boundary strips and graded zones (≈3× faster). Inserted row
+// by row (serpentine, each insertion hinted by the last) so the result is deterministic —
+// CGAL's range insert shuffles randomly.
 void insert_lattice(Triangulation& cdt, std::span<const Vec2> cage, Vec2 lo, Vec2 hi, bool exterior,
                     const RefinementState& state) {
   const double step = 0.95 * state.spacing;
