@@ -39,11 +39,11 @@ struct CanvasSettings {
 
 struct MeshSettings {
   /// Longest edge of the rest-domain mesh, in pixels.
-  double spacing = 8.0;
+  double spacing = 16.0;
   /// Bound on the summed coordinate interpolation error Σ_i |c_i − I_h c_i| inside a triangle;
   /// the rendered position error is at most this times the pose's largest non-affine
   /// displacement (MATH.md §4.2). Triangles are refined until they meet it.
-  double tolerance = 5e-4;
+  double tolerance = 1.2e-3;
 };
 
 struct GreenSettings {

@@ -36,12 +36,12 @@ using CoordinateFunction = std::function<void(Vec2, std::span<double>)>;
 
 struct MeshOptions {
   /// Longest edge allowed anywhere, pixels (> 0).
-  double spacing = 8.0;
+  double spacing = 16.0;
   /// With `coordinates` set: refine until Σ_i |c_i(p) − I_h c_i(p)| ≤ tolerance at each
   /// triangle's edge midpoints and centroid (MATH.md §4.2).
-  double tolerance = 5e-4;
+  double tolerance = 1.2e-3;
   /// Smallest edge the refinement may create, pixels (stops refinement at singular corners).
-  double min_spacing = 0.25;
+  double min_spacing = 0.05;
   /// Mesh the rectangle [domain_min, domain_max] around the cage as well (cage edges remain
   /// constraints); false = the cage interior only.
   bool include_exterior = false;
