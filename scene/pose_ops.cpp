@@ -1,5 +1,6 @@
 #include "scene/pose_ops.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -67,8 +68,11 @@ void apply_pose_operation(const Scene& scene, const PoseOperation& op,
       }
       break;
     case Kind::move:
+      // With a group, only its members move (validation rejects indices outside the group).
       for (const auto& [index, offset] : op.moves) {
-        if (index >= 0 && index < n) vertices[index] += offset;
+        if (std::find(targets.begin(), targets.end(), index) != targets.end()) {
+          vertices[index] += offset;
+        }
       }
       break;
     case Kind::circle:

@@ -9,6 +9,7 @@ namespace morphox {
 
 /// Applies one operation in place to `vertices` (one per cage vertex, user order). The operation
 /// acts on every vertex, or on the members of `scene.groups[op.group]` when it names a group.
+/// `move` offsets only the listed vertices (with a group: only those that are members).
 /// Pivots left unset default to the centroid (vertex average) of the affected vertices.
 /// Conventions (pixel space, y down):
 /// - rotate: positive degrees turn counter-clockwise as seen on screen, so (1, 0) rotated by

@@ -121,11 +121,20 @@ struct Timeline {
   std::vector<Key> keys;  ///< strictly increasing frames
 };
 
+/// Motion blur: every frame averages `samples` renders (in linear light) of the poses at
+/// sub-frame times spread evenly over `shutter` frames centred on the frame.
+struct MotionBlurSettings {
+  double shutter = 0.5;  ///< open time as a fraction of the frame interval, in [0, 1]
+  int samples = 1;       ///< renders averaged per frame; 1 = no motion blur
+  bool enabled() const { return samples > 1 && shutter > 0.0; }
+};
+
 struct OutputSettings {
   /// Frame path pattern, resolved against the scene's folder (`#` = one digit, or `%04d`).
   std::string path;
   OutputDepth depth = OutputDepth::uint8;
   std::vector<Pass> passes{Pass::rgba};
+  MotionBlurSettings motion_blur;
 };
 
 struct Scene {

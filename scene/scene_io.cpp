@@ -823,8 +823,41 @@ std::string allowed_depths(const std::string& extension) {
   return "8";
 }
 
+// output.motion_blur: {shutter: fraction of the frame interval in [0, 1], samples: 1 to 256}.
+void read_motion_blur(Reader& r, const Entry& e, MotionBlurSettings& blur) {
+  const std::string path = "output.motion_blur";
+  auto f = r.map(e, path, {"shutter", "samples"});
+  if (!f) return;
+  if (const Entry* shutter = f->find("shutter")) {
+    const std::string p = join_path(path, "shutter");
+    double value = 0.0;
+    if (r.number(*shutter, p, value)) {
+      if (value < 0.0 || value > 1.0) {
+        r.error(shutter->where(),
+                p + ": must lie in [0, 1] (a fraction of the frame interval), got " +
+                    shutter->value.Scalar());
+        r.fail(p);
+      } else {
+        blur.shutter = value;
+      }
+    }
+  }
+  if (const Entry* samples = f->find("samples")) {
+    const std::string p = join_path(path, "samples");
+    int value = 1;
+    if (r.integer(*samples, p, value)) {
+      if (value < 1 || value > 256) {
+        r.error(samples->where(), p + ": must be from 1 to 256, got " + samples->value.Scalar());
+        r.fail(p);
+      } else {
+        blur.samples = value;
+      }
+    }
+  }
+}
+
 void read_output(Reader& r, const Entry& e) {
-  auto f = r.map(e, "output", {"path", "depth", "passes"});
+  auto f = r.map(e, "output", {"path", "depth", "passes", "motion_blur"});
   if (!f) return;
   Scene& scene = r.scene();
   OutputSettings& out = scene.output;
@@ -882,6 +915,7 @@ void read_output(Reader& r, const Entry& e) {
       }
     }
   }
+  if (const Entry* blur = f->find("motion_blur")) read_motion_blur(r, *blur, out.motion_blur);
 }
 
 void read_scene(Reader& r, const YAML::Node& root) {

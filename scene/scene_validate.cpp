@@ -123,11 +123,18 @@ void check_pose(const Scene& scene, Checker& c, bool cage_ok, std::size_t k) {
               op_path + ": group '" + op.group + "' is not defined in 'groups'");
     }
     if (op.kind != PoseOperation::Kind::move || !cage_ok) continue;
+    const auto group = scene.groups.find(op.group);
     for (const auto& [index, offset] : op.moves) {
       if (index < 0 || index >= n) {
         c.error(op_path + "." + std::to_string(index),
                 op_path + ": vertex " + std::to_string(index) + " does not exist (the cage has " +
                     std::to_string(n) + " vertices, 0 to " + std::to_string(n - 1) + ")");
+      } else if (!op.group.empty() && group != scene.groups.end() &&
+                 std::find(group->second.begin(), group->second.end(), index) ==
+                     group->second.end()) {
+        c.error(op_path + "." + std::to_string(index),
+                op_path + ": vertex " + std::to_string(index) + " is not in group '" + op.group +
+                    "'");
       }
     }
   }

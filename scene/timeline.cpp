@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scene/arap_interpolation.h"
 #include "scene/easing.h"
+#include "scene/hermite.h"
 #include "scene/pose_ops.h"
 
 namespace morphox {
@@ -36,30 +38,93 @@ std::vector<Pose> resolve_key_poses(const Scene& scene) {
   return poses;
 }
 
-Pose pose_at(const Scene& scene, const std::vector<Pose>& key_poses, double frame) {
+TimelineEvaluator::TimelineEvaluator() = default;
+TimelineEvaluator::~TimelineEvaluator() = default;
+TimelineEvaluator::TimelineEvaluator(const TimelineEvaluator&) = default;
+TimelineEvaluator::TimelineEvaluator(TimelineEvaluator&&) noexcept = default;
+TimelineEvaluator& TimelineEvaluator::operator=(const TimelineEvaluator&) = default;
+TimelineEvaluator& TimelineEvaluator::operator=(TimelineEvaluator&&) noexcept = default;
+
+TimelineEvaluator::TimelineEvaluator(const Scene& scene)
+    : TimelineEvaluator(scene, resolve_key_poses(scene)) {}
+
+TimelineEvaluator::TimelineEvaluator(const Scene& scene, std::vector<Pose> key_poses)
+    : rest_(scene.cage), key_poses_(std::move(key_poses)) {
   const std::vector<Key>& keys = scene.timeline.keys;
-  const std::size_t count = std::min(keys.size(), key_poses.size());
-  if (count == 0) return scene.cage;
-  if (frame <= keys[0].frame) return key_poses[0];
-  if (frame >= keys[count - 1].frame) return key_poses[count - 1];
+  key_poses_.resize(std::min(keys.size(), key_poses_.size()));
+  bool any_arap = false;
+  bool sizes_match = true;
+  for (std::size_t k = 0; k < key_poses_.size(); ++k) {
+    times_.push_back(double(keys[k].frame));
+    Segment segment{keys[k].interpolation.value_or(scene.timeline.interpolation), keys[k].ease};
+    // The last key starts no segment, so its interpolation never matters.
+    any_arap |= segment.interpolation == Interpolation::arap && k + 1 < key_poses_.size();
+    segments_.push_back(segment);
+    tcb_.push_back(keys[k].tcb);
+    std::vector<double> channels;
+    channels.reserve(2 * key_poses_[k].size());
+    for (const Vec2& v : key_poses_[k]) {
+      channels.push_back(v.x);
+      channels.push_back(v.y);
+    }
+    channels_.push_back(std::move(channels));
+    sizes_match &= key_poses_[k].size() == rest_.size();
+  }
+  if (any_arap && sizes_match) {
+    auto arap = std::make_shared<ArapInterpolation>(rest_, key_poses_);
+    if (arap->usable()) arap_ = std::move(arap);
+  }
+}
+
+Pose TimelineEvaluator::pose_at(double frame) const {
+  const std::size_t count = key_poses_.size();
+  if (count == 0) return rest_;
+  if (frame <= times_[0]) return key_poses_[0];
+  if (frame >= times_[count - 1]) return key_poses_[count - 1];
 
   // The segment [k, k+1] containing the frame: the last key at or before it.
-  std::size_t k = 0;
-  while (k + 1 < count && keys[k + 1].frame <= frame) ++k;
-  if (frame == keys[k].frame) return key_poses[k];
+  const std::size_t k =
+      std::size_t(std::upper_bound(times_.begin(), times_.end(), frame) - times_.begin()) - 1;
+  if (frame == times_[k]) return key_poses_[k];
 
-  const Key& left = keys[k];
-  const Interpolation interpolation = left.interpolation.value_or(scene.timeline.interpolation);
-  if (interpolation == Interpolation::step) return key_poses[k];
+  const Segment& segment = segments_[k];
+  if (segment.interpolation == Interpolation::step) return key_poses_[k];
+  const double s = apply_easing(segment.ease, (frame - times_[k]) / (times_[k + 1] - times_[k]));
+  const Pose& a = key_poses_[k];
+  const Pose& b = key_poses_[k + 1];
+  const std::size_t n = std::min(a.size(), b.size());
 
-  // Linear (also the stand-in for methods the loader refuses, so this stays total).
-  const double s_raw = (frame - left.frame) / double(keys[k + 1].frame - left.frame);
-  const double s = apply_easing(left.ease, s_raw);
-  const Pose& a = key_poses[k];
-  const Pose& b = key_poses[k + 1];
-  Pose pose(std::min(a.size(), b.size()));
-  for (std::size_t i = 0; i < pose.size(); ++i) pose[i] = a[i] + s * (b[i] - a[i]);
+  switch (segment.interpolation) {
+    case Interpolation::catmull_rom:
+    case Interpolation::tcb: {
+      const bool tcb = segment.interpolation == Interpolation::tcb;
+      std::vector<double> out(2 * n);
+      evaluate_spline_segment(
+          times_, channels_,
+          tcb ? std::span<const TcbParameters>(tcb_) : std::span<const TcbParameters>(), k, s, out);
+      Pose pose(n);
+      for (std::size_t i = 0; i < n; ++i) pose[i] = {out[2 * i], out[2 * i + 1]};
+      return pose;
+    }
+    case Interpolation::arap:
+      if (arap_) {
+        const auto& parameters = arap_->key_parameters();
+        std::vector<double> out(parameters[k].size());
+        evaluate_spline_segment(times_, parameters, tcb_, k, s, out);
+        return arap_->pose_from_parameters(out);
+      }
+      break;  // ARAP could not be set up for this cage: linear instead
+    case Interpolation::step:
+    case Interpolation::linear:
+      break;
+  }
+  Pose pose(n);
+  for (std::size_t i = 0; i < n; ++i) pose[i] = a[i] + s * (b[i] - a[i]);
   return pose;
+}
+
+Pose pose_at(const Scene& scene, const std::vector<Pose>& key_poses, double frame) {
+  return TimelineEvaluator(scene, key_poses).pose_at(frame);
 }
 
 }  // namespace morphox

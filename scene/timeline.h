@@ -1,6 +1,7 @@
 #pragma once
-/// Key poses and their interpolation in time.
+/// Key poses and their interpolation in time (docs/scene-format.md, MATH.md §5).
 
+#include <memory>
 #include <vector>
 
 #include "scene/scene.h"
@@ -9,12 +10,62 @@ namespace morphox {
 
 using Pose = std::vector<Vec2>;  ///< one position per cage vertex, user order
 
+class ArapInterpolation;
+
 /// Resolves every key's pose expression (from rest / previous / key, explicit vertices,
 /// operations) into vertex positions. Index i belongs to scene.timeline.keys[i].
 std::vector<Pose> resolve_key_poses(const Scene& scene);
 
-/// The cage at `frame` (fractional frames allowed, for motion blur). Before the first key
-/// and after the last, the nearest key's pose is held. Depends only on the scene and `frame`.
+/// Evaluates the timeline of one scene: built once (key poses resolved, spline channels laid
+/// out, ARAP triangulation and factorisation precomputed when a segment uses `arap`), then
+/// queried for any frame. Immutable after construction, so `pose_at` may be called from many
+/// threads at once; the result depends only on the scene and the frame.
+///
+/// Segment k (key k → key k+1) is shaped by key k: its `interpolation` (or the timeline's) and
+/// its `ease`, applied to the local time s = (frame − frame_k)/(frame_{k+1} − frame_k).
+/// - step: key k's pose until frame_{k+1};
+/// - linear: straight lines per vertex;
+/// - catmull-rom: non-uniform Catmull–Rom Hermite spline per vertex coordinate;
+/// - tcb: Kochanek–Bartels with each key's tension/continuity/bias shaping its tangents;
+/// - arap: per-triangle rotation angle and stretch, plus the vertex average, splined like tcb,
+///   then one least-squares solve (see arap_interpolation.h).
+/// Splines use natural end conditions at the first and last key.
+class TimelineEvaluator {
+ public:
+  /// No keys: pose_at returns an empty pose.
+  TimelineEvaluator();
+  /// Resolves the key poses itself.
+  explicit TimelineEvaluator(const Scene& scene);
+  /// Uses already resolved key poses (index i belongs to scene.timeline.keys[i]).
+  TimelineEvaluator(const Scene& scene, std::vector<Pose> key_poses);
+  ~TimelineEvaluator();
+  TimelineEvaluator(const TimelineEvaluator&);
+  TimelineEvaluator(TimelineEvaluator&&) noexcept;
+  TimelineEvaluator& operator=(const TimelineEvaluator&);
+  TimelineEvaluator& operator=(TimelineEvaluator&&) noexcept;
+
+  /// The cage at `frame` (fractional frames allowed, for motion blur). Before the first key
+  /// and after the last, the nearest key's pose is held; at a key frame, the key's pose exactly.
+  Pose pose_at(double frame) const;
+
+  const std::vector<Pose>& key_poses() const { return key_poses_; }
+
+ private:
+  struct Segment {
+    Interpolation interpolation = Interpolation::linear;
+    Easing ease;
+  };
+  Pose rest_;
+  std::vector<double> times_;                      // key frames
+  std::vector<Segment> segments_;                  // per key: the segment starting there
+  std::vector<TcbParameters> tcb_;                 // per key
+  std::vector<Pose> key_poses_;                    // per key
+  std::vector<std::vector<double>> channels_;      // per key: x0, y0, x1, y1, …
+  std::shared_ptr<const ArapInterpolation> arap_;  // set when some segment uses arap
+};
+
+/// The cage at `frame`: TimelineEvaluator(scene, key_poses).pose_at(frame). Convenient for
+/// one-off queries; build a TimelineEvaluator once to evaluate many frames (ARAP precomputes).
 Pose pose_at(const Scene& scene, const std::vector<Pose>& key_poses, double frame);
 
 }  // namespace morphox

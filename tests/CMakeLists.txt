@@ -1,9 +1,12 @@
 add_executable(morphox_tests
+  scene/arap_interpolation_test.cpp
   scene/easing_test.cpp
   scene/frame_spec_test.cpp
+  scene/hermite_test.cpp
   scene/polygon_test.cpp
   scene/pose_ops_test.cpp
   scene/scene_io_test.cpp
+  scene/timeline_modes_test.cpp
   scene/timeline_test.cpp
   renderer/coordinates/green_test.cpp
   renderer/coordinates/mean_value_test.cpp

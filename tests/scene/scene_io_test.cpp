@@ -386,18 +386,23 @@ TEST(SceneErrors, GroupsOutOfRangeAndUnknownGroupNames) {
                            "timeline:\n  keys:\n"
                            "    - {frame: 1, pose: {translate: {by: [1, 0], group: leg}}}\n");
   std::string text = all_errors(r);
-  EXPECT_NE(text.find("s.yaml:4:9: error: the groups block (vertex groups) is not supported yet"),
-            std::string::npos)
-      << text;
+  EXPECT_EQ(r.errors.size(), 2u) << text;
   EXPECT_NE(text.find("s.yaml:4:19: error: groups.arm: vertex 9 does not exist"), std::string::npos)
       << text;
   EXPECT_NE(text.find("s.yaml:7:56: error: timeline.keys[0].pose.translate: group 'leg' is not "
                       "defined"),
             std::string::npos)
       << text;
-  EXPECT_NE(text.find("s.yaml:7:56: error: 'group:' targets on pose operations is not supported"),
-            std::string::npos)
-      << text;
+}
+
+TEST(SceneErrors, MoveInAGroupOnlyNamesMembers) {
+  SceneLoadResult r = load(head +
+                           "groups: {arm: [1, 2]}\n"
+                           "timeline:\n  keys:\n"
+                           "    - {frame: 1, pose: {move: {group: arm, 1: [1, 0], 0: [2, 0]}}}\n");
+  ASSERT_EQ(r.errors.size(), 1u) << all_errors(r);
+  EXPECT_NE(all_errors(r).find("vertex 0 is not in group 'arm'"), std::string::npos)
+      << all_errors(r);
 }
 
 TEST(SceneErrors, EveryProblemIsReportedAtOnceInFileOrder) {
@@ -445,16 +450,6 @@ TEST(SceneNotSupportedYet, RefusedAtTheField) {
       {head + "coordinates: {method: green}\n", 4, 23, "coordinates.method 'green'"},
       {head + "sampling: {filter: bicubic}\n", 4, 20, "sampling.filter 'bicubic'"},
       {head + "sampling: {filter: ewa}\n", 4, 20, "sampling.filter 'ewa'"},
-      {head + "timeline: {interpolation: catmull-rom}\n", 4, 27,
-       "timeline.interpolation 'catmull-rom'"},
-      {head + "timeline: {interpolation: arap}\n", 4, 27, "'arap'"},
-      {head + "timeline: {interpolation: tcb}\n", 4, 27, "'tcb'"},
-      {key + "rest, interpolation: tcb}\n", 6, 45, "interpolation 'tcb'"},
-      {key + "rest, ease: ease-in}\n", 6, 36, "ease other than linear"},
-      {key + "rest, ease: [0.1, 0.2, 0.3, 0.4]}\n", 6, 36, "ease other than linear"},
-      {key + "rest, tension: 0.5}\n", 6, 39, "'tension'"},
-      {key + "rest, bias: -1}\n", 6, 36, "'bias'"},
-      {key + "{regular: {center: [0, 0], radius: 5, rotation: 10}}}\n", 6, 34, "'regular'"},
       {head + "output: {path: a.exr, passes: [rgba, motion]}\n", 4, 38, "output pass 'motion'"},
   };
   for (const Case& c : cases) {
@@ -463,28 +458,26 @@ TEST(SceneNotSupportedYet, RefusedAtTheField) {
   }
 }
 
-TEST(SceneNotSupportedYet, FromKeyIsParsedAndRefused) {
+TEST(SceneKeys, FromKeyIsParsed) {
   SceneLoadResult r = load(head +
                            "timeline:\n  keys:\n    - {frame: 1, pose: rest}\n"
                            "    - {frame: 5, pose: {from: key 1, translate: [1, 0]}}\n");
-  ASSERT_EQ(r.errors.size(), 1u) << all_errors(r);
-  EXPECT_EQ(format_diagnostic(r.errors[0]),
-            "s.yaml:7:31: error: pose 'from: key N' is not supported yet");
+  ASSERT_TRUE(r.ok()) << all_errors(r);
   EXPECT_EQ(r.scene.timeline.keys[1].pose.base, PoseSpec::Base::key);
   EXPECT_EQ(r.scene.timeline.keys[1].pose.base_key_frame, 1);
 }
 
-TEST(SceneNotSupportedYet, FromKeyMustNameAnEarlierKey) {
+TEST(SceneKeys, FromKeyMustNameAnEarlierKey) {
   SceneLoadResult r = load(head + "timeline:\n  keys:\n    - {frame: 1, pose: {from: key 3}}\n");
-  ASSERT_EQ(r.errors.size(), 2u) << all_errors(r);
+  ASSERT_EQ(r.errors.size(), 1u) << all_errors(r);
   EXPECT_NE(all_errors(r).find("names no earlier key"), std::string::npos);
 }
 
-TEST(SceneNotSupportedYet, EasingParsedFully) {
+TEST(SceneKeys, EasingParsedFully) {
   SceneLoadResult r = load(head +
                            "timeline:\n  keys:\n    - {frame: 1, pose: rest, ease: ease-in-out}\n"
                            "    - {frame: 2, pose: rest, ease: [0.1, -0.5, 0.9, 1.5]}\n");
-  EXPECT_EQ(r.errors.size(), 2u);
+  EXPECT_TRUE(r.ok()) << all_errors(r);
   EXPECT_EQ(r.scene.timeline.keys[0].ease.bezier, (std::array<double, 4>{0.42, 0, 0.58, 1}));
   EXPECT_EQ(r.scene.timeline.keys[1].ease.bezier, (std::array<double, 4>{0.1, -0.5, 0.9, 1.5}));
 }
