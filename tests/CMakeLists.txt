@@ -12,6 +12,7 @@ add_executable(morphox_tests
   renderer/coordinates/mean_value_test.cpp
   renderer/mesh/rest_mesh_test.cpp
   renderer/raster/rasterizer_test.cpp
+  renderer/raster/sampling_test.cpp
   renderer/render/frame_renderer_test.cpp
   renderer/render/map_error_test.cpp
   renderer/render/sequence_test.cpp

@@ -15,13 +15,19 @@ inline void add_texel(const Image& s, long x, long y, float w, float out[4]) {
   out[3] += w * t[3];
 }
 
+// floor() for values already known to be in [−1, 2^31): a truncation and a compare, where
+// std::floor would be a library call without SSE4.1.
+inline long floor_small(double v) {
+  const long i = long(v);
+  return i - (v < double(i));
+}
+
 }  // namespace
 
 void sample_nearest(const Image& source, Vec2 p, float out[4]) {
   out[0] = out[1] = out[2] = out[3] = 0.0f;
-  const double fx = std::floor(p.x), fy = std::floor(p.y);
-  if (!(fx >= 0.0 && fy >= 0.0 && fx < source.width && fy < source.height)) return;
-  const float* t = source.at(int(fx), int(fy));
+  if (!(p.x >= 0.0 && p.y >= 0.0 && p.x < source.width && p.y < source.height)) return;
+  const float* t = source.at(int(p.x), int(p.y));
   out[0] = t[0];
   out[1] = t[1];
   out[2] = t[2];
@@ -31,10 +37,10 @@ void sample_nearest(const Image& source, Vec2 p, float out[4]) {
 void sample_bilinear(const Image& source, Vec2 p, float out[4]) {
   out[0] = out[1] = out[2] = out[3] = 0.0f;
   const double u = p.x - 0.5, v = p.y - 0.5;
-  const double fu = std::floor(u), fv = std::floor(v);
-  if (!(fu >= -1.0 && fv >= -1.0 && fu < source.width && fv < source.height)) return;
-  const long x0 = long(fu), y0 = long(fv);
-  const float tx = float(u - fu), ty = float(v - fv);
+  // Also rejects NaN: every comparison with it is false.
+  if (!(u >= -1.0 && v >= -1.0 && u < source.width && v < source.height)) return;
+  const long x0 = floor_small(u), y0 = floor_small(v);
+  const float tx = float(u - double(x0)), ty = float(v - double(y0));
   if (x0 >= 0 && y0 >= 0 && x0 + 1 < source.width && y0 + 1 < source.height) {
     // Interior fast path: all four texels exist.
     const float* a = source.at(int(x0), int(y0));
