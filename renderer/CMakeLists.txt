@@ -8,6 +8,7 @@ add_library(morphox_renderer
   raster/sampling.cpp
   render/frame_renderer.cpp
   render/map_error.cpp
+  render/motion_blur.cpp
   render/parallel.cpp
   render/prepare.cpp
   render/sequence.cpp

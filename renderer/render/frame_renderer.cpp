@@ -6,6 +6,7 @@
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/raster/rasterizer.h"
 #include "renderer/raster/sampling.h"
+#include "renderer/render/motion_blur.h"
 #include "renderer/render/parallel.h"
 #include "scene/polygon.h"
 
@@ -181,7 +182,7 @@ Image render_pose(const PreparedScene& prepared, const Scene& scene, const Pose&
 }
 
 Image render_frame(const PreparedScene& prepared, const Scene& scene, double frame) {
-  return render_pose(prepared, scene, pose_at(scene, prepared.key_poses, frame));
+  return render_motion_blurred(prepared, scene, frame);
 }
 
 }  // namespace morphox

@@ -16,7 +16,8 @@ namespace morphox {
 /// The canvas for the cage `pose` (source pixel space, user vertex order).
 Image render_pose(const PreparedScene& prepared, const Scene& scene, const Pose& pose);
 
-/// The canvas at `frame`: render_pose of the timeline's pose there.
+/// The canvas at `frame`: render_pose of the timeline's pose there, or with
+/// output.motion_blur the average of the sub-frame renders (render_motion_blurred).
 Image render_frame(const PreparedScene& prepared, const Scene& scene, double frame);
 
 /// Deformed mesh vertices for `pose` in canvas pixel space (forward mapping only).

@@ -47,6 +47,7 @@ PreparedScene prepare_scene(const Scene& scene, Image source) {
   prepared.canvas_width = scene.canvas.size ? (*scene.canvas.size)[0] : prepared.source.width;
   prepared.canvas_height = scene.canvas.size ? (*scene.canvas.size)[1] : prepared.source.height;
   prepared.key_poses = resolve_key_poses(scene);
+  prepared.timeline = TimelineEvaluator(scene, prepared.key_poses);
   if (scene.coordinates.mapping == Mapping::forward) {
     prepared.mesh = build_rest_mesh(
         scene.cage, mesh_options_for(scene, prepared.source.width, prepared.source.height));

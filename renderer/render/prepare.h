@@ -20,6 +20,7 @@ struct PreparedScene {
   RestMesh mesh;                ///< empty for mapping: inverse
   CoordinateTable table;        ///< coordinates of the mesh vertices against the rest cage
   std::vector<Pose> key_poses;  ///< resolved key poses (scene.timeline.keys order)
+  TimelineEvaluator timeline;   ///< pose at any frame (ARAP and spline setup done once)
 };
 
 /// Mesh options the scene asks for (domain, spacing, tolerance, refinement driver).

@@ -1,5 +1,6 @@
 add_executable(morphox_bench
   bench_main.cpp
+  bench_poses.cpp
   bench_render.cpp
   bench_sequence.cpp
 )

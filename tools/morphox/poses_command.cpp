@@ -28,10 +28,11 @@ int run_poses(const PosesOptions& o) {
     }
     frames = spec.frames;
   }
-  const std::vector<Pose> keys = resolve_key_poses(*scene);
+  // Built once: every interpolation mode (ARAP's triangulation and factorisation included).
+  const TimelineEvaluator timeline(*scene);
   for (int frame : frames) {
     std::printf("%d", frame);
-    for (const Vec2& v : pose_at(*scene, keys, frame)) std::printf(" %.17g %.17g", v.x, v.y);
+    for (const Vec2& v : timeline.pose_at(frame)) std::printf(" %.17g %.17g", v.x, v.y);
     std::printf("\n");
   }
   return kExitOk;

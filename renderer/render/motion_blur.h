@@ -1,0 +1,25 @@
+#pragma once
+/// Motion blur (output.motion_blur): a frame is the average, in linear light, of renders of
+/// the cage at sub-frame times inside the shutter interval. Every sub-frame render reuses the
+/// prepared mesh and coordinate table; only the pose changes, so the cost grows linearly with
+/// the sample count.
+
+#include <vector>
+
+#include "renderer/image/image.h"
+#include "renderer/render/prepare.h"
+#include "scene/scene.h"
+
+namespace morphox {
+
+/// The sub-frame times for `frame`, in increasing order: `samples` times at the centres of
+/// equal slices of the interval [frame − shutter/2, frame + shutter/2]. Deterministic (no
+/// jitter); one sample (or a closed shutter) gives exactly `frame`.
+std::vector<double> motion_blur_sample_times(const MotionBlurSettings& blur, double frame);
+
+/// The canvas at `frame` with scene.output.motion_blur applied: the premultiplied RGBA average
+/// of render_pose at every sample time (summed in sample order, so the result does not depend
+/// on the thread count). Without motion blur, exactly render_pose of the pose at `frame`.
+Image render_motion_blurred(const PreparedScene& prepared, const Scene& scene, double frame);
+
+}  // namespace morphox
