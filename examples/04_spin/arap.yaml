@@ -1,0 +1,35 @@
+# The textured star spun through 360° over 48 frames, keyed every 120°, with `arap`
+# interpolation. ARAP keeps the star rigid while it turns.
+# Compare with linear.yaml (the same keys).
+morphox: 1
+image: ../01_star_to_circle/star.png
+cage: [
+  [256, 55], [268.49, 88.06], [280.98, 121.12], [293.47, 154.18],
+  [305.96, 187.23], [341.26, 188.9], [376.56, 190.56], [411.86, 192.22],
+  [447.16, 193.89], [419.58, 215.98], [392, 238.08], [364.42, 260.17],
+  [336.84, 282.27], [346.17, 316.35], [355.49, 350.44], [364.82, 384.53],
+  [374.14, 418.61], [344.61, 399.21], [315.07, 379.81], [285.54, 360.4],
+  [256, 341], [226.46, 360.4], [196.93, 379.81], [167.39, 399.21],
+  [137.86, 418.61], [147.18, 384.53], [156.51, 350.44], [165.83, 316.35],
+  [175.16, 282.27], [147.58, 260.17], [120, 238.08], [92.42, 215.98],
+  [64.84, 193.89], [100.14, 192.22], [135.44, 190.56], [170.74, 188.9],
+  [206.04, 187.23], [218.53, 154.18], [231.02, 121.12], [243.51, 88.06]
+]
+coordinates:
+  method: mean-value
+  exterior: clear
+timeline:
+  fps: 24
+  frames: 1-48
+  interpolation: arap
+  keys:
+    - frame: 1
+      pose: rest
+    - frame: 17
+      pose: {from: previous, rotate: {degrees: 120, pivot: [256, 256]}}
+    - frame: 33
+      pose: {from: previous, rotate: {degrees: 120, pivot: [256, 256]}}
+    - frame: 49
+      pose: {from: previous, rotate: {degrees: 120, pivot: [256, 256]}}
+output:
+  path: out/arap.####.png
