@@ -1,5 +1,6 @@
 #include "scene/frame_spec.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cstdint>
@@ -161,6 +162,81 @@ bool has_frame_placeholder(const std::string& pattern) {
     if (pattern.compare(i, 2, "%%") == 0) ++i;
   }
   return false;
+}
+
+namespace {
+
+// A whole decimal integer, optionally signed; nothing else around it.
+bool parse_whole_int(std::string_view text, int& out) {
+  text = trim(text);
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  if (text.empty()) return false;
+  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+  return ec == std::errc() && ptr == text.data() + text.size();
+}
+
+}  // namespace
+
+FrameChunkResult parse_frame_chunk(const std::string& text) {
+  FrameChunkResult result;
+  const std::size_t slash = text.find('/');
+  int k = 0, n = 0;
+  if (slash == std::string::npos || !parse_whole_int(std::string_view(text).substr(0, slash), k) ||
+      !parse_whole_int(std::string_view(text).substr(slash + 1), n)) {
+    result.error = "invalid chunk '" + text + "' (expected K/N, e.g. 2/8)";
+  } else if (n < 1 || k < 1 || k > n) {
+    result.error = "invalid chunk '" + text + "' (need 1 <= K <= N)";
+  } else {
+    result.chunk = {k, n};
+  }
+  return result;
+}
+
+FrameChunkResult frame_chunk_from_slurm(const std::function<const char*(const char*)>& getenv) {
+  FrameChunkResult result;
+  auto read = [&](const char* name, int& out) {
+    const char* value = getenv(name);
+    return value != nullptr && parse_whole_int(value, out);
+  };
+  int id = 0, min = 0, max = 0, count = 0, step = 1;
+  if (!read("SLURM_ARRAY_TASK_ID", id)) {
+    result.error = "SLURM_ARRAY_TASK_ID is not set (not running as a Slurm array task?)";
+    return result;
+  }
+  if (!read("SLURM_ARRAY_TASK_MIN", min)) min = 0;
+  if (!read("SLURM_ARRAY_TASK_STEP", step) || step < 1) step = 1;
+  const bool have_count = read("SLURM_ARRAY_TASK_COUNT", count);
+  if (!have_count) {
+    if (!read("SLURM_ARRAY_TASK_MIN", min) || !read("SLURM_ARRAY_TASK_MAX", max)) {
+      result.error =
+          "SLURM_ARRAY_TASK_COUNT (or SLURM_ARRAY_TASK_MIN and _MAX) is not set; cannot tell "
+          "how many chunks the array has";
+      return result;
+    }
+    count = (max - min) / step + 1;
+  }
+  const int index = (id - min) / step + 1;
+  if (count < 1 || index < 1 || index > count || (id - min) % step != 0) {
+    result.error = "SLURM_ARRAY_TASK_ID " + std::to_string(id) + " is not a task of an array of " +
+                   std::to_string(count) + " starting at " + std::to_string(min) + " with step " +
+                   std::to_string(step) +
+                   " (a sparse --array list such as 1,5,9 cannot be mapped to chunks; use a "
+                   "range such as 1-4)";
+    return result;
+  }
+  result.chunk = {index, count};
+  return result;
+}
+
+std::vector<int> chunk_frames(const std::vector<int>& frames, FrameChunk chunk) {
+  const std::int64_t total = std::int64_t(frames.size());
+  const std::int64_t n = chunk.count < 1 ? 1 : chunk.count;
+  const std::int64_t k = std::clamp<std::int64_t>(chunk.index, 1, n) - 1;
+  // The first `total % n` chunks hold one frame more than the others.
+  const std::int64_t base = total / n, extra = total % n;
+  const std::int64_t begin = k * base + std::min(k, extra);
+  const std::int64_t size = base + (k < extra ? 1 : 0);
+  return {frames.begin() + begin, frames.begin() + begin + size};
 }
 
 }  // namespace morphox

@@ -1,6 +1,7 @@
 #pragma once
 /// Frame lists: `N`, `A-B`, `A-BxS`, comma lists (`1-10,20,30-40x2`); negative frames allowed.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,5 +22,31 @@ std::string expand_frame_pattern(const std::string& pattern, int frame);
 
 /// True when the pattern contains a frame placeholder (`#` or `%d`, `%0Nd`).
 bool has_frame_placeholder(const std::string& pattern);
+
+/// One of `count` contiguous chunks of a frame list; `index` is 1-based.
+struct FrameChunk {
+  int index = 1;
+  int count = 1;
+};
+
+struct FrameChunkResult {
+  FrameChunk chunk;
+  std::string error;  ///< empty on success; otherwise names the offending text
+  bool ok() const { return error.empty(); }
+};
+
+/// Parses `K/N` (1 <= K <= N).
+FrameChunkResult parse_frame_chunk(const std::string& text);
+
+/// The chunk of a Slurm array task, from SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT, or
+/// SLURM_ARRAY_TASK_MIN / _MAX (and _STEP) when the count is absent. The task's position in
+/// the array, (ID − MIN) / STEP + 1, is the chunk index, so `--array=0-3` and `--array=1-4`
+/// both make 4 chunks. `getenv` looks a variable up (nullptr = unset); tests pass their own.
+FrameChunkResult frame_chunk_from_slurm(const std::function<const char*(const char*)>& getenv);
+
+/// The frames of `chunk` within `frames`: the list is cut, in its order, into `chunk.count`
+/// contiguous runs whose lengths differ by at most one (the longer runs first). With more
+/// chunks than frames, the last chunks are empty. Concatenating chunks 1..N gives `frames`.
+std::vector<int> chunk_frames(const std::vector<int>& frames, FrameChunk chunk);
 
 }  // namespace morphox

@@ -995,8 +995,169 @@ SourceLocation location_of(const Scene& scene, const std::string& path) {
   return {};
 }
 
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// `--set KEY=VALUE` overrides, applied to the YAML tree before it is decoded, so an overridden
+// value goes through exactly the checks a value in the file does.
+//
+// Each override's nodes are parsed from text placed on lines past the end of the file (the
+// value text preceded by that many newlines), so their marks, and every diagnostic located by
+// them, fall in a line range that belongs to that override alone; such diagnostics are then
+// renamed to `--set KEY=VALUE`. yaml-cpp offers no way to set a node's mark directly.
+// ---------------------------------------------------------------------------------------------
+
+struct OverrideStep {
+  std::string key;                   // map key (also the digits of a `.N` step)
+  std::optional<std::size_t> index;  // set for `[N]`, and for `.N` when the node is a sequence
+  bool bracketed = false;
+};
+
+struct OverrideLines {
+  int first = 0;
+  int last = 0;
+  std::string label;  // "--set KEY=VALUE"
+};
+
+bool is_key_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+}
+
+// "timeline.keys[1].pose" → timeline, keys, [1], pose. Returns an error message or "".
+std::string split_override_path(const std::string& path, std::vector<OverrideStep>& steps) {
+  std::size_t i = 0;
+  bool expect_key = true;
+  while (i < path.size()) {
+    if (path[i] == '[') {
+      std::size_t close = path.find(']', i);
+      std::size_t value = 0;
+      auto [ptr, ec] =
+          std::from_chars(path.data() + i + 1, path.data() + std::min(close, path.size()), value);
+      if (close == std::string::npos || close == i + 1 || ec != std::errc() ||
+          ptr != path.data() + close) {
+        return "'" + path + "': '[' must hold a sequence index, e.g. cage[0]";
+      }
+      if (steps.empty()) return "'" + path + "' must start with a key";
+      steps.push_back({"", value, true});
+      i = close + 1;
+      expect_key = false;
+      continue;
+    }
+    if (path[i] == '.') {
+      if (expect_key) return "'" + path + "' has an empty key";
+      ++i;
+      expect_key = true;
+      continue;
+    }
+    if (!expect_key) return "'" + path + "': expected '.' or '[' after '" + path.substr(0, i) + "'";
+    std::size_t end = i;
+    while (end < path.size() && is_key_char(path[end])) ++end;
+    if (end == i) return "'" + path + "': unexpected '" + path.substr(i, 1) + "' in the key";
+    OverrideStep step{path.substr(i, end - i), std::nullopt, false};
+    steps.push_back(step);
+    i = end;
+    expect_key = false;
+  }
+  if (steps.empty() || expect_key) return "'" + path + "' has an empty key";
+  return "";
+}
+
+int line_count(const std::string& text) {
+  return int(std::count(text.begin(), text.end(), '\n')) + 1;
+}
+
+// Parses `text` as if it started on 1-based line `line`.
+YAML::Node load_at_line(const std::string& text, int line) {
+  return YAML::Load(std::string(std::size_t(line - 1), '\n') + text);
+}
+
+std::optional<std::size_t> as_index(const std::string& key) {
+  std::size_t value = 0;
+  auto [ptr, ec] = std::from_chars(key.data(), key.data() + key.size(), value);
+  if (key.empty() || ec != std::errc() || ptr != key.data() + key.size()) return std::nullopt;
+  return value;
+}
+
+// Finds `key` in a map node; an invalid node when absent.
+YAML::Node find_in_map(YAML::Node map, const std::string& key) {
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    if (it->first.IsScalar() && it->first.Scalar() == key) return it->second;
+  }
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+// Applies one override to `root`; returns an error message or "".
+std::string apply_override(YAML::Node& root, const std::string& key_path,
+                           const std::string& value_text, int line) {
+  std::vector<OverrideStep> steps;
+  if (std::string error = split_override_path(key_path, steps); !error.empty()) return error;
+  YAML::Node value;
+  try {
+    value = load_at_line(value_text, line);
+  } catch (const YAML::Exception& e) {
+    return "invalid YAML value: " + e.msg;
+  }
+  if (root.IsNull()) root = load_at_line("{}", line);
+  if (!root.IsMap()) return "the scene file is not a map, so it has no '" + key_path + "'";
+
+  YAML::Node node = root;
+  std::string walked;
+  for (std::size_t s = 0; s < steps.size(); ++s) {
+    const OverrideStep& step = steps[s];
+    const bool last = s + 1 == steps.size();
+    std::optional<std::size_t> index = step.index;
+    if (!index && node.IsSequence()) index = as_index(step.key);
+    const std::string here = step.bracketed ? walked + "[" + std::to_string(*step.index) + "]"
+                                            : (walked.empty() ? step.key : walked + "." + step.key);
+    if (index) {
+      if (!node.IsSequence()) {
+        return "'" + label(walked) + "' is not a sequence, so it has no item [" +
+               std::to_string(*index) + "]";
+      }
+      if (*index >= node.size()) {
+        return "'" + walked + "' has " + std::to_string(node.size()) + " item(s), so it has no [" +
+               std::to_string(*index) + "] (sequence indices count from 0; items cannot be added)";
+      }
+      YAML::Node item = node[*index];
+      if (last) {
+        item = value;
+        return "";
+      }
+      node.reset(item);  // rebinding: `=` would overwrite the node it refers to
+    } else {
+      if (node.IsNull()) node = load_at_line("{}", line);
+      if (!node.IsMap()) {
+        return "'" + label(walked) + "' is " +
+               (node.IsSequence() ? std::string("a sequence: give an index, e.g. ") + walked + "[0]"
+                                  : "a single value") +
+               ", so it has no key '" + step.key + "'";
+      }
+      YAML::Node child = find_in_map(node, step.key);
+      if (last || !child.IsDefined()) {
+        // A fresh key node (placed on the override's line) and the new value or an empty map.
+        YAML::Node replacement = last ? value : load_at_line("{}", line);
+        if (child.IsDefined()) node.remove(step.key);
+        node.force_insert(load_at_line(step.key, line), replacement);
+        if (last) return "";
+        child.reset(find_in_map(node, step.key));
+      }
+      node.reset(child);
+    }
+    walked = here;
+  }
+  return "";
+}
+
+}  // namespace
+
 SceneLoadResult load_scene_string(const std::string& text, const std::string& file,
                                   const std::string& base_dir) {
+  return load_scene_string(text, std::vector<std::string>{}, file, base_dir);
+}
+
+SceneLoadResult load_scene_string(const std::string& text,
+                                  const std::vector<std::string>& overrides,
+                                  const std::string& file, const std::string& base_dir) {
   SceneLoadResult result;
   Scene& scene = result.scene;
   scene.file = file;
@@ -1010,6 +1171,26 @@ SceneLoadResult load_scene_string(const std::string& text, const std::string& fi
     result.errors.push_back({file, at, "invalid YAML: " + e.msg});
     return result;
   }
+  std::vector<OverrideLines> override_lines;
+  int next_line = line_count(text) + 2;
+  for (const std::string& assignment : overrides) {
+    const std::string name = "--set " + assignment;
+    const std::size_t equals = assignment.find('=');
+    if (equals == std::string::npos || equals == 0) {
+      result.errors.push_back({name, {}, "expected KEY=VALUE, e.g. coordinates.method=green"});
+      continue;
+    }
+    const std::string value = assignment.substr(equals + 1);
+    OverrideLines lines{next_line, next_line + line_count(value) - 1, name};
+    next_line = lines.last + 2;
+    if (std::string error = apply_override(root, assignment.substr(0, equals), value, lines.first);
+        !error.empty()) {
+      result.errors.push_back({name, {}, error});
+      continue;
+    }
+    override_lines.push_back(lines);
+  }
+  if (!result.errors.empty()) return result;
   Reader reader(scene, result.errors, unparsed);
   read_scene(reader, root);
   for (Diagnostic& d : validate_scene(scene, unparsed)) result.errors.push_back(std::move(d));
@@ -1019,10 +1200,23 @@ SceneLoadResult load_scene_string(const std::string& text, const std::string& fi
                      return std::pair(a.location.line, a.location.column) <
                             std::pair(b.location.line, b.location.column);
                    });
+  for (Diagnostic& d : result.errors) {
+    for (const OverrideLines& lines : override_lines) {
+      if (d.location.line >= lines.first && d.location.line <= lines.last) {
+        d.file = lines.label;
+        d.location = {};
+      }
+    }
+  }
   return result;
 }
 
 SceneLoadResult load_scene_file(const std::string& path) {
+  return load_scene_file(path, std::vector<std::string>{});
+}
+
+SceneLoadResult load_scene_file(const std::string& path,
+                                const std::vector<std::string>& overrides) {
   std::string text;
   std::string base_dir = ".";
   if (path == "-") {
@@ -1044,7 +1238,7 @@ SceneLoadResult load_scene_file(const std::string& path) {
     fs::path parent = fs::path(path).parent_path();
     if (!parent.empty()) base_dir = parent.string();
   }
-  return load_scene_string(text, path, base_dir);
+  return load_scene_string(text, overrides, path, base_dir);
 }
 
 }  // namespace morphox

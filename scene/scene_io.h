@@ -24,6 +24,20 @@ SceneLoadResult load_scene_file(const std::string& path);
 SceneLoadResult load_scene_string(const std::string& text, const std::string& file = "<string>",
                                   const std::string& base_dir = ".");
 
+/// Loads `path` like load_scene_file(path), with `overrides` applied to the YAML tree before it
+/// is decoded. Each override is `KEY=VALUE`: KEY a dotted path into the scene
+/// (`coordinates.method`, `output.path`, `timeline.keys[1].frame`, `cage[0]`; a sequence index
+/// may also be written `keys.1`), VALUE YAML text (`green`, `[512, 512]`, `{spacing: 4}`).
+/// Missing maps along KEY are created; sequence items must exist. Overridden values are checked
+/// exactly like the file's (an unknown key is still an error), and every problem with one is
+/// reported as `--set KEY=VALUE: error: message`. Overrides apply in order; a later one wins.
+SceneLoadResult load_scene_file(const std::string& path, const std::vector<std::string>& overrides);
+
+/// load_scene_string with overrides (see the load_scene_file overload above).
+SceneLoadResult load_scene_string(const std::string& text,
+                                  const std::vector<std::string>& overrides,
+                                  const std::string& file, const std::string& base_dir);
+
 /// The location recorded for `path` (see Scene::locations), or for its nearest recorded
 /// parent ("a.b[2].c" → "a.b[2]" → "a.b" → "a"); line 0 when nothing is recorded.
 SourceLocation location_of(const Scene& scene, const std::string& path);

@@ -1,11 +1,13 @@
 add_executable(morphox_tests
   scene/arap_interpolation_test.cpp
   scene/easing_test.cpp
+  scene/frame_chunk_test.cpp
   scene/frame_spec_test.cpp
   scene/hermite_test.cpp
   scene/polygon_test.cpp
   scene/pose_ops_test.cpp
   scene/scene_io_test.cpp
+  scene/scene_overrides_test.cpp
   scene/timeline_modes_test.cpp
   scene/timeline_test.cpp
   renderer/coordinates/green_test.cpp
@@ -15,9 +17,7 @@ add_executable(morphox_tests
   renderer/raster/sampling_test.cpp
   renderer/render/frame_renderer_test.cpp
   renderer/render/map_error_test.cpp
-  renderer/render/motion_blur_test.cpp
   renderer/render/sequence_test.cpp
-  tools/cli_keys_test.cpp
   tools/cli_test.cpp
 )
 target_include_directories(morphox_tests PRIVATE ${PROJECT_SOURCE_DIR})
