@@ -17,7 +17,9 @@ add_executable(morphox_tests
   renderer/raster/sampling_test.cpp
   renderer/render/frame_renderer_test.cpp
   renderer/render/map_error_test.cpp
+  renderer/render/motion_blur_test.cpp
   renderer/render/sequence_test.cpp
+  tools/cli_keys_test.cpp
   tools/cli_test.cpp
 )
 target_include_directories(morphox_tests PRIVATE ${PROJECT_SOURCE_DIR})
