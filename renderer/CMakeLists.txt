@@ -6,6 +6,7 @@ add_library(morphox_renderer
   mesh/rest_mesh.cpp
   raster/rasterizer.cpp
   raster/sampling.cpp
+  render/coordinate_cache.cpp
   render/frame_renderer.cpp
   render/map_error.cpp
   render/motion_blur.cpp

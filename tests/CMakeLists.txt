@@ -15,6 +15,7 @@ add_executable(morphox_tests
   renderer/mesh/rest_mesh_test.cpp
   renderer/raster/rasterizer_test.cpp
   renderer/raster/sampling_test.cpp
+  renderer/render/coordinate_cache_test.cpp
   renderer/render/frame_renderer_test.cpp
   renderer/render/map_error_test.cpp
   renderer/render/motion_blur_test.cpp

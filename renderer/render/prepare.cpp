@@ -4,6 +4,7 @@
 
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/image/image_io.h"
+#include "renderer/render/coordinate_cache.h"
 
 namespace morphox {
 
@@ -30,7 +31,9 @@ MeshOptions mesh_options_for(const Scene& scene, int source_width, int source_he
   return options;
 }
 
-PreparedScene prepare_scene(const Scene& scene) {
+PreparedScene prepare_scene(const Scene& scene) { return prepare_scene(scene, nullptr); }
+
+PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache) {
   Image source;
   try {
     source = read_source_image(scene.image);
@@ -38,21 +41,32 @@ PreparedScene prepare_scene(const Scene& scene) {
     throw SceneError{{Diagnostic{scene.file, scene.image_location,
                                  "cannot read image '" + scene.image + "': " + e.what()}}};
   }
-  return prepare_scene(scene, std::move(source));
+  return prepare_scene(scene, std::move(source), cache);
 }
 
 PreparedScene prepare_scene(const Scene& scene, Image source) {
+  return prepare_scene(scene, std::move(source), nullptr);
+}
+
+PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* cache) {
   PreparedScene prepared;
   prepared.source = std::move(source);
   prepared.canvas_width = scene.canvas.size ? (*scene.canvas.size)[0] : prepared.source.width;
   prepared.canvas_height = scene.canvas.size ? (*scene.canvas.size)[1] : prepared.source.height;
   prepared.key_poses = resolve_key_poses(scene);
   prepared.timeline = TimelineEvaluator(scene, prepared.key_poses);
-  if (scene.coordinates.mapping == Mapping::forward) {
+  const int source_width = prepared.source.width, source_height = prepared.source.height;
+  if (scene.coordinates.mapping == Mapping::forward &&
+      !(cache && load_cached_coordinates(*cache, scene, source_width, source_height, prepared.mesh,
+                                         prepared.table))) {
     prepared.mesh = build_rest_mesh(
         scene.cage, mesh_options_for(scene, prepared.source.width, prepared.source.height));
     prepared.table =
         build_point_coordinates(scene.coordinates.method, scene.cage, prepared.mesh.vertices);
+    if (cache) {
+      store_cached_coordinates(*cache, scene, source_width, source_height, prepared.mesh,
+                               prepared.table);
+    }
   }
   return prepared;
 }

@@ -33,4 +33,11 @@ PreparedScene prepare_scene(const Scene& scene);
 /// Same, for an already-loaded source (tests, benchmarks).
 PreparedScene prepare_scene(const Scene& scene, Image source);
 
+struct CoordinateCache;
+
+/// Same, taking the mesh and table from `cache` (coordinate_cache.h) when it holds a valid
+/// entry and storing them there otherwise; cache = nullptr builds them as above.
+PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache);
+PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* cache);
+
 }  // namespace morphox

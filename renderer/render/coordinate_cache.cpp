@@ -1,0 +1,292 @@
+#include "renderer/render/coordinate_cache.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <system_error>
+#include <type_traits>
+
+namespace morphox {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Bump when the file layout or anything the key does not capture changes.
+constexpr std::uint32_t kFormatVersion = 1;
+constexpr char kMagic[8] = {'M', 'O', 'R', 'P', 'H', 'O', 'X', 'C'};
+// Written natively; a file from a machine with the other byte order fails this check.
+constexpr std::uint32_t kByteOrderMark = 0x01020304;
+
+std::uint64_t fnv1a(const std::string& bytes) {
+  std::uint64_t hash = 1469598103934665603ull;
+  for (unsigned char c : bytes) {
+    hash ^= c;
+    hash *= 1099511628211ull;
+  }
+  return hash;
+}
+
+// Appends plain values to a byte string, native layout.
+class Writer {
+ public:
+  template <typename T>
+  void put(const T& value) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    bytes_.append(reinterpret_cast<const char*>(&value), sizeof value);
+  }
+  template <typename T>
+  void put_vector(const std::vector<T>& values) {
+    put(std::uint64_t(values.size()));
+    bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+  }
+  void put_string(const std::string& s) {
+    put(std::uint64_t(s.size()));
+    bytes_ += s;
+  }
+  std::string& bytes() { return bytes_; }
+
+ private:
+  std::string bytes_;
+};
+
+// Reads what Writer wrote; every read is bounds-checked, so a truncated file fails cleanly.
+class Reader {
+ public:
+  Reader(const char* data, std::size_t size) : data_(data), size_(size) {}
+  template <typename T>
+  bool get(T& value) {
+    if (size_ - offset_ < sizeof value) return false;
+    std::memcpy(&value, data_ + offset_, sizeof value);
+    offset_ += sizeof value;
+    return true;
+  }
+  template <typename T>
+  bool get_vector(std::vector<T>& values) {
+    std::uint64_t count = 0;
+    if (!get(count) || count > (size_ - offset_) / sizeof(T)) return false;
+    values.resize(count);
+    std::memcpy(values.data(), data_ + offset_, count * sizeof(T));
+    offset_ += count * sizeof(T);
+    return true;
+  }
+  bool get_bytes(std::string& out) {
+    std::uint64_t count = 0;
+    if (!get(count) || count > size_ - offset_) return false;
+    out.assign(data_ + offset_, count);
+    offset_ += count;
+    return true;
+  }
+  bool at_end() const { return offset_ == size_; }
+
+ private:
+  const char* data_;
+  std::size_t size_;
+  std::size_t offset_ = 0;
+};
+
+// Everything that determines the mesh and the table, in a canonical byte form.
+std::string key_inputs(const Scene& scene, int source_width, int source_height) {
+  Writer w;
+  w.put_string("morphox " MORPHOX_VERSION);
+  w.put(kFormatVersion);
+  w.put(std::int32_t(source_width));
+  w.put(std::int32_t(source_height));
+  w.put(std::uint64_t(scene.cage.size()));
+  for (const Vec2& v : scene.cage) {
+    w.put(v.x);
+    w.put(v.y);
+  }
+  const CoordinateSettings& c = scene.coordinates;
+  w.put(std::int32_t(c.method));
+  w.put(std::int32_t(c.mapping));
+  w.put(std::int32_t(c.exterior));
+  w.put(c.mesh.spacing);
+  w.put(c.mesh.tolerance);
+  std::vector<std::int32_t> open_edges(c.green.open_edges.begin(), c.green.open_edges.end());
+  w.put_vector(open_edges);
+  return std::move(w.bytes());
+}
+
+std::string payload(const RestMesh& mesh, const CoordinateTable& table) {
+  Writer w;
+  w.put_vector(mesh.vertices);
+  w.put_vector(mesh.triangles);
+  // Field by field: CageLocation has padding, whose bytes would make equal entries differ.
+  w.put(std::uint64_t(mesh.cage_location.size()));
+  for (const CageLocation& c : mesh.cage_location) {
+    w.put(std::int32_t(c.edge));
+    w.put(c.t);
+  }
+  std::vector<std::uint8_t> inside(mesh.inside_cage.begin(), mesh.inside_cage.end());
+  w.put_vector(inside);
+  w.put(std::int32_t(table.method));
+  w.put(std::uint64_t(table.point_count));
+  w.put(std::uint64_t(table.cage_size));
+  w.put_vector(table.phi);
+  w.put_vector(table.psi);
+  return std::move(w.bytes());
+}
+
+bool read_payload(const std::string& bytes, RestMesh& mesh, CoordinateTable& table) {
+  Reader r(bytes.data(), bytes.size());
+  std::vector<std::uint8_t> inside;
+  std::int32_t method = 0;
+  std::uint64_t points = 0, cage_size = 0;
+  RestMesh m;
+  CoordinateTable t;
+  std::uint64_t locations = 0;
+  if (!r.get_vector(m.vertices) || !r.get_vector(m.triangles) || !r.get(locations) ||
+      locations > bytes.size()) {
+    return false;
+  }
+  m.cage_location.resize(locations);
+  for (CageLocation& c : m.cage_location) {
+    std::int32_t edge = 0;
+    if (!r.get(edge) || !r.get(c.t)) return false;
+    c.edge = edge;
+  }
+  if (!r.get_vector(inside) || !r.get(method) || !r.get(points) || !r.get(cage_size) ||
+      !r.get_vector(t.phi) || !r.get_vector(t.psi) || !r.at_end()) {
+    return false;
+  }
+  t.method = CoordinateMethod(method);
+  t.point_count = points;
+  t.cage_size = cage_size;
+  m.inside_cage.assign(inside.begin(), inside.end());
+  // Shapes must agree, or the renderer would index out of bounds.
+  if (t.phi.size() != points * cage_size || (!t.psi.empty() && t.psi.size() != t.phi.size()) ||
+      points != m.vertices.size() || m.inside_cage.size() != m.triangles.size()) {
+    return false;
+  }
+  for (const auto& tri : m.triangles) {
+    for (int v : tri) {
+      if (v < 0 || std::size_t(v) >= m.vertices.size()) return false;
+    }
+  }
+  mesh = std::move(m);
+  table = std::move(t);
+  return true;
+}
+
+std::string hex(std::uint64_t value) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(value));
+  return text;
+}
+
+}  // namespace
+
+const char* cache_lookup_name(CacheLookup lookup) {
+  switch (lookup) {
+    case CacheLookup::hit:
+      return "hit";
+    case CacheLookup::missing:
+      return "missing";
+    case CacheLookup::mismatch:
+      return "mismatch";
+    case CacheLookup::corrupt:
+      return "corrupt";
+  }
+  return "?";
+}
+
+std::string coordinate_cache_file_name(const Scene& scene, int source_width, int source_height) {
+  return "coords-" + hex(fnv1a(key_inputs(scene, source_width, source_height))) + ".mxc";
+}
+
+bool load_cached_coordinates(CoordinateCache& cache, const Scene& scene, int source_width,
+                             int source_height, RestMesh& mesh, CoordinateTable& table) {
+  const fs::path file =
+      fs::path(cache.dir) / coordinate_cache_file_name(scene, source_width, source_height);
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    cache.lookup = CacheLookup::missing;
+    return false;
+  }
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string bytes = buffer.str();
+  Reader r(bytes.data(), bytes.size());
+  char magic[8] = {};
+  std::uint32_t version = 0, byte_order = 0;
+  std::string key, body;
+  std::uint64_t checksum = 0;
+  for (char& c : magic) {
+    if (!r.get(c)) break;
+  }
+  if (std::memcmp(magic, kMagic, sizeof kMagic) != 0 || !r.get(version) || !r.get(byte_order)) {
+    cache.lookup = CacheLookup::corrupt;
+    return false;
+  }
+  if (version != kFormatVersion || byte_order != kByteOrderMark) {
+    cache.lookup = CacheLookup::mismatch;
+    return false;
+  }
+  if (!r.get_bytes(key)) {
+    cache.lookup = CacheLookup::corrupt;
+    return false;
+  }
+  if (key != key_inputs(scene, source_width, source_height)) {
+    cache.lookup = CacheLookup::mismatch;  // a hash collision, or a hand-copied file
+    return false;
+  }
+  if (!r.get(checksum) || !r.get_bytes(body) || !r.at_end() || fnv1a(body) != checksum ||
+      !read_payload(body, mesh, table)) {
+    cache.lookup = CacheLookup::corrupt;
+    return false;
+  }
+  cache.lookup = CacheLookup::hit;
+  return true;
+}
+
+void store_cached_coordinates(CoordinateCache& cache, const Scene& scene, int source_width,
+                              int source_height, const RestMesh& mesh,
+                              const CoordinateTable& table) {
+  cache.stored = false;
+  std::error_code ec;
+  fs::create_directories(cache.dir, ec);
+  if (ec) {
+    cache.store_error = "cannot create '" + cache.dir + "': " + ec.message();
+    return;
+  }
+  Writer w;
+  for (char c : kMagic) w.put(c);
+  w.put(kFormatVersion);
+  w.put(kByteOrderMark);
+  w.put_string(key_inputs(scene, source_width, source_height));
+  const std::string body = payload(mesh, table);
+  w.put(fnv1a(body));
+  w.put_string(body);
+
+  const std::string name = coordinate_cache_file_name(scene, source_width, source_height);
+  const fs::path final_path = fs::path(cache.dir) / name;
+  // Unique per process and call, so writers on many nodes never share a temp file.
+  std::random_device random;
+  const fs::path temp = fs::path(cache.dir) / (name + ".tmp-" + std::to_string(::getpid()) + "-" +
+                                               hex((std::uint64_t(random()) << 32) | random()));
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    out.write(w.bytes().data(), std::streamsize(w.bytes().size()));
+    out.close();
+    if (!out) {
+      fs::remove(temp, ec);
+      cache.store_error = "cannot write '" + temp.string() + "'";
+      return;
+    }
+  }
+  fs::rename(temp, final_path, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(temp, ignored);
+    cache.store_error = "cannot rename into '" + final_path.string() + "': " + ec.message();
+    return;
+  }
+  cache.stored = true;
+}
+
+}  // namespace morphox

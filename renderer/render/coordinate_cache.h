@@ -1,0 +1,54 @@
+#pragma once
+/// An on-disk cache of the rest mesh and coordinate table, so that the chunks of a farm render
+/// (or a rerun) skip the precompute. One file per key in a cache folder; the key is a hash of
+/// everything that determines the mesh and table: source image size, rest cage, coordinate
+/// method and mapping, exterior, mesh settings, Green open edges, and the program version.
+///
+/// A file is trusted only if its magic, format version, key inputs (stored in full, compared
+/// byte for byte, not just their hash) and payload checksum all match; anything else is
+/// ignored and rebuilt. Files are written to a temp name in the folder and renamed into place,
+/// so concurrent writers on many nodes never expose a partial file.
+
+#include <cstdint>
+#include <string>
+
+#include "renderer/deform/coordinate_table.h"
+#include "renderer/mesh/rest_mesh.h"
+#include "scene/scene.h"
+
+namespace morphox {
+
+/// What a lookup found.
+enum class CacheLookup {
+  hit,       ///< a valid entry; mesh and table were loaded from it
+  missing,   ///< no entry for this key
+  mismatch,  ///< an entry with this name whose format or key inputs differ
+  corrupt,   ///< an entry that is truncated or fails its checksum
+};
+
+/// "hit", "missing", "mismatch" or "corrupt".
+const char* cache_lookup_name(CacheLookup lookup);
+
+/// A cache folder and, after prepare_scene used it, what happened.
+struct CoordinateCache {
+  std::string dir;                            ///< created on first store
+  CacheLookup lookup = CacheLookup::missing;  ///< set by load_cached_coordinates
+  bool stored = false;                        ///< a new entry was written
+  std::string store_error;                    ///< why storing failed (a cache is best effort)
+};
+
+/// The entry's file name for this scene and source size: `coords-<16 hex digits>.mxc`.
+std::string coordinate_cache_file_name(const Scene& scene, int source_width, int source_height);
+
+/// Loads mesh and table if `cache.dir` holds a valid entry; sets cache.lookup. Never throws
+/// for a bad entry (it is reported as mismatch or corrupt and the caller rebuilds).
+bool load_cached_coordinates(CoordinateCache& cache, const Scene& scene, int source_width,
+                             int source_height, RestMesh& mesh, CoordinateTable& table);
+
+/// Writes the entry atomically (temp file + rename). Failures are recorded in
+/// cache.store_error, not thrown: a render never fails because its cache could not be written.
+void store_cached_coordinates(CoordinateCache& cache, const Scene& scene, int source_width,
+                              int source_height, const RestMesh& mesh,
+                              const CoordinateTable& table);
+
+}  // namespace morphox

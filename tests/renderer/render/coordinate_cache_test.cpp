@@ -1,0 +1,163 @@
+#include "renderer/render/coordinate_cache.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "renderer/render/prepare.h"
+#include "tests/test_support.h"
+
+namespace morphox {
+namespace {
+
+using testing::TempDir;
+
+Scene cached_scene() {
+  Scene scene = testing::make_scene({{6, 5}, {40, 8}, {36, 30}, {20, 20}, {8, 34}});
+  scene.coordinates.mesh.spacing = 6.0;
+  return scene;
+}
+
+std::string read_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+void write_bytes(const std::filesystem::path& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+}
+
+void expect_same(const PreparedScene& a, const PreparedScene& b) {
+  ASSERT_EQ(a.mesh.vertices.size(), b.mesh.vertices.size());
+  for (std::size_t i = 0; i < a.mesh.vertices.size(); ++i) {
+    EXPECT_EQ(a.mesh.vertices[i].x, b.mesh.vertices[i].x);
+    EXPECT_EQ(a.mesh.vertices[i].y, b.mesh.vertices[i].y);
+  }
+  EXPECT_EQ(a.mesh.triangles, b.mesh.triangles);
+  EXPECT_EQ(a.mesh.inside_cage, b.mesh.inside_cage);
+  ASSERT_EQ(a.mesh.cage_location.size(), b.mesh.cage_location.size());
+  for (std::size_t i = 0; i < a.mesh.cage_location.size(); ++i) {
+    EXPECT_EQ(a.mesh.cage_location[i].edge, b.mesh.cage_location[i].edge);
+    EXPECT_EQ(a.mesh.cage_location[i].t, b.mesh.cage_location[i].t);
+  }
+  EXPECT_EQ(a.table.method, b.table.method);
+  EXPECT_EQ(a.table.point_count, b.table.point_count);
+  EXPECT_EQ(a.table.cage_size, b.table.cage_size);
+  EXPECT_EQ(a.table.phi, b.table.phi);  // bit-exact: the cache stores raw doubles
+  EXPECT_EQ(a.table.psi, b.table.psi);
+}
+
+// The single entry in the cache folder.
+std::filesystem::path only_entry(const TempDir& dir) {
+  std::vector<std::filesystem::path> entries;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path() / "cache")) {
+    entries.push_back(e.path());
+  }
+  EXPECT_EQ(entries.size(), 1u);  // no temp files left either
+  return entries.empty() ? std::filesystem::path() : entries.front();
+}
+
+TEST(CoordinateCache, MissStoresAndTheNextPrepareHitsWithIdenticalData) {
+  TempDir dir;
+  const Scene scene = cached_scene();
+  const PreparedScene built = prepare_scene(scene, testing::pattern_image(48, 40));
+
+  CoordinateCache first;
+  first.dir = dir.file("cache");
+  const PreparedScene stored = prepare_scene(scene, testing::pattern_image(48, 40), &first);
+  EXPECT_EQ(first.lookup, CacheLookup::missing);
+  EXPECT_TRUE(first.stored) << first.store_error;
+  expect_same(built, stored);
+  EXPECT_EQ(only_entry(dir).filename().string(), coordinate_cache_file_name(scene, 48, 40));
+
+  CoordinateCache second;
+  second.dir = dir.file("cache");
+  const PreparedScene loaded = prepare_scene(scene, testing::pattern_image(48, 40), &second);
+  EXPECT_EQ(second.lookup, CacheLookup::hit);
+  EXPECT_FALSE(second.stored);
+  expect_same(built, loaded);
+}
+
+TEST(CoordinateCache, KeyCoversEverythingThatShapesTheMeshAndTable) {
+  const Scene scene = cached_scene();
+  const std::string base = coordinate_cache_file_name(scene, 48, 40);
+  EXPECT_EQ(coordinate_cache_file_name(scene, 48, 40), base);  // deterministic
+  EXPECT_NE(coordinate_cache_file_name(scene, 49, 40), base);
+  std::vector<Scene> variants(6, scene);
+  variants[0].cage[2].x += 1e-9;
+  variants[1].coordinates.method = CoordinateMethod::green;
+  variants[2].coordinates.exterior = Exterior::clear;
+  variants[3].coordinates.mesh.spacing = 5.0;
+  variants[4].coordinates.mesh.tolerance = 1e-3;
+  variants[5].coordinates.green.open_edges = {1};
+  for (const Scene& v : variants) EXPECT_NE(coordinate_cache_file_name(v, 48, 40), base);
+  // What only affects frames (timeline, sampling, output) leaves the key alone.
+  Scene frames_only = scene;
+  frames_only.sampling.filter = Filter::nearest;
+  frames_only.timeline.frames = {1, 2, 3};
+  frames_only.output.path = "elsewhere.####.exr";
+  EXPECT_EQ(coordinate_cache_file_name(frames_only, 48, 40), base);
+}
+
+TEST(CoordinateCache, CorruptEntriesAreIgnoredAndRebuilt) {
+  TempDir dir;
+  const Scene scene = cached_scene();
+  const PreparedScene built = prepare_scene(scene, testing::pattern_image(48, 40));
+  CoordinateCache cache;
+  cache.dir = dir.file("cache");
+  prepare_scene(scene, testing::pattern_image(48, 40), &cache);
+  const std::filesystem::path entry = only_entry(dir);
+  const std::string good = read_bytes(entry);
+
+  // A flipped byte deep in the payload, a truncated file, an empty file, garbage.
+  std::string flipped = good;
+  flipped[flipped.size() - 9] ^= 0x40;
+  for (const std::string& bad : {flipped, good.substr(0, good.size() / 2), std::string(),
+                                 std::string("not a cache file at all")}) {
+    write_bytes(entry, bad);
+    CoordinateCache again;
+    again.dir = dir.file("cache");
+    const PreparedScene rebuilt = prepare_scene(scene, testing::pattern_image(48, 40), &again);
+    EXPECT_EQ(again.lookup, CacheLookup::corrupt) << bad.size();
+    EXPECT_TRUE(again.stored);  // replaced by a good entry
+    expect_same(built, rebuilt);
+    EXPECT_TRUE(read_bytes(entry) == good)
+        << "entry not restored after a " << bad.size() << "-byte file";
+  }
+}
+
+TEST(CoordinateCache, AnEntryForOtherInputsIsAMismatchNotTrusted) {
+  TempDir dir;
+  const Scene scene = cached_scene();
+  Scene other = scene;
+  other.coordinates.mesh.spacing = 4.0;
+  CoordinateCache cache;
+  cache.dir = dir.file("cache");
+  prepare_scene(other, testing::pattern_image(48, 40), &cache);
+  // Put the other scene's entry under this scene's name (as a hash collision would).
+  const std::filesystem::path other_entry = only_entry(dir);
+  std::filesystem::rename(other_entry,
+                          dir.path() / "cache" / coordinate_cache_file_name(scene, 48, 40));
+  CoordinateCache lookup;
+  lookup.dir = dir.file("cache");
+  const PreparedScene prepared = prepare_scene(scene, testing::pattern_image(48, 40), &lookup);
+  EXPECT_EQ(lookup.lookup, CacheLookup::mismatch);
+  expect_same(prepare_scene(scene, testing::pattern_image(48, 40)), prepared);
+}
+
+TEST(CoordinateCache, AnUnwritableFolderIsReportedNotFatal) {
+  TempDir dir;
+  write_bytes(dir.path() / "file", "x");
+  CoordinateCache cache;
+  cache.dir = dir.file("file");  // a file, not a folder
+  const Scene scene = cached_scene();
+  const PreparedScene prepared = prepare_scene(scene, testing::pattern_image(48, 40), &cache);
+  EXPECT_FALSE(cache.stored);
+  EXPECT_FALSE(cache.store_error.empty());
+  EXPECT_FALSE(prepared.mesh.vertices.empty());
+}
+
+}  // namespace
+}  // namespace morphox
