@@ -22,6 +22,7 @@ add_executable(morphox_tests
   renderer/render/sequence_test.cpp
   tools/cli_keys_test.cpp
   tools/cli_test.cpp
+  tools/farm_cli_test.cpp
 )
 target_include_directories(morphox_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(morphox_tests PRIVATE morphox_renderer morphox_scene GTest::gtest_main

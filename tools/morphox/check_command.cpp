@@ -1,7 +1,10 @@
 // `morphox check SCENE`: loads and validates a scene and prints a summary.
 
+#include <cstdio>
 #include <iostream>
 #include <memory>
+#include <sstream>
+#include <vector>
 
 #include "renderer/image/image_io.h"
 #include "scene/frame_spec.h"
@@ -20,8 +23,145 @@ const char* method_name(CoordinateMethod m) {
   return "?";
 }
 
-int run_check(const std::string& path) {
-  std::optional<Scene> scene = load_scene_or_report(path);
+const char* filter_name(Filter f) {
+  switch (f) {
+    case Filter::nearest:
+      return "nearest";
+    case Filter::bilinear:
+      return "bilinear";
+    case Filter::bicubic:
+      return "bicubic";
+    case Filter::ewa:
+      return "ewa";
+  }
+  return "?";
+}
+
+const char* interpolation_name(Interpolation i) {
+  switch (i) {
+    case Interpolation::step:
+      return "step";
+    case Interpolation::linear:
+      return "linear";
+    case Interpolation::catmull_rom:
+      return "catmull-rom";
+    case Interpolation::tcb:
+      return "tcb";
+    case Interpolation::arap:
+      return "arap";
+  }
+  return "?";
+}
+
+const char* depth_name(OutputDepth d) {
+  switch (d) {
+    case OutputDepth::uint8:
+      return "8";
+    case OutputDepth::uint16:
+      return "16";
+    case OutputDepth::half:
+      return "half";
+    case OutputDepth::float32:
+      return "float";
+  }
+  return "?";
+}
+
+const char* pass_name(Pass p) {
+  switch (p) {
+    case Pass::rgba:
+      return "rgba";
+    case Pass::st:
+      return "st";
+    case Pass::coverage:
+      return "coverage";
+    case Pass::motion:
+      return "motion";
+  }
+  return "?";
+}
+
+// JSON text for a string: quotes, backslashes and control characters escaped.
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (unsigned char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += char(c);
+    } else if (c < 0x20) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
+      out += escaped;
+    } else {
+      out += char(c);
+    }
+  }
+  return out + "\"";
+}
+
+// Shortest text that reads back as the same double.
+std::string json_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+template <typename T, typename F>
+std::string json_list(const std::vector<T>& items, F&& format) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + format(items[i]);
+  return out + "]";
+}
+
+// The resolved scene for scripts: one JSON object on stdout (docs/farm.md lists the fields).
+void print_json(const Scene& scene, ImageSize size, int cw, int ch) {
+  const auto& t = scene.timeline;
+  const auto& c = scene.coordinates;
+  auto integer = [](int v) { return std::to_string(v); };
+  std::ostringstream out;
+  out << "{\n"
+      << "  \"file\": " << json_string(scene.file) << ",\n"
+      << "  \"image\": {\"path\": " << json_string(scene.image) << ", \"width\": " << size.width
+      << ", \"height\": " << size.height << "},\n"
+      << "  \"canvas\": {\"width\": " << cw << ", \"height\": " << ch << ", \"offset\": ["
+      << json_number(scene.canvas.offset.x) << ", " << json_number(scene.canvas.offset.y)
+      << "], \"background\": [" << json_number(scene.canvas.background[0]) << ", "
+      << json_number(scene.canvas.background[1]) << ", " << json_number(scene.canvas.background[2])
+      << ", " << json_number(scene.canvas.background[3]) << "]},\n"
+      << "  \"cage\": {\"vertices\": " << scene.cage.size() << ", \"points\": "
+      << json_list(
+             scene.cage,
+             [](const Vec2& v) { return "[" + json_number(v.x) + ", " + json_number(v.y) + "]"; })
+      << "},\n"
+      << "  \"coordinates\": {\"method\": " << json_string(method_name(c.method))
+      << ", \"mapping\": " << json_string(c.mapping == Mapping::forward ? "forward" : "inverse")
+      << ", \"exterior\": " << json_string(c.exterior == Exterior::deform ? "deform" : "clear")
+      << ", \"mesh\": {\"spacing\": " << json_number(c.mesh.spacing)
+      << ", \"tolerance\": " << json_number(c.mesh.tolerance)
+      << "}, \"open_edges\": " << json_list(c.green.open_edges, integer) << "},\n"
+      << "  \"sampling\": {\"filter\": " << json_string(filter_name(scene.sampling.filter))
+      << "},\n"
+      << "  \"timeline\": {\"fps\": [" << t.fps.numerator << ", " << t.fps.denominator
+      << "], \"interpolation\": " << json_string(interpolation_name(t.interpolation))
+      << ", \"keys\": " << json_list(t.keys, [](const Key& k) { return std::to_string(k.frame); })
+      << ", \"frame_count\": " << t.frames.size();
+  if (!t.frames.empty()) {
+    out << ", \"first_frame\": " << t.frames.front() << ", \"last_frame\": " << t.frames.back();
+  }
+  out << ", \"frames\": " << json_list(t.frames, integer) << "},\n"
+      << "  \"output\": {\"pattern\": " << json_string(scene.output.path)
+      << ", \"depth\": " << json_string(depth_name(scene.output.depth)) << ", \"passes\": "
+      << json_list(scene.output.passes, [](Pass p) { return json_string(pass_name(p)); });
+  if (!scene.output.path.empty() && !t.frames.empty()) {
+    out << ", \"first\": " << json_string(expand_frame_pattern(scene.output.path, t.frames.front()))
+        << ", \"last\": " << json_string(expand_frame_pattern(scene.output.path, t.frames.back()));
+  }
+  out << "}\n}\n";
+  std::cout << out.str();
+}
+
+int run_check(const std::string& path, const std::vector<std::string>& overrides, bool json) {
+  std::optional<Scene> scene = load_scene_or_report(path, overrides);
   if (!scene) return kExitUsage;
   ImageSize size;
   try {
@@ -34,6 +174,10 @@ int run_check(const std::string& path) {
   const auto& t = scene->timeline;
   const int cw = scene->canvas.size ? (*scene->canvas.size)[0] : size.width;
   const int ch = scene->canvas.size ? (*scene->canvas.size)[1] : size.height;
+  if (json) {
+    print_json(*scene, size, cw, ch);
+    return kExitOk;
+  }
   std::cout << scene->file << ": ok\n"
             << "  image:       " << scene->image << " (" << size.width << "x" << size.height
             << ")\n"
@@ -59,10 +203,20 @@ int run_check(const std::string& path) {
 }  // namespace
 
 Command add_check_command(CLI::App& app) {
-  auto scene = std::make_shared<std::string>();
+  struct CheckOptions {
+    std::string scene;
+    std::vector<std::string> overrides;
+    bool json = false;
+  };
+  auto options = std::make_shared<CheckOptions>();
   CLI::App* sub = app.add_subcommand("check", "Validate a scene and print a summary");
-  sub->add_option("scene", *scene, "Scene file (YAML), or - for standard input")->required();
-  return [scene] { return run_check(*scene); };
+  sub->add_option("scene", options->scene, "Scene file (YAML), or - for standard input")
+      ->required();
+  sub->add_option("--set", options->overrides,
+                  "Override a scene field: KEY=VALUE, KEY a dotted path (coordinates.method)")
+      ->allow_extra_args(false);
+  sub->add_flag("--json", options->json, "Print the resolved scene as JSON (for scripts)");
+  return [options] { return run_check(options->scene, options->overrides, options->json); };
 }
 
 }  // namespace morphox::cli

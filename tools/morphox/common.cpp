@@ -11,7 +11,12 @@ void print_diagnostics(const std::vector<Diagnostic>& diagnostics) {
 }
 
 std::optional<Scene> load_scene_or_report(const std::string& path) {
-  SceneLoadResult result = load_scene_file(path);
+  return load_scene_or_report(path, {});
+}
+
+std::optional<Scene> load_scene_or_report(const std::string& path,
+                                          const std::vector<std::string>& overrides) {
+  SceneLoadResult result = load_scene_file(path, overrides);
   if (!result.ok()) {
     print_diagnostics(result.errors);
     return std::nullopt;

@@ -21,6 +21,10 @@ void print_diagnostics(const std::vector<Diagnostic>& diagnostics);
 /// on failure.
 std::optional<Scene> load_scene_or_report(const std::string& path);
 
+/// Same, with `--set KEY=VALUE` overrides applied (scene_io.h).
+std::optional<Scene> load_scene_or_report(const std::string& path,
+                                          const std::vector<std::string>& overrides);
+
 /// Prints `morphox: error: message` to stderr.
 void print_error(const std::string& message);
 

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 namespace morphox::cli {
@@ -14,6 +15,19 @@ ProgressStyle resolve_progress_style(const std::string& name) {
   return ::isatty(STDERR_FILENO) ? ProgressStyle::bar : ProgressStyle::lines;
 }
 
+ProgressFormat resolve_progress_format(const std::string& name) {
+  if (name == "openjd") return ProgressFormat::openjd;
+  if (name == "plain") return ProgressFormat::plain;
+  return std::getenv("OPENJD_SESSION_WORKING_DIR") ? ProgressFormat::openjd : ProgressFormat::plain;
+}
+
+std::string openjd_progress_line(int done, int total) {
+  char line[64];
+  std::snprintf(line, sizeof line, "openjd_progress: %.1f",
+                total > 0 ? 100.0 * double(done) / double(total) : 100.0);
+  return line;
+}
+
 std::string progress_line(int frame, int done, int total) {
   const int percent = total > 0 ? done * 100 / total : 100;
   return "ALF_PROGRESS " + std::to_string(percent) + "% | Progress: " + std::to_string(percent) +
@@ -21,13 +35,22 @@ std::string progress_line(int frame, int done, int total) {
          std::to_string(total) + ")";
 }
 
-ProgressReporter::ProgressReporter(ProgressStyle style, bool verbose)
-    : style_(style), verbose_(verbose), start_(std::chrono::steady_clock::now()) {}
+ProgressReporter::ProgressReporter(ProgressStyle style, bool verbose, ProgressFormat format)
+    : style_(style), verbose_(verbose), format_(format), start_(std::chrono::steady_clock::now()) {}
 
 void ProgressReporter::frame_done(int frame, int done, int total, double seconds) {
   if (style_ == ProgressStyle::lines) {
-    std::cout << progress_line(frame, done, total);
-    if (verbose_) std::cout << " | " << seconds << " s";
+    if (format_ == ProgressFormat::openjd) {
+      std::cout << openjd_progress_line(done, total);
+      // OpenJD reads only the number; the frame goes on its own status line.
+      if (verbose_) {
+        std::cout << "\nopenjd_status: frame " << frame << " (" << done << " of " << total << ") "
+                  << seconds << " s";
+      }
+    } else {
+      std::cout << progress_line(frame, done, total);
+      if (verbose_) std::cout << " | " << seconds << " s";
+    }
     std::cout << std::endl;  // flushed: farm parsers read it live
   } else if (style_ == ProgressStyle::bar) {
     const double elapsed =

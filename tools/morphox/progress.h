@@ -8,12 +8,21 @@ namespace morphox::cli {
 
 enum class ProgressStyle { none, bar, lines };
 
+/// What a progress line looks like: `plain` is read by Tractor, Deadline and Nuke-style
+/// parsers, `openjd` by Open Job Description runtimes (AWS Deadline Cloud).
+enum class ProgressFormat { plain, openjd };
+
+/// "plain" / "openjd"; "auto" → openjd inside an OpenJD session (OPENJD_SESSION_WORKING_DIR
+/// set), plain otherwise.
+ProgressFormat resolve_progress_format(const std::string& name);
+
 /// "auto" → bar when stderr is a terminal, lines otherwise.
 ProgressStyle resolve_progress_style(const std::string& name);
 
 class ProgressReporter {
  public:
-  ProgressReporter(ProgressStyle style, bool verbose);
+  ProgressReporter(ProgressStyle style, bool verbose,
+                   ProgressFormat format = ProgressFormat::plain);
   /// Called once per finished frame (already serialised by the renderer).
   void frame_done(int frame, int done, int total, double seconds);
   /// Ends the bar line, if one is showing.
@@ -22,11 +31,15 @@ class ProgressReporter {
  private:
   ProgressStyle style_;
   bool verbose_;
+  ProgressFormat format_;
   std::chrono::steady_clock::time_point start_;
 };
 
 /// `ALF_PROGRESS 42% | Progress: 42% | frame 1012 (12 of 100)`: Tractor, Deadline and
 /// Nuke-style parsers all read it.
 std::string progress_line(int frame, int done, int total);
+
+/// `openjd_progress: 42.0` (percent with one decimal).
+std::string openjd_progress_line(int done, int total);
 
 }  // namespace morphox::cli
