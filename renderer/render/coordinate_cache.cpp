@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
-#include <sstream>
+#include <string_view>
 #include <system_error>
 #include <type_traits>
 
@@ -22,7 +22,7 @@ constexpr char kMagic[8] = {'M', 'O', 'R', 'P', 'H', 'O', 'X', 'C'};
 // Written natively; a file from a machine with the other byte order fails this check.
 constexpr std::uint32_t kByteOrderMark = 0x01020304;
 
-std::uint64_t fnv1a(const std::string& bytes) {
+std::uint64_t fnv1a(std::string_view bytes) {
   std::uint64_t hash = 1469598103934665603ull;
   for (unsigned char c : bytes) {
     hash ^= c;
@@ -74,10 +74,11 @@ class Reader {
     offset_ += count * sizeof(T);
     return true;
   }
-  bool get_bytes(std::string& out) {
+  // A view into the buffer (no copy: payloads are megabytes).
+  bool get_bytes(std::string_view& out) {
     std::uint64_t count = 0;
     if (!get(count) || count > size_ - offset_) return false;
-    out.assign(data_ + offset_, count);
+    out = std::string_view(data_ + offset_, count);
     offset_ += count;
     return true;
   }
@@ -132,7 +133,7 @@ std::string payload(const RestMesh& mesh, const CoordinateTable& table) {
   return std::move(w.bytes());
 }
 
-bool read_payload(const std::string& bytes, RestMesh& mesh, CoordinateTable& table) {
+bool read_payload(std::string_view bytes, RestMesh& mesh, CoordinateTable& table) {
   Reader r(bytes.data(), bytes.size());
   std::vector<std::uint8_t> inside;
   std::int32_t method = 0;
@@ -208,13 +209,19 @@ bool load_cached_coordinates(CoordinateCache& cache, const Scene& scene, int sou
     cache.lookup = CacheLookup::missing;
     return false;
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string bytes = buffer.str();
+  // Read in one piece: entries are megabytes, and a stream copy would double the cost.
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(0, std::ios::beg);
+  std::string bytes(size > 0 ? std::size_t(size) : 0, '\0');
+  if (size <= 0 || !in.read(bytes.data(), size)) {
+    cache.lookup = CacheLookup::corrupt;
+    return false;
+  }
   Reader r(bytes.data(), bytes.size());
   char magic[8] = {};
   std::uint32_t version = 0, byte_order = 0;
-  std::string key, body;
+  std::string_view key, body;
   std::uint64_t checksum = 0;
   for (char& c : magic) {
     if (!r.get(c)) break;
