@@ -35,3 +35,12 @@ add_dependencies(morphox_tests morphox morphox_make_examples)
 
 include(GoogleTest)
 gtest_discover_tests(morphox_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# Farm rendering on a real scheduler: a one-node Slurm cluster on localhost renders
+# examples/01_star_to_circle as a 4-task job array (installs slurm-wlm and munge; needs root,
+# otherwise skipped). Run alone with `ctest --test-dir build -L slurm`.
+add_test(NAME slurm_array_render
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/slurm/slurm_array_test.sh $<TARGET_FILE:morphox>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_array_render PROPERTIES LABELS slurm TIMEOUT 300 RUN_SERIAL TRUE
+                     SKIP_RETURN_CODE 77)
