@@ -6,6 +6,9 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <vector>
+#include <cstdint>
+#include <array>
 #include <atomic>
 #include <cctype>
 #include <cstdio>
@@ -62,6 +65,52 @@ void to_display_srgb(OIIO::ImageBuf& buf, const std::string& path) {
                                         nullptr, {}, 1)) {
     throw ImageIoError(path + ": cannot convert to sRGB: " + buf.geterror());
   }
+}
+
+// Linear light → 8-bit sRGB code values for 65536 evenly spaced linear values in [0, 1],
+// tabulated once through OIIO's own colour conversion (quantising linear light to 1/65535
+// moves the sRGB result by < 0.05 of an 8-bit step, even in the darkest values).
+const std::array<std::uint8_t, 65536>& srgb8_table() {
+  static const std::array<std::uint8_t, 65536> table = [] {
+    std::vector<float> ramp(65536);
+    for (int i = 0; i < 65536; ++i) ramp[i] = float(i) / 65535.0f;
+    OIIO::ImageBuf buf(OIIO::ImageSpec(65536, 1, 1, OIIO::TypeDesc::FLOAT), ramp.data());
+    if (!OIIO::ImageBufAlgo::colorconvert(buf, buf, "linear", "sRGB", false, "", "", nullptr, {},
+                                          1)) {
+      throw ImageIoError("cannot build the sRGB table: " + buf.geterror());
+    }
+    std::array<std::uint8_t, 65536> t{};
+    for (int i = 0; i < 65536; ++i) {
+      t[i] = std::uint8_t(std::clamp(int(ramp[i] * 255.0f + 0.5f), 0, 255));
+    }
+    return t;
+  }();
+  return table;
+}
+
+// Linear premultiplied float RGBA → straight-alpha 8-bit sRGB RGBA.
+std::vector<std::uint8_t> to_display_srgb8(const Image& image) {
+  const auto& table = srgb8_table();
+  std::vector<std::uint8_t> out(image.pixels.size());
+  auto code = [&](float v) {
+    // Also maps NaN to 0: the comparison is false.
+    const float c = v > 0.0f ? std::min(v, 1.0f) : 0.0f;
+    return table[std::size_t(c * 65535.0f + 0.5f)];
+  };
+  for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
+    const float* p = image.pixels.data() + i;
+    const float a = p[3] > 0.0f ? std::min(p[3], 1.0f) : 0.0f;
+    if (a > 0.0f) {
+      const float inv = 1.0f / p[3];
+      out[i] = code(p[0] * inv);
+      out[i + 1] = code(p[1] * inv);
+      out[i + 2] = code(p[2] * inv);
+    } else {
+      out[i] = out[i + 1] = out[i + 2] = 0;
+    }
+    out[i + 3] = std::uint8_t(a * 255.0f + 0.5f);
+  }
+  return out;
 }
 
 }  // namespace
@@ -155,14 +204,30 @@ bool write_frame(const std::string& path, const Image& image, const FrameWriteSe
   const std::string format = format_name_for(ext);
   if (format.empty()) throw ImageIoError(path + ": unsupported output format '" + ext + "'");
   const bool exr = format == "openexr";
+  const bool eight_bit = !exr && settings.depth != OutputDepth::uint16;
 
-  OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::FLOAT);
-  spec.channelnames = {"R", "G", "B", "A"};
-  spec.alpha_channel = 3;
-  OIIO::ImageBuf buf(spec);
-  buf.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, image.pixels.data());
-
+  OIIO::ImageBuf buf;
+  std::vector<std::uint8_t> display8;
+  if (eight_bit) {
+    // The common case (PNG sequences) goes straight from linear float to 8-bit sRGB through a
+    // table, so the encoder gets bytes and no float copy of the frame is made.
+    display8 = to_display_srgb8(image);
+    OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
+    buf.reset(spec, display8.data());
+  } else {
+    OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::FLOAT);
+    // Wrap the frame's own memory: it is only read from here on (EXR) or copied (16-bit).
+    buf.reset(spec, const_cast<float*>(image.pixels.data()));
+    if (!exr) {
+      OIIO::ImageBuf copy;
+      copy.copy(buf);
+      buf.swap(copy);
+      to_display_srgb(buf, path);
+    }
+  }
   OIIO::ImageSpec& out = buf.specmod();
+  out.channelnames = {"R", "G", "B", "A"};
+  out.alpha_channel = 3;
   out.attribute("Software", "morphox " MORPHOX_VERSION);
   // A fixed stamp: OIIO's EXR writer would otherwise stamp "now" and reruns would differ.
   out.attribute("DateTime", "2000:01:01 00:00:00");
@@ -173,12 +238,10 @@ bool write_frame(const std::string& path, const Image& image, const FrameWriteSe
     buf.set_write_format(settings.depth == OutputDepth::float32 ? OIIO::TypeDesc::FLOAT
                                                                 : OIIO::TypeDesc::HALF);
   } else {
-    to_display_srgb(buf, path);
-    buf.specmod().attribute("oiio:ColorSpace", "sRGB");
+    out.attribute("oiio:ColorSpace", "sRGB");
     // We hand the writer straight alpha already; stop it from un-premultiplying again.
-    buf.specmod().attribute("oiio:UnassociatedAlpha", 1);
-    buf.set_write_format(settings.depth == OutputDepth::uint16 ? OIIO::TypeDesc::UINT16
-                                                               : OIIO::TypeDesc::UINT8);
+    out.attribute("oiio:UnassociatedAlpha", 1);
+    buf.set_write_format(eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16);
   }
 
   const std::string temp = temp_path_for(path);
