@@ -23,6 +23,9 @@ class ProgressReporter {
  public:
   ProgressReporter(ProgressStyle style, bool verbose,
                    ProgressFormat format = ProgressFormat::plain);
+  /// Restarts the clock the bar's rate and time left are measured from (call it when the
+  /// frames start, so that preparation does not count as rendering time).
+  void start();
   /// Called once per finished frame (already serialised by the renderer).
   void frame_done(int frame, int done, int total, double seconds);
   /// Ends the bar line, if one is showing.

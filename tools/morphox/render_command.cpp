@@ -189,6 +189,7 @@ int run_render(const RenderOptions& o) {
       std::cerr << "\n";
     }
     if (cancel.load()) return exit_code_for_signal();
+    progress.start();
     const SequenceReport report = render_sequence(prepared, scene, sequence);
     progress.finish();
     if (report.cancelled) return exit_code_for_signal();
