@@ -1,12 +1,16 @@
 add_library(morphox_renderer
   coordinates/green.cpp
+  coordinates/harmonic.cpp
   coordinates/mean_value.cpp
   deform/coordinate_table.cpp
+  image/colour_map.cpp
   image/image_io.cpp
   mesh/rest_mesh.cpp
+  mesh/triangle_locator.cpp
   raster/rasterizer.cpp
   raster/sampling.cpp
   render/coordinate_cache.cpp
+  render/coordinate_fields.cpp
   render/frame_renderer.cpp
   render/map_error.cpp
   render/motion_blur.cpp

@@ -29,9 +29,6 @@ class Refuser {
 std::vector<Diagnostic> check_supported(const Scene& scene) {
   Refuser r(scene);
   const CoordinateSettings& c = scene.coordinates;
-  if (c.method == CoordinateMethod::harmonic) {
-    r.refuse("coordinates.method", "coordinates.method 'harmonic'");
-  }
   if (c.method == CoordinateMethod::green)
     r.refuse("coordinates.method", "coordinates.method 'green'");
   if (scene.locations.contains("coordinates.green")) {

@@ -92,6 +92,16 @@ void check_open_edges(const Scene& scene, Checker& c, bool cage_ok) {
   }
 }
 
+// Harmonic coordinates exist only inside the cage (Dirichlet problem on its interior).
+void check_exterior(const Scene& scene, Checker& c) {
+  if (scene.coordinates.method == CoordinateMethod::harmonic &&
+      scene.coordinates.exterior == Exterior::deform) {
+    c.error("coordinates.exterior",
+            "coordinates.exterior: 'deform' is not available for harmonic coordinates (they are "
+            "defined inside the cage only); use 'clear'");
+  }
+}
+
 void check_pose(const Scene& scene, Checker& c, bool cage_ok, std::size_t k) {
   const Key& key = scene.timeline.keys[k];
   const PoseSpec& pose = key.pose;
@@ -184,6 +194,7 @@ std::vector<Diagnostic> validate_scene(const Scene& scene, const UnparsedPaths& 
   if (cage_ok) check_cage(scene, c);
   check_groups(scene, c, cage_ok);
   check_open_edges(scene, c, cage_ok);
+  check_exterior(scene, c);
   for (std::size_t k = 0; k < scene.timeline.keys.size(); ++k) check_pose(scene, c, cage_ok, k);
   check_key_order(scene, c);
   return c.take();

@@ -6,17 +6,20 @@ add_executable(morphox_tests
   scene/hermite_test.cpp
   scene/polygon_test.cpp
   scene/pose_ops_test.cpp
+  scene/scene_harmonic_test.cpp
   scene/scene_io_test.cpp
   scene/scene_overrides_test.cpp
   scene/timeline_modes_test.cpp
   scene/timeline_test.cpp
   renderer/coordinates/green_test.cpp
+  renderer/coordinates/harmonic_test.cpp
   renderer/coordinates/mean_value_test.cpp
   renderer/mesh/rest_mesh_test.cpp
   renderer/raster/rasterizer_test.cpp
   renderer/raster/sampling_test.cpp
   renderer/render/coordinate_cache_test.cpp
   renderer/render/frame_renderer_test.cpp
+  renderer/render/harmonic_render_test.cpp
   renderer/render/map_error_test.cpp
   renderer/render/motion_blur_test.cpp
   renderer/render/sequence_test.cpp

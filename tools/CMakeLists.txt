@@ -2,6 +2,7 @@ add_executable(morphox
   morphox/check_command.cpp
   morphox/common.cpp
   morphox/coords_command.cpp
+  morphox/fields_command.cpp
   morphox/main.cpp
   morphox/point_list.cpp
   morphox/poses_command.cpp

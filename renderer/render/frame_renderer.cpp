@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 
+#include "renderer/coordinates/harmonic.h"
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/raster/rasterizer.h"
 #include "renderer/raster/sampling.h"
@@ -49,19 +50,15 @@ void fill_background(Image& image, const std::array<float, 4>& background) {
   }
 }
 
-bool drawn(const PreparedScene& prepared, const Scene& scene, std::size_t triangle) {
-  return scene.coordinates.exterior == Exterior::deform || prepared.mesh.inside_cage[triangle];
-}
-
-std::vector<SnappedTriangle> snap_drawn_triangles(const PreparedScene& prepared,
-                                                  const Scene& scene,
+// Triangles outside the rest cage are drawn only with exterior: deform.
+std::vector<SnappedTriangle> snap_drawn_triangles(const RestMesh& mesh, bool draw_exterior,
                                                   const std::vector<Vec2>& canvas_vertices,
                                                   int width, int height) {
-  const auto& triangles = prepared.mesh.triangles;
+  const auto& triangles = mesh.triangles;
   std::vector<SnappedTriangle> snapped;
   snapped.reserve(triangles.size());
   for (std::size_t t = 0; t < triangles.size(); ++t) {
-    if (!drawn(prepared, scene, t)) continue;
+    if (!draw_exterior && !mesh.inside_cage[t]) continue;
     const auto& tri = triangles[t];
     SnappedTriangle s;
     if (snap_triangle(canvas_vertices[tri[0]], canvas_vertices[tri[1]], canvas_vertices[tri[2]],
@@ -72,21 +69,22 @@ std::vector<SnappedTriangle> snap_drawn_triangles(const PreparedScene& prepared,
   return snapped;
 }
 
-Image render_forward(const PreparedScene& prepared, const Scene& scene, const Pose& pose) {
+// Draws `mesh` with its vertices at `canvas_vertices` (canvas pixel space), sampling the
+// source at the linear interpolation of `source_vertices` (source pixel space) in each triangle.
+Image draw_mesh(const PreparedScene& prepared, const Scene& scene, const RestMesh& mesh,
+                bool draw_exterior, const std::vector<Vec2>& canvas_vertices,
+                std::span<const Vec2> source_vertices) {
   const int width = prepared.canvas_width, height = prepared.canvas_height;
   Image out(width, height);
-  const std::vector<Vec2> canvas_vertices = deformed_canvas_vertices(prepared, scene, pose);
-  const auto& mesh = prepared.mesh;
-
   const std::vector<SnappedTriangle> snapped =
-      snap_drawn_triangles(prepared, scene, canvas_vertices, width, height);
+      snap_drawn_triangles(mesh, draw_exterior, canvas_vertices, width, height);
   std::vector<Affine> inverse(mesh.triangles.size());
   for (const SnappedTriangle& s : snapped) {
     const std::int32_t t = s.key & ~kBackFacingBit;
     const auto& tri = mesh.triangles[t];
     inverse[t] = source_from_canvas(canvas_vertices[tri[0]], canvas_vertices[tri[1]],
-                                    canvas_vertices[tri[2]], mesh.vertices[tri[0]],
-                                    mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
+                                    canvas_vertices[tri[2]], source_vertices[tri[0]],
+                                    source_vertices[tri[1]], source_vertices[tri[2]]);
   }
 
   // Bin triangles into bands of rows; each band is then drawn independently.
@@ -126,7 +124,45 @@ Image render_forward(const PreparedScene& prepared, const Scene& scene, const Po
   return out;
 }
 
+Image render_forward(const PreparedScene& prepared, const Scene& scene, const Pose& pose) {
+  return draw_mesh(prepared, scene, prepared.mesh, scene.coordinates.exterior == Exterior::deform,
+                   deformed_canvas_vertices(prepared, scene, pose), prepared.mesh.vertices);
+}
+
+// Harmonic inverse mapping (the seed's method): the source position of an output pixel y is
+// G(y) = Σ_i h_i(y; pose) v_i, with h the harmonic coordinates of the deformed cage. G is itself
+// the harmonic extension of the piecewise-linear boundary map pose → rest, so one mesh of the
+// pose, one factorization and 2 right-hand sides (x, y) per frame give it at every node
+// (MATH.md §2.4), instead of n. Pixels are then located in that mesh and interpolated
+// barycentrically, which is what rasterizing the pose mesh does.
+Image render_inverse_harmonic(const PreparedScene& prepared, const Scene& scene,
+                              const Pose& pose) {
+  MeshOptions options = mesh_options_for(scene, prepared.source.width, prepared.source.height);
+  options.include_exterior = false;
+  options.coordinates = [&pose](Vec2 p, std::span<double> out) {
+    mean_value_coordinates(pose, p, out);
+  };
+  const RestMesh pose_mesh = build_rest_mesh(pose, options);
+  const std::size_t n = scene.cage.size();
+  std::vector<double> rest_xy(2 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    rest_xy[2 * i] = scene.cage[i].x;
+    rest_xy[2 * i + 1] = scene.cage[i].y;
+  }
+  const std::vector<double> source_xy = HarmonicSolver(pose_mesh, n).solve(rest_xy, 2);
+  std::vector<Vec2> source_vertices(pose_mesh.vertices.size());
+  std::vector<Vec2> canvas_vertices(pose_mesh.vertices.size());
+  for (std::size_t v = 0; v < pose_mesh.vertices.size(); ++v) {
+    source_vertices[v] = {source_xy[2 * v], source_xy[2 * v + 1]};
+    canvas_vertices[v] = pose_mesh.vertices[v] + scene.canvas.offset;
+  }
+  return draw_mesh(prepared, scene, pose_mesh, false, canvas_vertices, source_vertices);
+}
+
 Image render_inverse(const PreparedScene& prepared, const Scene& scene, const Pose& pose) {
+  if (scene.coordinates.method == CoordinateMethod::harmonic) {
+    return render_inverse_harmonic(prepared, scene, pose);
+  }
   const int width = prepared.canvas_width, height = prepared.canvas_height;
   Image out(width, height);
   fill_background(out, scene.canvas.background);
@@ -167,7 +203,8 @@ std::vector<std::int32_t> coverage_counts(const PreparedScene& prepared, const S
   const std::vector<Vec2> canvas_vertices = deformed_canvas_vertices(prepared, scene, pose);
   std::vector<std::int32_t> counts(std::size_t(width) * height, 0);
   for (const SnappedTriangle& s :
-       snap_drawn_triangles(prepared, scene, canvas_vertices, width, height)) {
+       snap_drawn_triangles(prepared.mesh, scene.coordinates.exterior == Exterior::deform,
+                            canvas_vertices, width, height)) {
     count_triangle_coverage(s, width, height, counts);
   }
   return counts;

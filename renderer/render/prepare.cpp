@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "renderer/coordinates/harmonic.h"
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/image/image_io.h"
 #include "renderer/render/coordinate_cache.h"
@@ -61,8 +62,16 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
                                          prepared.table))) {
     prepared.mesh = build_rest_mesh(
         scene.cage, mesh_options_for(scene, prepared.source.width, prepared.source.height));
-    prepared.table =
-        build_point_coordinates(scene.coordinates.method, scene.cage, prepared.mesh.vertices);
+    if (scene.coordinates.method == CoordinateMethod::harmonic) {
+      // The FEM mesh is the render mesh: the solve gives every mesh vertex's coordinates.
+      prepared.table.method = CoordinateMethod::harmonic;
+      prepared.table.point_count = prepared.mesh.vertices.size();
+      prepared.table.cage_size = scene.cage.size();
+      prepared.table.phi = harmonic_coordinates(prepared.mesh, scene.cage.size());
+    } else {
+      prepared.table =
+          build_point_coordinates(scene.coordinates.method, scene.cage, prepared.mesh.vertices);
+    }
     if (cache) {
       store_cached_coordinates(*cache, scene, source_width, source_height, prepared.mesh,
                                prepared.table);

@@ -445,8 +445,6 @@ TEST(SceneNotSupportedYet, RefusedAtTheField) {
   };
   const std::string key = head + "timeline:\n  keys:\n    - {frame: 1, pose: ";
   std::vector<Case> cases = {
-      {head + "coordinates: {method: harmonic}\n", 4, 23,
-       "coordinates.method 'harmonic' is not supported yet"},
       {head + "coordinates: {method: green}\n", 4, 23, "coordinates.method 'green'"},
       {head + "sampling: {filter: bicubic}\n", 4, 20, "sampling.filter 'bicubic'"},
       {head + "sampling: {filter: ewa}\n", 4, 20, "sampling.filter 'ewa'"},
@@ -510,7 +508,7 @@ TEST(SceneValidate, WorksOnScenesBuiltInCode) {
   EXPECT_EQ(errors[0].location.line, 0);
   scene.cage.push_back({0, 1});
   EXPECT_TRUE(validate_scene(scene).empty());
-  scene.coordinates.method = CoordinateMethod::harmonic;
+  scene.sampling.filter = Filter::ewa;
   EXPECT_EQ(check_supported(scene).size(), 1u);
 }
 

@@ -13,6 +13,7 @@ using Command = std::function<int()>;
 Command add_render_command(CLI::App& app);
 Command add_check_command(CLI::App& app);
 Command add_coords_command(CLI::App& app);
+Command add_fields_command(CLI::App& app);
 Command add_poses_command(CLI::App& app);
 
 }  // namespace morphox::cli

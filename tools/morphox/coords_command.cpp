@@ -4,8 +4,10 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "renderer/coordinates/mean_value.h"
+#include "renderer/render/coordinate_fields.h"
 #include "scene/polygon.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
@@ -19,6 +21,8 @@ struct CoordsOptions {
   std::string scene;
   std::string cage;
   std::string points;
+  std::optional<double> spacing;    // harmonic mesh spacing (overrides the scene's)
+  std::optional<double> tolerance;  // harmonic mesh tolerance (overrides the scene's)
 };
 
 bool read_points_file(const std::string& path, std::vector<Vec2>& points) {
@@ -43,10 +47,12 @@ bool read_points_file(const std::string& path, std::vector<Vec2>& points) {
 
 int run_coords(const CoordsOptions& o) {
   std::vector<Vec2> cage;
+  Scene settings;  // harmonic mesh settings: the scene's, or the defaults
   if (!o.scene.empty()) {
     std::optional<Scene> scene = load_scene_or_report(o.scene);
     if (!scene) return kExitUsage;
     cage = scene->cage;
+    settings = *scene;
   } else if (!read_points_file(o.cage, cage)) {
     return kExitUsage;
   }
@@ -54,16 +60,35 @@ int run_coords(const CoordsOptions& o) {
     print_error("the cage must be a simple polygon with at least 3 vertices");
     return kExitUsage;
   }
-  if (o.method != "mean-value") {
+  if (o.method != "mean-value" && o.method != "harmonic") {
     print_error("--method " + o.method + " is not supported yet");
     return kExitUsage;
   }
   std::vector<Vec2> points;
   if (!read_points_file(o.points, points)) return kExitUsage;
 
+  // Harmonic: the FEM solution on the rest mesh, located per point (zeros outside the cage).
+  std::unique_ptr<CoordinateSampler> harmonic;
+  if (o.method == "harmonic") {
+    settings.cage = cage;
+    settings.coordinates.method = CoordinateMethod::harmonic;
+    settings.coordinates.exterior = Exterior::clear;
+    if (o.spacing) settings.coordinates.mesh.spacing = *o.spacing;
+    if (o.tolerance) settings.coordinates.mesh.tolerance = *o.tolerance;
+    try {
+      harmonic = std::make_unique<CoordinateSampler>(settings);
+    } catch (const std::exception& e) {
+      print_error(e.what());
+      return kExitFailure;
+    }
+  }
   std::vector<double> lambda(cage.size());
   for (const Vec2& p : points) {
-    mean_value_coordinates(cage, p, lambda);
+    if (harmonic) {
+      harmonic->evaluate(p, lambda);
+    } else {
+      mean_value_coordinates(cage, p, lambda);
+    }
     for (std::size_t i = 0; i < lambda.size(); ++i) {
       std::printf(i ? " %.17g" : "%.17g", lambda[i]);
     }
@@ -83,6 +108,12 @@ Command add_coords_command(CLI::App& app) {
   auto* scene = sub->add_option("--scene", options->scene, "Take the rest cage from a scene");
   auto* cage = sub->add_option("--cage", options->cage, "Cage file: one \"x y\" vertex per line");
   scene->excludes(cage);
+  sub->add_option("--spacing", options->spacing,
+                  "harmonic: mesh spacing in px (default: the scene's, else 16)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--tolerance", options->tolerance,
+                  "harmonic: mesh coordinate-error tolerance (default: the scene's)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--points", options->points,
                   "Points file: one \"x y\" per line (default: standard input)");
   sub->callback([scene, cage] {

@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "morphox " MORPHOX_VERSION);
   std::vector<std::pair<CLI::App*, morphox::cli::Command>> commands;
   using namespace morphox::cli;
-  for (auto add : {add_render_command, add_check_command, add_coords_command, add_poses_command}) {
+  for (auto add : {add_render_command, add_check_command, add_coords_command, add_poses_command,
+                    add_fields_command}) {
     const std::size_t before = app.get_subcommands({}).size();
     Command run = add(app);
     commands.emplace_back(app.get_subcommands({}).at(before), std::move(run));

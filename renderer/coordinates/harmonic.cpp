@@ -1,0 +1,176 @@
+#include "renderer/coordinates/harmonic.h"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "renderer/render/parallel.h"
+
+namespace morphox {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+using DenseMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor>;
+
+struct HarmonicSolver::Impl {
+  std::size_t node_count = 0;
+  std::size_t cage_size = 0;
+  // Per node: index among the unknowns (interior nodes), or −1.
+  std::vector<int> interior_index;
+  // Per node: index among the boundary nodes, or −1.
+  std::vector<int> boundary_index;
+  std::vector<int> boundary_nodes;
+  std::vector<CageLocation> boundary_location;
+  std::vector<int> interior_nodes;
+  SparseMatrix k_ib;  // interior × boundary block of the stiffness matrix
+  // LDLᵀ with AMD ordering. Measured against SimplicialLLT on the benchmark meshes (see
+  // docs/performance.md): the same to within noise; LDLᵀ avoids square roots.
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> cholesky;
+};
+
+HarmonicSolver::HarmonicSolver(const RestMesh& mesh, std::size_t cage_size)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  const std::size_t nodes = mesh.vertices.size();
+  if (cage_size < 3) throw std::invalid_argument("HarmonicSolver: the cage needs ≥ 3 vertices");
+  if (mesh.cage_location.size() != nodes || mesh.inside_cage.size() != mesh.triangles.size()) {
+    throw std::invalid_argument("HarmonicSolver: mesh arrays have inconsistent sizes");
+  }
+  s.node_count = nodes;
+  s.cage_size = cage_size;
+
+  // Nodes touched by the cage interior; of those, the boundary ones carry Dirichlet data.
+  std::vector<char> active(nodes, 0);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    if (!mesh.inside_cage[t]) continue;
+    for (int v : mesh.triangles[t]) {
+      if (v < 0 || std::size_t(v) >= nodes) {
+        throw std::invalid_argument("HarmonicSolver: triangle refers to a missing vertex");
+      }
+      active[v] = 1;
+    }
+  }
+  s.interior_index.assign(nodes, -1);
+  s.boundary_index.assign(nodes, -1);
+  for (std::size_t v = 0; v < nodes; ++v) {
+    const CageLocation& location = mesh.cage_location[v];
+    if (location.edge >= 0) {
+      if (std::size_t(location.edge) >= cage_size) {
+        throw std::invalid_argument("HarmonicSolver: cage_location edge " +
+                                    std::to_string(location.edge) + " ≥ cage size");
+      }
+      s.boundary_index[v] = int(s.boundary_nodes.size());
+      s.boundary_nodes.push_back(int(v));
+      s.boundary_location.push_back(location);
+    } else if (active[v]) {
+      s.interior_index[v] = int(s.interior_nodes.size());
+      s.interior_nodes.push_back(int(v));
+    }
+  }
+
+  // Cotangent stiffness: K_T[a][b] = (e_a · e_b) / (4|T|), e_a the edge opposite a, taken
+  // cyclically so that the off-diagonal entries are −½ cot of the opposite angle.
+  std::vector<Eigen::Triplet<double>> ii, ib;
+  ii.reserve(mesh.triangles.size() * 6);
+  ib.reserve(s.boundary_nodes.size() * 6);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    if (!mesh.inside_cage[t]) continue;
+    const auto& tri = mesh.triangles[t];
+    const Vec2 x[3] = {mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]};
+    const Vec2 e[3] = {x[2] - x[1], x[0] - x[2], x[1] - x[0]};
+    const double twice_area = cross(e[2], -e[1]);
+    if (!(twice_area > 0.0)) continue;  // degenerate sliver: contributes nothing
+    const double scale = 1.0 / (2.0 * twice_area);
+    for (int a = 0; a < 3; ++a) {
+      const int row = s.interior_index[tri[a]];
+      if (row < 0) continue;  // boundary rows are not part of the system
+      for (int b = 0; b < 3; ++b) {
+        const double k = dot(e[a], e[b]) * scale;
+        const int column = s.interior_index[tri[b]];
+        if (column >= 0) {
+          if (column <= row) ii.emplace_back(row, column, k);  // lower triangle only
+        } else {
+          ib.emplace_back(row, s.boundary_index[tri[b]], k);
+        }
+      }
+    }
+  }
+  const auto interior = Eigen::Index(s.interior_nodes.size());
+  SparseMatrix k_ii(interior, interior);
+  k_ii.setFromTriplets(ii.begin(), ii.end());
+  s.k_ib.resize(interior, Eigen::Index(s.boundary_nodes.size()));
+  s.k_ib.setFromTriplets(ib.begin(), ib.end());
+  if (interior > 0) {
+    s.cholesky.compute(k_ii);
+    if (s.cholesky.info() != Eigen::Success) {
+      throw std::runtime_error("HarmonicSolver: the stiffness matrix could not be factorized");
+    }
+  }
+}
+
+HarmonicSolver::~HarmonicSolver() = default;
+HarmonicSolver::HarmonicSolver(HarmonicSolver&&) noexcept = default;
+HarmonicSolver& HarmonicSolver::operator=(HarmonicSolver&&) noexcept = default;
+
+std::size_t HarmonicSolver::node_count() const {
+  return impl_->node_count;
+}
+std::size_t HarmonicSolver::cage_size() const {
+  return impl_->cage_size;
+}
+std::size_t HarmonicSolver::interior_count() const {
+  return impl_->interior_nodes.size();
+}
+
+std::vector<double> HarmonicSolver::solve(std::span<const double> vertex_values,
+                                          std::size_t k) const {
+  const Impl& s = *impl_;
+  const std::size_t n = s.cage_size;
+  if (vertex_values.size() != n * k) {
+    throw std::invalid_argument("HarmonicSolver::solve: vertex_values must be cage_size × k");
+  }
+  std::vector<double> out(s.node_count * k, 0.0);
+  if (k == 0) return out;
+
+  // Dirichlet data at the boundary nodes: linear along the edge they were inserted on.
+  const auto boundary = Eigen::Index(s.boundary_nodes.size());
+  DenseMatrix g(boundary, Eigen::Index(k));
+  for (Eigen::Index b = 0; b < boundary; ++b) {
+    const CageLocation& location = s.boundary_location[b];
+    const std::size_t j0 = std::size_t(location.edge), j1 = (j0 + 1) % n;
+    for (std::size_t c = 0; c < k; ++c) {
+      const double value =
+          (1.0 - location.t) * vertex_values[j0 * k + c] + location.t * vertex_values[j1 * k + c];
+      g(b, Eigen::Index(c)) = value;
+      out[std::size_t(s.boundary_nodes[b]) * k + c] = value;
+    }
+  }
+  const auto interior = Eigen::Index(s.interior_nodes.size());
+  if (interior == 0) return out;
+
+  // K_II U = −K_IB G, in column blocks so both cores share the triangular solves.
+  const DenseMatrix rhs = -(s.k_ib * g);
+  const std::size_t blocks = std::min<std::size_t>(k, std::size_t(2 * current_concurrency()));
+  const std::size_t per_block = (k + blocks - 1) / blocks;
+  parallel_for(0, blocks, [&](std::size_t block) {
+    const std::size_t c0 = block * per_block, c1 = std::min(k, c0 + per_block);
+    if (c0 >= c1) return;
+    const DenseMatrix u = s.cholesky.solve(rhs.middleCols(Eigen::Index(c0), Eigen::Index(c1 - c0)));
+    for (Eigen::Index i = 0; i < interior; ++i) {
+      double* row = out.data() + std::size_t(s.interior_nodes[i]) * k;
+      for (std::size_t c = c0; c < c1; ++c) row[c] = u(i, Eigen::Index(c - c0));
+    }
+  });
+  return out;
+}
+
+std::vector<double> harmonic_coordinates(const RestMesh& mesh, std::size_t cage_size) {
+  const HarmonicSolver solver(mesh, cage_size);
+  std::vector<double> identity(cage_size * cage_size, 0.0);
+  for (std::size_t j = 0; j < cage_size; ++j) identity[j * cage_size + j] = 1.0;
+  return solver.solve(identity, cage_size);
+}
+
+}  // namespace morphox

@@ -1,0 +1,86 @@
+// `morphox fields`: one image per cage coordinate (or a sheet of all of them), viridis over
+// [0, 1] with the cage drawn over it — the seed's coordinate figures.
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "renderer/image/image_io.h"
+#include "renderer/render/coordinate_fields.h"
+#include "scene/frame_spec.h"
+#include "tools/morphox/commands.h"
+#include "tools/morphox/common.h"
+
+namespace morphox::cli {
+namespace {
+
+struct FieldsOptions {
+  std::string scene;
+  std::string output;
+  bool sheet = false;
+  double scale = 1.0;
+  int columns = 0;
+};
+
+int run_fields(const FieldsOptions& o) {
+  std::optional<Scene> scene = load_scene_or_report(o.scene);
+  if (!scene) return kExitUsage;
+  if (scene->coordinates.method == CoordinateMethod::green) {
+    print_error("fields for green coordinates are not supported yet");
+    return kExitUsage;
+  }
+  if (!is_writable_image_path(o.output)) {
+    print_error("-o " + o.output + ": unsupported image extension");
+    return kExitUsage;
+  }
+  if (!o.sheet && !has_frame_placeholder(o.output)) {
+    print_error("-o " + o.output + ": needs a '#' (or %04d) placeholder for the vertex index");
+    return kExitUsage;
+  }
+  try {
+    configure_image_library();
+    const ImageSize size = read_image_size(scene->image);
+    const CoordinateFieldGrid grid =
+        sample_coordinate_fields(*scene, size.width, size.height, o.scale);
+    FrameWriteSettings settings;
+    const std::filesystem::path folder = std::filesystem::path(o.output).parent_path();
+    if (!folder.empty()) std::filesystem::create_directories(folder);
+    if (o.sheet) {
+      const std::string path =
+          has_frame_placeholder(o.output) ? expand_frame_pattern(o.output, 0) : o.output;
+      write_frame(path, coordinate_field_sheet(grid, scene->cage, o.columns), settings);
+      std::printf("%s\n", path.c_str());
+      return kExitOk;
+    }
+    for (std::size_t i = 0; i < scene->cage.size(); ++i) {
+      const std::string path = expand_frame_pattern(o.output, int(i));
+      write_frame(path, coordinate_field_image(grid, scene->cage, i), settings);
+      std::printf("%s\n", path.c_str());
+    }
+  } catch (const std::exception& e) {
+    print_error(e.what());
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_fields_command(CLI::App& app) {
+  auto options = std::make_shared<FieldsOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "fields", "Write an image of each cage coordinate (mean-value or harmonic) over the image");
+  sub->add_option("SCENE", options->scene, "Scene file ('-' = standard input)")->required();
+  sub->add_option("-o,--output", options->output,
+                  "Output path; each '#' is a digit of the vertex index (0-based, user order)")
+      ->required();
+  sub->add_flag("--sheet", options->sheet, "One grid image of all coordinates instead");
+  sub->add_option("--scale", options->scale, "Image size relative to the source (default 1)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--columns", options->columns, "Sheet columns (default ⌈√n⌉)")
+      ->check(CLI::NonNegativeNumber);
+  return [options] { return run_fields(*options); };
+}
+
+}  // namespace morphox::cli
