@@ -3,6 +3,7 @@ add_library(morphox_renderer
   coordinates/harmonic.cpp
   coordinates/mean_value.cpp
   deform/coordinate_table.cpp
+  deform/green_map.cpp
   image/colour_map.cpp
   image/image_io.cpp
   mesh/rest_mesh.cpp

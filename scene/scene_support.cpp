@@ -28,12 +28,6 @@ class Refuser {
 
 std::vector<Diagnostic> check_supported(const Scene& scene) {
   Refuser r(scene);
-  const CoordinateSettings& c = scene.coordinates;
-  if (c.method == CoordinateMethod::green)
-    r.refuse("coordinates.method", "coordinates.method 'green'");
-  if (scene.locations.contains("coordinates.green")) {
-    r.refuse("coordinates.green", "the coordinates.green block");
-  }
   if (scene.sampling.filter == Filter::bicubic)
     r.refuse("sampling.filter", "sampling.filter 'bicubic'");
   if (scene.sampling.filter == Filter::ewa) r.refuse("sampling.filter", "sampling.filter 'ewa'");

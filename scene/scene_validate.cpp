@@ -188,6 +188,22 @@ const char* pose_operation_name(PoseOperation::Kind kind) {
   return "?";
 }
 
+// Green coordinates: the map beyond the cage exists only through open edges (partial cages),
+// and the forward mesh is the only mapping (the Green map has no closed-form inverse).
+void check_green(const Scene& scene, Checker& c) {
+  if (scene.coordinates.method != CoordinateMethod::green) return;
+  if (scene.coordinates.exterior == Exterior::deform) {
+    c.error("coordinates.exterior",
+            "coordinates.exterior: 'deform' is not available for green coordinates (outside the "
+            "cage they are zero, or continue only through coordinates.green.open_edges); use "
+            "'clear'");
+  }
+  if (scene.coordinates.mapping == Mapping::inverse) {
+    c.error("coordinates.mapping",
+            "coordinates.mapping: 'inverse' is not available for green coordinates; use 'forward'");
+  }
+}
+
 std::vector<Diagnostic> validate_scene(const Scene& scene, const UnparsedPaths& unparsed) {
   Checker c(scene, unparsed);
   const bool cage_ok = c.parsed("cage");
@@ -197,6 +213,7 @@ std::vector<Diagnostic> validate_scene(const Scene& scene, const UnparsedPaths& 
   check_exterior(scene, c);
   for (std::size_t k = 0; k < scene.timeline.keys.size(); ++k) check_pose(scene, c, cage_ok, k);
   check_key_order(scene, c);
+  check_green(scene, c);
   return c.take();
 }
 

@@ -19,11 +19,13 @@ add_executable(morphox_tests
   renderer/raster/sampling_test.cpp
   renderer/render/coordinate_cache_test.cpp
   renderer/render/frame_renderer_test.cpp
+  renderer/render/green_render_test.cpp
   renderer/render/harmonic_render_test.cpp
   renderer/render/map_error_test.cpp
   renderer/render/motion_blur_test.cpp
   renderer/render/sequence_test.cpp
   tools/cli_keys_test.cpp
+  tools/cli_green_test.cpp
   tools/cli_test.cpp
   tools/farm_cli_test.cpp
 )

@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include "renderer/mesh/rest_mesh.h"
 #include "scene/scene.h"
 
 namespace morphox {
@@ -20,12 +21,23 @@ struct CoordinateTable {
   std::vector<double> psi;
 };
 
-/// Mean-value (or Green) coordinates of every point against `cage` (user order), in parallel.
+/// Mean-value (or raw Green: φ and ψ) coordinates of every point against `cage` (user order),
+/// in parallel.
 CoordinateTable build_point_coordinates(CoordinateMethod method, std::span<const Vec2> cage,
                                         std::span<const Vec2> points);
 
+/// Green coordinates of the partial-cage map (green_map.h) for mesh vertices, in parallel:
+/// point p uses branch branches[p] (kGreenInterior, an open edge, or kGreenNotDrawn: zeros) and
+/// its place on the cage locations[p], so vertices on the cage get the interior limit and
+/// vertices beyond an open edge its continuation. All three spans have one entry per point.
+CoordinateTable build_green_point_coordinates(std::span<const Vec2> cage,
+                                              std::span<const Vec2> points,
+                                              std::span<const CageLocation> locations,
+                                              std::span<const int> branches);
+
 /// Deformed positions of the table's points for the deformed cage `pose` (same vertex order as
-/// `rest`). out.size() must equal table.point_count.
+/// `rest`): Σ φ_i pose_i, plus Σ ψ_j s_j n'_j for Green (the deformed edge normals × scales are
+/// computed once per call). out.size() must equal table.point_count.
 void deform_points(const CoordinateTable& table, std::span<const Vec2> rest,
                    std::span<const Vec2> pose, std::span<Vec2> out);
 

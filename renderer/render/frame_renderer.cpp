@@ -50,15 +50,17 @@ void fill_background(Image& image, const std::array<float, 4>& background) {
   }
 }
 
-// Triangles outside the rest cage are drawn only with exterior: deform.
+// Triangles outside the rest cage are drawn only with exterior: deform, or where a non-empty
+// `drawn` mask (Green partial cages, PreparedScene::drawn_triangles) says so.
 std::vector<SnappedTriangle> snap_drawn_triangles(const RestMesh& mesh, bool draw_exterior,
                                                   const std::vector<Vec2>& canvas_vertices,
-                                                  int width, int height) {
+                                                  int width, int height,
+                                                  const std::vector<bool>& drawn = {}) {
   const auto& triangles = mesh.triangles;
   std::vector<SnappedTriangle> snapped;
   snapped.reserve(triangles.size());
   for (std::size_t t = 0; t < triangles.size(); ++t) {
-    if (!draw_exterior && !mesh.inside_cage[t]) continue;
+    if (drawn.empty() ? !draw_exterior && !mesh.inside_cage[t] : !drawn[t]) continue;
     const auto& tri = triangles[t];
     SnappedTriangle s;
     if (snap_triangle(canvas_vertices[tri[0]], canvas_vertices[tri[1]], canvas_vertices[tri[2]],
@@ -73,11 +75,11 @@ std::vector<SnappedTriangle> snap_drawn_triangles(const RestMesh& mesh, bool dra
 // source at the linear interpolation of `source_vertices` (source pixel space) in each triangle.
 Image draw_mesh(const PreparedScene& prepared, const Scene& scene, const RestMesh& mesh,
                 bool draw_exterior, const std::vector<Vec2>& canvas_vertices,
-                std::span<const Vec2> source_vertices) {
+                std::span<const Vec2> source_vertices, const std::vector<bool>& drawn = {}) {
   const int width = prepared.canvas_width, height = prepared.canvas_height;
   Image out(width, height);
   const std::vector<SnappedTriangle> snapped =
-      snap_drawn_triangles(mesh, draw_exterior, canvas_vertices, width, height);
+      snap_drawn_triangles(mesh, draw_exterior, canvas_vertices, width, height, drawn);
   std::vector<Affine> inverse(mesh.triangles.size());
   for (const SnappedTriangle& s : snapped) {
     const std::int32_t t = s.key & ~kBackFacingBit;
@@ -126,7 +128,8 @@ Image draw_mesh(const PreparedScene& prepared, const Scene& scene, const RestMes
 
 Image render_forward(const PreparedScene& prepared, const Scene& scene, const Pose& pose) {
   return draw_mesh(prepared, scene, prepared.mesh, scene.coordinates.exterior == Exterior::deform,
-                   deformed_canvas_vertices(prepared, scene, pose), prepared.mesh.vertices);
+                   deformed_canvas_vertices(prepared, scene, pose), prepared.mesh.vertices,
+                   prepared.drawn_triangles);
 }
 
 // Harmonic inverse mapping (the seed's method): the source position of an output pixel y is
@@ -204,7 +207,7 @@ std::vector<std::int32_t> coverage_counts(const PreparedScene& prepared, const S
   std::vector<std::int32_t> counts(std::size_t(width) * height, 0);
   for (const SnappedTriangle& s :
        snap_drawn_triangles(prepared.mesh, scene.coordinates.exterior == Exterior::deform,
-                            canvas_vertices, width, height)) {
+                            canvas_vertices, width, height, prepared.drawn_triangles)) {
     count_triangle_coverage(s, width, height, counts);
   }
   return counts;

@@ -4,13 +4,16 @@
 #include <stdexcept>
 
 #include "renderer/coordinates/mean_value.h"
+#include "renderer/deform/green_map.h"
 #include "renderer/render/parallel.h"
 
 namespace morphox {
 
 MapError measure_map_error(const PreparedScene& prepared, const Scene& scene, const Pose& pose) {
-  if (scene.coordinates.method != CoordinateMethod::mean_value) {
-    throw std::invalid_argument("measure_map_error: only mean-value maps are evaluated exactly");
+  const bool green = scene.coordinates.method == CoordinateMethod::green;
+  if (scene.coordinates.method != CoordinateMethod::mean_value && !green) {
+    throw std::invalid_argument(
+        "measure_map_error: only mean-value and green maps are evaluated exactly");
   }
   const RestMesh& mesh = prepared.mesh;
   const std::size_t n = scene.cage.size();
@@ -23,10 +26,15 @@ MapError measure_map_error(const PreparedScene& prepared, const Scene& scene, co
                                          {1.0 / 6, 1.0 / 6, 2.0 / 3}};
   std::vector<double> errors(mesh.triangles.size() * 4, -1.0);
   const bool clear = scene.coordinates.exterior == Exterior::clear;
+  // Green: each triangle is compared with the exact map of its own branch (interior, or the
+  // continuation through an open edge); undrawn triangles are skipped.
+  const std::vector<int> branches =
+      green ? green_triangle_branches(mesh, scene.cage, scene.coordinates.green.open_edges)
+            : std::vector<int>{};
   parallel_for_blocks(0, mesh.triangles.size(), 256, [&](std::size_t begin, std::size_t end) {
     std::vector<double> c(n);
     for (std::size_t t = begin; t < end; ++t) {
-      if (clear && !mesh.inside_cage[t]) continue;
+      if (green ? branches[t] == kGreenNotDrawn : clear && !mesh.inside_cage[t]) continue;
       const auto& tri = mesh.triangles[t];
       for (int s = 0; s < 4; ++s) {
         Vec2 rest{0, 0}, interpolated{0, 0};
@@ -34,9 +42,13 @@ MapError measure_map_error(const PreparedScene& prepared, const Scene& scene, co
           rest += kBary[s][k] * mesh.vertices[tri[k]];
           interpolated += kBary[s][k] * deformed[tri[k]];
         }
-        mean_value_coordinates(scene.cage, rest, c);
         Vec2 exact{0, 0};
-        for (std::size_t i = 0; i < n; ++i) exact += c[i] * pose[i];
+        if (green) {
+          exact = green_map(scene.cage, pose, branches[t], rest);
+        } else {
+          mean_value_coordinates(scene.cage, rest, c);
+          for (std::size_t i = 0; i < n; ++i) exact += c[i] * pose[i];
+        }
         errors[t * 4 + s] = length(exact - interpolated);
       }
     }

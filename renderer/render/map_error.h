@@ -18,7 +18,8 @@ struct MapError {
 
 /// Compares, at four fixed interior points of every drawn mesh triangle (its centroid and
 /// the points with barycentrics (2/3, 1/6, 1/6) and permutations), the triangle-interpolated
-/// deformed position with the exact one Σ c_i(x) v'_i for `pose`. Forward mapping only.
+/// deformed position with the exact one Σ c_i(x) v'_i for `pose` (for green, green_map of the
+/// triangle's branch, so open-edge regions are measured too). Forward mapping only.
 MapError measure_map_error(const PreparedScene& prepared, const Scene& scene, const Pose& pose);
 
 }  // namespace morphox

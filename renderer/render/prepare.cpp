@@ -4,8 +4,9 @@
 
 #include "renderer/coordinates/harmonic.h"
 #include "renderer/coordinates/mean_value.h"
-#include "renderer/image/image_io.h"
+#include "renderer/deform/green_map.h"
 #include "renderer/render/coordinate_cache.h"
+#include "renderer/image/image_io.h"
 
 namespace morphox {
 
@@ -13,7 +14,10 @@ MeshOptions mesh_options_for(const Scene& scene, int source_width, int source_he
   MeshOptions options;
   options.spacing = scene.coordinates.mesh.spacing;
   options.tolerance = scene.coordinates.mesh.tolerance;
-  options.include_exterior = scene.coordinates.exterior == Exterior::deform;
+  // Green partial cages draw the regions beyond their open edges too (MATH.md §3.5).
+  options.include_exterior = scene.coordinates.exterior == Exterior::deform ||
+                             (scene.coordinates.method == CoordinateMethod::green &&
+                              !scene.coordinates.green.open_edges.empty());
   // The exterior domain is the source rectangle, grown to hold the whole cage.
   Vec2 lo{0.0, 0.0}, hi{double(source_width), double(source_height)};
   for (const Vec2& v : scene.cage) {
@@ -68,6 +72,12 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
       prepared.table.point_count = prepared.mesh.vertices.size();
       prepared.table.cage_size = scene.cage.size();
       prepared.table.phi = harmonic_coordinates(prepared.mesh, scene.cage.size());
+    } else if (scene.coordinates.method == CoordinateMethod::green) {
+      // Branches of the partial-cage map get their own vertices where their values differ.
+      const std::vector<int> branches =
+          split_green_branches(prepared.mesh, scene.cage, scene.coordinates.green.open_edges);
+      prepared.table = build_green_point_coordinates(scene.cage, prepared.mesh.vertices,
+                                                     prepared.mesh.cage_location, branches);
     } else {
       prepared.table =
           build_point_coordinates(scene.coordinates.method, scene.cage, prepared.mesh.vertices);
@@ -75,6 +85,17 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
     if (cache) {
       store_cached_coordinates(*cache, scene, source_width, source_height, prepared.mesh,
                                prepared.table);
+    }
+  }
+  if (scene.coordinates.mapping == Mapping::forward &&
+      scene.coordinates.method == CoordinateMethod::green &&
+      !scene.coordinates.green.open_edges.empty()) {
+    // Derived from the mesh geometry, so a cached mesh gives the same mask.
+    const std::vector<int> branches = green_triangle_branches(prepared.mesh, scene.cage,
+                                                              scene.coordinates.green.open_edges);
+    prepared.drawn_triangles.resize(branches.size());
+    for (std::size_t t = 0; t < branches.size(); ++t) {
+      prepared.drawn_triangles[t] = branches[t] != kGreenNotDrawn;
     }
   }
   return prepared;

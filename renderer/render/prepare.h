@@ -21,6 +21,10 @@ struct PreparedScene {
   CoordinateTable table;        ///< coordinates of the mesh vertices against the rest cage
   std::vector<Pose> key_poses;  ///< resolved key poses (scene.timeline.keys order)
   TimelineEvaluator timeline;   ///< pose at any frame (ARAP and spline setup done once)
+  /// Per mesh triangle, whether it is drawn when that is not just inside_cage / exterior:
+  /// Green partial cages (the cage interior and the regions beyond the open edges). Empty
+  /// otherwise.
+  std::vector<bool> drawn_triangles;
 };
 
 /// Mesh options the scene asks for (domain, spacing, tolerance, refinement driver).

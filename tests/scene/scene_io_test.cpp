@@ -371,13 +371,21 @@ TEST(SceneErrors, NumericRanges) {
 
 TEST(SceneErrors, GreenOpenEdgesOutOfRange) {
   SceneLoadResult r = load(head + "coordinates:\n  green: {open_edges: [1, 4]}\n");
-  // Also refused as not supported yet; both are reported.
-  ASSERT_EQ(r.errors.size(), 2u) << all_errors(r);
+  ASSERT_EQ(r.errors.size(), 1u) << all_errors(r);
   EXPECT_EQ(r.errors[0].location.line, 5);
-  EXPECT_EQ(r.errors[0].location.column, 10);
-  EXPECT_NE(r.errors[0].message.find("not supported yet"), std::string::npos);
-  EXPECT_EQ(r.errors[1].location.column, 27);
-  EXPECT_NE(r.errors[1].message.find("edge 4 does not exist"), std::string::npos);
+  EXPECT_EQ(r.errors[0].location.column, 27);
+  EXPECT_NE(r.errors[0].message.find("edge 4 does not exist"), std::string::npos);
+}
+
+TEST(SceneErrors, GreenRefusesExteriorDeformAndInverseMapping) {
+  SceneLoadResult ok = load(head + "coordinates: {method: green, green: {open_edges: [1]}}\n");
+  EXPECT_TRUE(ok.ok()) << all_errors(ok);
+  EXPECT_EQ(ok.scene.coordinates.exterior, Exterior::clear);
+  SceneLoadResult r =
+      load(head + "coordinates: {method: green, exterior: deform, mapping: inverse}\n");
+  ASSERT_EQ(r.errors.size(), 2u) << all_errors(r);
+  EXPECT_NE(all_errors(r).find("'deform' is not available for green"), std::string::npos);
+  EXPECT_NE(all_errors(r).find("'inverse' is not available for green"), std::string::npos);
 }
 
 TEST(SceneErrors, GroupsOutOfRangeAndUnknownGroupNames) {
@@ -445,7 +453,6 @@ TEST(SceneNotSupportedYet, RefusedAtTheField) {
   };
   const std::string key = head + "timeline:\n  keys:\n    - {frame: 1, pose: ";
   std::vector<Case> cases = {
-      {head + "coordinates: {method: green}\n", 4, 23, "coordinates.method 'green'"},
       {head + "sampling: {filter: bicubic}\n", 4, 20, "sampling.filter 'bicubic'"},
       {head + "sampling: {filter: ewa}\n", 4, 20, "sampling.filter 'ewa'"},
       {head + "output: {path: a.exr, passes: [rgba, motion]}\n", 4, 38, "output pass 'motion'"},

@@ -3,7 +3,8 @@
 //
 //   morphox_make_examples EXAMPLES_DIR
 //
-// writes EXAMPLES_DIR/01_star_to_circle/star.png and EXAMPLES_DIR/02_l_to_rectangle/l.png.
+// writes EXAMPLES_DIR/01_star_to_circle/star.png, EXAMPLES_DIR/02_l_to_rectangle/l.png and
+// EXAMPLES_DIR/03_green_partial/figure.png.
 
 #include <cmath>
 #include <cstdio>
@@ -89,6 +90,15 @@ int main(int argc, char** argv) {
       band_texture(p, Vec2{44, 212}, rgb);
     });
     morphox::write_frame(dir + "/02_l_to_rectangle/l.png", l, {});
+
+    // A figure (head, torso, one arm reaching right) for the Green partial-cage example.
+    const std::vector<Vec2> figure = {{95, 55},   {125, 55},  {125, 88}, {140, 90},
+                                      {140, 110}, {230, 110}, {230, 130}, {140, 130},
+                                      {140, 200}, {80, 200},  {80, 90},  {95, 88}};
+    const Image f = draw(256, 256, figure, [&](Vec2 p, float rgb[3]) {
+      band_texture(p, Vec2{110, 120}, rgb);
+    });
+    morphox::write_frame(dir + "/03_green_partial/figure.png", f, {});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "morphox_make_examples: %s\n", e.what());
     return 1;

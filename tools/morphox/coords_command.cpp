@@ -8,7 +8,9 @@
 
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/render/coordinate_fields.h"
+#include "renderer/deform/green_map.h"
 #include "scene/polygon.h"
+#include "scene/timeline.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
 #include "tools/morphox/point_list.h"
@@ -23,6 +25,9 @@ struct CoordsOptions {
   std::string points;
   std::optional<double> spacing;    // harmonic mesh spacing (overrides the scene's)
   std::optional<double> tolerance;  // harmonic mesh tolerance (overrides the scene's)
+  bool jacobian = false;
+  int frame = 0;
+  bool has_frame = false;
 };
 
 bool read_points_file(const std::string& path, std::vector<Vec2>& points) {
@@ -48,11 +53,14 @@ bool read_points_file(const std::string& path, std::vector<Vec2>& points) {
 int run_coords(const CoordsOptions& o) {
   std::vector<Vec2> cage;
   Scene settings;  // harmonic mesh settings: the scene's, or the defaults
+  std::vector<int> open_edges;
+  std::optional<Scene> scene;
   if (!o.scene.empty()) {
-    std::optional<Scene> scene = load_scene_or_report(o.scene);
+    scene = load_scene_or_report(o.scene);
     if (!scene) return kExitUsage;
     cage = scene->cage;
     settings = *scene;
+    open_edges = scene->coordinates.green.open_edges;
   } else if (!read_points_file(o.cage, cage)) {
     return kExitUsage;
   }
@@ -60,12 +68,39 @@ int run_coords(const CoordsOptions& o) {
     print_error("the cage must be a simple polygon with at least 3 vertices");
     return kExitUsage;
   }
-  if (o.method != "mean-value" && o.method != "harmonic") {
+  if (o.method != "mean-value" && o.method != "harmonic" && o.method != "green") {
     print_error("--method " + o.method + " is not supported yet");
+    return kExitUsage;
+  }
+  if (o.jacobian && o.method != "green") {
+    print_error("--jacobian is available for --method green only");
     return kExitUsage;
   }
   std::vector<Vec2> points;
   if (!read_points_file(o.points, points)) return kExitUsage;
+
+  if (o.method == "green") {
+    // The pose for --jacobian: the scene's timeline at --frame, else the rest cage (identity).
+    const Pose pose = o.has_frame ? TimelineEvaluator(*scene).pose_at(o.frame) : Pose(cage);
+    const std::size_t n = cage.size();
+    std::vector<double> phi(n), psi(n);
+    for (const Vec2& p : points) {
+      // The branch of the partial-cage map (open edges from the scene); outside the cage and
+      // beyond no open edge, the raw values (Σφ = 0).
+      int branch = green_branch(cage, open_edges, p);
+      if (branch == kGreenNotDrawn) branch = kGreenInterior;
+      if (o.jacobian) {
+        const Jacobian2 j = green_jacobian(cage, pose, branch, p);
+        std::printf("%.17g %.17g %.17g %.17g\n", j[0], j[1], j[2], j[3]);
+        continue;
+      }
+      green_branch_coordinates(cage, p, CageLocation{}, branch, phi, psi);
+      for (std::size_t i = 0; i < n; ++i) std::printf(i ? " %.17g" : "%.17g", phi[i]);
+      for (std::size_t j = 0; j < n; ++j) std::printf(" %.17g", psi[j]);
+      std::printf("\n");
+    }
+    return kExitOk;
+  }
 
   // Harmonic: the FEM solution on the rest mesh, located per point (zeros outside the cage).
   std::unique_ptr<CoordinateSampler> harmonic;
@@ -116,7 +151,14 @@ Command add_coords_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--points", options->points,
                   "Points file: one \"x y\" per line (default: standard input)");
-  sub->callback([scene, cage] {
+  sub->add_flag("--jacobian", options->jacobian,
+                "green: print the 2x2 Jacobian dx'/dx dx'/dy dy'/dx dy'/dy of the deformed map "
+                "per point instead of coordinates (pose: --frame, else the rest cage)");
+  auto* frame = sub->add_option("--frame", options->frame,
+                                "With --jacobian: the scene's pose at this frame");
+  frame->needs(scene);
+  sub->callback([scene, cage, frame, options] {
+    options->has_frame = frame->count() > 0;
     if (scene->count() + cage->count() != 1) {
       throw CLI::ValidationError("coords", "give exactly one of --scene or --cage");
     }
