@@ -38,8 +38,12 @@ target_compile_definitions(morphox_tests PRIVATE
   MORPHOX_MAKE_EXAMPLES="$<TARGET_FILE:morphox_make_examples>")
 add_dependencies(morphox_tests morphox morphox_make_examples)
 
-include(GoogleTest)
-gtest_discover_tests(morphox_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+# One CTest entry for the whole GoogleTest binary: every test process loads OpenImageIO's
+# ~260 shared libraries, which made one process per test (gtest_discover_tests) spend most
+# of the suite's time starting up. Run a subset with
+#   build/tests/morphox_tests --gtest_filter='MeanValue*'
+add_test(NAME morphox_tests COMMAND morphox_tests --gtest_brief=0)
+set_tests_properties(morphox_tests PROPERTIES LABELS unit TIMEOUT 1500)
 
 # Farm rendering on a real scheduler: a one-node Slurm cluster on localhost renders
 # examples/01_star_to_circle as a 4-task job array (installs slurm-wlm and munge; needs root,
