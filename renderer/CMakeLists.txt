@@ -14,6 +14,7 @@ add_library(morphox_renderer
   render/coordinate_fields.cpp
   render/frame_renderer.cpp
   render/map_error.cpp
+  render/memory_policy.cpp
   render/motion_blur.cpp
   render/parallel.cpp
   render/prepare.cpp

@@ -4,10 +4,12 @@
 
 #include <iostream>
 
+#include "renderer/render/memory_policy.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
 
 int main(int argc, char** argv) {
+  morphox::keep_large_allocations_for_reuse();
   CLI::App app{"morphox: animate an image with a keyframed polygon cage", "morphox"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "morphox " MORPHOX_VERSION);
