@@ -63,8 +63,10 @@ bool snap_triangle(Vec2 a, Vec2 b, Vec2 c, std::int32_t index, int width, int he
   const Vec2 p[3] = {a, b, c};
   for (int k = 0; k < 3; ++k) {
     if (!(std::abs(p[k].x) < kMaxCoordinate && std::abs(p[k].y) < kMaxCoordinate)) return false;
-    out.x[k] = std::llround(p[k].x * double(kSubpixel));
-    out.y[k] = std::llround(p[k].y * double(kSubpixel));
+    // Round half away from zero, as llround does, without the library call.
+    const double sx = p[k].x * double(kSubpixel), sy = p[k].y * double(kSubpixel);
+    out.x[k] = std::int64_t(sx + (sx >= 0.0 ? 0.5 : -0.5));
+    out.y[k] = std::int64_t(sy + (sy >= 0.0 ? 0.5 : -0.5));
   }
   const std::int64_t area2 = (out.x[1] - out.x[0]) * (out.y[2] - out.y[0]) -
                              (out.y[1] - out.y[0]) * (out.x[2] - out.x[0]);

@@ -3,17 +3,69 @@
 /// pixel space (pixel (i, j) covers [i, i+1) × [j, j+1), centre at +0.5). Outside the image
 /// the source is transparent black.
 
+#include <cstddef>
+
 #include "renderer/image/image.h"
 #include "scene/scene.h"
 #include "scene/vec2.h"
 
 namespace morphox {
 
+// The filters are defined here so that the per-pixel loops that call them can inline them.
+namespace sampling_detail {
+
+inline void add_texel(const Image& s, long x, long y, float w, float out[4]) {
+  if (x < 0 || y < 0 || x >= s.width || y >= s.height || w == 0.0f) return;
+  const float* t = s.at(int(x), int(y));
+  out[0] += w * t[0];
+  out[1] += w * t[1];
+  out[2] += w * t[2];
+  out[3] += w * t[3];
+}
+
+// floor() for values already known to be in [−1, 2^31): a truncation and a compare, where
+// std::floor would be a library call without SSE4.1.
+inline long floor_small(double v) {
+  const long i = long(v);
+  return i - (v < double(i));
+}
+
+}  // namespace sampling_detail
+
 /// The texel containing `p`.
-void sample_nearest(const Image& source, Vec2 p, float out[4]);
+inline void sample_nearest(const Image& source, Vec2 p, float out[4]) {
+  out[0] = out[1] = out[2] = out[3] = 0.0f;
+  if (!(p.x >= 0.0 && p.y >= 0.0 && p.x < source.width && p.y < source.height)) return;
+  const float* t = source.at(int(p.x), int(p.y));
+  out[0] = t[0];
+  out[1] = t[1];
+  out[2] = t[2];
+  out[3] = t[3];
+}
 
 /// Bilinear interpolation between the four texel centres around `p`.
-void sample_bilinear(const Image& source, Vec2 p, float out[4]);
+inline void sample_bilinear(const Image& source, Vec2 p, float out[4]) {
+  out[0] = out[1] = out[2] = out[3] = 0.0f;
+  const double u = p.x - 0.5, v = p.y - 0.5;
+  // Also rejects NaN: every comparison with it is false.
+  if (!(u >= -1.0 && v >= -1.0 && u < source.width && v < source.height)) return;
+  const long x0 = sampling_detail::floor_small(u), y0 = sampling_detail::floor_small(v);
+  const float tx = float(u - double(x0)), ty = float(v - double(y0));
+  if (x0 >= 0 && y0 >= 0 && x0 + 1 < source.width && y0 + 1 < source.height) {
+    // Interior fast path: all four texels exist.
+    const float* a = source.at(int(x0), int(y0));
+    const float* b = a + 4;
+    const float* c = a + std::size_t(source.width) * 4;
+    const float* d = c + 4;
+    const float w00 = (1 - tx) * (1 - ty), w10 = tx * (1 - ty), w01 = (1 - tx) * ty, w11 = tx * ty;
+    for (int k = 0; k < 4; ++k) out[k] = w00 * a[k] + w10 * b[k] + w01 * c[k] + w11 * d[k];
+    return;
+  }
+  sampling_detail::add_texel(source, x0, y0, (1 - tx) * (1 - ty), out);
+  sampling_detail::add_texel(source, x0 + 1, y0, tx * (1 - ty), out);
+  sampling_detail::add_texel(source, x0, y0 + 1, (1 - tx) * ty, out);
+  sampling_detail::add_texel(source, x0 + 1, y0 + 1, tx * ty, out);
+}
 
 /// Dispatches on `filter` (nearest or bilinear; others throw std::invalid_argument).
 void sample(const Image& source, Filter filter, Vec2 p, float out[4]);

@@ -57,18 +57,24 @@ std::vector<SnappedTriangle> snap_drawn_triangles(const RestMesh& mesh, bool dra
                                                   int width, int height,
                                                   const std::vector<bool>& drawn = {}) {
   const auto& triangles = mesh.triangles;
-  std::vector<SnappedTriangle> snapped;
-  snapped.reserve(triangles.size());
-  for (std::size_t t = 0; t < triangles.size(); ++t) {
-    if (drawn.empty() ? !draw_exterior && !mesh.inside_cage[t] : !drawn[t]) continue;
-    const auto& tri = triangles[t];
-    SnappedTriangle s;
-    if (snap_triangle(canvas_vertices[tri[0]], canvas_vertices[tri[1]], canvas_vertices[tri[2]],
-                      std::int32_t(t), width, height, s)) {
-      snapped.push_back(s);
+  // Snap in parallel into one slot per triangle, then compact in triangle order, so the
+  // result is the same for any thread count.
+  std::vector<SnappedTriangle> all(triangles.size());
+  std::vector<char> kept(triangles.size(), 0);
+  parallel_for_blocks(0, triangles.size(), 4096, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t t = begin; t < end; ++t) {
+      if (drawn.empty() ? !draw_exterior && !mesh.inside_cage[t] : !drawn[t]) continue;
+      const auto& tri = triangles[t];
+      kept[t] = snap_triangle(canvas_vertices[tri[0]], canvas_vertices[tri[1]],
+                              canvas_vertices[tri[2]], std::int32_t(t), width, height, all[t]);
     }
+  });
+  std::size_t count = 0;
+  for (std::size_t t = 0; t < all.size(); ++t) {
+    if (kept[t]) all[count++] = all[t];
   }
-  return snapped;
+  all.resize(count);
+  return all;
 }
 
 // Draws `mesh` with its vertices at `canvas_vertices` (canvas pixel space), sampling the
@@ -81,13 +87,15 @@ Image draw_mesh(const PreparedScene& prepared, const Scene& scene, const RestMes
   const std::vector<SnappedTriangle> snapped =
       snap_drawn_triangles(mesh, draw_exterior, canvas_vertices, width, height, drawn);
   std::vector<Affine> inverse(mesh.triangles.size());
-  for (const SnappedTriangle& s : snapped) {
-    const std::int32_t t = s.key & ~kBackFacingBit;
-    const auto& tri = mesh.triangles[t];
-    inverse[t] = source_from_canvas(canvas_vertices[tri[0]], canvas_vertices[tri[1]],
-                                    canvas_vertices[tri[2]], source_vertices[tri[0]],
-                                    source_vertices[tri[1]], source_vertices[tri[2]]);
-  }
+  parallel_for_blocks(0, snapped.size(), 4096, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::int32_t t = snapped[i].key & ~kBackFacingBit;
+      const auto& tri = mesh.triangles[t];
+      inverse[t] = source_from_canvas(canvas_vertices[tri[0]], canvas_vertices[tri[1]],
+                                      canvas_vertices[tri[2]], source_vertices[tri[0]],
+                                      source_vertices[tri[1]], source_vertices[tri[2]]);
+    }
+  });
 
   // Bin triangles into bands of rows; each band is then drawn independently.
   const int bands = (height + kBandRows - 1) / kBandRows;
@@ -106,21 +114,34 @@ Image draw_mesh(const PreparedScene& prepared, const Scene& scene, const RestMes
     for (std::uint32_t i : band_triangles[band]) {
       rasterize_triangle(snapped[i], width, row0, row1, owners);
     }
-    for (int row = row0; row < row1; ++row) {
-      const std::int32_t* line = owners.data() + std::size_t(row - row0) * width;
-      for (int col = 0; col < width; ++col) {
-        float* px = out.at(col, row);
-        if (line[col] == kNoOwner) {
-          for (int c = 0; c < 4; ++c) px[c] = background[c];
-          continue;
+    // One loop per filter, so the sampler inlines into it.
+    auto shade = [&](auto sampler) {
+      for (int row = row0; row < row1; ++row) {
+        const std::int32_t* line = owners.data() + std::size_t(row - row0) * width;
+        for (int col = 0; col < width; ++col) {
+          float* px = out.at(col, row);
+          if (line[col] == kNoOwner) {
+            for (int c = 0; c < 4; ++c) px[c] = background[c];
+            continue;
+          }
+          const Affine& m = inverse[line[col] & ~kBackFacingBit];
+          const Vec2 src = m.apply(col + 0.5, row + 0.5);
+          float sample_rgba[4];
+          sampler(prepared.source, src, sample_rgba);
+          composite_over(sample_rgba, background, px);
         }
-        const Affine& m = inverse[line[col] & ~kBackFacingBit];
-        const Vec2 canvas_position{col + 0.5, row + 0.5};
-        const Vec2 src = m.apply(canvas_position.x, canvas_position.y);
-        float sample_rgba[4];
-        sample(prepared.source, filter, src, sample_rgba);
-        composite_over(sample_rgba, background, px);
       }
+    };
+    switch (filter) {
+      case Filter::nearest:
+        shade([](const Image& s, Vec2 p, float* o) { sample_nearest(s, p, o); });
+        break;
+      case Filter::bilinear:
+        shade([](const Image& s, Vec2 p, float* o) { sample_bilinear(s, p, o); });
+        break;
+      default:
+        shade([filter](const Image& s, Vec2 p, float* o) { sample(s, filter, p, o); });
+        break;
     }
   });
   return out;
