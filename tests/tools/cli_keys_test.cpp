@@ -10,35 +10,20 @@
 #include <string>
 #include <vector>
 
-#include "tests/test_support.h"
+#include "tests/tools/cli_support.h"
 
 namespace morphox {
 namespace {
 
+using testing::lines_of;
+using testing::slurp;
 using testing::TempDir;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Runs the morphox binary; returns the exit code and fills `out` with its standard output.
 int run_morphox(const std::string& args, const TempDir& dir, std::string& out) {
-  const std::string out_file = dir.file("stdout.txt"), err_file = dir.file("stderr.txt");
-  const std::string command =
-      std::string(MORPHOX_BINARY) + " " + args + " >" + out_file + " 2>" + err_file;
-  const int status = std::system(command.c_str());
-  out = slurp(out_file);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
+  const testing::CommandResult r = testing::run_cli(args, dir);
+  out = r.out;
+  return r.exit_code;
 }
 
 const std::string kStarImage =

@@ -9,38 +9,17 @@
 #include <fstream>
 #include <sstream>
 
-#include "tests/test_support.h"
+#include "tests/tools/cli_support.h"
 
 namespace morphox {
 namespace {
 
+using testing::CommandResult;
+using testing::slurp;
 using testing::TempDir;
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 CommandResult run(const std::string& args, const TempDir& dir, const std::string& stdin_text = "") {
-  const std::string in = dir.file("stdin.txt"), out = dir.file("stdout.txt"),
-                    err = dir.file("stderr.txt");
-  std::ofstream(in) << stdin_text;
-  const std::string command = std::string(MORPHOX_BINARY) + " " + args + " <" + in + " >" + out +
-                              " 2>" + err;
-  const int status = std::system(command.c_str());
-  CommandResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+  return testing::run_cli(args, dir, stdin_text);
 }
 
 const std::string kExamples = std::string(MORPHOX_SOURCE_DIR) + "/examples";

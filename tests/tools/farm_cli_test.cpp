@@ -14,42 +14,19 @@
 #include <sstream>
 
 #include "renderer/image/image_io.h"
-#include "tests/test_support.h"
+#include "tests/tools/cli_support.h"
 
 namespace morphox {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::CommandResult;
+using testing::lines_of;
+using testing::slurp;
 using testing::TempDir;
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 CommandResult run(const std::string& args, const TempDir& dir, const std::string& env = "") {
-  const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
-  const std::string command =
-      env + " " + std::string(MORPHOX_BINARY) + " " + args + " </dev/null >" + out + " 2>" + err;
-  const int status = std::system(command.c_str());
-  CommandResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
+  return testing::run_cli(args, dir, "", env);
 }
 
 std::vector<std::string> files_in(const fs::path& dir) {

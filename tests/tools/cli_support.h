@@ -1,0 +1,56 @@
+#pragma once
+// Running the morphox binary from end-to-end tests.
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/test_support.h"
+
+namespace morphox::testing {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;  ///< standard output
+  std::string err;  ///< standard error
+};
+
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+/// Runs `morphox ARGS` with `stdin_text` on its standard input and `env` (e.g. "A=1 B=2")
+/// in its environment; its output files live in `dir`.
+inline CommandResult run_cli(const std::string& args, const TempDir& dir,
+                             const std::string& stdin_text = "", const std::string& env = "") {
+  // No input file unless there is input: some tests count the files in `dir`.
+  std::string in = "/dev/null";
+  if (!stdin_text.empty()) {
+    in = dir.file("stdin.txt");
+    std::ofstream(in) << stdin_text;
+  }
+  const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
+  const std::string command =
+      env + " " + std::string(MORPHOX_BINARY) + " " + args + " <" + in + " >" + out + " 2>" + err;
+  const int status = std::system(command.c_str());
+  CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+inline std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+}  // namespace morphox::testing
