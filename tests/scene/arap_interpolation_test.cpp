@@ -6,19 +6,12 @@
 #include <numbers>
 
 #include "scene/polygon.h"
+#include "tests/scene/test_shapes.h"
 
 namespace morphox {
 namespace {
 
-std::vector<Vec2> star(int points, Vec2 center, double outer, double inner) {
-  std::vector<Vec2> v;
-  for (int i = 0; i < 2 * points; ++i) {
-    const double a = std::numbers::pi * i / points;
-    const double r = i % 2 == 0 ? outer : inner;
-    v.push_back({center.x + r * std::cos(a), center.y + r * std::sin(a)});
-  }
-  return v;
-}
+using testing::star;
 
 double triangle_area(std::span<const Vec2> p, const std::array<int, 3>& t) {
   return 0.5 * cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]);

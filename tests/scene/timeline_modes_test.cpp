@@ -9,19 +9,12 @@
 #include "scene/easing.h"
 #include "scene/scene_io.h"
 #include "scene/timeline.h"
+#include "tests/scene/test_shapes.h"
 
 namespace morphox {
 namespace {
 
-std::vector<Vec2> star(int points, Vec2 center, double outer, double inner) {
-  std::vector<Vec2> v;
-  for (int i = 0; i < 2 * points; ++i) {
-    const double a = std::numbers::pi * i / points;
-    const double r = i % 2 == 0 ? outer : inner;
-    v.push_back({center.x + r * std::cos(a), center.y + r * std::sin(a)});
-  }
-  return v;
-}
+using testing::star;
 
 Pose rotated(const Pose& p, Vec2 pivot, double radians) {
   Pose out;
