@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "scene/frame_spec.h"
 #include "scene/scene_io.h"
 
 namespace morphox::cli {
@@ -22,6 +23,16 @@ std::optional<Scene> load_scene_or_report(const std::string& path,
     return std::nullopt;
   }
   return std::move(result.scene);
+}
+
+std::optional<std::vector<int>> frames_or_report(const Scene& scene, const std::string& spec) {
+  if (spec.empty()) return scene.timeline.frames;
+  FrameSpecResult parsed = parse_frame_spec(spec);
+  if (!parsed.ok()) {
+    print_error("--frames: " + parsed.error);
+    return std::nullopt;
+  }
+  return std::move(parsed.frames);
 }
 
 void print_error(const std::string& message) { std::cerr << "morphox: error: " << message << "\n"; }

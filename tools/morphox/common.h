@@ -25,6 +25,10 @@ std::optional<Scene> load_scene_or_report(const std::string& path);
 std::optional<Scene> load_scene_or_report(const std::string& path,
                                           const std::vector<std::string>& overrides);
 
+/// The frames a command works on: `spec` (a --frames value) when given, else the scene's
+/// timeline.frames. Prints the error and returns nullopt for an invalid spec.
+std::optional<std::vector<int>> frames_or_report(const Scene& scene, const std::string& spec);
+
 /// Prints `morphox: error: message` to stderr.
 void print_error(const std::string& message);
 

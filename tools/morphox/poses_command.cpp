@@ -19,18 +19,11 @@ struct PosesOptions {
 int run_poses(const PosesOptions& o) {
   std::optional<Scene> scene = load_scene_or_report(o.scene);
   if (!scene) return kExitUsage;
-  std::vector<int> frames = scene->timeline.frames;
-  if (!o.frames.empty()) {
-    FrameSpecResult spec = parse_frame_spec(o.frames);
-    if (!spec.ok()) {
-      print_error("--frames: " + spec.error);
-      return kExitUsage;
-    }
-    frames = spec.frames;
-  }
+  const std::optional<std::vector<int>> frames = frames_or_report(*scene, o.frames);
+  if (!frames) return kExitUsage;
   // Built once: every interpolation mode (ARAP's triangulation and factorisation included).
   const TimelineEvaluator timeline(*scene);
-  for (int frame : frames) {
+  for (int frame : *frames) {
     std::printf("%d", frame);
     for (const Vec2& v : timeline.pose_at(frame)) std::printf(" %.17g %.17g", v.x, v.y);
     std::printf("\n");

@@ -67,15 +67,9 @@ int run_render(const RenderOptions& o) {
   if (!loaded) return kExitUsage;
   Scene& scene = *loaded;
 
-  std::vector<int> frames = scene.timeline.frames;
-  if (!o.frames.empty()) {
-    FrameSpecResult spec = parse_frame_spec(o.frames);
-    if (!spec.ok()) {
-      print_error("--frames: " + spec.error);
-      return kExitUsage;
-    }
-    frames = spec.frames;
-  }
+  std::optional<std::vector<int>> chosen = frames_or_report(scene, o.frames);
+  if (!chosen) return kExitUsage;
+  std::vector<int> frames = std::move(*chosen);
   // A chunk is cut from the list above (the scene's frames, or --frames), so that chunks
   // 1..N together render exactly what one whole render would.
   std::optional<FrameChunk> chunk;
