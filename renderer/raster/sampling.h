@@ -6,6 +6,7 @@
 #include <cstddef>
 
 #include "renderer/image/image.h"
+#include "renderer/raster/rgba.h"
 #include "scene/scene.h"
 #include "scene/vec2.h"
 
@@ -44,27 +45,30 @@ inline void sample_nearest(const Image& source, Vec2 p, float out[4]) {
 }
 
 /// Bilinear interpolation between the four texel centres around `p`.
-inline void sample_bilinear(const Image& source, Vec2 p, float out[4]) {
-  out[0] = out[1] = out[2] = out[3] = 0.0f;
+inline Rgba bilinear_rgba(const Image& source, Vec2 p) {
   const double u = p.x - 0.5, v = p.y - 0.5;
   // Also rejects NaN: every comparison with it is false.
-  if (!(u >= -1.0 && v >= -1.0 && u < source.width && v < source.height)) return;
+  if (!(u >= -1.0 && v >= -1.0 && u < source.width && v < source.height)) return Rgba{};
   const long x0 = sampling_detail::floor_small(u), y0 = sampling_detail::floor_small(v);
   const float tx = float(u - double(x0)), ty = float(v - double(y0));
   if (x0 >= 0 && y0 >= 0 && x0 + 1 < source.width && y0 + 1 < source.height) {
     // Interior fast path: all four texels exist.
     const float* a = source.at(int(x0), int(y0));
-    const float* b = a + 4;
     const float* c = a + std::size_t(source.width) * 4;
-    const float* d = c + 4;
-    const float w00 = (1 - tx) * (1 - ty), w10 = tx * (1 - ty), w01 = (1 - tx) * ty, w11 = tx * ty;
-    for (int k = 0; k < 4; ++k) out[k] = w00 * a[k] + w10 * b[k] + w01 * c[k] + w11 * d[k];
-    return;
+    const Rgba top = load_rgba(a) + tx * (load_rgba(a + 4) - load_rgba(a));
+    const Rgba bottom = load_rgba(c) + tx * (load_rgba(c + 4) - load_rgba(c));
+    return top + ty * (bottom - top);
   }
+  float out[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   sampling_detail::add_texel(source, x0, y0, (1 - tx) * (1 - ty), out);
   sampling_detail::add_texel(source, x0 + 1, y0, tx * (1 - ty), out);
   sampling_detail::add_texel(source, x0, y0 + 1, (1 - tx) * ty, out);
   sampling_detail::add_texel(source, x0 + 1, y0 + 1, tx * ty, out);
+  return load_rgba(out);
+}
+
+inline void sample_bilinear(const Image& source, Vec2 p, float out[4]) {
+  store_rgba(bilinear_rgba(source, p), out);
 }
 
 /// Dispatches on `filter` (nearest or bilinear; others throw std::invalid_argument).
