@@ -2,17 +2,49 @@
 /// In-memory images: linear-light, premultiplied float RGBA, row-major, top row first.
 
 #include <cstddef>
+#include <memory>
+#include <utility>
 #include <vector>
 
 namespace morphox {
 
+/// Leaves elements default-initialised (uninitialised floats) when a vector is sized, so
+/// renderers that overwrite every pixel do not pay for clearing 33 MB first.
+template <typename T>
+struct DefaultInitAllocator : std::allocator<T> {
+  template <typename U>
+  struct rebind {
+    using other = DefaultInitAllocator<U>;
+  };
+  using std::allocator<T>::allocator;
+  template <typename U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
 struct Image {
   int width = 0;
   int height = 0;
-  std::vector<float> pixels;  ///< width × height × 4 floats: R, G, B, A (premultiplied)
+  /// width × height × 4 floats: R, G, B, A (premultiplied)
+  std::vector<float, DefaultInitAllocator<float>> pixels;
 
   Image() = default;
+  /// A transparent black image.
   Image(int w, int h) : width(w), height(h), pixels(std::size_t(w) * std::size_t(h) * 4, 0.0f) {}
+
+  /// An image whose pixels the caller overwrites before reading them.
+  static Image uninitialised(int w, int h) {
+    Image image;
+    image.width = w;
+    image.height = h;
+    image.pixels.resize(std::size_t(w) * std::size_t(h) * 4);
+    return image;
+  }
 
   float* at(int x, int y) { return pixels.data() + (std::size_t(y) * width + x) * 4; }
   const float* at(int x, int y) const { return pixels.data() + (std::size_t(y) * width + x) * 4; }

@@ -25,15 +25,12 @@ int last_centre_before_or_at(std::int64_t v) {
   return int(q) + 1;
 }
 
-struct Edge {
-  // F(P) = a·P.x + b·P.y + c ≥ 0 ⇔ P is inside with respect to this edge (ties resolved).
-  std::int64_t a = 0, b = 0, c = 0;
-};
+}  // namespace
 
-// Edge u→v of a triangle whose third vertex is w, in a canonical direction so that the two
-// triangles sharing an edge evaluate exactly opposite functions.
-Edge make_edge(std::int64_t ux, std::int64_t uy, std::int64_t vx, std::int64_t vy,
-               std::int64_t wx, std::int64_t wy) {
+namespace raster_detail {
+
+Edge make_edge(std::int64_t ux, std::int64_t uy, std::int64_t vx, std::int64_t vy, std::int64_t wx,
+               std::int64_t wy) {
   // Canonical order: by y, then x.
   if (vy < uy || (vy == uy && vx < ux)) {
     std::swap(ux, vx);
@@ -56,7 +53,7 @@ Edge make_edge(std::int64_t ux, std::int64_t uy, std::int64_t vx, std::int64_t v
   return e;
 }
 
-}  // namespace
+}  // namespace raster_detail
 
 bool snap_triangle(Vec2 a, Vec2 b, Vec2 c, std::int32_t index, int width, int height,
                    SnappedTriangle& out) {
@@ -68,8 +65,8 @@ bool snap_triangle(Vec2 a, Vec2 b, Vec2 c, std::int32_t index, int width, int he
     out.x[k] = std::int64_t(sx + (sx >= 0.0 ? 0.5 : -0.5));
     out.y[k] = std::int64_t(sy + (sy >= 0.0 ? 0.5 : -0.5));
   }
-  const std::int64_t area2 = (out.x[1] - out.x[0]) * (out.y[2] - out.y[0]) -
-                             (out.y[1] - out.y[0]) * (out.x[2] - out.x[0]);
+  const std::int64_t area2 =
+      (out.x[1] - out.x[0]) * (out.y[2] - out.y[0]) - (out.y[1] - out.y[0]) * (out.x[2] - out.x[0]);
   if (area2 == 0) return false;
   out.key = index | (area2 < 0 ? kBackFacingBit : 0);
   const auto [xmin, xmax] = std::minmax({out.x[0], out.x[1], out.x[2]});
@@ -81,45 +78,21 @@ bool snap_triangle(Vec2 a, Vec2 b, Vec2 c, std::int32_t index, int width, int he
   return out.col_begin < out.col_end && out.row_begin < out.row_end;
 }
 
-// Calls visit(pixel) for every pixel centre of rows [row_begin, row_end) inside t;
-// `pixels` holds those rows only, starting at row_begin.
-template <typename Visit>
-void for_each_covered_pixel(const SnappedTriangle& t, int width, int row_begin, int row_end,
-                            std::int32_t* pixels, Visit visit) {
-  const int r0 = std::max(row_begin, t.row_begin);
-  const int r1 = std::min(row_end, t.row_end);
-  if (r0 >= r1) return;
-  const Edge e[3] = {make_edge(t.x[0], t.y[0], t.x[1], t.y[1], t.x[2], t.y[2]),
-                     make_edge(t.x[1], t.y[1], t.x[2], t.y[2], t.x[0], t.y[0]),
-                     make_edge(t.x[2], t.y[2], t.x[0], t.y[0], t.x[1], t.y[1])};
-  const std::int64_t px0 = std::int64_t(t.col_begin) * kSubpixel + kSubpixel / 2;
-  for (int row = r0; row < r1; ++row) {
-    const std::int64_t py = std::int64_t(row) * kSubpixel + kSubpixel / 2;
-    std::int64_t f0 = e[0].a * px0 + e[0].b * py + e[0].c;
-    std::int64_t f1 = e[1].a * px0 + e[1].b * py + e[1].c;
-    std::int64_t f2 = e[2].a * px0 + e[2].b * py + e[2].c;
-    const std::int64_t s0 = e[0].a * kSubpixel, s1 = e[1].a * kSubpixel, s2 = e[2].a * kSubpixel;
-    std::int32_t* line = pixels + std::size_t(row - row_begin) * width;
-    for (int col = t.col_begin; col < t.col_end; ++col) {
-      if ((f0 | f1 | f2) >= 0) visit(line[col]);
-      f0 += s0;
-      f1 += s1;
-      f2 += s2;
-    }
-  }
-}
-
 void rasterize_triangle(const SnappedTriangle& t, int width, int row_begin, int row_end,
                         std::span<std::int32_t> band_owners) {
   const std::int32_t key = t.key;
-  for_each_covered_pixel(t, width, row_begin, row_end, band_owners.data(), [key](std::int32_t& owner) {
+  std::int32_t* owners = band_owners.data();
+  for_each_claimed_pixel(t, row_begin, row_end, [=](int col, int row) {
+    std::int32_t& owner = owners[std::size_t(row - row_begin) * width + col];
     if (key < owner) owner = key;
   });
 }
 
 void count_triangle_coverage(const SnappedTriangle& t, int width, int height,
                              std::span<std::int32_t> counts) {
-  for_each_covered_pixel(t, width, 0, height, counts.data(), [](std::int32_t& c) { ++c; });
+  std::int32_t* pixels = counts.data();
+  for_each_claimed_pixel(t, 0, height,
+                         [=](int col, int row) { ++pixels[std::size_t(row) * width + col]; });
 }
 
 }  // namespace morphox

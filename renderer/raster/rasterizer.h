@@ -19,6 +19,9 @@ namespace morphox {
 constexpr std::int32_t kNoOwner = INT32_MAX;
 constexpr std::int32_t kBackFacingBit = 1 << 30;
 
+/// Fixed-point scale of snapped coordinates (units per pixel).
+constexpr std::int64_t kSubpixel = 256;
+
 /// A triangle prepared for rasterization (fixed-point canvas coordinates).
 struct SnappedTriangle {
   std::array<std::int64_t, 3> x{};
@@ -36,6 +39,48 @@ struct SnappedTriangle {
 bool snap_triangle(Vec2 a, Vec2 b, Vec2 c, std::int32_t index, int width, int height,
                    SnappedTriangle& out);
 
+namespace raster_detail {
+
+struct Edge {
+  // F(P) = a·P.x + b·P.y + c ≥ 0 ⇔ P is inside with respect to this edge (ties resolved).
+  std::int64_t a = 0, b = 0, c = 0;
+};
+
+/// Edge u→v of a triangle whose third vertex is w, in a canonical direction so that the two
+/// triangles sharing an edge evaluate exactly opposite functions (top-left rule applied).
+Edge make_edge(std::int64_t ux, std::int64_t uy, std::int64_t vx, std::int64_t vy, std::int64_t wx,
+               std::int64_t wy);
+
+}  // namespace raster_detail
+
+/// Calls visit(col, row) for every pixel centre of rows [row_begin, row_end) that `t` claims
+/// under the top-left rule. Defined here so that per-pixel work inlines into the loop.
+template <typename Visit>
+void for_each_claimed_pixel(const SnappedTriangle& t, int row_begin, int row_end, Visit visit) {
+  using raster_detail::make_edge;
+  const int r0 = row_begin > t.row_begin ? row_begin : t.row_begin;
+  const int r1 = row_end < t.row_end ? row_end : t.row_end;
+  if (r0 >= r1) return;
+  const raster_detail::Edge e[3] = {make_edge(t.x[0], t.y[0], t.x[1], t.y[1], t.x[2], t.y[2]),
+                                    make_edge(t.x[1], t.y[1], t.x[2], t.y[2], t.x[0], t.y[0]),
+                                    make_edge(t.x[2], t.y[2], t.x[0], t.y[0], t.x[1], t.y[1])};
+  constexpr std::int64_t half = kSubpixel / 2;
+  const std::int64_t px0 = std::int64_t(t.col_begin) * kSubpixel + half;
+  const std::int64_t s0 = e[0].a * kSubpixel, s1 = e[1].a * kSubpixel, s2 = e[2].a * kSubpixel;
+  for (int row = r0; row < r1; ++row) {
+    const std::int64_t py = std::int64_t(row) * kSubpixel + half;
+    std::int64_t f0 = e[0].a * px0 + e[0].b * py + e[0].c;
+    std::int64_t f1 = e[1].a * px0 + e[1].b * py + e[1].c;
+    std::int64_t f2 = e[2].a * px0 + e[2].b * py + e[2].c;
+    for (int col = t.col_begin; col < t.col_end; ++col) {
+      if ((f0 | f1 | f2) >= 0) visit(col, row);
+      f0 += s0;
+      f1 += s1;
+      f2 += s2;
+    }
+  }
+}
+
 /// Draws `triangle` into a band of rows [row_begin, row_end): `band_owners` holds
 /// (row_end − row_begin) × width keys, row row_begin first; the minimum key per pixel is kept.
 void rasterize_triangle(const SnappedTriangle& triangle, int width, int row_begin, int row_end,
@@ -45,8 +90,5 @@ void rasterize_triangle(const SnappedTriangle& triangle, int width, int row_begi
 /// keys: with an injective mesh every covered pixel ends up with exactly 1 (tests, checks).
 void count_triangle_coverage(const SnappedTriangle& triangle, int width, int height,
                              std::span<std::int32_t> counts);
-
-/// Fixed-point scale of snapped coordinates (units per pixel).
-constexpr std::int64_t kSubpixel = 256;
 
 }  // namespace morphox

@@ -57,23 +57,29 @@ std::vector<SnappedTriangle> snap_drawn_triangles(const RestMesh& mesh, bool dra
                                                   int width, int height,
                                                   const std::vector<bool>& drawn = {}) {
   const auto& triangles = mesh.triangles;
-  // Snap in parallel into one slot per triangle, then compact in triangle order, so the
-  // result is the same for any thread count.
-  std::vector<SnappedTriangle> all(triangles.size());
-  std::vector<char> kept(triangles.size(), 0);
-  parallel_for_blocks(0, triangles.size(), 4096, [&](std::size_t begin, std::size_t end) {
+  // Snap fixed blocks in parallel, then concatenate them in block order, so the result is
+  // the same for any thread count.
+  constexpr std::size_t kBlock = 8192;
+  std::vector<std::vector<SnappedTriangle>> blocks((triangles.size() + kBlock - 1) / kBlock);
+  parallel_for(0, blocks.size(), [&](std::size_t block) {
+    const std::size_t begin = block * kBlock, end = std::min(triangles.size(), begin + kBlock);
+    std::vector<SnappedTriangle>& kept = blocks[block];
+    kept.reserve(end - begin);
+    SnappedTriangle snapped;
     for (std::size_t t = begin; t < end; ++t) {
       if (drawn.empty() ? !draw_exterior && !mesh.inside_cage[t] : !drawn[t]) continue;
       const auto& tri = triangles[t];
-      kept[t] = snap_triangle(canvas_vertices[tri[0]], canvas_vertices[tri[1]],
-                              canvas_vertices[tri[2]], std::int32_t(t), width, height, all[t]);
+      if (snap_triangle(canvas_vertices[tri[0]], canvas_vertices[tri[1]], canvas_vertices[tri[2]],
+                        std::int32_t(t), width, height, snapped)) {
+        kept.push_back(snapped);
+      }
     }
   });
   std::size_t count = 0;
-  for (std::size_t t = 0; t < all.size(); ++t) {
-    if (kept[t]) all[count++] = all[t];
-  }
-  all.resize(count);
+  for (const auto& block : blocks) count += block.size();
+  std::vector<SnappedTriangle> all;
+  all.reserve(count);
+  for (const auto& block : blocks) all.insert(all.end(), block.begin(), block.end());
   return all;
 }
 
@@ -83,20 +89,9 @@ Image draw_mesh(const PreparedScene& prepared, const Scene& scene, const RestMes
                 bool draw_exterior, const std::vector<Vec2>& canvas_vertices,
                 std::span<const Vec2> source_vertices, const std::vector<bool>& drawn = {}) {
   const int width = prepared.canvas_width, height = prepared.canvas_height;
-  Image out(width, height);
+  Image out = Image::uninitialised(width, height);  // the bands below write every pixel
   const std::vector<SnappedTriangle> snapped =
       snap_drawn_triangles(mesh, draw_exterior, canvas_vertices, width, height, drawn);
-  std::vector<Affine> inverse(mesh.triangles.size());
-  parallel_for_blocks(0, snapped.size(), 4096, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      const std::int32_t t = snapped[i].key & ~kBackFacingBit;
-      const auto& tri = mesh.triangles[t];
-      inverse[t] = source_from_canvas(canvas_vertices[tri[0]], canvas_vertices[tri[1]],
-                                      canvas_vertices[tri[2]], source_vertices[tri[0]],
-                                      source_vertices[tri[1]], source_vertices[tri[2]]);
-    }
-  });
-
   // Bin triangles into bands of rows; each band is then drawn independently.
   const int bands = (height + kBandRows - 1) / kBandRows;
   std::vector<std::vector<std::uint32_t>> band_triangles(bands);
@@ -108,40 +103,55 @@ Image draw_mesh(const PreparedScene& prepared, const Scene& scene, const RestMes
 
   const std::array<float, 4> background = scene.canvas.background;
   const Filter filter = scene.sampling.filter;
+  // Each band draws its triangles straight into the frame: a pixel is shaded whenever a
+  // triangle with a lower key claims it, so the lowest key's sample is what remains, in any
+  // drawing order. With an injective map every pixel is shaded exactly once.
+  const Rgba under = load_rgba(background.data());
   parallel_for(0, std::size_t(bands), [&](std::size_t band) {
     const int row0 = int(band) * kBandRows, row1 = std::min(height, row0 + kBandRows);
     std::vector<std::int32_t> owners(std::size_t(row1 - row0) * width, kNoOwner);
-    for (std::uint32_t i : band_triangles[band]) {
-      rasterize_triangle(snapped[i], width, row0, row1, owners);
-    }
     // One loop per filter, so the sampler inlines into it.
-    auto shade = [&](auto sampler) {
-      for (int row = row0; row < row1; ++row) {
-        const std::int32_t* line = owners.data() + std::size_t(row - row0) * width;
-        for (int col = 0; col < width; ++col) {
-          float* px = out.at(col, row);
-          if (line[col] == kNoOwner) {
-            for (int c = 0; c < 4; ++c) px[c] = background[c];
-            continue;
-          }
-          const Affine& m = inverse[line[col] & ~kBackFacingBit];
-          const Vec2 src = m.apply(col + 0.5, row + 0.5);
-          float sample_rgba[4];
-          sampler(prepared.source, src, sample_rgba);
-          composite_over(sample_rgba, background, px);
-        }
+    auto draw = [&](auto sampler) {
+      for (std::uint32_t i : band_triangles[band]) {
+        const SnappedTriangle& triangle = snapped[i];
+        const std::int32_t key = triangle.key;
+        const auto& tri = mesh.triangles[key & ~kBackFacingBit];
+        const Affine m = source_from_canvas(canvas_vertices[tri[0]], canvas_vertices[tri[1]],
+                                            canvas_vertices[tri[2]], source_vertices[tri[0]],
+                                            source_vertices[tri[1]], source_vertices[tri[2]]);
+        for_each_claimed_pixel(triangle, row0, row1, [&](int col, int row) {
+          std::int32_t& owner = owners[std::size_t(row - row0) * width + col];
+          if (key >= owner) return;
+          owner = key;
+          const Rgba sample = sampler(prepared.source, m.apply(col + 0.5, row + 0.5));
+          store_rgba(sample + (1.0f - sample[3]) * under, out.at(col, row));  // over background
+        });
       }
     };
     switch (filter) {
       case Filter::nearest:
-        shade([](const Image& s, Vec2 p, float* o) { sample_nearest(s, p, o); });
+        draw([](const Image& s, Vec2 p) {
+          float o[4];
+          sample_nearest(s, p, o);
+          return load_rgba(o);
+        });
         break;
       case Filter::bilinear:
-        shade([](const Image& s, Vec2 p, float* o) { sample_bilinear(s, p, o); });
+        draw([](const Image& s, Vec2 p) { return bilinear_rgba(s, p); });
         break;
       default:
-        shade([filter](const Image& s, Vec2 p, float* o) { sample(s, filter, p, o); });
+        draw([filter](const Image& s, Vec2 p) {
+          float o[4];
+          sample(s, filter, p, o);
+          return load_rgba(o);
+        });
         break;
+    }
+    for (int row = row0; row < row1; ++row) {
+      const std::int32_t* line = owners.data() + std::size_t(row - row0) * width;
+      for (int col = 0; col < width; ++col) {
+        if (line[col] == kNoOwner) store_rgba(under, out.at(col, row));
+      }
     }
   });
   return out;
@@ -159,8 +169,7 @@ Image render_forward(const PreparedScene& prepared, const Scene& scene, const Po
 // pose, one factorization and 2 right-hand sides (x, y) per frame give it at every node
 // (MATH.md §2.4), instead of n. Pixels are then located in that mesh and interpolated
 // barycentrically, which is what rasterizing the pose mesh does.
-Image render_inverse_harmonic(const PreparedScene& prepared, const Scene& scene,
-                              const Pose& pose) {
+Image render_inverse_harmonic(const PreparedScene& prepared, const Scene& scene, const Pose& pose) {
   MeshOptions options = mesh_options_for(scene, prepared.source.width, prepared.source.height);
   options.include_exterior = false;
   options.coordinates = [&pose](Vec2 p, std::span<double> out) {

@@ -38,7 +38,7 @@ void BM_ForwardFrame1080p(benchmark::State& state) {
   state.counters["map_err_max_px"] = e.max_px;
   state.counters["map_err_median_px"] = e.median_px;
 }
-BENCHMARK(BM_ForwardFrame1080p)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ForwardFrame1080p)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 
 void BM_InverseFrame1080p(benchmark::State& state) {
   Scene scene = full_hd_scene(32);
