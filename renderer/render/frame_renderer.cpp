@@ -243,6 +243,15 @@ std::vector<std::int32_t> coverage_counts(const PreparedScene& prepared, const S
   return counts;
 }
 
+std::vector<float> render_coverage(const PreparedScene& prepared, const Scene& scene,
+                                   const Pose& pose) {
+  // Pixel-centre coverage: a pixel counts as covered when a drawn triangle claims its centre.
+  const std::vector<std::int32_t> counts = coverage_counts(prepared, scene, pose);
+  std::vector<float> coverage(counts.size());
+  for (std::size_t i = 0; i < counts.size(); ++i) coverage[i] = counts[i] > 0 ? 1.0f : 0.0f;
+  return coverage;
+}
+
 Image render_pose(const PreparedScene& prepared, const Scene& scene, const Pose& pose) {
   if (pose.size() != scene.cage.size()) {
     throw std::invalid_argument("render_pose: the pose must have one vertex per cage vertex");

@@ -29,4 +29,9 @@ std::vector<Vec2> deformed_canvas_vertices(const PreparedScene& prepared, const 
 std::vector<std::int32_t> coverage_counts(const PreparedScene& prepared, const Scene& scene,
                                           const Pose& pose);
 
+/// Fraction of each canvas pixel (width × height, row-major) covered by the rendered region of
+/// `pose`: the `coverage` pass. Forward mapping only.
+std::vector<float> render_coverage(const PreparedScene& prepared, const Scene& scene,
+                                   const Pose& pose);
+
 }  // namespace morphox
