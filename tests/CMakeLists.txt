@@ -18,12 +18,14 @@ add_executable(morphox_tests
   renderer/raster/rasterizer_test.cpp
   renderer/raster/sampling_test.cpp
   renderer/render/coordinate_cache_test.cpp
+  renderer/render/coordinate_fields_test.cpp
   renderer/render/frame_renderer_test.cpp
   renderer/render/green_render_test.cpp
   renderer/render/harmonic_render_test.cpp
   renderer/render/map_error_test.cpp
   renderer/render/motion_blur_test.cpp
   renderer/render/sequence_test.cpp
+  tools/cli_fields_test.cpp
   tools/cli_keys_test.cpp
   tools/cli_green_test.cpp
   tools/cli_test.cpp

@@ -6,6 +6,7 @@
 
 #include "renderer/coordinates/harmonic.h"
 #include "renderer/coordinates/mean_value.h"
+#include "renderer/deform/green_map.h"
 #include "renderer/image/colour_map.h"
 #include "renderer/mesh/triangle_locator.h"
 #include "renderer/render/parallel.h"
@@ -17,6 +18,7 @@ namespace morphox {
 struct CoordinateSampler::Impl {
   CoordinateMethod method = CoordinateMethod::mean_value;
   std::vector<Vec2> cage;
+  std::vector<int> open_edges;  // green
   // harmonic: the solved rest mesh and its locator.
   RestMesh mesh;
   std::vector<double> values;  // node × n
@@ -27,6 +29,7 @@ CoordinateSampler::CoordinateSampler(const Scene& scene) : impl_(std::make_uniqu
   Impl& s = *impl_;
   s.method = scene.coordinates.method;
   s.cage = scene.cage;
+  s.open_edges = scene.coordinates.green.open_edges;
   switch (s.method) {
     case CoordinateMethod::mean_value:
       break;
@@ -40,8 +43,7 @@ CoordinateSampler::CoordinateSampler(const Scene& scene) : impl_(std::make_uniqu
       break;
     }
     case CoordinateMethod::green:
-      // Extension point: evaluate φ (and ψ) with renderer/coordinates/green.h here.
-      throw std::invalid_argument("green coordinate fields are not supported yet");
+      break;  // evaluated in closed form per point
   }
 }
 
@@ -49,18 +51,26 @@ CoordinateSampler::~CoordinateSampler() = default;
 CoordinateSampler::CoordinateSampler(CoordinateSampler&&) noexcept = default;
 
 std::size_t CoordinateSampler::size() const {
-  return impl_->cage.size();
+  const std::size_t n = impl_->cage.size();
+  return impl_->method == CoordinateMethod::green ? 2 * n : n;
 }
 
 bool CoordinateSampler::evaluate(Vec2 p, std::span<double> out) const {
   const Impl& s = *impl_;
   const std::size_t n = s.cage.size();
-  if (out.size() != n) throw std::invalid_argument("CoordinateSampler: out must hold size()");
+  if (out.size() != size()) throw std::invalid_argument("CoordinateSampler: out must hold size()");
   if (s.method == CoordinateMethod::mean_value) {
     mean_value_coordinates(s.cage, p, out);
     return true;
   }
   std::fill(out.begin(), out.end(), 0.0);
+  if (s.method == CoordinateMethod::green) {
+    // The branch the renderer uses for this rest point (interior, or beyond an open edge).
+    const int branch = green_branch(s.cage, s.open_edges, p);
+    if (branch == kGreenNotDrawn) return false;
+    green_branch_coordinates(s.cage, p, CageLocation{}, branch, out.first(n), out.subspan(n));
+    return true;
+  }
   const TriangleLocation location = s.locator->locate(p);
   if (location.triangle < 0) return false;
   const auto& tri = s.mesh.triangles[location.triangle];
@@ -80,12 +90,16 @@ CoordinateFieldGrid sample_coordinate_fields(const Scene& scene, int source_widt
   CoordinateFieldGrid grid;
   grid.width = std::max(1, int(std::lround(source_width * scale)));
   grid.height = std::max(1, int(std::lround(source_height * scale)));
-  grid.cage_size = sampler.size();
+  grid.method = scene.coordinates.method;
+  grid.cage_size = scene.cage.size();
+  grid.field_count = sampler.size();
   grid.scale = scale;
-  const std::size_t n = grid.cage_size;
+  const std::size_t n = grid.field_count;
   grid.values.assign(std::size_t(grid.width) * grid.height * n, 0.0f);
   std::vector<char> defined(std::size_t(grid.width) * grid.height, 0);
-  const bool clear = scene.coordinates.exterior == Exterior::clear;
+  // Green decides its own domain (the cage plus the regions beyond open edges).
+  const bool clear =
+      scene.coordinates.exterior == Exterior::clear && grid.method != CoordinateMethod::green;
   parallel_for(0, std::size_t(grid.height), [&](std::size_t y) {
     std::vector<double> c(n);
     for (int x = 0; x < grid.width; ++x) {
@@ -99,6 +113,19 @@ CoordinateFieldGrid sample_coordinate_fields(const Scene& scene, int source_widt
   });
   grid.defined.assign(defined.begin(), defined.end());
   return grid;
+}
+
+double max_abs_psi(const CoordinateFieldGrid& grid) {
+  if (grid.method != CoordinateMethod::green) return 0.0;
+  const std::size_t n = grid.cage_size, stride = grid.field_count;
+  double m = 0.0;
+  for (std::size_t pixel = 0; pixel < grid.defined.size(); ++pixel) {
+    if (!grid.defined[pixel]) continue;
+    for (std::size_t j = 0; j < n; ++j) {
+      m = std::max(m, double(std::abs(grid.values[pixel * stride + n + j])));
+    }
+  }
+  return m;
 }
 
 namespace {
@@ -116,20 +143,29 @@ void paint(float* px, const std::array<float, 3>& rgb, float a) {
   px[3] = a + px[3] * (1.0f - a);
 }
 
-// Draws into `out` at (x0, y0): the field of `vertex` plus the cage overlay.
-void draw_field(const CoordinateFieldGrid& grid, std::span<const Vec2> cage, std::size_t vertex,
-                Image& out, int x0, int y0) {
+// Draws into `out` at (x0, y0): field `field` plus the cage overlay. A vertex coordinate
+// uses viridis with a white cage and a dot on its vertex; ψ_j the diverging map over
+// ±psi_range with a dark cage and edge j drawn wide.
+void draw_field(const CoordinateFieldGrid& grid, std::span<const Vec2> cage, std::size_t field,
+                double psi_range, Image& out, int x0, int y0) {
+  const std::size_t stride = grid.field_count;
   const std::size_t n = grid.cage_size;
+  const bool is_psi = field >= n;
+  const std::size_t marked = is_psi ? field - n : field;  // edge j, or vertex i
   std::vector<Vec2> scaled(cage.size());
   for (std::size_t i = 0; i < cage.size(); ++i) scaled[i] = grid.scale * cage[i];
   const std::array<float, 3> white{1.0f, 1.0f, 1.0f};
   const std::array<float, 3> black{0.0f, 0.0f, 0.0f};
+  const std::array<float, 3> dark{0.05f, 0.05f, 0.05f};
+  const std::array<float, 3>& line_colour = is_psi ? dark : white;
+  const double inverse_range = psi_range > 0.0 ? 1.0 / psi_range : 0.0;
   parallel_for(0, std::size_t(grid.height), [&](std::size_t y) {
     for (int x = 0; x < grid.width; ++x) {
       const std::size_t pixel = y * grid.width + x;
       float* px = out.at(x0 + x, y0 + int(y));
       if (grid.defined[pixel]) {
-        const std::array<float, 3> rgb = viridis(grid.values[pixel * n + vertex]);
+        const double v = grid.values[pixel * stride + field];
+        const std::array<float, 3> rgb = is_psi ? blue_white_red(v * inverse_range) : viridis(v);
         px[0] = rgb[0], px[1] = rgb[1], px[2] = rgb[2], px[3] = 1.0f;
       }
       // Overlay, antialiased by distance from the pixel centre.
@@ -139,8 +175,14 @@ void draw_field(const CoordinateFieldGrid& grid, std::span<const Vec2> cage, std
         d = std::min(d, distance_to_segment(p, scaled[i], scaled[(i + 1) % scaled.size()]));
       }
       const float line = float(std::clamp(1.25 - d, 0.0, 1.0));
-      if (line > 0.0f) paint(px, white, line);
-      const double r = length(p - scaled[vertex]);
+      if (line > 0.0f) paint(px, line_colour, line);
+      if (is_psi) {
+        const double e = distance_to_segment(p, scaled[marked], scaled[(marked + 1) % n]);
+        const float wide = float(std::clamp(2.5 - e, 0.0, 1.0));
+        if (wide > 0.0f) paint(px, black, wide);
+        continue;
+      }
+      const double r = length(p - scaled[marked]);
       const float ring = float(std::clamp(5.5 - r, 0.0, 1.0));
       if (ring > 0.0f) paint(px, white, ring);
       const float dot_core = float(std::clamp(3.5 - r, 0.0, 1.0));
@@ -152,26 +194,33 @@ void draw_field(const CoordinateFieldGrid& grid, std::span<const Vec2> cage, std
 }  // namespace
 
 Image coordinate_field_image(const CoordinateFieldGrid& grid, std::span<const Vec2> cage,
-                             std::size_t vertex) {
-  if (vertex >= grid.cage_size || cage.size() != grid.cage_size) {
-    throw std::invalid_argument("coordinate_field_image: no such vertex");
+                             std::size_t field, double psi_range) {
+  if (field >= grid.field_count || cage.size() != grid.cage_size) {
+    throw std::invalid_argument("coordinate_field_image: no such field");
   }
+  if (psi_range <= 0.0) psi_range = max_abs_psi(grid);
   Image out(grid.width, grid.height);
-  draw_field(grid, cage, vertex, out, 0, 0);
+  draw_field(grid, cage, field, psi_range, out, 0, 0);
   return out;
 }
 
 Image coordinate_field_sheet(const CoordinateFieldGrid& grid, std::span<const Vec2> cage,
-                             int columns) {
+                             int columns, double psi_range) {
   const int n = int(grid.cage_size);
   if (cage.size() != grid.cage_size) throw std::invalid_argument("coordinate_field_sheet: cage");
   if (columns <= 0) columns = int(std::ceil(std::sqrt(double(n))));
-  const int rows = (n + columns - 1) / columns;
+  if (psi_range <= 0.0) psi_range = max_abs_psi(grid);
+  // Each block (vertex coordinates, then ψ for green) starts on a new row.
+  const int block_rows = (n + columns - 1) / columns;
+  const int blocks = int(grid.field_count) / n;
+  const int rows = blocks * block_rows;
   constexpr int kGap = 2;
   Image sheet(columns * grid.width + (columns - 1) * kGap, rows * grid.height + (rows - 1) * kGap);
-  for (int i = 0; i < n; ++i) {
-    draw_field(grid, cage, std::size_t(i), sheet, (i % columns) * (grid.width + kGap),
-               (i / columns) * (grid.height + kGap));
+  for (int field = 0; field < int(grid.field_count); ++field) {
+    const int i = field % n;
+    const int row = (field / n) * block_rows + i / columns;
+    draw_field(grid, cage, std::size_t(field), psi_range, sheet,
+               (i % columns) * (grid.width + kGap), row * (grid.height + kGap));
   }
   return sheet;
 }

@@ -17,19 +17,22 @@ namespace morphox {
 /// - harmonic: the FEM solution on the rest mesh of scene.coordinates.mesh (built once, in
 ///   the constructor), evaluated by point location + barycentric interpolation; zeros
 ///   outside the cage.
-/// - green: not available yet (throws std::invalid_argument). To add it, give the
-///   constructor a branch that fills `psi` as well and extend evaluate() (see the .cpp).
+/// - green: the partial-cage map the renderer draws (green_map.h): φ_0…φ_{n−1} then
+///   ψ_0…ψ_{n−1} (ψ_j for edge j = v_j → v_{j+1}), the Green coordinates inside the cage and
+///   their continuation beyond each of scene.coordinates.green.open_edges; undefined (zeros)
+///   outside the cage and beyond no open edge, where renders are transparent.
 class CoordinateSampler {
  public:
   explicit CoordinateSampler(const Scene& scene);
   ~CoordinateSampler();
   CoordinateSampler(CoordinateSampler&&) noexcept;
 
-  /// Number of values per point: the cage size.
+  /// Number of values per point: the cage size n, or 2n for green (φ then ψ).
   std::size_t size() const;
 
   /// Writes size() values for point p (user vertex order) to out. Returns false where the
-  /// family is undefined (harmonic outside the cage; out is then all zeros). Thread-safe.
+  /// family is undefined (harmonic outside the cage, green outside the drawn partial-cage
+  /// domain; out is then all zeros). Thread-safe.
   bool evaluate(Vec2 p, std::span<double> out) const;
 
  private:
@@ -39,29 +42,44 @@ class CoordinateSampler {
 
 /// All coordinates on a pixel grid: grid pixel (x, y) samples source point
 /// ((x + 0.5) / scale, (y + 0.5) / scale).
+///
+/// Fields are numbered as CoordinateSampler::evaluate orders its values: field i < n is the
+/// coordinate of vertex i (φ_i for green); for green, field n + j is ψ_j of edge j.
 struct CoordinateFieldGrid {
   int width = 0;
   int height = 0;
+  CoordinateMethod method = CoordinateMethod::mean_value;
   std::size_t cage_size = 0;
+  std::size_t field_count = 0;  ///< cage_size, or 2 × cage_size for green
   double scale = 1.0;
-  std::vector<float> values;  ///< width × height × cage_size, pixel-major
+  std::vector<float> values;  ///< width × height × field_count, pixel-major
   std::vector<bool> defined;  ///< width × height: false where the family is undefined
 };
 
-/// Samples every coordinate on a grid of round(scale × source size) pixels, in parallel.
-/// Pixels outside the rest cage are left undefined when scene.coordinates.exterior is clear.
+/// Samples every field on a grid of round(scale × source size) pixels, in parallel. Pixels
+/// outside the rest cage are left undefined when scene.coordinates.exterior is clear (for
+/// green: outside the cage and beyond no open edge).
 CoordinateFieldGrid sample_coordinate_fields(const Scene& scene, int source_width,
                                              int source_height, double scale);
 
-/// The image of coordinate `vertex`: viridis over [0, 1] (values outside are clamped),
-/// transparent where undefined, the cage drawn over it in white (1.5 px lines) with
-/// `vertex` marked by a dot. Linear, premultiplied RGBA (write it with write_frame).
-Image coordinate_field_image(const CoordinateFieldGrid& grid, std::span<const Vec2> cage,
-                             std::size_t vertex);
+/// Largest |ψ_j| over every edge and defined pixel of a green grid (0 for other methods or
+/// when nothing is defined): the default half-range of the ψ colour map.
+double max_abs_psi(const CoordinateFieldGrid& grid);
 
-/// All field images in one sheet, row-major in vertex order, `columns` tiles across
-/// (0 = ⌈√n⌉), separated by 2 transparent pixels.
+/// The image of field `field`, transparent where undefined, the cage drawn over it
+/// (1.5 px lines). Linear, premultiplied RGBA (write it with write_frame).
+/// - a vertex coordinate (φ_i): viridis over [0, 1] (values outside are clamped), white cage,
+///   vertex i marked by a dot (black in a white ring).
+/// - ψ_j (green, field n + j): blue_white_red over [−psi_range, +psi_range] px (ψ / psi_range,
+///   clamped; 0 is white), so one psi_range makes every ψ image comparable; dark grey cage
+///   with edge j drawn 4 px wide in black. psi_range ≤ 0 means max_abs_psi(grid).
+Image coordinate_field_image(const CoordinateFieldGrid& grid, std::span<const Vec2> cage,
+                             std::size_t field, double psi_range = 0.0);
+
+/// All field images in one sheet, `columns` tiles across (0 = ⌈√n⌉), separated by 2
+/// transparent pixels: the n vertex coordinates row-major in vertex order; for green the n ψ
+/// tiles follow in edge order, starting on a new row (so the φ block sits above the ψ block).
 Image coordinate_field_sheet(const CoordinateFieldGrid& grid, std::span<const Vec2> cage,
-                             int columns = 0);
+                             int columns = 0, double psi_range = 0.0);
 
 }  // namespace morphox

@@ -27,9 +27,9 @@ const std::string kStar = kExamples + "/01_star_to_circle/scene.yaml";
 
 TEST(Cli, RendersTheStarExample) {
   TempDir dir;
-  const CommandResult r = run("render " + kStar + " --frames 1,24,48 -o " + dir.file("star.####.png") +
-                        " --progress lines",
-                    dir);
+  const CommandResult r = run(
+      "render " + kStar + " --frames 1,24,48 -o " + dir.file("star.####.png") + " --progress lines",
+      dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* f : {"star.0001.png", "star.0024.png", "star.0048.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir.file(f))) << f;
@@ -40,8 +40,8 @@ TEST(Cli, RendersTheStarExample) {
 
 TEST(Cli, RenderRefusesToOverwriteAndRerunsAreByteIdentical) {
   TempDir dir;
-  const std::string args = "render " + kStar + " --frames 48 -o " + dir.file("s.####.exr") +
-                           " --progress none";
+  const std::string args =
+      "render " + kStar + " --frames 48 -o " + dir.file("s.####.exr") + " --progress none";
   ASSERT_EQ(run(args, dir).exit_code, 0);
   const std::string first = slurp(dir.file("s.0048.exr"));
   const CommandResult refused = run(args, dir);
@@ -54,11 +54,11 @@ TEST(Cli, RenderRefusesToOverwriteAndRerunsAreByteIdentical) {
 TEST(Cli, CheckReportsEveryErrorWithItsPositionAndExits2) {
   TempDir dir;
   std::ofstream(dir.file("broken.yaml")) << "morphox: 1\n"
-                                             "image: missing.png\n"
-                                             "cage: [[0, 0], [10, 0], [0, 10]]\n"
-                                             "colour: red\n"
-                                             "timeline:\n"
-                                             "  fps: fast\n";
+                                            "image: missing.png\n"
+                                            "cage: [[0, 0], [10, 0], [0, 10]]\n"
+                                            "colour: red\n"
+                                            "timeline:\n"
+                                            "  fps: fast\n";
   const CommandResult r = run("check " + dir.file("broken.yaml"), dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("broken.yaml:4:1: error:"), std::string::npos) << r.err;
@@ -68,9 +68,9 @@ TEST(Cli, CheckReportsEveryErrorWithItsPositionAndExits2) {
 TEST(Cli, MissingImageIsASceneErrorAtImage) {
   TempDir dir;
   std::ofstream(dir.file("scene.yaml")) << "morphox: 1\n"
-                                            "image: missing.png\n"
-                                            "cage: [[0, 0], [10, 0], [0, 10]]\n"
-                                            "output: {path: out.#.png}\n";
+                                           "image: missing.png\n"
+                                           "cage: [[0, 0], [10, 0], [0, 10]]\n"
+                                           "output: {path: out.#.png}\n";
   const CommandResult check = run("check " + dir.file("scene.yaml"), dir);
   EXPECT_EQ(check.exit_code, 2);
   EXPECT_NE(check.err.find("scene.yaml:2:8: error: cannot read image"), std::string::npos)
@@ -93,8 +93,8 @@ TEST(Cli, CheckReadsTheSceneFromStandardInput) {
 TEST(Cli, CoordsPrintsMeanValueCoordinatesPerPoint) {
   TempDir dir;
   std::ofstream(dir.file("cage.txt")) << "# unit square\n0 0\n1 0\n1 1\n0 1\n";
-  const CommandResult r = run("coords --method mean-value --cage " + dir.file("cage.txt"), dir,
-                    "0.5 0.5\n0.25 0.5\n");
+  const CommandResult r =
+      run("coords --method mean-value --cage " + dir.file("cage.txt"), dir, "0.5 0.5\n0.25 0.5\n");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::istringstream values(r.out);
   const double expected[8] = {0.25, 0.25, 0.25, 0.25, 0.375, 0.125, 0.125, 0.375};
@@ -104,7 +104,8 @@ TEST(Cli, CoordsPrintsMeanValueCoordinatesPerPoint) {
     EXPECT_NEAR(v, e, 1e-15);
   }
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 2);
-  const CommandResult bad = run("coords --method mean-value --cage " + dir.file("cage.txt"), dir, "1 x\n");
+  const CommandResult bad =
+      run("coords --method mean-value --cage " + dir.file("cage.txt"), dir, "1 x\n");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("<stdin>:1:"), std::string::npos) << bad.err;
 }
@@ -130,13 +131,58 @@ TEST(Cli, PosesPrintsOneLinePerFrame) {
   EXPECT_EQ(count, 2);
 }
 
+TEST(Cli, PosesCoordsAndFieldsTakeSetOverridesLikeRender) {
+  TempDir dir;
+  const CommandResult moved = run("poses " + kStar + " --frames 1 --set 'cage[0]=[7, 9]'", dir);
+  ASSERT_EQ(moved.exit_code, 0) << moved.err;
+  EXPECT_EQ(moved.out.rfind("1 7 9 ", 0), 0u) << moved.out;  // frame 1 is the rest pose
+  const CommandResult plain = run("poses " + kStar + " --frames 1", dir);
+  EXPECT_EQ(plain.out.rfind("1 7 9 ", 0), std::string::npos) << plain.out;
+  const CommandResult bad = run("poses " + kStar + " --set coordinates.method=greeen", dir);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err.rfind("--set coordinates.method=greeen: error: coordinates.method:", 0), 0u)
+      << bad.err;
+
+  // coords: closing the partial cage's open edge makes (200, 120) an outside point (Σφ = 0).
+  const std::string partial = kExamples + "/03_green_partial/scene.yaml";
+  auto phi_sum = [&](const std::string& extra) {
+    const CommandResult r =
+        run("coords --method green --scene " + partial + extra, dir, "200 120\n");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::istringstream in(r.out);
+    double sum = 0.0, v = 0.0;
+    for (int i = 0; i < 6 && in >> v; ++i) sum += v;
+    return sum;
+  };
+  EXPECT_NEAR(phi_sum(""), 1.0, 1e-12);
+  EXPECT_NEAR(phi_sum(" --set coordinates.green.open_edges=[]"), 0.0, 1e-12);
+  std::ofstream(dir.file("cage.txt")) << "0 0\n1 0\n1 1\n";
+  EXPECT_EQ(run("coords --method mean-value --cage " + dir.file("cage.txt") +
+                    " --set coordinates.mesh.spacing=4",
+                dir, "0.2 0.2\n")
+                .exit_code,
+            2);  // --set needs --scene
+
+  // fields: the star's coordinate fields as harmonic ones are other images.
+  const std::string sheet = dir.file("sheet.png");
+  ASSERT_EQ(run("fields " + kStar + " --scale 0.125 --sheet -o " + sheet, dir).exit_code, 0);
+  const std::string mean_value = slurp(sheet);
+  ASSERT_FALSE(mean_value.empty());
+  ASSERT_EQ(run("fields " + kStar + " --scale 0.125 --sheet -o " + sheet +
+                    " --set coordinates.method=harmonic --set coordinates.mesh.spacing=12",
+                dir)
+                .exit_code,
+            0);
+  EXPECT_NE(slurp(sheet), mean_value);
+}
+
 TEST(Cli, UsageErrorsExitWith2) {
   TempDir dir;
   EXPECT_EQ(run("render", dir).exit_code, 2);
   EXPECT_EQ(run("frobnicate", dir).exit_code, 2);
   EXPECT_EQ(run("render " + kStar + " --frames 1-x", dir).exit_code, 2);
-  EXPECT_EQ(run("render " + kStar + " -o " + dir.file("single.png") + " --frames 1-2", dir).exit_code,
-            2);
+  EXPECT_EQ(
+      run("render " + kStar + " -o " + dir.file("single.png") + " --frames 1-2", dir).exit_code, 2);
   EXPECT_EQ(run("--help", dir).exit_code, 0);
 }
 

@@ -1,5 +1,7 @@
 #include "tools/morphox/common.h"
 
+#include <CLI/CLI.hpp>
+
 #include <iostream>
 
 #include "scene/frame_spec.h"
@@ -25,6 +27,13 @@ std::optional<Scene> load_scene_or_report(const std::string& path,
   return std::move(result.scene);
 }
 
+CLI::Option* add_set_option(CLI::App& sub, std::vector<std::string>& overrides) {
+  return sub
+      .add_option("--set", overrides,
+                  "Override a scene field: KEY=VALUE, KEY a dotted path (coordinates.method)")
+      ->allow_extra_args(false);
+}
+
 std::optional<std::vector<int>> frames_or_report(const Scene& scene, const std::string& spec) {
   if (spec.empty()) return scene.timeline.frames;
   FrameSpecResult parsed = parse_frame_spec(spec);
@@ -35,6 +44,8 @@ std::optional<std::vector<int>> frames_or_report(const Scene& scene, const std::
   return std::move(parsed.frames);
 }
 
-void print_error(const std::string& message) { std::cerr << "morphox: error: " << message << "\n"; }
+void print_error(const std::string& message) {
+  std::cerr << "morphox: error: " << message << "\n";
+}
 
 }  // namespace morphox::cli

@@ -8,6 +8,11 @@
 #include "scene/diagnostic.h"
 #include "scene/scene.h"
 
+namespace CLI {
+class App;
+class Option;
+}  // namespace CLI
+
 namespace morphox::cli {
 
 constexpr int kExitOk = 0;
@@ -24,6 +29,11 @@ std::optional<Scene> load_scene_or_report(const std::string& path);
 /// Same, with `--set KEY=VALUE` overrides applied (scene_io.h).
 std::optional<Scene> load_scene_or_report(const std::string& path,
                                           const std::vector<std::string>& overrides);
+
+/// Adds the repeatable `--set KEY=VALUE` scene override option (scene_io.h; KEY a dotted path
+/// such as coordinates.method) to `sub`, collecting the assignments in `overrides`, which must
+/// outlive the parse. Pass them to load_scene_or_report.
+CLI::Option* add_set_option(CLI::App& sub, std::vector<std::string>& overrides);
 
 /// The frames a command works on: `spec` (a --frames value) when given, else the scene's
 /// timeline.frames. Prints the error and returns nullopt for an invalid spec.

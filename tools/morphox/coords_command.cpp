@@ -7,8 +7,8 @@
 #include <optional>
 
 #include "renderer/coordinates/mean_value.h"
-#include "renderer/render/coordinate_fields.h"
 #include "renderer/deform/green_map.h"
+#include "renderer/render/coordinate_fields.h"
 #include "scene/polygon.h"
 #include "scene/timeline.h"
 #include "tools/morphox/commands.h"
@@ -28,6 +28,7 @@ struct CoordsOptions {
   bool jacobian = false;
   int frame = 0;
   bool has_frame = false;
+  std::vector<std::string> overrides;  // --set KEY=VALUE, with --scene
 };
 
 bool read_points_file(const std::string& path, std::vector<Vec2>& points) {
@@ -56,7 +57,7 @@ int run_coords(const CoordsOptions& o) {
   std::vector<int> open_edges;
   std::optional<Scene> scene;
   if (!o.scene.empty()) {
-    scene = load_scene_or_report(o.scene);
+    scene = load_scene_or_report(o.scene, o.overrides);
     if (!scene) return kExitUsage;
     cage = scene->cage;
     settings = *scene;
@@ -154,9 +155,10 @@ Command add_coords_command(CLI::App& app) {
   sub->add_flag("--jacobian", options->jacobian,
                 "green: print the 2x2 Jacobian dx'/dx dx'/dy dy'/dx dy'/dy of the deformed map "
                 "per point instead of coordinates (pose: --frame, else the rest cage)");
-  auto* frame = sub->add_option("--frame", options->frame,
-                                "With --jacobian: the scene's pose at this frame");
+  auto* frame =
+      sub->add_option("--frame", options->frame, "With --jacobian: the scene's pose at this frame");
   frame->needs(scene);
+  add_set_option(*sub, options->overrides)->needs(scene);
   sub->callback([scene, cage, frame, options] {
     options->has_frame = frame->count() > 0;
     if (scene->count() + cage->count() != 1) {

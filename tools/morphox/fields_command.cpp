@@ -1,5 +1,6 @@
 // `morphox fields`: one image per cage coordinate (or a sheet of all of them), viridis over
-// [0, 1] with the cage drawn over it — the seed's coordinate figures.
+// [0, 1] with the cage drawn over it — the seed's coordinate figures. For green, the n φ images
+// are followed by n ψ images (index n + j = edge j) in a diverging map over ±psi-range px.
 
 #include <cstdio>
 #include <filesystem>
@@ -21,15 +22,13 @@ struct FieldsOptions {
   bool sheet = false;
   double scale = 1.0;
   int columns = 0;
+  double psi_range = 0.0;              // 0: the largest |ψ| sampled
+  std::vector<std::string> overrides;  // --set KEY=VALUE
 };
 
 int run_fields(const FieldsOptions& o) {
-  std::optional<Scene> scene = load_scene_or_report(o.scene);
+  std::optional<Scene> scene = load_scene_or_report(o.scene, o.overrides);
   if (!scene) return kExitUsage;
-  if (scene->coordinates.method == CoordinateMethod::green) {
-    print_error("fields for green coordinates are not supported yet");
-    return kExitUsage;
-  }
   if (!is_writable_image_path(o.output)) {
     print_error("-o " + o.output + ": unsupported image extension");
     return kExitUsage;
@@ -43,19 +42,25 @@ int run_fields(const FieldsOptions& o) {
     const ImageSize size = read_image_size(scene->image);
     const CoordinateFieldGrid grid =
         sample_coordinate_fields(*scene, size.width, size.height, o.scale);
+    const double psi_range = o.psi_range > 0.0 ? o.psi_range : max_abs_psi(grid);
+    if (grid.method == CoordinateMethod::green) {
+      // The ψ colour scale is not in the images: say what it is.
+      std::fprintf(stderr, "morphox: psi colour map: -%.6g px blue, 0 white, +%.6g px red\n",
+                   psi_range, psi_range);
+    }
     FrameWriteSettings settings;
     const std::filesystem::path folder = std::filesystem::path(o.output).parent_path();
     if (!folder.empty()) std::filesystem::create_directories(folder);
     if (o.sheet) {
       const std::string path =
           has_frame_placeholder(o.output) ? expand_frame_pattern(o.output, 0) : o.output;
-      write_frame(path, coordinate_field_sheet(grid, scene->cage, o.columns), settings);
+      write_frame(path, coordinate_field_sheet(grid, scene->cage, o.columns, psi_range), settings);
       std::printf("%s\n", path.c_str());
       return kExitOk;
     }
-    for (std::size_t i = 0; i < scene->cage.size(); ++i) {
+    for (std::size_t i = 0; i < grid.field_count; ++i) {
       const std::string path = expand_frame_pattern(o.output, int(i));
-      write_frame(path, coordinate_field_image(grid, scene->cage, i), settings);
+      write_frame(path, coordinate_field_image(grid, scene->cage, i, psi_range), settings);
       std::printf("%s\n", path.c_str());
     }
   } catch (const std::exception& e) {
@@ -70,16 +75,23 @@ int run_fields(const FieldsOptions& o) {
 Command add_fields_command(CLI::App& app) {
   auto options = std::make_shared<FieldsOptions>();
   CLI::App* sub = app.add_subcommand(
-      "fields", "Write an image of each cage coordinate (mean-value or harmonic) over the image");
+      "fields",
+      "Write an image of each cage coordinate over the image (green: each phi, then each psi)");
   sub->add_option("SCENE", options->scene, "Scene file ('-' = standard input)")->required();
   sub->add_option("-o,--output", options->output,
-                  "Output path; each '#' is a digit of the vertex index (0-based, user order)")
+                  "Output path; each '#' is a digit of the field index: vertex i (0-based, user "
+                  "order); green: phi_i at i, psi_j of edge j at n + j")
       ->required();
   sub->add_flag("--sheet", options->sheet, "One grid image of all coordinates instead");
   sub->add_option("--scale", options->scale, "Image size relative to the source (default 1)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--columns", options->columns, "Sheet columns (default ⌈√n⌉)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--psi-range", options->psi_range,
+                  "green: psi values mapped to the ends of the colour map, in px (default: the "
+                  "largest |psi| sampled)")
+      ->check(CLI::PositiveNumber);
+  add_set_option(*sub, options->overrides);
   return [options] { return run_fields(*options); };
 }
 

@@ -14,10 +14,11 @@ namespace {
 struct PosesOptions {
   std::string scene;
   std::string frames;
+  std::vector<std::string> overrides;  // --set KEY=VALUE
 };
 
 int run_poses(const PosesOptions& o) {
-  std::optional<Scene> scene = load_scene_or_report(o.scene);
+  std::optional<Scene> scene = load_scene_or_report(o.scene, o.overrides);
   if (!scene) return kExitUsage;
   const std::optional<std::vector<int>> frames = frames_or_report(*scene, o.frames);
   if (!frames) return kExitUsage;
@@ -39,6 +40,7 @@ Command add_poses_command(CLI::App& app) {
   sub->add_option("scene", options->scene, "Scene file (YAML), or - for standard input")
       ->required();
   sub->add_option("--frames", options->frames, "Frames to print: N, A-B, A-BxS, comma lists");
+  add_set_option(*sub, options->overrides);
   return [options] { return run_poses(*options); };
 }
 
