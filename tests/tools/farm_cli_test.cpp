@@ -247,6 +247,40 @@ TEST(FarmCli, CacheFolderIsFilledOnceAndHitAfterwards) {
   EXPECT_EQ(files_in(dir.path() / "cache").size(), 2u);
 }
 
+TEST(FarmCli, GreenPartialCageFromTheCacheIsByteIdenticalAndOpenEdgesAreInTheKey) {
+  TempDir dir;
+  const std::string green =
+      std::string(MORPHOX_SOURCE_DIR) + "/examples/03_green_partial/scene.yaml";
+  const std::string frames = " --frames 12,24 -v --progress none --overwrite -o ";
+  const std::string cached = "render " + green + " --cache " + dir.file("cache") + frames;
+  ASSERT_EQ(run("render " + green + frames + dir.file("plain/g.####.png"), dir).exit_code, 0);
+  const CommandResult first = run(cached + dir.file("a/g.####.png"), dir);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_NE(first.err.find("coordinate cache missing, stored"), std::string::npos) << first.err;
+  const CommandResult second = run(cached + dir.file("b/g.####.png"), dir);
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  EXPECT_NE(second.err.find("coordinate cache hit"), std::string::npos) << second.err;
+  for (const char* f : {"g.0012.png", "g.0024.png"}) {
+    const std::string plain = slurp(dir.file(std::string("plain/") + f));
+    ASSERT_FALSE(plain.empty()) << f;
+    EXPECT_EQ(slurp(dir.file(std::string("a/") + f)), plain) << f;
+    EXPECT_EQ(slurp(dir.file(std::string("b/") + f)), plain) << f;
+  }
+  // Closing the open edge, or another coordinate method, is another entry.
+  const CommandResult closed =
+      run(cached + dir.file("c/g.####.png") + " --set coordinates.green.open_edges=[]", dir);
+  ASSERT_EQ(closed.exit_code, 0) << closed.err;
+  EXPECT_NE(closed.err.find("coordinate cache missing"), std::string::npos) << closed.err;
+  EXPECT_NE(slurp(dir.file("c/g.0024.png")), slurp(dir.file("plain/g.0024.png")));
+  const CommandResult mvc =
+      run(cached + dir.file("d/g.####.png") + " --set coordinates.method=mean-value" +
+              " --set coordinates.green.open_edges=[]",
+          dir);
+  ASSERT_EQ(mvc.exit_code, 0) << mvc.err;
+  EXPECT_NE(mvc.err.find("coordinate cache missing"), std::string::npos) << mvc.err;
+  EXPECT_EQ(files_in(dir.path() / "cache").size(), 3u);
+}
+
 TEST(FarmCli, OverlappingRendersIntoOneFolderNeverLeaveACorruptFrame) {
   TempDir dir;
   ASSERT_EQ(run("render " + kStar + " --frames 1-12 -o " + dir.file("ref/s.####.png") + " -q", dir)

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "renderer/render/frame_renderer.h"
 #include "renderer/render/prepare.h"
 #include "tests/test_support.h"
 
@@ -17,6 +18,16 @@ using testing::TempDir;
 Scene cached_scene() {
   Scene scene = testing::make_scene({{6, 5}, {40, 8}, {36, 30}, {20, 20}, {8, 34}});
   scene.coordinates.mesh.spacing = 6.0;
+  return scene;
+}
+
+// The cached scene as a Green partial cage: open edge 1 (40, 8) → (36, 30) faces the image's
+// right border, so the region beyond it is drawn too.
+Scene green_cached_scene(std::vector<int> open_edges = {1}) {
+  Scene scene = cached_scene();
+  scene.coordinates.method = CoordinateMethod::green;
+  scene.coordinates.exterior = Exterior::clear;
+  scene.coordinates.green.open_edges = std::move(open_edges);
   return scene;
 }
 
@@ -99,6 +110,71 @@ TEST(CoordinateCache, KeyCoversEverythingThatShapesTheMeshAndTable) {
   frames_only.timeline.frames = {1, 2, 3};
   frames_only.output.path = "elsewhere.####.exr";
   EXPECT_EQ(coordinate_cache_file_name(frames_only, 48, 40), base);
+}
+
+TEST(CoordinateCache, GreenPartialCageFromTheCacheRendersIdenticalFrames) {
+  TempDir dir;
+  const Scene scene = green_cached_scene();
+  const Image source = testing::pattern_image(48, 40);
+  const PreparedScene built = prepare_scene(scene, source);
+  ASSERT_EQ(built.table.method, CoordinateMethod::green);
+  ASSERT_EQ(built.table.psi.size(), built.table.phi.size());  // ψ is part of what is cached
+  ASSERT_FALSE(built.drawn_triangles.empty());
+
+  CoordinateCache first;
+  first.dir = dir.file("cache");
+  const PreparedScene stored = prepare_scene(scene, source, &first);
+  ASSERT_EQ(first.lookup, CacheLookup::missing);
+  ASSERT_TRUE(first.stored) << first.store_error;
+  CoordinateCache second;
+  second.dir = dir.file("cache");
+  const PreparedScene loaded = prepare_scene(scene, source, &second);
+  ASSERT_EQ(second.lookup, CacheLookup::hit);
+  expect_same(built, loaded);
+  EXPECT_EQ(loaded.drawn_triangles, built.drawn_triangles);
+
+  // A pose that bends the open edge and moves the closed ones: every ψ term matters.
+  Pose pose = scene.cage;
+  pose[1] += Vec2{3, -2};
+  pose[2] += Vec2{4, 3};
+  pose[4] += Vec2{-2, 1};
+  const Image reference = render_pose(built, scene, pose);
+  const Image cached = render_pose(loaded, scene, pose);
+  ASSERT_EQ(cached.width, reference.width);
+  ASSERT_EQ(cached.height, reference.height);
+  EXPECT_TRUE(cached.pixels == reference.pixels);  // bit for bit
+  // The region beyond the open edge is drawn (the render is not trivially empty there).
+  EXPECT_GT(reference.at(44, 18)[3], 0.0f);
+}
+
+TEST(CoordinateCache, KeySeparatesGreenFromMeanValueAndEachSetOfOpenEdges) {
+  const std::vector<Scene> scenes = {cached_scene(), green_cached_scene({}),
+                                     green_cached_scene({1}), green_cached_scene({2}),
+                                     green_cached_scene({1, 2})};
+  for (std::size_t a = 0; a < scenes.size(); ++a) {
+    for (std::size_t b = a + 1; b < scenes.size(); ++b) {
+      EXPECT_NE(coordinate_cache_file_name(scenes[a], 48, 40),
+                coordinate_cache_file_name(scenes[b], 48, 40))
+          << a << " vs " << b;
+    }
+  }
+  // Through prepare_scene: a green entry is never served to the mean-value scene or to other
+  // open edges, even under their names (as a hash collision would put it).
+  for (const std::size_t other : {std::size_t(0), std::size_t(3), std::size_t(4)}) {
+    TempDir dir;
+    CoordinateCache store;
+    store.dir = dir.file("cache");
+    prepare_scene(scenes[2], testing::pattern_image(48, 40), &store);
+    ASSERT_TRUE(store.stored) << store.store_error;
+    std::filesystem::rename(
+        only_entry(dir), dir.path() / "cache" / coordinate_cache_file_name(scenes[other], 48, 40));
+    CoordinateCache lookup;
+    lookup.dir = dir.file("cache");
+    const PreparedScene prepared =
+        prepare_scene(scenes[other], testing::pattern_image(48, 40), &lookup);
+    EXPECT_EQ(lookup.lookup, CacheLookup::mismatch) << other;
+    expect_same(prepare_scene(scenes[other], testing::pattern_image(48, 40)), prepared);
+  }
 }
 
 TEST(CoordinateCache, CorruptEntriesAreIgnoredAndRebuilt) {
