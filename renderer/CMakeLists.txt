@@ -8,6 +8,8 @@ add_library(morphox_renderer
   image/image_io.cpp
   mesh/rest_mesh.cpp
   mesh/triangle_locator.cpp
+  raster/ewa.cpp
+  raster/mip_pyramid.cpp
   raster/rasterizer.cpp
   raster/sampling.cpp
   render/coordinate_cache.cpp

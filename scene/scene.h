@@ -61,7 +61,8 @@ struct CoordinateSettings {
 };
 
 struct SamplingSettings {
-  Filter filter = Filter::bilinear;
+  /// Reconstruction / antialiasing filter (docs/scene-format.md `sampling`).
+  Filter filter = Filter::ewa;
 };
 
 /// One step of a pose expression, applied in file order to the pose named by `from`.

@@ -28,9 +28,6 @@ class Refuser {
 
 std::vector<Diagnostic> check_supported(const Scene& scene) {
   Refuser r(scene);
-  if (scene.sampling.filter == Filter::bicubic)
-    r.refuse("sampling.filter", "sampling.filter 'bicubic'");
-  if (scene.sampling.filter == Filter::ewa) r.refuse("sampling.filter", "sampling.filter 'ewa'");
   for (std::size_t i = 0; i < scene.output.passes.size(); ++i) {
     Pass p = scene.output.passes[i];
     if (p == Pass::rgba) continue;

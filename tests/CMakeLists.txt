@@ -15,10 +15,12 @@ add_executable(morphox_tests
   renderer/coordinates/harmonic_test.cpp
   renderer/coordinates/mean_value_test.cpp
   renderer/mesh/rest_mesh_test.cpp
+  renderer/raster/ewa_test.cpp
   renderer/raster/rasterizer_test.cpp
   renderer/raster/sampling_test.cpp
   renderer/render/coordinate_cache_test.cpp
   renderer/render/coordinate_fields_test.cpp
+  renderer/render/filter_render_test.cpp
   renderer/render/frame_renderer_test.cpp
   renderer/render/green_render_test.cpp
   renderer/render/harmonic_render_test.cpp

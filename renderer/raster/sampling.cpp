@@ -13,8 +13,11 @@ void sample(const Image& source, Filter filter, Vec2 p, float out[4]) {
     case Filter::bilinear:
       sample_bilinear(source, p, out);
       return;
+    case Filter::bicubic:
+      store_rgba(bicubic_rgba(source, p), out);
+      return;
     default:
-      throw std::invalid_argument("sampling filter not supported yet");
+      throw std::invalid_argument("sample: the ewa filter needs a footprint (ewa_rgba)");
   }
 }
 

@@ -71,7 +71,77 @@ inline void sample_bilinear(const Image& source, Vec2 p, float out[4]) {
   store_rgba(bilinear_rgba(source, p), out);
 }
 
-/// Dispatches on `filter` (nearest or bilinear; others throw std::invalid_argument).
+namespace sampling_detail {
+
+// Catmull-Rom weights for the four texels around a point at fraction t past the second.
+inline void catmull_rom_weights(float t, float w[4]) {
+  const float t2 = t * t, t3 = t2 * t;
+  w[0] = 0.5f * (-t3 + 2.0f * t2 - t);
+  w[1] = 0.5f * (3.0f * t3 - 5.0f * t2 + 2.0f);
+  w[2] = 0.5f * (-3.0f * t3 + 4.0f * t2 + t);
+  w[3] = 0.5f * (t3 - t2);
+}
+
+inline Rgba texel_or_clear(const Image& s, long x, long y) {
+  if (x < 0 || y < 0 || x >= s.width || y >= s.height) return Rgba{};
+  return load_rgba(s.at(int(x), int(y)));
+}
+
+inline Rgba min_rgba(Rgba a, Rgba b) {
+  return a < b ? a : b;
+}
+inline Rgba max_rgba(Rgba a, Rgba b) {
+  return a > b ? a : b;
+}
+
+}  // namespace sampling_detail
+
+/// Bicubic: Catmull-Rom (B = 0, C = 1/2; interpolating, so exact at texel centres) over the
+/// 4 × 4 texels around `p`, on premultiplied values (no dark fringes at alpha edges). Ringing
+/// is clamped: each channel is kept within the range of the 2 × 2 texels around `p` (the
+/// bilinear neighbourhood), and colour at most alpha, so the result is a valid premultiplied
+/// value and overshoot at hard edges disappears.
+inline Rgba bicubic_rgba(const Image& source, Vec2 p) {
+  using namespace sampling_detail;
+  const double u = p.x - 0.5, v = p.y - 0.5;
+  if (!(u >= -1.0 && v >= -1.0 && u < source.width && v < source.height)) return Rgba{};
+  const long x0 = floor_small(u), y0 = floor_small(v);
+  float wx[4], wy[4];
+  catmull_rom_weights(float(u - double(x0)), wx);
+  catmull_rom_weights(float(v - double(y0)), wy);
+  Rgba sum{}, lo, hi;
+  if (x0 >= 1 && y0 >= 1 && x0 + 2 < source.width && y0 + 2 < source.height) {
+    for (int j = 0; j < 4; ++j) {
+      const float* row = source.at(int(x0 - 1), int(y0 - 1 + j));
+      const Rgba line = wx[0] * load_rgba(row) + wx[1] * load_rgba(row + 4) +
+                        wx[2] * load_rgba(row + 8) + wx[3] * load_rgba(row + 12);
+      sum += wy[j] * line;
+    }
+    const float* a = source.at(int(x0), int(y0));
+    const float* c = a + std::size_t(source.width) * 4;
+    lo = min_rgba(min_rgba(load_rgba(a), load_rgba(a + 4)),
+                  min_rgba(load_rgba(c), load_rgba(c + 4)));
+    hi = max_rgba(max_rgba(load_rgba(a), load_rgba(a + 4)),
+                  max_rgba(load_rgba(c), load_rgba(c + 4)));
+  } else {
+    for (int j = 0; j < 4; ++j) {
+      Rgba line{};
+      for (int i = 0; i < 4; ++i) line += wx[i] * texel_or_clear(source, x0 - 1 + i, y0 - 1 + j);
+      sum += wy[j] * line;
+    }
+    const Rgba t00 = texel_or_clear(source, x0, y0), t10 = texel_or_clear(source, x0 + 1, y0);
+    const Rgba t01 = texel_or_clear(source, x0, y0 + 1);
+    const Rgba t11 = texel_or_clear(source, x0 + 1, y0 + 1);
+    lo = min_rgba(min_rgba(t00, t10), min_rgba(t01, t11));
+    hi = max_rgba(max_rgba(t00, t10), max_rgba(t01, t11));
+  }
+  Rgba r = min_rgba(max_rgba(sum, lo), hi);
+  const Rgba alpha = {r[3], r[3], r[3], r[3]};
+  return min_rgba(r, alpha);
+}
+
+/// Dispatches on `filter`: nearest, bilinear or bicubic (ewa needs a footprint and a pyramid:
+/// ewa_rgba in ewa.h; asking for it here throws std::invalid_argument).
 void sample(const Image& source, Filter filter, Vec2 p, float out[4]);
 
 }  // namespace morphox

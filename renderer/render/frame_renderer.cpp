@@ -5,8 +5,10 @@
 
 #include "renderer/coordinates/harmonic.h"
 #include "renderer/coordinates/mean_value.h"
+#include "renderer/raster/ewa.h"
 #include "renderer/raster/rasterizer.h"
 #include "renderer/raster/sampling.h"
+#include "renderer/render/mesh_snapping.h"
 #include "renderer/render/motion_blur.h"
 #include "renderer/render/parallel.h"
 #include "scene/polygon.h"
@@ -16,71 +18,53 @@ namespace {
 
 constexpr int kBandRows = 32;
 
-// source = (a·x + b·y + c, d·x + e·y + f) for a canvas position (x, y).
-struct Affine {
-  double a = 1, b = 0, c = 0, d = 0, e = 1, f = 0;
-  Vec2 apply(double x, double y) const { return {a * x + b * y + c, d * x + e * y + f}; }
-};
-
-// The exact inverse of the piecewise-linear map on one triangle: canvas → source.
-Affine source_from_canvas(Vec2 y0, Vec2 y1, Vec2 y2, Vec2 x0, Vec2 x1, Vec2 x2) {
-  const Vec2 dy1 = y1 - y0, dy2 = y2 - y0, dx1 = x1 - x0, dx2 = x2 - x0;
-  const double det = cross(dy1, dy2);
-  Affine m;
-  if (det == 0.0) return m;
-  // M = X · Y⁻¹ with Y⁻¹ = [[dy2.y, −dy2.x], [−dy1.y, dy1.x]] / det.
-  m.a = (dx1.x * dy2.y - dx2.x * dy1.y) / det;
-  m.b = (dx2.x * dy1.x - dx1.x * dy2.x) / det;
-  m.d = (dx1.y * dy2.y - dx2.y * dy1.y) / det;
-  m.e = (dx2.y * dy1.x - dx1.y * dy2.x) / det;
-  m.c = x0.x - (m.a * y0.x + m.b * y0.y);
-  m.f = x0.y - (m.d * y0.x + m.e * y0.y);
-  return m;
+// The pyramid the ewa filter reads: the prepared one, or (for a scene prepared with another
+// filter) one built into `local` for this frame.
+const MipPyramid& pyramid_for(const PreparedScene& prepared, const Scene& scene,
+                              MipPyramid& local) {
+  if (scene.sampling.filter != Filter::ewa || prepared.pyramid.level_count() > 1 ||
+      (prepared.source.width <= 1 && prepared.source.height <= 1)) {
+    return prepared.pyramid;
+  }
+  local = build_mip_pyramid(prepared.source);
+  return local;
 }
 
-inline void composite_over(const float sample[4], const std::array<float, 4>& background,
-                           float* out) {
-  const float k = 1.0f - sample[3];
-  for (int c = 0; c < 4; ++c) out[c] = sample[c] + k * background[c];
+// Calls body(sampler_for) where sampler_for(m) gives the sampler (source position → premultiplied
+// RGBA) of `filter` for pixels whose canvas → source map is the affine m (its linear part is the
+// Jacobian the ewa footprint comes from). One instantiation per filter, so that the sampler
+// inlines into the caller's pixel loop.
+template <typename Body>
+void with_filter(const Image& source, Filter filter, const MipPyramid& pyramid, Body body) {
+  switch (filter) {
+    case Filter::nearest:
+      body([&source](const Affine&) {
+        return [&source](Vec2 p) {
+          float o[4];
+          sample_nearest(source, p, o);
+          return load_rgba(o);
+        };
+      });
+      return;
+    case Filter::bilinear:
+      body([&source](const Affine&) { return [&source](Vec2 p) { return bilinear_rgba(source, p); }; });
+      return;
+    case Filter::bicubic:
+      body([&source](const Affine&) { return [&source](Vec2 p) { return bicubic_rgba(source, p); }; });
+      return;
+    case Filter::ewa:
+      body([&source, &pyramid](const Affine& m) {
+        const EwaFootprint f = ewa_footprint(m.a, m.b, m.d, m.e, pyramid.level_count());
+        return [&source, &pyramid, f](Vec2 p) { return ewa_rgba(source, pyramid, f, p); };
+      });
+      return;
+  }
 }
 
 void fill_background(Image& image, const std::array<float, 4>& background) {
   for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
     for (int c = 0; c < 4; ++c) image.pixels[i + c] = background[c];
   }
-}
-
-// Triangles outside the rest cage are drawn only with exterior: deform, or where a non-empty
-// `drawn` mask (Green partial cages, PreparedScene::drawn_triangles) says so.
-std::vector<SnappedTriangle> snap_drawn_triangles(const RestMesh& mesh, bool draw_exterior,
-                                                  const std::vector<Vec2>& canvas_vertices,
-                                                  int width, int height,
-                                                  const std::vector<bool>& drawn = {}) {
-  const auto& triangles = mesh.triangles;
-  // Snap fixed blocks in parallel, then concatenate them in block order, so the result is
-  // the same for any thread count.
-  constexpr std::size_t kBlock = 8192;
-  std::vector<std::vector<SnappedTriangle>> blocks((triangles.size() + kBlock - 1) / kBlock);
-  parallel_for(0, blocks.size(), [&](std::size_t block) {
-    const std::size_t begin = block * kBlock, end = std::min(triangles.size(), begin + kBlock);
-    std::vector<SnappedTriangle>& kept = blocks[block];
-    kept.reserve(end - begin);
-    SnappedTriangle snapped;
-    for (std::size_t t = begin; t < end; ++t) {
-      if (drawn.empty() ? !draw_exterior && !mesh.inside_cage[t] : !drawn[t]) continue;
-      const auto& tri = triangles[t];
-      if (snap_triangle(canvas_vertices[tri[0]], canvas_vertices[tri[1]], canvas_vertices[tri[2]],
-                        std::int32_t(t), width, height, snapped)) {
-        kept.push_back(snapped);
-      }
-    }
-  });
-  std::size_t count = 0;
-  for (const auto& block : blocks) count += block.size();
-  std::vector<SnappedTriangle> all;
-  all.reserve(count);
-  for (const auto& block : blocks) all.insert(all.end(), block.begin(), block.end());
-  return all;
 }
 
 // Draws `mesh` with its vertices at `canvas_vertices` (canvas pixel space), sampling the
@@ -93,16 +77,13 @@ Image draw_mesh(const PreparedScene& prepared, const Scene& scene, const RestMes
   const std::vector<SnappedTriangle> snapped =
       snap_drawn_triangles(mesh, draw_exterior, canvas_vertices, width, height, drawn);
   // Bin triangles into bands of rows; each band is then drawn independently.
-  const int bands = (height + kBandRows - 1) / kBandRows;
-  std::vector<std::vector<std::uint32_t>> band_triangles(bands);
-  for (std::size_t i = 0; i < snapped.size(); ++i) {
-    for (int b = snapped[i].row_begin / kBandRows; b <= (snapped[i].row_end - 1) / kBandRows; ++b) {
-      band_triangles[b].push_back(std::uint32_t(i));
-    }
-  }
+  const std::vector<std::vector<std::uint32_t>> band_triangles =
+      bin_triangles_by_band(snapped, height, kBandRows);
+  const int bands = int(band_triangles.size());
 
   const std::array<float, 4> background = scene.canvas.background;
-  const Filter filter = scene.sampling.filter;
+  MipPyramid local_pyramid;
+  const MipPyramid& pyramid = pyramid_for(prepared, scene, local_pyramid);
   // Each band draws its triangles straight into the frame: a pixel is shaded whenever a
   // triangle with a lower key claims it, so the lowest key's sample is what remains, in any
   // drawing order. With an injective map every pixel is shaded exactly once.
@@ -110,43 +91,28 @@ Image draw_mesh(const PreparedScene& prepared, const Scene& scene, const RestMes
   parallel_for(0, std::size_t(bands), [&](std::size_t band) {
     const int row0 = int(band) * kBandRows, row1 = std::min(height, row0 + kBandRows);
     std::vector<std::int32_t> owners(std::size_t(row1 - row0) * width, kNoOwner);
+    auto affine_of = [&](std::int32_t key) {
+      const auto& tri = mesh.triangles[key & ~kBackFacingBit];
+      return source_from_canvas(canvas_vertices[tri[0]], canvas_vertices[tri[1]],
+                                canvas_vertices[tri[2]], source_vertices[tri[0]],
+                                source_vertices[tri[1]], source_vertices[tri[2]]);
+    };
     // One loop per filter, so the sampler inlines into it.
-    auto draw = [&](auto sampler) {
+    with_filter(prepared.source, scene.sampling.filter, pyramid, [&](auto sampler_for) {
       for (std::uint32_t i : band_triangles[band]) {
         const SnappedTriangle& triangle = snapped[i];
         const std::int32_t key = triangle.key;
-        const auto& tri = mesh.triangles[key & ~kBackFacingBit];
-        const Affine m = source_from_canvas(canvas_vertices[tri[0]], canvas_vertices[tri[1]],
-                                            canvas_vertices[tri[2]], source_vertices[tri[0]],
-                                            source_vertices[tri[1]], source_vertices[tri[2]]);
+        const Affine m = affine_of(key);
+        const auto sampler = sampler_for(m);
         for_each_claimed_pixel(triangle, row0, row1, [&](int col, int row) {
           std::int32_t& owner = owners[std::size_t(row - row0) * width + col];
           if (key >= owner) return;
           owner = key;
-          const Rgba sample = sampler(prepared.source, m.apply(col + 0.5, row + 0.5));
+          const Rgba sample = sampler(m.apply(col + 0.5, row + 0.5));
           store_rgba(sample + (1.0f - sample[3]) * under, out.at(col, row));  // over background
         });
       }
-    };
-    switch (filter) {
-      case Filter::nearest:
-        draw([](const Image& s, Vec2 p) {
-          float o[4];
-          sample_nearest(s, p, o);
-          return load_rgba(o);
-        });
-        break;
-      case Filter::bilinear:
-        draw([](const Image& s, Vec2 p) { return bilinear_rgba(s, p); });
-        break;
-      default:
-        draw([filter](const Image& s, Vec2 p) {
-          float o[4];
-          sample(s, filter, p, o);
-          return load_rgba(o);
-        });
-        break;
-    }
+    });
     for (int row = row0; row < row1; ++row) {
       const std::int32_t* line = owners.data() + std::size_t(row - row0) * width;
       for (int col = 0; col < width; ++col) {
@@ -202,20 +168,40 @@ Image render_inverse(const PreparedScene& prepared, const Scene& scene, const Po
   const std::size_t n = scene.cage.size();
   const Vec2 offset = scene.canvas.offset;
   const bool clear = scene.coordinates.exterior == Exterior::clear;
+  // Source position of every output pixel centre first, so that ewa can take the Jacobian
+  // from central differences of neighbouring pixels (one-sided at the canvas edges).
+  std::vector<Vec2> source_of(std::size_t(width) * height);
   parallel_for(0, std::size_t(height), [&](std::size_t row) {
     std::vector<double> lambda(n);
     for (int col = 0; col < width; ++col) {
       // Output pixel centre in source pixel space, where the poses live.
       const Vec2 q = Vec2{col + 0.5, row + 0.5} - offset;
-      if (clear && !point_in_polygon(pose, q)) continue;
       mean_value_coordinates(pose, q, lambda);
       Vec2 src{0.0, 0.0};
       for (std::size_t i = 0; i < n; ++i) src += lambda[i] * scene.cage[i];
-      float sample_rgba[4];
-      sample(prepared.source, scene.sampling.filter, src, sample_rgba);
-      float* px = out.at(col, int(row));
-      composite_over(sample_rgba, scene.canvas.background, px);
+      source_of[row * width + col] = src;
     }
+  });
+  MipPyramid local_pyramid;
+  const MipPyramid& pyramid = pyramid_for(prepared, scene, local_pyramid);
+  const Rgba under = load_rgba(scene.canvas.background.data());
+  parallel_for(0, std::size_t(height), [&](std::size_t row) {
+    const Vec2* line = source_of.data() + row * width;
+    const Vec2* above = row > 0 ? line - width : line;
+    const Vec2* below = int(row) + 1 < height ? line + width : line;
+    const double dy = (below == line || above == line) ? 1.0 : 2.0;
+    with_filter(prepared.source, scene.sampling.filter, pyramid, [&](auto sampler_for) {
+      for (int col = 0; col < width; ++col) {
+        if (clear && !point_in_polygon(pose, Vec2{col + 0.5, row + 0.5} - offset)) continue;
+        const int left = col > 0 ? col - 1 : col, right = col + 1 < width ? col + 1 : col;
+        const Vec2 ddx = (1.0 / double(right - left > 0 ? right - left : 1)) * (line[right] - line[left]);
+        const Vec2 ddy = (1.0 / (height > 1 ? dy : 1.0)) * (below[col] - above[col]);
+        Affine m;
+        m.a = ddx.x, m.b = ddy.x, m.d = ddx.y, m.e = ddy.y;
+        const Rgba sample = sampler_for(m)(line[col]);
+        store_rgba(sample + (1.0f - sample[3]) * under, out.at(col, int(row)));
+      }
+    });
   });
   return out;
 }

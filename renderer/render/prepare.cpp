@@ -56,6 +56,7 @@ PreparedScene prepare_scene(const Scene& scene, Image source) {
 PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* cache) {
   PreparedScene prepared;
   prepared.source = std::move(source);
+  if (scene.sampling.filter == Filter::ewa) prepared.pyramid = build_mip_pyramid(prepared.source);
   prepared.canvas_width = scene.canvas.size ? (*scene.canvas.size)[0] : prepared.source.width;
   prepared.canvas_height = scene.canvas.size ? (*scene.canvas.size)[1] : prepared.source.height;
   prepared.key_poses = resolve_key_poses(scene);

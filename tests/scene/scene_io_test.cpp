@@ -48,7 +48,7 @@ TEST(SceneLoad, MinimalSceneAndDefaults) {
   EXPECT_EQ(s.coordinates.method, CoordinateMethod::mean_value);
   EXPECT_EQ(s.coordinates.mapping, Mapping::forward);
   EXPECT_EQ(s.coordinates.exterior, Exterior::deform);
-  EXPECT_EQ(s.sampling.filter, Filter::bilinear);
+  EXPECT_EQ(s.sampling.filter, Filter::ewa);
   EXPECT_EQ(s.timeline.fps.numerator, 24);
   EXPECT_EQ(s.timeline.fps.denominator, 1);
   EXPECT_EQ(s.timeline.interpolation, Interpolation::linear);
@@ -453,8 +453,6 @@ TEST(SceneNotSupportedYet, RefusedAtTheField) {
   };
   const std::string key = head + "timeline:\n  keys:\n    - {frame: 1, pose: ";
   std::vector<Case> cases = {
-      {head + "sampling: {filter: bicubic}\n", 4, 20, "sampling.filter 'bicubic'"},
-      {head + "sampling: {filter: ewa}\n", 4, 20, "sampling.filter 'ewa'"},
       {head + "output: {path: a.exr, passes: [rgba, motion]}\n", 4, 38, "output pass 'motion'"},
   };
   for (const Case& c : cases) {
@@ -489,7 +487,7 @@ TEST(SceneKeys, EasingParsedFully) {
 
 TEST(SceneNotSupportedYet, SupportedChoicesAreAccepted) {
   SceneLoadResult r = load(head +
-                           "coordinates: {mapping: inverse}\nsampling: {filter: nearest}\n"
+                           "coordinates: {mapping: inverse}\nsampling: {filter: bicubic}\n"
                            "timeline:\n  interpolation: step\n  keys:\n"
                            "    - {frame: 1, pose: rest, interpolation: linear, ease: linear}\n");
   EXPECT_TRUE(r.ok()) << all_errors(r);
@@ -515,8 +513,8 @@ TEST(SceneValidate, WorksOnScenesBuiltInCode) {
   EXPECT_EQ(errors[0].location.line, 0);
   scene.cage.push_back({0, 1});
   EXPECT_TRUE(validate_scene(scene).empty());
-  scene.sampling.filter = Filter::ewa;
-  EXPECT_EQ(check_supported(scene).size(), 1u);
+  scene.sampling.filter = Filter::bicubic;  // every filter is supported
+  EXPECT_TRUE(check_supported(scene).empty());
 }
 
 }  // namespace
