@@ -6,7 +6,9 @@ add_library(morphox_renderer
   deform/green_map.cpp
   image/colour_map.cpp
   image/image_io.cpp
+  mesh/mesh_seeding.cpp
   mesh/rest_mesh.cpp
+  mesh/size_field.cpp
   mesh/triangle_locator.cpp
   raster/ewa.cpp
   raster/mip_pyramid.cpp

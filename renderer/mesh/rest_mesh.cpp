@@ -6,42 +6,31 @@
 #include <cmath>
 #include <cstdint>
 #include <deque>
-#include <numbers>
 #include <numeric>
 #include <stdexcept>
 #include <string>
 
-#include "renderer/mesh/mesh_criteria.h"
+#include "renderer/mesh/mesh_types.h"
+#include "renderer/mesh/size_field.h"
+// The one parallel-loop wrapper of the library (harmonic.cpp uses it the same way).
+#include "renderer/render/parallel.h"
 
 namespace morphox {
 namespace {
 
-using mesh_detail::ConstraintId;
 using mesh_detail::FaceHandle;
-using mesh_detail::GradedVertex;
 using mesh_detail::Kernel;
-using mesh_detail::Mesher;
 using mesh_detail::Point;
-using mesh_detail::RefinementState;
-using mesh_detail::RestMeshCriteria;
+using mesh_detail::Seeds;
+using mesh_detail::SizeField;
 using mesh_detail::to_vec2;
 using mesh_detail::Triangulation;
 using mesh_detail::VertexHandle;
-using mesh_detail::VertexInfo;
 
-// ---- Validation and setup ----------------------------------------------------------------
+// ---- Validation ----------------------------------------------------------------------------
 
 bool finite(Vec2 p) {
   return std::isfinite(p.x) && std::isfinite(p.y);
-}
-
-// Signed area with the cross(b − a, c − a) convention: > 0 for positively oriented cages.
-double signed_area(std::span<const Vec2> cage) {
-  double twice = 0.0;
-  for (std::size_t i = 0; i < cage.size(); ++i) {
-    twice += cross(cage[i], cage[(i + 1) % cage.size()]);
-  }
-  return 0.5 * twice;
 }
 
 void validate(std::span<const Vec2> cage, const MeshOptions& options) {
@@ -74,102 +63,158 @@ void validate(std::span<const Vec2> cage, const MeshOptions& options) {
   }
 }
 
-std::vector<GradedVertex> graded_vertices(std::span<const Vec2> cage, const MeshOptions& options,
-                                          const RefinementState& state) {
-  const double orientation = signed_area(cage) > 0.0 ? 1.0 : -1.0;
-  const std::size_t n = cage.size();
-  std::vector<GradedVertex> graded(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 e_in = cage[i] - cage[(i + n - 1) % n];
-    const Vec2 e_out = cage[(i + 1) % n] - cage[i];
-    // Interior angle: π minus the turning angle measured in the cage's own orientation.
-    const double theta =
-        std::numbers::pi - orientation * std::atan2(cross(e_in, e_out), dot(e_in, e_out));
-    graded[i].position = cage[i];
-    graded[i].reach = state.near_radius + (state.spacing - state.near_size) / state.grade;
-    if (options.grade_reflex_vertices && theta > std::numbers::pi + 1e-9) {
-      graded[i].reflex_exponent = 1.0 - std::numbers::pi / theta;
+// ---- Caches of the a-posteriori check ------------------------------------------------------
+
+// Open-addressing map from a non-zero 64-bit key to a value; flat arrays, no per-entry
+// allocation.
+class KeyMap {
+ public:
+  // Pointer to the value for key (inserted as `absent` if missing), valid until the next call.
+  double* find_or_insert(std::uint64_t key, double absent) {
+    if (2 * (count_ + 1) > keys_.size()) grow();
+    std::size_t i = slot_of(key);
+    while (keys_[i] != 0 && keys_[i] != key) i = (i + 1) & (keys_.size() - 1);
+    if (keys_[i] == 0) {
+      keys_[i] = key;
+      values_[i] = absent;
+      ++count_;
+    }
+    return &values_[i];
+  }
+
+ private:
+  std::size_t slot_of(std::uint64_t key) const {
+    return std::size_t((key * 0x9E3779B97F4A7C15ull) >> 17) & (keys_.size() - 1);
+  }
+  void grow() {
+    std::vector<std::uint64_t> keys(std::max<std::size_t>(1024, 2 * keys_.size()), 0);
+    std::vector<double> values(keys.size(), 0.0);
+    keys.swap(keys_);
+    values.swap(values_);
+    for (std::size_t j = 0; j < keys.size(); ++j) {
+      if (keys[j] == 0) continue;
+      std::size_t i = slot_of(keys[j]);
+      while (keys_[i] != 0) i = (i + 1) & (keys_.size() - 1);
+      keys_[i] = keys[j];
+      values_[i] = values[j];
     }
   }
-  return graded;
+  std::vector<std::uint64_t> keys_;  // 0 = empty slot
+  std::vector<double> values_;
+  std::size_t count_ = 0;
+};
+
+std::uint64_t edge_key(int a, int b) {
+  return (std::uint64_t(std::min(a, b)) << 32) | std::uint64_t(std::max(a, b));
 }
 
-double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 d = b - a;
-  const double t = std::clamp(dot(p - a, d) / dot(d, d), 0.0, 1.0);
-  return length(p - (a + t * d));
+// Key of a triangle by its sorted vertex ids; 0 (uncached) when an id does not fit 21 bits.
+std::uint64_t face_key(int a, int b, int c) {
+  int v[3] = {a, b, c};
+  std::sort(v, v + 3);
+  if (v[2] >= (1 << 21)) return 0;
+  return (std::uint64_t(v[0]) << 42) | (std::uint64_t(v[1]) << 21) | std::uint64_t(v[2]) |
+         (std::uint64_t(1) << 63);
 }
 
-bool inside_polygon(std::span<const Vec2> cage, Vec2 p) {
-  bool inside = false;
-  for (std::size_t i = 0, j = cage.size() - 1; i < cage.size(); j = i++) {
-    const Vec2 a = cage[i], b = cage[j];
-    if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)) {
-      inside = !inside;
+// ---- The build -------------------------------------------------------------------------------
+
+class MeshBuilder {
+ public:
+  MeshBuilder(std::span<const Vec2> cage, const MeshOptions& options)
+      : cage_(cage),
+        options_(options),
+        n_(int(cage.size())),
+        parameters_(cage, std::min(options.min_spacing, options.spacing)) {}
+
+  RestMesh build();
+
+ private:
+  void insert_seeds(const Seeds& seeds);
+  VertexHandle insert_point(Vec2 p, CageLocation location, Triangulation::Locate_type lt,
+                            FaceHandle f, int i, bool located);
+  void classify_faces();
+  std::vector<FaceHandle> domain_faces();
+  std::vector<FaceHandle> faces_around(int first_id);
+  bool refine_round();
+  void evaluate_new_vertices();
+  CageLocation split_location(int a, int b) const;
+  RestMesh extract();
+
+  std::span<const Vec2> cage_;
+  const MeshOptions& options_;
+  int n_;
+  mesh_detail::EdgeParameters parameters_;
+  Vec2 lo_{}, hi_{};
+  Triangulation cdt_;
+  // Per vertex id.
+  std::vector<Vec2> position_;
+  std::vector<CageLocation> location_;
+  std::vector<VertexHandle> handle_;
+  // Coordinates of vertices [0, evaluated_): n per vertex.
+  std::vector<double> coordinates_;
+  int evaluated_ = 0;
+  // Vertices inserted by the last round start at this id; -1 before the first round.
+  int round_first_id_ = -1;
+  int round_ = 0;
+  double orientation_ = 1.0;  // sign of the cage's signed area
+  KeyMap edge_errors_;        // midpoint error per edge (< 0: not evaluated)
+  KeyMap face_errors_;        // centroid error per triangle
+};
+
+void MeshBuilder::insert_seeds(const Seeds& seeds) {
+  const std::size_t count = seeds.points.size();
+  std::vector<std::pair<Point, mesh_detail::VertexInfo>> points;
+  points.reserve(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    points.push_back({Point(seeds.points[k].x, seeds.points[k].y), {int(k)}});
+  }
+  position_ = seeds.points;
+  location_ = seeds.locations;
+  handle_.assign(count, VertexHandle());
+  // One batch: CGAL sorts it spatially (with a fixed-seed shuffle: deterministic) and
+  // inserts each point next to the previous one.
+  cdt_.insert(points.begin(), points.end());
+  for (auto v = cdt_.finite_vertices_begin(); v != cdt_.finite_vertices_end(); ++v) {
+    handle_[v->info().id] = v;
+  }
+  for (std::size_t k = 0; k < count; ++k) {
+    if (handle_[k] == VertexHandle()) {
+      // Seeds are distinct by construction; a duplicate would lose its cage location.
+      throw std::logic_error("build_rest_mesh: duplicate seed point");
     }
   }
-  return inside;
-}
-
-// Seeds the domain with an equilateral lattice of edge 0.95·spacing, kept half a lattice step
-// away from every constraint and out of the graded zones around cage vertices. Delaunay
-// refinement from scratch meets the size bound with edges well below it; the lattice meets it
-// with fewer vertices (measured 113k → 79k, 1920×1080 exterior, 32-vertex star, spacing 8)
-// and the mesher only fills the boundary strips and graded zones (≈3× faster). Inserted row
-// by row (serpentine, each insertion hinted by the last) so the result is deterministic —
-// CGAL's range insert shuffles randomly.
-void insert_lattice(Triangulation& cdt, std::span<const Vec2> cage, Vec2 lo, Vec2 hi, bool exterior,
-                    const RefinementState& state) {
-  const double step = 0.95 * state.spacing;
-  const double row = step * std::sqrt(3.0) / 2.0;
-  const double margin = 0.5 * step;
-  const int rows = static_cast<int>(std::floor((hi.y - lo.y - 2.0 * margin) / row)) + 1;
-  const int columns = static_cast<int>(std::floor((hi.x - lo.x - 2.0 * margin) / step)) + 1;
-  if (rows < 1 || columns < 1) return;
-  // Centre the lattice so the leftover strips on opposite sides match.
-  const Vec2 origin{lo.x + 0.5 * (hi.x - lo.x - (columns - 1) * step),
-                    lo.y + 0.5 * (hi.y - lo.y - (rows - 1) * row)};
-  FaceHandle hint;
-  for (int r = 0; r < rows; ++r) {
-    const double shift = (r % 2) ? 0.5 * step : 0.0;
-    for (int k = 0; k < columns; ++k) {
-      const int c = (r % 2) ? columns - 1 - k : k;
-      const Vec2 p{origin.x + c * step + shift - 0.25 * step, origin.y + r * row};
-      if (p.x < lo.x + margin || p.x > hi.x - margin) continue;
-      if (!exterior && !inside_polygon(cage, p)) continue;
-      if (state.size_target(p, p, p) < state.spacing) continue;  // graded zone
-      bool near_edge = false;
-      for (std::size_t i = 0; i < cage.size() && !near_edge; ++i) {
-        near_edge = distance_to_segment(p, cage[i], cage[(i + 1) % cage.size()]) < margin;
-      }
-      if (near_edge) continue;
-      hint = cdt.insert(Point(p.x, p.y), hint)->face();
+  // Cage edges as chains of constraints through their boundary points.
+  for (int j = 0; j < n_; ++j) {
+    int previous = j;
+    for (int k = seeds.edge_start[j]; k < seeds.edge_start[j + 1]; ++k) {
+      cdt_.insert_constraint(handle_[previous], handle_[k]);
+      previous = k;
     }
+    cdt_.insert_constraint(handle_[previous], handle_[(j + 1) % n_]);
   }
 }
 
-// Marks both sides of every triangulation edge that lies on cage edge j.
-void mark_cage_edges(Triangulation& cdt, ConstraintId cid) {
-  VertexHandle previous;
-  for (VertexHandle v : cdt.vertices_in_constraint(cid)) {
-    if (previous != VertexHandle()) {
-      FaceHandle f;
-      int i = 0;
-      if (cdt.is_edge(previous, v, f, i)) {
-        f->info().on_cage[i] = true;
-        const FaceHandle g = f->neighbor(i);
-        g->info().on_cage[g->index(f)] = true;
-      }
-    }
-    previous = v;
-  }
+VertexHandle MeshBuilder::insert_point(Vec2 p, CageLocation location, Triangulation::Locate_type lt,
+                                       FaceHandle f, int i, bool located) {
+  const std::size_t before = cdt_.number_of_vertices();
+  const VertexHandle v =
+      located ? cdt_.insert(Point(p.x, p.y), lt, f, i) : cdt_.insert(Point(p.x, p.y), f);
+  if (cdt_.number_of_vertices() == before) return v;  // already there
+  v->info().id = int(position_.size());
+  position_.push_back(p);
+  location_.push_back(location);
+  handle_.push_back(v);
+  return v;
 }
 
-// Inside/outside the cage for every face: parity of cage edges crossed from the infinite face.
-void classify_faces(Triangulation& cdt) {
+// Inside/outside the cage for every face: parity of cage edges crossed from the infinite
+// face. Constrained edges are exactly the pieces of cage edges.
+void MeshBuilder::classify_faces() {
+  for (auto f = cdt_.all_faces_begin(); f != cdt_.all_faces_end(); ++f) f->info().inside_cage = -1;
   std::deque<FaceHandle> queue;
-  cdt.infinite_face()->info().inside_cage = 0;
-  queue.push_back(cdt.infinite_face());
+  cdt_.infinite_face()->info().inside_cage = 0;
+  queue.push_back(cdt_.infinite_face());
   while (!queue.empty()) {
     const FaceHandle f = queue.front();
     queue.pop_front();
@@ -177,11 +222,249 @@ void classify_faces(Triangulation& cdt) {
       const FaceHandle g = f->neighbor(i);
       if (g->info().inside_cage >= 0) continue;
       g->info().inside_cage =
-          static_cast<signed char>(f->info().inside_cage ^ (f->info().on_cage[i] ? 1 : 0));
+          static_cast<signed char>(f->info().inside_cage ^ (f->is_constrained(i) ? 1 : 0));
       queue.push_back(g);
     }
   }
 }
+
+std::vector<FaceHandle> MeshBuilder::domain_faces() {
+  std::vector<FaceHandle> faces;
+  faces.reserve(cdt_.number_of_faces());
+  for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) {
+    if (options_.include_exterior || f->info().inside_cage == 1) faces.push_back(f);
+  }
+  return faces;
+}
+
+void MeshBuilder::evaluate_new_vertices() {
+  const int count = int(position_.size());
+  if (!options_.coordinates || evaluated_ == count) return;
+  const std::size_t n = std::size_t(n_);
+  coordinates_.resize(std::size_t(count) * n);
+  const int first = evaluated_;
+  parallel_for_blocks(
+      std::size_t(first), std::size_t(count), 512, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t v = begin; v < end; ++v) {
+          options_.coordinates(position_[v], std::span<double>(coordinates_.data() + v * n, n));
+        }
+      });
+  evaluated_ = count;
+}
+
+// The cage location of the midpoint of a constrained edge between vertices a and b: both lie
+// on one cage edge j (a cage vertex lies on two: t = 0 on its own edge, t = 1 on the one before).
+CageLocation MeshBuilder::split_location(int a, int b) const {
+  auto candidates = [&](const CageLocation& l) {
+    std::array<std::pair<int, double>, 2> c{{{l.edge, l.t}, {-1, 0.0}}};
+    if (l.t == 0.0) c[1] = {(l.edge + n_ - 1) % n_, 1.0};
+    return c;
+  };
+  for (const auto& [ja, ta] : candidates(location_[a])) {
+    for (const auto& [jb, tb] : candidates(location_[b])) {
+      if (ja >= 0 && ja == jb) return {ja, 0.5 * (ta + tb)};
+    }
+  }
+  throw std::logic_error("build_rest_mesh: constrained edge off the cage");
+}
+
+// One round of the a-posteriori check: every domain triangle whose edges are too long, or
+// whose coordinate interpolation error Σ_i |c_i − I_h c_i| exceeds the tolerance at an edge
+// midpoint or its centroid (MATH.md §4.2), gets edges split at their midpoints. Errors are
+// evaluated in parallel; points are inserted serially in face order (deterministic).
+// The domain faces incident to vertices [first_id, end): after a round of insertions these
+// are exactly the new faces (Delaunay insertion only creates faces around the new vertex).
+std::vector<FaceHandle> MeshBuilder::faces_around(int first_id) {
+  std::vector<FaceHandle> faces;
+  for (int id = first_id; id < int(position_.size()); ++id) {
+    const VertexHandle v = handle_[id];
+    const bool on_cage = location_[id].edge >= 0;
+    const Vec2 a = cage_[std::max(location_[id].edge, 0)];
+    const Vec2 d = cage_[(std::max(location_[id].edge, 0) + 1) % n_] - a;
+    auto f = cdt_.incident_faces(v), end = f;
+    do {
+      if (cdt_.is_infinite(f) || f->info().round == round_) continue;
+      f->info().round = round_;
+      if (!options_.include_exterior) {
+        // A new vertex off the cage was inserted into the domain, and its faces cannot
+        // cross a constraint; one on a cage edge has faces on both sides of that edge.
+        bool inside = true;
+        if (on_cage) {
+          const Vec2 centre =
+              (1.0 / 3.0) * (to_vec2(f->vertex(0)->point()) + to_vec2(f->vertex(1)->point()) +
+                             to_vec2(f->vertex(2)->point()));
+          inside = orientation_ * cross(d, centre - a) > 0.0;
+        }
+        if (!inside) continue;
+      }
+      faces.push_back(f);
+    } while (++f != end);
+  }
+  return faces;
+}
+
+bool MeshBuilder::refine_round() {
+  ++round_;
+  std::vector<FaceHandle> faces;
+  if (round_first_id_ < 0) {
+    classify_faces();
+    faces = domain_faces();
+  } else {
+    faces = faces_around(round_first_id_);
+  }
+  round_first_id_ = int(position_.size());
+  const bool check = bool(options_.coordinates);
+  const std::size_t n = std::size_t(n_);
+  const double tolerance = options_.tolerance;
+  const double min_split = 2.0 * std::min(options_.min_spacing, options_.spacing);
+
+  std::vector<std::array<int, 3>> ids(faces.size());
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    for (int i = 0; i < 3; ++i) ids[k][i] = faces[k]->vertex(i)->info().id;
+  }
+
+  std::vector<double> edge_error, face_error;  // per face: 3 edges then centroid
+  if (check) {
+    evaluate_new_vertices();
+    std::vector<std::pair<int, int>> todo_edges;
+    std::vector<std::size_t> todo_faces;
+    for (std::size_t k = 0; k < faces.size(); ++k) {
+      const auto& t = ids[k];
+      for (int i = 0; i < 3; ++i) {
+        const int a = t[(i + 1) % 3], b = t[(i + 2) % 3];
+        double* e = edge_errors_.find_or_insert(edge_key(a, b), -2.0);
+        if (*e == -2.0) {
+          *e = -1.0;  // queued
+          todo_edges.push_back({a, b});
+        }
+      }
+      const std::uint64_t key = face_key(t[0], t[1], t[2]);
+      if (key == 0 || *face_errors_.find_or_insert(key, -1.0) < 0.0) todo_faces.push_back(k);
+    }
+    // Σ_i |c_i(p) − Σ_k λ_k c_i(p_k)| at p = Σ_k λ_k p_k.
+    auto error_at = [&](const int* v, const double* l, int count, std::vector<double>& scratch) {
+      Vec2 p{0.0, 0.0};
+      for (int k = 0; k < count; ++k) p += l[k] * position_[v[k]];
+      options_.coordinates(p, std::span<double>(scratch));
+      double error = 0.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        double interpolated = 0.0;
+        for (int k = 0; k < count; ++k) interpolated += l[k] * coordinates_[v[k] * n + i];
+        error += std::abs(scratch[i] - interpolated);
+      }
+      return error;
+    };
+    edge_error.resize(todo_edges.size());
+    face_error.resize(todo_faces.size());
+    const std::size_t edges = todo_edges.size();
+    parallel_for_blocks(0, edges + todo_faces.size(), 256, [&](std::size_t begin, std::size_t end) {
+      std::vector<double> scratch(n);
+      static constexpr double kHalf[2] = {0.5, 0.5};
+      static constexpr double kThird[3] = {1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0};
+      for (std::size_t w = begin; w < end; ++w) {
+        if (w < edges) {
+          const int v[2] = {todo_edges[w].first, todo_edges[w].second};
+          edge_error[w] = error_at(v, kHalf, 2, scratch);
+        } else {
+          const auto& t = ids[todo_faces[w - edges]];
+          face_error[w - edges] = error_at(t.data(), kThird, 3, scratch);
+        }
+      }
+    });
+    for (std::size_t w = 0; w < edges; ++w) {
+      *edge_errors_.find_or_insert(edge_key(todo_edges[w].first, todo_edges[w].second), 0.0) =
+          edge_error[w];
+    }
+    for (std::size_t w = 0; w < todo_faces.size(); ++w) {
+      const auto& t = ids[todo_faces[w]];
+      const std::uint64_t key = face_key(t[0], t[1], t[2]);
+      if (key != 0) *face_errors_.find_or_insert(key, 0.0) = face_error[w];
+    }
+    // Per face, for the uncached centroids (ids beyond 21 bits).
+    std::vector<double> by_face(faces.size(), -1.0);
+    for (std::size_t w = 0; w < todo_faces.size(); ++w) by_face[todo_faces[w]] = face_error[w];
+    face_error = std::move(by_face);
+  }
+
+  // Decide the splits, in face order.
+  std::vector<std::pair<int, int>> splits;
+  KeyMap chosen;
+  auto choose = [&](int a, int b) {
+    double* c = chosen.find_or_insert(edge_key(a, b), 0.0);
+    if (*c == 0.0) {
+      *c = 1.0;
+      splits.push_back({a, b});
+    }
+  };
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    const auto& t = ids[k];
+    double len[3];
+    int longest = 0;
+    for (int i = 0; i < 3; ++i) {
+      len[i] = length(position_[t[(i + 1) % 3]] - position_[t[(i + 2) % 3]]);
+      if (len[i] > len[longest]) longest = i;
+    }
+    bool split_any = false;
+    for (int i = 0; i < 3; ++i) {
+      if (len[i] > options_.spacing) {
+        choose(t[(i + 1) % 3], t[(i + 2) % 3]);
+        split_any = true;
+      }
+    }
+    if (!check || split_any) continue;
+    bool fails = false;
+    for (int i = 0; i < 3; ++i) {
+      const int a = t[(i + 1) % 3], b = t[(i + 2) % 3];
+      if (*edge_errors_.find_or_insert(edge_key(a, b), 0.0) > tolerance) {
+        fails = true;
+        if (len[i] > min_split) {
+          choose(a, b);
+          split_any = true;
+        }
+      }
+    }
+    if (!fails) {
+      const std::uint64_t key = face_key(t[0], t[1], t[2]);
+      const double centroid = key != 0 ? *face_errors_.find_or_insert(key, 0.0) : face_error[k];
+      fails = centroid > tolerance;
+    }
+    if (fails && !split_any && len[longest] > min_split) {
+      choose(t[(longest + 1) % 3], t[(longest + 2) % 3]);
+    }
+  }
+  if (splits.empty()) return false;
+
+  for (const auto& [a, b] : splits) {
+    const VertexHandle va = handle_[a], vb = handle_[b];
+    FaceHandle f;
+    int i = 0;
+    const Vec2 mid = 0.5 * (position_[a] + position_[b]);
+    if (!cdt_.is_edge(va, vb, f, i)) {
+      // Flipped away by an earlier split of this round (its midpoint could be next to that
+      // split's point); the new triangles there are checked in the next round.
+      continue;
+    } else if (f->is_constrained(i)) {
+      // A piece of a cage edge: split it at its recorded parameter (exactly on the edge for
+      // axis-aligned edges; within rounding of it otherwise) and keep both halves constrained.
+      CageLocation location = split_location(a, b);
+      const double ta = location_[a].edge == location.edge ? location_[a].t : 1.0;
+      const double tb = location_[b].edge == location.edge ? location_[b].t : 1.0;
+      location.t = parameters_.round(location.edge, location.t);
+      if (!(location.t > std::min(ta, tb) && location.t < std::max(ta, tb))) continue;
+      const Vec2 p0 = cage_[location.edge], p1 = cage_[(location.edge + 1) % n_];
+      insert_point(p0 + location.t * (p1 - p0), location, Triangulation::EDGE, f, i, true);
+    } else {
+      Vec2 p = mid;
+      // Sides of the domain rectangle: exactly on them.
+      if (position_[a].x == position_[b].x) p.x = position_[a].x;
+      if (position_[a].y == position_[b].y) p.y = position_[a].y;
+      insert_point(p, {}, Triangulation::FACE, f, 0, false);
+    }
+  }
+  return true;
+}
+
+// ---- Output ----------------------------------------------------------------------------------
 
 // Interleaves the bits of two 16-bit numbers (a Morton / Z-order key).
 std::uint32_t morton_key(std::uint32_t x, std::uint32_t y) {
@@ -196,9 +479,9 @@ std::uint32_t morton_key(std::uint32_t x, std::uint32_t y) {
   return spread(x) | (spread(y) << 1);
 }
 
-// Renumbers vertices (after the n cage vertices) and triangles in Z-order of their positions.
-// CGAL's own order is spatially incoherent; per frame, neighbouring triangles are then read
-// from neighbouring memory, which keeps rasterization and sampling in cache.
+// Renumbers vertices (after the n cage vertices) and triangles in Z-order of their positions:
+// per frame, neighbouring triangles are then read from neighbouring memory, which keeps
+// rasterization and sampling in cache.
 void reorder_spatially(RestMesh& mesh, int n) {
   Vec2 lo = mesh.vertices[0], hi = mesh.vertices[0];
   for (Vec2 v : mesh.vertices) {
@@ -234,8 +517,8 @@ void reorder_spatially(RestMesh& mesh, int n) {
   for (std::size_t t = 0; t < triangle_count; ++t) {
     auto& tri = mesh.triangles[t];
     for (int& v : tri) v = new_index[v];
-    triangle_keys[t] = key_of((1.0 / 3.0) * (mesh.vertices[tri[0]] + mesh.vertices[tri[1]] +
-                                             mesh.vertices[tri[2]]));
+    triangle_keys[t] = key_of(
+        (1.0 / 3.0) * (mesh.vertices[tri[0]] + mesh.vertices[tri[1]] + mesh.vertices[tri[2]]));
   }
   std::vector<int> triangle_order(triangle_count);
   std::iota(triangle_order.begin(), triangle_order.end(), 0);
@@ -251,118 +534,64 @@ void reorder_spatially(RestMesh& mesh, int n) {
   mesh.inside_cage = std::move(inside);
 }
 
-}  // namespace
-
-
-RestMesh build_rest_mesh(std::span<const Vec2> cage, const MeshOptions& options) {
-  validate(cage, options);
-  const int n = static_cast<int>(cage.size());
-
-  // Insertion order is fixed (cage vertices, rectangle corners, cage edges, rectangle edges),
-  // so CGAL's containers, and therefore the output, are identical for identical input.
-  Triangulation cdt;
-  std::vector<VertexHandle> cage_vertices(n);
-  for (int j = 0; j < n; ++j) {
-    cage_vertices[j] = cdt.insert(Point(cage[j].x, cage[j].y));
-  }
-  std::vector<ConstraintId> cage_constraints(n);
-  for (int j = 0; j < n; ++j) {
-    cage_constraints[j] = cdt.insert_constraint(cage_vertices[j], cage_vertices[(j + 1) % n]);
-  }
-  Vec2 domain_lo = cage[0], domain_hi = cage[0];
-  for (Vec2 v : cage) {
-    domain_lo = {std::min(domain_lo.x, v.x), std::min(domain_lo.y, v.y)};
-    domain_hi = {std::max(domain_hi.x, v.x), std::max(domain_hi.y, v.y)};
-  }
-  if (options.include_exterior) {
-    Vec2 lo{std::min(options.domain_min.x, options.domain_max.x),
-            std::min(options.domain_min.y, options.domain_max.y)};
-    Vec2 hi{std::max(options.domain_min.x, options.domain_max.x),
-            std::max(options.domain_min.y, options.domain_max.y)};
-    for (Vec2 v : cage) {
-      lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
-      hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
-    }
-    const std::array<VertexHandle, 4> corners{
-        cdt.insert(Point(lo.x, lo.y)), cdt.insert(Point(hi.x, lo.y)), cdt.insert(Point(hi.x, hi.y)),
-        cdt.insert(Point(lo.x, hi.y))};
-    // The rectangle contains the cage, so its sides can only touch cage vertices or overlap
-    // cage edges — neither needs a constructed intersection point.
-    for (int k = 0; k < 4; ++k) cdt.insert_constraint(corners[k], corners[(k + 1) % 4]);
-    domain_lo = lo;
-    domain_hi = hi;
-  }
-
-  RefinementState state;
-  state.spacing = options.spacing;
-  state.min_spacing = std::min(options.min_spacing, options.spacing);
-  state.near_size = std::max(options.spacing / 4.0, state.min_spacing);
-  state.near_radius = 2.0 * options.spacing;
-  state.reflex_floor = std::max(options.spacing / 16.0, state.min_spacing);
-  state.graded = graded_vertices(cage, options, state);
-  insert_lattice(cdt, cage, domain_lo, domain_hi, options.include_exterior, state);
-
-  // Phase 1: shape + graded size. Phase 2 adds the coordinate error, evaluated once per face
-  // of the already fine mesh rather than on every transient face of phase 1.
-  RestMeshCriteria criteria(&state);
-  Mesher mesher(cdt, criteria);
-  // No seeds: the domain is every face not reachable from the infinite face without crossing
-  // a constraint — the cage interior, or the whole rectangle with include_exterior.
-  mesher.init();
-  mesher.refine_mesh();
-  if (options.coordinates) {
-    state.check_coordinates = true;
-    state.coordinates = &options.coordinates;
-    state.tolerance = options.tolerance;
-    state.n = n;
-    state.scratch.assign(n, 0.0);
-    state.vertex_coordinates.reserve(std::size_t(cdt.number_of_vertices()) * 2 * n);
-    mesher.set_criteria(criteria, /*recalculate_bad_faces=*/true);
-    mesher.refine_mesh();
-  }
-
-  for (int j = 0; j < n; ++j) mark_cage_edges(cdt, cage_constraints[j]);
-  classify_faces(cdt);
-
+RestMesh MeshBuilder::extract() {
+  classify_faces();
   RestMesh mesh;
-  // Vertex order: cage vertices first (index j = cage[j]), then CGAL's iteration order.
-  for (int j = 0; j < n; ++j) {
-    cage_vertices[j]->info().index = j;
-    mesh.vertices.push_back(cage[j]);  // exact input coordinates
+  // Output index per vertex id; cage vertices first (index j = cage[j], exact input).
+  std::vector<int> index(position_.size(), -1);
+  for (int j = 0; j < n_; ++j) {
+    index[j] = j;
+    mesh.vertices.push_back(cage_[j]);
+    mesh.cage_location.push_back({j, 0.0});
   }
-  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-    if (!f->is_in_domain()) continue;
+  for (const FaceHandle& f : domain_faces()) {
     std::array<int, 3> triangle{};
     for (int k = 0; k < 3; ++k) {
-      VertexInfo& info = f->vertex(k)->info();
-      if (info.index < 0) {
-        info.index = static_cast<int>(mesh.vertices.size());
-        mesh.vertices.push_back(to_vec2(f->vertex(k)->point()));
+      const int id = f->vertex(k)->info().id;
+      if (index[id] < 0) {
+        index[id] = int(mesh.vertices.size());
+        mesh.vertices.push_back(position_[id]);
+        mesh.cage_location.push_back(location_[id]);
       }
-      triangle[k] = info.index;
+      triangle[k] = index[id];
     }
     // CGAL faces are counter-clockwise in its (x, y) frame: cross(b − a, c − a) > 0.
     mesh.triangles.push_back(triangle);
     mesh.inside_cage.push_back(f->info().inside_cage == 1);
   }
-
-  // Boundary nodes: walk each cage edge's constraint, whose vertices are known to lie on it.
-  mesh.cage_location.assign(mesh.vertices.size(), CageLocation{});
-  for (int j = 0; j < n; ++j) {
-    const Vec2 a = cage[j];
-    const Vec2 d = cage[(j + 1) % n] - a;
-    for (VertexHandle v : cdt.vertices_in_constraint(cage_constraints[j])) {
-      const int index = v->info().index;
-      if (v == cage_vertices[(j + 1) % n] || index < 0) continue;
-      CageLocation& location = mesh.cage_location[index];
-      location.edge = j;
-      location.t = v == cage_vertices[j]
-                       ? 0.0
-                       : std::clamp(dot(mesh.vertices[index] - a, d) / dot(d, d), 0.0, 1.0);
-    }
-  }
-  reorder_spatially(mesh, n);
+  reorder_spatially(mesh, n_);
   return mesh;
+}
+
+RestMesh MeshBuilder::build() {
+  lo_ = hi_ = cage_[0];
+  for (Vec2 v : cage_) {
+    lo_ = {std::min(lo_.x, v.x), std::min(lo_.y, v.y)};
+    hi_ = {std::max(hi_.x, v.x), std::max(hi_.y, v.y)};
+  }
+  if (options_.include_exterior) {
+    lo_ = {std::min({lo_.x, options_.domain_min.x, options_.domain_max.x}),
+           std::min({lo_.y, options_.domain_min.y, options_.domain_max.y})};
+    hi_ = {std::max({hi_.x, options_.domain_min.x, options_.domain_max.x}),
+           std::max({hi_.y, options_.domain_min.y, options_.domain_max.y})};
+  }
+  double twice_area = 0.0;
+  for (int j = 0; j < n_; ++j) twice_area += cross(cage_[j], cage_[(j + 1) % n_]);
+  orientation_ = twice_area > 0.0 ? 1.0 : -1.0;
+  const SizeField size(cage_, options_, lo_, hi_);
+  const Seeds seeds = mesh_detail::make_seeds(cage_, options_, lo_, hi_, size);
+  insert_seeds(seeds);
+  // Each round at least halves the failing edges; the bound is only a guard.
+  for (int round = 0; round < 64 && refine_round(); ++round) {
+  }
+  return extract();
+}
+
+}  // namespace
+
+RestMesh build_rest_mesh(std::span<const Vec2> cage, const MeshOptions& options) {
+  validate(cage, options);
+  return MeshBuilder(cage, options).build();
 }
 
 }  // namespace morphox

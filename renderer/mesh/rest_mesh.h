@@ -2,6 +2,14 @@
 /// The rest-domain triangle mesh: a constrained Delaunay triangulation (CGAL) whose
 /// constraints are the cage edges, refined to a spacing and to a coordinate-interpolation
 /// tolerance. The same mesh serves rendering and the harmonic FEM solve.
+///
+/// How it is built (renderer/mesh/): an a-priori size field (graded towards the cage vertices;
+/// with `coordinates`, also predicted from their second derivatives on a coarse grid) places
+/// points deterministically — along every cage edge, recording each point's CageLocation, and
+/// on a nested equilateral lattice elsewhere — which go into the triangulation in one batch.
+/// Then rounds of an a-posteriori check evaluate the interpolation error of every new triangle
+/// in parallel and split the edges of the failing ones at their midpoints, in one batch per
+/// round, until every triangle passes.
 
 #include <array>
 #include <functional>

@@ -136,8 +136,10 @@ TEST(Harmonic, TriangleCageIsBarycentric) {
 
 // Harmonic coordinates of a rectangle are the bilinear basis; P1 FEM approximates them to
 // O(h²). Measured at the renderer's default mesh (scene defaults: spacing 16 px, tolerance
-// 1.2e-3, graded corners) on a 160 × 96 px rectangle: 2.9e-4 at nodes and triangle centroids
-// (1.2e-3 with a plain spacing-8 mesh without tolerance refinement); asserted ≤ 5e-4.
+// 1.2e-3, graded corners) on a 160 × 96 px rectangle: 5.6e-4 at nodes and triangle centroids
+// (2.9e-4 with the CGAL-refined mesh before the size-field mesher, whose interior was finer
+// than the tolerance needs; 1.2e-3 with a plain spacing-8 mesh without tolerance
+// refinement); asserted ≤ 7e-4.
 TEST(Harmonic, RectangleIsBilinearToSecondOrder) {
   const double w = 160.0, hgt = 96.0;
   const Cage rectangle = {{0, 0}, {w, 0}, {w, hgt}, {0, hgt}};
@@ -167,7 +169,7 @@ TEST(Harmonic, RectangleIsBilinearToSecondOrder) {
       worst = std::max(worst, std::abs(value - bilinear(c, i)));
     }
   }
-  EXPECT_LE(worst, 5e-4);
+  EXPECT_LE(worst, 7e-4);
   RecordProperty("max_error", scientific(worst));
 }
 

@@ -99,18 +99,17 @@ TEST(FrameRenderer, InjectivePoseWritesEveryCoveredPixelExactlyOnce) {
       const Vec2 p{x + 0.5, y + 0.5};
       const int count = counts[y * 64 + x];
       ASSERT_LE(count, 1) << x << "," << y;
+      // Pixel centres exactly on the deformed cage's boundary may go either way.
+      bool near_boundary = false;
+      for (std::size_t i = 0; i < pose.size(); ++i) {
+        const Vec2 a = pose[i], b = pose[(i + 1) % pose.size()];
+        const double d = std::abs(cross(b - a, p - a)) / length(b - a);
+        if (d < 0.01) near_boundary = true;
+      }
+      if (near_boundary) continue;
       if (point_in_polygon(pose, p)) {
-        // Pixel centres exactly on the deformed cage's boundary may go either way.
-        bool near_boundary = false;
-        for (std::size_t i = 0; i < pose.size(); ++i) {
-          const Vec2 a = pose[i], b = pose[(i + 1) % pose.size()];
-          const double d = std::abs(cross(b - a, p - a)) / length(b - a);
-          if (d < 0.01) near_boundary = true;
-        }
-        if (!near_boundary) {
-          ASSERT_EQ(count, 1) << x << "," << y;
-          ++inside;
-        }
+        ASSERT_EQ(count, 1) << x << "," << y;
+        ++inside;
       } else {
         ASSERT_EQ(count, 0) << x << "," << y;
       }

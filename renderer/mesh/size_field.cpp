@@ -1,0 +1,294 @@
+#include "renderer/mesh/size_field.h"
+
+#include "renderer/render/parallel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace morphox::mesh_detail {
+namespace {
+
+// A uniform bucket grid over [lo, hi] with about `cell` sized cells (at most 512² cells).
+struct GridShape {
+  Vec2 origin;
+  double cell;
+  int columns, rows;
+};
+
+GridShape grid_shape(Vec2 lo, Vec2 hi, double cell) {
+  const double extent = std::max({hi.x - lo.x, hi.y - lo.y, 1e-9});
+  cell = std::max(cell, extent / 512.0);
+  return {lo, cell, std::max(1, int(std::ceil((hi.x - lo.x) / cell)) + 1),
+          std::max(1, int(std::ceil((hi.y - lo.y) / cell)) + 1)};
+}
+
+// Fills cell_start / cell_items (CSR) from per-item boxes [lo, hi].
+void fill_grid(const GridShape& g, const std::vector<std::pair<Vec2, Vec2>>& boxes,
+               std::vector<int>& cell_start, std::vector<int>& cell_items) {
+  const int cells = g.columns * g.rows;
+  std::vector<int> count(cells + 1, 0);
+  auto range = [&](const std::pair<Vec2, Vec2>& box, auto&& visit) {
+    const int x0 =
+        std::clamp(int(std::floor((box.first.x - g.origin.x) / g.cell)), 0, g.columns - 1);
+    const int x1 =
+        std::clamp(int(std::floor((box.second.x - g.origin.x) / g.cell)), 0, g.columns - 1);
+    const int y0 = std::clamp(int(std::floor((box.first.y - g.origin.y) / g.cell)), 0, g.rows - 1);
+    const int y1 = std::clamp(int(std::floor((box.second.y - g.origin.y) / g.cell)), 0, g.rows - 1);
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) visit(y * g.columns + x);
+    }
+  };
+  for (const auto& box : boxes) range(box, [&](int c) { ++count[c + 1]; });
+  for (int c = 0; c < cells; ++c) count[c + 1] += count[c];
+  cell_start = count;
+  cell_items.assign(count[cells], 0);
+  for (int item = 0; item < int(boxes.size()); ++item) {
+    range(boxes[item], [&](int c) { cell_items[count[c]++] = item; });
+  }
+}
+
+int cell_of(const GridShape& g, Vec2 p) {
+  const int x = std::clamp(int(std::floor((p.x - g.origin.x) / g.cell)), 0, g.columns - 1);
+  const int y = std::clamp(int(std::floor((p.y - g.origin.y) / g.cell)), 0, g.rows - 1);
+  return y * g.columns + x;
+}
+
+double signed_area(std::span<const Vec2> cage) {
+  double twice = 0.0;
+  for (std::size_t i = 0; i < cage.size(); ++i)
+    twice += cross(cage[i], cage[(i + 1) % cage.size()]);
+  return 0.5 * twice;
+}
+
+}  // namespace
+
+double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 d = b - a;
+  const double t = std::clamp(dot(p - a, d) / dot(d, d), 0.0, 1.0);
+  return length(p - (a + t * d));
+}
+
+SizeField::SizeField(std::span<const Vec2> cage, const MeshOptions& options, Vec2 domain_lo,
+                     Vec2 domain_hi) {
+  spacing_ = options.spacing;
+  floor_ = std::min(options.min_spacing, spacing_);
+  near_ = std::max(spacing_ / 4.0, floor_);
+  near_radius_ = 2.0 * spacing_;
+  reflex_floor_ = std::max(spacing_ / 16.0, floor_);
+  error_driven_ = bool(options.coordinates);
+  if (error_driven_) build_hessian_grid(cage, options, domain_lo, domain_hi);
+
+  const double orientation = signed_area(cage) > 0.0 ? 1.0 : -1.0;
+  const std::size_t n = cage.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 e_in = cage[i] - cage[(i + n - 1) % n];
+    const Vec2 e_out = cage[(i + 1) % n] - cage[i];
+    // Interior angle: π minus the turning angle measured in the cage's own orientation.
+    const double theta =
+        std::numbers::pi - orientation * std::atan2(cross(e_in, e_out), dot(e_in, e_out));
+    Source s;
+    s.position = cage[i];
+    if (error_driven_) {
+      const double shorter = std::min(length(e_in), length(e_out));
+      s.error_scale = kErrorScale * std::sqrt(options.tolerance * shorter);
+    }
+    if (options.grade_reflex_vertices && theta > std::numbers::pi + 1e-9) {
+      s.reflex_exponent = 1.0 - std::numbers::pi / theta;
+    }
+    // Smallest d with size_from(s, d) ≥ spacing, by doubling then bisection (monotone).
+    double hi = std::max(spacing_, 1.0);
+    while (size_from(s, hi) < spacing_ && hi < 1e12) hi *= 2.0;
+    double lo = 0.0;
+    for (int k = 0; k < 60; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (size_from(s, mid) < spacing_ ? lo : hi) = mid;
+    }
+    s.reach = hi;
+    sources_.push_back(s);
+  }
+
+  double reach = 0.0;
+  for (const Source& s : sources_) reach = std::max(reach, s.reach);
+  const GridShape g = grid_shape(domain_lo, domain_hi, std::max(2.0 * spacing_, reach / 4.0));
+  origin_ = g.origin;
+  cell_ = g.cell;
+  columns_ = g.columns;
+  rows_ = g.rows;
+  std::vector<std::pair<Vec2, Vec2>> boxes;
+  for (const Source& s : sources_) {
+    boxes.push_back({s.position - Vec2{s.reach, s.reach}, s.position + Vec2{s.reach, s.reach}});
+  }
+  fill_grid(g, boxes, cell_start_, cell_items_);
+}
+
+double SizeField::size_from(const Source& s, double d) const {
+  double h;
+  if (error_driven_) {
+    h = s.error_scale * std::sqrt(d);
+  } else {
+    h = near_ + kGrade * std::max(0.0, d - near_radius_);
+  }
+  if (s.reflex_exponent > 0.0 && d < near_radius_) {
+    h = std::min(h, std::max(reflex_floor_, near_ * std::pow(d / near_radius_, s.reflex_exponent)));
+  }
+  // Lipschitz bound kGrade from the size at the vertex.
+  if (!error_driven_) {
+    const double at_vertex = s.reflex_exponent > 0.0 ? reflex_floor_ : near_;
+    h = std::min(h, at_vertex + kGrade * d);
+  }
+  return std::clamp(h, floor_, spacing_);
+}
+
+void SizeField::build_hessian_grid(std::span<const Vec2> cage, const MeshOptions& options, Vec2 lo,
+                                   Vec2 hi) {
+  const double area = std::max((hi.x - lo.x) * (hi.y - lo.y), 1e-9);
+  const double g = std::max(0.5 * spacing_, std::sqrt(area / 250000.0));
+  const int columns = int(std::ceil((hi.x - lo.x) / g)) + 1;
+  const int rows = int(std::ceil((hi.y - lo.y) / g)) + 1;
+  hessian_origin_ = lo;
+  hessian_cell_ = g;
+  hessian_columns_ = columns;
+  hessian_rows_ = rows;
+  const std::size_t n = cage.size();
+  const std::size_t nodes = std::size_t(columns) * rows;
+  auto node_position = [&](int x, int y) { return Vec2{lo.x + g * x, lo.y + g * y}; };
+  std::vector<double> c(nodes * n);
+  parallel_for_blocks(0, nodes, 256, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      options.coordinates(node_position(int(k % columns), int(k / columns)),
+                          std::span<double>(c.data() + k * n, n));
+    }
+  });
+  // Coordinates are only C⁰ across cage edges: no stencil may straddle one.
+  const EdgeDistance edge_distance(cage, 1.5 * g);
+  hessian_h_.assign(nodes, spacing_);
+  const double g2 = g * g;
+  parallel_for_blocks(0, nodes, 256, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const int x = int(k % columns), y = int(k / columns);
+      if (x == 0 || y == 0 || x == columns - 1 || y == rows - 1) continue;
+      if (edge_distance.at(node_position(x, y)) < 1.45 * g) continue;
+      const double* m = c.data() + k * n;
+      const double* l = m - n;
+      const double* r = m + n;
+      const double* u = m - columns * n;
+      const double* d = m + columns * n;
+      const double* ul = u - n;
+      const double* ur = u + n;
+      const double* dl = d - n;
+      const double* dr = d + n;
+      double total = 0.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double hxx = (l[i] + r[i] - 2.0 * m[i]) / g2;
+        const double hyy = (u[i] + d[i] - 2.0 * m[i]) / g2;
+        const double hxy = (dr[i] + ul[i] - ur[i] - dl[i]) / (4.0 * g2);
+        const double mean = 0.5 * (hxx + hyy);
+        const double half = std::hypot(0.5 * (hxx - hyy), hxy);
+        total += std::abs(mean) + half;  // spectral radius of the 2×2 Hessian
+      }
+      if (total > 0.0) {
+        hessian_h_[k] =
+            std::clamp(std::sqrt(8.0 * options.tolerance / (kSafety * total)), floor_, spacing_);
+      }
+    }
+  });
+  // Lipschitz (kGrade) in both directions: forward and backward chamfer sweeps.
+  const double straight = kGrade * g, diagonal = kGrade * g * std::sqrt(2.0);
+  auto at = [&](int x, int y) -> double& { return hessian_h_[std::size_t(y) * columns + x]; };
+  for (int y = 0; y < rows; ++y) {
+    for (int x = 0; x < columns; ++x) {
+      double& h = at(x, y);
+      if (x > 0) h = std::min(h, at(x - 1, y) + straight);
+      if (y > 0) {
+        h = std::min(h, at(x, y - 1) + straight);
+        if (x > 0) h = std::min(h, at(x - 1, y - 1) + diagonal);
+        if (x + 1 < columns) h = std::min(h, at(x + 1, y - 1) + diagonal);
+      }
+    }
+  }
+  for (int y = rows - 1; y >= 0; --y) {
+    for (int x = columns - 1; x >= 0; --x) {
+      double& h = at(x, y);
+      if (x + 1 < columns) h = std::min(h, at(x + 1, y) + straight);
+      if (y + 1 < rows) {
+        h = std::min(h, at(x, y + 1) + straight);
+        if (x + 1 < columns) h = std::min(h, at(x + 1, y + 1) + diagonal);
+        if (x > 0) h = std::min(h, at(x - 1, y + 1) + diagonal);
+      }
+    }
+  }
+}
+
+double SizeField::hessian_size(Vec2 p) const {
+  const double fx =
+      std::clamp((p.x - hessian_origin_.x) / hessian_cell_, 0.0, double(hessian_columns_ - 1));
+  const double fy =
+      std::clamp((p.y - hessian_origin_.y) / hessian_cell_, 0.0, double(hessian_rows_ - 1));
+  const int x = std::min(int(fx), hessian_columns_ - 2 < 0 ? 0 : hessian_columns_ - 2);
+  const int y = std::min(int(fy), hessian_rows_ - 2 < 0 ? 0 : hessian_rows_ - 2);
+  const double tx = fx - x, ty = fy - y;
+  auto h = [&](int i, int j) {
+    i = std::min(i, hessian_columns_ - 1);
+    j = std::min(j, hessian_rows_ - 1);
+    return hessian_h_[std::size_t(j) * hessian_columns_ + i];
+  };
+  return (1 - ty) * ((1 - tx) * h(x, y) + tx * h(x + 1, y)) +
+         ty * ((1 - tx) * h(x, y + 1) + tx * h(x + 1, y + 1));
+}
+
+double SizeField::at(Vec2 p) const {
+  const GridShape g{origin_, cell_, columns_, rows_};
+  const int c = cell_of(g, p);
+  double h = hessian_h_.empty() ? spacing_ : hessian_size(p);
+  for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+    const Source& s = sources_[cell_items_[k]];
+    const Vec2 d = p - s.position;
+    const double d2 = dot(d, d);
+    if (d2 >= s.reach * s.reach) continue;
+    h = std::min(h, size_from(s, std::sqrt(d2)));
+  }
+  return h;
+}
+
+EdgeDistance::EdgeDistance(std::span<const Vec2> cage, double range)
+    : cage_(cage.begin(), cage.end()), range_(range) {
+  Vec2 lo = cage[0], hi = cage[0];
+  for (Vec2 v : cage) {
+    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
+    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
+  }
+  lo -= Vec2{range, range};
+  hi += Vec2{range, range};
+  const GridShape g = grid_shape(lo, hi, std::max(range, 1e-9) * 2.0);
+  origin_ = g.origin;
+  cell_ = g.cell;
+  columns_ = g.columns;
+  rows_ = g.rows;
+  std::vector<std::pair<Vec2, Vec2>> boxes;
+  const std::size_t n = cage_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = cage_[i], b = cage_[(i + 1) % n];
+    boxes.push_back({Vec2{std::min(a.x, b.x) - range, std::min(a.y, b.y) - range},
+                     Vec2{std::max(a.x, b.x) + range, std::max(a.y, b.y) + range}});
+  }
+  fill_grid(g, boxes, cell_start_, cell_items_);
+}
+
+double EdgeDistance::at(Vec2 p) const {
+  const GridShape g{origin_, cell_, columns_, rows_};
+  if (p.x < origin_.x || p.y < origin_.y || p.x > origin_.x + cell_ * columns_ ||
+      p.y > origin_.y + cell_ * rows_) {
+    return range_;
+  }
+  const int c = cell_of(g, p);
+  double best = range_;
+  const std::size_t n = cage_.size();
+  for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+    const int i = cell_items_[k];
+    best = std::min(best, distance_to_segment(p, cage_[i], cage_[(i + 1) % n]));
+  }
+  return best;
+}
+
+}  // namespace morphox::mesh_detail

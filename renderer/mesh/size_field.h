@@ -1,0 +1,90 @@
+#pragma once
+// Internal to renderer/mesh: the a-priori target edge length of the rest mesh and the
+// spatial look-ups that make evaluating it (and distances to the cage) cheap.
+
+#include <span>
+#include <vector>
+
+#include "renderer/mesh/rest_mesh.h"
+#include "scene/vec2.h"
+
+namespace morphox::mesh_detail {
+
+/// Target edge length h(x) in pixels: at most options.spacing, graded down towards every cage
+/// vertex (most at reflex ones with grade_reflex_vertices) and, with a coordinate criterion,
+/// wherever the coordinates' second derivatives need it. Away from the vertices h changes by
+/// at most kGrade per pixel.
+class SizeField {
+ public:
+  /// Growth of h per unit distance (≤ 0.5 keeps neighbouring triangles of similar size).
+  static constexpr double kGrade = 0.4;
+  /// With a coordinate criterion: h = kErrorScale·sqrt(tolerance·ℓ·d) at distance d from a
+  /// cage vertex whose shorter edge has length ℓ (scale invariant). Mean value coordinates
+  /// are C⁰ at the vertices: their second derivatives grow like 1/(ℓ·d), so an edge of
+  /// length h at distance d interpolates them with an error ∝ h²/(ℓ·d).
+  static constexpr double kErrorScale = 4.0;
+  /// Away from the vertices, with a coordinate criterion: h = sqrt(8·tolerance / (kSafety·
+  /// Σ_i ρ(∇²c_i))) from the coordinates' Hessians, estimated by second differences on a
+  /// grid of spacing/2 (an edge e of a P1 triangle interpolates c with error eᵀ∇²c e / 8 at
+  /// its midpoint). kSafety < 1: that bound assumes every coordinate's worst direction at
+  /// once; calibrated so the a-posteriori check adds few points (1080p, 32-vertex star:
+  /// 41k seeds → 84k vertices, fewest total of the values tried).
+  static constexpr double kSafety = 0.35;
+
+  /// cage: validated simple polygon (user order); domain: the box every query lies in.
+  SizeField(std::span<const Vec2> cage, const MeshOptions& options, Vec2 domain_lo, Vec2 domain_hi);
+
+  double at(Vec2 p) const;
+  double spacing() const { return spacing_; }
+  double smallest() const { return floor_; }
+
+ private:
+  struct Source {
+    Vec2 position;
+    double reach = 0.0;            // beyond this distance the source imposes nothing
+    double reflex_exponent = 0.0;  // 1 − π/θ at graded reflex vertices, else 0
+    double error_scale = 0.0;      // kErrorScale·sqrt(tolerance·ℓ), coordinate criterion only
+  };
+  double size_from(const Source& s, double d) const;
+
+  double spacing_ = 16.0;
+  double floor_ = 0.05;
+  // Grading without a coordinate criterion: h = near_ within near_radius_, then growing.
+  double near_ = 4.0;
+  double near_radius_ = 32.0;
+  double reflex_floor_ = 1.0;
+  bool error_driven_ = false;
+  // Hessian-based sizes on a grid (coordinate criterion only); empty otherwise.
+  void build_hessian_grid(std::span<const Vec2> cage, const MeshOptions& options, Vec2 lo, Vec2 hi);
+  double hessian_size(Vec2 p) const;
+  Vec2 hessian_origin_{};
+  double hessian_cell_ = 1.0;
+  int hessian_columns_ = 0, hessian_rows_ = 0;
+  std::vector<double> hessian_h_;
+  std::vector<Source> sources_;
+  // Uniform grid: per cell the sources whose reach meets it.
+  Vec2 origin_{};
+  double cell_ = 1.0;
+  int columns_ = 1, rows_ = 1;
+  std::vector<int> cell_start_, cell_items_;
+};
+
+/// Distance from points to the nearest cage edge, for distances up to `range` (beyond it,
+/// returns ≥ range). Bucket grid over the edges.
+class EdgeDistance {
+ public:
+  EdgeDistance(std::span<const Vec2> cage, double range);
+  double at(Vec2 p) const;
+
+ private:
+  std::vector<Vec2> cage_;
+  double range_ = 0.0;
+  Vec2 origin_{};
+  double cell_ = 1.0;
+  int columns_ = 1, rows_ = 1;
+  std::vector<int> cell_start_, cell_items_;
+};
+
+double distance_to_segment(Vec2 p, Vec2 a, Vec2 b);
+
+}  // namespace morphox::mesh_detail
