@@ -19,6 +19,7 @@ add_library(morphox_renderer
   render/frame_renderer.cpp
   render/map_error.cpp
   render/memory_policy.cpp
+  render/mesh_snapping.cpp
   render/motion_blur.cpp
   render/parallel.cpp
   render/prepare.cpp
