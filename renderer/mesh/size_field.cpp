@@ -77,6 +77,7 @@ SizeField::SizeField(std::span<const Vec2> cage, const MeshOptions& options, Vec
   near_radius_ = 2.0 * spacing_;
   reflex_floor_ = std::max(spacing_ / 16.0, floor_);
   error_driven_ = bool(options.coordinates);
+  graded_ = options.grade_reflex_vertices;
   if (error_driven_) build_hessian_grid(cage, options, domain_lo, domain_hi);
 
   const double orientation = signed_area(cage) > 0.0 ? 1.0 : -1.0;
@@ -124,11 +125,12 @@ SizeField::SizeField(std::span<const Vec2> cage, const MeshOptions& options, Vec
 
 double SizeField::size_from(const Source& s, double d) const {
   double h;
-  if (error_driven_) {
-    h = s.error_scale * std::sqrt(d);
-  } else {
-    h = near_ + kGrade * std::max(0.0, d - near_radius_);
-  }
+  h = near_ + kGrade * std::max(0.0, d - near_radius_);
+  // With a coordinate criterion the error decides alone, except for the harmonic FEM
+  // (grade_reflex_vertices): its singularities at the vertices are not mean value
+  // coordinates', so it keeps the plain grading too.
+  if (error_driven_)
+    h = graded_ ? std::min(h, s.error_scale * std::sqrt(d)) : s.error_scale * std::sqrt(d);
   if (s.reflex_exponent > 0.0 && d < near_radius_) {
     h = std::min(h, std::max(reflex_floor_, near_ * std::pow(d / near_radius_, s.reflex_exponent)));
   }

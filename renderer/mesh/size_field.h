@@ -54,6 +54,7 @@ class SizeField {
   double near_radius_ = 32.0;
   double reflex_floor_ = 1.0;
   bool error_driven_ = false;
+  bool graded_ = false;  // grade_reflex_vertices
   // Hessian-based sizes on a grid (coordinate criterion only); empty otherwise.
   void build_hessian_grid(std::span<const Vec2> cage, const MeshOptions& options, Vec2 lo, Vec2 hi);
   double hessian_size(Vec2 p) const;
