@@ -404,11 +404,27 @@ void BM_HarmonicHD64_CGAL(benchmark::State& state) {
     hc->solve();
     solve_s = seconds_since(t2);
   }
+  // Sanity of CGAL's evaluation (point location + its boundary data): partition of unity
+  // and linear reproduction at the sample points. Both hold to round-off, so its larger
+  // errors are discretization: this star's inner vertices are reflex at 297°–335°, where
+  // the exact solution behaves like r^(π/θ) ≈ r^0.54 and CGAL's ungraded mesh (one
+  // max_edge_length everywhere) is too coarse; the error also pollutes the rest of the domain.
+  double pu = 0.0, reproduction = 0.0;
   report(state, position_error(cage, [&](Vec2 p, std::vector<double>& out) {
            out.clear();
            (*hc)(CgalPoint(p.x, p.y), std::back_inserter(out));
            if (out.size() != cage.size()) out.assign(cage.size(), 0.0);
+           double sum = 0.0;
+           Vec2 x{0.0, 0.0};
+           for (std::size_t i = 0; i < cage.size(); ++i) {
+             sum += out[i];
+             x += out[i] * cage[i];
+           }
+           pu = std::max(pu, std::abs(sum - 1.0));
+           reproduction = std::max(reproduction, length(x - p));
          }));
+  state.counters["cgal_pu_err"] = pu;
+  state.counters["cgal_linear_reproduction_px"] = reproduction;
   state.counters["nodes"] = double(domain->number_of_vertices());
   state.counters["mesh_s"] = mesh_s;
   state.counters["setup_factor_s"] = factor_s;
