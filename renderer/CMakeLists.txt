@@ -10,6 +10,7 @@ add_library(morphox_renderer
   mesh/rest_mesh.cpp
   mesh/size_field.cpp
   mesh/triangle_locator.cpp
+  raster/coverage_cells.cpp
   raster/ewa.cpp
   raster/mip_pyramid.cpp
   raster/rasterizer.cpp
@@ -24,6 +25,7 @@ add_library(morphox_renderer
   render/parallel.cpp
   render/prepare.cpp
   render/sequence.cpp
+  render/silhouette.cpp
 )
 target_include_directories(morphox_renderer PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(morphox_renderer PRIVATE MORPHOX_VERSION="${PROJECT_VERSION}")

@@ -63,6 +63,10 @@ struct CoordinateSettings {
 struct SamplingSettings {
   /// Reconstruction / antialiasing filter (docs/scene-format.md `sampling`).
   Filter filter = Filter::ewa;
+  /// Softens the drawn region's edge over this many canvas pixels (≥ 0; 0 = off): a pixel's
+  /// alpha is multiplied by smoothstep(0, feather, d), d the distance of its centre to the
+  /// deformed boundary (docs/scene-format.md `sampling`).
+  double feather = 0.0;
 };
 
 /// One step of a pose expression, applied in file order to the pose named by `from`.

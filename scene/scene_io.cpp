@@ -461,10 +461,22 @@ void read_coordinates(Reader& r, const Entry& e) {
 }
 
 void read_sampling(Reader& r, const Entry& e) {
-  auto fields = r.map(e, "sampling", {"filter"});
+  auto fields = r.map(e, "sampling", {"filter", "feather"});
   if (!fields) return;
   if (const Entry* f = fields->find("filter")) {
     r.choice(*f, "sampling.filter", filter_names, r.scene().sampling.filter);
+  }
+  if (const Entry* f = fields->find("feather")) {
+    double value = 0.0;
+    if (r.number(*f, "sampling.feather", value)) {
+      if (!(value >= 0.0 && value <= 1e4)) {
+        r.error(f->where(), "sampling.feather: must be from 0 to 10000 pixels, got " +
+                                f->value.Scalar());
+        r.fail("sampling.feather");
+      } else {
+        r.scene().sampling.feather = value;
+      }
+    }
   }
 }
 

@@ -18,6 +18,7 @@ add_executable(morphox_tests
   renderer/raster/ewa_test.cpp
   renderer/raster/rasterizer_test.cpp
   renderer/raster/sampling_test.cpp
+  renderer/render/antialias_test.cpp
   renderer/render/coordinate_cache_test.cpp
   renderer/render/coordinate_fields_test.cpp
   renderer/render/filter_render_test.cpp

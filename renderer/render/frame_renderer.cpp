@@ -5,12 +5,14 @@
 
 #include "renderer/coordinates/harmonic.h"
 #include "renderer/coordinates/mean_value.h"
+#include "renderer/raster/coverage_cells.h"
 #include "renderer/raster/ewa.h"
 #include "renderer/raster/rasterizer.h"
 #include "renderer/raster/sampling.h"
 #include "renderer/render/mesh_snapping.h"
 #include "renderer/render/motion_blur.h"
 #include "renderer/render/parallel.h"
+#include "renderer/render/silhouette.h"
 #include "scene/polygon.h"
 
 namespace morphox {
@@ -47,10 +49,14 @@ void with_filter(const Image& source, Filter filter, const MipPyramid& pyramid, 
       });
       return;
     case Filter::bilinear:
-      body([&source](const Affine&) { return [&source](Vec2 p) { return bilinear_rgba(source, p); }; });
+      body([&source](const Affine&) {
+        return [&source](Vec2 p) { return bilinear_rgba(source, p); };
+      });
       return;
     case Filter::bicubic:
-      body([&source](const Affine&) { return [&source](Vec2 p) { return bicubic_rgba(source, p); }; });
+      body([&source](const Affine&) {
+        return [&source](Vec2 p) { return bicubic_rgba(source, p); };
+      });
       return;
     case Filter::ewa:
       body([&source, &pyramid](const Affine& m) {
@@ -67,11 +73,51 @@ void fill_background(Image& image, const std::array<float, 4>& background) {
   }
 }
 
+// Antialiased silhouette and feather for canvas rows [row0, row1): calls
+// shade(col, row, key, weight) for every pixel whose weight differs from the pixel-centre rule's
+// (1 where inside(col, row), else 0), with key the boundary segment's (the pixel's triangle
+// when its centre lies outside the drawn region). weight = the exact fraction of the pixel in
+// the region, times with feather > 0 the feather weight of the centre's distance to the
+// boundary (0 for centres outside). `distance` is scratch space.
+template <typename Inside, typename Shade>
+void soften_edges(std::span<const BoundarySegment> segments,
+                  std::span<const std::uint32_t> band_segments, int width, int row0, int row1,
+                  double feather, std::vector<float>& distance, Inside inside, Shade shade) {
+  if (band_segments.empty()) return;
+  const bool feathered = feather > 0.0;
+  if (feathered) {
+    distance.resize(std::size_t(row1 - row0) * width);
+    boundary_distances(segments, band_segments, width, row0, row1, feather, distance);
+  }
+  for (const CoverageCell& cell : coverage_cells(segments, band_segments, width, row0, row1)) {
+    const bool in = inside(cell.col, cell.row);
+    float weight = cell.coverage;
+    if (feathered) {
+      float& d = distance[std::size_t(cell.row - row0) * width + cell.col];
+      weight = in ? weight * feather_weight(d, feather) : 0.0f;
+      d = float(feather);  // done: the feather pass below skips it
+    }
+    if (in ? weight >= 1.0f : weight <= 0.0f) continue;
+    shade(cell.col, cell.row, cell.key, weight);
+  }
+  if (!feathered) return;
+  for (int row = row0; row < row1; ++row) {
+    const float* line = distance.data() + std::size_t(row - row0) * width;
+    for (int col = 0; col < width; ++col) {
+      if (line[col] < feather && inside(col, row)) {
+        shade(col, row, kNoOwner, feather_weight(line[col], feather));
+      }
+    }
+  }
+}
+
 // Draws `mesh` with its vertices at `canvas_vertices` (canvas pixel space), sampling the
 // source at the linear interpolation of `source_vertices` (source pixel space) in each triangle.
+// `boundary` lists the edges of the drawn region (antialiased with exact coverage).
 Image draw_mesh(const PreparedScene& prepared, const Scene& scene, const RestMesh& mesh,
                 bool draw_exterior, const std::vector<Vec2>& canvas_vertices,
-                std::span<const Vec2> source_vertices, const std::vector<bool>& drawn = {}) {
+                std::span<const Vec2> source_vertices, std::span<const MeshBoundaryEdge> boundary,
+                const std::vector<bool>& drawn = {}) {
   const int width = prepared.canvas_width, height = prepared.canvas_height;
   Image out = Image::uninitialised(width, height);  // the bands below write every pixel
   const std::vector<SnappedTriangle> snapped =
@@ -84,6 +130,11 @@ Image draw_mesh(const PreparedScene& prepared, const Scene& scene, const RestMes
   const std::array<float, 4> background = scene.canvas.background;
   MipPyramid local_pyramid;
   const MipPyramid& pyramid = pyramid_for(prepared, scene, local_pyramid);
+  const double feather = scene.sampling.feather;
+  const std::vector<BoundarySegment> segments =
+      boundary_segments(mesh.triangles, boundary, canvas_vertices);
+  const std::vector<std::vector<std::uint32_t>> band_segments =
+      bin_segments(segments, height, kBandRows, feather);
   // Each band draws its triangles straight into the frame: a pixel is shaded whenever a
   // triangle with a lower key claims it, so the lowest key's sample is what remains, in any
   // drawing order. With an injective map every pixel is shaded exactly once.
@@ -119,14 +170,43 @@ Image draw_mesh(const PreparedScene& prepared, const Scene& scene, const RestMes
         if (line[col] == kNoOwner) store_rgba(under, out.at(col, row));
       }
     }
+    // Boundary pixels: the sample (at the centre, through the owner's map or, for a centre
+    // outside, the boundary triangle's) weighted by the pixel's coverage.
+    with_filter(prepared.source, scene.sampling.filter, pyramid, [&](auto sampler_for) {
+      std::vector<float> distance;
+      soften_edges(
+          segments, band_segments[band], width, row0, row1, feather, distance,
+          [&](int col, int row) {
+            return owners[std::size_t(row - row0) * width + col] != kNoOwner;
+          },
+          [&](int col, int row, std::int32_t key, float weight) {
+            const std::int32_t owner = owners[std::size_t(row - row0) * width + col];
+            const Affine m = affine_of(owner != kNoOwner ? owner : key);
+            const Rgba sample = weight * sampler_for(m)(m.apply(col + 0.5, row + 0.5));
+            store_rgba(sample + (1.0f - sample[3]) * under, out.at(col, row));
+          });
+    });
   });
   return out;
 }
 
+// The prepared boundary, or (for a scene prepared with another exterior) one built into `local`.
+std::span<const MeshBoundaryEdge> boundary_edges_for(const PreparedScene& prepared,
+                                                     const Scene& scene,
+                                                     std::vector<MeshBoundaryEdge>& local) {
+  if (prepared.boundary_exterior == scene.coordinates.exterior &&
+      (!prepared.boundary_edges.empty() || prepared.mesh.triangles.empty())) {
+    return prepared.boundary_edges;
+  }
+  local = drawn_boundary_edges(prepared, scene);
+  return local;
+}
+
 Image render_forward(const PreparedScene& prepared, const Scene& scene, const Pose& pose) {
+  std::vector<MeshBoundaryEdge> local;
   return draw_mesh(prepared, scene, prepared.mesh, scene.coordinates.exterior == Exterior::deform,
                    deformed_canvas_vertices(prepared, scene, pose), prepared.mesh.vertices,
-                   prepared.drawn_triangles);
+                   boundary_edges_for(prepared, scene, local), prepared.drawn_triangles);
 }
 
 // Harmonic inverse mapping (the seed's method): the source position of an output pixel y is
@@ -155,7 +235,8 @@ Image render_inverse_harmonic(const PreparedScene& prepared, const Scene& scene,
     source_vertices[v] = {source_xy[2 * v], source_xy[2 * v + 1]};
     canvas_vertices[v] = pose_mesh.vertices[v] + scene.canvas.offset;
   }
-  return draw_mesh(prepared, scene, pose_mesh, false, canvas_vertices, source_vertices);
+  return draw_mesh(prepared, scene, pose_mesh, false, canvas_vertices, source_vertices,
+                   mesh_boundary_edges(pose_mesh.triangles, {}));
 }
 
 Image render_inverse(const PreparedScene& prepared, const Scene& scene, const Pose& pose) {
@@ -185,22 +266,49 @@ Image render_inverse(const PreparedScene& prepared, const Scene& scene, const Po
   MipPyramid local_pyramid;
   const MipPyramid& pyramid = pyramid_for(prepared, scene, local_pyramid);
   const Rgba under = load_rgba(scene.canvas.background.data());
+  // The Jacobian at a pixel by central differences (one-sided at the canvas edges).
+  auto inverse_jacobian = [&](int col, int row) {
+    const Vec2* line = source_of.data() + std::size_t(row) * width;
+    const int left = col > 0 ? col - 1 : col, right = col + 1 < width ? col + 1 : col;
+    const int up = row > 0 ? row - 1 : row, down = row + 1 < height ? row + 1 : row;
+    const Vec2 ddx = (1.0 / double(std::max(1, right - left))) * (line[right] - line[left]);
+    const Vec2 ddy =
+        (1.0 / double(std::max(1, down - up))) *
+        (source_of[std::size_t(down) * width + col] - source_of[std::size_t(up) * width + col]);
+    Affine m;
+    m.a = ddx.x, m.b = ddy.x, m.d = ddx.y, m.e = ddy.y;
+    return m;
+  };
   parallel_for(0, std::size_t(height), [&](std::size_t row) {
     const Vec2* line = source_of.data() + row * width;
-    const Vec2* above = row > 0 ? line - width : line;
-    const Vec2* below = int(row) + 1 < height ? line + width : line;
-    const double dy = (below == line || above == line) ? 1.0 : 2.0;
     with_filter(prepared.source, scene.sampling.filter, pyramid, [&](auto sampler_for) {
       for (int col = 0; col < width; ++col) {
         if (clear && !point_in_polygon(pose, Vec2{col + 0.5, row + 0.5} - offset)) continue;
-        const int left = col > 0 ? col - 1 : col, right = col + 1 < width ? col + 1 : col;
-        const Vec2 ddx = (1.0 / double(right - left > 0 ? right - left : 1)) * (line[right] - line[left]);
-        const Vec2 ddy = (1.0 / (height > 1 ? dy : 1.0)) * (below[col] - above[col]);
-        Affine m;
-        m.a = ddx.x, m.b = ddy.x, m.d = ddx.y, m.e = ddy.y;
-        const Rgba sample = sampler_for(m)(line[col]);
+        const Rgba sample = sampler_for(inverse_jacobian(col, int(row)))(line[col]);
         store_rgba(sample + (1.0f - sample[3]) * under, out.at(col, int(row)));
       }
+    });
+  });
+  if (!clear) return out;  // exterior: deform draws the whole canvas: no silhouette
+  // The silhouette is the pose polygon; boundary pixels are re-shaded with their coverage.
+  const std::vector<BoundarySegment> segments = polygon_segments(pose, offset);
+  const double feather = scene.sampling.feather;
+  const std::vector<std::vector<std::uint32_t>> band_segments =
+      bin_segments(segments, height, kBandRows, feather);
+  parallel_for(0, band_segments.size(), [&](std::size_t band) {
+    const int row0 = int(band) * kBandRows, row1 = std::min(height, row0 + kBandRows);
+    std::vector<float> distance;
+    with_filter(prepared.source, scene.sampling.filter, pyramid, [&](auto sampler_for) {
+      soften_edges(
+          segments, band_segments[band], width, row0, row1, feather, distance,
+          [&](int col, int row) {
+            return point_in_polygon(pose, Vec2{col + 0.5, row + 0.5} - offset);
+          },
+          [&](int col, int row, std::int32_t, float weight) {
+            const Rgba sample = weight * sampler_for(inverse_jacobian(col, row))(
+                                             source_of[std::size_t(row) * width + col]);
+            store_rgba(sample + (1.0f - sample[3]) * under, out.at(col, row));
+          });
     });
   });
   return out;
@@ -231,10 +339,37 @@ std::vector<std::int32_t> coverage_counts(const PreparedScene& prepared, const S
 
 std::vector<float> render_coverage(const PreparedScene& prepared, const Scene& scene,
                                    const Pose& pose) {
-  // Pixel-centre coverage: a pixel counts as covered when a drawn triangle claims its centre.
-  const std::vector<std::int32_t> counts = coverage_counts(prepared, scene, pose);
-  std::vector<float> coverage(counts.size());
-  for (std::size_t i = 0; i < counts.size(); ++i) coverage[i] = counts[i] > 0 ? 1.0f : 0.0f;
+  const int width = prepared.canvas_width, height = prepared.canvas_height;
+  std::vector<float> coverage(std::size_t(width) * height, 1.0f);
+  std::vector<BoundarySegment> segments;
+  if (scene.coordinates.mapping == Mapping::forward) {
+    // Pixel-centre coverage of the drawn triangles, then the exact area on boundary pixels.
+    const std::vector<std::int32_t> counts = coverage_counts(prepared, scene, pose);
+    for (std::size_t i = 0; i < counts.size(); ++i) coverage[i] = counts[i] > 0 ? 1.0f : 0.0f;
+    std::vector<MeshBoundaryEdge> local;
+    segments =
+        boundary_segments(prepared.mesh.triangles, boundary_edges_for(prepared, scene, local),
+                          deformed_canvas_vertices(prepared, scene, pose));
+  } else if (scene.coordinates.exterior == Exterior::clear ||
+             scene.coordinates.method == CoordinateMethod::harmonic) {
+    // Inverse mapping draws the pose polygon's interior (all of the canvas with mean value and
+    // exterior: deform).
+    const Vec2 offset = scene.canvas.offset;
+    parallel_for(0, std::size_t(height), [&](std::size_t row) {
+      for (int col = 0; col < width; ++col) {
+        const bool in = point_in_polygon(pose, Vec2{col + 0.5, row + 0.5} - offset);
+        coverage[row * width + col] = in ? 1.0f : 0.0f;
+      }
+    });
+    segments = polygon_segments(pose, offset);
+  }
+  const std::vector<std::vector<std::uint32_t>> bins = bin_segments(segments, height, kBandRows);
+  parallel_for(0, bins.size(), [&](std::size_t band) {
+    const int row0 = int(band) * kBandRows, row1 = std::min(height, row0 + kBandRows);
+    for (const CoverageCell& cell : coverage_cells(segments, bins[band], width, row0, row1)) {
+      coverage[std::size_t(cell.row) * width + cell.col] = cell.coverage;
+    }
+  });
   return coverage;
 }
 

@@ -30,7 +30,10 @@ std::vector<std::int32_t> coverage_counts(const PreparedScene& prepared, const S
                                           const Pose& pose);
 
 /// Fraction of each canvas pixel (width × height, row-major) covered by the rendered region of
-/// `pose`: the `coverage` pass. Forward mapping only.
+/// `pose`: the `coverage` pass. Exact area where the region's boundary (the deformed edge of
+/// the drawn mesh, or the pose polygon for inverse mapping) crosses a pixel, else 1 inside and
+/// 0 outside; the same weights render_pose gives the RGBA there (without sampling.feather,
+/// which is a look, not geometry).
 std::vector<float> render_coverage(const PreparedScene& prepared, const Scene& scene,
                                    const Pose& pose);
 

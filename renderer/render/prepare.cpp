@@ -99,7 +99,22 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
       prepared.drawn_triangles[t] = branches[t] != kGreenNotDrawn;
     }
   }
+  if (scene.coordinates.mapping == Mapping::forward) {
+    prepared.boundary_edges = drawn_boundary_edges(prepared, scene);
+    prepared.boundary_exterior = scene.coordinates.exterior;
+  }
   return prepared;
+}
+
+std::vector<MeshBoundaryEdge> drawn_boundary_edges(const PreparedScene& prepared,
+                                                   const Scene& scene) {
+  const RestMesh& mesh = prepared.mesh;
+  if (!prepared.drawn_triangles.empty()) {
+    return mesh_boundary_edges(mesh.triangles, prepared.drawn_triangles);
+  }
+  if (scene.coordinates.exterior == Exterior::deform)
+    return mesh_boundary_edges(mesh.triangles, {});
+  return mesh_boundary_edges(mesh.triangles, mesh.inside_cage);
 }
 
 }  // namespace morphox

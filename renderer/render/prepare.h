@@ -9,6 +9,7 @@
 #include "renderer/image/image.h"
 #include "renderer/mesh/rest_mesh.h"
 #include "renderer/raster/mip_pyramid.h"
+#include "renderer/render/silhouette.h"
 #include "scene/scene.h"
 #include "scene/timeline.h"
 
@@ -27,7 +28,16 @@ struct PreparedScene {
   /// Green partial cages (the cage interior and the regions beyond the open edges). Empty
   /// otherwise.
   std::vector<bool> drawn_triangles;
+  /// The edges of the drawn triangles that bound the drawn region (antialiased silhouettes),
+  /// for the scene's exterior setting `boundary_exterior` (forward mapping).
+  std::vector<MeshBoundaryEdge> boundary_edges;
+  Exterior boundary_exterior = Exterior::deform;
 };
+
+/// Boundary edges of the triangles `scene` draws from `prepared`'s mesh (drawn_triangles, or
+/// the cage interior with exterior: clear, or all).
+std::vector<MeshBoundaryEdge> drawn_boundary_edges(const PreparedScene& prepared,
+                                                   const Scene& scene);
 
 /// Mesh options the scene asks for (domain, spacing, tolerance, refinement driver).
 MeshOptions mesh_options_for(const Scene& scene, int source_width, int source_height);

@@ -39,16 +39,18 @@ Pose transformed(const std::vector<Vec2>& cage, const Affine2& m) {
 }
 
 const Affine2 kRotateScaleShift{1.1 * std::cos(0.35), -1.1 * std::sin(0.35), 9.0,
-                                1.1 * std::sin(0.35), 1.1 * std::cos(0.35), -6.0};
+                                1.1 * std::sin(0.35), 1.1 * std::cos(0.35),  -6.0};
 
 TEST(FrameRenderer, IdentityPoseNearestReproducesTheSourceExactly) {
   for (Exterior exterior : {Exterior::deform, Exterior::clear}) {
     const Scene scene = make_scene(arrow_cage(), exterior, Filter::nearest);
     const PreparedScene prepared = prepare_scene(scene, pattern_image(64, 48));
     const Image out = render_pose(prepared, scene, scene.cage);
+    // Pixels the cage boundary crosses are antialiased (antialias_test.cpp); compare the rest.
+    const std::vector<float> coverage = render_coverage(prepared, scene, scene.cage);
     for (int y = 0; y < 48; ++y) {
       for (int x = 0; x < 64; ++x) {
-        const bool drawn = exterior == Exterior::deform || point_in_polygon(scene.cage, {x + 0.5, y + 0.5});
+        const bool drawn = coverage[std::size_t(y) * 64 + x] == 1.0f;
         for (int c = 0; c < 4; ++c) {
           if (drawn) {
             ASSERT_EQ(out.at(x, y)[c], prepared.source.at(x, y)[c]) << x << "," << y;
@@ -90,7 +92,7 @@ TEST(FrameRenderer, InjectivePoseWritesEveryCoveredPixelExactlyOnce) {
   const Scene scene = make_scene(arrow_cage(), Exterior::clear, Filter::bilinear);
   const PreparedScene prepared = prepare_scene(scene, pattern_image(64, 48));
   Pose pose = scene.cage;
-  pose[2] = {61, 5};   // non-affine, still injective
+  pose[2] = {61, 5};  // non-affine, still injective
   pose[5] = {30, 30};
   const std::vector<std::int32_t> counts = coverage_counts(prepared, scene, pose);
   int inside = 0;

@@ -55,9 +55,13 @@ TEST(HarmonicRender, IdentityPoseNearestReproducesTheSourceInsideTheCage) {
   EXPECT_EQ(prepared.table.method, CoordinateMethod::harmonic);
   EXPECT_EQ(prepared.table.point_count, prepared.mesh.vertices.size());
   const Image out = render_pose(prepared, scene, scene.cage);
+  // Pixels the cage boundary crosses are antialiased (antialias_test.cpp); compare the others.
+  const std::vector<float> coverage = render_coverage(prepared, scene, scene.cage);
   for (int y = 0; y < 48; ++y) {
     for (int x = 0; x < 64; ++x) {
       const Vec2 p{x + 0.5, y + 0.5};
+      const float covered = coverage[std::size_t(y) * 64 + x];
+      if (covered != 0.0f && covered != 1.0f) continue;
       for (int c = 0; c < 4; ++c) {
         if (point_in_polygon(scene.cage, p)) {
           ASSERT_EQ(out.at(x, y)[c], prepared.source.at(x, y)[c]) << x << "," << y;
@@ -74,13 +78,14 @@ void expect_affine_warp(const Scene& scene, double tolerance, int min_compared) 
   std::vector<Vec2> pose;
   for (Vec2 v : scene.cage) pose.push_back(kAffine(v));
   const Image out = render_pose(prepared, scene, pose);
+  const std::vector<float> coverage = render_coverage(prepared, scene, pose);
   const Affine2 source_from_canvas = kAffine.inverse();
   int compared = 0;
   for (int y = 0; y < 48; ++y) {
     for (int x = 0; x < 64; ++x) {
       const Vec2 q{x + 0.5, y + 0.5};
-      // Stay off the deformed cage's boundary, where coverage may go either way.
-      if (!point_in_polygon(pose, q) || distance_to_cage(pose, q) < 0.05) continue;
+      // Stay off the deformed cage's boundary: those pixels are antialiased.
+      if (coverage[std::size_t(y) * 64 + x] < 1.0f) continue;
       float expected[4];
       sample_bilinear(prepared.source, source_from_canvas(q), expected);
       for (int c = 0; c < 4; ++c) {
