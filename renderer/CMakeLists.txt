@@ -17,6 +17,7 @@ add_library(morphox_renderer
   raster/sampling.cpp
   render/coordinate_cache.cpp
   render/coordinate_fields.cpp
+  render/frame_passes.cpp
   render/frame_renderer.cpp
   render/map_error.cpp
   render/memory_policy.cpp

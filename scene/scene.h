@@ -149,6 +149,11 @@ struct Scene {
 
   std::string image;  ///< source image path, resolved against base_dir
   SourceLocation image_location;
+  /// Colour space of the source's pixel values (`image_colorspace:`): an OIIO built-in name
+  /// (linear, sRGB, Rec709, GammaX.Y) or, with $OCIO set, a name of that config. Empty = what
+  /// the file says (untagged 8/16-bit files are sRGB, float files linear). Checked when the
+  /// image is read (the names depend on the colour library, which the scene does not use).
+  std::string image_colorspace;
 
   CanvasSettings canvas;
   std::vector<Vec2> cage;  ///< rest cage, user's vertex order

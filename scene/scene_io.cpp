@@ -938,8 +938,8 @@ void read_scene(Reader& r, const YAML::Node& root) {
     return;
   }
   auto f = r.map(root, to_location(root.Mark()), "",
-                 {"morphox", "image", "canvas", "cage", "groups", "coordinates", "sampling",
-                  "timeline", "output"});
+                 {"morphox", "image", "image_colorspace", "canvas", "cage", "groups",
+                  "coordinates", "sampling", "timeline", "output"});
   if (!f) {
     r.fail("cage");
     return;
@@ -964,6 +964,18 @@ void read_scene(Reader& r, const YAML::Node& root) {
         r.fail("image");
       } else {
         scene.image = resolve_path(scene.base_dir, value);
+      }
+    }
+  }
+  if (const Entry* colour = f->find("image_colorspace")) {
+    std::string value;
+    if (r.text(*colour, "image_colorspace", value)) {
+      if (value.empty()) {
+        r.error(colour->where(), "image_colorspace: must not be empty (leave the key out to use "
+                                 "the file's own colour space)");
+        r.fail("image_colorspace");
+      } else {
+        scene.image_colorspace = value;
       }
     }
   }

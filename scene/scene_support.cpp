@@ -28,12 +28,6 @@ class Refuser {
 
 std::vector<Diagnostic> check_supported(const Scene& scene) {
   Refuser r(scene);
-  for (std::size_t i = 0; i < scene.output.passes.size(); ++i) {
-    Pass p = scene.output.passes[i];
-    if (p == Pass::rgba) continue;
-    const char* name = p == Pass::st ? "st" : p == Pass::coverage ? "coverage" : "motion";
-    r.refuse("output.passes[" + std::to_string(i) + "]", std::string("output pass '") + name + "'");
-  }
   return r.take();
 }
 

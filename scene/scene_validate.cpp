@@ -142,9 +142,9 @@ void check_pose(const Scene& scene, Checker& c, bool cage_ok, std::size_t k) {
       } else if (!op.group.empty() && group != scene.groups.end() &&
                  std::find(group->second.begin(), group->second.end(), index) ==
                      group->second.end()) {
-        c.error(op_path + "." + std::to_string(index),
-                op_path + ": vertex " + std::to_string(index) + " is not in group '" + op.group +
-                    "'");
+        c.error(
+            op_path + "." + std::to_string(index),
+            op_path + ": vertex " + std::to_string(index) + " is not in group '" + op.group + "'");
       }
     }
   }
@@ -204,6 +204,21 @@ void check_green(const Scene& scene, Checker& c) {
   }
 }
 
+// Data passes come from the forward mesh (the triangle that owns each pixel); the inverse
+// mapping has no mesh to take them from.
+void check_passes(const Scene& scene, Checker& c) {
+  if (scene.coordinates.mapping != Mapping::inverse) return;
+  for (std::size_t i = 0; i < scene.output.passes.size(); ++i) {
+    const Pass p = scene.output.passes[i];
+    if (p == Pass::rgba) continue;
+    const char* name = p == Pass::st ? "st" : p == Pass::coverage ? "coverage" : "motion";
+    c.error("output.passes[" + std::to_string(i) + "]",
+            std::string("output.passes: pass '") + name +
+                "' needs coordinates.mapping: forward (the inverse mapping has no mesh to take "
+                "it from)");
+  }
+}
+
 std::vector<Diagnostic> validate_scene(const Scene& scene, const UnparsedPaths& unparsed) {
   Checker c(scene, unparsed);
   const bool cage_ok = c.parsed("cage");
@@ -214,6 +229,7 @@ std::vector<Diagnostic> validate_scene(const Scene& scene, const UnparsedPaths& 
   for (std::size_t k = 0; k < scene.timeline.keys.size(); ++k) check_pose(scene, c, cage_ok, k);
   check_key_order(scene, c);
   check_green(scene, c);
+  check_passes(scene, c);
   return c.take();
 }
 

@@ -14,6 +14,7 @@ add_executable(morphox_tests
   renderer/coordinates/green_test.cpp
   renderer/coordinates/harmonic_test.cpp
   renderer/coordinates/mean_value_test.cpp
+  renderer/image/image_io_test.cpp
   renderer/mesh/rest_mesh_test.cpp
   renderer/raster/ewa_test.cpp
   renderer/raster/rasterizer_test.cpp
@@ -21,12 +22,14 @@ add_executable(morphox_tests
   renderer/render/antialias_test.cpp
   renderer/render/coordinate_cache_test.cpp
   renderer/render/coordinate_fields_test.cpp
+  renderer/render/frame_passes_test.cpp
   renderer/render/filter_render_test.cpp
   renderer/render/frame_renderer_test.cpp
   renderer/render/green_render_test.cpp
   renderer/render/harmonic_render_test.cpp
   renderer/render/map_error_test.cpp
   renderer/render/motion_blur_test.cpp
+  renderer/render/prepare_colour_test.cpp
   renderer/render/sequence_test.cpp
   tools/cli_fields_test.cpp
   tools/cli_keys_test.cpp
@@ -35,8 +38,10 @@ add_executable(morphox_tests
   tools/farm_cli_test.cpp
 )
 target_include_directories(morphox_tests PRIVATE ${PROJECT_SOURCE_DIR})
+# Tests read and write images with OpenImageIO directly, to check the renderer's files
+# independently of its own image_io (which stays the only product code using OIIO).
 target_link_libraries(morphox_tests PRIVATE morphox_renderer morphox_scene GTest::gtest_main
-                      morphox_warnings)
+                      OpenImageIO::OpenImageIO morphox_warnings)
 target_compile_definitions(morphox_tests PRIVATE
   MORPHOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MORPHOX_BINARY="$<TARGET_FILE:morphox>"

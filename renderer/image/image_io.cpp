@@ -1,21 +1,23 @@
 #include "renderer/image/image_io.h"
 
+#include <OpenImageIO/color.h>
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
-#include <vector>
-#include <cstdint>
 #include <array>
 #include <atomic>
 #include <cctype>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <mutex>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include <unistd.h>
 
@@ -33,9 +35,26 @@ std::string lower_extension(const std::string& path) {
 
 bool is_linear_space(const std::string& name) {
   std::string n = name;
-  std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  std::transform(n.begin(), n.end(), n.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
   return n.empty() || n == "linear" || n == "scene_linear" || n == "lin_srgb" || n == "raw" ||
          n == "gamma1.0" || n == "gamma1";
+}
+
+// The colour configuration colorconvert uses by default: $OCIO's config when it is set, else
+// OIIO's built-in transforms. Read once; its const methods are safe from any thread.
+const OIIO::ColorConfig& colour_config() {
+  static const OIIO::ColorConfig config;
+  return config;
+}
+
+// The colour space of a file without a tag: integer files are display-referred sRGB
+// (DESIGN.md "Colour"), float files scene-linear.
+std::string default_colour_space(const OIIO::ImageSpec& spec) {
+  const OIIO::TypeDesc::BASETYPE base = OIIO::TypeDesc::BASETYPE(spec.format.basetype);
+  const bool floating = base == OIIO::TypeDesc::HALF || base == OIIO::TypeDesc::FLOAT ||
+                        base == OIIO::TypeDesc::DOUBLE;
+  return floating ? "linear" : "sRGB";
 }
 
 // A temp name that no other thread or process uses: pid, thread and a counter, with the
@@ -113,6 +132,48 @@ std::vector<std::uint8_t> to_display_srgb8(const Image& image) {
   return out;
 }
 
+// RGBA (when the image has pixels) and every layer's channels in one float buffer that `buf`
+// then wraps; the returned vector owns the memory.
+std::vector<float> interleave_layers(const std::string& path, const Image& image,
+                                     std::span<const DataLayer> layers, OIIO::ImageBuf& buf) {
+  const int width = image.width, height = image.height;
+  const std::size_t pixels = std::size_t(width) * std::size_t(height);
+  const bool rgba = !image.pixels.empty();
+  if (rgba && image.pixels.size() != pixels * 4) {
+    throw ImageIoError(path + ": the RGBA frame does not match its size");
+  }
+  std::vector<std::string> names;
+  if (rgba) names = {"R", "G", "B", "A"};
+  for (const DataLayer& layer : layers) {
+    if (layer.values.size() != pixels * layer.channels.size()) {
+      throw ImageIoError(path + ": data layer '" + layer.layer + "' does not match the frame size");
+    }
+    for (const std::string& c : layer.channels) names.push_back(layer.layer + "." + c);
+  }
+  const std::size_t channels = names.size();
+  if (channels == 0) throw ImageIoError(path + ": nothing to write");
+  std::vector<float> data(pixels * channels);
+  std::size_t first = 0;
+  if (rgba) {
+    for (std::size_t i = 0; i < pixels; ++i) {
+      std::copy_n(image.pixels.data() + 4 * i, 4, data.data() + i * channels);
+    }
+    first = 4;
+  }
+  for (const DataLayer& layer : layers) {
+    const std::size_t k = layer.channels.size();
+    for (std::size_t i = 0; i < pixels; ++i) {
+      std::copy_n(layer.values.data() + k * i, k, data.data() + i * channels + first);
+    }
+    first += k;
+  }
+  OIIO::ImageSpec spec(width, height, int(channels), OIIO::TypeDesc::FLOAT);
+  spec.channelnames = names;
+  spec.alpha_channel = rgba ? 3 : -1;
+  buf.reset(spec, data.data());
+  return data;
+}
+
 }  // namespace
 
 void configure_image_library() {
@@ -141,7 +202,19 @@ ImageSize read_image_size(const std::string& path) {
   return size;
 }
 
-Image read_source_image(const std::string& path) {
+std::string colour_space_error(const std::string& name) {
+  if (is_linear_space(name) && !name.empty()) return "";
+  if (!name.empty() && colour_config().createColorProcessor(name, "linear")) return "";
+  std::string names;
+  for (const std::string& n : colour_config().getColorSpaceNames()) {
+    names += (names.empty() ? "" : ", ") + n;
+  }
+  names += std::string(names.empty() ? "" : ", ") + "GammaX.Y (e.g. Gamma2.2)";
+  return "unknown colour space '" + name + "' (expected one of: " + names +
+         (std::getenv("OCIO") ? "" : "; set $OCIO to use an OpenColorIO config's names") + ")";
+}
+
+Image read_source_image(const std::string& path, const std::string& requested_colour_space) {
   configure_image_library();
   // Keep straight alpha as stored so we linearise colour before premultiplying.
   OIIO::ImageSpec config;
@@ -158,7 +231,9 @@ Image read_source_image(const std::string& path) {
     throw ImageIoError("image '" + path + "' has no pixels");
   }
   const bool straight_alpha = spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0;
-  const std::string colour_space = spec.get_string_attribute("oiio:ColorSpace", "");
+  std::string colour_space = requested_colour_space;
+  if (colour_space.empty()) colour_space = spec.get_string_attribute("oiio:ColorSpace", "");
+  if (colour_space.empty()) colour_space = default_colour_space(buf.nativespec());
   int alpha = spec.alpha_channel;
   if (alpha < 0 && (channels == 2 || channels == 4)) alpha = channels - 1;
 
@@ -198,17 +273,23 @@ Image read_source_image(const std::string& path) {
 }
 
 bool write_frame(const std::string& path, const Image& image, const FrameWriteSettings& settings,
-                 const std::atomic<bool>* cancel) {
+                 const std::atomic<bool>* cancel, std::span<const DataLayer> layers) {
   configure_image_library();
   const std::string ext = lower_extension(path);
   const std::string format = format_name_for(ext);
   if (format.empty()) throw ImageIoError(path + ": unsupported output format '" + ext + "'");
   const bool exr = format == "openexr";
   const bool eight_bit = !exr && settings.depth != OutputDepth::uint16;
+  if (!layers.empty() && !exr) {
+    throw ImageIoError(path + ": data passes need an .exr output, not '" + ext + "'");
+  }
 
   OIIO::ImageBuf buf;
   std::vector<std::uint8_t> display8;
-  if (eight_bit) {
+  std::vector<float> interleaved;
+  if (!layers.empty()) {
+    interleaved = interleave_layers(path, image, layers, buf);
+  } else if (eight_bit) {
     // The common case (PNG sequences) goes straight from linear float to 8-bit sRGB through a
     // table, so the encoder gets bytes and no float copy of the frame is made.
     display8 = to_display_srgb8(image);
@@ -226,8 +307,10 @@ bool write_frame(const std::string& path, const Image& image, const FrameWriteSe
     }
   }
   OIIO::ImageSpec& out = buf.specmod();
-  out.channelnames = {"R", "G", "B", "A"};
-  out.alpha_channel = 3;
+  if (layers.empty()) {
+    out.channelnames = {"R", "G", "B", "A"};
+    out.alpha_channel = 3;
+  }
   out.attribute("Software", "morphox " MORPHOX_VERSION);
   // A fixed stamp: OIIO's EXR writer would otherwise stamp "now" and reruns would differ.
   out.attribute("DateTime", "2000:01:01 00:00:00");
@@ -235,8 +318,17 @@ bool write_frame(const std::string& path, const Image& image, const FrameWriteSe
     int fps[2] = {settings.fps.numerator, settings.fps.denominator};
     out.attribute("framesPerSecond", OIIO::TypeRational, fps);
     out.attribute("compression", "zip");
-    buf.set_write_format(settings.depth == OutputDepth::float32 ? OIIO::TypeDesc::FLOAT
-                                                                : OIIO::TypeDesc::HALF);
+    const OIIO::TypeDesc colour =
+        settings.depth == OutputDepth::float32 ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF;
+    if (layers.empty()) {
+      buf.set_write_format(colour);
+    } else {
+      // RGBA at the requested depth, data always float: half would move a normalised st
+      // coordinate by up to 2^-11 of the image (about 1 px at 2K).
+      std::vector<OIIO::TypeDesc> formats(std::size_t(out.nchannels), OIIO::TypeDesc::FLOAT);
+      if (!image.pixels.empty()) std::fill(formats.begin(), formats.begin() + 4, colour);
+      buf.set_write_format(formats);
+    }
   } else {
     out.attribute("oiio:ColorSpace", "sRGB");
     // We hand the writer straight alpha already; stop it from un-premultiplying again.

@@ -3,8 +3,10 @@
 /// Every OIIO call is checked; errors are raised as ImageIoError with the file named.
 
 #include <atomic>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "renderer/image/image.h"
 #include "scene/scene.h"
@@ -19,10 +21,19 @@ struct ImageIoError : std::runtime_error {
 /// Idempotent; called by every entry point that touches images.
 void configure_image_library();
 
-/// Reads any OIIO-readable image, converts it from its colour space (the file's tag; PNG/JPEG
-/// default sRGB, EXR linear) to linear light, and returns premultiplied RGBA
-/// (grey expanded, missing alpha = 1).
-Image read_source_image(const std::string& path);
+/// Reads any OIIO-readable image, converts it from its colour space to linear light, and
+/// returns premultiplied RGBA (grey expanded, missing alpha = 1). Colour is linearised on
+/// straight (unassociated) values, then premultiplied.
+/// - colour_space: the space of the file's pixel values (scene `image_colorspace:`), any name
+///   colour_space_error accepts; empty = the file's own tag (PNG sRGB/gAMA chunks, JPEG Exif,
+///   EXR always linear), and for an untagged file sRGB if it stores integers (8/16-bit),
+///   linear if it stores floats.
+Image read_source_image(const std::string& path, const std::string& colour_space = "");
+
+/// Empty if read_source_image can convert from colour space `name`: OIIO's built-in names
+/// (linear, sRGB, Rec709, GammaX.Y such as Gamma2.2; case-insensitive) and, when $OCIO names a
+/// config, that config's colour spaces. Otherwise a message naming the valid names.
+std::string colour_space_error(const std::string& name);
 
 struct ImageSize {
   int width = 0;
@@ -37,14 +48,26 @@ struct FrameWriteSettings {
   Rational fps;
 };
 
+/// A data layer written after RGBA into the same (single-part) EXR, as float channels named
+/// `layer.channel` (docs/passes.md): e.g. layer "st", channels {"s", "t"} → st.s, st.t.
+struct DataLayer {
+  std::string layer;
+  std::vector<std::string> channels;
+  /// width × height × channels.size() floats, pixel-interleaved, row-major, top row first.
+  std::span<const float> values;
+};
+
 /// Writes `image` (linear, premultiplied) to `path`, whose extension picks the format:
-/// .png/.tif/.jpg are written sRGB with straight alpha; .exr linear premultiplied half or
-/// float RGBA with `framesPerSecond` and a fixed `DateTime` (byte-identical reruns).
+/// .png/.tif/.jpg are written sRGB with straight alpha (un-premultiplied before the transfer
+/// function); .exr linear premultiplied half or float RGBA with `framesPerSecond` and a fixed
+/// `DateTime` (byte-identical reruns), followed by the float channels of `layers` (.exr only;
+/// other formats throw ImageIoError). An image with no pixels (width and height still set)
+/// writes the layers alone.
 /// Writes to a unique temp name in the same folder and renames it into place; on any
 /// failure the temp file is removed and ImageIoError is thrown. If `cancel` becomes true
 /// before the rename, the temp file is removed and the frame is not written (returns false).
 bool write_frame(const std::string& path, const Image& image, const FrameWriteSettings& settings,
-                 const std::atomic<bool>* cancel = nullptr);
+                 const std::atomic<bool>* cancel = nullptr, std::span<const DataLayer> layers = {});
 
 /// True for extensions morphox can write (.png .exr .tif .tiff .jpg .jpeg), any case.
 bool is_writable_image_path(const std::string& path);

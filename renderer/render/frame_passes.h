@@ -1,10 +1,13 @@
 #pragma once
 /// Data passes rendered alongside RGBA (`output.passes`, EXR only): what a compositor needs to
-/// re-apply or check the warp. Conventions are in docs/passes.md.
+/// re-apply or check the warp. Conventions (channel names, origin, pixel centres, signs) are in
+/// docs/passes.md. Forward mapping only (`mapping: inverse` with data passes is refused when the
+/// scene is loaded).
 
 #include <vector>
 
 #include "renderer/image/image.h"
+#include "renderer/image/image_io.h"
 #include "renderer/render/prepare.h"
 #include "scene/scene.h"
 
@@ -15,22 +18,40 @@ namespace morphox {
 struct FramePasses {
   int width = 0;
   int height = 0;
-  /// st: the source position each pixel shows, 2 floats per pixel (s, t), Nuke STMap
-  /// convention (normalised 0–1 over the source, origin bottom-left).
+  /// st: the source position each pixel centre shows, 2 floats per pixel (s, t), Nuke STMap
+  /// convention: normalised over the source image, origin at its bottom-left corner, so source
+  /// pixel (i, j) (j counted from the top) has its centre at ((i + 0.5) / W, 1 − (j + 0.5) / H).
+  /// Taken from the triangle that owns the pixel centre in the RGBA render, with the same exact
+  /// per-triangle inverse. (0, 0) where no drawn triangle claims the pixel centre.
   std::vector<float> st;
-  /// coverage: fraction of the pixel covered by the warped region, 1 float per pixel.
+  /// coverage: fraction of the pixel covered by the warped region, 1 float per pixel
+  /// (render_coverage).
   std::vector<float> coverage;
-  /// motion: forward motion vectors in pixels to the next frame, 2 floats per pixel (u, v).
+  /// motion: forward motion vectors to frame + 1, in canvas pixels, 2 floats per pixel (u, v)
+  /// in Nuke's orientation: u to the right, v UP (the negated y-down displacement). For the
+  /// point shown at a pixel centre: its canvas position at frame + 1 (the same point of the
+  /// same mesh triangle, interpolated from that frame's deformed vertices) minus the centre.
+  /// (0, 0) where no drawn triangle claims the pixel centre.
   std::vector<float> motion;
 };
 
-/// The frame's RGBA (as render_frame) and the data passes `scene.output.passes` asks for.
+/// The frame's RGBA and the data passes `scene.output.passes` asks for.
 struct RenderedFrame {
+  /// render_frame (motion blur included); no pixels (but width and height set) when `rgba` is
+  /// not among the passes.
   Image rgba;
+  /// The data passes, of the pose at `frame` itself (the shutter centre under motion blur).
   FramePasses passes;
 };
 
 RenderedFrame render_frame_with_passes(const PreparedScene& prepared, const Scene& scene,
                                        double frame);
+
+/// True when `scene.output.passes` asks for anything besides rgba.
+bool has_data_passes(const Scene& scene);
+
+/// The EXR layers of the non-empty planes of `passes` (they refer to its memory): st.s, st.t;
+/// coverage.A; forward.u, forward.v (docs/passes.md).
+std::vector<DataLayer> exr_layers(const FramePasses& passes);
 
 }  // namespace morphox

@@ -7,6 +7,7 @@
 #include "renderer/deform/green_map.h"
 #include "renderer/render/coordinate_cache.h"
 #include "renderer/image/image_io.h"
+#include "scene/scene_io.h"
 
 namespace morphox {
 
@@ -39,9 +40,15 @@ MeshOptions mesh_options_for(const Scene& scene, int source_width, int source_he
 PreparedScene prepare_scene(const Scene& scene) { return prepare_scene(scene, nullptr); }
 
 PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache) {
+  if (!scene.image_colorspace.empty()) {
+    if (std::string problem = colour_space_error(scene.image_colorspace); !problem.empty()) {
+      throw SceneError{{Diagnostic{scene.file, location_of(scene, "image_colorspace"),
+                                   "image_colorspace: " + problem}}};
+    }
+  }
   Image source;
   try {
-    source = read_source_image(scene.image);
+    source = read_source_image(scene.image, scene.image_colorspace);
   } catch (const ImageIoError& e) {
     throw SceneError{{Diagnostic{scene.file, scene.image_location,
                                  "cannot read image '" + scene.image + "': " + e.what()}}};

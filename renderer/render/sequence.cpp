@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "renderer/image/image_io.h"
+#include "renderer/render/frame_passes.h"
 #include "renderer/render/frame_renderer.h"
 #include "renderer/render/parallel.h"
 #include "scene/frame_spec.h"
@@ -73,9 +74,17 @@ SequenceReport render_sequence(const PreparedScene& prepared, const Scene& scene
       if (options.existing == ExistingFiles::skip && std::filesystem::exists(paths[i], ec)) {
         skipped = true;
       } else {
-        const Image image = render_frame(prepared, scene, double(options.frames[i]));
-        if (stopped()) return;
-        wrote = write_frame(paths[i], image, write_settings, options.cancel);
+        const double frame = double(options.frames[i]);
+        if (has_data_passes(scene)) {
+          const RenderedFrame rendered = render_frame_with_passes(prepared, scene, frame);
+          if (stopped()) return;
+          wrote = write_frame(paths[i], rendered.rgba, write_settings, options.cancel,
+                              exr_layers(rendered.passes));
+        } else {
+          const Image image = render_frame(prepared, scene, frame);
+          if (stopped()) return;
+          wrote = write_frame(paths[i], image, write_settings, options.cancel);
+        }
       }
     } catch (...) {
       failures[i] = std::current_exception();

@@ -453,7 +453,6 @@ TEST(SceneNotSupportedYet, RefusedAtTheField) {
   };
   const std::string key = head + "timeline:\n  keys:\n    - {frame: 1, pose: ";
   std::vector<Case> cases = {
-      {head + "output: {path: a.exr, passes: [rgba, motion]}\n", 4, 38, "output pass 'motion'"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.text);
