@@ -1,5 +1,6 @@
 add_executable(morphox_bench
   bench_harmonic.cpp
+  bench_filters.cpp
   bench_green.cpp
   bench_main.cpp
   bench_poses.cpp
