@@ -9,6 +9,7 @@ add_executable(morphox
   morphox/progress.cpp
   morphox/render_command.cpp
   morphox/signals.cpp
+  morphox/verify_command.cpp
 )
 target_include_directories(morphox PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(morphox PRIVATE MORPHOX_VERSION="${PROJECT_VERSION}")

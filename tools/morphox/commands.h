@@ -15,5 +15,6 @@ Command add_check_command(CLI::App& app);
 Command add_coords_command(CLI::App& app);
 Command add_fields_command(CLI::App& app);
 Command add_poses_command(CLI::App& app);
+Command add_verify_command(CLI::App& app);
 
 }  // namespace morphox::cli
