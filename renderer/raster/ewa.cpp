@@ -17,6 +17,10 @@ EwaEllipse ellipse_from(double m00, double m01, double m11) {
   e.b = float(-2.0 * m01 / det);
   e.c = float(m00 / det);
   e.half_height = float(std::sqrt(m11));
+  e.half_width = float(std::sqrt(m00));
+  // The box holds 4·sqrt(m00·m11) / (π·sqrt(det)) times the ellipse's texels; scan it whole
+  // while that is small, else solve each row's span.
+  e.scan_box = std::sqrt(m00 * m11) <= 1.5 * std::sqrt(det);
   return e;
 }
 
@@ -74,6 +78,7 @@ EwaFootprint ewa_footprint(double jxx, double jxy, double jyx, double jyy, int l
   EwaFootprint f;
   f.level = int(std::floor(lod));
   f.blend = f.level < top ? float(lod - f.level) : 0.0f;
+  f.scale = std::ldexp(1.0, -f.level);
   auto at_level = [&](int k) {
     const double s = std::exp2(-2.0 * k);
     return ellipse_from(m00 * s + 1.0, m01 * s, m11 * s + 1.0);

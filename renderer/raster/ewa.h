@@ -38,6 +38,9 @@ constexpr double kEwaMaxTexels = 256.0;
 struct EwaEllipse {
   float a = 1.0f, b = 0.0f, c = 1.0f;
   float half_height = 1.0f;  ///< bounding-box half height, in this level's texels
+  float half_width = 1.0f;   ///< bounding-box half width, in this level's texels
+  /// Scan the whole bounding box (cheaper for round ellipses than solving each row's span).
+  bool scan_box = true;
 };
 
 /// Everything per-pixel EWA needs that depends only on the Jacobian (constant per triangle of
@@ -45,6 +48,7 @@ struct EwaEllipse {
 struct EwaFootprint {
   int level = 0;       ///< the finer of the two levels filtered
   float blend = 0.0f;  ///< weight of level + 1 (0: level only)
+  double scale = 1.0;  ///< 2^−level: level-0 texels to `level` texels
   EwaEllipse fine;     ///< at `level`
   EwaEllipse coarse;   ///< at `level + 1` (used when blend > 0)
 };
@@ -60,6 +64,17 @@ constexpr int kWeightTableSize = 256;
 /// w(q) for q = (i + 0.5) / kWeightTableSize.
 const std::array<float, kWeightTableSize>& weight_table();
 
+// floor() and ceil() for texel coordinates (|v| < 2^62): a truncation and a compare, where
+// std::floor / std::ceil are library calls without SSE4.1.
+inline long floor_small(double v) {
+  const long i = long(v);
+  return i - long(v < double(i));
+}
+inline long ceil_small(double v) {
+  const long i = long(v);
+  return i + long(v > double(i));
+}
+
 // The weighted sum of one level's texels inside `e` around `p` (this level's texel units) and
 // the sum of their weights; texels outside the level are left out.
 inline Rgba filter_level(const Image& level, const EwaEllipse& e, double px, double py,
@@ -67,20 +82,9 @@ inline Rgba filter_level(const Image& level, const EwaEllipse& e, double px, dou
   Rgba sum{};
   float wsum = 0.0f;
   const double cy = py - 0.5, cx = px - 0.5;  // the point in texel-centre coordinates
-  const long j0 = std::max(0L, long(std::ceil(cy - e.half_height)));
-  const long j1 = std::min(long(level.height) - 1, long(std::floor(cy + e.half_height)));
-  const float inv2a = 0.5f / e.a;
-  for (long j = j0; j <= j1; ++j) {
-    const float dv = float(double(j) - cy);
-    // The row's span: a du² + (b dv) du + (c dv² − 1) < 0.
-    const float bdv = e.b * dv;
-    const float disc = bdv * bdv - 4.0f * e.a * (e.c * dv * dv - 1.0f);
-    if (!(disc > 0.0f)) continue;
-    const float root = std::sqrt(disc);
-    const long i0 = std::max(0L, long(std::ceil(cx + double((-bdv - root) * inv2a))));
-    const long i1 =
-        std::min(long(level.width) - 1, long(std::floor(cx + double((-bdv + root) * inv2a))));
-    const float* texel = level.at(0, int(j)) + 4 * i0;
+  const long j0 = std::max(0L, ceil_small(cy - e.half_height));
+  const long j1 = std::min(long(level.height) - 1, floor_small(cy + e.half_height));
+  auto accumulate_row = [&](long i0, long i1, float dv, float bdv, const float* texel) {
     float du = float(double(i0) - cx);
     // q along the row, updated incrementally: q(du + 1) = q(du) + a(2du + 1) + b dv.
     float q = (e.a * du + bdv) * du + e.c * dv * dv;
@@ -94,6 +98,29 @@ inline Rgba filter_level(const Image& level, const EwaEllipse& e, double px, dou
       q += e.a * (2.0f * du + 1.0f) + bdv;
       du += 1.0f;
     }
+  };
+  if (e.scan_box) {
+    const long i0 = std::max(0L, ceil_small(cx - e.half_width));
+    const long i1 = std::min(long(level.width) - 1, floor_small(cx + e.half_width));
+    for (long j = j0; j <= j1; ++j) {
+      const float dv = float(double(j) - cy);
+      accumulate_row(i0, i1, dv, e.b * dv, level.at(0, int(j)) + 4 * i0);
+    }
+    weight_sum += wsum;
+    return sum;
+  }
+  const float inv2a = 0.5f / e.a;
+  for (long j = j0; j <= j1; ++j) {
+    const float dv = float(double(j) - cy);
+    // The row's span: a du² + (b dv) du + (c dv² − 1) < 0.
+    const float bdv = e.b * dv;
+    const float disc = bdv * bdv - 4.0f * e.a * (e.c * dv * dv - 1.0f);
+    if (!(disc > 0.0f)) continue;
+    const float root = std::sqrt(disc);
+    const long i0 = std::max(0L, ceil_small(cx + double((-bdv - root) * inv2a)));
+    const long i1 =
+        std::min(long(level.width) - 1, floor_small(cx + double((-bdv + root) * inv2a)));
+    accumulate_row(i0, i1, dv, bdv, level.at(0, int(j)) + 4 * i0);
   }
   weight_sum += wsum;
   return sum;
@@ -116,7 +143,7 @@ inline Rgba ewa_rgba(const Image& source, const MipPyramid& pyramid, const EwaFo
     return Rgba{};
   }
   const float* weights = ewa_detail::weight_table().data();
-  const double scale = 1.0 / double(1 << f.level);
+  const double scale = f.scale;
   float wsum = 0.0f;
   Rgba sum = ewa_detail::filter_level(pyramid.level(source, f.level), f.fine, p.x * scale,
                                       p.y * scale, weights, wsum);
