@@ -35,6 +35,7 @@ add_executable(morphox_tests
   tools/cli_keys_test.cpp
   tools/cli_green_test.cpp
   tools/cli_test.cpp
+  tools/cli_ocio_test.cpp
   tools/cli_verify_test.cpp
   tools/farm_cli_test.cpp
 )
