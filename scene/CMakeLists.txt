@@ -7,7 +7,6 @@ add_library(morphox_scene
   polygon.cpp
   pose_ops.cpp
   scene_io.cpp
-  scene_support.cpp
   scene_validate.cpp
   timeline.cpp
 )

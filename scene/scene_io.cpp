@@ -1218,7 +1218,6 @@ SceneLoadResult load_scene_string(const std::string& text,
   Reader reader(scene, result.errors, unparsed);
   read_scene(reader, root);
   for (Diagnostic& d : validate_scene(scene, unparsed)) result.errors.push_back(std::move(d));
-  for (Diagnostic& d : check_supported(scene)) result.errors.push_back(std::move(d));
   std::stable_sort(result.errors.begin(), result.errors.end(),
                    [](const Diagnostic& a, const Diagnostic& b) {
                      return std::pair(a.location.line, a.location.column) <

@@ -47,9 +47,4 @@ SourceLocation location_of(const Scene& scene, const std::string& path);
 /// call it directly. Diagnostics are located through `location_of`.
 std::vector<Diagnostic> validate_scene(const Scene& scene);
 
-/// Refuses the fields that are parsed but not implemented yet, one diagnostic each, located at
-/// the field ("coordinates.method 'harmonic' is not supported yet"). load_scene_* run it. This is
-/// the single list of unsupported features: delete a line there when a feature lands.
-std::vector<Diagnostic> check_supported(const Scene& scene);
-
 }  // namespace morphox

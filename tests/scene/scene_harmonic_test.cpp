@@ -33,12 +33,11 @@ TEST(SceneHarmonic, ExteriorDeformIsRefusedAtTheField) {
       << r.errors[0].message;
 }
 
-TEST(SceneHarmonic, CheckSupportedAcceptsHarmonicBuiltInCode) {
+TEST(SceneHarmonic, ValidateAcceptsHarmonicBuiltInCode) {
   Scene scene;
   scene.cage = {{0, 0}, {1, 0}, {0, 1}};
   scene.coordinates.method = CoordinateMethod::harmonic;
   scene.coordinates.exterior = Exterior::clear;
-  EXPECT_TRUE(check_supported(scene).empty());
   EXPECT_TRUE(validate_scene(scene).empty());
   scene.coordinates.exterior = Exterior::deform;
   EXPECT_EQ(validate_scene(scene).size(), 1u);

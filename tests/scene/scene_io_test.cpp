@@ -442,24 +442,6 @@ output: {path: out.bmp}
   }
 }
 
-// ---- fields parsed fully but refused for now (check_supported) ----
-
-TEST(SceneNotSupportedYet, RefusedAtTheField) {
-  struct Case {
-    std::string text;
-    int line;
-    int column;
-    std::string message;
-  };
-  const std::string key = head + "timeline:\n  keys:\n    - {frame: 1, pose: ";
-  std::vector<Case> cases = {
-  };
-  for (const Case& c : cases) {
-    SCOPED_TRACE(c.text);
-    expect_error(c.text, c.line, c.column, c.message);
-  }
-}
-
 TEST(SceneKeys, FromKeyIsParsed) {
   SceneLoadResult r = load(head +
                            "timeline:\n  keys:\n    - {frame: 1, pose: rest}\n"
@@ -484,7 +466,7 @@ TEST(SceneKeys, EasingParsedFully) {
   EXPECT_EQ(r.scene.timeline.keys[1].ease.bezier, (std::array<double, 4>{0.1, -0.5, 0.9, 1.5}));
 }
 
-TEST(SceneNotSupportedYet, SupportedChoicesAreAccepted) {
+TEST(SceneLoad, EveryChoiceIsAccepted) {
   SceneLoadResult r = load(head +
                            "coordinates: {mapping: inverse}\nsampling: {filter: bicubic}\n"
                            "timeline:\n  interpolation: step\n  keys:\n"
@@ -512,8 +494,8 @@ TEST(SceneValidate, WorksOnScenesBuiltInCode) {
   EXPECT_EQ(errors[0].location.line, 0);
   scene.cage.push_back({0, 1});
   EXPECT_TRUE(validate_scene(scene).empty());
-  scene.sampling.filter = Filter::bicubic;  // every filter is supported
-  EXPECT_TRUE(check_supported(scene).empty());
+  scene.sampling.filter = Filter::bicubic;  // every filter is accepted
+  EXPECT_TRUE(validate_scene(scene).empty());
 }
 
 }  // namespace

@@ -70,7 +70,7 @@ int run_coords(const CoordsOptions& o) {
     return kExitUsage;
   }
   if (o.method != "mean-value" && o.method != "harmonic" && o.method != "green") {
-    print_error("--method " + o.method + " is not supported yet");
+    print_error("--method " + o.method + ": expected mean-value, harmonic or green");
     return kExitUsage;
   }
   if (o.jacobian && o.method != "green") {
