@@ -68,6 +68,36 @@ TEST(CliVerify, BadInputExitsTwo) {
   EXPECT_NE(r.err.find("mapping: forward"), std::string::npos) << r.err;
 }
 
+TEST(CliVerify, SetOverridesTheScene) {
+  TempDir dir;
+  // The same coarse mesh as above, given on the command line instead of in the file.
+  const CommandResult r = run_cli(
+      "verify " + kExample + "/scene.yaml --frame 24 --json --set coordinates.mesh.spacing=400" +
+          " --set coordinates.mesh.tolerance=10",
+      dir);
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_GT(json_number(r.out, "max_px"), 0.1);
+  EXPECT_EQ(run_cli("verify " + kExample + "/scene.yaml --frame 24 --set nonsense", dir).exit_code,
+            2);
+}
+
+TEST(CliCheckColour, UnknownImageColourSpaceIsReportedByCheck) {
+  TempDir dir;
+  std::string text = slurp(kExample + "/scene.yaml");
+  text = std::regex_replace(text, std::regex("image: star.png\n"),
+                            "image: " + kExample + "/star.png\nimage_colorspace: Lineer\n");
+  std::ofstream(dir.file("scene.yaml")) << text;
+  const CommandResult r = run_cli("check " + dir.file("scene.yaml"), dir);
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find(":6:19: error: image_colorspace: unknown colour space 'Lineer'"),
+            std::string::npos)
+      << r.err;
+  // A known name passes.
+  text = std::regex_replace(text, std::regex("Lineer"), "sRGB");
+  std::ofstream(dir.file("scene.yaml")) << text;
+  EXPECT_EQ(run_cli("check " + dir.file("scene.yaml"), dir).exit_code, 0);
+}
+
 TEST(CliRenderColour, UnknownImageColourSpaceIsASceneError) {
   TempDir dir;
   std::string text = slurp(kExample + "/scene.yaml");

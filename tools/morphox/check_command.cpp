@@ -8,6 +8,7 @@
 
 #include "renderer/image/image_io.h"
 #include "scene/frame_spec.h"
+#include "scene/scene_io.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
 
@@ -16,9 +17,12 @@ namespace {
 
 const char* method_name(CoordinateMethod m) {
   switch (m) {
-    case CoordinateMethod::mean_value: return "mean-value";
-    case CoordinateMethod::harmonic: return "harmonic";
-    case CoordinateMethod::green: return "green";
+    case CoordinateMethod::mean_value:
+      return "mean-value";
+    case CoordinateMethod::harmonic:
+      return "harmonic";
+    case CoordinateMethod::green:
+      return "green";
   }
   return "?";
 }
@@ -171,6 +175,13 @@ int run_check(const std::string& path, const std::vector<std::string>& overrides
                                   "cannot read image '" + scene->image + "': " + e.what()}});
     return kExitUsage;
   }
+  if (!scene->image_colorspace.empty()) {
+    if (const std::string problem = colour_space_error(scene->image_colorspace); !problem.empty()) {
+      print_diagnostics({Diagnostic{scene->file, location_of(*scene, "image_colorspace"),
+                                    "image_colorspace: " + problem}});
+      return kExitUsage;
+    }
+  }
   const auto& t = scene->timeline;
   const int cw = scene->canvas.size ? (*scene->canvas.size)[0] : size.width;
   const int ch = scene->canvas.size ? (*scene->canvas.size)[1] : size.height;
@@ -188,8 +199,7 @@ int run_check(const std::string& path, const std::vector<std::string>& overrides
             << (scene->coordinates.exterior == Exterior::deform ? "exterior deform"
                                                                 : "exterior clear")
             << ", mesh spacing " << scene->coordinates.mesh.spacing << " px\n"
-            << "  timeline:    " << t.keys.size() << " key(s), " << t.frames.size()
-            << " frame(s)";
+            << "  timeline:    " << t.keys.size() << " key(s), " << t.frames.size() << " frame(s)";
   if (!t.frames.empty()) std::cout << " " << t.frames.front() << ".." << t.frames.back();
   std::cout << " at " << t.fps.numerator;
   if (t.fps.denominator != 1) std::cout << "/" << t.fps.denominator;
@@ -212,9 +222,7 @@ Command add_check_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("check", "Validate a scene and print a summary");
   sub->add_option("scene", options->scene, "Scene file (YAML), or - for standard input")
       ->required();
-  sub->add_option("--set", options->overrides,
-                  "Override a scene field: KEY=VALUE, KEY a dotted path (coordinates.method)")
-      ->allow_extra_args(false);
+  add_set_option(*sub, options->overrides);
   sub->add_flag("--json", options->json, "Print the resolved scene as JSON (for scripts)");
   return [options] { return run_check(options->scene, options->overrides, options->json); };
 }

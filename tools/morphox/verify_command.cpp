@@ -28,6 +28,7 @@ struct VerifyOptions {
   int frame = 0;
   double tolerance = 0.1;
   bool json = false;
+  std::vector<std::string> overrides;  // --set KEY=VALUE
 };
 
 struct VerifyResult {
@@ -106,7 +107,7 @@ VerifyResult verify_frame(const PreparedScene& prepared, Scene scene, int frame)
 }
 
 int run_verify(const VerifyOptions& o) {
-  std::optional<Scene> scene = load_scene_or_report(o.scene);
+  std::optional<Scene> scene = load_scene_or_report(o.scene, o.overrides);
   if (!scene) return kExitUsage;
   if (scene->coordinates.mapping != Mapping::forward) {
     print_error("verify needs coordinates.mapping: forward (it checks the st pass of the mesh)");
@@ -150,6 +151,7 @@ Command add_verify_command(CLI::App& app) {
                   "Largest accepted position error in px (default 0.1)")
       ->check(CLI::PositiveNumber);
   sub->add_flag("--json", options->json, "Print the result as one JSON object");
+  add_set_option(*sub, options->overrides);
   return [options] { return run_verify(*options); };
 }
 
