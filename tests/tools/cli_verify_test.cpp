@@ -81,31 +81,32 @@ TEST(CliVerify, SetOverridesTheScene) {
             2);
 }
 
-TEST(CliCheckColour, UnknownImageColourSpaceIsReportedByCheck) {
-  TempDir dir;
+// Example 01 with `image_colorspace: NAME`, written into `dir`; returns the scene path.
+std::string example_in_colour_space(const TempDir& dir, const std::string& name) {
   std::string text = slurp(kExample + "/scene.yaml");
   text = std::regex_replace(text, std::regex("image: star.png\n"),
-                            "image: " + kExample + "/star.png\nimage_colorspace: Lineer\n");
-  std::ofstream(dir.file("scene.yaml")) << text;
-  const CommandResult r = run_cli("check " + dir.file("scene.yaml"), dir);
+                            "image: " + kExample + "/star.png\nimage_colorspace: " + name + "\n");
+  const std::string path = dir.file("scene.yaml");
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(CliCheckColour, UnknownImageColourSpaceIsReportedByCheck) {
+  TempDir dir;
+  const CommandResult r = run_cli("check " + example_in_colour_space(dir, "Lineer"), dir);
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
   EXPECT_NE(r.err.find(":6:19: error: image_colorspace: unknown colour space 'Lineer'"),
             std::string::npos)
       << r.err;
   // A known name passes.
-  text = std::regex_replace(text, std::regex("Lineer"), "sRGB");
-  std::ofstream(dir.file("scene.yaml")) << text;
-  EXPECT_EQ(run_cli("check " + dir.file("scene.yaml"), dir).exit_code, 0);
+  EXPECT_EQ(run_cli("check " + example_in_colour_space(dir, "sRGB"), dir).exit_code, 0);
 }
 
 TEST(CliRenderColour, UnknownImageColourSpaceIsASceneError) {
   TempDir dir;
-  std::string text = slurp(kExample + "/scene.yaml");
-  text = std::regex_replace(text, std::regex("image: star.png\n"),
-                            "image: " + kExample + "/star.png\nimage_colorspace: Lineer\n");
-  std::ofstream(dir.file("scene.yaml")) << text;
-  const CommandResult r = run_cli(
-      "render " + dir.file("scene.yaml") + " --frames 1 --output " + dir.file("f.#.png"), dir);
+  const CommandResult r = run_cli("render " + example_in_colour_space(dir, "Lineer") +
+                                      " --frames 1 --output " + dir.file("f.#.png"),
+                                  dir);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find(dir.file("scene.yaml") + ":6:19: error: image_colorspace: unknown colour "
                                                 "space 'Lineer'"),

@@ -137,14 +137,19 @@ TEST(FrameColour, PngUnpremultipliesBeforeTheTransferFunction) {
   EXPECT_EQ(back.pixels[7], 0.0f);
 }
 
+// Writes the one-pixel frame `rgba` (linear, premultiplied) at `depth` to `path`.
+void write_one_pixel(const std::string& path, const std::array<float, 4>& rgba, OutputDepth depth) {
+  Image frame(1, 1);
+  std::copy(rgba.begin(), rgba.end(), frame.pixels.begin());
+  FrameWriteSettings settings;
+  settings.depth = depth;
+  ASSERT_TRUE(write_frame(path, frame, settings));
+}
+
 TEST(FrameColour, SixteenBitPngUnpremultipliesToo) {
   TempDir dir;
   const std::string path = dir.file("frame16.png");
-  Image frame(1, 1);
-  frame.pixels = {0.25f, 0.25f, 0.25f, 0.5f};
-  FrameWriteSettings settings;
-  settings.depth = OutputDepth::uint16;
-  ASSERT_TRUE(write_frame(path, frame, settings));
+  write_one_pixel(path, {0.25f, 0.25f, 0.25f, 0.5f}, OutputDepth::uint16);
   const std::array<float, 4> stored = read_first_pixel<float>(path);
   EXPECT_NEAR(stored[0], OIIO::linear_to_sRGB(0.5f), 1e-4);
   EXPECT_NEAR(stored[3], 0.5f, 1e-4);
@@ -153,13 +158,10 @@ TEST(FrameColour, SixteenBitPngUnpremultipliesToo) {
 TEST(FrameColour, ExrStaysLinearAndPremultiplied) {
   TempDir dir;
   const std::string path = dir.file("frame.exr");
-  Image frame(1, 1);
-  frame.pixels = {0.25f, 0.125f, 0.0625f, 0.5f};
-  FrameWriteSettings settings;
-  settings.depth = OutputDepth::float32;
-  ASSERT_TRUE(write_frame(path, frame, settings));
+  const std::array<float, 4> rgba = {0.25f, 0.125f, 0.0625f, 0.5f};
+  write_one_pixel(path, rgba, OutputDepth::float32);
   const std::array<float, 4> stored = read_first_pixel<float>(path);
-  for (int c = 0; c < 4; ++c) EXPECT_EQ(stored[c], frame.pixels[c]);
+  for (int c = 0; c < 4; ++c) EXPECT_EQ(stored[c], rgba[c]);
 }
 
 }  // namespace
