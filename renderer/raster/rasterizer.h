@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "scene/vec2.h"
@@ -24,8 +25,8 @@ constexpr std::int64_t kSubpixel = 256;
 
 /// A triangle prepared for rasterization (fixed-point canvas coordinates).
 struct SnappedTriangle {
-  std::array<std::int64_t, 3> x{};
-  std::array<std::int64_t, 3> y{};
+  std::array<std::int32_t, 3> x{};  ///< |x|, |y| < 2^21 px · kSubpixel = 2^29
+  std::array<std::int32_t, 3> y{};
   std::int32_t key = 0;  ///< triangle index, | kBackFacingBit if its orientation flipped
   int row_begin = 0;     ///< first pixel row whose centre may be covered
   int row_end = 0;       ///< one past the last
@@ -48,15 +49,39 @@ struct Edge {
 
 /// Edge u→v of a triangle whose third vertex is w, in a canonical direction so that the two
 /// triangles sharing an edge evaluate exactly opposite functions (top-left rule applied).
-Edge make_edge(std::int64_t ux, std::int64_t uy, std::int64_t vx, std::int64_t vy, std::int64_t wx,
-               std::int64_t wy);
+/// Inline: set up three times per triangle and band of rows.
+inline Edge make_edge(std::int64_t ux, std::int64_t uy, std::int64_t vx, std::int64_t vy,
+                      std::int64_t wx, std::int64_t wy) {
+  // Canonical order: by y, then x.
+  if (vy < uy || (vy == uy && vx < ux)) {
+    std::swap(ux, vx);
+    std::swap(uy, vy);
+  }
+  const std::int64_t dx = vx - ux, dy = vy - uy;
+  // E(P) = dx·(P.y − u.y) − dy·(P.x − u.x)
+  Edge e{-dy, dx, dy * ux - dx * uy};
+  const std::int64_t ew = e.a * wx + e.b * wy + e.c;
+  const int side = ew > 0 ? 1 : -1;
+  // Top-left rule: a horizontal edge belongs to the triangle below it (side +1), any other
+  // edge to the triangle on its right (side −1).
+  const bool claims_ties = (dy == 0) ? side > 0 : side < 0;
+  if (side < 0) {
+    e.a = -e.a;
+    e.b = -e.b;
+    e.c = -e.c;
+  }
+  if (!claims_ties) e.c -= 1;  // E is an integer: E > 0 ⇔ E − 1 ≥ 0
+  return e;
+}
 
 }  // namespace raster_detail
 
-/// Calls visit(col, row) for every pixel centre of rows [row_begin, row_end) that `t` claims
-/// under the top-left rule. Defined here so that per-pixel work inlines into the loop.
+/// Calls visit(row, col_begin, col_end) for every row of [row_begin, row_end) in which `t`
+/// claims pixel centres under the top-left rule; they are the columns [col_begin, col_end) (a
+/// triangle meets a row in one interval). Defined here so that per-pixel work inlines into the
+/// caller's loop over the span.
 template <typename Visit>
-void for_each_claimed_pixel(const SnappedTriangle& t, int row_begin, int row_end, Visit visit) {
+void for_each_claimed_span(const SnappedTriangle& t, int row_begin, int row_end, Visit visit) {
   using raster_detail::make_edge;
   const int r0 = row_begin > t.row_begin ? row_begin : t.row_begin;
   const int r1 = row_end < t.row_end ? row_end : t.row_end;
@@ -67,18 +92,27 @@ void for_each_claimed_pixel(const SnappedTriangle& t, int row_begin, int row_end
   constexpr std::int64_t half = kSubpixel / 2;
   const std::int64_t px0 = std::int64_t(t.col_begin) * kSubpixel + half;
   const std::int64_t s0 = e[0].a * kSubpixel, s1 = e[1].a * kSubpixel, s2 = e[2].a * kSubpixel;
+  const int col_end = t.col_end;
   for (int row = r0; row < r1; ++row) {
     const std::int64_t py = std::int64_t(row) * kSubpixel + half;
     std::int64_t f0 = e[0].a * px0 + e[0].b * py + e[0].c;
     std::int64_t f1 = e[1].a * px0 + e[1].b * py + e[1].c;
     std::int64_t f2 = e[2].a * px0 + e[2].b * py + e[2].c;
-    for (int col = t.col_begin; col < t.col_end; ++col) {
-      if ((f0 | f1 | f2) >= 0) visit(col, row);
-      f0 += s0;
-      f1 += s1;
-      f2 += s2;
-    }
+    int col = t.col_begin;
+    for (; col < col_end && (f0 | f1 | f2) < 0; ++col) f0 += s0, f1 += s1, f2 += s2;
+    const int first = col;
+    for (; col < col_end && (f0 | f1 | f2) >= 0; ++col) f0 += s0, f1 += s1, f2 += s2;
+    if (first < col) visit(row, first, col);
   }
+}
+
+/// Calls visit(col, row) for every pixel centre of rows [row_begin, row_end) that `t` claims
+/// under the top-left rule.
+template <typename Visit>
+void for_each_claimed_pixel(const SnappedTriangle& t, int row_begin, int row_end, Visit visit) {
+  for_each_claimed_span(t, row_begin, row_end, [&visit](int row, int first, int last) {
+    for (int col = first; col < last; ++col) visit(col, row);
+  });
 }
 
 /// Draws `triangle` into a band of rows [row_begin, row_end): `band_owners` holds

@@ -3,6 +3,7 @@
 /// pixel space (pixel (i, j) covers [i, i+1) × [j, j+1), centre at +0.5). Outside the image
 /// the source is transparent black.
 
+#include <algorithm>
 #include <cstddef>
 
 #include "renderer/image/image.h"
@@ -15,7 +16,7 @@ namespace morphox {
 // The filters are defined here so that the per-pixel loops that call them can inline them.
 namespace sampling_detail {
 
-inline void add_texel(const Image& s, long x, long y, float w, float out[4]) {
+inline void add_texel(ImageView s, long x, long y, float w, float out[4]) {
   if (x < 0 || y < 0 || x >= s.width || y >= s.height || w == 0.0f) return;
   const float* t = s.at(int(x), int(y));
   out[0] += w * t[0];
@@ -34,7 +35,7 @@ inline long floor_small(double v) {
 }  // namespace sampling_detail
 
 /// The texel containing `p`.
-inline void sample_nearest(const Image& source, Vec2 p, float out[4]) {
+inline void sample_nearest(ImageView source, Vec2 p, float out[4]) {
   out[0] = out[1] = out[2] = out[3] = 0.0f;
   if (!(p.x >= 0.0 && p.y >= 0.0 && p.x < source.width && p.y < source.height)) return;
   const float* t = source.at(int(p.x), int(p.y));
@@ -44,30 +45,71 @@ inline void sample_nearest(const Image& source, Vec2 p, float out[4]) {
   out[3] = t[3];
 }
 
-/// Bilinear interpolation between the four texel centres around `p`.
-inline Rgba bilinear_rgba(const Image& source, Vec2 p) {
-  const double u = p.x - 0.5, v = p.y - 0.5;
-  // Also rejects NaN: every comparison with it is false.
-  if (!(u >= -1.0 && v >= -1.0 && u < source.width && v < source.height)) return Rgba{};
-  const long x0 = sampling_detail::floor_small(u), y0 = sampling_detail::floor_small(v);
-  const float tx = float(u - double(x0)), ty = float(v - double(y0));
-  if (x0 >= 0 && y0 >= 0 && x0 + 1 < source.width && y0 + 1 < source.height) {
+namespace sampling_detail {
+// Two-lane vectors (GCC/Clang vector extension) for handling x and y in one instruction.
+using Double2 = double __attribute__((vector_size(16)));
+using Int2 = int __attribute__((vector_size(8)));
+using Float2 = float __attribute__((vector_size(8)));
+}  // namespace sampling_detail
+
+/// Bilinear interpolation between the four texel centres around a position. A small value
+/// with its bounds precomputed, so that per-pixel loops keep it in registers.
+class BilinearSampler {
+ public:
+  explicit BilinearSampler(ImageView source)
+      : source_(source),
+        x_limit_(unsigned(std::max(source.width - 1, 0))),
+        y_limit_(unsigned(std::max(source.height - 1, 0))) {}
+
+  Rgba operator()(Vec2 p) const {
+    using namespace sampling_detail;
+    // Texel space shifted by +1 (p − 0.5 + 1): positions of the fast path are then positive,
+    // where truncation is floor; both axes in one instruction each.
+    const Double2 shifted = Double2{p.x, p.y} + 0.5;
+    // Clamped so the conversion is defined: NaN (every comparison false) becomes −1, as does
+    // anything left of the image; both then fail the fast path's test.
+    const Double2 low = {-1.0, -1.0}, high = {double(1 << 30), double(1 << 30)};
+    Double2 bounded = shifted >= low ? shifted : low;
+    bounded = bounded <= high ? bounded : high;
+    const Int2 cell = __builtin_convertvector(bounded, Int2);
+    const int x0 = cell[0] - 1, y0 = cell[1] - 1;
     // Interior fast path: all four texels exist.
-    const float* a = source.at(int(x0), int(y0));
-    const float* c = a + std::size_t(source.width) * 4;
-    const Rgba top = load_rgba(a) + tx * (load_rgba(a + 4) - load_rgba(a));
-    const Rgba bottom = load_rgba(c) + tx * (load_rgba(c + 4) - load_rgba(c));
-    return top + ty * (bottom - top);
+    if (unsigned(x0) < x_limit_ && unsigned(y0) < y_limit_) {
+      const Float2 t =
+          __builtin_convertvector(shifted - __builtin_convertvector(cell, Double2), Float2);
+      const float* a = source_.at(x0, y0);
+      const float* c = a + std::size_t(source_.width) * 4;
+      const Rgba top = load_rgba(a) + t[0] * (load_rgba(a + 4) - load_rgba(a));
+      const Rgba bottom = load_rgba(c) + t[0] * (load_rgba(c + 4) - load_rgba(c));
+      return top + t[1] * (bottom - top);
+    }
+    return at_border(p.x - 0.5, p.y - 0.5);
   }
-  float out[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-  sampling_detail::add_texel(source, x0, y0, (1 - tx) * (1 - ty), out);
-  sampling_detail::add_texel(source, x0 + 1, y0, tx * (1 - ty), out);
-  sampling_detail::add_texel(source, x0, y0 + 1, (1 - tx) * ty, out);
-  sampling_detail::add_texel(source, x0 + 1, y0 + 1, tx * ty, out);
-  return load_rgba(out);
+
+ private:
+  // Positions whose 2 × 2 texels are not all inside: missing texels are transparent black.
+  Rgba at_border(double u, double v) const {
+    // Also rejects NaN: every comparison with it is false.
+    if (!(u >= -1.0 && v >= -1.0 && u < source_.width && v < source_.height)) return Rgba{};
+    const long x0 = sampling_detail::floor_small(u), y0 = sampling_detail::floor_small(v);
+    const float tx = float(u - double(x0)), ty = float(v - double(y0));
+    float out[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    sampling_detail::add_texel(source_, x0, y0, (1 - tx) * (1 - ty), out);
+    sampling_detail::add_texel(source_, x0 + 1, y0, tx * (1 - ty), out);
+    sampling_detail::add_texel(source_, x0, y0 + 1, (1 - tx) * ty, out);
+    sampling_detail::add_texel(source_, x0 + 1, y0 + 1, tx * ty, out);
+    return load_rgba(out);
+  }
+
+  ImageView source_;
+  unsigned x_limit_, y_limit_;  // the fast path's bounds: x0 < width − 1, y0 < height − 1
+};
+
+inline Rgba bilinear_rgba(ImageView source, Vec2 p) {
+  return BilinearSampler(source)(p);
 }
 
-inline void sample_bilinear(const Image& source, Vec2 p, float out[4]) {
+inline void sample_bilinear(ImageView source, Vec2 p, float out[4]) {
   store_rgba(bilinear_rgba(source, p), out);
 }
 
@@ -82,7 +124,7 @@ inline void catmull_rom_weights(float t, float w[4]) {
   w[3] = 0.5f * (t3 - t2);
 }
 
-inline Rgba texel_or_clear(const Image& s, long x, long y) {
+inline Rgba texel_or_clear(ImageView s, long x, long y) {
   if (x < 0 || y < 0 || x >= s.width || y >= s.height) return Rgba{};
   return load_rgba(s.at(int(x), int(y)));
 }
@@ -101,7 +143,7 @@ inline Rgba max_rgba(Rgba a, Rgba b) {
 /// is clamped: each channel is kept within the range of the 2 × 2 texels around `p` (the
 /// bilinear neighbourhood), and colour at most alpha, so the result is a valid premultiplied
 /// value and overshoot at hard edges disappears.
-inline Rgba bicubic_rgba(const Image& source, Vec2 p) {
+inline Rgba bicubic_rgba(ImageView source, Vec2 p) {
   using namespace sampling_detail;
   const double u = p.x - 0.5, v = p.y - 0.5;
   if (!(u >= -1.0 && v >= -1.0 && u < source.width && v < source.height)) return Rgba{};

@@ -39,10 +39,10 @@ void render_mesh_passes(const PreparedScene& prepared, const Scene& scene, doubl
   if (want_motion) out.motion.assign(2 * pixels, 0.0f);
   const double inv_w = 1.0 / prepared.source.width, inv_h = 1.0 / prepared.source.height;
 
-  parallel_for(0, band_triangles.size(), [&](std::size_t band) {
+  parallel_for(0, band_triangles.count(), [&](std::size_t band) {
     const int row0 = int(band) * kBandRows, row1 = std::min(height, row0 + kBandRows);
     std::vector<std::int32_t> owners(std::size_t(row1 - row0) * width, kNoOwner);
-    for (std::uint32_t i : band_triangles[band]) {
+    for (std::uint32_t i : band_triangles.band(band)) {
       const SnappedTriangle& triangle = snapped[i];
       const std::int32_t key = triangle.key;
       const auto& tri = mesh.triangles[key & ~kBackFacingBit];

@@ -38,25 +38,22 @@ const MipPyramid& pyramid_for(const PreparedScene& prepared, const Scene& scene,
 // inlines into the caller's pixel loop.
 template <typename Body>
 void with_filter(const Image& source, Filter filter, const MipPyramid& pyramid, Body body) {
+  const ImageView view = source;  // by value: the samplers keep it in registers
   switch (filter) {
     case Filter::nearest:
-      body([&source](const Affine&) {
-        return [&source](Vec2 p) {
+      body([view](const Affine&) {
+        return [view](Vec2 p) {
           float o[4];
-          sample_nearest(source, p, o);
+          sample_nearest(view, p, o);
           return load_rgba(o);
         };
       });
       return;
     case Filter::bilinear:
-      body([&source](const Affine&) {
-        return [&source](Vec2 p) { return bilinear_rgba(source, p); };
-      });
+      body([sampler = BilinearSampler(view)](const Affine&) { return sampler; });
       return;
     case Filter::bicubic:
-      body([&source](const Affine&) {
-        return [&source](Vec2 p) { return bicubic_rgba(source, p); };
-      });
+      body([view](const Affine&) { return [view](Vec2 p) { return bicubic_rgba(view, p); }; });
       return;
     case Filter::ewa:
       body([&source, &pyramid](const Affine& m) {
@@ -123,9 +120,8 @@ Image draw_mesh(const PreparedScene& prepared, const Scene& scene, const RestMes
   const std::vector<SnappedTriangle> snapped =
       snap_drawn_triangles(mesh, draw_exterior, canvas_vertices, width, height, drawn);
   // Bin triangles into bands of rows; each band is then drawn independently.
-  const std::vector<std::vector<std::uint32_t>> band_triangles =
-      bin_triangles_by_band(snapped, height, kBandRows);
-  const int bands = int(band_triangles.size());
+  const TriangleBands band_triangles = bin_triangles_by_band(snapped, height, kBandRows);
+  const int bands = int(band_triangles.count());
 
   const std::array<float, 4> background = scene.canvas.background;
   MipPyramid local_pyramid;
@@ -148,19 +144,29 @@ Image draw_mesh(const PreparedScene& prepared, const Scene& scene, const RestMes
                                 canvas_vertices[tri[2]], source_vertices[tri[0]],
                                 source_vertices[tri[1]], source_vertices[tri[2]]);
     };
-    // One loop per filter, so the sampler inlines into it.
+    // One loop per filter, so the sampler inlines into it. The span loop works on local
+    // copies of everything it reads, so the compiler keeps them in registers across stores.
+    std::int32_t* const band_owners = owners.data();
+    float* const frame = out.pixels.data();
     with_filter(prepared.source, scene.sampling.filter, pyramid, [&](auto sampler_for) {
-      for (std::uint32_t i : band_triangles[band]) {
+      for (std::uint32_t i : band_triangles.band(band)) {
         const SnappedTriangle& triangle = snapped[i];
         const std::int32_t key = triangle.key;
         const Affine m = affine_of(key);
         const auto sampler = sampler_for(m);
-        for_each_claimed_pixel(triangle, row0, row1, [&](int col, int row) {
-          std::int32_t& owner = owners[std::size_t(row - row0) * width + col];
-          if (key >= owner) return;
-          owner = key;
-          const Rgba sample = sampler(m.apply(col + 0.5, row + 0.5));
-          store_rgba(sample + (1.0f - sample[3]) * under, out.at(col, row));  // over background
+        for_each_claimed_span(triangle, row0, row1, [=](int row, int first, int last) {
+          std::int32_t* const owner = band_owners + std::size_t(row - row0) * width;
+          float* const pixel = frame + std::size_t(row) * width * 4;
+          // m.apply(col + 0.5, row + 0.5) with the terms that do not change along the row
+          // summed once (differs from m.apply by rounding only).
+          const double y = row + 0.5, u0 = m.b * y + m.c, v0 = m.e * y + m.f;
+          double x = first + 0.5;  // exact: integer + 0.5 steps of 1
+          for (int col = first; col < last; ++col, x += 1.0) {
+            if (key >= owner[col]) continue;
+            owner[col] = key;
+            const Rgba sample = sampler(Vec2{m.a * x + u0, m.d * x + v0});
+            store_rgba(sample + (1.0f - sample[3]) * under, pixel + 4 * col);  // over background
+          }
         });
       }
     });

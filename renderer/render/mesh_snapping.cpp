@@ -6,30 +6,25 @@
 
 namespace morphox {
 
-Affine source_from_canvas(Vec2 y0, Vec2 y1, Vec2 y2, Vec2 x0, Vec2 x1, Vec2 x2) {
-  const Vec2 dy1 = y1 - y0, dy2 = y2 - y0, dx1 = x1 - x0, dx2 = x2 - x0;
-  const double det = cross(dy1, dy2);
-  Affine m;
-  if (det == 0.0) return m;
-  // M = X · Y⁻¹ with Y⁻¹ = [[dy2.y, −dy2.x], [−dy1.y, dy1.x]] / det.
-  m.a = (dx1.x * dy2.y - dx2.x * dy1.y) / det;
-  m.b = (dx2.x * dy1.x - dx1.x * dy2.x) / det;
-  m.d = (dx1.y * dy2.y - dx2.y * dy1.y) / det;
-  m.e = (dx2.y * dy1.x - dx1.y * dy2.x) / det;
-  m.c = x0.x - (m.a * y0.x + m.b * y0.y);
-  m.f = x0.y - (m.d * y0.x + m.e * y0.y);
-  return m;
+namespace {
+
+// Triangles per parallel block: fixed, so that block boundaries (and with them the order of
+// everything assembled from blocks) do not depend on the thread count.
+constexpr std::size_t kBlock = 8192;
+
+std::size_t block_count(std::size_t items) {
+  return (items + kBlock - 1) / kBlock;
 }
+
+}  // namespace
 
 std::vector<SnappedTriangle> snap_drawn_triangles(const RestMesh& mesh, bool draw_exterior,
                                                   const std::vector<Vec2>& canvas_vertices,
                                                   int width, int height,
                                                   const std::vector<bool>& drawn) {
   const auto& triangles = mesh.triangles;
-  // Snap fixed blocks in parallel, then concatenate them in block order, so the result is
-  // the same for any thread count.
-  constexpr std::size_t kBlock = 8192;
-  std::vector<std::vector<SnappedTriangle>> blocks((triangles.size() + kBlock - 1) / kBlock);
+  // Snap blocks in parallel, then copy them (in parallel) to their places in block order.
+  std::vector<std::vector<SnappedTriangle>> blocks(block_count(triangles.size()));
   parallel_for(0, blocks.size(), [&](std::size_t block) {
     const std::size_t begin = block * kBlock, end = std::min(triangles.size(), begin + kBlock);
     std::vector<SnappedTriangle>& kept = blocks[block];
@@ -44,24 +39,55 @@ std::vector<SnappedTriangle> snap_drawn_triangles(const RestMesh& mesh, bool dra
       }
     }
   });
-  std::size_t count = 0;
-  for (const auto& block : blocks) count += block.size();
-  std::vector<SnappedTriangle> all;
-  all.reserve(count);
-  for (const auto& block : blocks) all.insert(all.end(), block.begin(), block.end());
+  std::vector<std::size_t> offset(blocks.size() + 1, 0);
+  for (std::size_t b = 0; b < blocks.size(); ++b) offset[b + 1] = offset[b] + blocks[b].size();
+  std::vector<SnappedTriangle> all(offset.back());
+  parallel_for(0, blocks.size(), [&](std::size_t b) {
+    std::copy(blocks[b].begin(), blocks[b].end(), all.begin() + std::ptrdiff_t(offset[b]));
+  });
   return all;
 }
 
-std::vector<std::vector<std::uint32_t>> bin_triangles_by_band(
-    const std::vector<SnappedTriangle>& snapped, int height, int band_rows) {
-  const int bands = (height + band_rows - 1) / band_rows;
-  std::vector<std::vector<std::uint32_t>> band_triangles(std::max(bands, 0));
-  for (std::size_t i = 0; i < snapped.size(); ++i) {
-    for (int b = snapped[i].row_begin / band_rows; b <= (snapped[i].row_end - 1) / band_rows; ++b) {
-      band_triangles[b].push_back(std::uint32_t(i));
+TriangleBands bin_triangles_by_band(const std::vector<SnappedTriangle>& snapped, int height,
+                                    int band_rows) {
+  const std::size_t bands = std::size_t(std::max((height + band_rows - 1) / band_rows, 0));
+  const std::size_t blocks = block_count(snapped.size());
+  auto band_range = [band_rows](const SnappedTriangle& t) {
+    return std::pair<int, int>{t.row_begin / band_rows, (t.row_end - 1) / band_rows};
+  };
+  // Counting sort by band: count per (block, band), then each block writes its indices at
+  // the offsets the counts give, so every band lists its triangles in increasing order.
+  std::vector<std::size_t> count(blocks * bands, 0);
+  parallel_for(0, blocks, [&](std::size_t block) {
+    std::size_t* own = count.data() + block * bands;
+    const std::size_t end = std::min(snapped.size(), (block + 1) * kBlock);
+    for (std::size_t i = block * kBlock; i < end; ++i) {
+      const auto [first, last] = band_range(snapped[i]);
+      for (int b = first; b <= last; ++b) ++own[b];
+    }
+  });
+  TriangleBands out;
+  out.start.assign(bands + 1, 0);
+  std::vector<std::size_t> cursor(blocks * bands);
+  std::size_t total = 0;
+  for (std::size_t b = 0; b < bands; ++b) {
+    out.start[b] = total;
+    for (std::size_t block = 0; block < blocks; ++block) {
+      cursor[block * bands + b] = total;
+      total += count[block * bands + b];
     }
   }
-  return band_triangles;
+  out.start[bands] = total;
+  out.items.resize(total);
+  parallel_for(0, blocks, [&](std::size_t block) {
+    std::size_t* at = cursor.data() + block * bands;
+    const std::size_t end = std::min(snapped.size(), (block + 1) * kBlock);
+    for (std::size_t i = block * kBlock; i < end; ++i) {
+      const auto [first, last] = band_range(snapped[i]);
+      for (int b = first; b <= last; ++b) out.items[at[b]++] = std::uint32_t(i);
+    }
+  });
+  return out;
 }
 
 }  // namespace morphox

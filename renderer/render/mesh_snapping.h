@@ -5,6 +5,7 @@
 /// for pixel (same owner triangle, same source position).
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "renderer/mesh/rest_mesh.h"
@@ -22,7 +23,22 @@ struct Affine {
 /// The affine map taking triangle (y0, y1, y2) onto (x0, x1, x2) vertex by vertex: on a drawn
 /// triangle, canvas → source (the exact inverse of the piecewise-linear map). Identity for a
 /// degenerate (y0, y1, y2).
-Affine source_from_canvas(Vec2 y0, Vec2 y1, Vec2 y2, Vec2 x0, Vec2 x1, Vec2 x2);
+/// Inline: the renderer calls it once per drawn triangle and band.
+inline Affine source_from_canvas(Vec2 y0, Vec2 y1, Vec2 y2, Vec2 x0, Vec2 x1, Vec2 x2) {
+  const Vec2 dy1 = y1 - y0, dy2 = y2 - y0, dx1 = x1 - x0, dx2 = x2 - x0;
+  const double det = cross(dy1, dy2);
+  Affine m;
+  if (det == 0.0) return m;
+  // M = X · Y⁻¹ with Y⁻¹ = [[dy2.y, −dy2.x], [−dy1.y, dy1.x]] / det. Four divisions rather
+  // than one reciprocal: a triangle mapped onto itself then gives exactly the identity.
+  m.a = (dx1.x * dy2.y - dx2.x * dy1.y) / det;
+  m.b = (dx2.x * dy1.x - dx1.x * dy2.x) / det;
+  m.d = (dx1.y * dy2.y - dx2.y * dy1.y) / det;
+  m.e = (dx2.y * dy1.x - dx1.y * dy2.x) / det;
+  m.c = x0.x - (m.a * y0.x + m.b * y0.y);
+  m.f = x0.y - (m.d * y0.x + m.e * y0.y);
+  return m;
+}
 
 /// The triangles of `mesh` that are drawn, snapped for a width × height canvas, in triangle
 /// order (the same for any thread count). Triangles outside the rest cage are drawn only with
@@ -33,9 +49,22 @@ std::vector<SnappedTriangle> snap_drawn_triangles(const RestMesh& mesh, bool dra
                                                   int width, int height,
                                                   const std::vector<bool>& drawn = {});
 
-/// For each band of `band_rows` rows of a canvas `height` rows tall, the indices into
-/// `snapped` of the triangles whose rows reach it, in increasing order.
-std::vector<std::vector<std::uint32_t>> bin_triangles_by_band(
-    const std::vector<SnappedTriangle>& snapped, int height, int band_rows);
+/// For each band of rows of a canvas, the triangles whose rows reach it.
+struct TriangleBands {
+  /// Band by band, indices into the snapped triangles, increasing within each band.
+  std::vector<std::uint32_t> items;
+  /// Band b's items are [start[b], start[b + 1]).
+  std::vector<std::size_t> start;
+
+  std::size_t count() const { return start.empty() ? 0 : start.size() - 1; }
+  std::span<const std::uint32_t> band(std::size_t b) const {
+    return {items.data() + start[b], start[b + 1] - start[b]};
+  }
+};
+
+/// Bins `snapped` into bands of `band_rows` rows of a canvas `height` rows tall (in parallel;
+/// the result is the same for any thread count).
+TriangleBands bin_triangles_by_band(const std::vector<SnappedTriangle>& snapped, int height,
+                                    int band_rows);
 
 }  // namespace morphox

@@ -26,8 +26,8 @@ void BM_Precompute1080p(benchmark::State& state) {
 }
 BENCHMARK(BM_Precompute1080p)->Arg(32)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_ForwardFrame1080p(benchmark::State& state) {
-  const Scene scene = full_hd_scene(32);
+// Times render_pose for the benchmark pose of `scene`; reports the map error and mesh size.
+void time_forward_frames(benchmark::State& state, const Scene& scene) {
   const PreparedScene prepared = prepare_scene(scene, gradient_image(1920, 1080));
   const Pose pose = non_affine_pose(scene.cage);
   for (auto _ : state) {
@@ -37,8 +37,33 @@ void BM_ForwardFrame1080p(benchmark::State& state) {
   const MapError e = measure_map_error(prepared, scene, pose);
   state.counters["map_err_max_px"] = e.max_px;
   state.counters["map_err_median_px"] = e.median_px;
+  state.counters["triangles"] = double(prepared.mesh.triangles.size());
 }
-BENCHMARK(BM_ForwardFrame1080p)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+
+void BM_ForwardFrame1080p(benchmark::State& state) {
+  time_forward_frames(state, full_hd_scene(32));
+}
+BENCHMARK(BM_ForwardFrame1080p)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+// Frame time against mesh density: the mesh tolerance scaled by Arg/4 (4 = the default), to
+// separate the per-triangle from the per-pixel cost.
+void BM_ForwardFrame1080pDensity(benchmark::State& state) {
+  Scene scene = full_hd_scene(32);
+  scene.coordinates.mesh.tolerance *= double(state.range(0)) / 4.0;
+  time_forward_frames(state, scene);
+}
+BENCHMARK(BM_ForwardFrame1080pDensity)
+    ->Arg(1)
+    ->Arg(4)
+    ->Arg(16)
+    ->Arg(64)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 
 void BM_InverseFrame1080p(benchmark::State& state) {
   Scene scene = full_hd_scene(32);

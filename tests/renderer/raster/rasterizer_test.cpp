@@ -26,9 +26,15 @@ Grid jittered_grid(int cells, double x0, double y0, double size, unsigned seed) 
       const bool border = i == 0 || j == 0 || i == cells || j == cells;
       if (!border) {
         switch (snap(rng)) {
-          case 0: p = {std::floor(p.x) + 0.5, std::floor(p.y) + 0.5}; break;  // on a centre
-          case 1: p = {std::floor(p.x), std::floor(p.y)}; break;              // on a corner
-          default: p = {p.x + jitter(rng) * step, p.y + jitter(rng) * step}; break;
+          case 0:
+            p = {std::floor(p.x) + 0.5, std::floor(p.y) + 0.5};
+            break;  // on a centre
+          case 1:
+            p = {std::floor(p.x), std::floor(p.y)};
+            break;  // on a corner
+          default:
+            p = {p.x + jitter(rng) * step, p.y + jitter(rng) * step};
+            break;
         }
       }
       g.vertices.push_back(p);
@@ -101,7 +107,7 @@ TEST(Rasterizer, OverlapsKeepFrontFacingThenLowestIndex) {
   for (auto& order : orders) {
     std::vector<std::int32_t> owners(16 * 16, kNoOwner);
     for (const SnappedTriangle* t : order) rasterize_triangle(*t, 16, 0, 16, owners);
-    EXPECT_EQ(owners[2 * 16 + 2], 2);   // inside all three
+    EXPECT_EQ(owners[2 * 16 + 2], 2);  // inside all three
     EXPECT_EQ(owners[15 * 16 + 15], kNoOwner);
   }
 }
@@ -119,12 +125,56 @@ TEST(Rasterizer, BandsMatchTheWholeCanvas) {
   }
 }
 
+// Spans are exactly the claimed pixel centres, row by row, for triangles of every shape
+// (slivers, pixel-centre and pixel-corner vertices, both windings).
+TEST(Rasterizer, SpansAreExactlyTheClaimedCentres) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> coordinate(-3.0, 23.0);
+  std::uniform_int_distribution<int> snap(0, 2);
+  int spans = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Vec2 p[3];
+    for (Vec2& v : p) {
+      v = {coordinate(rng), coordinate(rng)};
+      if (snap(rng) == 0) v = {std::floor(v.x) + 0.5, std::floor(v.y) + 0.5};
+    }
+    SnappedTriangle t;
+    if (!snap_triangle(p[0], p[1], p[2], trial, 20, 20, t)) continue;
+    std::vector<int> claimed(400, 0);
+    count_triangle_coverage(t, 20, 20, claimed);  // per-pixel visits, built on the spans
+    std::vector<int> brute(400, 0);
+    for (int row = 0; row < 20; ++row) {
+      for (int col = 0; col < 20; ++col) {
+        // The three edge functions at the pixel centre, in fixed point.
+        const std::int64_t px = std::int64_t(col) * kSubpixel + kSubpixel / 2;
+        const std::int64_t py = std::int64_t(row) * kSubpixel + kSubpixel / 2;
+        bool inside = true;
+        for (int k = 0; k < 3; ++k) {
+          const int a = k, b = (k + 1) % 3, c = (k + 2) % 3;
+          const raster_detail::Edge e =
+              raster_detail::make_edge(t.x[a], t.y[a], t.x[b], t.y[b], t.x[c], t.y[c]);
+          inside = inside && e.a * px + e.b * py + e.c >= 0;
+        }
+        brute[row * 20 + col] = inside ? 1 : 0;
+      }
+    }
+    ASSERT_EQ(claimed, brute) << "trial " << trial;
+    for_each_claimed_span(t, 0, 20, [&](int row, int first, int last) {
+      ++spans;
+      ASSERT_LT(first, last);
+      ASSERT_TRUE(first == 0 || brute[row * 20 + first - 1] == 0);
+      ASSERT_TRUE(last == 20 || brute[row * 20 + last] == 0);
+    });
+  }
+  EXPECT_GT(spans, 1000);
+}
+
 TEST(Rasterizer, CullsDegenerateAndFarAwayTriangles) {
   SnappedTriangle s;
-  EXPECT_FALSE(snap_triangle({0, 0}, {10, 10}, {20, 20}, 0, 32, 32, s));        // collinear
-  EXPECT_FALSE(snap_triangle({0, 0}, {1e-4, 0}, {0, 1e-4}, 0, 32, 32, s));      // below 1/256
-  EXPECT_FALSE(snap_triangle({0, 0}, {1e7, 0}, {0, 10}, 0, 32, 32, s));         // beyond 2^21
-  EXPECT_FALSE(snap_triangle({100, 100}, {120, 100}, {100, 120}, 0, 32, 32, s)); // off canvas
+  EXPECT_FALSE(snap_triangle({0, 0}, {10, 10}, {20, 20}, 0, 32, 32, s));          // collinear
+  EXPECT_FALSE(snap_triangle({0, 0}, {1e-4, 0}, {0, 1e-4}, 0, 32, 32, s));        // below 1/256
+  EXPECT_FALSE(snap_triangle({0, 0}, {1e7, 0}, {0, 10}, 0, 32, 32, s));           // beyond 2^21
+  EXPECT_FALSE(snap_triangle({100, 100}, {120, 100}, {100, 120}, 0, 32, 32, s));  // off canvas
 }
 
 }  // namespace

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "tests/test_support.h"
 
 namespace morphox {
@@ -47,6 +50,40 @@ TEST(Sampling, BilinearReproducesAConstantImageAndFadesToTransparentOutside) {
   EXPECT_NEAR(out[3], 0.25f, 1e-7);
   sample_bilinear(image, {-0.5, 2.0}, out);
   EXPECT_EQ(out[3], 0.0f);
+}
+
+// The fast interior path and the border path must agree where both apply, and positions the
+// fast path rejects (NaN, infinities, far outside, just outside) must take the border path.
+TEST(Sampling, BilinearFastPathAgreesWithTheBorderFormula) {
+  const Image image = testing::pattern_image(9, 7);
+  auto reference = [&](Vec2 p, int c) {
+    // Σ weight · texel over the 2 × 2 texel centres around p, missing texels transparent.
+    const double u = p.x - 0.5, v = p.y - 0.5;
+    const int x0 = int(std::floor(u)), y0 = int(std::floor(v));
+    const double tx = u - x0, ty = v - y0;
+    double sum = 0.0;
+    for (int dy = 0; dy < 2; ++dy) {
+      for (int dx = 0; dx < 2; ++dx) {
+        const int x = x0 + dx, y = y0 + dy;
+        if (x < 0 || y < 0 || x >= image.width || y >= image.height) continue;
+        sum += (dx ? tx : 1 - tx) * (dy ? ty : 1 - ty) * image.at(x, y)[c];
+      }
+    }
+    return sum;
+  };
+  float out[4];
+  for (double x = -1.2; x <= 10.2; x += 0.173) {
+    for (double y = -1.2; y <= 8.2; y += 0.191) {
+      sample_bilinear(image, {x, y}, out);
+      for (int c = 0; c < 4; ++c) ASSERT_NEAR(out[c], reference({x, y}, c), 1e-6) << x << "," << y;
+    }
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  for (Vec2 p : {Vec2{std::nan(""), 2.0}, Vec2{2.0, std::nan("")}, Vec2{inf, 2.0}, Vec2{-inf, 2.0},
+                 Vec2{2.0, 1e300}, Vec2{-3e9, 2.0}, Vec2{4e9, 4e9}}) {
+    sample_bilinear(image, p, out);
+    for (int c = 0; c < 4; ++c) EXPECT_EQ(out[c], 0.0f) << p.x << "," << p.y;
+  }
 }
 
 }  // namespace
