@@ -2,30 +2,11 @@
 /// In-memory images: linear-light, premultiplied float RGBA, row-major, top row first.
 
 #include <cstddef>
-#include <memory>
-#include <utility>
 #include <vector>
 
-namespace morphox {
+#include "renderer/image/default_init_allocator.h"
 
-/// Leaves elements default-initialised (uninitialised floats) when a vector is sized, so
-/// renderers that overwrite every pixel do not pay for clearing 33 MB first.
-template <typename T>
-struct DefaultInitAllocator : std::allocator<T> {
-  template <typename U>
-  struct rebind {
-    using other = DefaultInitAllocator<U>;
-  };
-  using std::allocator<T>::allocator;
-  template <typename U>
-  void construct(U* p) noexcept {
-    ::new (static_cast<void*>(p)) U;
-  }
-  template <typename U, typename... Args>
-  void construct(U* p, Args&&... args) {
-    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-  }
-};
+namespace morphox {
 
 struct Image {
   int width = 0;

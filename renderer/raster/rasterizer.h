@@ -23,15 +23,16 @@ constexpr std::int32_t kBackFacingBit = 1 << 30;
 /// Fixed-point scale of snapped coordinates (units per pixel).
 constexpr std::int64_t kSubpixel = 256;
 
-/// A triangle prepared for rasterization (fixed-point canvas coordinates).
+/// A triangle prepared for rasterization (fixed-point canvas coordinates). Trivial, so that
+/// per-frame arrays of them need no clearing: snap_triangle sets every field.
 struct SnappedTriangle {
-  std::array<std::int32_t, 3> x{};  ///< |x|, |y| < 2^21 px · kSubpixel = 2^29
-  std::array<std::int32_t, 3> y{};
-  std::int32_t key = 0;  ///< triangle index, | kBackFacingBit if its orientation flipped
-  int row_begin = 0;     ///< first pixel row whose centre may be covered
-  int row_end = 0;       ///< one past the last
-  int col_begin = 0;
-  int col_end = 0;
+  std::array<std::int32_t, 3> x;  ///< |x|, |y| < 2^21 px · kSubpixel = 2^29
+  std::array<std::int32_t, 3> y;
+  std::int32_t key;  ///< triangle index, | kBackFacingBit if its orientation flipped
+  int row_begin;     ///< first pixel row whose centre may be covered
+  int row_end;       ///< one past the last
+  int col_begin;
+  int col_end;
 };
 
 /// Snaps deformed triangle `index` (canvas pixel space) for a width × height canvas.

@@ -30,7 +30,7 @@ void render_mesh_passes(const PreparedScene& prepared, const Scene& scene, doubl
   const std::vector<Vec2> next =
       want_motion ? deformed_canvas_vertices(prepared, scene, prepared.timeline.pose_at(frame + 1))
                   : std::vector<Vec2>{};
-  const std::vector<SnappedTriangle> snapped =
+  const SnappedTriangles snapped =
       snap_drawn_triangles(mesh, scene.coordinates.exterior == Exterior::deform, canvas, width,
                            height, prepared.drawn_triangles);
   const auto band_triangles = bin_triangles_by_band(snapped, height, kBandRows);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <type_traits>
 
 #include "renderer/coordinates/harmonic.h"
 #include "renderer/coordinates/mean_value.h"
@@ -108,6 +109,28 @@ void soften_edges(std::span<const BoundarySegment> segments,
   }
 }
 
+// Writes `under` into the pixels of the band starting at row0 that no triangle claimed
+// (`owners` covers the band). Checks 16 owners at a time (a loop the compiler vectorizes):
+// most bands are fully covered.
+void fill_unowned(const std::vector<std::int32_t>& owners, Rgba under, Image& out, int row0) {
+  const std::size_t count = owners.size();
+  const std::size_t first_pixel = std::size_t(row0) * out.width;
+  constexpr std::size_t kChunk = 16;
+  for (std::size_t begin = 0; begin < count; begin += kChunk) {
+    const std::size_t end = std::min(count, begin + kChunk);
+    bool any = false;
+    if (end - begin == kChunk) {
+      for (std::size_t i = 0; i < kChunk; ++i) any |= owners[begin + i] == kNoOwner;
+    } else {
+      for (std::size_t i = begin; i < end; ++i) any |= owners[i] == kNoOwner;
+    }
+    if (!any) continue;
+    for (std::size_t i = begin; i < end; ++i) {
+      if (owners[i] == kNoOwner) store_rgba(under, out.pixels.data() + (first_pixel + i) * 4);
+    }
+  }
+}
+
 // Draws `mesh` with its vertices at `canvas_vertices` (canvas pixel space), sampling the
 // source at the linear interpolation of `source_vertices` (source pixel space) in each triangle.
 // `boundary` lists the edges of the drawn region (antialiased with exact coverage).
@@ -117,7 +140,7 @@ Image draw_mesh(const PreparedScene& prepared, const Scene& scene, const RestMes
                 const std::vector<bool>& drawn = {}) {
   const int width = prepared.canvas_width, height = prepared.canvas_height;
   Image out = Image::uninitialised(width, height);  // the bands below write every pixel
-  const std::vector<SnappedTriangle> snapped =
+  const SnappedTriangles snapped =
       snap_drawn_triangles(mesh, draw_exterior, canvas_vertices, width, height, drawn);
   // Bin triangles into bands of rows; each band is then drawn independently.
   const TriangleBands band_triangles = bin_triangles_by_band(snapped, height, kBandRows);
@@ -135,6 +158,7 @@ Image draw_mesh(const PreparedScene& prepared, const Scene& scene, const RestMes
   // triangle with a lower key claims it, so the lowest key's sample is what remains, in any
   // drawing order. With an injective map every pixel is shaded exactly once.
   const Rgba under = load_rgba(background.data());
+  const bool transparent = background == std::array<float, 4>{0.0f, 0.0f, 0.0f, 0.0f};
   parallel_for(0, std::size_t(bands), [&](std::size_t band) {
     const int row0 = int(band) * kBandRows, row1 = std::min(height, row0 + kBandRows);
     std::vector<std::int32_t> owners(std::size_t(row1 - row0) * width, kNoOwner);
@@ -148,7 +172,7 @@ Image draw_mesh(const PreparedScene& prepared, const Scene& scene, const RestMes
     // copies of everything it reads, so the compiler keeps them in registers across stores.
     std::int32_t* const band_owners = owners.data();
     float* const frame = out.pixels.data();
-    with_filter(prepared.source, scene.sampling.filter, pyramid, [&](auto sampler_for) {
+    auto draw_triangles = [&](auto sampler_for, auto over_background) {
       for (std::uint32_t i : band_triangles.band(band)) {
         const SnappedTriangle& triangle = snapped[i];
         const std::int32_t key = triangle.key;
@@ -165,17 +189,22 @@ Image draw_mesh(const PreparedScene& prepared, const Scene& scene, const RestMes
             if (key >= owner[col]) continue;
             owner[col] = key;
             const Rgba sample = sampler(Vec2{m.a * x + u0, m.d * x + v0});
-            store_rgba(sample + (1.0f - sample[3]) * under, pixel + 4 * col);  // over background
+            store_rgba(over_background ? sample + (1.0f - sample[3]) * under : sample,
+                       pixel + 4 * col);
           }
         });
       }
-    });
-    for (int row = row0; row < row1; ++row) {
-      const std::int32_t* line = owners.data() + std::size_t(row - row0) * width;
-      for (int col = 0; col < width; ++col) {
-        if (line[col] == kNoOwner) store_rgba(under, out.at(col, row));
+    };
+    // One instantiation per filter, and one without compositing for the usual transparent
+    // background.
+    with_filter(prepared.source, scene.sampling.filter, pyramid, [&](auto sampler_for) {
+      if (transparent) {
+        draw_triangles(sampler_for, std::false_type{});
+      } else {
+        draw_triangles(sampler_for, std::true_type{});
       }
-    }
+    });
+    fill_unowned(owners, under, out, row0);
     // Boundary pixels: the sample (at the centre, through the owner's map or, for a centre
     // outside, the boundary triangle's) weighted by the pixel's coverage.
     with_filter(prepared.source, scene.sampling.filter, pyramid, [&](auto sampler_for) {

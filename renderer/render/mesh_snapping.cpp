@@ -18,10 +18,9 @@ std::size_t block_count(std::size_t items) {
 
 }  // namespace
 
-std::vector<SnappedTriangle> snap_drawn_triangles(const RestMesh& mesh, bool draw_exterior,
-                                                  const std::vector<Vec2>& canvas_vertices,
-                                                  int width, int height,
-                                                  const std::vector<bool>& drawn) {
+SnappedTriangles snap_drawn_triangles(const RestMesh& mesh, bool draw_exterior,
+                                      const std::vector<Vec2>& canvas_vertices, int width,
+                                      int height, const std::vector<bool>& drawn) {
   const auto& triangles = mesh.triangles;
   // Snap blocks in parallel, then copy them (in parallel) to their places in block order.
   std::vector<std::vector<SnappedTriangle>> blocks(block_count(triangles.size()));
@@ -41,14 +40,14 @@ std::vector<SnappedTriangle> snap_drawn_triangles(const RestMesh& mesh, bool dra
   });
   std::vector<std::size_t> offset(blocks.size() + 1, 0);
   for (std::size_t b = 0; b < blocks.size(); ++b) offset[b + 1] = offset[b] + blocks[b].size();
-  std::vector<SnappedTriangle> all(offset.back());
+  SnappedTriangles all(offset.back());  // not cleared: every element is copied over
   parallel_for(0, blocks.size(), [&](std::size_t b) {
     std::copy(blocks[b].begin(), blocks[b].end(), all.begin() + std::ptrdiff_t(offset[b]));
   });
   return all;
 }
 
-TriangleBands bin_triangles_by_band(const std::vector<SnappedTriangle>& snapped, int height,
+TriangleBands bin_triangles_by_band(std::span<const SnappedTriangle> snapped, int height,
                                     int band_rows) {
   const std::size_t bands = std::size_t(std::max((height + band_rows - 1) / band_rows, 0));
   const std::size_t blocks = block_count(snapped.size());

@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "renderer/image/default_init_allocator.h"
 #include "renderer/mesh/rest_mesh.h"
 #include "renderer/raster/rasterizer.h"
 #include "scene/vec2.h"
@@ -44,10 +45,10 @@ inline Affine source_from_canvas(Vec2 y0, Vec2 y1, Vec2 y2, Vec2 x0, Vec2 x1, Ve
 /// order (the same for any thread count). Triangles outside the rest cage are drawn only with
 /// `draw_exterior`, or where a non-empty `drawn` mask (Green partial cages,
 /// PreparedScene::drawn_triangles) says so.
-std::vector<SnappedTriangle> snap_drawn_triangles(const RestMesh& mesh, bool draw_exterior,
-                                                  const std::vector<Vec2>& canvas_vertices,
-                                                  int width, int height,
-                                                  const std::vector<bool>& drawn = {});
+using SnappedTriangles = std::vector<SnappedTriangle, DefaultInitAllocator<SnappedTriangle>>;
+SnappedTriangles snap_drawn_triangles(const RestMesh& mesh, bool draw_exterior,
+                                      const std::vector<Vec2>& canvas_vertices, int width,
+                                      int height, const std::vector<bool>& drawn = {});
 
 /// For each band of rows of a canvas, the triangles whose rows reach it.
 struct TriangleBands {
@@ -64,7 +65,7 @@ struct TriangleBands {
 
 /// Bins `snapped` into bands of `band_rows` rows of a canvas `height` rows tall (in parallel;
 /// the result is the same for any thread count).
-TriangleBands bin_triangles_by_band(const std::vector<SnappedTriangle>& snapped, int height,
+TriangleBands bin_triangles_by_band(std::span<const SnappedTriangle> snapped, int height,
                                     int band_rows);
 
 }  // namespace morphox
