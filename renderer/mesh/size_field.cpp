@@ -96,6 +96,12 @@ SizeField::SizeField(std::span<const Vec2> cage, const MeshOptions& options, Vec
     }
     if (options.grade_reflex_vertices && theta > std::numbers::pi + 1e-9) {
       s.reflex_exponent = 1.0 - std::numbers::pi / theta;
+      const double lambda = std::numbers::pi / theta;
+      const double shorter = std::min(length(e_in), length(e_out));
+      s.singular_exponent = 1.0 - 0.5 * lambda;
+      s.singular_reach = shorter;
+      s.singular_scale = kSingularScale * std::sqrt(options.tolerance / (lambda * (1.0 - lambda))) *
+                         std::pow(shorter, 1.0 - s.singular_exponent);
     }
     // Smallest d with size_from(s, d) ≥ spacing, by doubling then bisection (monotone).
     double hi = std::max(spacing_, 1.0);
@@ -133,6 +139,13 @@ double SizeField::size_from(const Source& s, double d) const {
     h = graded_ ? std::min(h, s.error_scale * std::sqrt(d)) : s.error_scale * std::sqrt(d);
   if (s.reflex_exponent > 0.0 && d < near_radius_) {
     h = std::min(h, std::max(reflex_floor_, near_ * std::pow(d / near_radius_, s.reflex_exponent)));
+  }
+  if (s.singular_exponent > 0.0) {
+    // Beyond ℓ the r^λ term no longer dominates: grow from its size at ℓ instead. Down to the
+    // floor: the error next to the vertex is ∝ (h/ℓ)^λ, so a coarser floor pollutes everything.
+    const double r = std::min(d, s.singular_reach);
+    const double singular = s.singular_scale * std::pow(r, s.singular_exponent) + kGrade * (d - r);
+    h = std::min(h, std::min(std::max(floor_, singular), floor_ + kGrade * d));
   }
   // Lipschitz bound kGrade from the size at the vertex.
   if (!error_driven_) {

@@ -30,6 +30,12 @@ class SizeField {
   /// once; calibrated so the a-posteriori check adds few points (1080p, 32-vertex star:
   /// 41k seeds → 84k vertices, fewest total of the values tried).
   static constexpr double kSafety = 0.35;
+  /// Harmonic FEM (grade_reflex_vertices), reflex vertex of interior angle θ: the solution
+  /// has a c·r^λ term, λ = π/θ < 1, c ∝ ℓ^−λ (ℓ: the shorter edge at the vertex), which P1
+  /// interpolates with error ∝ h²·c·λ(1 − λ)·r^(λ−2). Equidistributing it to the tolerance τ:
+  /// h = kSingularScale·sqrt(τ / (λ(1 − λ)))·ℓ·(r/ℓ)^(1 − λ/2) (scale invariant, like the
+  /// mean value vertex term). Calibrated on the seed and 1080p workloads (docs/performance.md).
+  static constexpr double kSingularScale = 1.5;
 
   /// cage: validated simple polygon (user order); domain: the box every query lies in.
   SizeField(std::span<const Vec2> cage, const MeshOptions& options, Vec2 domain_lo, Vec2 domain_hi);
@@ -41,9 +47,12 @@ class SizeField {
  private:
   struct Source {
     Vec2 position;
-    double reach = 0.0;            // beyond this distance the source imposes nothing
-    double reflex_exponent = 0.0;  // 1 − π/θ at graded reflex vertices, else 0
-    double error_scale = 0.0;      // kErrorScale·sqrt(tolerance·ℓ), coordinate criterion only
+    double reach = 0.0;              // beyond this distance the source imposes nothing
+    double reflex_exponent = 0.0;    // 1 − π/θ at graded reflex vertices, else 0
+    double singular_exponent = 0.0;  // 1 − λ/2 at graded reflex vertices, else 0
+    double singular_scale = 0.0;     // h = singular_scale · r^singular_exponent
+    double singular_reach = 0.0;     // ℓ
+    double error_scale = 0.0;        // kErrorScale·sqrt(tolerance·ℓ), coordinate criterion only
   };
   double size_from(const Source& s, double d) const;
 

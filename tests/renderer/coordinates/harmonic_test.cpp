@@ -173,12 +173,22 @@ TEST(Harmonic, RectangleIsBilinearToSecondOrder) {
   RecordProperty("max_error", scientific(worst));
 }
 
+// interior_mesh with the tolerance refined along with the spacing (tolerance ∝ spacing²), so
+// the tolerance-driven grading at reflex vertices shrinks with the spacing too.
+RestMesh refined_mesh(const Cage& cage, double spacing) {
+  MeshOptions options;
+  options.spacing = spacing;
+  options.min_spacing = std::min(options.min_spacing, spacing / 4.0);
+  options.tolerance *= (spacing / 8.0) * (spacing / 8.0);
+  return build_rest_mesh(cage, options);
+}
+
 // Errors against a fine solve fall at least ~linearly (O(h²) away from reflex corners).
 TEST(Harmonic, ConvergesWithMeshSpacing) {
   // Large enough that the graded zones around the vertices (radius 2 × spacing) do not fill it.
   const Cage cage = scaled(kP7, 400.0);
   const std::size_t n = cage.size();
-  const RestMesh reference_mesh = interior_mesh(cage, 2.0);
+  const RestMesh reference_mesh = refined_mesh(cage, 2.0);
   const std::vector<double> reference = harmonic_coordinates(reference_mesh, n);
   const TriangleLocator reference_locator(reference_mesh);
   std::vector<Vec2> samples;
@@ -188,7 +198,7 @@ TEST(Harmonic, ConvergesWithMeshSpacing) {
   ASSERT_GT(samples.size(), 300u);
   std::vector<double> errors;
   for (double spacing : {32.0, 16.0, 8.0}) {
-    const RestMesh mesh = interior_mesh(cage, spacing);
+    const RestMesh mesh = refined_mesh(cage, spacing);
     const std::vector<double> h = harmonic_coordinates(mesh, n);
     const TriangleLocator locator(mesh);
     double rms = 0.0;

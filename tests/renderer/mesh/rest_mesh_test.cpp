@@ -296,6 +296,28 @@ TEST(RestMeshGrading, ReflexVerticesAreRefinedMost) {
   EXPECT_GT(with.triangles.size(), without.triangles.size());
 }
 
+// The harmonic grading at reflex vertices follows the tolerance (h ∝ sqrt(tolerance)), below
+// the spacing / 16 floor of the near-vertex grading, and leaves convex vertices alone.
+TEST(RestMeshGrading, ReflexGradingFollowsTheTolerance) {
+  const Cage cage = l_cage();  // vertex 3 (130, 130) is reflex
+  MeshOptions coarse;
+  coarse.spacing = 12.0;
+  MeshOptions fine = coarse;
+  fine.tolerance = coarse.tolerance / 16.0;
+  const RestMesh a = build_rest_mesh(cage, coarse);
+  const RestMesh b = build_rest_mesh(cage, fine);
+  expect_valid_mesh(b, cage, fine);
+  EXPECT_LT(mean_incident_edge(a, 3), coarse.spacing / 16.0);
+  // 4× finer sizes around the vertex (next to it both stop at min_spacing): ≈ 16× the nodes
+  // within 20 px; 6× allows for the floor and the lattice's power-of-two levels.
+  auto nodes_near = [&](const RestMesh& mesh) {
+    return std::count_if(mesh.vertices.begin(), mesh.vertices.end(),
+                         [&](Vec2 v) { return length(v - cage[3]) < 20.0; });
+  };
+  EXPECT_GT(nodes_near(b), 6 * nodes_near(a));
+  EXPECT_NEAR(mean_incident_edge(b, 0), mean_incident_edge(a, 0), 0.25 * mean_incident_edge(a, 0));
+}
+
 // ---- Coordinate-error refinement -----------------------------------------------------
 
 // Smooth, nonlinear stand-in for cage coordinates: normalised Gaussian weights (a partition
