@@ -54,10 +54,12 @@ std::vector<Vec2> seed_cage() {
   return cage;
 }
 
-// Plain FEM mesh options: spacing, graded near cage vertices (reflex ones most).
-MeshOptions fem_options(double spacing) {
+// Plain FEM mesh options: spacing, graded near cage vertices (reflex ones most, to the
+// tolerance: see SizeField::kSingularScale).
+MeshOptions fem_options(double spacing, double tolerance = MeshOptions{}.tolerance) {
   MeshOptions options;
   options.spacing = spacing;
+  options.tolerance = tolerance;
   options.min_spacing = std::min(options.min_spacing, spacing / 4.0);
   options.grade_reflex_vertices = true;
   return options;
@@ -117,13 +119,19 @@ std::vector<Vec2> interior_samples(const std::vector<Vec2>& cage, int count, std
   return points;
 }
 
-// Reference solutions are expensive: computed once per (cage, spacing) and kept.
+// Reference solutions: plain meshes with the spacing given and 1/16 of the default
+// tolerance, so the graded sizes at reflex vertices are 4× finer too (a plain mesh with the
+// default tolerance is no finer there than the mesh under test). Validated against
+// independent, more strongly graded 1.5–2.7M-node solves (docs/performance.md). Expensive:
+// computed once per (cage, spacing) and kept.
 const Field& reference_field(const std::string& name, const std::vector<Vec2>& cage,
                              double spacing) {
   static std::map<std::string, std::unique_ptr<Field>> cache;
   const std::string key = name + "@" + std::to_string(spacing);
   auto& slot = cache[key];
-  if (!slot) slot = std::make_unique<Field>(solve(cage, fem_options(spacing)));
+  if (!slot) {
+    slot = std::make_unique<Field>(solve(cage, fem_options(spacing, MeshOptions{}.tolerance / 16)));
+  }
   return *slot;
 }
 
@@ -135,7 +143,8 @@ double percentile(std::vector<double> values, double q) {
 // ---- 1. The seed's workload -------------------------------------------------------------
 
 // Ours, converged: mesh + assembly + factorization + 29 solves. Accuracy: max coordinate error
-// at 2000 random interior points against a solve with a 4× finer spacing.
+// at 2000 random interior points against a solve with 16× finer spacing and 4× finer graded
+// sizes (tolerance / 16): the 4× finer spacing alone was itself 1.9e-3 off.
 void BM_HarmonicSeedWorkload(benchmark::State& state) {
   const std::vector<Vec2> cage = seed_cage();
   const double spacing = double(state.range(0));
@@ -155,7 +164,7 @@ void BM_HarmonicSeedWorkload(benchmark::State& state) {
     benchmark::DoNotOptimize(last.h.data());
   }
   const Field ours(std::move(last));
-  const Field& fine = reference_field("seed", cage, spacing / 4.0);
+  const Field& fine = reference_field("seed", cage, spacing / 16.0);
   const std::size_t n = cage.size();
   std::vector<double> a, b;
   double worst = 0.0;
@@ -167,7 +176,7 @@ void BM_HarmonicSeedWorkload(benchmark::State& state) {
   state.counters["nodes"] = double(ours.s.mesh.vertices.size());
   state.counters["mesh_s"] = mesh_s;
   state.counters["factor_solve_s"] = solve_s;
-  state.counters["max_err_vs_4x_finer"] = worst;
+  state.counters["max_err_vs_fine"] = worst;
 }
 BENCHMARK(BM_HarmonicSeedWorkload)
     ->ArgNames({"spacing", "renderer_mesh"})
