@@ -14,6 +14,11 @@ namespace morphox {
 using SparseMatrix = Eigen::SparseMatrix<double>;
 using DenseMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor>;
 
+// Most right-hand sides solved together (see solve()). Single-threaded on the 1080p,
+// 64-vertex star (2.8M entries in L), 32 takes 0.8 s of CPU where Eigen's column-by-column
+// solve takes 1.2 s; 8 and 64 were slower.
+constexpr std::size_t kMaxBlockWidth = 32;
+
 struct HarmonicSolver::Impl {
   std::size_t node_count = 0;
   std::size_t cage_size = 0;
@@ -150,17 +155,52 @@ std::vector<double> HarmonicSolver::solve(std::span<const double> vertex_values,
   const auto interior = Eigen::Index(s.interior_nodes.size());
   if (interior == 0) return out;
 
-  // K_II U = −K_IB G, in column blocks so both cores share the triangular solves.
+  // K_II U = −K_IB G. The k right-hand sides go through the factors in row-major blocks of
+  // up to kMaxBlockWidth: every entry of L is read once per block instead of once per column
+  // (Eigen's dense solve), and the inner loops run over contiguous values. At least one block
+  // per thread; blocks run in parallel.
   const DenseMatrix rhs = -(s.k_ib * g);
-  const std::size_t blocks = std::min<std::size_t>(k, std::size_t(2 * current_concurrency()));
-  const std::size_t per_block = (k + blocks - 1) / blocks;
+  const SparseMatrix& l = s.cholesky.matrixL().nestedExpression();  // strictly lower, CSC
+  const auto& d = s.cholesky.vectorD();
+  const auto& p = s.cholesky.permutationP().indices();  // P K Pᵀ = L D Lᵀ
+  const int* starts = l.outerIndexPtr();
+  const int* rows = l.innerIndexPtr();
+  const double* values = l.valuePtr();
+  const std::size_t threads = std::size_t(std::max(1, current_concurrency()));
+  const std::size_t width = std::clamp<std::size_t>((k + threads - 1) / threads, 1, kMaxBlockWidth);
+  const std::size_t blocks = (k + width - 1) / width;
   parallel_for(0, blocks, [&](std::size_t block) {
-    const std::size_t c0 = block * per_block, c1 = std::min(k, c0 + per_block);
-    if (c0 >= c1) return;
-    const DenseMatrix u = s.cholesky.solve(rhs.middleCols(Eigen::Index(c0), Eigen::Index(c1 - c0)));
+    const std::size_t c0 = block * width, w = std::min(k, c0 + width) - c0;
+    std::vector<double> x(std::size_t(interior) * w);
     for (Eigen::Index i = 0; i < interior; ++i) {
-      double* row = out.data() + std::size_t(s.interior_nodes[i]) * k;
-      for (std::size_t c = c0; c < c1; ++c) row[c] = u(i, Eigen::Index(c - c0));
+      double* xi = x.data() + std::size_t(p[i]) * w;
+      for (std::size_t c = 0; c < w; ++c) xi[c] = rhs(i, Eigen::Index(c0 + c));
+    }
+    for (Eigen::Index j = 0; j < interior; ++j) {  // L y = P b, then y /= D
+      const double* xj = x.data() + std::size_t(j) * w;
+      for (int q = starts[j]; q < starts[j + 1]; ++q) {
+        double* xr = x.data() + std::size_t(rows[q]) * w;
+        const double lij = values[q];
+        for (std::size_t c = 0; c < w; ++c) xr[c] -= lij * xj[c];
+      }
+    }
+    for (Eigen::Index j = 0; j < interior; ++j) {
+      double* xj = x.data() + std::size_t(j) * w;
+      const double inverse = 1.0 / d[j];
+      for (std::size_t c = 0; c < w; ++c) xj[c] *= inverse;
+    }
+    for (Eigen::Index j = interior - 1; j >= 0; --j) {  // Lᵀ z = y
+      double* xj = x.data() + std::size_t(j) * w;
+      for (int q = starts[j]; q < starts[j + 1]; ++q) {
+        const double* xr = x.data() + std::size_t(rows[q]) * w;
+        const double lij = values[q];
+        for (std::size_t c = 0; c < w; ++c) xj[c] -= lij * xr[c];
+      }
+    }
+    for (Eigen::Index i = 0; i < interior; ++i) {  // u = Pᵀ z
+      const double* xi = x.data() + std::size_t(p[i]) * w;
+      double* row = out.data() + std::size_t(s.interior_nodes[i]) * k + c0;
+      for (std::size_t c = 0; c < w; ++c) row[c] = xi[c];
     }
   });
   return out;

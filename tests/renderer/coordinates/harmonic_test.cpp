@@ -10,6 +10,7 @@
 
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/mesh/triangle_locator.h"
+#include "renderer/render/parallel.h"
 #include "renderer/render/prepare.h"
 #include "tests/renderer/coordinates/test_cages.h"
 
@@ -258,6 +259,32 @@ TEST(Harmonic, TwoRightHandSidesEqualCoordinatesTimesPositions) {
     worst = std::max({worst, std::abs(x - direct[2 * v]), std::abs(y - direct[2 * v + 1])});
   }
   EXPECT_LE(worst, 1e-9);
+}
+
+// The right-hand sides go through the factors in blocks (one per thread, up to 32 wide):
+// a column's values must not depend on which block it is in, nor on the thread count.
+TEST(Harmonic, SolveIsIndependentOfBlockingAndThreads) {
+  const Cage cage = star(20, {400, 300}, 300, 110, 0.3);  // 40 vertices: two 32-wide blocks
+  const std::size_t n = cage.size();
+  const RestMesh mesh = interior_mesh(cage, 12.0);
+  const HarmonicSolver solver(mesh, n);
+  std::vector<double> identity(n * n, 0.0);
+  for (std::size_t j = 0; j < n; ++j) identity[j * n + j] = 1.0;
+  const std::vector<double> all = solver.solve(identity, n);
+  std::vector<double> serial;
+  {
+    const ThreadLimit limit(1);
+    serial = solver.solve(identity, n);
+  }
+  EXPECT_EQ(all, serial);
+  for (std::size_t j : {std::size_t(0), std::size_t(17), n - 1}) {
+    std::vector<double> one(n, 0.0);
+    one[j] = 1.0;
+    const std::vector<double> column = solver.solve(one, 1);
+    for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+      ASSERT_EQ(column[v], all[v * n + j]) << "node " << v << ", coordinate " << j;
+    }
+  }
 }
 
 TEST(Harmonic, LagrangeAndEdgeLinearOnTheBoundary) {
