@@ -147,6 +147,7 @@ class MeshBuilder {
   mesh_detail::EdgeParameters parameters_;
   Vec2 lo_{}, hi_{};
   Triangulation cdt_;
+  const SizeField* size_ = nullptr;  // set by build()
   // Per vertex id.
   std::vector<Vec2> position_;
   std::vector<CageLocation> location_;
@@ -323,12 +324,23 @@ bool MeshBuilder::refine_round() {
     for (int i = 0; i < 3; ++i) ids[k][i] = faces[k]->vertex(i)->info().id;
   }
 
+  // Faces the coordinate criterion does not apply to (SizeField::kSmoothReach).
+  std::vector<char> checked(faces.size(), 1);
+  if (check) {
+    for (std::size_t k = 0; k < faces.size(); ++k) {
+      const auto& t = ids[k];
+      const Vec2 centre = (1.0 / 3.0) * (position_[t[0]] + position_[t[1]] + position_[t[2]]);
+      checked[k] = size_->coordinate_check_at(centre);
+    }
+  }
+
   std::vector<double> edge_error, face_error;  // per face: 3 edges then centroid
   if (check) {
     evaluate_new_vertices();
     std::vector<std::pair<int, int>> todo_edges;
     std::vector<std::size_t> todo_faces;
     for (std::size_t k = 0; k < faces.size(); ++k) {
+      if (!checked[k]) continue;
       const auto& t = ids[k];
       for (int i = 0; i < 3; ++i) {
         const int a = t[(i + 1) % 3], b = t[(i + 2) % 3];
@@ -411,7 +423,7 @@ bool MeshBuilder::refine_round() {
         split_any = true;
       }
     }
-    if (!check || split_any) continue;
+    if (!check || !checked[k] || split_any) continue;
     bool fails = false;
     for (int i = 0; i < 3; ++i) {
       const int a = t[(i + 1) % 3], b = t[(i + 2) % 3];
@@ -579,8 +591,12 @@ RestMesh MeshBuilder::build() {
   for (int j = 0; j < n_; ++j) twice_area += cross(cage_[j], cage_[(j + 1) % n_]);
   orientation_ = twice_area > 0.0 ? 1.0 : -1.0;
   const SizeField size(cage_, options_, lo_, hi_);
+  size_ = &size;
   const Seeds seeds = mesh_detail::make_seeds(cage_, options_, lo_, hi_, size);
   insert_seeds(seeds);
+  // Address space only (pages are touched as the rounds fill it): refinement rarely more
+  // than doubles the seeds, and growing the table by reallocation copied it each time.
+  if (options_.coordinates) coordinates_.reserve(4 * seeds.points.size() * std::size_t(n_));
   // Each round at least halves the failing edges; the bound is only a guard.
   for (int round = 0; round < 64 && refine_round(); ++round) {
   }

@@ -59,6 +59,10 @@ struct MeshOptions {
   CoordinateFunction coordinates;
   /// Interior angles above π (reflex vertices) get a graded mesh around them (harmonic).
   bool grade_reflex_vertices = true;
+  /// With `coordinates` and grade_reflex_vertices: false = do not apply the coordinate
+  /// criterion near convex vertices sharper than 60° (harmonic scenes: harmonic coordinates
+  /// are smooth there while the mean value ones that drive the check are not).
+  bool check_sharp_vertices = true;
 };
 
 /// Builds the mesh. cage: simple polygon, either orientation, user order.

@@ -78,19 +78,35 @@ SizeField::SizeField(std::span<const Vec2> cage, const MeshOptions& options, Vec
   reflex_floor_ = std::max(spacing_ / 16.0, floor_);
   error_driven_ = bool(options.coordinates);
   graded_ = options.grade_reflex_vertices;
-  if (error_driven_) build_hessian_grid(cage, options, domain_lo, domain_hi);
 
   const double orientation = signed_area(cage) > 0.0 ? 1.0 : -1.0;
   const std::size_t n = cage.size();
+  // Interior angle: π minus the turning angle measured in the cage's own orientation.
+  auto interior_angle = [&](std::size_t i) {
+    const Vec2 e_in = cage[i] - cage[(i + n - 1) % n];
+    const Vec2 e_out = cage[(i + 1) % n] - cage[i];
+    return std::numbers::pi - orientation * std::atan2(cross(e_in, e_out), dot(e_in, e_out));
+  };
+  auto shorter_edge = [&](std::size_t i) {
+    return std::min(length(cage[i] - cage[(i + n - 1) % n]), length(cage[(i + 1) % n] - cage[i]));
+  };
+  const bool skip_sharp = error_driven_ && graded_ && !options.check_sharp_vertices;
+  if (skip_sharp) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (interior_angle(i) <= kSmoothAngle) {
+        unchecked_.push_back({cage[i], kSmoothReach * shorter_edge(i)});
+      }
+    }
+  }
+  if (error_driven_) build_hessian_grid(cage, options, domain_lo, domain_hi);
+
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 e_in = cage[i] - cage[(i + n - 1) % n];
     const Vec2 e_out = cage[(i + 1) % n] - cage[i];
-    // Interior angle: π minus the turning angle measured in the cage's own orientation.
-    const double theta =
-        std::numbers::pi - orientation * std::atan2(cross(e_in, e_out), dot(e_in, e_out));
+    const double theta = interior_angle(i);
     Source s;
     s.position = cage[i];
-    if (error_driven_) {
+    if (error_driven_ && !(skip_sharp && theta <= kSmoothAngle)) {
       const double shorter = std::min(length(e_in), length(e_out));
       s.error_scale = kErrorScale * std::sqrt(options.tolerance * shorter);
     }
@@ -135,8 +151,11 @@ double SizeField::size_from(const Source& s, double d) const {
   // With a coordinate criterion the error decides alone, except for the harmonic FEM
   // (grade_reflex_vertices): its singularities at the vertices are not mean value
   // coordinates', so it keeps the plain grading too.
-  if (error_driven_)
-    h = graded_ ? std::min(h, s.error_scale * std::sqrt(d)) : s.error_scale * std::sqrt(d);
+  if (error_driven_ && graded_) {
+    if (s.error_scale > 0.0) h = std::min(h, s.error_scale * std::sqrt(d));  // 0: unchecked
+  } else if (error_driven_) {
+    h = s.error_scale * std::sqrt(d);
+  }
   if (s.reflex_exponent > 0.0 && d < near_radius_) {
     h = std::min(h, std::max(reflex_floor_, near_ * std::pow(d / near_radius_, s.reflex_exponent)));
   }
@@ -184,6 +203,7 @@ void SizeField::build_hessian_grid(std::span<const Vec2> cage, const MeshOptions
       const int x = int(k % columns), y = int(k / columns);
       if (x == 0 || y == 0 || x == columns - 1 || y == rows - 1) continue;
       if (edge_distance.at(node_position(x, y)) < 1.45 * g) continue;
+      if (!coordinate_check_at(node_position(x, y))) continue;
       const double* m = c.data() + k * n;
       const double* l = m - n;
       const double* r = m + n;
@@ -264,6 +284,14 @@ double SizeField::at(Vec2 p) const {
     h = std::min(h, size_from(s, std::sqrt(d2)));
   }
   return h;
+}
+
+bool SizeField::coordinate_check_at(Vec2 p) const {
+  for (const Disk& disk : unchecked_) {
+    const Vec2 d = p - disk.centre;
+    if (dot(d, d) < disk.radius * disk.radius) return false;
+  }
+  return true;
 }
 
 EdgeDistance::EdgeDistance(std::span<const Vec2> cage, double range)

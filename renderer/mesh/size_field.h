@@ -34,13 +34,27 @@ class SizeField {
   /// has a c·r^λ term, λ = π/θ < 1, c ∝ ℓ^−λ (ℓ: the shorter edge at the vertex), which P1
   /// interpolates with error ∝ h²·c·λ(1 − λ)·r^(λ−2). Equidistributing it to the tolerance τ:
   /// h = kSingularScale·sqrt(τ / (λ(1 − λ)))·ℓ·(r/ℓ)^(1 − λ/2) (scale invariant, like the
-  /// mean value vertex term). Calibrated on the seed and 1080p workloads (docs/performance.md).
-  static constexpr double kSingularScale = 1.5;
+  /// mean value vertex term). Calibrated on the seed and 1080p workloads (docs/performance.md):
+  /// with kSmoothReach = 1, 1.5 left 0.08 px at 1080p, 1.0 cost the seed 44k nodes.
+  static constexpr double kSingularScale = 1.2;
+  /// Harmonic FEM with a (mean value) coordinate criterion and !check_sharp_vertices:
+  /// harmonic coordinates behave like
+  /// r^(π/θ) at a vertex of interior angle θ, smooth where θ ≤ kSmoothAngle (λ ≥ 3), while mean
+  /// value coordinates' second derivatives still grow like 1/(ℓ·d) there. Within
+  /// kSmoothReach·ℓ of such a vertex the criterion is not applied (neither its a-priori sizes
+  /// nor the a-posteriori check): the plain grading decides. At 1080p (64-vertex star, 18°
+  /// spikes) this saves 20k of 120k nodes; reaches 0.5 and 0.75 saved less.
+  /// (Not at right angles: the r² term there is smooth too, but rectangles kept 1.7× their
+  /// error without the check.)
+  static constexpr double kSmoothAngle = 3.14159265358979323846 / 3.0;
+  static constexpr double kSmoothReach = 1.0;
 
   /// cage: validated simple polygon (user order); domain: the box every query lies in.
   SizeField(std::span<const Vec2> cage, const MeshOptions& options, Vec2 domain_lo, Vec2 domain_hi);
 
   double at(Vec2 p) const;
+  /// False where the coordinate criterion is not applied (see kSmoothReach).
+  bool coordinate_check_at(Vec2 p) const;
   double spacing() const { return spacing_; }
   double smallest() const { return floor_; }
 
@@ -72,6 +86,11 @@ class SizeField {
   int hessian_columns_ = 0, hessian_rows_ = 0;
   std::vector<double> hessian_h_;
   std::vector<Source> sources_;
+  struct Disk {
+    Vec2 centre;
+    double radius = 0.0;
+  };
+  std::vector<Disk> unchecked_;  // no coordinate criterion inside (few: one per sharp vertex)
   // Uniform grid: per cell the sources whose reach meets it.
   Vec2 origin_{};
   double cell_ = 1.0;
@@ -85,6 +104,8 @@ class EdgeDistance {
  public:
   EdgeDistance(std::span<const Vec2> cage, double range);
   double at(Vec2 p) const;
+  /// False where the coordinate criterion is not applied (see kSmoothReach).
+  bool coordinate_check_at(Vec2 p) const;
 
  private:
   std::vector<Vec2> cage_;

@@ -5,8 +5,8 @@
 #include "renderer/coordinates/harmonic.h"
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/deform/green_map.h"
-#include "renderer/render/coordinate_cache.h"
 #include "renderer/image/image_io.h"
+#include "renderer/render/coordinate_cache.h"
 #include "scene/scene_io.h"
 
 namespace morphox {
@@ -34,10 +34,13 @@ MeshOptions mesh_options_for(const Scene& scene, int source_width, int source_he
     mean_value_coordinates(cage, p, out);
   };
   options.grade_reflex_vertices = scene.coordinates.method == CoordinateMethod::harmonic;
+  options.check_sharp_vertices = !options.grade_reflex_vertices;
   return options;
 }
 
-PreparedScene prepare_scene(const Scene& scene) { return prepare_scene(scene, nullptr); }
+PreparedScene prepare_scene(const Scene& scene) {
+  return prepare_scene(scene, nullptr);
+}
 
 PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache) {
   if (!scene.image_colorspace.empty()) {
@@ -99,8 +102,8 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
       scene.coordinates.method == CoordinateMethod::green &&
       !scene.coordinates.green.open_edges.empty()) {
     // Derived from the mesh geometry, so a cached mesh gives the same mask.
-    const std::vector<int> branches = green_triangle_branches(prepared.mesh, scene.cage,
-                                                              scene.coordinates.green.open_edges);
+    const std::vector<int> branches =
+        green_triangle_branches(prepared.mesh, scene.cage, scene.coordinates.green.open_edges);
     prepared.drawn_triangles.resize(branches.size());
     for (std::size_t t = 0; t < branches.size(); ++t) {
       prepared.drawn_triangles[t] = branches[t] != kGreenNotDrawn;

@@ -315,7 +315,9 @@ TEST(RestMeshGrading, ReflexGradingFollowsTheTolerance) {
                          [&](Vec2 v) { return length(v - cage[3]) < 20.0; });
   };
   EXPECT_GT(nodes_near(b), 6 * nodes_near(a));
-  EXPECT_NEAR(mean_incident_edge(b, 0), mean_incident_edge(a, 0), 0.25 * mean_incident_edge(a, 0));
+  // Vertex 1 lies beyond ℓ = 120 px (the reflex vertex's shorter edge), where the grading
+  // only grows (vertex 0, 113 px away, is within it).
+  EXPECT_NEAR(mean_incident_edge(b, 1), mean_incident_edge(a, 1), 0.25 * mean_incident_edge(a, 1));
 }
 
 // ---- Coordinate-error refinement -----------------------------------------------------
@@ -411,6 +413,55 @@ TEST(RestMeshCoordinates, MeanValueCoordinatesMeetTolerance) {
   }
   EXPECT_GT(coarse_free.triangles.size(), 0.95 * mesh.triangles.size());
   EXPECT_LE(max_interpolation_error(coarse_free, options.coordinates, n), options.tolerance);
+}
+
+// Harmonic scenes (coordinates + grade_reflex_vertices) skip the mean value check within the
+// shorter edge's length of convex vertices of at most 60° (SizeField::kSmoothReach), where
+// harmonic coordinates are smooth: the mesh stays valid, the check still holds everywhere
+// else, and the spikes get fewer nodes than with the check.
+TEST(RestMeshCoordinates, HarmonicMeshSkipsTheCheckOnlyAtSharpConvexVertices) {
+  const Cage cage = star_cage(8, {300, 300}, 260, 150);  // 8 spikes of 51°
+  MeshOptions options;
+  options.spacing = 16.0;
+  options.tolerance = 2e-3;
+  options.min_spacing = 0.25;
+  options.coordinates = [cage](Vec2 x, std::span<double> out) {
+    mean_value_coordinates(cage, x, out);
+  };
+  options.check_sharp_vertices = false;  // as mesh_options_for sets for harmonic scenes
+  MeshOptions mean_value = options;
+  mean_value.grade_reflex_vertices = false;
+  const RestMesh mesh = build_rest_mesh(cage, options);
+  const RestMesh checked = build_rest_mesh(cage, mean_value);
+  expect_valid_mesh(mesh, cage, options);
+  const int n = static_cast<int>(cage.size());
+  auto unchecked = [&](Vec2 p) {
+    for (int i = 0; i < n; i += 2) {  // even vertices are the spike tips
+      const double shorter =
+          std::min(length(cage[i] - cage[(i + n - 1) % n]), length(cage[(i + 1) % n] - cage[i]));
+      if (length(p - cage[i]) < shorter) return true;
+    }
+    return false;
+  };
+  RestMesh away = mesh;
+  away.triangles.clear();
+  for (const auto& t : mesh.triangles) {
+    double longest = 0.0;
+    Vec2 centre{0, 0};
+    for (int k = 0; k < 3; ++k) {
+      longest = std::max(longest, length(mesh.vertices[t[(k + 1) % 3]] - mesh.vertices[t[k]]));
+      centre += (1.0 / 3.0) * mesh.vertices[t[k]];
+    }
+    if (longest > 2.0 * options.min_spacing && !unchecked(centre)) away.triangles.push_back(t);
+  }
+  EXPECT_GT(away.triangles.size(), 0.3 * mesh.triangles.size());
+  EXPECT_LE(max_interpolation_error(away, options.coordinates, n), options.tolerance);
+  auto count_at_tips = [&](const RestMesh& m) {
+    return std::count_if(m.vertices.begin(), m.vertices.end(), [&](Vec2 v) {
+      return unchecked(v) && length(v - Vec2{300, 300}) > 200.0;
+    });
+  };
+  EXPECT_LT(count_at_tips(mesh), count_at_tips(checked));
 }
 
 TEST(RestMeshCoordinates, StopsAtMinSpacing) {
