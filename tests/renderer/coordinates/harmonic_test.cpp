@@ -10,6 +10,7 @@
 
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/mesh/triangle_locator.h"
+#include "renderer/render/parallel.h"
 #include "renderer/render/prepare.h"
 #include "tests/renderer/coordinates/test_cages.h"
 
@@ -173,12 +174,22 @@ TEST(Harmonic, RectangleIsBilinearToSecondOrder) {
   RecordProperty("max_error", scientific(worst));
 }
 
+// interior_mesh with the tolerance refined along with the spacing (tolerance ∝ spacing²), so
+// the tolerance-driven grading at reflex vertices shrinks with the spacing too.
+RestMesh refined_mesh(const Cage& cage, double spacing) {
+  MeshOptions options;
+  options.spacing = spacing;
+  options.min_spacing = std::min(options.min_spacing, spacing / 4.0);
+  options.tolerance *= (spacing / 8.0) * (spacing / 8.0);
+  return build_rest_mesh(cage, options);
+}
+
 // Errors against a fine solve fall at least ~linearly (O(h²) away from reflex corners).
 TEST(Harmonic, ConvergesWithMeshSpacing) {
   // Large enough that the graded zones around the vertices (radius 2 × spacing) do not fill it.
   const Cage cage = scaled(kP7, 400.0);
   const std::size_t n = cage.size();
-  const RestMesh reference_mesh = interior_mesh(cage, 2.0);
+  const RestMesh reference_mesh = refined_mesh(cage, 2.0);
   const std::vector<double> reference = harmonic_coordinates(reference_mesh, n);
   const TriangleLocator reference_locator(reference_mesh);
   std::vector<Vec2> samples;
@@ -188,7 +199,7 @@ TEST(Harmonic, ConvergesWithMeshSpacing) {
   ASSERT_GT(samples.size(), 300u);
   std::vector<double> errors;
   for (double spacing : {32.0, 16.0, 8.0}) {
-    const RestMesh mesh = interior_mesh(cage, spacing);
+    const RestMesh mesh = refined_mesh(cage, spacing);
     const std::vector<double> h = harmonic_coordinates(mesh, n);
     const TriangleLocator locator(mesh);
     double rms = 0.0;
@@ -248,6 +259,32 @@ TEST(Harmonic, TwoRightHandSidesEqualCoordinatesTimesPositions) {
     worst = std::max({worst, std::abs(x - direct[2 * v]), std::abs(y - direct[2 * v + 1])});
   }
   EXPECT_LE(worst, 1e-9);
+}
+
+// The right-hand sides go through the factors in blocks (one per thread, up to 32 wide):
+// a column's values must not depend on which block it is in, nor on the thread count.
+TEST(Harmonic, SolveIsIndependentOfBlockingAndThreads) {
+  const Cage cage = star(20, {400, 300}, 300, 110, 0.3);  // 40 vertices: two 32-wide blocks
+  const std::size_t n = cage.size();
+  const RestMesh mesh = interior_mesh(cage, 12.0);
+  const HarmonicSolver solver(mesh, n);
+  std::vector<double> identity(n * n, 0.0);
+  for (std::size_t j = 0; j < n; ++j) identity[j * n + j] = 1.0;
+  const std::vector<double> all = solver.solve(identity, n);
+  std::vector<double> serial;
+  {
+    const ThreadLimit limit(1);
+    serial = solver.solve(identity, n);
+  }
+  EXPECT_EQ(all, serial);
+  for (std::size_t j : {std::size_t(0), std::size_t(17), n - 1}) {
+    std::vector<double> one(n, 0.0);
+    one[j] = 1.0;
+    const std::vector<double> column = solver.solve(one, 1);
+    for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+      ASSERT_EQ(column[v], all[v * n + j]) << "node " << v << ", coordinate " << j;
+    }
+  }
 }
 
 TEST(Harmonic, LagrangeAndEdgeLinearOnTheBoundary) {
