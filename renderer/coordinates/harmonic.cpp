@@ -141,16 +141,14 @@ std::vector<double> HarmonicSolver::solve(std::span<const double> vertex_values,
 
   // Dirichlet data at the boundary nodes: linear along the edge they were inserted on.
   const auto boundary = Eigen::Index(s.boundary_nodes.size());
-  DenseMatrix g(boundary, Eigen::Index(k));
-  for (Eigen::Index b = 0; b < boundary; ++b) {
+  auto dirichlet = [&](Eigen::Index b, std::size_t c) {
     const CageLocation& location = s.boundary_location[b];
     const std::size_t j0 = std::size_t(location.edge), j1 = (j0 + 1) % n;
-    for (std::size_t c = 0; c < k; ++c) {
-      const double value =
-          (1.0 - location.t) * vertex_values[j0 * k + c] + location.t * vertex_values[j1 * k + c];
-      g(b, Eigen::Index(c)) = value;
-      out[std::size_t(s.boundary_nodes[b]) * k + c] = value;
-    }
+    return (1.0 - location.t) * vertex_values[j0 * k + c] + location.t * vertex_values[j1 * k + c];
+  };
+  for (Eigen::Index b = 0; b < boundary; ++b) {
+    double* row = out.data() + std::size_t(s.boundary_nodes[b]) * k;
+    for (std::size_t c = 0; c < k; ++c) row[c] = dirichlet(b, c);
   }
   const auto interior = Eigen::Index(s.interior_nodes.size());
   if (interior == 0) return out;
@@ -158,23 +156,33 @@ std::vector<double> HarmonicSolver::solve(std::span<const double> vertex_values,
   // K_II U = −K_IB G. The k right-hand sides go through the factors in row-major blocks of
   // up to kMaxBlockWidth: every entry of L is read once per block instead of once per column
   // (Eigen's dense solve), and the inner loops run over contiguous values. At least one block
-  // per thread; blocks run in parallel.
-  const DenseMatrix rhs = -(s.k_ib * g);
+  // per thread; blocks run in parallel. Each block forms its own part of −K_IB G, already
+  // permuted (no interior × k dense right-hand side: at 1080p that was 50 MB of fresh pages).
   const SparseMatrix& l = s.cholesky.matrixL().nestedExpression();  // strictly lower, CSC
   const auto& d = s.cholesky.vectorD();
   const auto& p = s.cholesky.permutationP().indices();  // P K Pᵀ = L D Lᵀ
   const int* starts = l.outerIndexPtr();
   const int* rows = l.innerIndexPtr();
   const double* values = l.valuePtr();
+  const int* ib_starts = s.k_ib.outerIndexPtr();
+  const int* ib_rows = s.k_ib.innerIndexPtr();
+  const double* ib_values = s.k_ib.valuePtr();
   const std::size_t threads = std::size_t(std::max(1, current_concurrency()));
   const std::size_t width = std::clamp<std::size_t>((k + threads - 1) / threads, 1, kMaxBlockWidth);
   const std::size_t blocks = (k + width - 1) / width;
   parallel_for(0, blocks, [&](std::size_t block) {
     const std::size_t c0 = block * width, w = std::min(k, c0 + width) - c0;
-    std::vector<double> x(std::size_t(interior) * w);
-    for (Eigen::Index i = 0; i < interior; ++i) {
-      double* xi = x.data() + std::size_t(p[i]) * w;
-      for (std::size_t c = 0; c < w; ++c) xi[c] = rhs(i, Eigen::Index(c0 + c));
+    // −K_IB G, subtracted over the boundary columns in order: the same values as Eigen's
+    // −(K_IB G), signed zeros included.
+    std::vector<double> x(std::size_t(interior) * w, 0.0);
+    std::vector<double> gb(w);
+    for (Eigen::Index b = 0; b < boundary; ++b) {
+      for (std::size_t c = 0; c < w; ++c) gb[c] = dirichlet(b, c0 + c);
+      for (int q = ib_starts[b]; q < ib_starts[b + 1]; ++q) {
+        double* xi = x.data() + std::size_t(p[ib_rows[q]]) * w;
+        const double kib = ib_values[q];
+        for (std::size_t c = 0; c < w; ++c) xi[c] -= gb[c] * kib;
+      }
     }
     for (Eigen::Index j = 0; j < interior; ++j) {  // L y = P b, then y /= D
       const double* xj = x.data() + std::size_t(j) * w;
