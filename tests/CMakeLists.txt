@@ -28,6 +28,7 @@ add_executable(morphox_tests
   renderer/render/green_render_test.cpp
   renderer/render/harmonic_render_test.cpp
   renderer/render/map_error_test.cpp
+  renderer/render/memory_policy_test.cpp
   renderer/render/mesh_snapping_test.cpp
   renderer/render/motion_blur_test.cpp
   renderer/render/prepare_colour_test.cpp

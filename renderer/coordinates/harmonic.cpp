@@ -7,12 +7,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "renderer/render/memory_policy.h"
 #include "renderer/render/parallel.h"
 
 namespace morphox {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
-using DenseMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor>;
 
 // Most right-hand sides solved together (see solve()). Single-threaded on the 1080p,
 // 64-vertex star (2.8M entries in L), 32 takes 0.8 s of CPU where Eigen's column-by-column
@@ -136,7 +136,7 @@ std::vector<double> HarmonicSolver::solve(std::span<const double> vertex_values,
   if (vertex_values.size() != n * k) {
     throw std::invalid_argument("HarmonicSolver::solve: vertex_values must be cage_size × k");
   }
-  std::vector<double> out(s.node_count * k, 0.0);
+  std::vector<double> out = huge_page_vector<double>(s.node_count * k, 0.0);
   if (k == 0) return out;
 
   // Dirichlet data at the boundary nodes: linear along the edge they were inserted on.
@@ -174,7 +174,7 @@ std::vector<double> HarmonicSolver::solve(std::span<const double> vertex_values,
     const std::size_t c0 = block * width, w = std::min(k, c0 + width) - c0;
     // −K_IB G, subtracted over the boundary columns in order: the same values as Eigen's
     // −(K_IB G), signed zeros included.
-    std::vector<double> x(std::size_t(interior) * w, 0.0);
+    std::vector<double> x = huge_page_vector<double>(std::size_t(interior) * w, 0.0);
     std::vector<double> gb(w);
     for (Eigen::Index b = 0; b < boundary; ++b) {
       for (std::size_t c = 0; c < w; ++c) gb[c] = dirichlet(b, c0 + c);

@@ -12,6 +12,7 @@
 
 #include "renderer/mesh/mesh_types.h"
 #include "renderer/mesh/size_field.h"
+#include "renderer/render/memory_policy.h"
 // The one parallel-loop wrapper of the library (harmonic.cpp uses it the same way).
 #include "renderer/render/parallel.h"
 
@@ -596,7 +597,10 @@ RestMesh MeshBuilder::build() {
   insert_seeds(seeds);
   // Address space only (pages are touched as the rounds fill it): refinement rarely more
   // than doubles the seeds, and growing the table by reallocation copied it each time.
-  if (options_.coordinates) coordinates_.reserve(4 * seeds.points.size() * std::size_t(n_));
+  if (options_.coordinates) {
+    coordinates_.reserve(4 * seeds.points.size() * std::size_t(n_));
+    advise_huge_pages(coordinates_.data(), coordinates_.capacity() * sizeof(double));
+  }
   // Each round at least halves the failing edges; the bound is only a guard.
   for (int round = 0; round < 64 && refine_round(); ++round) {
   }

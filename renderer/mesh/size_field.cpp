@@ -1,5 +1,6 @@
 #include "renderer/mesh/size_field.h"
 
+#include "renderer/render/memory_policy.h"
 #include "renderer/render/parallel.h"
 
 #include <algorithm>
@@ -187,7 +188,7 @@ void SizeField::build_hessian_grid(std::span<const Vec2> cage, const MeshOptions
   const std::size_t n = cage.size();
   const std::size_t nodes = std::size_t(columns) * rows;
   auto node_position = [&](int x, int y) { return Vec2{lo.x + g * x, lo.y + g * y}; };
-  std::vector<double> c(nodes * n);
+  std::vector<double> c = huge_page_vector<double>(nodes * n);
   parallel_for_blocks(0, nodes, 256, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
       options.coordinates(node_position(int(k % columns), int(k / columns)),
