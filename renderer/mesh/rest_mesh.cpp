@@ -70,6 +70,14 @@ void validate(std::span<const Vec2> cage, const MeshOptions& options) {
 // allocation.
 class KeyMap {
  public:
+  // Room for `count` keys without growing; the slots are advised huge pages (fresh memory
+  // faults are what a growing table costs most on the benchmark VM).
+  void reserve(std::size_t count) {
+    std::size_t size = 1024;
+    while (size < 2 * (count + 1)) size *= 2;
+    if (size > keys_.size()) rehash(size);
+  }
+
   // Pointer to the value for key (inserted as `absent` if missing), valid until the next call.
   double* find_or_insert(std::uint64_t key, double absent) {
     if (2 * (count_ + 1) > keys_.size()) grow();
@@ -87,9 +95,10 @@ class KeyMap {
   std::size_t slot_of(std::uint64_t key) const {
     return std::size_t((key * 0x9E3779B97F4A7C15ull) >> 17) & (keys_.size() - 1);
   }
-  void grow() {
-    std::vector<std::uint64_t> keys(std::max<std::size_t>(1024, 2 * keys_.size()), 0);
-    std::vector<double> values(keys.size(), 0.0);
+  void grow() { rehash(std::max<std::size_t>(1024, 2 * keys_.size())); }
+  void rehash(std::size_t size) {
+    std::vector<std::uint64_t> keys = huge_page_vector<std::uint64_t>(size, 0);
+    std::vector<double> values = huge_page_vector<double>(size, 0.0);
     keys.swap(keys_);
     values.swap(values_);
     for (std::size_t j = 0; j < keys.size(); ++j) {
@@ -316,6 +325,11 @@ bool MeshBuilder::refine_round() {
   }
   round_first_id_ = int(position_.size());
   const bool check = bool(options_.coordinates);
+  if (check && round_ == 1) {
+    // Each face adds about 1.5 edges and one centroid; later rounds add few.
+    edge_errors_.reserve(faces.size() * 2);
+    face_errors_.reserve(faces.size() + faces.size() / 4);
+  }
   const std::size_t n = std::size_t(n_);
   const double tolerance = options_.tolerance;
   const double min_split = 2.0 * std::min(options_.min_spacing, options_.spacing);
