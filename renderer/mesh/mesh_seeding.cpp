@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "renderer/mesh/mesh_types.h"
+#include "renderer/render/parallel.h"
 #include "scene/polygon.h"
 
 namespace morphox::mesh_detail {
@@ -143,67 +144,100 @@ Seeds make_seeds(std::span<const Vec2> cage, const MeshOptions& options, Vec2 lo
     return Vec2{origin.x + fine * (double(i) + 0.5 * double(j)), origin.y + fine * row * double(j)};
   };
 
-  std::vector<Cell> stack;
+  std::vector<Cell> roots;
   for (int r = 0; r < rows; ++r) {
     const std::int64_t j0 = r * unit, j1 = (r + 1) * unit;
     // Row r spans x from origin.x − shift: start i early enough to cover the left edge.
     const int first = -(r + 1) / 2 - 1;
     for (int c = first; c <= columns + 1; ++c) {
       const std::int64_t i0 = c * unit;
-      stack.push_back({{i0, i0 + unit, i0}, {j0, j0, j1}, 0});
-      stack.push_back({{i0 + unit, i0 + unit, i0}, {j0, j1, j1}, 0});
+      roots.push_back({{i0, i0 + unit, i0}, {j0, j0, j1}, 0});
+      roots.push_back({{i0 + unit, i0 + unit, i0}, {j0, j1, j1}, 0});
     }
   }
-  std::vector<std::uint64_t> corners;
   const std::int64_t offset = std::int64_t(1) << 30;
   const bool exterior = options.include_exterior;
-  while (!stack.empty()) {
-    const Cell cell = stack.back();
-    stack.pop_back();
-    const Vec2 a = position(cell.i[0], cell.j[0]), b = position(cell.i[1], cell.j[1]),
-               c = position(cell.i[2], cell.j[2]);
-    const Vec2 centre = (1.0 / 3.0) * (a + b + c);
-    const double edge = s0 / double(std::int64_t(1) << cell.level);
-    const double radius = edge / std::sqrt(3.0);
-    // Entirely outside the domain?
-    if (centre.x < lo.x - radius || centre.x > hi.x + radius || centre.y < lo.y - radius ||
-        centre.y > hi.y + radius) {
-      continue;
+  // The subtrees of the level-0 cells are independent: refined in parallel, in groups of
+  // kRootGroup roots, each group collecting its own corners. The corners are then sorted and
+  // made unique, so the seeds do not depend on the grouping or the thread count.
+  constexpr std::size_t kRootGroup = 32;
+  std::vector<std::vector<std::uint64_t>> group_corners((roots.size() + kRootGroup - 1) /
+                                                        kRootGroup);
+  parallel_for(0, group_corners.size(), [&](std::size_t group) {
+    std::vector<Cell> stack(
+        roots.begin() + std::ptrdiff_t(group * kRootGroup),
+        roots.begin() + std::ptrdiff_t(std::min(roots.size(), (group + 1) * kRootGroup)));
+    std::vector<std::uint64_t>& corners = group_corners[group];
+    while (!stack.empty()) {
+      const Cell cell = stack.back();
+      stack.pop_back();
+      const Vec2 a = position(cell.i[0], cell.j[0]), b = position(cell.i[1], cell.j[1]),
+                 c = position(cell.i[2], cell.j[2]);
+      const Vec2 centre = (1.0 / 3.0) * (a + b + c);
+      const double edge = s0 / double(std::int64_t(1) << cell.level);
+      const double radius = edge / std::sqrt(3.0);
+      // Entirely outside the domain?
+      if (centre.x < lo.x - radius || centre.x > hi.x + radius || centre.y < lo.y - radius ||
+          centre.y > hi.y + radius) {
+        continue;
+      }
+      if (!exterior && edge_distance.at(centre) > radius && !point_in_polygon(cage, centre)) {
+        continue;
+      }
+      // The field is smooth (Lipschitz kGrade): its value at the corners and the centre is
+      // within kGrade·radius of its minimum over the cell.
+      if (cell.level < levels &&
+          std::min({size.at(a), size.at(b), size.at(c), size.at(centre)}) < edge) {
+        const std::int64_t mi[3] = {(cell.i[1] + cell.i[2]) / 2, (cell.i[2] + cell.i[0]) / 2,
+                                    (cell.i[0] + cell.i[1]) / 2};
+        const std::int64_t mj[3] = {(cell.j[1] + cell.j[2]) / 2, (cell.j[2] + cell.j[0]) / 2,
+                                    (cell.j[0] + cell.j[1]) / 2};
+        const int l = cell.level + 1;
+        stack.push_back({{cell.i[0], mi[2], mi[1]}, {cell.j[0], mj[2], mj[1]}, l});
+        stack.push_back({{mi[2], cell.i[1], mi[0]}, {mj[2], cell.j[1], mj[0]}, l});
+        stack.push_back({{mi[1], mi[0], cell.i[2]}, {mj[1], mj[0], cell.j[2]}, l});
+        stack.push_back({{mi[0], mi[1], mi[2]}, {mj[0], mj[1], mj[2]}, l});
+        continue;
+      }
+      for (int k = 0; k < 3; ++k) {
+        corners.push_back((std::uint64_t(cell.i[k] + offset) << 32) |
+                          std::uint64_t(cell.j[k] + offset));
+      }
     }
-    if (!exterior && edge_distance.at(centre) > radius && !point_in_polygon(cage, centre)) continue;
-    // The field is smooth (Lipschitz kGrade): its value at the corners and the centre is
-    // within kGrade·radius of its minimum over the cell.
-    if (cell.level < levels &&
-        std::min({size.at(a), size.at(b), size.at(c), size.at(centre)}) < edge) {
-      const std::int64_t mi[3] = {(cell.i[1] + cell.i[2]) / 2, (cell.i[2] + cell.i[0]) / 2,
-                                  (cell.i[0] + cell.i[1]) / 2};
-      const std::int64_t mj[3] = {(cell.j[1] + cell.j[2]) / 2, (cell.j[2] + cell.j[0]) / 2,
-                                  (cell.j[0] + cell.j[1]) / 2};
-      const int l = cell.level + 1;
-      stack.push_back({{cell.i[0], mi[2], mi[1]}, {cell.j[0], mj[2], mj[1]}, l});
-      stack.push_back({{mi[2], cell.i[1], mi[0]}, {mj[2], cell.j[1], mj[0]}, l});
-      stack.push_back({{mi[1], mi[0], cell.i[2]}, {mj[1], mj[0], cell.j[2]}, l});
-      stack.push_back({{mi[0], mi[1], mi[2]}, {mj[0], mj[1], mj[2]}, l});
-      continue;
-    }
-    for (int k = 0; k < 3; ++k) {
-      corners.push_back((std::uint64_t(cell.i[k] + offset) << 32) |
-                        std::uint64_t(cell.j[k] + offset));
-    }
+  });
+  std::size_t corner_count = 0;
+  for (const auto& part : group_corners) corner_count += part.size();
+  std::vector<std::uint64_t> corners;
+  corners.reserve(corner_count);
+  for (auto& part : group_corners) {
+    corners.insert(corners.end(), part.begin(), part.end());
+    std::vector<std::uint64_t>().swap(part);
   }
   std::sort(corners.begin(), corners.end());
   corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
-  for (std::uint64_t key : corners) {
-    const Vec2 p =
-        position(std::int64_t(key >> 32) - offset, std::int64_t(key & 0xFFFFFFFFu) - offset);
-    const double h = size.at(p);
-    const double margin = kClearance * h;
-    if (p.x < lo.x + margin || p.x > hi.x - margin || p.y < lo.y + margin || p.y > hi.y - margin) {
-      continue;
+  // Which corners are seeds, in parallel blocks; kept in corner order.
+  std::vector<char> keep(corners.size(), 0);
+  parallel_for_blocks(0, corners.size(), 1024, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::uint64_t key = corners[k];
+      const Vec2 p =
+          position(std::int64_t(key >> 32) - offset, std::int64_t(key & 0xFFFFFFFFu) - offset);
+      const double h = size.at(p);
+      const double margin = kClearance * h;
+      if (p.x < lo.x + margin || p.x > hi.x - margin || p.y < lo.y + margin ||
+          p.y > hi.y - margin) {
+        continue;
+      }
+      if (!clear_of_cage(p, h)) continue;
+      if (!exterior && !point_in_polygon(cage, p)) continue;
+      keep[k] = 1;
     }
-    if (!clear_of_cage(p, h)) continue;
-    if (!exterior && !point_in_polygon(cage, p)) continue;
-    seeds.points.push_back(p);
+  });
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    if (!keep[k]) continue;
+    const std::uint64_t key = corners[k];
+    seeds.points.push_back(
+        position(std::int64_t(key >> 32) - offset, std::int64_t(key & 0xFFFFFFFFu) - offset));
     seeds.locations.push_back({});
   }
   return seeds;

@@ -522,6 +522,36 @@ TEST(RestMeshDeterminism, IdenticalForAnyThreadCount) {
   }
 }
 
+TEST(RestMeshDeterminism, InteriorGradedMeshIdenticalForAnyThreadCount) {
+  // Seeding refines its lattice cells and filters its corners in parallel; a harmonic-style
+  // interior mesh (graded at reflex vertices, mean value check) must not depend on how.
+  const Cage cage = star_cage(12, {300, 250}, 220, 90);
+  MeshOptions options;
+  options.spacing = 8.0;
+  options.grade_reflex_vertices = true;
+  options.check_sharp_vertices = false;
+  options.coordinates = [cage](Vec2 x, std::span<double> out) {
+    mean_value_coordinates(cage, x, out);
+  };
+  RestMesh a, b;
+  {
+    const ThreadLimit serial(1);
+    a = build_rest_mesh(cage, options);
+  }
+  {
+    const ThreadLimit all(3);
+    b = build_rest_mesh(cage, options);
+  }
+  expect_valid_mesh(b, cage, options);
+  ASSERT_EQ(a.vertices, b.vertices);
+  ASSERT_EQ(a.triangles, b.triangles);
+  ASSERT_EQ(a.inside_cage, b.inside_cage);
+  for (std::size_t v = 0; v < a.vertices.size(); ++v) {
+    EXPECT_EQ(a.cage_location[v].edge, b.cage_location[v].edge);
+    EXPECT_EQ(a.cage_location[v].t, b.cage_location[v].t);
+  }
+}
+
 TEST(RestMeshBoundary, PointsOnPixelGridEdgesStayOnTheRasterGrid) {
   // Cage vertices on whole pixels: every boundary node lies on the 1/256 px grid of the
   // rasterizer, exactly on its cage edge, so snapping keeps the cage edges straight.
