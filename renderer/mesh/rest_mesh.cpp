@@ -180,8 +180,6 @@ void MeshBuilder::insert_seeds(const Seeds& seeds) {
   for (std::size_t k = 0; k < count; ++k) {
     points.push_back({Point(seeds.points[k].x, seeds.points[k].y), {int(k)}});
   }
-  position_ = seeds.points;
-  location_ = seeds.locations;
   handle_.assign(count, VertexHandle());
   // One batch: CGAL sorts it spatially (with a fixed-seed shuffle: deterministic) and
   // inserts each point next to the previous one.
@@ -608,13 +606,23 @@ RestMesh MeshBuilder::build() {
   const SizeField size(cage_, options_, lo_, hi_);
   size_ = &size;
   const Seeds seeds = mesh_detail::make_seeds(cage_, options_, lo_, hi_, size);
-  insert_seeds(seeds);
+  position_ = seeds.points;
+  location_ = seeds.locations;
   // Address space only (pages are touched as the rounds fill it): refinement rarely more
   // than doubles the seeds, and growing the table by reallocation copied it each time.
   if (options_.coordinates) {
     coordinates_.reserve(4 * seeds.points.size() * std::size_t(n_));
     advise_huge_pages(coordinates_.data(), coordinates_.capacity() * sizeof(double));
   }
+  // The seeds' coordinates do not depend on the triangulation: evaluated (in parallel) while
+  // the triangulation is built. The values are the same either way.
+  parallel_for(0, 2, [&](std::size_t task) {
+    if (task == 0) {
+      insert_seeds(seeds);
+    } else {
+      evaluate_new_vertices();
+    }
+  });
   // Each round at least halves the failing edges; the bound is only a guard.
   for (int round = 0; round < 64 && refine_round(); ++round) {
   }
