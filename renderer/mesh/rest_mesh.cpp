@@ -347,11 +347,18 @@ bool MeshBuilder::refine_round() {
     }
   }
 
-  std::vector<double> edge_error, face_error;  // per face: 3 edges then centroid
+  std::vector<double> edge_error, face_error;
+  // Per checked face: its edges' errors, or −(1 + w) for todo_edges[w] (errors are ≥ 0 or
+  // NaN, never negative), and its centroid error; read by the decisions without looking the
+  // caches up again.
+  std::vector<std::array<double, 3>> face_edge_error;
+  std::vector<double> face_centroid_error;
   if (check) {
     evaluate_new_vertices();
     std::vector<std::pair<int, int>> todo_edges;
     std::vector<std::size_t> todo_faces;
+    face_edge_error.resize(faces.size());
+    face_centroid_error.assign(faces.size(), -1.0);
     for (std::size_t k = 0; k < faces.size(); ++k) {
       if (!checked[k]) continue;
       const auto& t = ids[k];
@@ -359,12 +366,19 @@ bool MeshBuilder::refine_round() {
         const int a = t[(i + 1) % 3], b = t[(i + 2) % 3];
         double* e = edge_errors_.find_or_insert(edge_key(a, b), -2.0);
         if (*e == -2.0) {
-          *e = -1.0;  // queued
+          // Queued: −3 − w until the write-back below.
+          *e = -3.0 - double(todo_edges.size());
           todo_edges.push_back({a, b});
         }
+        face_edge_error[k][i] = *e <= -3.0 ? *e + 2.0 : *e;
       }
       const std::uint64_t key = face_key(t[0], t[1], t[2]);
-      if (key == 0 || *face_errors_.find_or_insert(key, -1.0) < 0.0) todo_faces.push_back(k);
+      const double centroid = key == 0 ? -1.0 : *face_errors_.find_or_insert(key, -1.0);
+      if (centroid < 0.0) {
+        todo_faces.push_back(k);
+      } else {
+        face_centroid_error[k] = centroid;
+      }
     }
     // Σ_i |c_i(p) − Σ_k λ_k c_i(p_k)| at p = Σ_k λ_k p_k.
     auto error_at = [&](const int* v, const double* l, int count, std::vector<double>& scratch) {
@@ -405,10 +419,15 @@ bool MeshBuilder::refine_round() {
       const std::uint64_t key = face_key(t[0], t[1], t[2]);
       if (key != 0) *face_errors_.find_or_insert(key, 0.0) = face_error[w];
     }
-    // Per face, for the uncached centroids (ids beyond 21 bits).
-    std::vector<double> by_face(faces.size(), -1.0);
-    for (std::size_t w = 0; w < todo_faces.size(); ++w) by_face[todo_faces[w]] = face_error[w];
-    face_error = std::move(by_face);
+    for (std::size_t w = 0; w < todo_faces.size(); ++w) {
+      face_centroid_error[todo_faces[w]] = face_error[w];
+    }
+    for (std::size_t k = 0; k < faces.size(); ++k) {
+      if (!checked[k]) continue;
+      for (double& e : face_edge_error[k]) {
+        if (e < 0.0) e = edge_error[std::size_t(-1.0 - e)];
+      }
+    }
   }
 
   // Decide the splits, in face order.
@@ -440,7 +459,7 @@ bool MeshBuilder::refine_round() {
     bool fails = false;
     for (int i = 0; i < 3; ++i) {
       const int a = t[(i + 1) % 3], b = t[(i + 2) % 3];
-      if (*edge_errors_.find_or_insert(edge_key(a, b), 0.0) > tolerance) {
+      if (face_edge_error[k][i] > tolerance) {
         fails = true;
         if (len[i] > min_split) {
           choose(a, b);
@@ -448,11 +467,7 @@ bool MeshBuilder::refine_round() {
         }
       }
     }
-    if (!fails) {
-      const std::uint64_t key = face_key(t[0], t[1], t[2]);
-      const double centroid = key != 0 ? *face_errors_.find_or_insert(key, 0.0) : face_error[k];
-      fails = centroid > tolerance;
-    }
+    if (!fails) fails = face_centroid_error[k] > tolerance;
     if (fails && !split_any && len[longest] > min_split) {
       choose(t[(longest + 1) % 3], t[(longest + 2) % 3]);
     }
