@@ -186,8 +186,9 @@ Seeds make_seeds(std::span<const Vec2> cage, const MeshOptions& options, Vec2 lo
       }
       // The field is smooth (Lipschitz kGrade): its value at the corners and the centre is
       // within kGrade·radius of its minimum over the cell.
+      // (The minimum is below `edge` iff one of the four is: stop at the first.)
       if (cell.level < levels &&
-          std::min({size.at(a), size.at(b), size.at(c), size.at(centre)}) < edge) {
+          (size.at(a) < edge || size.at(b) < edge || size.at(c) < edge || size.at(centre) < edge)) {
         const std::int64_t mi[3] = {(cell.i[1] + cell.i[2]) / 2, (cell.i[2] + cell.i[0]) / 2,
                                     (cell.i[0] + cell.i[1]) / 2};
         const std::int64_t mj[3] = {(cell.j[1] + cell.j[2]) / 2, (cell.j[2] + cell.j[0]) / 2,
