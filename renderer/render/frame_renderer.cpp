@@ -168,8 +168,8 @@ Image draw_mesh(const PreparedScene& prepared, const Scene& scene, const RestMes
                                 canvas_vertices[tri[2]], source_vertices[tri[0]],
                                 source_vertices[tri[1]], source_vertices[tri[2]]);
     };
-    // One loop per filter, so the sampler inlines into it. The span loop works on local
-    // copies of everything it reads, so the compiler keeps them in registers across stores.
+    // The span loop works on local copies of everything it reads, so the compiler keeps them
+    // in registers across stores.
     std::int32_t* const band_owners = owners.data();
     float* const frame = out.pixels.data();
     auto draw_triangles = [&](auto sampler_for, auto over_background) {
@@ -359,10 +359,12 @@ std::vector<Vec2> deformed_canvas_vertices(const PreparedScene& prepared, const 
   return vertices;
 }
 
-std::vector<std::int32_t> coverage_counts(const PreparedScene& prepared, const Scene& scene,
-                                          const Pose& pose) {
+namespace {
+
+// coverage_counts for the mesh deformed to `canvas_vertices`.
+std::vector<std::int32_t> count_coverage(const PreparedScene& prepared, const Scene& scene,
+                                         const std::vector<Vec2>& canvas_vertices) {
   const int width = prepared.canvas_width, height = prepared.canvas_height;
-  const std::vector<Vec2> canvas_vertices = deformed_canvas_vertices(prepared, scene, pose);
   std::vector<std::int32_t> counts(std::size_t(width) * height, 0);
   for (const SnappedTriangle& s :
        snap_drawn_triangles(prepared.mesh, scene.coordinates.exterior == Exterior::deform,
@@ -372,6 +374,13 @@ std::vector<std::int32_t> coverage_counts(const PreparedScene& prepared, const S
   return counts;
 }
 
+}  // namespace
+
+std::vector<std::int32_t> coverage_counts(const PreparedScene& prepared, const Scene& scene,
+                                          const Pose& pose) {
+  return count_coverage(prepared, scene, deformed_canvas_vertices(prepared, scene, pose));
+}
+
 std::vector<float> render_coverage(const PreparedScene& prepared, const Scene& scene,
                                    const Pose& pose) {
   const int width = prepared.canvas_width, height = prepared.canvas_height;
@@ -379,12 +388,12 @@ std::vector<float> render_coverage(const PreparedScene& prepared, const Scene& s
   std::vector<BoundarySegment> segments;
   if (scene.coordinates.mapping == Mapping::forward) {
     // Pixel-centre coverage of the drawn triangles, then the exact area on boundary pixels.
-    const std::vector<std::int32_t> counts = coverage_counts(prepared, scene, pose);
+    const std::vector<Vec2> canvas_vertices = deformed_canvas_vertices(prepared, scene, pose);
+    const std::vector<std::int32_t> counts = count_coverage(prepared, scene, canvas_vertices);
     for (std::size_t i = 0; i < counts.size(); ++i) coverage[i] = counts[i] > 0 ? 1.0f : 0.0f;
     std::vector<MeshBoundaryEdge> local;
-    segments =
-        boundary_segments(prepared.mesh.triangles, boundary_edges_for(prepared, scene, local),
-                          deformed_canvas_vertices(prepared, scene, pose));
+    segments = boundary_segments(prepared.mesh.triangles,
+                                 boundary_edges_for(prepared, scene, local), canvas_vertices);
   } else if (scene.coordinates.exterior == Exterior::clear ||
              scene.coordinates.method == CoordinateMethod::harmonic) {
     // Inverse mapping draws the pose polygon's interior (all of the canvas with mean value and
