@@ -322,7 +322,7 @@ bool MeshBuilder::refine_round() {
     faces = faces_around(round_first_id_);
   }
   round_first_id_ = int(position_.size());
-  const bool check = bool(options_.coordinates);
+  const bool check = bool(options_.coordinates) && options_.refine_a_posteriori;
   if (check && round_ == 1) {
     // Each face adds about 1.5 edges and one centroid; later rounds add few.
     edge_errors_.reserve(faces.size() * 2);
@@ -625,19 +625,21 @@ RestMesh MeshBuilder::build() {
   location_ = seeds.locations;
   // Address space only (pages are touched as the rounds fill it): refinement rarely more
   // than doubles the seeds, and growing the table by reallocation copied it each time.
-  if (options_.coordinates) {
+  if (options_.coordinates && options_.refine_a_posteriori) {
     coordinates_.reserve(4 * seeds.points.size() * std::size_t(n_));
     advise_huge_pages(coordinates_.data(), coordinates_.capacity() * sizeof(double));
+    // The seeds' coordinates do not depend on the triangulation: evaluated (in parallel)
+    // while the triangulation is built. The values are the same either way.
+    parallel_for(0, 2, [&](std::size_t task) {
+      if (task == 0) {
+        insert_seeds(seeds);
+      } else {
+        evaluate_new_vertices();
+      }
+    });
+  } else {
+    insert_seeds(seeds);
   }
-  // The seeds' coordinates do not depend on the triangulation: evaluated (in parallel) while
-  // the triangulation is built. The values are the same either way.
-  parallel_for(0, 2, [&](std::size_t task) {
-    if (task == 0) {
-      insert_seeds(seeds);
-    } else {
-      evaluate_new_vertices();
-    }
-  });
   // Each round at least halves the failing edges; the bound is only a guard.
   for (int round = 0; round < 64 && refine_round(); ++round) {
   }

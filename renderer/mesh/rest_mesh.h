@@ -57,9 +57,15 @@ struct MeshOptions {
   Vec2 domain_max{0.0, 0.0};
   /// Optional: the coordinates whose interpolation error drives refinement.
   CoordinateFunction coordinates;
-  /// Interior angles above π (reflex vertices) get a graded mesh around them (harmonic).
-  bool grade_reflex_vertices = true;
-  /// With `coordinates` and grade_reflex_vertices: false = do not apply the coordinate
+  /// With `coordinates`: after meshing to the a-priori sizes, split triangles until the
+  /// criterion holds at their edge midpoints and centroids. false = the a-priori sizes alone
+  /// (harmonic scenes: there the mean value coordinates only stand in for the harmonic ones,
+  /// whose corner singularities grade_singular_vertices sizes for).
+  bool refine_a_posteriori = true;
+  /// Harmonic FEM: a graded mesh around the vertices where the solution is singular —
+  /// reflex ones and obtuse convex ones (interior angle between π/2 and π).
+  bool grade_singular_vertices = true;
+  /// With `coordinates` and grade_singular_vertices: false = do not apply the coordinate
   /// criterion near convex vertices sharper than 60° (harmonic scenes: harmonic coordinates
   /// are smooth there while the mean value ones that drive the check are not).
   bool check_sharp_vertices = true;

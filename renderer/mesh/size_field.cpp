@@ -78,7 +78,7 @@ SizeField::SizeField(std::span<const Vec2> cage, const MeshOptions& options, Vec
   near_radius_ = 2.0 * spacing_;
   reflex_floor_ = std::max(spacing_ / 16.0, floor_);
   error_driven_ = bool(options.coordinates);
-  graded_ = options.grade_reflex_vertices;
+  graded_ = options.grade_singular_vertices;
 
   const double orientation = signed_area(cage) > 0.0 ? 1.0 : -1.0;
   const std::size_t n = cage.size();
@@ -111,13 +111,17 @@ SizeField::SizeField(std::span<const Vec2> cage, const MeshOptions& options, Vec
       const double shorter = std::min(length(e_in), length(e_out));
       s.error_scale = kErrorScale * std::sqrt(options.tolerance * shorter);
     }
-    if (options.grade_reflex_vertices && theta > std::numbers::pi + 1e-9) {
+    const bool reflex = theta > std::numbers::pi + 1e-9;
+    if (options.grade_singular_vertices && reflex)
       s.reflex_exponent = 1.0 - std::numbers::pi / theta;
+    // Singular (λ = π/θ < 2): reflex and obtuse convex vertices, straight ones included.
+    if (options.grade_singular_vertices && theta > 0.5 * std::numbers::pi + 1e-9) {
       const double lambda = std::numbers::pi / theta;
       const double shorter = std::min(length(e_in), length(e_out));
       s.singular_exponent = 1.0 - 0.5 * lambda;
       s.singular_reach = shorter;
-      s.singular_scale = kSingularScale * std::sqrt(options.tolerance / (lambda * (1.0 - lambda))) *
+      const double strength = std::max(lambda * std::abs(1.0 - lambda), kStraightFloor);
+      s.singular_scale = kSingularScale * std::sqrt(options.tolerance / strength) *
                          std::pow(shorter, 1.0 - s.singular_exponent);
     }
     // Smallest d with size_from(s, d) ≥ spacing, by doubling then bisection (monotone).
@@ -150,7 +154,7 @@ double SizeField::size_from(const Source& s, double d) const {
   double h;
   h = near_ + kGrade * std::max(0.0, d - near_radius_);
   // With a coordinate criterion the error decides alone, except for the harmonic FEM
-  // (grade_reflex_vertices): its singularities at the vertices are not mean value
+  // (grade_singular_vertices): its singularities at the vertices are not mean value
   // coordinates', so it keeps the plain grading too.
   if (error_driven_ && graded_) {
     if (s.error_scale > 0.0) h = std::min(h, s.error_scale * std::sqrt(d));  // 0: unchecked

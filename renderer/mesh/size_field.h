@@ -11,7 +11,7 @@
 namespace morphox::mesh_detail {
 
 /// Target edge length h(x) in pixels: at most options.spacing, graded down towards every cage
-/// vertex (most at reflex ones with grade_reflex_vertices) and, with a coordinate criterion,
+/// vertex (most at reflex ones with grade_singular_vertices) and, with a coordinate criterion,
 /// wherever the coordinates' second derivatives need it. Away from the vertices h changes by
 /// at most kGrade per pixel.
 class SizeField {
@@ -30,13 +30,19 @@ class SizeField {
   /// once; calibrated so the a-posteriori check adds few points (1080p, 32-vertex star:
   /// 41k seeds → 84k vertices, fewest total of the values tried).
   static constexpr double kSafety = 0.35;
-  /// Harmonic FEM (grade_reflex_vertices), reflex vertex of interior angle θ: the solution
-  /// has a c·r^λ term, λ = π/θ < 1, c ∝ ℓ^−λ (ℓ: the shorter edge at the vertex), which P1
-  /// interpolates with error ∝ h²·c·λ(1 − λ)·r^(λ−2). Equidistributing it to the tolerance τ:
-  /// h = kSingularScale·sqrt(τ / (λ(1 − λ)))·ℓ·(r/ℓ)^(1 − λ/2) (scale invariant, like the
-  /// mean value vertex term). Calibrated on the seed and 1080p workloads (docs/performance.md):
-  /// with kSmoothReach = 1, 1.5 left 0.08 px at 1080p, 1.0 cost the seed 44k nodes.
+  /// Harmonic FEM (grade_singular_vertices), vertex of interior angle θ > π/2: the solution
+  /// has a c·r^λ term, λ = π/θ < 2, c ∝ ℓ^−λ (ℓ: the shorter edge at the vertex), which P1
+  /// interpolates with error ∝ h²·c·λ|1 − λ|·r^(λ−2). Equidistributing it to the tolerance τ:
+  /// h = kSingularScale·sqrt(τ / max(λ|1 − λ|, kStraightFloor))·ℓ·(r/ℓ)^(1 − λ/2) (scale
+  /// invariant, like the mean value vertex term). Calibrated on the seed and 1080p workloads
+  /// (docs/performance.md): with kSmoothReach = 1, 1.5 left 0.08 px at 1080p, 1.0 cost the
+  /// seed 44k nodes.
   static constexpr double kSingularScale = 1.2;
+  /// Near θ = π the factor λ|1 − λ| vanishes but the singularity does not: the hat functions
+  /// kink there, and at θ = π itself that gives an r·log r term (second derivatives ∝ 1/(ℓ·r),
+  /// the λ → 1 limit of c·λ|1 − λ| with c ∝ 1/|1 − λ|). The floor keeps that grading; without
+  /// it the seed workload's worst error (1.1e-3, next to a 157° vertex) exceeded 1e-3.
+  static constexpr double kStraightFloor = 0.1;
   /// Harmonic FEM with a (mean value) coordinate criterion and !check_sharp_vertices:
   /// harmonic coordinates behave like
   /// r^(π/θ) at a vertex of interior angle θ, smooth where θ ≤ kSmoothAngle (λ ≥ 3), while mean
@@ -77,7 +83,7 @@ class SizeField {
   double near_radius_ = 32.0;
   double reflex_floor_ = 1.0;
   bool error_driven_ = false;
-  bool graded_ = false;  // grade_reflex_vertices
+  bool graded_ = false;  // grade_singular_vertices
   // Hessian-based sizes on a grid (coordinate criterion only); empty otherwise.
   void build_hessian_grid(std::span<const Vec2> cage, const MeshOptions& options, Vec2 lo, Vec2 hi);
   double hessian_size(Vec2 p) const;

@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 // Bump when the file layout or anything the key does not capture changes, such as the mesher
 // (2: the size-field mesher; 3: harmonic meshes without the mean value check at sharp vertices).
-constexpr std::uint32_t kFormatVersion = 3;
+constexpr std::uint32_t kFormatVersion = 4;
 constexpr char kMagic[8] = {'M', 'O', 'R', 'P', 'H', 'O', 'X', 'C'};
 // Written natively; a file from a machine with the other byte order fails this check.
 constexpr std::uint32_t kByteOrderMark = 0x01020304;

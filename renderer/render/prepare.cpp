@@ -28,13 +28,17 @@ MeshOptions mesh_options_for(const Scene& scene, int source_width, int source_he
   options.domain_min = lo;
   options.domain_max = hi;
   std::vector<Vec2> cage = scene.cage;
-  // Refinement is driven by mean value coordinates for every method: they share the
+  // Mesh sizes are driven by mean value coordinates for every method: they share the
   // singular behaviour at cage vertices that makes the mesh fine there.
   options.coordinates = [cage](Vec2 p, std::span<double> out) {
     mean_value_coordinates(cage, p, out);
   };
-  options.grade_reflex_vertices = scene.coordinates.method == CoordinateMethod::harmonic;
-  options.check_sharp_vertices = !options.grade_reflex_vertices;
+  const bool harmonic = scene.coordinates.method == CoordinateMethod::harmonic;
+  options.grade_singular_vertices = harmonic;
+  options.check_sharp_vertices = !harmonic;
+  // The mean value check would refine for the wrong function: harmonic meshes use the
+  // a-priori sizes (the mean value ones away from the vertices, the singular grading at them).
+  options.refine_a_posteriori = !harmonic;
   return options;
 }
 

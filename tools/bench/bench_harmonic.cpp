@@ -61,7 +61,7 @@ MeshOptions fem_options(double spacing, double tolerance = MeshOptions{}.toleran
   options.spacing = spacing;
   options.tolerance = tolerance;
   options.min_spacing = std::min(options.min_spacing, spacing / 4.0);
-  options.grade_reflex_vertices = true;
+  options.grade_singular_vertices = true;
   return options;
 }
 

@@ -216,6 +216,44 @@ TEST(Harmonic, ConvergesWithMeshSpacing) {
   EXPECT_LT(errors[2], 1e-3);
 }
 
+// The mesh of a harmonic scene (mesh_options_for: a-priori sizes only, graded at the reflex,
+// obtuse and straight vertices where the solution is singular) gives coordinates within the
+// seed workload's target, 1e-3, of a solve graded 4× finer (tolerance / 16, spacing 1 px: how
+// the benchmark builds its references). Without the obtuse/straight grading the worst error
+// was next to such a vertex.
+TEST(Harmonic, SceneMeshIsWithinTheSeedTargetOfAFinerSolve) {
+  // Vertex 1 is straight (180°), 4 reflex (250°), 6 and 7 obtuse (131°, 146°).
+  const Cage cage = {{0, 0},   {60, 0},   {120, 0},  {130, 70},
+                     {80, 60}, {50, 110}, {15, 100}, {-8, 50}};
+  const std::size_t n = cage.size();
+  Scene scene;
+  scene.cage = cage;
+  scene.coordinates.method = CoordinateMethod::harmonic;
+  const MeshOptions options = mesh_options_for(scene, 140, 120);
+  ASSERT_FALSE(options.refine_a_posteriori);
+  MeshOptions fine;
+  fine.spacing = 1.0;
+  fine.min_spacing = 0.05;
+  fine.tolerance = options.tolerance / 16.0;
+  fine.grade_singular_vertices = true;
+  const RestMesh mesh = build_rest_mesh(cage, options);
+  const RestMesh reference_mesh = build_rest_mesh(cage, fine);
+  const std::vector<double> h = harmonic_coordinates(mesh, n);
+  const std::vector<double> reference = harmonic_coordinates(reference_mesh, n);
+  const TriangleLocator locator(mesh), reference_locator(reference_mesh);
+  double worst = 0.0;
+  for (Vec2 p : random_points(cage, 4000, 5)) {
+    if (!inside(cage, p)) continue;
+    const std::vector<double> a = evaluate(mesh, locator, h, n, p);
+    const std::vector<double> b = evaluate(reference_mesh, reference_locator, reference, n, p);
+    for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
+  }
+  RecordProperty("nodes", int(mesh.vertices.size()));
+  RecordProperty("reference_nodes", int(reference_mesh.vertices.size()));
+  RecordProperty("max_error", scientific(worst));
+  EXPECT_LE(worst, 1e-3);
+}
+
 // In a U, the coordinate of the tip of one arm is tiny in the other arm; mean value
 // coordinates "see" straight across the gap and are much larger there (MATH.md §6.2).
 TEST(Harmonic, LocalInAUShapedCage) {

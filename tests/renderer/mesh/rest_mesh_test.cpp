@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -287,7 +288,7 @@ TEST(RestMeshGrading, ReflexVerticesAreRefinedMost) {
   MeshOptions graded;
   graded.spacing = 12.0;
   MeshOptions plain = graded;
-  plain.grade_reflex_vertices = false;
+  plain.grade_singular_vertices = false;
   const RestMesh with = build_rest_mesh(cage, graded);
   const RestMesh without = build_rest_mesh(cage, plain);
   expect_valid_mesh(with, cage, graded);
@@ -296,8 +297,28 @@ TEST(RestMeshGrading, ReflexVerticesAreRefinedMost) {
   EXPECT_GT(with.triangles.size(), without.triangles.size());
 }
 
+// Harmonic solutions are singular (λ = π/θ < 2) at obtuse and straight vertices too: they
+// are graded like reflex ones, while sharper vertices (smooth there) keep the plain grading.
+TEST(RestMeshGrading, ObtuseAndStraightVerticesAreGraded) {
+  // Vertex 1 is straight (180°), 3 sharp (71°), 4 reflex (250°), 7 obtuse (146°).
+  const Cage cage = {{0, 0},   {60, 0},   {120, 0},  {130, 70},
+                     {80, 60}, {50, 110}, {15, 100}, {-8, 50}};
+  MeshOptions graded;
+  graded.spacing = 12.0;
+  MeshOptions plain = graded;
+  plain.grade_singular_vertices = false;
+  const RestMesh with = build_rest_mesh(cage, graded);
+  const RestMesh without = build_rest_mesh(cage, plain);
+  expect_valid_mesh(with, cage, graded);
+  for (int v : {1, 4, 7}) {
+    EXPECT_LT(mean_incident_edge(with, v), 0.6 * mean_incident_edge(without, v)) << v;
+  }
+  EXPECT_NEAR(mean_incident_edge(with, 3), mean_incident_edge(without, 3),
+              0.25 * mean_incident_edge(without, 3));
+}
+
 // The harmonic grading at reflex vertices follows the tolerance (h ∝ sqrt(tolerance)), below
-// the spacing / 16 floor of the near-vertex grading, and leaves convex vertices alone.
+// the spacing / 16 floor of the near-vertex grading, and leaves right angles alone.
 TEST(RestMeshGrading, ReflexGradingFollowsTheTolerance) {
   const Cage cage = l_cage();  // vertex 3 (130, 130) is reflex
   MeshOptions coarse;
@@ -415,7 +436,7 @@ TEST(RestMeshCoordinates, MeanValueCoordinatesMeetTolerance) {
   EXPECT_LE(max_interpolation_error(coarse_free, options.coordinates, n), options.tolerance);
 }
 
-// Harmonic scenes (coordinates + grade_reflex_vertices) skip the mean value check within the
+// Harmonic scenes (coordinates + grade_singular_vertices) skip the mean value check within the
 // shorter edge's length of convex vertices of at most 60° (SizeField::kSmoothReach), where
 // harmonic coordinates are smooth: the mesh stays valid, the check still holds everywhere
 // else, and the spikes get fewer nodes than with the check.
@@ -430,7 +451,7 @@ TEST(RestMeshCoordinates, HarmonicMeshSkipsTheCheckOnlyAtSharpConvexVertices) {
   };
   options.check_sharp_vertices = false;  // as mesh_options_for sets for harmonic scenes
   MeshOptions mean_value = options;
-  mean_value.grade_reflex_vertices = false;
+  mean_value.grade_singular_vertices = false;
   const RestMesh mesh = build_rest_mesh(cage, options);
   const RestMesh checked = build_rest_mesh(cage, mean_value);
   expect_valid_mesh(mesh, cage, options);
@@ -462,6 +483,28 @@ TEST(RestMeshCoordinates, HarmonicMeshSkipsTheCheckOnlyAtSharpConvexVertices) {
     });
   };
   EXPECT_LT(count_at_tips(mesh), count_at_tips(checked));
+}
+
+// Without the a-posteriori pass (harmonic scenes) the coordinates are evaluated for the
+// a-priori sizes only — not at the mesh vertices, edge midpoints and centroids — and the mesh
+// is valid and no larger.
+TEST(RestMeshCoordinates, APrioriOnlyMeshSkipsTheCheck) {
+  const Cage cage = l_cage();
+  std::atomic<long> evaluations = 0;
+  MeshOptions checked;
+  checked.spacing = 12.0;
+  checked.coordinates = [&cage, &evaluations](Vec2 x, std::span<double> out) {
+    ++evaluations;
+    mean_value_coordinates(cage, x, out);
+  };
+  MeshOptions a_priori = checked;
+  a_priori.refine_a_posteriori = false;
+  const RestMesh full = build_rest_mesh(cage, checked);
+  const long full_evaluations = evaluations.exchange(0);
+  const RestMesh mesh = build_rest_mesh(cage, a_priori);
+  expect_valid_mesh(mesh, cage, a_priori);
+  EXPECT_LE(mesh.vertices.size(), full.vertices.size());
+  EXPECT_LE(evaluations + long(full.vertices.size() + full.triangles.size()), full_evaluations);
 }
 
 TEST(RestMeshCoordinates, StopsAtMinSpacing) {
@@ -528,7 +571,7 @@ TEST(RestMeshDeterminism, InteriorGradedMeshIdenticalForAnyThreadCount) {
   const Cage cage = star_cage(12, {300, 250}, 220, 90);
   MeshOptions options;
   options.spacing = 8.0;
-  options.grade_reflex_vertices = true;
+  options.grade_singular_vertices = true;
   options.check_sharp_vertices = false;
   options.coordinates = [cage](Vec2 x, std::span<double> out) {
     mean_value_coordinates(cage, x, out);
