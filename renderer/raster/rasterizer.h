@@ -6,7 +6,9 @@
 /// then the lower triangle index — so the result does not depend on the order or the
 /// thread in which triangles are drawn.
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <utility>
@@ -33,13 +35,83 @@ struct SnappedTriangle {
   int row_end;       ///< one past the last
   int col_begin;
   int col_end;
+
+  /// True for a slot that draws nothing (SnappedTriangles keeps one per mesh triangle).
+  bool empty() const { return row_begin >= row_end; }
+  static SnappedTriangle empty_slot(std::int32_t index) {
+    return {{0, 0, 0}, {0, 0, 0}, index, 0, 0, 0, 0};
+  }
 };
 
-/// Snaps deformed triangle `index` (canvas pixel space) for a width × height canvas.
-/// Returns false for triangles that are degenerate after snapping, lie off the canvas, or
-/// have a vertex beyond ±2^21 px (culled).
-bool snap_triangle(Vec2 a, Vec2 b, Vec2 c, std::int32_t index, int width, int height,
-                   SnappedTriangle& out);
+/// A canvas position in fixed point (kSubpixel units), rounded half away from zero; x is
+/// kFarPoint for positions beyond ±2^21 px (or NaN), which cull their triangles.
+struct SnappedPoint {
+  std::int32_t x;
+  std::int32_t y;
+};
+constexpr std::int32_t kFarPoint = INT32_MIN;
+
+/// Inline: the renderer snaps every deformed mesh vertex once per frame.
+inline SnappedPoint snap_point(Vec2 p) {
+  constexpr double kMaxCoordinate = double(1 << 21);
+  if (!(std::abs(p.x) < kMaxCoordinate && std::abs(p.y) < kMaxCoordinate)) return {kFarPoint, 0};
+  // Round half away from zero, as llround does, without the library call.
+  const double sx = p.x * double(kSubpixel), sy = p.y * double(kSubpixel);
+  return {std::int32_t(sx + (sx >= 0.0 ? 0.5 : -0.5)), std::int32_t(sy + (sy >= 0.0 ? 0.5 : -0.5))};
+}
+
+namespace raster_detail {
+
+// Smallest pixel index whose centre (i + 0.5) · kSubpixel is ≥ v (fixed point).
+inline int first_centre_at_or_after(std::int64_t v) {
+  // centre(i) = i·S + S/2 ≥ v  ⇔  i ≥ (v − S/2) / S
+  const std::int64_t num = v - kSubpixel / 2;
+  std::int64_t q = num / kSubpixel;
+  if (q * kSubpixel < num) ++q;  // ceil for positive remainders
+  return int(q);
+}
+
+// One past the largest pixel index whose centre is ≤ v.
+inline int last_centre_before_or_at(std::int64_t v) {
+  const std::int64_t num = v - kSubpixel / 2;
+  std::int64_t q = num / kSubpixel;
+  if (q * kSubpixel > num) --q;  // floor for negative values
+  return int(q) + 1;
+}
+
+}  // namespace raster_detail
+
+/// Snaps deformed triangle `index` from its vertices' snapped positions for a width × height
+/// canvas. Returns false (leaving `out` unspecified) for triangles that are degenerate after
+/// snapping, lie off the canvas, or have a vertex at kFarPoint (culled). Inline: called once
+/// per mesh triangle and frame.
+inline bool snap_triangle_from_points(SnappedPoint a, SnappedPoint b, SnappedPoint c,
+                                      std::int32_t index, int width, int height,
+                                      SnappedTriangle& out) {
+  using namespace raster_detail;
+  if (a.x == kFarPoint || b.x == kFarPoint || c.x == kFarPoint) return false;
+  out.x = {a.x, b.x, c.x};
+  out.y = {a.y, b.y, c.y};
+  const std::int64_t area2 = (std::int64_t(b.x) - a.x) * (std::int64_t(c.y) - a.y) -
+                             (std::int64_t(b.y) - a.y) * (std::int64_t(c.x) - a.x);
+  if (area2 == 0) return false;
+  out.key = index | (area2 < 0 ? kBackFacingBit : 0);
+  const std::int32_t xmin = std::min({a.x, b.x, c.x}), xmax = std::max({a.x, b.x, c.x});
+  const std::int32_t ymin = std::min({a.y, b.y, c.y}), ymax = std::max({a.y, b.y, c.y});
+  out.col_begin = std::max(0, first_centre_at_or_after(xmin));
+  out.col_end = std::min(width, last_centre_before_or_at(xmax));
+  out.row_begin = std::max(0, first_centre_at_or_after(ymin));
+  out.row_end = std::min(height, last_centre_before_or_at(ymax));
+  return out.col_begin < out.col_end && out.row_begin < out.row_end;
+}
+
+/// Snaps deformed triangle `index` (canvas pixel space) for a width × height canvas: the
+/// same as snapping its vertices with snap_point first.
+inline bool snap_triangle(Vec2 a, Vec2 b, Vec2 c, std::int32_t index, int width, int height,
+                          SnappedTriangle& out) {
+  return snap_triangle_from_points(snap_point(a), snap_point(b), snap_point(c), index, width,
+                                   height, out);
+}
 
 namespace raster_detail {
 

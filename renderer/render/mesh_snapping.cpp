@@ -21,28 +21,23 @@ std::size_t block_count(std::size_t items) {
 SnappedTriangles snap_drawn_triangles(const RestMesh& mesh, bool draw_exterior,
                                       const std::vector<Vec2>& canvas_vertices, int width,
                                       int height, const std::vector<bool>& drawn) {
+  // Each vertex is snapped once, not once per triangle (about six share it).
+  std::vector<SnappedPoint, DefaultInitAllocator<SnappedPoint>> points(canvas_vertices.size());
+  parallel_for_blocks(0, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t v = begin; v < end; ++v) points[v] = snap_point(canvas_vertices[v]);
+  });
   const auto& triangles = mesh.triangles;
-  // Snap blocks in parallel, then copy them (in parallel) to their places in block order.
-  std::vector<std::vector<SnappedTriangle>> blocks(block_count(triangles.size()));
-  parallel_for(0, blocks.size(), [&](std::size_t block) {
-    const std::size_t begin = block * kBlock, end = std::min(triangles.size(), begin + kBlock);
-    std::vector<SnappedTriangle>& kept = blocks[block];
-    kept.reserve(end - begin);
-    SnappedTriangle snapped;
+  SnappedTriangles all(triangles.size());  // not cleared: every slot is written
+  parallel_for_blocks(0, triangles.size(), kBlock, [&](std::size_t begin, std::size_t end) {
     for (std::size_t t = begin; t < end; ++t) {
-      if (drawn.empty() ? !draw_exterior && !mesh.inside_cage[t] : !drawn[t]) continue;
+      SnappedTriangle& slot = all[t];
       const auto& tri = triangles[t];
-      if (snap_triangle(canvas_vertices[tri[0]], canvas_vertices[tri[1]], canvas_vertices[tri[2]],
-                        std::int32_t(t), width, height, snapped)) {
-        kept.push_back(snapped);
+      const bool wanted = drawn.empty() ? draw_exterior || mesh.inside_cage[t] : bool(drawn[t]);
+      if (!wanted || !snap_triangle_from_points(points[tri[0]], points[tri[1]], points[tri[2]],
+                                                std::int32_t(t), width, height, slot)) {
+        slot = SnappedTriangle::empty_slot(std::int32_t(t));
       }
     }
-  });
-  std::vector<std::size_t> offset(blocks.size() + 1, 0);
-  for (std::size_t b = 0; b < blocks.size(); ++b) offset[b + 1] = offset[b] + blocks[b].size();
-  SnappedTriangles all(offset.back());  // not cleared: every element is copied over
-  parallel_for(0, blocks.size(), [&](std::size_t b) {
-    std::copy(blocks[b].begin(), blocks[b].end(), all.begin() + std::ptrdiff_t(offset[b]));
   });
   return all;
 }
@@ -61,6 +56,7 @@ TriangleBands bin_triangles_by_band(std::span<const SnappedTriangle> snapped, in
     std::size_t* own = count.data() + block * bands;
     const std::size_t end = std::min(snapped.size(), (block + 1) * kBlock);
     for (std::size_t i = block * kBlock; i < end; ++i) {
+      if (snapped[i].empty()) continue;
       const auto [first, last] = band_range(snapped[i]);
       for (int b = first; b <= last; ++b) ++own[b];
     }
@@ -82,6 +78,7 @@ TriangleBands bin_triangles_by_band(std::span<const SnappedTriangle> snapped, in
     std::size_t* at = cursor.data() + block * bands;
     const std::size_t end = std::min(snapped.size(), (block + 1) * kBlock);
     for (std::size_t i = block * kBlock; i < end; ++i) {
+      if (snapped[i].empty()) continue;
       const auto [first, last] = band_range(snapped[i]);
       for (int b = first; b <= last; ++b) out.items[at[b]++] = std::uint32_t(i);
     }

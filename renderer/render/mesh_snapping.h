@@ -41,10 +41,10 @@ inline Affine source_from_canvas(Vec2 y0, Vec2 y1, Vec2 y2, Vec2 x0, Vec2 x1, Ve
   return m;
 }
 
-/// The triangles of `mesh` that are drawn, snapped for a width × height canvas, in triangle
-/// order (the same for any thread count). Triangles outside the rest cage are drawn only with
-/// `draw_exterior`, or where a non-empty `drawn` mask (Green partial cages,
-/// PreparedScene::drawn_triangles) says so.
+/// The triangles of `mesh` snapped for a width × height canvas: slot t holds triangle t, or
+/// an empty slot (SnappedTriangle::empty) where it is not drawn or culled (the same for any
+/// thread count). Triangles outside the rest cage are drawn only with `draw_exterior`, or
+/// where a non-empty `drawn` mask (Green partial cages, PreparedScene::drawn_triangles) says so.
 using SnappedTriangles = std::vector<SnappedTriangle, DefaultInitAllocator<SnappedTriangle>>;
 SnappedTriangles snap_drawn_triangles(const RestMesh& mesh, bool draw_exterior,
                                       const std::vector<Vec2>& canvas_vertices, int width,
@@ -63,8 +63,8 @@ struct TriangleBands {
   }
 };
 
-/// Bins `snapped` into bands of `band_rows` rows of a canvas `height` rows tall (in parallel;
-/// the result is the same for any thread count).
+/// Bins the non-empty triangles of `snapped` into bands of `band_rows` rows of a canvas
+/// `height` rows tall (in parallel; the result is the same for any thread count).
 TriangleBands bin_triangles_by_band(std::span<const SnappedTriangle> snapped, int height,
                                     int band_rows);
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <tuple>
 
 #include "renderer/render/parallel.h"
 
@@ -24,12 +25,66 @@ std::vector<SnappedTriangle> random_snapped(int count, unsigned seed) {
   return out;
 }
 
+// One slot per mesh triangle: exactly what snapping the triangle on its own gives, and empty
+// where it is not drawn (outside the cage, masked) or culled (degenerate, off the canvas, a
+// vertex beyond 2^21 px) — with random vertices, so more than one parallel block.
+TEST(MeshSnapping, SlotsMatchSnappingEachTriangleOnItsOwn) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> x(-20.0, 120.0), y(-20.0, 320.0);
+  RestMesh mesh;
+  for (int v = 0; v < 6000; ++v) mesh.vertices.push_back({x(rng), y(rng)});
+  mesh.vertices[17] = {5e6, 10.0};                        // beyond 2^21 px
+  mesh.vertices[18] = mesh.vertices[19] = {40.25, 60.5};  // degenerate together
+  std::uniform_int_distribution<int> pick(0, 5999);
+  for (int t = 0; t < 20000; ++t) {
+    mesh.triangles.push_back({pick(rng), pick(rng), pick(rng)});
+    mesh.inside_cage.push_back(t % 5 != 0);
+  }
+  mesh.triangles[3] = {17, 1, 2};
+  mesh.triangles[4] = {18, 19, 5};
+  std::vector<bool> mask(mesh.triangles.size());
+  for (std::size_t t = 0; t < mask.size(); ++t) mask[t] = t % 3 == 0;
+  for (int mode = 0; mode < 3; ++mode) {
+    const bool draw_exterior = mode == 1;
+    const std::vector<bool> drawn = mode == 2 ? mask : std::vector<bool>{};
+    const SnappedTriangles slots =
+        snap_drawn_triangles(mesh, draw_exterior, mesh.vertices, 100, 300, drawn);
+    ASSERT_EQ(slots.size(), mesh.triangles.size());
+    int kept = 0;
+    for (std::size_t t = 0; t < slots.size(); ++t) {
+      const auto& tri = mesh.triangles[t];
+      const bool wanted = mode == 2 ? mask[t] : draw_exterior || mesh.inside_cage[t];
+      SnappedTriangle alone;
+      const bool snapped = snap_triangle(mesh.vertices[tri[0]], mesh.vertices[tri[1]],
+                                         mesh.vertices[tri[2]], int(t), 100, 300, alone);
+      if (!wanted || !snapped) {
+        EXPECT_TRUE(slots[t].empty()) << t;
+        continue;
+      }
+      ++kept;
+      const SnappedTriangle& s = slots[t];
+      EXPECT_EQ(s.x, alone.x);
+      EXPECT_EQ(s.y, alone.y);
+      EXPECT_EQ(s.key, alone.key);
+      EXPECT_EQ(std::tie(s.row_begin, s.row_end, s.col_begin, s.col_end),
+                std::tie(alone.row_begin, alone.row_end, alone.col_begin, alone.col_end));
+    }
+    EXPECT_GT(kept, 1000) << mode;
+    EXPECT_TRUE(slots[3].empty());
+    EXPECT_TRUE(slots[4].empty());
+  }
+}
+
 TEST(MeshSnapping, BandsListEveryTriangleOnceInEachBandItReaches) {
-  const std::vector<SnappedTriangle> snapped = random_snapped(20000, 3);
+  std::vector<SnappedTriangle> snapped = random_snapped(20000, 3);
+  for (std::size_t i = 0; i < snapped.size(); i += 7) {
+    snapped[i] = SnappedTriangle::empty_slot(int(i));  // not drawn: in no band
+  }
   const TriangleBands bands = bin_triangles_by_band(snapped, 300, 32);
   ASSERT_EQ(bands.count(), 10u);  // ⌈300 / 32⌉
   std::vector<std::vector<std::uint32_t>> expected(10);
   for (std::size_t i = 0; i < snapped.size(); ++i) {
+    if (i % 7 == 0) continue;
     for (int b = snapped[i].row_begin / 32; b <= (snapped[i].row_end - 1) / 32; ++b) {
       expected[b].push_back(std::uint32_t(i));  // increasing within each band
     }
