@@ -148,6 +148,10 @@ class MeshBuilder {
   std::vector<FaceHandle> faces_around(int first_id);
   bool refine_round();
   void evaluate_new_vertices();
+  // The a-posteriori coordinate check runs (and needs the vertices' coordinates).
+  bool checks_coordinates() const {
+    return bool(options_.coordinates) && options_.refine_a_posteriori;
+  }
   CageLocation split_location(int a, int b) const;
   RestMesh extract();
 
@@ -322,7 +326,7 @@ bool MeshBuilder::refine_round() {
     faces = faces_around(round_first_id_);
   }
   round_first_id_ = int(position_.size());
-  const bool check = bool(options_.coordinates) && options_.refine_a_posteriori;
+  const bool check = checks_coordinates();
   if (check && round_ == 1) {
     // Each face adds about 1.5 edges and one centroid; later rounds add few.
     edge_errors_.reserve(faces.size() * 2);
@@ -625,7 +629,7 @@ RestMesh MeshBuilder::build() {
   location_ = seeds.locations;
   // Address space only (pages are touched as the rounds fill it): refinement rarely more
   // than doubles the seeds, and growing the table by reallocation copied it each time.
-  if (options_.coordinates && options_.refine_a_posteriori) {
+  if (checks_coordinates()) {
     coordinates_.reserve(4 * seeds.points.size() * std::size_t(n_));
     advise_huge_pages(coordinates_.data(), coordinates_.capacity() * sizeof(double));
     // The seeds' coordinates do not depend on the triangulation: evaluated (in parallel)

@@ -46,20 +46,21 @@ TriangleBands bin_triangles_by_band(std::span<const SnappedTriangle> snapped, in
                                     int band_rows) {
   const std::size_t bands = std::size_t(std::max((height + band_rows - 1) / band_rows, 0));
   const std::size_t blocks = block_count(snapped.size());
-  auto band_range = [band_rows](const SnappedTriangle& t) {
-    return std::pair<int, int>{t.row_begin / band_rows, (t.row_end - 1) / band_rows};
+  // visit(i, b) for every non-empty triangle i of `block` and every band b its rows reach.
+  auto for_each_band_of_block = [&](std::size_t block, auto visit) {
+    const std::size_t end = std::min(snapped.size(), (block + 1) * kBlock);
+    for (std::size_t i = block * kBlock; i < end; ++i) {
+      const SnappedTriangle& t = snapped[i];
+      if (t.empty()) continue;
+      for (int b = t.row_begin / band_rows; b <= (t.row_end - 1) / band_rows; ++b) visit(i, b);
+    }
   };
   // Counting sort by band: count per (block, band), then each block writes its indices at
   // the offsets the counts give, so every band lists its triangles in increasing order.
   std::vector<std::size_t> count(blocks * bands, 0);
   parallel_for(0, blocks, [&](std::size_t block) {
     std::size_t* own = count.data() + block * bands;
-    const std::size_t end = std::min(snapped.size(), (block + 1) * kBlock);
-    for (std::size_t i = block * kBlock; i < end; ++i) {
-      if (snapped[i].empty()) continue;
-      const auto [first, last] = band_range(snapped[i]);
-      for (int b = first; b <= last; ++b) ++own[b];
-    }
+    for_each_band_of_block(block, [own](std::size_t, int b) { ++own[b]; });
   });
   TriangleBands out;
   out.start.assign(bands + 1, 0);
@@ -76,12 +77,8 @@ TriangleBands bin_triangles_by_band(std::span<const SnappedTriangle> snapped, in
   out.items.resize(total);
   parallel_for(0, blocks, [&](std::size_t block) {
     std::size_t* at = cursor.data() + block * bands;
-    const std::size_t end = std::min(snapped.size(), (block + 1) * kBlock);
-    for (std::size_t i = block * kBlock; i < end; ++i) {
-      if (snapped[i].empty()) continue;
-      const auto [first, last] = band_range(snapped[i]);
-      for (int b = first; b <= last; ++b) out.items[at[b]++] = std::uint32_t(i);
-    }
+    for_each_band_of_block(block,
+                           [&](std::size_t i, int b) { out.items[at[b]++] = std::uint32_t(i); });
   });
   return out;
 }

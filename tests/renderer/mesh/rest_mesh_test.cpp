@@ -283,15 +283,24 @@ TEST(RestMeshGrading, TrianglesAreSmallerNearCageVertices) {
   }
 }
 
-TEST(RestMeshGrading, ReflexVerticesAreRefinedMost) {
-  const Cage cage = l_cage();  // vertex 3 (130, 130) is reflex
+// Meshes of `cage` at spacing 12 with and without the singular-vertex grading (the graded
+// one checked for validity).
+struct GradedPair {
+  RestMesh with, without;
+};
+GradedPair graded_and_plain(const Cage& cage) {
   MeshOptions graded;
   graded.spacing = 12.0;
   MeshOptions plain = graded;
   plain.grade_singular_vertices = false;
-  const RestMesh with = build_rest_mesh(cage, graded);
-  const RestMesh without = build_rest_mesh(cage, plain);
-  expect_valid_mesh(with, cage, graded);
+  GradedPair out{build_rest_mesh(cage, graded), build_rest_mesh(cage, plain)};
+  expect_valid_mesh(out.with, cage, graded);
+  return out;
+}
+
+TEST(RestMeshGrading, ReflexVerticesAreRefinedMost) {
+  const Cage cage = l_cage();  // vertex 3 (130, 130) is reflex
+  const auto [with, without] = graded_and_plain(cage);
   EXPECT_LT(mean_incident_edge(with, 3), 0.6 * mean_incident_edge(without, 3));
   EXPECT_LT(mean_incident_edge(with, 3), mean_incident_edge(with, 0));
   EXPECT_GT(with.triangles.size(), without.triangles.size());
@@ -303,13 +312,7 @@ TEST(RestMeshGrading, ObtuseAndStraightVerticesAreGraded) {
   // Vertex 1 is straight (180°), 3 sharp (71°), 4 reflex (250°), 7 obtuse (146°).
   const Cage cage = {{0, 0},   {60, 0},   {120, 0},  {130, 70},
                      {80, 60}, {50, 110}, {15, 100}, {-8, 50}};
-  MeshOptions graded;
-  graded.spacing = 12.0;
-  MeshOptions plain = graded;
-  plain.grade_singular_vertices = false;
-  const RestMesh with = build_rest_mesh(cage, graded);
-  const RestMesh without = build_rest_mesh(cage, plain);
-  expect_valid_mesh(with, cage, graded);
+  const auto [with, without] = graded_and_plain(cage);
   for (int v : {1, 4, 7}) {
     EXPECT_LT(mean_incident_edge(with, v), 0.6 * mean_incident_edge(without, v)) << v;
   }
