@@ -37,6 +37,12 @@ find_package(CLI11 2.1 REQUIRED)
 add_library(morphox_warnings INTERFACE)
 target_compile_options(morphox_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-sign-compare)
 
+# The layers (cmake/layers.cmake), checked at configure time and by the test suite.
+include(cmake/layer_rules.cmake)
+include(cmake/layers.cmake)
+morphox_check_layers(${PROJECT_SOURCE_DIR})
+
+add_subdirectory(core)
 add_subdirectory(scene)
 add_subdirectory(renderer)
 add_subdirectory(tools)

@@ -11,7 +11,7 @@
 #include <numeric>
 #include <utility>
 
-#include "scene/polygon.h"
+#include "core/polygon.h"
 
 namespace morphox {
 namespace {

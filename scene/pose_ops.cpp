@@ -5,7 +5,7 @@
 #include <numbers>
 #include <numeric>
 
-#include "scene/polygon.h"
+#include "core/polygon.h"
 
 namespace morphox {
 namespace {

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/vec2.h"
 #include "scene/diagnostic.h"
-#include "scene/vec2.h"
 
 namespace morphox {
 

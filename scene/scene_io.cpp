@@ -470,8 +470,8 @@ void read_sampling(Reader& r, const Entry& e) {
     double value = 0.0;
     if (r.number(*f, "sampling.feather", value)) {
       if (!(value >= 0.0 && value <= 1e4)) {
-        r.error(f->where(), "sampling.feather: must be from 0 to 10000 pixels, got " +
-                                f->value.Scalar());
+        r.error(f->where(),
+                "sampling.feather: must be from 0 to 10000 pixels, got " + f->value.Scalar());
         r.fail("sampling.feather");
       } else {
         r.scene().sampling.feather = value;
@@ -938,8 +938,8 @@ void read_scene(Reader& r, const YAML::Node& root) {
     return;
   }
   auto f = r.map(root, to_location(root.Mark()), "",
-                 {"morphox", "image", "image_colorspace", "canvas", "cage", "groups",
-                  "coordinates", "sampling", "timeline", "output"});
+                 {"morphox", "image", "image_colorspace", "canvas", "cage", "groups", "coordinates",
+                  "sampling", "timeline", "output"});
   if (!f) {
     r.fail("cage");
     return;
@@ -971,8 +971,9 @@ void read_scene(Reader& r, const YAML::Node& root) {
     std::string value;
     if (r.text(*colour, "image_colorspace", value)) {
       if (value.empty()) {
-        r.error(colour->where(), "image_colorspace: must not be empty (leave the key out to use "
-                                 "the file's own colour space)");
+        r.error(colour->where(),
+                "image_colorspace: must not be empty (leave the key out to use "
+                "the file's own colour space)");
         r.fail("image_colorspace");
       } else {
         scene.image_colorspace = value;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
-#include "scene/polygon.h"
+#include "core/polygon.h"
 #include "scene/scene_io.h"
 
 namespace morphox {

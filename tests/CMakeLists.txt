@@ -1,10 +1,11 @@
 add_executable(morphox_tests
+  core/memory_policy_test.cpp
+  core/polygon_test.cpp
   scene/arap_interpolation_test.cpp
   scene/easing_test.cpp
   scene/frame_chunk_test.cpp
   scene/frame_spec_test.cpp
   scene/hermite_test.cpp
-  scene/polygon_test.cpp
   scene/pose_ops_test.cpp
   scene/scene_harmonic_test.cpp
   scene/scene_io_test.cpp
@@ -14,22 +15,21 @@ add_executable(morphox_tests
   renderer/coordinates/green_test.cpp
   renderer/coordinates/harmonic_test.cpp
   renderer/coordinates/mean_value_test.cpp
+  renderer/cache/coordinate_cache_test.cpp
   renderer/image/image_io_test.cpp
+  renderer/inspect/coordinate_fields_test.cpp
+  renderer/inspect/map_error_test.cpp
   renderer/mesh/rest_mesh_test.cpp
   renderer/raster/ewa_test.cpp
+  renderer/raster/mesh_snapping_test.cpp
   renderer/raster/rasterizer_test.cpp
   renderer/raster/sampling_test.cpp
   renderer/render/antialias_test.cpp
-  renderer/render/coordinate_cache_test.cpp
-  renderer/render/coordinate_fields_test.cpp
   renderer/render/frame_passes_test.cpp
   renderer/render/filter_render_test.cpp
   renderer/render/frame_renderer_test.cpp
   renderer/render/green_render_test.cpp
   renderer/render/harmonic_render_test.cpp
-  renderer/render/map_error_test.cpp
-  renderer/render/memory_policy_test.cpp
-  renderer/render/mesh_snapping_test.cpp
   renderer/render/motion_blur_test.cpp
   renderer/render/prepare_colour_test.cpp
   renderer/render/sequence_test.cpp
@@ -44,7 +44,7 @@ add_executable(morphox_tests
 target_include_directories(morphox_tests PRIVATE ${PROJECT_SOURCE_DIR})
 # Tests read and write images with OpenImageIO directly, to check the renderer's files
 # independently of its own image_io (which stays the only product code using OIIO).
-target_link_libraries(morphox_tests PRIVATE morphox_renderer morphox_scene GTest::gtest_main
+target_link_libraries(morphox_tests PRIVATE morphox_inspect GTest::gtest_main
                       OpenImageIO::OpenImageIO morphox_warnings)
 target_compile_definitions(morphox_tests PRIVATE
   MORPHOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -67,3 +67,15 @@ add_test(NAME slurm_array_render
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm_array_render PROPERTIES LABELS slurm TIMEOUT 300 RUN_SERIAL TRUE
                      SKIP_RETURN_CODE 77)
+
+# No include reaches past the layer order (cmake/layers.cmake).
+add_test(NAME layer_order
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(layer_order PROPERTIES LABELS unit)
+# ... and the check does fail on an upward include (a fixture tree with one).
+add_test(NAME layer_order_detects_upward_include
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/tests/data/layer_violation
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(layer_order_detects_upward_include PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "renderer/mesh/upward.h: includes \"renderer/render/prepare.h\", but morphox_mesh")

@@ -15,7 +15,7 @@
 #include <cstddef>
 #include <span>
 
-#include "scene/vec2.h"
+#include "core/vec2.h"
 
 namespace morphox {
 

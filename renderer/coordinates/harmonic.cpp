@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "renderer/render/memory_policy.h"
-#include "renderer/render/parallel.h"
+#include "core/memory_policy.h"
+#include "core/parallel.h"
 
 namespace morphox {
 

@@ -4,7 +4,7 @@
 
 #include <span>
 
-#include "scene/vec2.h"
+#include "core/vec2.h"
 
 namespace morphox {
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "scene/vec2.h"
+#include "core/vec2.h"
 
 namespace morphox::coordinates_detail {
 

@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
+#include "core/parallel.h"
 #include "renderer/coordinates/green.h"
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/deform/green_map.h"
-#include "renderer/render/parallel.h"
 
 namespace morphox {
 

@@ -4,15 +4,17 @@
 #include <complex>
 #include <stdexcept>
 
+#include "core/polygon.h"
 #include "renderer/coordinates/green.h"
-#include "scene/polygon.h"
 
 namespace morphox {
 namespace {
 
 constexpr std::size_t kMaxStackCage = 256;
 
-std::size_t next_index(std::size_t i, std::size_t n) { return i + 1 == n ? 0 : i + 1; }
+std::size_t next_index(std::size_t i, std::size_t n) {
+  return i + 1 == n ? 0 : i + 1;
+}
 
 // True if the cage point `location` lies on edge j (its endpoints included).
 bool on_edge(CageLocation location, std::size_t j, std::size_t n) {

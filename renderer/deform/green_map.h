@@ -8,8 +8,8 @@
 #include <span>
 #include <vector>
 
+#include "core/vec2.h"
 #include "renderer/mesh/rest_mesh.h"
-#include "scene/vec2.h"
 
 namespace morphox {
 

@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <numeric>
 
+#include "core/parallel.h"
+#include "core/polygon.h"
 #include "renderer/mesh/mesh_types.h"
-#include "renderer/render/parallel.h"
-#include "scene/polygon.h"
 
 namespace morphox::mesh_detail {
 namespace {

@@ -10,9 +10,9 @@
 #include <span>
 #include <vector>
 
+#include "core/vec2.h"
 #include "renderer/mesh/rest_mesh.h"
 #include "renderer/mesh/size_field.h"
-#include "scene/vec2.h"
 
 namespace morphox::mesh_detail {
 

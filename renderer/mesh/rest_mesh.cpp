@@ -10,11 +10,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/memory_policy.h"
 #include "renderer/mesh/mesh_types.h"
 #include "renderer/mesh/size_field.h"
-#include "renderer/render/memory_policy.h"
 // The one parallel-loop wrapper of the library (harmonic.cpp uses it the same way).
-#include "renderer/render/parallel.h"
+#include "core/parallel.h"
 
 namespace morphox {
 namespace {

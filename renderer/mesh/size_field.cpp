@@ -1,7 +1,7 @@
 #include "renderer/mesh/size_field.h"
 
-#include "renderer/render/memory_policy.h"
-#include "renderer/render/parallel.h"
+#include "core/memory_policy.h"
+#include "core/parallel.h"
 
 #include <algorithm>
 #include <cmath>

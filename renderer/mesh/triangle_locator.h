@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/vec2.h"
 #include "renderer/mesh/rest_mesh.h"
-#include "scene/vec2.h"
 
 namespace morphox {
 

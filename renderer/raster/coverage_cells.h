@@ -13,7 +13,7 @@
 #include <span>
 #include <vector>
 
-#include "scene/vec2.h"
+#include "core/vec2.h"
 
 namespace morphox {
 

@@ -24,10 +24,10 @@
 #include <array>
 #include <cmath>
 
+#include "core/vec2.h"
 #include "renderer/image/image.h"
 #include "renderer/raster/mip_pyramid.h"
 #include "renderer/raster/rgba.h"
-#include "scene/vec2.h"
 
 namespace morphox {
 

@@ -1,7 +1,7 @@
 #include "renderer/raster/mip_pyramid.h"
 
+#include "core/parallel.h"
 #include "renderer/raster/rgba.h"
-#include "renderer/render/parallel.h"
 
 namespace morphox {
 namespace {

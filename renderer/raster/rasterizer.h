@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "scene/vec2.h"
+#include "core/vec2.h"
 
 namespace morphox {
 

@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <cstddef>
 
+#include "core/vec2.h"
 #include "renderer/image/image.h"
 #include "renderer/raster/rgba.h"
 #include "scene/scene.h"
-#include "scene/vec2.h"
 
 namespace morphox {
 

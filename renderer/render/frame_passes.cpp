@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/parallel.h"
+#include "renderer/raster/mesh_snapping.h"
 #include "renderer/raster/rasterizer.h"
 #include "renderer/render/frame_renderer.h"
-#include "renderer/render/mesh_snapping.h"
-#include "renderer/render/parallel.h"
 
 namespace morphox {
 namespace {

@@ -4,17 +4,17 @@
 #include <array>
 #include <type_traits>
 
+#include "core/parallel.h"
+#include "core/polygon.h"
 #include "renderer/coordinates/harmonic.h"
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/raster/coverage_cells.h"
 #include "renderer/raster/ewa.h"
+#include "renderer/raster/mesh_snapping.h"
 #include "renderer/raster/rasterizer.h"
 #include "renderer/raster/sampling.h"
-#include "renderer/render/mesh_snapping.h"
+#include "renderer/raster/silhouette.h"
 #include "renderer/render/motion_blur.h"
-#include "renderer/render/parallel.h"
-#include "renderer/render/silhouette.h"
-#include "scene/polygon.h"
 
 namespace morphox {
 namespace {

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 
+#include "renderer/cache/coordinate_cache.h"
 #include "renderer/coordinates/harmonic.h"
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/deform/green_map.h"
 #include "renderer/image/image_io.h"
-#include "renderer/render/coordinate_cache.h"
 #include "scene/scene_io.h"
 
 namespace morphox {

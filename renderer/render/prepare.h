@@ -9,15 +9,15 @@
 #include "renderer/image/image.h"
 #include "renderer/mesh/rest_mesh.h"
 #include "renderer/raster/mip_pyramid.h"
-#include "renderer/render/silhouette.h"
+#include "renderer/raster/silhouette.h"
 #include "scene/scene.h"
 #include "scene/timeline.h"
 
 namespace morphox {
 
 struct PreparedScene {
-  Image source;                 ///< linear, premultiplied RGBA
-  MipPyramid pyramid;           ///< levels 1… of `source`; built when sampling.filter is ewa
+  Image source;        ///< linear, premultiplied RGBA
+  MipPyramid pyramid;  ///< levels 1… of `source`; built when sampling.filter is ewa
   int canvas_width = 0;
   int canvas_height = 0;
   RestMesh mesh;                ///< empty for mapping: inverse

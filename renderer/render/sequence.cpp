@@ -6,10 +6,10 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "core/parallel.h"
 #include "renderer/image/image_io.h"
 #include "renderer/render/frame_passes.h"
 #include "renderer/render/frame_renderer.h"
-#include "renderer/render/parallel.h"
 #include "scene/frame_spec.h"
 
 namespace morphox {

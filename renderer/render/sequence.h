@@ -15,8 +15,8 @@ namespace morphox {
 enum class ExistingFiles { refuse, overwrite, skip };
 
 struct SequenceOptions {
-  std::vector<int> frames;        ///< frames to render, in order
-  std::string output_pattern;     ///< resolved path pattern (`#` runs, `%04d`)
+  std::vector<int> frames;     ///< frames to render, in order
+  std::string output_pattern;  ///< resolved path pattern (`#` runs, `%04d`)
   ExistingFiles existing = ExistingFiles::refuse;
   /// Checked between frames and before every rename; set it to stop early.
   const std::atomic<bool>* cancel = nullptr;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "scene/polygon.h"
+#include "core/polygon.h"
 #include "tests/scene/test_shapes.h"
 
 namespace morphox {

@@ -5,7 +5,7 @@
 #include <numbers>
 #include <vector>
 
-#include "scene/vec2.h"
+#include "core/vec2.h"
 
 namespace morphox::testing {
 

@@ -83,8 +83,8 @@ TEST(CliGreen, JacobianIsTheExactOneAtAFrameAndTheIdentityAtRest) {
   const double expected_identity[4] = {1, 0, 0, 1};
   for (int k = 0; k < 8; ++k) EXPECT_NEAR(identity[k], expected_identity[k % 4], 1e-12) << k;
 
-  const CommandResult posed = run(
-      "coords --method green --scene " + kPartial + " --jacobian --frame 24", dir, "200 120\n");
+  const CommandResult posed =
+      run("coords --method green --scene " + kPartial + " --jacobian --frame 24", dir, "200 120\n");
   ASSERT_EQ(posed.exit_code, 0) << posed.err;
   const std::vector<double> j = numbers(posed.out);
   ASSERT_EQ(j.size(), 4u);
@@ -99,10 +99,10 @@ TEST(CliGreen, JacobianIsTheExactOneAtAFrameAndTheIdentityAtRest) {
 TEST(CliGreen, JacobianNeedsGreenAndFrameNeedsAScene) {
   TempDir dir;
   std::ofstream(dir.file("cage.txt")) << "0 0\n1 0\n1 1\n0 1\n";
-  EXPECT_EQ(run("coords --method mean-value --jacobian --cage " + dir.file("cage.txt"), dir,
-                "0.5 0.5\n")
-                .exit_code,
-            2);
+  EXPECT_EQ(
+      run("coords --method mean-value --jacobian --cage " + dir.file("cage.txt"), dir, "0.5 0.5\n")
+          .exit_code,
+      2);
   EXPECT_EQ(run("coords --method green --jacobian --frame 3 --cage " + dir.file("cage.txt"), dir,
                 "0.5 0.5\n")
                 .exit_code,

@@ -22,12 +22,12 @@
 #include <string>
 #include <vector>
 
+#include "core/parallel.h"
+#include "core/polygon.h"
 #include "renderer/coordinates/harmonic.h"
 #include "renderer/mesh/rest_mesh.h"
 #include "renderer/mesh/triangle_locator.h"
-#include "renderer/render/parallel.h"
 #include "renderer/render/prepare.h"
-#include "scene/polygon.h"
 #include "tools/bench/bench_scenes.h"
 
 namespace morphox::bench {

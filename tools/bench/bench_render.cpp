@@ -3,8 +3,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "renderer/inspect/map_error.h"
 #include "renderer/render/frame_renderer.h"
-#include "renderer/render/map_error.h"
 #include "renderer/render/prepare.h"
 #include "tools/bench/bench_scenes.h"
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "core/polygon.h"
 #include "renderer/image/image_io.h"
-#include "scene/polygon.h"
 
 namespace {
 
@@ -84,17 +84,17 @@ int main(int argc, char** argv) {
                             [&](Vec2 p, float rgb[3]) { band_texture(p, centre, rgb); });
     morphox::write_frame(dir + "/01_star_to_circle/star.png", star, {});
 
-    const std::vector<Vec2> l_shape = {{44, 44}, {106, 44}, {106, 154}, {212, 154},
-                                       {212, 212}, {44, 212}};
+    const std::vector<Vec2> l_shape = {{44, 44},   {106, 44},  {106, 154},
+                                       {212, 154}, {212, 212}, {44, 212}};
     const Image l = draw(256, 256, l_shape, [&](Vec2 p, float rgb[3]) {
       band_texture(p, Vec2{44, 212}, rgb);
     });
     morphox::write_frame(dir + "/02_l_to_rectangle/l.png", l, {});
 
     // A figure (head, torso, one arm reaching right) for the Green partial-cage example.
-    const std::vector<Vec2> figure = {{95, 55},   {125, 55},  {125, 88}, {140, 90},
+    const std::vector<Vec2> figure = {{95, 55},   {125, 55},  {125, 88},  {140, 90},
                                       {140, 110}, {230, 110}, {230, 130}, {140, 130},
-                                      {140, 200}, {80, 200},  {80, 90},  {95, 88}};
+                                      {140, 200}, {80, 200},  {80, 90},   {95, 88}};
     const Image f = draw(256, 256, figure, [&](Vec2 p, float rgb[3]) {
       band_texture(p, Vec2{110, 120}, rgb);
     });

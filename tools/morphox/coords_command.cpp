@@ -6,10 +6,10 @@
 #include <memory>
 #include <optional>
 
+#include "core/polygon.h"
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/deform/green_map.h"
-#include "renderer/render/coordinate_fields.h"
-#include "scene/polygon.h"
+#include "renderer/inspect/coordinate_fields.h"
 #include "scene/timeline.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"

@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "renderer/image/image_io.h"
-#include "renderer/render/coordinate_fields.h"
+#include "renderer/inspect/coordinate_fields.h"
 #include "scene/frame_spec.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"

@@ -4,7 +4,7 @@
 
 #include <iostream>
 
-#include "renderer/render/memory_policy.h"
+#include "core/memory_policy.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
 

@@ -38,7 +38,9 @@ std::string progress_line(int frame, int done, int total) {
 ProgressReporter::ProgressReporter(ProgressStyle style, bool verbose, ProgressFormat format)
     : style_(style), verbose_(verbose), format_(format), start_(std::chrono::steady_clock::now()) {}
 
-void ProgressReporter::start() { start_ = std::chrono::steady_clock::now(); }
+void ProgressReporter::start() {
+  start_ = std::chrono::steady_clock::now();
+}
 
 void ProgressReporter::frame_done(int frame, int done, int total, double seconds) {
   if (style_ == ProgressStyle::lines) {

@@ -7,9 +7,9 @@
 #include <memory>
 #include <string>
 
+#include "core/parallel.h"
+#include "renderer/cache/coordinate_cache.h"
 #include "renderer/image/image_io.h"
-#include "renderer/render/coordinate_cache.h"
-#include "renderer/render/parallel.h"
 #include "renderer/render/prepare.h"
 #include "renderer/render/sequence.h"
 #include "scene/frame_spec.h"
@@ -145,8 +145,8 @@ int run_render(const RenderOptions& o) {
   if (sequence.existing == ExistingFiles::refuse) {
     const auto existing = existing_outputs(pattern, frames);
     if (!existing.empty()) {
-      print_error("'" + existing.front() + "' exists (" + std::to_string(existing.size()) +
-                  " of " + std::to_string(frames.size()) +
+      print_error("'" + existing.front() + "' exists (" + std::to_string(existing.size()) + " of " +
+                  std::to_string(frames.size()) +
                   " frames); pass --overwrite to replace or --skip-existing to resume");
       return kExitUsage;
     }

@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "core/parallel.h"
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/deform/green_map.h"
-#include "renderer/render/coordinate_fields.h"
+#include "renderer/inspect/coordinate_fields.h"
 #include "renderer/render/frame_passes.h"
 #include "renderer/render/frame_renderer.h"
-#include "renderer/render/parallel.h"
 #include "renderer/render/prepare.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"

@@ -8,9 +8,9 @@
 #include <map>
 #include <utility>
 
+#include "core/parallel.h"
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/mesh/triangle_locator.h"
-#include "renderer/render/parallel.h"
 #include "renderer/render/prepare.h"
 #include "tests/renderer/coordinates/test_cages.h"
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/vec2.h"
+#include "core/vec2.h"
 
 namespace morphox::coordinate_test {
 

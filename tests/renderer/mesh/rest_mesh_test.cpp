@@ -1,7 +1,7 @@
 #include "renderer/mesh/rest_mesh.h"
 
+#include "core/parallel.h"
 #include "renderer/coordinates/mean_value.h"
-#include "renderer/render/parallel.h"
 
 #include <gtest/gtest.h>
 

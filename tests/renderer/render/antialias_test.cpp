@@ -6,8 +6,8 @@
 
 #include <cmath>
 
+#include "core/parallel.h"
 #include "renderer/render/frame_renderer.h"
-#include "renderer/render/parallel.h"
 #include "scene/scene_io.h"
 #include "tests/test_support.h"
 
@@ -184,7 +184,9 @@ TEST(Antialias, FeatherIsReadAndChecked) {
   EXPECT_EQ(ok.scene.sampling.feather, 2.5);
   SceneLoadResult bad = load_scene_string(head + "sampling: {feather: -1}\n", "s.yaml", "/");
   ASSERT_EQ(bad.errors.size(), 1u);
-  EXPECT_EQ(format_diagnostic(bad.errors[0]).rfind("s.yaml:4:21: error: sampling.feather: must be", 0), 0u)
+  EXPECT_EQ(
+      format_diagnostic(bad.errors[0]).rfind("s.yaml:4:21: error: sampling.feather: must be", 0),
+      0u)
       << format_diagnostic(bad.errors[0]);
 }
 

@@ -14,8 +14,8 @@
 #include <iterator>
 #include <string>
 
+#include "core/parallel.h"
 #include "renderer/render/frame_renderer.h"
-#include "renderer/render/parallel.h"
 #include "renderer/render/sequence.h"
 #include "scene/scene_io.h"
 #include "tests/test_support.h"

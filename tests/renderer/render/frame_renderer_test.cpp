@@ -5,9 +5,9 @@
 #include <cmath>
 #include <cstring>
 
+#include "core/parallel.h"
+#include "core/polygon.h"
 #include "renderer/raster/sampling.h"
-#include "renderer/render/parallel.h"
-#include "scene/polygon.h"
 #include "tests/test_support.h"
 
 namespace morphox {

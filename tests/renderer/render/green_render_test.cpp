@@ -6,12 +6,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/polygon.h"
 #include "renderer/coordinates/green.h"
 #include "renderer/deform/green_map.h"
+#include "renderer/inspect/map_error.h"
 #include "renderer/raster/sampling.h"
 #include "renderer/render/frame_renderer.h"
-#include "renderer/render/map_error.h"
-#include "scene/polygon.h"
 #include "scene/scene_io.h"
 #include "tests/test_support.h"
 
@@ -83,10 +83,14 @@ TEST(GreenRender, SimilarityPoseEqualsASimilarityWarpOfTheSource) {
         // A pixel away from where drawing starts or stops (cage, region sides, image border).
         if (branch == kGreenNotDrawn || distance_to_polygon(scene.cage, src) < 1.5) continue;
         if (src.x < 1.5 || src.y < 1.5 || src.x > 94.5 || src.y > 70.5) continue;
-        if (branch >= 0 && green_branch(scene.cage, open_edges, src + Vec2{2, 0}) != branch) continue;
-        if (branch >= 0 && green_branch(scene.cage, open_edges, src - Vec2{2, 0}) != branch) continue;
-        if (branch >= 0 && green_branch(scene.cage, open_edges, src + Vec2{0, 2}) != branch) continue;
-        if (branch >= 0 && green_branch(scene.cage, open_edges, src - Vec2{0, 2}) != branch) continue;
+        if (branch >= 0 && green_branch(scene.cage, open_edges, src + Vec2{2, 0}) != branch)
+          continue;
+        if (branch >= 0 && green_branch(scene.cage, open_edges, src - Vec2{2, 0}) != branch)
+          continue;
+        if (branch >= 0 && green_branch(scene.cage, open_edges, src + Vec2{0, 2}) != branch)
+          continue;
+        if (branch >= 0 && green_branch(scene.cage, open_edges, src - Vec2{0, 2}) != branch)
+          continue;
         float expected[4];
         sample_bilinear(prepared.source, src, expected);
         // The mesh reproduces the similarity to rounding (1e-12 px), so only float rounding
@@ -121,7 +125,8 @@ TEST(GreenRender, OutsideTheCageAndBeyondNoOpenEdgeIsTransparent) {
       bool near_drawn = false;
       for (double dx = -16; dx <= 16 && !near_drawn; dx += 2) {
         for (double dy = -16; dy <= 16 && !near_drawn; dy += 2) {
-          near_drawn = green_branch(scene.cage, scene.coordinates.green.open_edges, p + Vec2{dx, dy}) != kGreenNotDrawn;
+          near_drawn = green_branch(scene.cage, scene.coordinates.green.open_edges,
+                                    p + Vec2{dx, dy}) != kGreenNotDrawn;
         }
       }
       if (near_drawn) continue;
@@ -143,8 +148,8 @@ TEST(GreenRender, RenderedMapIsWithinTargetOfTheExactGreenMap) {
 }
 
 TEST(GreenRender, PartialCageExampleIsWithinTargetOnItsPoses) {
-  SceneLoadResult r = load_scene_file(std::string(MORPHOX_SOURCE_DIR) +
-                                      "/examples/03_green_partial/scene.yaml");
+  SceneLoadResult r =
+      load_scene_file(std::string(MORPHOX_SOURCE_DIR) + "/examples/03_green_partial/scene.yaml");
   ASSERT_TRUE(r.ok()) << (r.errors.empty() ? "" : format_diagnostic(r.errors.front()));
   const Scene& scene = r.scene;
   const PreparedScene prepared = prepare_scene(scene, Image(256, 256));
@@ -239,9 +244,11 @@ TEST(GreenJacobian, MatchesFiniteDifferencesOfTheExactMapInsideAndBeyondAnOpenEd
     ASSERT_EQ(green_branch(cage, std::vector<int>{1, 3}, p), branch);
     const Jacobian2 j = green_jacobian(cage, pose, branch, p);
     const Vec2 dx = (green_map(cage, pose, branch, p + Vec2{h, 0}) -
-                     green_map(cage, pose, branch, p - Vec2{h, 0})) * (0.5 / h);
+                     green_map(cage, pose, branch, p - Vec2{h, 0})) *
+                    (0.5 / h);
     const Vec2 dy = (green_map(cage, pose, branch, p + Vec2{0, h}) -
-                     green_map(cage, pose, branch, p - Vec2{0, h})) * (0.5 / h);
+                     green_map(cage, pose, branch, p - Vec2{0, h})) *
+                    (0.5 / h);
     EXPECT_NEAR(j[0], dx.x, 1e-6);
     EXPECT_NEAR(j[1], dy.x, 1e-6);
     EXPECT_NEAR(j[2], dx.y, 1e-6);
@@ -257,7 +264,8 @@ TEST(GreenJacobian, MatchesTheRenderedMapPerTriangle) {
   const Pose pose = wavy_pose();
   std::vector<Vec2> deformed(prepared.mesh.vertices.size());
   deform_points(prepared.table, scene.cage, pose, deformed);
-  const std::vector<int> branches = green_triangle_branches(prepared.mesh, scene.cage, scene.coordinates.green.open_edges);
+  const std::vector<int> branches =
+      green_triangle_branches(prepared.mesh, scene.cage, scene.coordinates.green.open_edges);
   double worst = 0.0;
   int compared = 0;
   for (std::size_t t = 0; t < prepared.mesh.triangles.size(); ++t) {

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
+#include "core/polygon.h"
 #include "renderer/raster/sampling.h"
 #include "renderer/render/frame_renderer.h"
-#include "scene/polygon.h"
 #include "tests/test_support.h"
 
 namespace morphox {

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
+#include "core/parallel.h"
 #include "renderer/render/frame_renderer.h"
-#include "renderer/render/parallel.h"
 #include "tests/test_support.h"
 
 namespace morphox {

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "core/parallel.h"
 #include "renderer/image/image_io.h"
-#include "renderer/render/parallel.h"
 #include "tests/test_support.h"
 
 namespace morphox {
@@ -74,7 +74,8 @@ TEST(Sequence, OutputBytesDoNotDependOnThreadsOrFrameOrder) {
     }
     for (int f = 1; f <= 4; ++f) {
       const std::string s = std::to_string(f);
-      EXPECT_EQ(read_bytes(dir.file("a." + s + "." + ext)), read_bytes(dir.file("b." + s + "." + ext)))
+      EXPECT_EQ(read_bytes(dir.file("a." + s + "." + ext)),
+                read_bytes(dir.file("b." + s + "." + ext)))
           << ext << " frame " << f;
     }
   }

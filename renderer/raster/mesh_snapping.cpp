@@ -1,8 +1,8 @@
-#include "renderer/render/mesh_snapping.h"
+#include "renderer/raster/mesh_snapping.h"
 
 #include <algorithm>
 
-#include "renderer/render/parallel.h"
+#include "core/parallel.h"
 
 namespace morphox {
 

@@ -1,4 +1,4 @@
-#include "renderer/render/map_error.h"
+#include "renderer/inspect/map_error.h"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
-#include "renderer/render/map_error.h"
+#include "renderer/inspect/map_error.h"
 
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/parallel.h"
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/deform/green_map.h"
-#include "renderer/render/parallel.h"
 
 namespace morphox {
 

@@ -1,4 +1,4 @@
-#include "renderer/render/memory_policy.h"
+#include "core/memory_policy.h"
 
 #include <malloc.h>
 

@@ -1,17 +1,17 @@
-#include "renderer/render/coordinate_fields.h"
+#include "renderer/inspect/coordinate_fields.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "core/parallel.h"
+#include "core/polygon.h"
 #include "renderer/coordinates/harmonic.h"
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/deform/green_map.h"
 #include "renderer/image/colour_map.h"
 #include "renderer/mesh/triangle_locator.h"
-#include "renderer/render/parallel.h"
 #include "renderer/render/prepare.h"
-#include "scene/polygon.h"
 
 namespace morphox {
 

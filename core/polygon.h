@@ -5,7 +5,7 @@
 #include <optional>
 #include <span>
 
-#include "scene/vec2.h"
+#include "core/vec2.h"
 
 namespace morphox {
 

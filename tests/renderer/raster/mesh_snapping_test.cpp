@@ -1,11 +1,11 @@
-#include "renderer/render/mesh_snapping.h"
+#include "renderer/raster/mesh_snapping.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 #include <tuple>
 
-#include "renderer/render/parallel.h"
+#include "core/parallel.h"
 
 namespace morphox {
 namespace {

@@ -1,4 +1,4 @@
-#include "renderer/render/silhouette.h"
+#include "renderer/raster/silhouette.h"
 
 #include <algorithm>
 #include <cmath>

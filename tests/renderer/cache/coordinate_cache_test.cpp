@@ -1,4 +1,4 @@
-#include "renderer/render/coordinate_cache.h"
+#include "renderer/cache/coordinate_cache.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "scene/polygon.h"
+#include "core/polygon.h"
 
 #include <algorithm>
 #include <cstddef>

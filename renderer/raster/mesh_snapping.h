@@ -8,10 +8,10 @@
 #include <span>
 #include <vector>
 
+#include "core/vec2.h"
 #include "renderer/image/default_init_allocator.h"
 #include "renderer/mesh/rest_mesh.h"
 #include "renderer/raster/rasterizer.h"
-#include "scene/vec2.h"
 
 namespace morphox {
 

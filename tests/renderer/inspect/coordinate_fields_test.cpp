@@ -1,4 +1,4 @@
-#include "renderer/render/coordinate_fields.h"
+#include "renderer/inspect/coordinate_fields.h"
 
 #include <gtest/gtest.h>
 

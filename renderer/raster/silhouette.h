@@ -8,8 +8,8 @@
 #include <span>
 #include <vector>
 
+#include "core/vec2.h"
 #include "renderer/raster/coverage_cells.h"
-#include "scene/vec2.h"
 
 namespace morphox {
 

@@ -1,0 +1,9 @@
+morphox_add_layer(morphox_raster
+  SOURCES
+    coverage_cells.cpp
+    ewa.cpp
+    mesh_snapping.cpp
+    mip_pyramid.cpp
+    rasterizer.cpp
+    sampling.cpp
+    silhouette.cpp)
