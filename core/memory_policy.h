@@ -1,26 +1,29 @@
 #pragma once
-/// Process-wide allocator tuning for rendering sequences.
-
-namespace morphox {
-
-/// Keeps large freed blocks (a 1080p float frame is 33 MB) in the heap for reuse. glibc
-/// otherwise maps and unmaps every block above its 32 MB threshold, so each frame paid for
-/// ~8,000 fresh page faults — measured at a third of a 1080p forward frame's time.
-/// Call once at program start, before threads are started.
-void keep_large_allocations_for_reuse();
-
-}  // namespace morphox
+/// Process-wide allocator tuning and page advice for the large buffers of a render.
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace morphox {
 
-/// Asks the kernel to back the whole 2 MB pages inside [data, data + bytes) with transparent
-/// huge pages (Linux madvise(MADV_HUGEPAGE); a no-op elsewhere or below 4 MB). Only pages not
-/// yet touched benefit: call it on freshly reserved, untouched memory. One fault then maps
-/// 2 MB instead of 4 KB; on the benchmark VM a 4 KB fault costs ~10 µs, so a 50 MB table paid
-/// ~0.15 s in faults alone.
+/// Keeps large freed blocks (a 1080p float frame is 33 MB) in the heap for reuse. glibc
+/// otherwise maps and unmaps every block above its mmap threshold, so each frame would pay for
+/// thousands of fresh page faults on its output buffers (docs/performance.md).
+/// Call once at program start, before threads are started.
+void keep_large_allocations_for_reuse();
+
+/// The whole 2 MB pages inside [data, data + bytes), as addresses [begin, end); begin == end
+/// when the range is below 4 MB or holds no whole page (advice would not pay there).
+struct HugePageRange {
+  std::uintptr_t begin = 0;
+  std::uintptr_t end = 0;
+};
+HugePageRange huge_page_range(const void* data, std::size_t bytes);
+
+/// Asks the kernel to back huge_page_range(data, bytes) with transparent huge pages (Linux
+/// madvise(MADV_HUGEPAGE); a no-op elsewhere). Only pages not yet touched benefit: call it on
+/// freshly reserved, untouched memory, so that one fault maps 2 MB instead of 4 KB.
 void advise_huge_pages(void* data, std::size_t bytes);
 
 /// A vector of `count` copies of `value` whose storage was advised (advise_huge_pages) before
