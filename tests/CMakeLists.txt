@@ -16,9 +16,12 @@ add_executable(morphox_tests
   renderer/coordinates/harmonic_test.cpp
   renderer/coordinates/mean_value_test.cpp
   renderer/cache/coordinate_cache_test.cpp
+  renderer/deform/build_coordinates_test.cpp
   renderer/image/image_io_test.cpp
   renderer/inspect/coordinate_fields_test.cpp
+  renderer/inspect/exact_map_test.cpp
   renderer/inspect/map_error_test.cpp
+  renderer/inspect/verify_test.cpp
   renderer/mesh/rest_mesh_test.cpp
   renderer/raster/ewa_test.cpp
   renderer/raster/mesh_snapping_test.cpp

@@ -1,1 +1,1 @@
-morphox_add_layer(morphox_inspect SOURCES coordinate_fields.cpp map_error.cpp)
+morphox_add_layer(morphox_inspect SOURCES coordinate_fields.cpp exact_map.cpp map_error.cpp verify.cpp)

@@ -6,80 +6,10 @@
 
 #include "core/parallel.h"
 #include "core/polygon.h"
-#include "renderer/coordinates/harmonic.h"
-#include "renderer/coordinates/mean_value.h"
-#include "renderer/deform/green_map.h"
 #include "renderer/image/colour_map.h"
-#include "renderer/mesh/triangle_locator.h"
-#include "renderer/render/prepare.h"
+#include "renderer/image/image_io.h"
 
 namespace morphox {
-
-struct CoordinateSampler::Impl {
-  CoordinateMethod method = CoordinateMethod::mean_value;
-  std::vector<Vec2> cage;
-  std::vector<int> open_edges;  // green
-  // harmonic: the solved rest mesh and its locator.
-  RestMesh mesh;
-  std::vector<double> values;  // node × n
-  std::unique_ptr<TriangleLocator> locator;
-};
-
-CoordinateSampler::CoordinateSampler(const Scene& scene) : impl_(std::make_unique<Impl>()) {
-  Impl& s = *impl_;
-  s.method = scene.coordinates.method;
-  s.cage = scene.cage;
-  s.open_edges = scene.coordinates.green.open_edges;
-  switch (s.method) {
-    case CoordinateMethod::mean_value:
-      break;
-    case CoordinateMethod::harmonic: {
-      // The renderer's own mesh, so `coords` and `fields` show exactly what renders use.
-      MeshOptions options = mesh_options_for(scene, 0, 0);
-      options.include_exterior = false;
-      s.mesh = build_rest_mesh(scene.cage, options);
-      s.values = harmonic_coordinates(s.mesh, scene.cage.size());
-      s.locator = std::make_unique<TriangleLocator>(s.mesh);
-      break;
-    }
-    case CoordinateMethod::green:
-      break;  // evaluated in closed form per point
-  }
-}
-
-CoordinateSampler::~CoordinateSampler() = default;
-CoordinateSampler::CoordinateSampler(CoordinateSampler&&) noexcept = default;
-
-std::size_t CoordinateSampler::size() const {
-  const std::size_t n = impl_->cage.size();
-  return impl_->method == CoordinateMethod::green ? 2 * n : n;
-}
-
-bool CoordinateSampler::evaluate(Vec2 p, std::span<double> out) const {
-  const Impl& s = *impl_;
-  const std::size_t n = s.cage.size();
-  if (out.size() != size()) throw std::invalid_argument("CoordinateSampler: out must hold size()");
-  if (s.method == CoordinateMethod::mean_value) {
-    mean_value_coordinates(s.cage, p, out);
-    return true;
-  }
-  std::fill(out.begin(), out.end(), 0.0);
-  if (s.method == CoordinateMethod::green) {
-    // The branch the renderer uses for this rest point (interior, or beyond an open edge).
-    const int branch = green_branch(s.cage, s.open_edges, p);
-    if (branch == kGreenNotDrawn) return false;
-    green_branch_coordinates(s.cage, p, CageLocation{}, branch, out.first(n), out.subspan(n));
-    return true;
-  }
-  const TriangleLocation location = s.locator->locate(p);
-  if (location.triangle < 0) return false;
-  const auto& tri = s.mesh.triangles[location.triangle];
-  for (int k = 0; k < 3; ++k) {
-    const double* row = s.values.data() + std::size_t(tri[k]) * n;
-    for (std::size_t i = 0; i < n; ++i) out[i] += location.barycentric[k] * row[i];
-  }
-  return true;
-}
 
 CoordinateFieldGrid sample_coordinate_fields(const Scene& scene, int source_width,
                                              int source_height, double scale) {
@@ -113,6 +43,15 @@ CoordinateFieldGrid sample_coordinate_fields(const Scene& scene, int source_widt
   });
   grid.defined.assign(defined.begin(), defined.end());
   return grid;
+}
+
+CoordinateFieldGrid sample_coordinate_fields(const Scene& scene, double scale) {
+  const ImageSize size = read_image_size(scene.image);
+  return sample_coordinate_fields(scene, size.width, size.height, scale);
+}
+
+double psi_colour_range(const CoordinateFieldGrid& grid, double requested) {
+  return requested > 0.0 ? requested : max_abs_psi(grid);
 }
 
 double max_abs_psi(const CoordinateFieldGrid& grid) {
@@ -198,7 +137,7 @@ Image coordinate_field_image(const CoordinateFieldGrid& grid, std::span<const Ve
   if (field >= grid.field_count || cage.size() != grid.cage_size) {
     throw std::invalid_argument("coordinate_field_image: no such field");
   }
-  if (psi_range <= 0.0) psi_range = max_abs_psi(grid);
+  psi_range = psi_colour_range(grid, psi_range);
   Image out(grid.width, grid.height);
   draw_field(grid, cage, field, psi_range, out, 0, 0);
   return out;
@@ -209,7 +148,7 @@ Image coordinate_field_sheet(const CoordinateFieldGrid& grid, std::span<const Ve
   const int n = int(grid.cage_size);
   if (cage.size() != grid.cage_size) throw std::invalid_argument("coordinate_field_sheet: cage");
   if (columns <= 0) columns = int(std::ceil(std::sqrt(double(n))));
-  if (psi_range <= 0.0) psi_range = max_abs_psi(grid);
+  psi_range = psi_colour_range(grid, psi_range);
   // Each block (vertex coordinates, then ψ for green) starts on a new row.
   const int block_rows = (n + columns - 1) / columns;
   const int blocks = int(grid.field_count) / n;

@@ -1,44 +1,16 @@
 #pragma once
 /// Coordinates of a scene's cage at arbitrary points, and images of each coordinate field
-/// (the seed's figures): for `morphox coords` and `morphox fields`.
+/// (the seed's figures): for `morphox fields`. The coordinates themselves come from
+/// CoordinateSampler (exact_map.h).
 
-#include <memory>
 #include <span>
 #include <vector>
 
 #include "renderer/image/image.h"
+#include "renderer/inspect/exact_map.h"
 #include "scene/scene.h"
 
 namespace morphox {
-
-/// Evaluates the scene's coordinate family (scene.coordinates.method, against the rest cage
-/// scene.cage) at points of source pixel space.
-/// - mean-value: the exact formula, everywhere in the plane.
-/// - harmonic: the FEM solution on the rest mesh of scene.coordinates.mesh (built once, in
-///   the constructor), evaluated by point location + barycentric interpolation; zeros
-///   outside the cage.
-/// - green: the partial-cage map the renderer draws (green_map.h): φ_0…φ_{n−1} then
-///   ψ_0…ψ_{n−1} (ψ_j for edge j = v_j → v_{j+1}), the Green coordinates inside the cage and
-///   their continuation beyond each of scene.coordinates.green.open_edges; undefined (zeros)
-///   outside the cage and beyond no open edge, where renders are transparent.
-class CoordinateSampler {
- public:
-  explicit CoordinateSampler(const Scene& scene);
-  ~CoordinateSampler();
-  CoordinateSampler(CoordinateSampler&&) noexcept;
-
-  /// Number of values per point: the cage size n, or 2n for green (φ then ψ).
-  std::size_t size() const;
-
-  /// Writes size() values for point p (user vertex order) to out. Returns false where the
-  /// family is undefined (harmonic outside the cage, green outside the drawn partial-cage
-  /// domain; out is then all zeros). Thread-safe.
-  bool evaluate(Vec2 p, std::span<double> out) const;
-
- private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
-};
 
 /// All coordinates on a pixel grid: grid pixel (x, y) samples source point
 /// ((x + 0.5) / scale, (y + 0.5) / scale).
@@ -62,9 +34,16 @@ struct CoordinateFieldGrid {
 CoordinateFieldGrid sample_coordinate_fields(const Scene& scene, int source_width,
                                              int source_height, double scale);
 
+/// The same over the size of the scene's source image (scene.image, read_image_size; throws
+/// ImageIoError when it cannot be read): what `morphox fields` draws.
+CoordinateFieldGrid sample_coordinate_fields(const Scene& scene, double scale);
+
 /// Largest |ψ_j| over every edge and defined pixel of a green grid (0 for other methods or
 /// when nothing is defined): the default half-range of the ψ colour map.
 double max_abs_psi(const CoordinateFieldGrid& grid);
+
+/// The ψ half-range images of `grid` use: `requested` when > 0, else max_abs_psi(grid).
+double psi_colour_range(const CoordinateFieldGrid& grid, double requested);
 
 /// The image of field `field`, transparent where undefined, the cage drawn over it
 /// (1.5 px lines). Linear, premultiplied RGBA (write it with write_frame).

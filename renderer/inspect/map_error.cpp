@@ -1,11 +1,12 @@
 #include "renderer/inspect/map_error.h"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 #include "core/parallel.h"
-#include "renderer/coordinates/mean_value.h"
 #include "renderer/deform/green_map.h"
+#include "renderer/inspect/exact_map.h"
 
 namespace morphox {
 
@@ -16,7 +17,7 @@ MapError measure_map_error(const PreparedScene& prepared, const Scene& scene, co
         "measure_map_error: only mean-value and green maps are evaluated exactly");
   }
   const RestMesh& mesh = prepared.mesh;
-  const std::size_t n = scene.cage.size();
+  const ExactMap exact_map(scene);
   std::vector<Vec2> deformed(mesh.vertices.size());
   deform_points(prepared.table, scene.cage, pose, deformed);
 
@@ -32,7 +33,7 @@ MapError measure_map_error(const PreparedScene& prepared, const Scene& scene, co
       green ? green_triangle_branches(mesh, scene.cage, scene.coordinates.green.open_edges)
             : std::vector<int>{};
   parallel_for_blocks(0, mesh.triangles.size(), 256, [&](std::size_t begin, std::size_t end) {
-    std::vector<double> c(n);
+    std::vector<double> scratch;
     for (std::size_t t = begin; t < end; ++t) {
       if (green ? branches[t] == kGreenNotDrawn : clear && !mesh.inside_cage[t]) continue;
       const auto& tri = mesh.triangles[t];
@@ -42,14 +43,9 @@ MapError measure_map_error(const PreparedScene& prepared, const Scene& scene, co
           rest += kBary[s][k] * mesh.vertices[tri[k]];
           interpolated += kBary[s][k] * deformed[tri[k]];
         }
-        Vec2 exact{0, 0};
-        if (green) {
-          exact = green_map(scene.cage, pose, branches[t], rest);
-        } else {
-          mean_value_coordinates(scene.cage, rest, c);
-          for (std::size_t i = 0; i < n; ++i) exact += c[i] * pose[i];
-        }
-        errors[t * 4 + s] = length(exact - interpolated);
+        const std::optional<Vec2> exact =
+            exact_map(rest, pose, scratch, green ? std::optional<int>(branches[t]) : std::nullopt);
+        errors[t * 4 + s] = length(*exact - interpolated);
       }
     }
   });

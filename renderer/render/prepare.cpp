@@ -3,8 +3,8 @@
 #include <algorithm>
 
 #include "renderer/cache/coordinate_cache.h"
-#include "renderer/coordinates/harmonic.h"
 #include "renderer/coordinates/mean_value.h"
+#include "renderer/deform/build_coordinates.h"
 #include "renderer/deform/green_map.h"
 #include "renderer/image/image_io.h"
 #include "scene/scene_io.h"
@@ -81,22 +81,8 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
                                          prepared.table))) {
     prepared.mesh = build_rest_mesh(
         scene.cage, mesh_options_for(scene, prepared.source.width, prepared.source.height));
-    if (scene.coordinates.method == CoordinateMethod::harmonic) {
-      // The FEM mesh is the render mesh: the solve gives every mesh vertex's coordinates.
-      prepared.table.method = CoordinateMethod::harmonic;
-      prepared.table.point_count = prepared.mesh.vertices.size();
-      prepared.table.cage_size = scene.cage.size();
-      prepared.table.phi = harmonic_coordinates(prepared.mesh, scene.cage.size());
-    } else if (scene.coordinates.method == CoordinateMethod::green) {
-      // Branches of the partial-cage map get their own vertices where their values differ.
-      const std::vector<int> branches =
-          split_green_branches(prepared.mesh, scene.cage, scene.coordinates.green.open_edges);
-      prepared.table = build_green_point_coordinates(scene.cage, prepared.mesh.vertices,
-                                                     prepared.mesh.cage_location, branches);
-    } else {
-      prepared.table =
-          build_point_coordinates(scene.coordinates.method, scene.cage, prepared.mesh.vertices);
-    }
+    prepared.table =
+        build_coordinates(scene.cage, prepared.mesh, coordinate_options(scene.coordinates));
     if (cache) {
       store_cached_coordinates(*cache, scene, source_width, source_height, prepared.mesh,
                                prepared.table);

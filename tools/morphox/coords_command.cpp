@@ -7,9 +7,7 @@
 #include <optional>
 
 #include "core/polygon.h"
-#include "renderer/coordinates/mean_value.h"
-#include "renderer/deform/green_map.h"
-#include "renderer/inspect/coordinate_fields.h"
+#include "renderer/inspect/exact_map.h"
 #include "scene/timeline.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
@@ -53,15 +51,13 @@ bool read_points_file(const std::string& path, std::vector<Vec2>& points) {
 
 int run_coords(const CoordsOptions& o) {
   std::vector<Vec2> cage;
-  Scene settings;  // harmonic mesh settings: the scene's, or the defaults
-  std::vector<int> open_edges;
+  Scene settings;  // the scene's settings (open edges, mesh), or the defaults
   std::optional<Scene> scene;
   if (!o.scene.empty()) {
     scene = load_scene_or_report(o.scene, o.overrides);
     if (!scene) return kExitUsage;
     cage = scene->cage;
     settings = *scene;
-    open_edges = scene->coordinates.green.open_edges;
   } else if (!read_points_file(o.cage, cage)) {
     return kExitUsage;
   }
@@ -80,53 +76,43 @@ int run_coords(const CoordsOptions& o) {
   std::vector<Vec2> points;
   if (!read_points_file(o.points, points)) return kExitUsage;
 
+  // The cage and settings the coordinates are evaluated with: the scene's (its open edges and
+  // mesh settings), or the defaults for --cage.
+  settings.cage = cage;
   if (o.method == "green") {
-    // The pose for --jacobian: the scene's timeline at --frame, else the rest cage (identity).
-    const Pose pose = o.has_frame ? TimelineEvaluator(*scene).pose_at(o.frame) : Pose(cage);
-    const std::size_t n = cage.size();
-    std::vector<double> phi(n), psi(n);
-    for (const Vec2& p : points) {
-      // The branch of the partial-cage map (open edges from the scene); outside the cage and
-      // beyond no open edge, the raw values (Σφ = 0).
-      int branch = green_branch(cage, open_edges, p);
-      if (branch == kGreenNotDrawn) branch = kGreenInterior;
-      if (o.jacobian) {
-        const Jacobian2 j = green_jacobian(cage, pose, branch, p);
-        std::printf("%.17g %.17g %.17g %.17g\n", j[0], j[1], j[2], j[3]);
-        continue;
-      }
-      green_branch_coordinates(cage, p, CageLocation{}, branch, phi, psi);
-      for (std::size_t i = 0; i < n; ++i) std::printf(i ? " %.17g" : "%.17g", phi[i]);
-      for (std::size_t j = 0; j < n; ++j) std::printf(" %.17g", psi[j]);
-      std::printf("\n");
-    }
-    return kExitOk;
-  }
-
-  // Harmonic: the FEM solution on the rest mesh, located per point (zeros outside the cage).
-  std::unique_ptr<CoordinateSampler> harmonic;
-  if (o.method == "harmonic") {
-    settings.cage = cage;
+    settings.coordinates.method = CoordinateMethod::green;
+  } else if (o.method == "harmonic") {
     settings.coordinates.method = CoordinateMethod::harmonic;
     settings.coordinates.exterior = Exterior::clear;
     if (o.spacing) settings.coordinates.mesh.spacing = *o.spacing;
     if (o.tolerance) settings.coordinates.mesh.tolerance = *o.tolerance;
-    try {
-      harmonic = std::make_unique<CoordinateSampler>(settings);
-    } catch (const std::exception& e) {
-      print_error(e.what());
-      return kExitFailure;
-    }
+  } else {
+    settings.coordinates.method = CoordinateMethod::mean_value;
   }
-  std::vector<double> lambda(cage.size());
-  for (const Vec2& p : points) {
-    if (harmonic) {
-      harmonic->evaluate(p, lambda);
-    } else {
-      mean_value_coordinates(cage, p, lambda);
+  if (o.jacobian) {
+    // The pose: the scene's timeline at --frame, else the rest cage (identity).
+    const Pose pose = o.has_frame ? TimelineEvaluator(*scene).pose_at(o.frame) : Pose(cage);
+    const ExactMap map(settings);
+    for (const Vec2& p : points) {
+      const Jacobian2 j = map.jacobian(p, pose);
+      std::printf("%.17g %.17g %.17g %.17g\n", j[0], j[1], j[2], j[3]);
     }
-    for (std::size_t i = 0; i < lambda.size(); ++i) {
-      std::printf(i ? " %.17g" : "%.17g", lambda[i]);
+    return kExitOk;
+  }
+  // Harmonic solves on the rest mesh here (zeros outside the cage); green prints the
+  // partial-cage map's φ then ψ, the raw values outside the cage and beyond no open edge.
+  std::unique_ptr<CoordinateSampler> sampler;
+  try {
+    sampler = std::make_unique<CoordinateSampler>(settings);
+  } catch (const std::exception& e) {
+    print_error(e.what());
+    return kExitFailure;
+  }
+  std::vector<double> values(sampler->size());
+  for (const Vec2& p : points) {
+    sampler->evaluate_or_raw(p, values);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      std::printf(i ? " %.17g" : "%.17g", values[i]);
     }
     std::printf("\n");
   }

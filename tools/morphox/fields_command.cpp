@@ -39,10 +39,8 @@ int run_fields(const FieldsOptions& o) {
   }
   try {
     configure_image_library();
-    const ImageSize size = read_image_size(scene->image);
-    const CoordinateFieldGrid grid =
-        sample_coordinate_fields(*scene, size.width, size.height, o.scale);
-    const double psi_range = o.psi_range > 0.0 ? o.psi_range : max_abs_psi(grid);
+    const CoordinateFieldGrid grid = sample_coordinate_fields(*scene, o.scale);
+    const double psi_range = psi_colour_range(grid, o.psi_range);
     if (grid.method == CoordinateMethod::green) {
       // The ψ colour scale is not in the images: say what it is.
       std::fprintf(stderr, "morphox: psi colour map: -%.6g px blue, 0 white, +%.6g px red\n",

@@ -1,0 +1,35 @@
+#pragma once
+/// The one place a render's coordinate table is built, for every coordinate method: the
+/// coordinates of the rest mesh's vertices against the rest cage.
+
+#include <span>
+#include <vector>
+
+#include "renderer/deform/coordinate_table.h"
+#include "renderer/mesh/rest_mesh.h"
+#include "scene/scene.h"
+
+namespace morphox {
+
+/// What decides the table besides the cage and the mesh.
+struct CoordinateOptions {
+  CoordinateMethod method = CoordinateMethod::mean_value;
+  /// Green only: edges (j = v_j → v_{j+1}, user order) the map continues through.
+  std::vector<int> green_open_edges;
+};
+
+/// The options of a scene's coordinate settings (method and Green open edges).
+CoordinateOptions coordinate_options(const CoordinateSettings& settings);
+
+/// Coordinates of every vertex of `mesh` against `rest_cage` (user order), in parallel.
+/// - mean_value: the closed form per vertex (build_point_coordinates).
+/// - harmonic: the FEM solve on `mesh` itself (the render mesh is the FEM mesh), so `mesh`
+///   must be a harmonic mesh of this cage (mesh_options_for).
+/// - green: the partial-cage map (green_map.h). `mesh` is MODIFIED first: vertices shared by
+///   triangles of branches whose values differ are duplicated (split_green_branches), then each
+///   vertex gets the coordinates of its branch at its cage location.
+/// The result has one row per vertex of the (possibly split) mesh; method = options.method.
+CoordinateTable build_coordinates(std::span<const Vec2> rest_cage, RestMesh& mesh,
+                                  const CoordinateOptions& options);
+
+}  // namespace morphox

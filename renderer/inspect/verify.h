@@ -1,0 +1,28 @@
+#pragma once
+/// Checking a rendered frame's map against the exact deformation (`morphox verify`): the
+/// frame's st pass gives, for every canvas pixel whose centre a drawn triangle claims, the
+/// source point x it shows; the exact map F (exact_map.h, at the frame's pose) must take x back
+/// to that pixel centre.
+
+#include <cstddef>
+
+#include "renderer/render/prepare.h"
+#include "scene/scene.h"
+
+namespace morphox {
+
+/// |F(x) − pixel centre| over the checked pixels, in canvas pixels.
+struct FrameVerification {
+  std::size_t pixels = 0;  ///< claimed pixels where F is defined (the errors measured)
+  double max_px = 0.0;     ///< 0 when pixels = 0
+  double median_px = 0.0;  ///< the upper median (element pixels / 2 in sorted order)
+};
+
+/// Renders the st pass of `frame` (only that pass, whatever scene.output.passes says) and
+/// compares every claimed pixel (coverage_counts > 0) where F is defined: harmonic inside the
+/// rest cage, green inside it or beyond an open edge, mean value everywhere. F includes the
+/// canvas offset. Forward mapping only (`prepared` from prepare_scene of the same scene).
+/// Deterministic for any thread count.
+FrameVerification verify_frame(const PreparedScene& prepared, const Scene& scene, double frame);
+
+}  // namespace morphox

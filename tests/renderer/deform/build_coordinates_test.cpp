@@ -1,0 +1,110 @@
+// The one coordinate-table builder: each method's table has a row per (split) mesh vertex and
+// reproduces the rest mesh under the rest pose.
+
+#include "renderer/deform/build_coordinates.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "renderer/deform/green_map.h"
+#include "renderer/render/prepare.h"
+#include "tests/test_support.h"
+
+namespace morphox {
+namespace {
+
+using testing::make_scene;
+
+std::vector<Vec2> arrow_cage() {
+  return {{10, 12}, {44, 8}, {84, 16}, {72, 38}, {86, 62}, {48, 54}, {30, 64}, {14, 44}};
+}
+
+Scene scene_for(CoordinateMethod method, std::vector<int> open_edges = {}) {
+  Scene scene = make_scene(arrow_cage(), Exterior::clear);
+  scene.coordinates.method = method;
+  scene.coordinates.green.open_edges = std::move(open_edges);
+  return scene;
+}
+
+// Deforms the table's points by the rest pose and returns the largest distance to `points`
+// over the points whose rows are not all zero (undrawn Green vertices have zero rows).
+double rest_pose_error(const CoordinateTable& table, std::span<const Vec2> cage,
+                       std::span<const Vec2> points) {
+  std::vector<Vec2> deformed(table.point_count);
+  deform_points(table, cage, cage, deformed);
+  double worst = 0.0;
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    double row = 0.0;
+    for (std::size_t i = 0; i < table.cage_size; ++i)
+      row += std::abs(table.phi[p * cage.size() + i]);
+    if (row == 0.0) continue;
+    worst = std::max(worst, length(deformed[p] - points[p]));
+  }
+  return worst;
+}
+
+TEST(BuildCoordinates, OptionsComeFromTheSceneSettings) {
+  const Scene scene = scene_for(CoordinateMethod::green, {1, 3});
+  const CoordinateOptions options = coordinate_options(scene.coordinates);
+  EXPECT_EQ(options.method, CoordinateMethod::green);
+  EXPECT_EQ(options.green_open_edges, (std::vector<int>{1, 3}));
+}
+
+TEST(BuildCoordinates, MeanValueIsTheClosedFormPerVertex) {
+  const Scene scene = scene_for(CoordinateMethod::mean_value);
+  RestMesh mesh = build_rest_mesh(scene.cage, mesh_options_for(scene, 96, 72));
+  const std::size_t vertices = mesh.vertices.size();
+  const CoordinateTable table =
+      build_coordinates(scene.cage, mesh, coordinate_options(scene.coordinates));
+  EXPECT_EQ(mesh.vertices.size(), vertices);
+  const CoordinateTable direct =
+      build_point_coordinates(CoordinateMethod::mean_value, scene.cage, mesh.vertices);
+  EXPECT_EQ(table.method, CoordinateMethod::mean_value);
+  EXPECT_EQ(table.point_count, vertices);
+  EXPECT_EQ(table.phi, direct.phi);
+  EXPECT_LT(rest_pose_error(table, scene.cage, mesh.vertices), 1e-9);
+}
+
+TEST(BuildCoordinates, HarmonicSolvesOnTheMeshItself) {
+  const Scene scene = scene_for(CoordinateMethod::harmonic);
+  RestMesh mesh = build_rest_mesh(scene.cage, mesh_options_for(scene, 96, 72));
+  const CoordinateTable table =
+      build_coordinates(scene.cage, mesh, coordinate_options(scene.coordinates));
+  const std::size_t n = scene.cage.size();
+  EXPECT_EQ(table.method, CoordinateMethod::harmonic);
+  ASSERT_EQ(table.point_count, mesh.vertices.size());
+  ASSERT_EQ(table.phi.size(), mesh.vertices.size() * n);
+  EXPECT_TRUE(table.psi.empty());
+  // The first n mesh vertices are the cage vertices: Lagrange property.
+  for (std::size_t v = 0; v < n; ++v) {
+    for (std::size_t i = 0; i < n; ++i) {
+      EXPECT_NEAR(table.phi[v * n + i], v == i ? 1.0 : 0.0, 1e-9) << v << " " << i;
+    }
+  }
+  EXPECT_LT(rest_pose_error(table, scene.cage, mesh.vertices), 1e-6);
+}
+
+TEST(BuildCoordinates, GreenSplitsTheMeshPerBranch) {
+  const Scene scene = scene_for(CoordinateMethod::green, {1, 3});
+  RestMesh mesh = build_rest_mesh(scene.cage, mesh_options_for(scene, 96, 72));
+  RestMesh expected_mesh = mesh;
+  const std::vector<int> branches =
+      split_green_branches(expected_mesh, scene.cage, scene.coordinates.green.open_edges);
+  const CoordinateTable table =
+      build_coordinates(scene.cage, mesh, coordinate_options(scene.coordinates));
+  // The mesh passed in is the split one, and the table has a row per split vertex.
+  EXPECT_EQ(mesh.vertices.size(), expected_mesh.vertices.size());
+  EXPECT_EQ(mesh.triangles, expected_mesh.triangles);
+  EXPECT_EQ(table.method, CoordinateMethod::green);
+  ASSERT_EQ(table.point_count, mesh.vertices.size());
+  const CoordinateTable direct = build_green_point_coordinates(
+      scene.cage, expected_mesh.vertices, expected_mesh.cage_location, branches);
+  EXPECT_EQ(table.phi, direct.phi);
+  EXPECT_EQ(table.psi, direct.psi);
+  // Green coordinates reproduce the identity inside the cage and beyond the open edges.
+  EXPECT_LT(rest_pose_error(table, scene.cage, mesh.vertices), 1e-6);
+}
+
+}  // namespace
+}  // namespace morphox

@@ -1,0 +1,69 @@
+// verify_frame: the st pass of a good render is within a tenth of a pixel of the exact map, and
+// a wrong table or a too coarse mesh is caught.
+
+#include "renderer/inspect/verify.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "scene/scene_io.h"
+
+namespace morphox {
+namespace {
+
+Scene load_example(const std::string& name) {
+  SceneLoadResult r =
+      load_scene_file(std::string(MORPHOX_SOURCE_DIR) + "/examples/" + name + "/scene.yaml");
+  EXPECT_TRUE(r.ok()) << (r.errors.empty() ? "" : format_diagnostic(r.errors.front()));
+  return r.scene;
+}
+
+TEST(VerifyFrame, ExampleIsWithinATenthOfAPixel) {
+  const Scene scene = load_example("01_star_to_circle");
+  const PreparedScene prepared = prepare_scene(scene, Image(512, 512));
+  const FrameVerification v = verify_frame(prepared, scene, 24);
+  EXPECT_GT(v.pixels, 10000u);
+  EXPECT_LT(v.max_px, 0.1);
+  EXPECT_LE(v.median_px, v.max_px);
+  EXPECT_GT(v.max_px, 0.0);  // a piecewise-linear render is not exact
+}
+
+TEST(VerifyFrame, AWrongTableGivesALargeError) {
+  const Scene scene = load_example("01_star_to_circle");
+  PreparedScene prepared = prepare_scene(scene, Image(512, 512));
+  // Each mesh vertex takes the coordinates of the next vertex's row: the deformed mesh no
+  // longer follows the exact map.
+  const std::size_t n = prepared.table.cage_size;
+  std::rotate(prepared.table.phi.begin(), prepared.table.phi.begin() + std::ptrdiff_t(n),
+              prepared.table.phi.end());
+  const FrameVerification v = verify_frame(prepared, scene, 24);
+  EXPECT_GT(v.pixels, 1000u);
+  EXPECT_GT(v.max_px, 10.0);
+  EXPECT_GT(v.median_px, 1.0);
+}
+
+TEST(VerifyFrame, ACoarseMeshIsWorseThanTheDefault) {
+  const Scene scene = load_example("01_star_to_circle");
+  Scene coarse = scene;
+  coarse.coordinates.mesh.spacing = 400;
+  coarse.coordinates.mesh.tolerance = 10;
+  const FrameVerification fine = verify_frame(prepare_scene(scene, Image(512, 512)), scene, 24);
+  const FrameVerification rough = verify_frame(prepare_scene(coarse, Image(512, 512)), coarse, 24);
+  EXPECT_GT(rough.max_px, 0.1);
+  EXPECT_GT(rough.max_px, 10 * fine.max_px);
+}
+
+TEST(VerifyFrame, GreenPartialCageChecksOnlyWhereTheMapIsDefined) {
+  Scene scene = load_example("01_star_to_circle");
+  scene.coordinates.method = CoordinateMethod::green;
+  scene.coordinates.exterior = Exterior::clear;
+  scene.coordinates.green.open_edges = {0};
+  const PreparedScene prepared = prepare_scene(scene, Image(512, 512));
+  const FrameVerification v = verify_frame(prepared, scene, 24);
+  EXPECT_GT(v.pixels, 10000u);
+  EXPECT_LT(v.max_px, 0.1);
+}
+
+}  // namespace
+}  // namespace morphox
