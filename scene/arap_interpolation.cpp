@@ -11,6 +11,7 @@
 #include <numeric>
 #include <utility>
 
+#include "core/geometry.h"
 #include "core/polygon.h"
 
 namespace morphox {
@@ -47,11 +48,7 @@ std::vector<std::array<int, 3>> ear_clip_triangulation(std::span<const Vec2> pol
   const int n = int(polygon.size());
   if (n < 3) return triangles;
   const double orientation = signed_area(polygon) >= 0.0 ? 1.0 : -1.0;
-  Vec2 lo = polygon[0], hi = polygon[0];
-  for (const Vec2& v : polygon) {
-    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
-    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
-  }
+  const auto [lo, hi] = bounding_box(polygon);
   const Vec2 extent = hi - lo;
   const double eps = 1e-12 * dot(extent, extent);
 

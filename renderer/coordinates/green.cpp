@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/geometry.h"
 #include "renderer/coordinates/robust_length.h"
 
 namespace morphox {
@@ -52,12 +53,8 @@ void check_point(Vec2 eta) {
 }
 
 double bbox_diameter(std::span<const Vec2> cage) {
-  Vec2 lo = cage[0], hi = cage[0];
-  for (const Vec2 v : cage) {
-    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
-    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
-  }
-  return length(hi - lo);
+  const Box2 box = bounding_box(cage);
+  return length(box.hi - box.lo);
 }
 
 // Unit inward normal of edge vector e in a cage of orientation σ (outward is σ(e.y, −e.x)/|e|).

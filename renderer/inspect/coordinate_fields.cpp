@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/geometry.h"
 #include "core/parallel.h"
 #include "core/polygon.h"
 #include "renderer/image/colour_map.h"
@@ -68,13 +69,6 @@ double max_abs_psi(const CoordinateFieldGrid& grid) {
 }
 
 namespace {
-
-double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 d = b - a;
-  const double dd = dot(d, d);
-  const double t = dd > 0.0 ? std::clamp(dot(p - a, d) / dd, 0.0, 1.0) : 0.0;
-  return length(p - (a + t * d));
-}
 
 // Premultiplied "over" of a constant colour with coverage `a`.
 void paint(float* px, const std::array<float, 3>& rgb, float a) {

@@ -10,11 +10,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/geometry.h"
 #include "core/memory_policy.h"
 #include "renderer/mesh/mesh_types.h"
 #include "renderer/mesh/size_field.h"
 // The one parallel-loop wrapper of the library (harmonic.cpp uses it the same way).
 #include "core/parallel.h"
+#include "core/polygon.h"
 
 namespace morphox {
 namespace {
@@ -527,11 +529,7 @@ std::uint32_t morton_key(std::uint32_t x, std::uint32_t y) {
 // per frame, neighbouring triangles are then read from neighbouring memory, which keeps
 // rasterization and sampling in cache.
 void reorder_spatially(RestMesh& mesh, int n) {
-  Vec2 lo = mesh.vertices[0], hi = mesh.vertices[0];
-  for (Vec2 v : mesh.vertices) {
-    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
-    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
-  }
+  const auto [lo, hi] = bounding_box(mesh.vertices);
   const double sx = 65535.0 / std::max(hi.x - lo.x, 1e-300);
   const double sy = 65535.0 / std::max(hi.y - lo.y, 1e-300);
   auto key_of = [&](Vec2 p) {
@@ -619,9 +617,7 @@ RestMesh MeshBuilder::build() {
     hi_ = {std::max({hi_.x, options_.domain_min.x, options_.domain_max.x}),
            std::max({hi_.y, options_.domain_min.y, options_.domain_max.y})};
   }
-  double twice_area = 0.0;
-  for (int j = 0; j < n_; ++j) twice_area += cross(cage_[j], cage_[(j + 1) % n_]);
-  orientation_ = twice_area > 0.0 ? 1.0 : -1.0;
+  orientation_ = signed_area(cage_) > 0.0 ? 1.0 : -1.0;
   const SizeField size(cage_, options_, lo_, hi_);
   size_ = &size;
   const Seeds seeds = mesh_detail::make_seeds(cage_, options_, lo_, hi_, size);

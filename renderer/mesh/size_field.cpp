@@ -1,7 +1,9 @@
 #include "renderer/mesh/size_field.h"
 
+#include "core/geometry.h"
 #include "core/memory_policy.h"
 #include "core/parallel.h"
+#include "core/polygon.h"
 
 #include <algorithm>
 #include <cmath>
@@ -55,20 +57,7 @@ int cell_of(const GridShape& g, Vec2 p) {
   return y * g.columns + x;
 }
 
-double signed_area(std::span<const Vec2> cage) {
-  double twice = 0.0;
-  for (std::size_t i = 0; i < cage.size(); ++i)
-    twice += cross(cage[i], cage[(i + 1) % cage.size()]);
-  return 0.5 * twice;
-}
-
 }  // namespace
-
-double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 d = b - a;
-  const double t = std::clamp(dot(p - a, d) / dot(d, d), 0.0, 1.0);
-  return length(p - (a + t * d));
-}
 
 SizeField::SizeField(std::span<const Vec2> cage, const MeshOptions& options, Vec2 domain_lo,
                      Vec2 domain_hi) {
@@ -301,11 +290,7 @@ bool SizeField::coordinate_check_at(Vec2 p) const {
 
 EdgeDistance::EdgeDistance(std::span<const Vec2> cage, double range)
     : cage_(cage.begin(), cage.end()), range_(range) {
-  Vec2 lo = cage[0], hi = cage[0];
-  for (Vec2 v : cage) {
-    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
-    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
-  }
+  auto [lo, hi] = bounding_box(cage);
   lo -= Vec2{range, range};
   hi += Vec2{range, range};
   const GridShape g = grid_shape(lo, hi, std::max(range, 1e-9) * 2.0);

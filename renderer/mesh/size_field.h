@@ -122,6 +122,4 @@ class EdgeDistance {
   std::vector<int> cell_start_, cell_items_;
 };
 
-double distance_to_segment(Vec2 p, Vec2 a, Vec2 b);
-
 }  // namespace morphox::mesh_detail

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry.h"
 #include "core/parallel.h"
 #include "core/polygon.h"
 #include "renderer/coordinates/harmonic.h"
@@ -104,11 +105,7 @@ struct Field {
 };
 
 std::vector<Vec2> interior_samples(const std::vector<Vec2>& cage, int count, std::uint64_t seed) {
-  Vec2 lo = cage[0], hi = cage[0];
-  for (Vec2 v : cage) {
-    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
-    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
-  }
+  const auto [lo, hi] = bounding_box(cage);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> ux(lo.x, hi.x), uy(lo.y, hi.y);
   std::vector<Vec2> points;

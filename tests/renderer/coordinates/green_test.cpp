@@ -81,12 +81,6 @@ Cage random_pose(const Cage& rest, std::uint64_t seed) {
   return pose;
 }
 
-double signed_area(const Cage& cage) {
-  double a = 0.0;
-  for (std::size_t j = 0; j < cage.size(); ++j) a += cross(cage[j], cage[(j + 1) % cage.size()]);
-  return 0.5 * a;
-}
-
 // Finite-difference checks are relative to max(|f'|, kSlopeFloor). The poses are the rest cage
 // moved by ≤ 10 %, so |f'| ≈ 1 inside; exterior slopes decay like (L/d)², and below ~0.05 the
 // difference noise e_F/h (e_F ≈ 1e-13·L, the rounding of F itself) dominates any real error.

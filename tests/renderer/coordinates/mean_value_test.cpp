@@ -146,11 +146,7 @@ TEST_P(MeanValueCage, LinearAlongEdges) {
 
 TEST_P(MeanValueCage, WeightsNormaliseToCoordinatesAndSignOfW) {
   // W > 0 inside and < 0 outside for signed area > 0; both swap for the other orientation.
-  double area2 = 0.0;
-  for (std::size_t i = 0; i < cage_.size(); ++i) {
-    area2 += cross(cage_[i], cage_[(i + 1) % cage_.size()]);
-  }
-  const double orientation = area2 > 0.0 ? 1.0 : -1.0;
+  const double orientation = signed_area(cage_) > 0.0 ? 1.0 : -1.0;
   std::vector<double> weights(cage_.size());
   for (const Vec2 x : random_points(2000, 6)) {
     const double w_sum = mean_value_weights(cage_, x, weights);

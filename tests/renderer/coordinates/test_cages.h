@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry.h"
+#include "core/polygon.h"
 #include "core/vec2.h"
 
 namespace morphox::coordinate_test {
@@ -32,14 +34,8 @@ inline std::vector<double> reversed(const std::vector<double>& values) {
 }
 
 inline double bbox_diameter(const Cage& cage) {
-  double x0 = cage[0].x, x1 = cage[0].x, y0 = cage[0].y, y1 = cage[0].y;
-  for (const Vec2 v : cage) {
-    x0 = std::min(x0, v.x);
-    x1 = std::max(x1, v.x);
-    y0 = std::min(y0, v.y);
-    y1 = std::max(y1, v.y);
-  }
-  return std::hypot(x1 - x0, y1 - y0);
+  const Box2 box = bounding_box(cage);
+  return length(box.hi - box.lo);
 }
 
 // Crossing-number point-in-polygon; random test points are never on the boundary.

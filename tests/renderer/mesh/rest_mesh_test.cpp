@@ -1,6 +1,8 @@
 #include "renderer/mesh/rest_mesh.h"
 
+#include "core/geometry.h"
 #include "core/parallel.h"
+#include "core/polygon.h"
 #include "renderer/coordinates/mean_value.h"
 
 #include <gtest/gtest.h>
@@ -51,13 +53,7 @@ Cage reversed(Cage cage) {
   return cage;
 }
 
-double polygon_area(const Cage& cage) {
-  double twice = 0.0;
-  for (std::size_t i = 0; i < cage.size(); ++i) {
-    twice += cross(cage[i], cage[(i + 1) % cage.size()]);
-  }
-  return std::abs(0.5 * twice);
-}
+double polygon_area(const Cage& cage) { return std::abs(signed_area(cage)); }
 
 double triangle_area(const RestMesh& mesh, const std::array<int, 3>& t) {
   const Vec2 a = mesh.vertices[t[0]], b = mesh.vertices[t[1]], c = mesh.vertices[t[2]];
@@ -162,15 +158,9 @@ void expect_valid_mesh(const RestMesh& mesh, const Cage& cage, const MeshOptions
   const double cage_area = polygon_area(cage);
   EXPECT_NEAR(area_inside, cage_area, 1e-9 * cage_area);
   if (options.include_exterior) {
-    double lo_x = std::min(options.domain_min.x, options.domain_max.x);
-    double lo_y = std::min(options.domain_min.y, options.domain_max.y);
-    double hi_x = std::max(options.domain_min.x, options.domain_max.x);
-    double hi_y = std::max(options.domain_min.y, options.domain_max.y);
-    for (Vec2 v : cage) {
-      lo_x = std::min(lo_x, v.x), lo_y = std::min(lo_y, v.y);
-      hi_x = std::max(hi_x, v.x), hi_y = std::max(hi_y, v.y);
-    }
-    const double rect_area = (hi_x - lo_x) * (hi_y - lo_y);
+    const std::array<Vec2, 2> corners = {options.domain_min, options.domain_max};
+    const Box2 domain = bounding_box(cage, bounding_box(corners));
+    const double rect_area = (domain.hi.x - domain.lo.x) * (domain.hi.y - domain.lo.y);
     EXPECT_NEAR(area, rect_area, 1e-9 * rect_area);
   } else {
     EXPECT_NEAR(area, cage_area, 1e-9 * cage_area);

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/parallel.h"
+#include "core/polygon.h"
 #include "renderer/render/frame_renderer.h"
 #include "scene/scene_io.h"
 #include "tests/test_support.h"
@@ -49,9 +50,7 @@ double pixel_area(const std::vector<Vec2>& polygon, int x, int y) {
   clip([&](Vec2 p) { return p.x <= x + 1; }, at_x(x + 1));
   clip([&](Vec2 p) { return p.y >= y; }, at_y(y));
   clip([&](Vec2 p) { return p.y <= y + 1; }, at_y(y + 1));
-  double area = 0.0;
-  for (std::size_t i = 0; i < poly.size(); ++i) area += cross(poly[i], poly[(i + 1) % poly.size()]);
-  return std::abs(0.5 * area);
+  return std::abs(signed_area(poly));
 }
 
 // A cage whose top edge cuts the 64 × 64 canvas at a slant; its other edges lie off the canvas,

@@ -1,0 +1,29 @@
+#include "core/geometry.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace morphox {
+
+Box2 bounding_box(std::span<const Vec2> points, Box2 start) {
+  Vec2 lo = start.lo, hi = start.hi;
+  for (const Vec2 v : points) {
+    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
+    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
+  }
+  return {lo, hi};
+}
+
+Box2 bounding_box(std::span<const Vec2> points) {
+  if (points.empty()) throw std::invalid_argument("bounding_box: no points");
+  return bounding_box(points, Box2{points[0], points[0]});
+}
+
+double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 d = b - a;
+  const double dd = dot(d, d);
+  const double t = dd > 0.0 ? std::clamp(dot(p - a, d) / dd, 0.0, 1.0) : 0.0;
+  return length(p - (a + t * d));
+}
+
+}  // namespace morphox
