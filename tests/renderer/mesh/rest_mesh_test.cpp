@@ -53,7 +53,9 @@ Cage reversed(Cage cage) {
   return cage;
 }
 
-double polygon_area(const Cage& cage) { return std::abs(signed_area(cage)); }
+double polygon_area(const Cage& cage) {
+  return std::abs(signed_area(cage));
+}
 
 double triangle_area(const RestMesh& mesh, const std::array<int, 3>& t) {
   const Vec2 a = mesh.vertices[t[0]], b = mesh.vertices[t[1]], c = mesh.vertices[t[2]];
