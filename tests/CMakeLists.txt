@@ -32,6 +32,8 @@ add_executable(morphox_tests
   renderer/render/harmonic_render_test.cpp
   renderer/render/motion_blur_test.cpp
   renderer/render/prepare_colour_test.cpp
+  renderer/render/render_scene_test.cpp
+  renderer/render/render_settings_test.cpp
   renderer/render/sequence_test.cpp
   tools/cli_fields_test.cpp
   tools/cli_keys_test.cpp

@@ -7,31 +7,31 @@
 #include "renderer/raster/mesh_snapping.h"
 #include "renderer/raster/rasterizer.h"
 #include "renderer/render/frame_renderer.h"
+#include "renderer/render/render_internal.h"
 
 namespace morphox {
 namespace {
 
-constexpr int kBandRows = 32;
+using render_detail::kBandRows;
 
-bool wants(const Scene& scene, Pass pass) {
-  const auto& p = scene.output.passes;
-  return std::find(p.begin(), p.end(), pass) != p.end();
+bool wants(const std::vector<Pass>& passes, Pass pass) {
+  return std::find(passes.begin(), passes.end(), pass) != passes.end();
 }
 
 // st and motion: rasterize the deformed mesh exactly as the RGBA renderer does (same snapped
 // triangles, same lowest-key-wins ownership), evaluating each owner triangle's affine maps at
 // the pixel centre.
-void render_mesh_passes(const PreparedScene& prepared, const Scene& scene, double frame,
-                        bool want_st, bool want_motion, FramePasses& out) {
+void render_mesh_passes(const PreparedScene& prepared, double frame, bool want_st, bool want_motion,
+                        FramePasses& out) {
   const int width = out.width, height = out.height;
   const RestMesh& mesh = prepared.mesh;
   const std::vector<Vec2> canvas =
-      deformed_canvas_vertices(prepared, scene, prepared.timeline.pose_at(frame));
+      deformed_canvas_vertices(prepared, prepared.timeline.pose_at(frame));
   const std::vector<Vec2> next =
-      want_motion ? deformed_canvas_vertices(prepared, scene, prepared.timeline.pose_at(frame + 1))
+      want_motion ? deformed_canvas_vertices(prepared, prepared.timeline.pose_at(frame + 1))
                   : std::vector<Vec2>{};
   const SnappedTriangles snapped =
-      snap_drawn_triangles(mesh, scene.coordinates.exterior == Exterior::deform, canvas, width,
+      snap_drawn_triangles(mesh, prepared.settings.exterior == Exterior::deform, canvas, width,
                            height, prepared.drawn_triangles);
   const auto band_triangles = bin_triangles_by_band(snapped, height, kBandRows);
   const std::size_t pixels = std::size_t(width) * height;
@@ -84,36 +84,32 @@ std::vector<DataLayer> exr_layers(const FramePasses& passes) {
   return layers;
 }
 
-bool has_data_passes(const Scene& scene) {
-  for (Pass p : scene.output.passes) {
-    if (p != Pass::rgba) return true;
-  }
-  return false;
+RenderedFrame render_frame_with_passes(const PreparedScene& prepared, double frame) {
+  return render_frame_with_passes(prepared, frame, prepared.settings.passes);
 }
 
-RenderedFrame render_frame_with_passes(const PreparedScene& prepared, const Scene& scene,
-                                       double frame) {
+RenderedFrame render_frame_with_passes(const PreparedScene& prepared, double frame,
+                                       const std::vector<Pass>& passes) {
+  const RenderSettings& settings = prepared.settings;
   RenderedFrame result;
-  if (wants(scene, Pass::rgba)) {
-    result.rgba = render_frame(prepared, scene, frame);
+  if (wants(passes, Pass::rgba)) {
+    result.rgba = render_frame(prepared, frame);
   } else {
-    result.rgba.width = prepared.canvas_width;
-    result.rgba.height = prepared.canvas_height;
+    result.rgba.width = settings.canvas_width;
+    result.rgba.height = settings.canvas_height;
   }
-  if (!has_data_passes(scene)) return result;
-  if (scene.coordinates.mapping != Mapping::forward) {
+  if (!has_data_passes(passes)) return result;
+  if (settings.mapping != Mapping::forward) {
     throw std::invalid_argument("data passes need coordinates.mapping: forward");
   }
-  FramePasses& passes = result.passes;
-  passes.width = prepared.canvas_width;
-  passes.height = prepared.canvas_height;
-  if (wants(scene, Pass::coverage)) {
-    passes.coverage = render_coverage(prepared, scene, prepared.timeline.pose_at(frame));
+  FramePasses& planes = result.passes;
+  planes.width = settings.canvas_width;
+  planes.height = settings.canvas_height;
+  if (wants(passes, Pass::coverage)) {
+    planes.coverage = render_coverage(prepared, prepared.timeline.pose_at(frame));
   }
-  const bool want_st = wants(scene, Pass::st), want_motion = wants(scene, Pass::motion);
-  if (want_st || want_motion) {
-    render_mesh_passes(prepared, scene, frame, want_st, want_motion, passes);
-  }
+  const bool want_st = wants(passes, Pass::st), want_motion = wants(passes, Pass::motion);
+  if (want_st || want_motion) render_mesh_passes(prepared, frame, want_st, want_motion, planes);
   return result;
 }
 

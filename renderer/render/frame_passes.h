@@ -9,6 +9,7 @@
 #include "renderer/image/image.h"
 #include "renderer/image/image_io.h"
 #include "renderer/render/prepare.h"
+#include "renderer/render/render_settings.h"
 #include "scene/scene.h"
 
 namespace morphox {
@@ -35,7 +36,7 @@ struct FramePasses {
   std::vector<float> motion;
 };
 
-/// The frame's RGBA and the data passes `scene.output.passes` asks for.
+/// The frame's RGBA and the data passes settings.passes asks for.
 struct RenderedFrame {
   /// render_frame (motion blur included); no pixels (but width and height set) when `rgba` is
   /// not among the passes.
@@ -44,11 +45,12 @@ struct RenderedFrame {
   FramePasses passes;
 };
 
-RenderedFrame render_frame_with_passes(const PreparedScene& prepared, const Scene& scene,
-                                       double frame);
+/// The frame with the passes `prepared.settings.passes` asks for.
+RenderedFrame render_frame_with_passes(const PreparedScene& prepared, double frame);
 
-/// True when `scene.output.passes` asks for anything besides rgba.
-bool has_data_passes(const Scene& scene);
+/// The frame with the passes `passes` asks for instead (`verify` needs st alone).
+RenderedFrame render_frame_with_passes(const PreparedScene& prepared, double frame,
+                                       const std::vector<Pass>& passes);
 
 /// The EXR layers of the non-empty planes of `passes` (they refer to its memory): st.s, st.t;
 /// coverage.A; forward.u, forward.v (docs/passes.md).

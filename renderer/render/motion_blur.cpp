@@ -1,6 +1,6 @@
 #include "renderer/render/motion_blur.h"
 
-#include "renderer/render/frame_renderer.h"
+#include "renderer/render/render_pose.h"
 
 namespace morphox {
 
@@ -13,12 +13,12 @@ std::vector<double> motion_blur_sample_times(const MotionBlurSettings& blur, dou
   return times;
 }
 
-Image render_motion_blurred(const PreparedScene& prepared, const Scene& scene, double frame) {
-  const std::vector<double> times = motion_blur_sample_times(scene.output.motion_blur, frame);
-  if (times.size() == 1) return render_pose(prepared, scene, prepared.timeline.pose_at(frame));
+Image render_motion_blurred(const PreparedScene& prepared, double frame) {
+  const std::vector<double> times = motion_blur_sample_times(prepared.settings.motion_blur, frame);
+  if (times.size() == 1) return render_pose(prepared, prepared.timeline.pose_at(frame));
   Image sum;
   for (double t : times) {
-    Image image = render_pose(prepared, scene, prepared.timeline.pose_at(t));
+    Image image = render_pose(prepared, prepared.timeline.pose_at(t));
     if (sum.pixels.empty()) {
       sum = std::move(image);
       continue;

@@ -17,9 +17,9 @@ namespace morphox {
 /// jitter); one sample (or a closed shutter) gives exactly `frame`.
 std::vector<double> motion_blur_sample_times(const MotionBlurSettings& blur, double frame);
 
-/// The canvas at `frame` with scene.output.motion_blur applied: the premultiplied RGBA average
+/// The canvas at `frame` with settings.motion_blur applied: the premultiplied RGBA average
 /// of render_pose at every sample time (summed in sample order, so the result does not depend
 /// on the thread count). Without motion blur, exactly render_pose of the pose at `frame`.
-Image render_motion_blurred(const PreparedScene& prepared, const Scene& scene, double frame);
+Image render_motion_blurred(const PreparedScene& prepared, double frame);
 
 }  // namespace morphox

@@ -10,36 +10,55 @@
 #include "scene/scene_io.h"
 
 namespace morphox {
+namespace {
 
-MeshOptions mesh_options_for(const Scene& scene, int source_width, int source_height) {
+// Boundary edges of the triangles the frames draw from the prepared mesh (drawn_triangles, or
+// the cage interior with exterior: clear, or all).
+std::vector<MeshBoundaryEdge> drawn_boundary_edges(const PreparedScene& prepared) {
+  const RestMesh& mesh = prepared.mesh;
+  if (!prepared.drawn_triangles.empty()) {
+    return mesh_boundary_edges(mesh.triangles, prepared.drawn_triangles);
+  }
+  if (prepared.settings.exterior == Exterior::deform) {
+    return mesh_boundary_edges(mesh.triangles, {});
+  }
+  return mesh_boundary_edges(mesh.triangles, mesh.inside_cage);
+}
+
+}  // namespace
+
+MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, int source_height) {
   MeshOptions options;
-  options.spacing = scene.coordinates.mesh.spacing;
-  options.tolerance = scene.coordinates.mesh.tolerance;
+  options.spacing = settings.mesh.spacing;
+  options.tolerance = settings.mesh.tolerance;
   // Green partial cages draw the regions beyond their open edges too (MATH.md §3.5).
-  options.include_exterior = scene.coordinates.exterior == Exterior::deform ||
-                             (scene.coordinates.method == CoordinateMethod::green &&
-                              !scene.coordinates.green.open_edges.empty());
+  options.include_exterior = settings.exterior == Exterior::deform || settings.green_partial();
   // The exterior domain is the source rectangle, grown to hold the whole cage.
   Vec2 lo{0.0, 0.0}, hi{double(source_width), double(source_height)};
-  for (const Vec2& v : scene.cage) {
+  for (const Vec2& v : settings.rest_cage) {
     lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
     hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
   }
   options.domain_min = lo;
   options.domain_max = hi;
-  std::vector<Vec2> cage = scene.cage;
+  std::vector<Vec2> cage = settings.rest_cage;
   // Mesh sizes are driven by mean value coordinates for every method: they share the
   // singular behaviour at cage vertices that makes the mesh fine there.
   options.coordinates = [cage](Vec2 p, std::span<double> out) {
     mean_value_coordinates(cage, p, out);
   };
-  const bool harmonic = scene.coordinates.method == CoordinateMethod::harmonic;
+  const bool harmonic = settings.method == CoordinateMethod::harmonic;
   options.grade_singular_vertices = harmonic;
   options.check_sharp_vertices = !harmonic;
   // The mean value check would refine for the wrong function: harmonic meshes use the
   // a-priori sizes (the mean value ones away from the vertices, the singular grading at them).
   options.refine_a_posteriori = !harmonic;
   return options;
+}
+
+MeshOptions mesh_options_for(const Scene& scene, int source_width, int source_height) {
+  return mesh_options_for(render_settings_for(scene, source_width, source_height), source_width,
+                          source_height);
 }
 
 PreparedScene prepare_scene(const Scene& scene) {
@@ -70,13 +89,12 @@ PreparedScene prepare_scene(const Scene& scene, Image source) {
 PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* cache) {
   PreparedScene prepared;
   prepared.source = std::move(source);
-  if (scene.sampling.filter == Filter::ewa) prepared.pyramid = build_mip_pyramid(prepared.source);
-  prepared.canvas_width = scene.canvas.size ? (*scene.canvas.size)[0] : prepared.source.width;
-  prepared.canvas_height = scene.canvas.size ? (*scene.canvas.size)[1] : prepared.source.height;
-  prepared.key_poses = resolve_key_poses(scene);
-  prepared.timeline = TimelineEvaluator(scene, prepared.key_poses);
   const int source_width = prepared.source.width, source_height = prepared.source.height;
-  if (scene.coordinates.mapping == Mapping::forward &&
+  prepared.settings = render_settings_for(scene, source_width, source_height);
+  const RenderSettings& settings = prepared.settings;
+  if (settings.filter == Filter::ewa) prepared.pyramid = build_mip_pyramid(prepared.source);
+  prepared.timeline = TimelineEvaluator(scene);
+  if (settings.mapping == Mapping::forward &&
       !(cache && load_cached_coordinates(*cache, scene, source_width, source_height, prepared.mesh,
                                          prepared.table))) {
     prepared.mesh = build_rest_mesh(
@@ -102,9 +120,7 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
                                prepared.table);
     }
   }
-  if (scene.coordinates.mapping == Mapping::forward &&
-      scene.coordinates.method == CoordinateMethod::green &&
-      !scene.coordinates.green.open_edges.empty()) {
+  if (settings.mapping == Mapping::forward && settings.green_partial()) {
     // Derived from the mesh geometry, so a cached mesh gives the same mask.
     const std::vector<int> branches =
         green_triangle_branches(prepared.mesh, scene.cage, scene.coordinates.green.open_edges);
@@ -113,22 +129,10 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
       prepared.drawn_triangles[t] = branches[t] != kGreenNotDrawn;
     }
   }
-  if (scene.coordinates.mapping == Mapping::forward) {
-    prepared.boundary_edges = drawn_boundary_edges(prepared, scene);
-    prepared.boundary_exterior = scene.coordinates.exterior;
+  if (settings.mapping == Mapping::forward) {
+    prepared.boundary_edges = drawn_boundary_edges(prepared);
   }
   return prepared;
-}
-
-std::vector<MeshBoundaryEdge> drawn_boundary_edges(const PreparedScene& prepared,
-                                                   const Scene& scene) {
-  const RestMesh& mesh = prepared.mesh;
-  if (!prepared.drawn_triangles.empty()) {
-    return mesh_boundary_edges(mesh.triangles, prepared.drawn_triangles);
-  }
-  if (scene.coordinates.exterior == Exterior::deform)
-    return mesh_boundary_edges(mesh.triangles, {});
-  return mesh_boundary_edges(mesh.triangles, mesh.inside_cage);
 }
 
 }  // namespace morphox

@@ -1,6 +1,7 @@
 #pragma once
-/// Everything a render computes once and shares read-only between frames: the linearised
-/// source, the rest-domain mesh, the coordinate table and the resolved key poses.
+/// Everything a render computes once and shares read-only between frames: the scene's render
+/// settings, the linearised source, the rest-domain mesh, the coordinate table and the
+/// timeline.
 
 #include <string>
 #include <vector>
@@ -10,36 +11,33 @@
 #include "renderer/mesh/rest_mesh.h"
 #include "renderer/raster/mip_pyramid.h"
 #include "renderer/raster/silhouette.h"
+#include "renderer/render/render_settings.h"
 #include "scene/scene.h"
 #include "scene/timeline.h"
 
 namespace morphox {
 
+/// Built for its `settings`: frames rendered from it use those and nothing else.
 struct PreparedScene {
-  Image source;        ///< linear, premultiplied RGBA
-  MipPyramid pyramid;  ///< levels 1… of `source`; built when sampling.filter is ewa
-  int canvas_width = 0;
-  int canvas_height = 0;
-  RestMesh mesh;                ///< empty for mapping: inverse
-  CoordinateTable table;        ///< coordinates of the mesh vertices against the rest cage
-  std::vector<Pose> key_poses;  ///< resolved key poses (scene.timeline.keys order)
-  TimelineEvaluator timeline;   ///< pose at any frame (ARAP and spline setup done once)
+  RenderSettings settings;
+  Image source;                ///< linear, premultiplied RGBA
+  MipPyramid pyramid;          ///< levels 1… of `source`; built when settings.filter is ewa
+  RestMesh mesh;               ///< empty for mapping: inverse
+  CoordinateTable table;       ///< coordinates of the mesh vertices against the rest cage
+  TimelineEvaluator timeline;  ///< pose at any frame and the resolved key poses
   /// Per mesh triangle, whether it is drawn when that is not just inside_cage / exterior:
   /// Green partial cages (the cage interior and the regions beyond the open edges). Empty
   /// otherwise.
   std::vector<bool> drawn_triangles;
-  /// The edges of the drawn triangles that bound the drawn region (antialiased silhouettes),
-  /// for the scene's exterior setting `boundary_exterior` (forward mapping).
+  /// The edges of the drawn triangles that bound the drawn region (antialiased silhouettes;
+  /// forward mapping).
   std::vector<MeshBoundaryEdge> boundary_edges;
-  Exterior boundary_exterior = Exterior::deform;
 };
 
-/// Boundary edges of the triangles `scene` draws from `prepared`'s mesh (drawn_triangles, or
-/// the cage interior with exterior: clear, or all).
-std::vector<MeshBoundaryEdge> drawn_boundary_edges(const PreparedScene& prepared,
-                                                   const Scene& scene);
+/// Mesh options the settings ask for (domain, spacing, tolerance, refinement driver).
+MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, int source_height);
 
-/// Mesh options the scene asks for (domain, spacing, tolerance, refinement driver).
+/// Same, for the settings of `scene`.
 MeshOptions mesh_options_for(const Scene& scene, int source_width, int source_height);
 
 /// Reads the source and builds the mesh and table. A missing or unreadable image throws

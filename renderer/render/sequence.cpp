@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <mutex>
 #include <stdexcept>
+#include <utility>
 
 #include "core/parallel.h"
 #include "renderer/image/image_io.h"
@@ -28,27 +29,28 @@ std::vector<std::string> frame_paths(const std::string& pattern, const std::vect
   return paths;
 }
 
-std::vector<std::string> existing_outputs(const std::string& pattern,
-                                          const std::vector<int>& frames) {
+ExistingOutputsError::ExistingOutputsError(std::vector<std::string> existing_paths,
+                                           std::size_t frames)
+    : std::runtime_error("output '" + existing_paths.front() + "' exists (" +
+                         std::to_string(existing_paths.size()) + " of " + std::to_string(frames) +
+                         " frames)"),
+      existing(std::move(existing_paths)),
+      frame_count(frames) {}
+
+void refuse_existing_outputs(const std::string& pattern, const std::vector<int>& frames) {
   std::vector<std::string> found;
   for (const std::string& p : frame_paths(pattern, frames)) {
     std::error_code ec;
     if (std::filesystem::exists(p, ec)) found.push_back(p);
   }
-  return found;
+  if (!found.empty()) throw ExistingOutputsError(std::move(found), frames.size());
 }
 
-SequenceReport render_sequence(const PreparedScene& prepared, const Scene& scene,
-                               const SequenceOptions& options) {
+SequenceReport render_sequence(const PreparedScene& prepared, const SequenceOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<std::string> paths = frame_paths(options.output_pattern, options.frames);
   if (options.existing == ExistingFiles::refuse) {
-    const auto existing = existing_outputs(options.output_pattern, options.frames);
-    if (!existing.empty()) {
-      throw std::runtime_error("output '" + existing.front() + "' exists (" +
-                               std::to_string(existing.size()) +
-                               " frame(s) in all); pass --overwrite or --skip-existing");
-    }
+    refuse_existing_outputs(options.output_pattern, options.frames);
   }
   // Folders are made up front, once, rather than racing inside the frame tasks.
   for (const std::string& p : paths) {
@@ -62,7 +64,8 @@ SequenceReport render_sequence(const PreparedScene& prepared, const Scene& scene
   std::atomic<bool> failed{false};
   const int total = int(paths.size());
   int done = 0;
-  const FrameWriteSettings write_settings{scene.output.depth, scene.timeline.fps};
+  const RenderSettings& settings = prepared.settings;
+  const FrameWriteSettings write_settings{settings.depth, settings.fps};
   auto stopped = [&] { return failed.load() || (options.cancel && options.cancel->load()); };
 
   parallel_for(0, paths.size(), [&](std::size_t i) {
@@ -75,13 +78,13 @@ SequenceReport render_sequence(const PreparedScene& prepared, const Scene& scene
         skipped = true;
       } else {
         const double frame = double(options.frames[i]);
-        if (has_data_passes(scene)) {
-          const RenderedFrame rendered = render_frame_with_passes(prepared, scene, frame);
+        if (has_data_passes(settings.passes)) {
+          const RenderedFrame rendered = render_frame_with_passes(prepared, frame);
           if (stopped()) return;
           wrote = write_frame(paths[i], rendered.rgba, write_settings, options.cancel,
                               exr_layers(rendered.passes));
         } else {
-          const Image image = render_frame(prepared, scene, frame);
+          const Image image = render_frame(prepared, frame);
           if (stopped()) return;
           wrote = write_frame(paths[i], image, write_settings, options.cancel);
         }

@@ -3,12 +3,13 @@
 /// parallel, each written to a temp file and renamed into place.
 
 #include <atomic>
+#include <cstddef>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "renderer/render/prepare.h"
-#include "scene/scene.h"
 
 namespace morphox {
 
@@ -35,13 +36,22 @@ struct SequenceReport {
 /// Output path of every frame in `frames` (same order).
 std::vector<std::string> frame_paths(const std::string& pattern, const std::vector<int>& frames);
 
-/// Frames whose output already exists (for the refuse policy's message).
-std::vector<std::string> existing_outputs(const std::string& pattern,
-                                          const std::vector<int>& frames);
+/// The refuse policy's condition: some outputs already exist. The caller words it for its
+/// users (the CLI names its --overwrite and --skip-existing flags).
+class ExistingOutputsError : public std::runtime_error {
+ public:
+  ExistingOutputsError(std::vector<std::string> existing, std::size_t frame_count);
+  std::vector<std::string> existing;  ///< the frames' outputs that exist, in frame order
+  std::size_t frame_count = 0;        ///< frames asked for
+};
 
-/// Renders and writes the frames. Throws ImageIoError / std::runtime_error on failure (the
-/// first failing frame in frame order); frames already renamed into place stay complete.
-SequenceReport render_sequence(const PreparedScene& prepared, const Scene& scene,
-                               const SequenceOptions& options);
+/// Throws ExistingOutputsError when the output of any of `frames` exists.
+void refuse_existing_outputs(const std::string& pattern, const std::vector<int>& frames);
+
+/// Renders and writes the frames with `prepared.settings` (output depth and frame rate
+/// included). Under ExistingFiles::refuse, refuse_existing_outputs first. Throws ImageIoError /
+/// std::runtime_error on failure (the first failing frame in frame order); frames already
+/// renamed into place stay complete.
+SequenceReport render_sequence(const PreparedScene& prepared, const SequenceOptions& options);
 
 }  // namespace morphox

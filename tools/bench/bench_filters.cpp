@@ -19,7 +19,7 @@ void BM_FilterFrame1080p(benchmark::State& state) {
   const PreparedScene prepared = prepare_scene(scene, gradient_image(1920, 1080));
   const Pose pose = non_affine_pose(scene.cage);
   for (auto _ : state) {
-    Image frame = render_pose(prepared, scene, pose);
+    Image frame = render_pose(prepared, pose);
     benchmark::DoNotOptimize(frame.pixels.data());
   }
   state.SetLabel(state.range(0) == int(Filter::ewa) ? "ewa" : "bilinear");
@@ -56,7 +56,7 @@ void BM_SquashedCheckerboardAliasing(benchmark::State& state) {
     for (int k = 0; k < 2; ++k) {
       scene.sampling.filter = filters[k];
       const PreparedScene prepared = prepare_scene(scene, source);
-      const Image frame = render_pose(prepared, scene, pose);
+      const Image frame = render_pose(prepared, pose);
       double sum = 0.0;
       for (int y = 0; y < out; ++y) {
         for (int x = 0; x < out; ++x) {

@@ -43,7 +43,7 @@ void BM_GreenFrame1080p(benchmark::State& state) {
   const PreparedScene prepared = prepare_scene(scene, gradient_image(1920, 1080));
   const Pose pose = non_affine_pose(scene.cage);
   for (auto _ : state) {
-    Image frame = render_pose(prepared, scene, pose);
+    Image frame = render_pose(prepared, pose);
     benchmark::DoNotOptimize(frame.pixels.data());
   }
   state.SetLabel(variant_name(state.range(0)));

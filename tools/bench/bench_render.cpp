@@ -31,7 +31,7 @@ void time_forward_frames(benchmark::State& state, const Scene& scene) {
   const PreparedScene prepared = prepare_scene(scene, gradient_image(1920, 1080));
   const Pose pose = non_affine_pose(scene.cage);
   for (auto _ : state) {
-    Image frame = render_pose(prepared, scene, pose);
+    Image frame = render_pose(prepared, pose);
     benchmark::DoNotOptimize(frame.pixels.data());
   }
   const MapError e = measure_map_error(prepared, scene, pose);
@@ -71,7 +71,7 @@ void BM_InverseFrame1080p(benchmark::State& state) {
   const PreparedScene prepared = prepare_scene(scene, gradient_image(1920, 1080));
   const Pose pose = non_affine_pose(scene.cage);
   for (auto _ : state) {
-    Image frame = render_pose(prepared, scene, pose);
+    Image frame = render_pose(prepared, pose);
     benchmark::DoNotOptimize(frame.pixels.data());
   }
 }

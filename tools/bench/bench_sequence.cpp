@@ -32,7 +32,7 @@ void BM_Sequence48FramesPng(benchmark::State& state) {
   options.frames = scene.timeline.frames;
   options.output_pattern = (dir / "seq.####.png").string();
   options.existing = ExistingFiles::overwrite;
-  for (auto _ : state) render_sequence(prepared, scene, options);
+  for (auto _ : state) render_sequence(prepared, options);
   state.counters["frames"] = 48;
 }
 BENCHMARK(BM_Sequence48FramesPng)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
@@ -48,7 +48,7 @@ void BM_OiioWrites48PngSerially(benchmark::State& state) {
   std::vector<OIIO::ImageBuf> frames;
   for (int f = 1; f <= 48; ++f) {
     const std::string path = (dir / ("ref." + std::to_string(f) + ".png")).string();
-    write_frame(path, render_frame(prepared, scene, f), {});
+    write_frame(path, render_frame(prepared, f), {});
     OIIO::ImageBuf buf(path);
     buf.read(0, 0, true, OIIO::TypeDesc::UINT8);
     frames.push_back(std::move(buf));

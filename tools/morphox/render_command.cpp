@@ -1,6 +1,5 @@
 // `morphox render SCENE`: renders the scene's frames to files.
 
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -8,10 +7,8 @@
 #include <string>
 
 #include "core/parallel.h"
-#include "renderer/cache/coordinate_cache.h"
 #include "renderer/image/image_io.h"
-#include "renderer/render/prepare.h"
-#include "renderer/render/sequence.h"
+#include "renderer/render/render_scene.h"
 #include "scene/frame_spec.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
@@ -51,151 +48,165 @@ int resolve_threads(int requested) {
   return 0;
 }
 
-// A depth chosen for one format does not carry over when --output picks another.
-OutputDepth depth_for(const std::string& path, OutputDepth depth) {
-  const bool exr = path.size() >= 4 && (path.substr(path.size() - 4) == ".exr" ||
-                                        path.substr(path.size() - 4) == ".EXR");
-  const bool float_depth = depth == OutputDepth::half || depth == OutputDepth::float32;
-  if (exr && !float_depth) return OutputDepth::half;
-  if (!exr && float_depth) return OutputDepth::uint8;
-  return depth;
-}
+// The frames to render: --frames or the scene's, cut to --chunk / --frames-from-env. Prints
+// the error and returns false for a bad chunk.
+struct ChosenFrames {
+  std::vector<int> frames;
+  std::optional<FrameChunk> chunk;
+  std::size_t all_frames = 0;  // before the chunk was cut
+  std::string chunk_text;      // "chunk K/N of M frames", or empty
+};
 
-int run_render(const RenderOptions& o) {
-  const std::atomic<bool>& cancel = install_cancel_handlers();
-  std::optional<Scene> loaded = load_scene_or_report(o.scene, o.overrides);
-  if (!loaded) return kExitUsage;
-  Scene& scene = *loaded;
-
-  std::optional<std::vector<int>> chosen = frames_or_report(scene, o.frames);
-  if (!chosen) return kExitUsage;
-  std::vector<int> frames = std::move(*chosen);
+bool choose_frames(const RenderOptions& o, const Scene& scene, ChosenFrames& chosen) {
+  std::optional<std::vector<int>> listed = frames_or_report(scene, o.frames);
+  if (!listed) return false;
+  chosen.frames = std::move(*listed);
   // A chunk is cut from the list above (the scene's frames, or --frames), so that chunks
   // 1..N together render exactly what one whole render would.
-  std::optional<FrameChunk> chunk;
   if (!o.chunk.empty()) {
     FrameChunkResult parsed = parse_frame_chunk(o.chunk);
     if (!parsed.ok()) {
       print_error("--chunk: " + parsed.error);
-      return kExitUsage;
+      return false;
     }
-    chunk = parsed.chunk;
+    chosen.chunk = parsed.chunk;
   } else if (o.frames_from_env == "slurm") {
     FrameChunkResult parsed =
         frame_chunk_from_slurm([](const char* name) { return std::getenv(name); });
     if (!parsed.ok()) {
       print_error("--frames-from-env slurm: " + parsed.error);
-      return kExitUsage;
+      return false;
     }
-    chunk = parsed.chunk;
+    chosen.chunk = parsed.chunk;
   }
-  const std::size_t all_frames = frames.size();
-  if (chunk) frames = chunk_frames(frames, *chunk);
-  const std::string chunk_text = chunk ? "chunk " + std::to_string(chunk->index) + "/" +
-                                             std::to_string(chunk->count) + " of " +
-                                             std::to_string(all_frames) + " frames"
-                                       : "";
-  std::string pattern = o.output.empty() ? scene.output.path : o.output;
+  chosen.all_frames = chosen.frames.size();
+  if (!chosen.chunk) return true;
+  chosen.frames = chunk_frames(chosen.frames, *chosen.chunk);
+  chosen.chunk_text = "chunk " + std::to_string(chosen.chunk->index) + "/" +
+                      std::to_string(chosen.chunk->count) + " of " +
+                      std::to_string(chosen.all_frames) + " frames";
+  return true;
+}
+
+// Prints the error and returns false when `pattern` cannot hold the chosen frames.
+bool check_output_pattern(const Scene& scene, const std::string& pattern,
+                          const ChosenFrames& chosen) {
   if (pattern.empty()) {
     print_error(scene.file + ": no output path: give output.path in the scene or --output");
-    return kExitUsage;
+    return false;
   }
   if (!is_writable_image_path(pattern)) {
     print_error("output '" + pattern + "': use .png, .exr, .tif or .jpg");
-    return kExitUsage;
+    return false;
   }
-  if ((frames.size() > 1 || (chunk && all_frames > 1)) && !has_frame_placeholder(pattern)) {
+  const std::size_t count = chosen.frames.size();
+  if ((count > 1 || (chosen.chunk && chosen.all_frames > 1)) && !has_frame_placeholder(pattern)) {
     print_error("output '" + pattern + "' has no frame number placeholder (# or %04d) but " +
-                std::to_string(frames.size()) + " frames are rendered");
-    return kExitUsage;
+                std::to_string(count) + " frames are rendered");
+    return false;
   }
-  scene.output.depth = depth_for(pattern, scene.output.depth);
+  return true;
+}
 
+// --dry-run: one "frame path" line per frame on stdout (" exists" appended when the file is
+// there); nothing is read or written.
+void print_dry_run(const RenderOptions& o, const std::string& pattern, const ChosenFrames& c) {
+  const std::vector<std::string> paths = frame_paths(pattern, c.frames);
+  int existing = 0;
+  for (std::size_t i = 0; i < c.frames.size(); ++i) {
+    std::error_code ec;
+    const bool exists = std::filesystem::exists(paths[i], ec);
+    existing += exists;
+    std::cout << c.frames[i] << " " << paths[i] << (exists ? " exists" : "") << "\n";
+  }
+  if (!o.quiet) {
+    std::cerr << "morphox: dry run: " << c.frames.size() << " frame(s)"
+              << (c.chunk ? " (" + c.chunk_text + ")" : "") << ", " << existing
+              << " already exist; nothing rendered\n";
+  }
+}
+
+void print_prepared(const RenderOptions& o, const PrepareReport& prepare) {
+  if (prepare.cache_used && !prepare.cache_store_error.empty() && !o.quiet) {
+    std::cerr << "morphox: warning: coordinate cache not written: " << prepare.cache_store_error
+              << "\n";
+  }
+  if (o.verbose && !o.quiet) {
+    std::cerr << "morphox: prepared in " << prepare.seconds << " s";
+    if (prepare.cache_used) {
+      std::cerr << " (coordinate cache " << cache_lookup_name(prepare.cache_lookup)
+                << (prepare.cache_stored ? ", stored" : "") << ")";
+    }
+    std::cerr << "\n";
+  }
+}
+
+// The summary: frames, seconds, frames per second (of the frames actually rendered).
+void print_summary(const RenderSceneReport& report) {
+  const SequenceReport& frames = report.frames;
+  const double prepare_seconds = report.prepare.seconds;
+  std::cerr << "morphox: " << frames.rendered << " frame(s) written";
+  if (frames.skipped) std::cerr << ", " << frames.skipped << " skipped (existing)";
+  std::cerr << " in " << (prepare_seconds + frames.seconds) << " s (prepare " << prepare_seconds
+            << " s, frames " << frames.seconds << " s, "
+            << (frames.seconds > 0 ? frames.rendered / frames.seconds : 0.0) << " frames/s) to "
+            << report.output_pattern << "\n";
+}
+
+int run_render(const RenderOptions& o) {
+  const std::atomic<bool>& cancel = install_cancel_handlers();
+  const std::optional<Scene> scene = load_scene_or_report(o.scene, o.overrides);
+  if (!scene) return kExitUsage;
+  ChosenFrames chosen;
+  if (!choose_frames(o, *scene, chosen)) return kExitUsage;
+  const std::vector<int>& frames = chosen.frames;
+  const std::string pattern = output_pattern_for(*scene, o.output);
+  if (!check_output_pattern(*scene, pattern, chosen)) return kExitUsage;
   if (o.dry_run) {
-    // One "frame path" line per frame on stdout (" exists" appended when the file is there);
-    // nothing is read or written.
-    const std::vector<std::string> paths = frame_paths(pattern, frames);
-    int existing = 0;
-    for (std::size_t i = 0; i < frames.size(); ++i) {
-      std::error_code ec;
-      const bool exists = std::filesystem::exists(paths[i], ec);
-      existing += exists;
-      std::cout << frames[i] << " " << paths[i] << (exists ? " exists" : "") << "\n";
-    }
-    if (!o.quiet) {
-      std::cerr << "morphox: dry run: " << frames.size() << " frame(s)"
-                << (chunk ? " (" + chunk_text + ")" : "") << ", " << existing
-                << " already exist; nothing rendered\n";
-    }
+    print_dry_run(o, pattern, chosen);
     return kExitOk;
   }
   if (frames.empty()) {
-    if (!o.quiet) std::cerr << "morphox: " << chunk_text << " is empty; nothing to render\n";
+    if (!o.quiet) std::cerr << "morphox: " << chosen.chunk_text << " is empty; nothing to render\n";
     return kExitOk;
   }
 
   ThreadLimit limit(resolve_threads(o.threads));
-  SequenceOptions sequence;
-  sequence.frames = frames;
-  sequence.output_pattern = pattern;
-  sequence.existing = o.overwrite       ? ExistingFiles::overwrite
-                      : o.skip_existing ? ExistingFiles::skip
-                                        : ExistingFiles::refuse;
-  sequence.cancel = &cancel;
-  if (sequence.existing == ExistingFiles::refuse) {
-    const auto existing = existing_outputs(pattern, frames);
-    if (!existing.empty()) {
-      print_error("'" + existing.front() + "' exists (" + std::to_string(existing.size()) + " of " +
-                  std::to_string(frames.size()) +
-                  " frames); pass --overwrite to replace or --skip-existing to resume");
-      return kExitUsage;
-    }
-  }
   const ProgressStyle style = o.quiet ? ProgressStyle::none : resolve_progress_style(o.progress);
   ProgressReporter progress(style, o.verbose && !o.quiet,
                             resolve_progress_format(o.progress_format));
-  sequence.on_frame_done = [&](int frame, int done, int total, double seconds) {
+  RenderJob job;
+  job.frames = frames;
+  job.output_pattern = pattern;
+  job.existing = o.overwrite       ? ExistingFiles::overwrite
+                 : o.skip_existing ? ExistingFiles::skip
+                                   : ExistingFiles::refuse;
+  job.cache_dir = o.cache;
+  job.cancel = &cancel;
+  job.on_preparing = [&] {
+    if (!o.verbose || o.quiet) return;
+    std::cerr << "morphox: " << frames.size() << " frame(s) " << frames.front() << ".."
+              << frames.back() << (chosen.chunk ? " (" + chosen.chunk_text + ")" : "") << ", "
+              << current_concurrency() << " thread(s)\n";
+  };
+  job.on_prepared = [&](const PrepareReport& prepare) {
+    print_prepared(o, prepare);
+    progress.start();
+  };
+  job.on_frame_done = [&](int frame, int done, int total, double seconds) {
     progress.frame_done(frame, done, total, seconds);
   };
 
-  if (o.verbose && !o.quiet) {
-    std::cerr << "morphox: " << frames.size() << " frame(s) " << frames.front() << ".."
-              << frames.back() << (chunk ? " (" + chunk_text + ")" : "") << ", "
-              << current_concurrency() << " thread(s)\n";
-  }
-
   try {
-    const auto prepare_start = std::chrono::steady_clock::now();
-    CoordinateCache cache;
-    cache.dir = o.cache;
-    const PreparedScene prepared = prepare_scene(scene, o.cache.empty() ? nullptr : &cache);
-    const double prepare_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - prepare_start).count();
-    if (!o.cache.empty() && !cache.store_error.empty() && !o.quiet) {
-      std::cerr << "morphox: warning: coordinate cache not written: " << cache.store_error << "\n";
-    }
-    if (o.verbose && !o.quiet) {
-      std::cerr << "morphox: prepared in " << prepare_seconds << " s";
-      if (!o.cache.empty()) {
-        std::cerr << " (coordinate cache " << cache_lookup_name(cache.lookup)
-                  << (cache.stored ? ", stored" : "") << ")";
-      }
-      std::cerr << "\n";
-    }
-    if (cancel.load()) return exit_code_for_signal();
-    progress.start();
-    const SequenceReport report = render_sequence(prepared, scene, sequence);
-    progress.finish();
+    const RenderSceneReport report = render_scene(*scene, job);
+    if (report.frames_started) progress.finish();
     if (report.cancelled) return exit_code_for_signal();
-    if (!o.quiet) {
-      // The summary: frames, seconds, frames per second (of the frames actually rendered).
-      std::cerr << "morphox: " << report.rendered << " frame(s) written";
-      if (report.skipped) std::cerr << ", " << report.skipped << " skipped (existing)";
-      std::cerr << " in " << (prepare_seconds + report.seconds) << " s (prepare " << prepare_seconds
-                << " s, frames " << report.seconds << " s, "
-                << (report.seconds > 0 ? report.rendered / report.seconds : 0.0) << " frames/s) to "
-                << pattern << "\n";
-    }
+    if (!o.quiet) print_summary(report);
+  } catch (const ExistingOutputsError& e) {
+    print_error("'" + e.existing.front() + "' exists (" + std::to_string(e.existing.size()) +
+                " of " + std::to_string(e.frame_count) +
+                " frames); pass --overwrite to replace or --skip-existing to resume");
+    return kExitUsage;
   } catch (const SceneError& e) {
     print_diagnostics(e.diagnostics);
     return kExitUsage;

@@ -73,9 +73,9 @@ class ExactMap {
 
 VerifyResult verify_frame(const PreparedScene& prepared, Scene scene, int frame) {
   scene.output.passes = {Pass::st};
-  const FramePasses passes = render_frame_with_passes(prepared, scene, frame).passes;
+  const FramePasses passes = render_frame_with_passes(prepared, frame, scene.output.passes).passes;
   const Pose pose = prepared.timeline.pose_at(frame);
-  const std::vector<std::int32_t> claimed = coverage_counts(prepared, scene, pose);
+  const std::vector<std::int32_t> claimed = coverage_counts(prepared, pose);
   const ExactMap exact(scene, pose);
   const int width = passes.width, height = passes.height;
   const double source_w = prepared.source.width, source_h = prepared.source.height;

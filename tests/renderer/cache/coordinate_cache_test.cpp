@@ -138,8 +138,8 @@ TEST(CoordinateCache, GreenPartialCageFromTheCacheRendersIdenticalFrames) {
   pose[1] += Vec2{3, -2};
   pose[2] += Vec2{4, 3};
   pose[4] += Vec2{-2, 1};
-  const Image reference = render_pose(built, scene, pose);
-  const Image cached = render_pose(loaded, scene, pose);
+  const Image reference = render_pose(built, pose);
+  const Image cached = render_pose(loaded, pose);
   ASSERT_EQ(cached.width, reference.width);
   ASSERT_EQ(cached.height, reference.height);
   EXPECT_TRUE(cached.pixels == reference.pixels);  // bit for bit

@@ -27,8 +27,7 @@ void expect_within_target(const Scene& scene, int width, int height,
                           const std::vector<double>& frames) {
   const PreparedScene prepared = prepare_scene(scene, Image(width, height));
   for (double frame : frames) {
-    const MapError e =
-        measure_map_error(prepared, scene, pose_at(scene, prepared.key_poses, frame));
+    const MapError e = measure_map_error(prepared, scene, prepared.timeline.pose_at(frame));
     EXPECT_LT(e.max_px, kTargetPx) << "frame " << frame << " median " << e.median_px;
     EXPECT_GT(e.samples, 1000u);
   }

@@ -61,8 +61,8 @@ const std::vector<Vec2> kHalfPlane = {{-20, 10.3}, {84, 37.9}, {84, 90}, {-20, 9
 void expect_exact_coverage(const Scene& scene, const Pose& pose, const std::vector<Vec2>& region,
                            int width, int height) {
   const PreparedScene prepared = prepare_scene(scene, opaque_white(64, 64));
-  const std::vector<float> coverage = render_coverage(prepared, scene, pose);
-  const Image rgba = render_pose(prepared, scene, pose);
+  const std::vector<float> coverage = render_coverage(prepared, pose);
+  const Image rgba = render_pose(prepared, pose);
   ASSERT_EQ(coverage.size(), std::size_t(width) * height);
   double worst = 0.0, worst_alpha = 0.0;
   int partial = 0;
@@ -117,7 +117,7 @@ TEST(Antialias, RotatedImageEdgeIsAntialiasedWithExteriorDeform) {
   // The source's own edge fades over half a texel (bilinear's convention for every filter), so
   // only coverage is exact here; the alpha is checked by the half-plane test.
   const PreparedScene prepared = prepare_scene(scene, opaque_white(64, 64));
-  const std::vector<float> coverage = render_coverage(prepared, scene, pose);
+  const std::vector<float> coverage = render_coverage(prepared, pose);
   double worst = 0.0;
   for (int y = 0; y < 64; ++y) {
     for (int x = 0; x < 64; ++x) {
@@ -136,7 +136,7 @@ TEST(Antialias, GreenPartialCageHasASoftSilhouetteAndIsThreadIndependent) {
   Pose pose = scene.cage;
   pose[2] += Vec2{5.3, -3.1};
   pose[1] += Vec2{-2.2, 1.7};
-  const std::vector<float> coverage = render_coverage(prepared, scene, pose);
+  const std::vector<float> coverage = render_coverage(prepared, pose);
   int partial = 0;
   for (float v : coverage) {
     ASSERT_GE(v, 0.0f);
@@ -147,11 +147,11 @@ TEST(Antialias, GreenPartialCageHasASoftSilhouetteAndIsThreadIndependent) {
   Image one, two;
   {
     ThreadLimit limit(1);
-    one = render_pose(prepared, scene, pose);
+    one = render_pose(prepared, pose);
   }
   {
     ThreadLimit limit(2);
-    two = render_pose(prepared, scene, pose);
+    two = render_pose(prepared, pose);
   }
   EXPECT_EQ(one.pixels, two.pixels);
 }
@@ -161,7 +161,7 @@ TEST(Antialias, FeatherIsASmoothstepOfTheDistanceToTheBoundary) {
   Scene scene = make_scene(kHalfPlane, Exterior::clear, Filter::ewa);
   scene.sampling.feather = 6.0;
   const PreparedScene prepared = prepare_scene(scene, opaque_white(64, 64));
-  const Image rgba = render_pose(prepared, scene, scene.cage);
+  const Image rgba = render_pose(prepared, scene.cage);
   const Vec2 a = kHalfPlane[0], d = kHalfPlane[1] - kHalfPlane[0];
   const double length = std::sqrt(d.x * d.x + d.y * d.y);
   double worst = 0.0;

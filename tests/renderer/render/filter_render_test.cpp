@@ -102,7 +102,7 @@ TEST(FilterRender, IdentityPoseReproducesTheSourceWithEveryFilter) {
     SCOPED_TRACE(int(c.filter));
     const Scene scene = make_scene(cage, Exterior::deform, c.filter);
     const PreparedScene prepared = prepare_scene(scene, source);
-    const Image out = render_pose(prepared, scene, scene.cage);
+    const Image out = render_pose(prepared, scene.cage);
     double worst = 0.0;
     for (int y = 1; y < 47; ++y) {
       for (int x = 1; x < 63; ++x) {
@@ -128,7 +128,7 @@ TEST(FilterRender, EwaOnASquashedCheckerboardMatchesTheBoxFilteredReference) {
   for (int k = 0; k < 2; ++k) {
     const Scene scene = squash_scene(w, h, squash, filters[k]);
     const PreparedScene prepared = prepare_scene(scene, source);
-    const Image out = render_pose(prepared, scene, squashed(scene.cage, squash));
+    const Image out = render_pose(prepared, squashed(scene.cage, squash));
     rms[k] = aliasing_rms(out, source, squash);
   }
   RecordProperty("ewa_rms", std::to_string(rms[0]));
@@ -149,7 +149,7 @@ TEST(FilterRender, SquashedFineCheckerboardIsLinearMidGreyInThePng) {
   const int w = 256, h = 256, squash = 8;
   const Scene scene = squash_scene(w, h, squash, Filter::ewa);
   const PreparedScene prepared = prepare_scene(scene, checkerboard(w, h, 1));
-  const Image out = render_pose(prepared, scene, squashed(scene.cage, squash));
+  const Image out = render_pose(prepared, squashed(scene.cage, squash));
   for (int y = 0; y < out.height; ++y) {
     for (int x = 0; x < out.width; ++x) ASSERT_NEAR(out.at(x, y)[0], 0.5f, 0.01f) << x << "," << y;
   }

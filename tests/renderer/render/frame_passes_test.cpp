@@ -60,7 +60,7 @@ TEST(FramePasses, StOfTheRestPoseIsTheStMapIdentity) {
   Scene scene = passes_scene("rest");
   scene.coordinates.exterior = Exterior::deform;
   const PreparedScene prepared = prepare_scene(scene, smooth_image(96, 80));
-  const RenderedFrame frame = render_frame_with_passes(prepared, scene, 1.0);
+  const RenderedFrame frame = render_frame_with_passes(prepared, 1.0);
   const FramePasses& p = frame.passes;
   ASSERT_EQ(p.st.size(), 2u * 96 * 80);
   for (int j = 0; j < 80; ++j) {
@@ -77,7 +77,7 @@ TEST(FramePasses, StWarpOfTheSourceReproducesTheRenderedFrame) {
       passes_scene("{from: rest, rotate: {degrees: 12}, move: {0: [6, -3], 2: [-5, 4]}}");
   const Image source = smooth_image(96, 80);
   const PreparedScene prepared = prepare_scene(scene, source);
-  const RenderedFrame frame = render_frame_with_passes(prepared, scene, 2.0);
+  const RenderedFrame frame = render_frame_with_passes(prepared, 2.0);
   const int w = frame.rgba.width, h = frame.rgba.height;
   ASSERT_EQ(frame.passes.st.size(), std::size_t(w) * h * 2);
 
@@ -93,7 +93,7 @@ TEST(FramePasses, StWarpOfTheSourceReproducesTheRenderedFrame) {
   // Interior pixels: every pixel of their 5×5 neighbourhood covered, so no silhouette edge
   // (where st_warp's footprint reaches uncovered st values) is involved.
   const std::vector<std::int32_t> counts =
-      coverage_counts(prepared, scene, prepared.timeline.pose_at(2.0));
+      coverage_counts(prepared, prepared.timeline.pose_at(2.0));
   auto covered = [&](int x, int y) {
     return x >= 0 && y >= 0 && x < w && y < h && counts[std::size_t(y) * w + x] > 0;
   };
@@ -122,9 +122,9 @@ TEST(FramePasses, StWarpOfTheSourceReproducesTheRenderedFrame) {
 TEST(FramePasses, MotionOfAPureTranslationIsTheTranslation) {
   const Scene scene = passes_scene("{from: rest, translate: [7.25, -3.5]}");
   const PreparedScene prepared = prepare_scene(scene, smooth_image(96, 80));
-  const RenderedFrame frame = render_frame_with_passes(prepared, scene, 1.0);
+  const RenderedFrame frame = render_frame_with_passes(prepared, 1.0);
   const std::vector<std::int32_t> counts =
-      coverage_counts(prepared, scene, prepared.timeline.pose_at(1.0));
+      coverage_counts(prepared, prepared.timeline.pose_at(1.0));
   const std::vector<float>& m = frame.passes.motion;
   ASSERT_EQ(m.size(), counts.size() * 2);
   int moving = 0;
@@ -141,23 +141,22 @@ TEST(FramePasses, MotionOfAPureTranslationIsTheTranslation) {
   }
   EXPECT_GT(moving, 2000);
   // At the last key nothing moves any more (the timeline holds the last pose).
-  const RenderedFrame last = render_frame_with_passes(prepared, scene, 2.0);
+  const RenderedFrame last = render_frame_with_passes(prepared, 2.0);
   for (float v : last.passes.motion) ASSERT_EQ(v, 0.0f);
 }
 
 TEST(FramePasses, CoverageIsTheRenderersCoverage) {
   const Scene scene = passes_scene("{from: rest, rotate: {degrees: 20}}");
   const PreparedScene prepared = prepare_scene(scene, smooth_image(96, 80));
-  const RenderedFrame frame = render_frame_with_passes(prepared, scene, 2.0);
-  EXPECT_EQ(frame.passes.coverage,
-            render_coverage(prepared, scene, prepared.timeline.pose_at(2.0)));
+  const RenderedFrame frame = render_frame_with_passes(prepared, 2.0);
+  EXPECT_EQ(frame.passes.coverage, render_coverage(prepared, prepared.timeline.pose_at(2.0)));
 }
 
 TEST(FramePasses, OnlyTheRequestedPassesAreRendered) {
   Scene scene = passes_scene("rest");
   scene.output.passes = {Pass::st};
   const PreparedScene prepared = prepare_scene(scene, smooth_image(96, 80));
-  const RenderedFrame frame = render_frame_with_passes(prepared, scene, 1.0);
+  const RenderedFrame frame = render_frame_with_passes(prepared, 1.0);
   EXPECT_TRUE(frame.rgba.pixels.empty());
   EXPECT_EQ(frame.rgba.width, 96);
   EXPECT_FALSE(frame.passes.st.empty());
@@ -178,7 +177,7 @@ TEST(FramePasses, ExrHoldsNamedFloatLayersInOnePart) {
   SequenceOptions options;
   options.frames = {1};
   options.output_pattern = scene.output.path;
-  render_sequence(prepared, scene, options);
+  render_sequence(prepared, options);
 
   auto in = OIIO::ImageInput::open(dir.file("out.0001.exr"));
   ASSERT_TRUE(in) << OIIO::geterror();
@@ -197,7 +196,7 @@ TEST(FramePasses, ExrHoldsNamedFloatLayersInOnePart) {
   ASSERT_TRUE(in->read_image(0, 0, 0, 9, OIIO::TypeDesc::FLOAT, pixels.data()));
   in->close();
   // The data survive exactly (float), in the documented channels.
-  const RenderedFrame frame = render_frame_with_passes(prepared, scene, 1.0);
+  const RenderedFrame frame = render_frame_with_passes(prepared, 1.0);
   for (std::size_t i = 0; i < std::size_t(spec.width) * spec.height; ++i) {
     ASSERT_EQ(pixels[9 * i + 4], frame.passes.coverage[i]);
     ASSERT_EQ(pixels[9 * i + 5], frame.passes.motion[2 * i]);
@@ -211,7 +210,7 @@ TEST(FramePasses, ExrHoldsNamedFloatLayersInOnePart) {
   {
     ThreadLimit serial(1);
     options.output_pattern = dir.file("serial.####.exr");
-    render_sequence(prepared, scene, options);
+    render_sequence(prepared, options);
   }
   EXPECT_EQ(file_bytes(dir.file("serial.0001.exr")), all_threads);
 }

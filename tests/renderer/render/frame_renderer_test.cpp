@@ -45,9 +45,9 @@ TEST(FrameRenderer, IdentityPoseNearestReproducesTheSourceExactly) {
   for (Exterior exterior : {Exterior::deform, Exterior::clear}) {
     const Scene scene = make_scene(arrow_cage(), exterior, Filter::nearest);
     const PreparedScene prepared = prepare_scene(scene, pattern_image(64, 48));
-    const Image out = render_pose(prepared, scene, scene.cage);
+    const Image out = render_pose(prepared, scene.cage);
     // Pixels the cage boundary crosses are antialiased (antialias_test.cpp); compare the rest.
-    const std::vector<float> coverage = render_coverage(prepared, scene, scene.cage);
+    const std::vector<float> coverage = render_coverage(prepared, scene.cage);
     for (int y = 0; y < 48; ++y) {
       for (int x = 0; x < 64; ++x) {
         const bool drawn = coverage[std::size_t(y) * 64 + x] == 1.0f;
@@ -64,14 +64,14 @@ TEST(FrameRenderer, IdentityPoseNearestReproducesTheSourceExactly) {
 TEST(FrameRenderer, IdentityPoseBilinearIsWithin1e6AtPixelCentres) {
   const Scene scene = make_scene(arrow_cage(), Exterior::deform, Filter::bilinear);
   const PreparedScene prepared = prepare_scene(scene, pattern_image(64, 48));
-  const Image out = render_pose(prepared, scene, scene.cage);
+  const Image out = render_pose(prepared, scene.cage);
   EXPECT_LE(max_abs_difference(out, prepared.source), 1e-6);
 }
 
 TEST(FrameRenderer, AffinePoseEqualsAnAffineWarpOfTheSource) {
   const Scene scene = make_scene(arrow_cage(), Exterior::deform, Filter::bilinear);
   const PreparedScene prepared = prepare_scene(scene, pattern_image(64, 48));
-  const Image out = render_pose(prepared, scene, transformed(scene.cage, kRotateScaleShift));
+  const Image out = render_pose(prepared, transformed(scene.cage, kRotateScaleShift));
   const Affine2 source_from_canvas = kRotateScaleShift.inverse();
   int compared = 0;
   for (int y = 0; y < 48; ++y) {
@@ -94,7 +94,7 @@ TEST(FrameRenderer, InjectivePoseWritesEveryCoveredPixelExactlyOnce) {
   Pose pose = scene.cage;
   pose[2] = {61, 5};  // non-affine, still injective
   pose[5] = {30, 30};
-  const std::vector<std::int32_t> counts = coverage_counts(prepared, scene, pose);
+  const std::vector<std::int32_t> counts = coverage_counts(prepared, pose);
   int inside = 0;
   for (int y = 0; y < 48; ++y) {
     for (int x = 0; x < 64; ++x) {
@@ -129,11 +129,11 @@ TEST(FrameRenderer, OneAndTwoThreadsGiveIdenticalBytesEvenWithFolds) {
     Image one, two;
     {
       ThreadLimit limit(1);
-      one = render_pose(prepared, scene, pose);
+      one = render_pose(prepared, pose);
     }
     {
       ThreadLimit limit(2);
-      two = render_pose(prepared, scene, pose);
+      two = render_pose(prepared, pose);
     }
     ASSERT_EQ(one.pixels.size(), two.pixels.size());
     EXPECT_EQ(std::memcmp(one.pixels.data(), two.pixels.data(), one.pixels.size() * sizeof(float)),
@@ -149,8 +149,8 @@ TEST(FrameRenderer, InverseMappingAgreesWithForwardForAffinePoses) {
   const PreparedScene pf = prepare_scene(forward, source);
   const PreparedScene pi = prepare_scene(inverse, source);
   const Pose pose = transformed(forward.cage, kRotateScaleShift);
-  const Image a = render_pose(pf, forward, pose);
-  const Image b = render_pose(pi, inverse, pose);
+  const Image a = render_pose(pf, pose);
+  const Image b = render_pose(pi, pose);
   int compared = 0;
   for (int y = 0; y < 48; ++y) {
     for (int x = 0; x < 64; ++x) {
@@ -175,7 +175,7 @@ TEST(FrameRenderer, CanvasOffsetAndBackgroundAreApplied) {
   scene.canvas.offset = {10, 5};
   scene.canvas.background = {0.0f, 0.0f, 0.25f, 1.0f};
   const PreparedScene prepared = prepare_scene(scene, pattern_image(64, 48));
-  const Image out = render_pose(prepared, scene, scene.cage);
+  const Image out = render_pose(prepared, scene.cage);
   ASSERT_EQ(out.width, 80);
   ASSERT_EQ(out.height, 60);
   EXPECT_EQ(out.at(0, 0)[2], 0.25f);

@@ -74,7 +74,7 @@ TEST(GreenRender, SimilarityPoseEqualsASimilarityWarpOfTheSource) {
     const PreparedScene prepared = prepare_scene(scene, pattern_image(96, 72));
     Pose pose;
     for (Vec2 v : scene.cage) pose.push_back(similarity(v));
-    const Image out = render_pose(prepared, scene, pose);
+    const Image out = render_pose(prepared, pose);
     int compared = 0, beyond = 0;
     for (int y = 0; y < 72; ++y) {
       for (int x = 0; x < 96; ++x) {
@@ -113,7 +113,7 @@ TEST(GreenRender, OutsideTheCageAndBeyondNoOpenEdgeIsTransparent) {
   // A larger image, so that most of it is outside the cage and beyond no open edge.
   const Scene scene = green_scene({1});
   const PreparedScene prepared = prepare_scene(scene, pattern_image(192, 144));
-  const Image out = render_pose(prepared, scene, scene.cage);
+  const Image out = render_pose(prepared, scene.cage);
   int checked = 0;
   for (int y = 0; y < 144; ++y) {
     for (int x = 0; x < 192; ++x) {
@@ -154,8 +154,7 @@ TEST(GreenRender, PartialCageExampleIsWithinTargetOnItsPoses) {
   const Scene& scene = r.scene;
   const PreparedScene prepared = prepare_scene(scene, Image(256, 256));
   for (double frame : {1.0, 6.0, 12.0, 18.0, 24.0}) {
-    const MapError e =
-        measure_map_error(prepared, scene, pose_at(scene, prepared.key_poses, frame));
+    const MapError e = measure_map_error(prepared, scene, prepared.timeline.pose_at(frame));
     EXPECT_LT(e.max_px, kTargetPx) << "frame " << frame << " median " << e.median_px;
     EXPECT_GT(e.samples, 1000u);
   }
@@ -167,7 +166,7 @@ TEST(GreenRender, NoSeamAcrossAnOpenEdge) {
   const Scene scene = green_scene({1});
   const PreparedScene prepared = prepare_scene(scene, pattern_image(96, 72));
   const Pose pose = wavy_pose();
-  const std::vector<std::int32_t> counts = coverage_counts(prepared, scene, pose);
+  const std::vector<std::int32_t> counts = coverage_counts(prepared, pose);
   const Vec2 a = scene.cage[1], b = scene.cage[2];
   std::vector<Vec2> normal(scene.cage.size());
   green_edge_normals(scene.cage, normal);

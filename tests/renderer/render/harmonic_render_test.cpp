@@ -54,9 +54,9 @@ TEST(HarmonicRender, IdentityPoseNearestReproducesTheSourceInsideTheCage) {
   const PreparedScene prepared = prepare_scene(scene, pattern_image(64, 48));
   EXPECT_EQ(prepared.table.method, CoordinateMethod::harmonic);
   EXPECT_EQ(prepared.table.point_count, prepared.mesh.vertices.size());
-  const Image out = render_pose(prepared, scene, scene.cage);
+  const Image out = render_pose(prepared, scene.cage);
   // Pixels the cage boundary crosses are antialiased (antialias_test.cpp); compare the others.
-  const std::vector<float> coverage = render_coverage(prepared, scene, scene.cage);
+  const std::vector<float> coverage = render_coverage(prepared, scene.cage);
   for (int y = 0; y < 48; ++y) {
     for (int x = 0; x < 64; ++x) {
       const Vec2 p{x + 0.5, y + 0.5};
@@ -77,8 +77,8 @@ void expect_affine_warp(const Scene& scene, double tolerance, int min_compared) 
   const PreparedScene prepared = prepare_scene(scene, pattern_image(64, 48));
   std::vector<Vec2> pose;
   for (Vec2 v : scene.cage) pose.push_back(kAffine(v));
-  const Image out = render_pose(prepared, scene, pose);
-  const std::vector<float> coverage = render_coverage(prepared, scene, pose);
+  const Image out = render_pose(prepared, pose);
+  const std::vector<float> coverage = render_coverage(prepared, pose);
   const Affine2 source_from_canvas = kAffine.inverse();
   int compared = 0;
   for (int y = 0; y < 48; ++y) {
@@ -117,8 +117,8 @@ TEST(HarmonicRender, InverseAndForwardAgreeForASmallPose) {
   const PreparedScene pi = prepare_scene(inverse, pattern_image(64, 48));
   Pose pose = forward.cage;
   pose[2] += Vec2{0.5, -0.3};
-  const Image a = render_pose(pf, forward, pose);
-  const Image b = render_pose(pi, inverse, pose);
+  const Image a = render_pose(pf, pose);
+  const Image b = render_pose(pi, pose);
   double worst = 0.0;
   for (int y = 0; y < 48; ++y) {
     for (int x = 0; x < 64; ++x) {

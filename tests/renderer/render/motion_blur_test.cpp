@@ -41,21 +41,23 @@ TEST(MotionBlurTimes, CentredEvenSlicesOfTheShutter) {
 TEST(MotionBlur, OneSampleEqualsTheUnblurredFrame) {
   Scene scene = turning_scene();
   const PreparedScene prepared = prepare_scene(scene, testing::pattern_image(64, 48));
-  const Image sharp = render_pose(prepared, scene, prepared.timeline.pose_at(4.0));
+  const Image sharp = render_pose(prepared, prepared.timeline.pose_at(4.0));
   scene.output.motion_blur = {0.5, 1};
-  EXPECT_EQ(render_frame(prepared, scene, 4.0).pixels, sharp.pixels);
+  EXPECT_EQ(render_frame(prepare_scene(scene, testing::pattern_image(64, 48)), 4.0).pixels,
+            sharp.pixels);
   scene.output.motion_blur = {0.0, 8};  // closed shutter
-  EXPECT_EQ(render_frame(prepared, scene, 4.0).pixels, sharp.pixels);
+  EXPECT_EQ(render_frame(prepare_scene(scene, testing::pattern_image(64, 48)), 4.0).pixels,
+            sharp.pixels);
 }
 
 TEST(MotionBlur, AveragesTheSubFrameRendersInLinearLight) {
   Scene scene = turning_scene();
   scene.output.motion_blur = {0.8, 4};
   const PreparedScene prepared = prepare_scene(scene, testing::pattern_image(64, 48));
-  const Image blurred = render_frame(prepared, scene, 5.0);
+  const Image blurred = render_frame(prepared, 5.0);
   std::vector<double> sum(blurred.pixels.size(), 0.0);
   for (double t : motion_blur_sample_times(scene.output.motion_blur, 5.0)) {
-    const Image sub = render_pose(prepared, scene, prepared.timeline.pose_at(t));
+    const Image sub = render_pose(prepared, prepared.timeline.pose_at(t));
     for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += sub.pixels[i];
   }
   double worst = 0.0;
@@ -64,7 +66,7 @@ TEST(MotionBlur, AveragesTheSubFrameRendersInLinearLight) {
   }
   EXPECT_LT(worst, 1e-6);
   // It differs from the sharp frame (the square moves during the shutter).
-  const Image sharp = render_pose(prepared, scene, prepared.timeline.pose_at(5.0));
+  const Image sharp = render_pose(prepared, prepared.timeline.pose_at(5.0));
   EXPECT_GT(testing::max_abs_difference(blurred, sharp), 0.05);
 }
 
@@ -73,8 +75,8 @@ TEST(MotionBlur, AStillSceneIsUnchanged) {
   scene.timeline.keys.resize(1);
   scene.output.motion_blur = {0.5, 4};
   const PreparedScene prepared = prepare_scene(scene, testing::pattern_image(64, 48));
-  const Image sharp = render_pose(prepared, scene, scene.cage);
-  EXPECT_EQ(render_frame(prepared, scene, 3.0).pixels, sharp.pixels);
+  const Image sharp = render_pose(prepared, scene.cage);
+  EXPECT_EQ(render_frame(prepared, 3.0).pixels, sharp.pixels);
 }
 
 TEST(MotionBlur, AFrameDoesNotDependOnFramesRenderedBeforeItOrThreads) {
@@ -82,11 +84,11 @@ TEST(MotionBlur, AFrameDoesNotDependOnFramesRenderedBeforeItOrThreads) {
   scene.output.motion_blur = {0.5, 3};
   const PreparedScene prepared = prepare_scene(scene, testing::pattern_image(64, 48));
   std::vector<Image> in_order;
-  for (int f : scene.timeline.frames) in_order.push_back(render_frame(prepared, scene, f));
+  for (int f : scene.timeline.frames) in_order.push_back(render_frame(prepared, f));
   const PreparedScene fresh = prepare_scene(scene, testing::pattern_image(64, 48));
   ThreadLimit serial(1);
-  EXPECT_EQ(render_frame(fresh, scene, 6).pixels, in_order[5].pixels);
-  EXPECT_EQ(render_frame(fresh, scene, 2).pixels, in_order[1].pixels);
+  EXPECT_EQ(render_frame(fresh, 6).pixels, in_order[5].pixels);
+  EXPECT_EQ(render_frame(fresh, 2).pixels, in_order[1].pixels);
 }
 
 }  // namespace

@@ -48,7 +48,7 @@ TEST(Sequence, WritesEveryFrameAndNoTempFiles) {
   SequenceOptions options;
   options.frames = scene.timeline.frames;
   options.output_pattern = dir.file("sub/f.####.png");
-  const SequenceReport report = render_sequence(prepared, scene, options);
+  const SequenceReport report = render_sequence(prepared, options);
   EXPECT_EQ(report.rendered, 4);
   EXPECT_EQ(files_in(dir.path() / "sub"),
             (std::vector<std::string>{"f.0001.png", "f.0002.png", "f.0003.png", "f.0004.png"}));
@@ -66,11 +66,11 @@ TEST(Sequence, OutputBytesDoNotDependOnThreadsOrFrameOrder) {
     b.output_pattern = dir.file(std::string("b.#.") + ext);
     {
       ThreadLimit limit(1);
-      render_sequence(prepared, scene, a);
+      render_sequence(prepared, a);
     }
     {
       ThreadLimit limit(2);
-      render_sequence(prepared, scene, b);
+      render_sequence(prepared, b);
     }
     for (int f = 1; f <= 4; ++f) {
       const std::string s = std::to_string(f);
@@ -88,10 +88,11 @@ TEST(Sequence, RefusesToOverwriteUnlessAsked) {
   SequenceOptions options;
   options.frames = {1, 2};
   options.output_pattern = dir.file("f.####.png");
-  render_sequence(prepared, scene, options);
-  EXPECT_THROW(render_sequence(prepared, scene, options), std::runtime_error);
+  render_sequence(prepared, options);
+  EXPECT_THROW(render_sequence(prepared, options), std::runtime_error);
+  EXPECT_THROW(render_sequence(prepared, options), ExistingOutputsError);
   options.existing = ExistingFiles::overwrite;
-  EXPECT_EQ(render_sequence(prepared, scene, options).rendered, 2);
+  EXPECT_EQ(render_sequence(prepared, options).rendered, 2);
 }
 
 TEST(Sequence, SkipExistingRendersOnlyMissingFrames) {
@@ -101,10 +102,10 @@ TEST(Sequence, SkipExistingRendersOnlyMissingFrames) {
   SequenceOptions options;
   options.frames = {2};
   options.output_pattern = dir.file("f.####.png");
-  render_sequence(prepared, scene, options);
+  render_sequence(prepared, options);
   options.frames = {1, 2, 3};
   options.existing = ExistingFiles::skip;
-  const SequenceReport report = render_sequence(prepared, scene, options);
+  const SequenceReport report = render_sequence(prepared, options);
   EXPECT_EQ(report.rendered, 2);
   EXPECT_EQ(report.skipped, 1);
 }
@@ -118,7 +119,7 @@ TEST(Sequence, CancelledRenderLeavesNoFiles) {
   options.frames = {1, 2, 3, 4};
   options.output_pattern = dir.file("f.####.png");
   options.cancel = &cancel;
-  const SequenceReport report = render_sequence(prepared, scene, options);
+  const SequenceReport report = render_sequence(prepared, options);
   EXPECT_TRUE(report.cancelled);
   EXPECT_EQ(report.rendered, 0);
   EXPECT_TRUE(files_in(dir.path()).empty());

@@ -1,0 +1,126 @@
+#include <algorithm>
+#include <array>
+#include <type_traits>
+
+#include "core/parallel.h"
+#include "renderer/raster/mesh_snapping.h"
+#include "renderer/render/render_internal.h"
+
+namespace morphox::render_detail {
+namespace {
+
+// Writes `under` into the pixels of the band starting at row0 that no triangle claimed
+// (`owners` covers the band). Checks 16 owners at a time (a loop the compiler vectorizes):
+// most bands are fully covered.
+void fill_unowned(const std::vector<std::int32_t>& owners, Rgba under, Image& out, int row0) {
+  const std::size_t count = owners.size();
+  const std::size_t first_pixel = std::size_t(row0) * out.width;
+  constexpr std::size_t kChunk = 16;
+  for (std::size_t begin = 0; begin < count; begin += kChunk) {
+    const std::size_t end = std::min(count, begin + kChunk);
+    bool any = false;
+    if (end - begin == kChunk) {
+      for (std::size_t i = 0; i < kChunk; ++i) any |= owners[begin + i] == kNoOwner;
+    } else {
+      for (std::size_t i = begin; i < end; ++i) any |= owners[i] == kNoOwner;
+    }
+    if (!any) continue;
+    for (std::size_t i = begin; i < end; ++i) {
+      if (owners[i] == kNoOwner) store_rgba(under, out.pixels.data() + (first_pixel + i) * 4);
+    }
+  }
+}
+
+}  // namespace
+
+Image draw_mesh(const PreparedScene& prepared, const RestMesh& mesh, bool draw_exterior,
+                const std::vector<Vec2>& canvas_vertices, std::span<const Vec2> source_vertices,
+                std::span<const MeshBoundaryEdge> boundary, const std::vector<bool>& drawn) {
+  const RenderSettings& settings = prepared.settings;
+  const int width = settings.canvas_width, height = settings.canvas_height;
+  Image out = Image::uninitialised(width, height);  // the bands below write every pixel
+  const SnappedTriangles snapped =
+      snap_drawn_triangles(mesh, draw_exterior, canvas_vertices, width, height, drawn);
+  // Bin triangles into bands of rows; each band is then drawn independently.
+  const TriangleBands band_triangles = bin_triangles_by_band(snapped, height, kBandRows);
+  const int bands = int(band_triangles.count());
+
+  const std::array<float, 4> background = settings.background;
+  const MipPyramid& pyramid = prepared.pyramid;
+  const double feather = settings.feather;
+  const std::vector<BoundarySegment> segments =
+      boundary_segments(mesh.triangles, boundary, canvas_vertices);
+  const std::vector<std::vector<std::uint32_t>> band_segments =
+      bin_segments(segments, height, kBandRows, feather);
+  // Each band draws its triangles straight into the frame: a pixel is shaded whenever a
+  // triangle with a lower key claims it, so the lowest key's sample is what remains, in any
+  // drawing order. With an injective map every pixel is shaded exactly once.
+  const Rgba under = load_rgba(background.data());
+  const bool transparent = background == std::array<float, 4>{0.0f, 0.0f, 0.0f, 0.0f};
+  parallel_for(0, std::size_t(bands), [&](std::size_t band) {
+    const int row0 = int(band) * kBandRows, row1 = std::min(height, row0 + kBandRows);
+    std::vector<std::int32_t> owners(std::size_t(row1 - row0) * width, kNoOwner);
+    auto affine_of = [&](std::int32_t key) {
+      const auto& tri = mesh.triangles[key & ~kBackFacingBit];
+      return source_from_canvas(canvas_vertices[tri[0]], canvas_vertices[tri[1]],
+                                canvas_vertices[tri[2]], source_vertices[tri[0]],
+                                source_vertices[tri[1]], source_vertices[tri[2]]);
+    };
+    // The span loop works on local copies of everything it reads, so the compiler keeps them
+    // in registers across stores.
+    std::int32_t* const band_owners = owners.data();
+    float* const frame = out.pixels.data();
+    auto draw_triangles = [&](auto sampler_for, auto over_background) {
+      for (std::uint32_t i : band_triangles.band(band)) {
+        const SnappedTriangle& triangle = snapped[i];
+        const std::int32_t key = triangle.key;
+        const Affine m = affine_of(key);
+        const auto sampler = sampler_for(m);
+        for_each_claimed_span(triangle, row0, row1, [=](int row, int first, int last) {
+          std::int32_t* const owner = band_owners + std::size_t(row - row0) * width;
+          float* const pixel = frame + std::size_t(row) * width * 4;
+          // m.apply(col + 0.5, row + 0.5) with the terms that do not change along the row
+          // summed once (differs from m.apply by rounding only).
+          const double y = row + 0.5, u0 = m.b * y + m.c, v0 = m.e * y + m.f;
+          double x = first + 0.5;  // exact: integer + 0.5 steps of 1
+          for (int col = first; col < last; ++col, x += 1.0) {
+            if (key >= owner[col]) continue;
+            owner[col] = key;
+            const Rgba sample = sampler(Vec2{m.a * x + u0, m.d * x + v0});
+            store_rgba(over_background ? sample + (1.0f - sample[3]) * under : sample,
+                       pixel + 4 * col);
+          }
+        });
+      }
+    };
+    // One instantiation per filter, and one without compositing for the usual transparent
+    // background.
+    with_filter(prepared.source, settings.filter, pyramid, [&](auto sampler_for) {
+      if (transparent) {
+        draw_triangles(sampler_for, std::false_type{});
+      } else {
+        draw_triangles(sampler_for, std::true_type{});
+      }
+    });
+    fill_unowned(owners, under, out, row0);
+    // Boundary pixels: the sample (at the centre, through the owner's map or, for a centre
+    // outside, the boundary triangle's) weighted by the pixel's coverage.
+    with_filter(prepared.source, settings.filter, pyramid, [&](auto sampler_for) {
+      std::vector<float> distance;
+      soften_edges(
+          segments, band_segments[band], width, row0, row1, feather, distance,
+          [&](int col, int row) {
+            return owners[std::size_t(row - row0) * width + col] != kNoOwner;
+          },
+          [&](int col, int row, std::int32_t key, float weight) {
+            const std::int32_t owner = owners[std::size_t(row - row0) * width + col];
+            const Affine m = affine_of(owner != kNoOwner ? owner : key);
+            const Rgba sample = weight * sampler_for(m)(m.apply(col + 0.5, row + 0.5));
+            store_rgba(sample + (1.0f - sample[3]) * under, out.at(col, row));
+          });
+    });
+  });
+  return out;
+}
+
+}  // namespace morphox::render_detail

@@ -1,0 +1,107 @@
+#pragma once
+// Internal to renderer/render: the pieces the forward, inverse and coverage renderers share
+// (the band height, the filter dispatch, the antialiased silhouette and the mesh drawer).
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "renderer/image/image.h"
+#include "renderer/raster/coverage_cells.h"
+#include "renderer/raster/ewa.h"
+#include "renderer/raster/mesh_snapping.h"
+#include "renderer/raster/rasterizer.h"
+#include "renderer/raster/sampling.h"
+#include "renderer/raster/silhouette.h"
+#include "renderer/render/prepare.h"
+
+namespace morphox::render_detail {
+
+// Rows per band: frames are drawn band by band in parallel.
+constexpr int kBandRows = 32;
+
+// Calls body(sampler_for) where sampler_for(m) gives the sampler (source position → premultiplied
+// RGBA) of `filter` for pixels whose canvas → source map is the affine m (its linear part is the
+// Jacobian the ewa footprint comes from). One instantiation per filter, so that the sampler
+// inlines into the caller's pixel loop.
+template <typename Body>
+void with_filter(const Image& source, Filter filter, const MipPyramid& pyramid, Body body) {
+  const ImageView view = source;  // by value: the samplers keep it in registers
+  switch (filter) {
+    case Filter::nearest:
+      body([view](const Affine&) {
+        return [view](Vec2 p) {
+          float o[4];
+          sample_nearest(view, p, o);
+          return load_rgba(o);
+        };
+      });
+      return;
+    case Filter::bilinear:
+      body([sampler = BilinearSampler(view)](const Affine&) { return sampler; });
+      return;
+    case Filter::bicubic:
+      body([view](const Affine&) { return [view](Vec2 p) { return bicubic_rgba(view, p); }; });
+      return;
+    case Filter::ewa:
+      body([&source, &pyramid](const Affine& m) {
+        const EwaFootprint f = ewa_footprint(m.a, m.b, m.d, m.e, pyramid.level_count());
+        return [&source, &pyramid, f](Vec2 p) { return ewa_rgba(source, pyramid, f, p); };
+      });
+      return;
+  }
+}
+
+// Antialiased silhouette and feather for canvas rows [row0, row1): calls
+// shade(col, row, key, weight) for every pixel whose weight differs from the pixel-centre rule's
+// (1 where inside(col, row), else 0), with key the boundary segment's (the pixel's triangle
+// when its centre lies outside the drawn region). weight = the exact fraction of the pixel in
+// the region, times with feather > 0 the feather weight of the centre's distance to the
+// boundary (0 for centres outside). `distance` is scratch space.
+template <typename Inside, typename Shade>
+void soften_edges(std::span<const BoundarySegment> segments,
+                  std::span<const std::uint32_t> band_segments, int width, int row0, int row1,
+                  double feather, std::vector<float>& distance, Inside inside, Shade shade) {
+  if (band_segments.empty()) return;
+  const bool feathered = feather > 0.0;
+  if (feathered) {
+    distance.resize(std::size_t(row1 - row0) * width);
+    boundary_distances(segments, band_segments, width, row0, row1, feather, distance);
+  }
+  for (const CoverageCell& cell : coverage_cells(segments, band_segments, width, row0, row1)) {
+    const bool in = inside(cell.col, cell.row);
+    float weight = cell.coverage;
+    if (feathered) {
+      float& d = distance[std::size_t(cell.row - row0) * width + cell.col];
+      weight = in ? weight * feather_weight(d, feather) : 0.0f;
+      d = float(feather);  // done: the feather pass below skips it
+    }
+    if (in ? weight >= 1.0f : weight <= 0.0f) continue;
+    shade(cell.col, cell.row, cell.key, weight);
+  }
+  if (!feathered) return;
+  for (int row = row0; row < row1; ++row) {
+    const float* line = distance.data() + std::size_t(row - row0) * width;
+    for (int col = 0; col < width; ++col) {
+      if (line[col] < feather && inside(col, row)) {
+        shade(col, row, kNoOwner, feather_weight(line[col], feather));
+      }
+    }
+  }
+}
+
+// Draws `mesh` with its vertices at `canvas_vertices` (canvas pixel space), sampling the
+// source at the linear interpolation of `source_vertices` (source pixel space) in each triangle.
+// `boundary` lists the edges of the drawn region (antialiased with exact coverage); `drawn`
+// (empty = all) masks triangles, and draw_exterior = false skips those outside the cage.
+Image draw_mesh(const PreparedScene& prepared, const RestMesh& mesh, bool draw_exterior,
+                const std::vector<Vec2>& canvas_vertices, std::span<const Vec2> source_vertices,
+                std::span<const MeshBoundaryEdge> boundary, const std::vector<bool>& drawn = {});
+
+// The canvas for `pose`, forward mapping (forward_render.cpp).
+Image render_forward(const PreparedScene& prepared, const Pose& pose);
+
+// The canvas for `pose`, inverse mapping (inverse_render.cpp).
+Image render_inverse(const PreparedScene& prepared, const Pose& pose);
+
+}  // namespace morphox::render_detail

@@ -1,0 +1,21 @@
+#pragma once
+/// Rendering one pose of the cage: the deformed mesh rasterized with an exact per-triangle
+/// inverse (forward mapping), or coordinates of every output pixel against the deformed cage
+/// (inverse mapping, the seed's method).
+
+#include <vector>
+
+#include "renderer/image/image.h"
+#include "renderer/render/prepare.h"
+#include "scene/timeline.h"
+
+namespace morphox {
+
+/// The canvas for the cage `pose` (source pixel space, user vertex order), drawn with
+/// `prepared.settings`.
+Image render_pose(const PreparedScene& prepared, const Pose& pose);
+
+/// Deformed mesh vertices for `pose` in canvas pixel space (forward mapping only).
+std::vector<Vec2> deformed_canvas_vertices(const PreparedScene& prepared, const Pose& pose);
+
+}  // namespace morphox

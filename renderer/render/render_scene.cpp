@@ -1,0 +1,63 @@
+#include "renderer/render/render_scene.h"
+
+#include <chrono>
+
+#include "renderer/render/prepare.h"
+
+namespace morphox {
+
+std::string output_pattern_for(const Scene& scene, const std::string& requested) {
+  return requested.empty() ? scene.output.path : requested;
+}
+
+OutputDepth output_depth_for(const std::string& path, OutputDepth depth) {
+  const bool exr = path.size() >= 4 && (path.substr(path.size() - 4) == ".exr" ||
+                                        path.substr(path.size() - 4) == ".EXR");
+  const bool float_depth = depth == OutputDepth::half || depth == OutputDepth::float32;
+  if (exr && !float_depth) return OutputDepth::half;
+  if (!exr && float_depth) return OutputDepth::uint8;
+  return depth;
+}
+
+RenderSceneReport render_scene(const Scene& scene, const RenderJob& job) {
+  RenderSceneReport report;
+  report.output_pattern = output_pattern_for(scene, job.output_pattern);
+  // Refused before preparing: nothing is computed or cached for a render that cannot run.
+  if (job.existing == ExistingFiles::refuse) {
+    refuse_existing_outputs(report.output_pattern, job.frames);
+  }
+  if (job.on_preparing) job.on_preparing();
+
+  const auto prepare_start = std::chrono::steady_clock::now();
+  Scene adjusted = scene;
+  adjusted.output.depth = output_depth_for(report.output_pattern, scene.output.depth);
+  CoordinateCache cache;
+  cache.dir = job.cache_dir;
+  const PreparedScene prepared = prepare_scene(adjusted, job.cache_dir.empty() ? nullptr : &cache);
+  PrepareReport& prepare = report.prepare;
+  prepare.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - prepare_start).count();
+  prepare.cache_used = !job.cache_dir.empty();
+  prepare.cache_lookup = cache.lookup;
+  prepare.cache_stored = cache.stored;
+  prepare.cache_store_error = cache.store_error;
+  if (job.on_prepared) job.on_prepared(prepare);
+  if (job.cancel && job.cancel->load()) {
+    report.cancelled = true;
+    return report;
+  }
+
+  SequenceOptions sequence;
+  sequence.frames = job.frames;
+  sequence.output_pattern = report.output_pattern;
+  // Refuse is checked again there: a file that appeared while preparing is not overwritten.
+  sequence.existing = job.existing;
+  sequence.cancel = job.cancel;
+  sequence.on_frame_done = job.on_frame_done;
+  report.frames_started = true;
+  report.frames = render_sequence(prepared, sequence);
+  report.cancelled = report.frames.cancelled;
+  return report;
+}
+
+}  // namespace morphox
