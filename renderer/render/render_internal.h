@@ -1,6 +1,7 @@
 #pragma once
 // Internal to renderer/render: the pieces the forward, inverse and coverage renderers share
-// (the band height, the filter dispatch, the antialiased silhouette and the mesh drawer).
+// and the data passes (the band height, the filter dispatch, the antialiased silhouette and the
+// mesh drawer).
 
 #include <cstdint>
 #include <span>
