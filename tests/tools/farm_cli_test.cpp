@@ -123,6 +123,10 @@ TEST(FarmCli, SkipExistingResumesAndRefusalNamesTheFile) {
   EXPECT_NE(refused.err.find("s.0002.png' exists (2 of 6 frames)"), std::string::npos)
       << refused.err;
   EXPECT_NE(refused.err.find("--skip-existing"), std::string::npos);
+  // The whole message, worded by the CLI from the library's typed refusal.
+  EXPECT_EQ(refused.err, "morphox: error: '" + dir.file("s.0002.png") +
+                             "' exists (2 of 6 frames); pass --overwrite to replace or "
+                             "--skip-existing to resume\n");
   EXPECT_FALSE(fs::exists(dir.file("s.0001.png")));
   // Resume: the two existing frames are skipped, the other four rendered.
   const CommandResult resumed = run(base + " --skip-existing", dir);
