@@ -94,7 +94,7 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
   const RenderSettings& settings = prepared.settings;
   if (settings.filter == Filter::ewa) prepared.pyramid = build_mip_pyramid(prepared.source);
   prepared.timeline = TimelineEvaluator(scene);
-  if (settings.mapping == Mapping::forward &&
+  if (scene.coordinates.mapping == Mapping::forward &&
       !(cache && load_cached_coordinates(*cache, scene, source_width, source_height, prepared.mesh,
                                          prepared.table))) {
     prepared.mesh = build_rest_mesh(
