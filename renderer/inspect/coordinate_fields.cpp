@@ -12,31 +12,30 @@
 
 namespace morphox {
 
-CoordinateFieldGrid sample_coordinate_fields(const Scene& scene, int source_width,
+CoordinateFieldGrid sample_coordinate_fields(const RenderSettings& settings, int source_width,
                                              int source_height, double scale) {
   if (!(scale > 0.0) || source_width <= 0 || source_height <= 0) {
     throw std::invalid_argument("sample_coordinate_fields: sizes and scale must be > 0");
   }
-  const CoordinateSampler sampler(scene);
+  const CoordinateSampler sampler(settings);
   CoordinateFieldGrid grid;
   grid.width = std::max(1, int(std::lround(source_width * scale)));
   grid.height = std::max(1, int(std::lround(source_height * scale)));
-  grid.method = scene.coordinates.method;
-  grid.cage_size = scene.cage.size();
+  grid.method = settings.method;
+  grid.cage_size = settings.rest_cage.size();
   grid.field_count = sampler.size();
   grid.scale = scale;
   const std::size_t n = grid.field_count;
   grid.values.assign(std::size_t(grid.width) * grid.height * n, 0.0f);
   std::vector<char> defined(std::size_t(grid.width) * grid.height, 0);
   // Green decides its own domain (the cage plus the regions beyond open edges).
-  const bool clear =
-      scene.coordinates.exterior == Exterior::clear && grid.method != CoordinateMethod::green;
+  const bool clear = settings.exterior == Exterior::clear && grid.method != CoordinateMethod::green;
   parallel_for(0, std::size_t(grid.height), [&](std::size_t y) {
     std::vector<double> c(n);
     for (int x = 0; x < grid.width; ++x) {
       const Vec2 p{(x + 0.5) / scale, (double(y) + 0.5) / scale};
       const std::size_t pixel = y * grid.width + x;
-      if (clear && !point_in_polygon(scene.cage, p)) continue;
+      if (clear && !point_in_polygon(settings.rest_cage, p)) continue;
       if (!sampler.evaluate(p, c)) continue;
       defined[pixel] = 1;
       for (std::size_t i = 0; i < n; ++i) grid.values[pixel * n + i] = float(c[i]);
@@ -48,7 +47,8 @@ CoordinateFieldGrid sample_coordinate_fields(const Scene& scene, int source_widt
 
 CoordinateFieldGrid sample_coordinate_fields(const Scene& scene, double scale) {
   const ImageSize size = read_image_size(scene.image);
-  return sample_coordinate_fields(scene, size.width, size.height, scale);
+  return sample_coordinate_fields(render_settings_for(scene, size.width, size.height), size.width,
+                                  size.height, scale);
 }
 
 double psi_colour_range(const CoordinateFieldGrid& grid, double requested) {

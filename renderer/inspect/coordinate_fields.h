@@ -29,9 +29,9 @@ struct CoordinateFieldGrid {
 };
 
 /// Samples every field on a grid of round(scale × source size) pixels, in parallel. Pixels
-/// outside the rest cage are left undefined when scene.coordinates.exterior is clear (for
-/// green: outside the cage and beyond no open edge).
-CoordinateFieldGrid sample_coordinate_fields(const Scene& scene, int source_width,
+/// outside the rest cage are left undefined when settings.exterior is clear (for green: outside
+/// the cage and beyond no open edge).
+CoordinateFieldGrid sample_coordinate_fields(const RenderSettings& settings, int source_width,
                                              int source_height, double scale);
 
 /// The same over the size of the scene's source image (scene.image, read_image_size; throws

@@ -10,23 +10,23 @@
 #include <vector>
 
 #include "renderer/deform/green_map.h"
-#include "scene/scene.h"
+#include "renderer/render/render_settings.h"
 
 namespace morphox {
 
-/// Evaluates the scene's coordinate family (scene.coordinates.method, against the rest cage
-/// scene.cage) at points of source pixel space.
+/// Evaluates a scene's coordinate family (settings.method, against the rest cage
+/// settings.rest_cage) at points of source pixel space.
 /// - mean-value: the exact formula, everywhere in the plane.
-/// - harmonic: the FEM solution on the rest mesh of scene.coordinates.mesh (built once, in
+/// - harmonic: the FEM solution on the rest mesh of settings.mesh (built once, in
 ///   the constructor), evaluated by point location + barycentric interpolation; zeros
 ///   outside the cage.
 /// - green: the partial-cage map the renderer draws (green_map.h): φ_0…φ_{n−1} then
 ///   ψ_0…ψ_{n−1} (ψ_j for edge j = v_j → v_{j+1}), the Green coordinates inside the cage and
-///   their continuation beyond each of scene.coordinates.green.open_edges; undefined (zeros)
+///   their continuation beyond each of settings.green_open_edges; undefined (zeros)
 ///   outside the cage and beyond no open edge, where renders are transparent.
 class CoordinateSampler {
  public:
-  explicit CoordinateSampler(const Scene& scene);
+  explicit CoordinateSampler(const RenderSettings& settings);
   ~CoordinateSampler();
   CoordinateSampler(CoordinateSampler&&) noexcept;
 
@@ -52,13 +52,13 @@ class CoordinateSampler {
   std::unique_ptr<Impl> impl_;
 };
 
-/// The exact deformation F of a scene's rest cage for any pose (same vertex order):
+/// The exact deformation F of the settings' rest cage for any pose (same vertex order):
 /// F(x) = Σ c_i(x) v'_i for mean-value and harmonic (c from CoordinateSampler), green_map of
 /// x's branch for green. Built once per scene (harmonic solves on the renderer's mesh), then
 /// evaluated for any pose and point; thread-safe.
 class ExactMap {
  public:
-  explicit ExactMap(const Scene& scene);
+  explicit ExactMap(const RenderSettings& settings);
 
   /// F(x) in source pixel space (no canvas offset), or nullopt where the map is not defined:
   /// harmonic outside the cage, green outside the cage and beyond every open edge. For green,

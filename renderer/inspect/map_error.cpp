@@ -10,27 +10,28 @@
 
 namespace morphox {
 
-MapError measure_map_error(const PreparedScene& prepared, const Scene& scene, const Pose& pose) {
-  const bool green = scene.coordinates.method == CoordinateMethod::green;
-  if (scene.coordinates.method != CoordinateMethod::mean_value && !green) {
+MapError measure_map_error(const PreparedScene& prepared, const Pose& pose) {
+  const RenderSettings& settings = prepared.settings;
+  const bool green = settings.method == CoordinateMethod::green;
+  if (settings.method != CoordinateMethod::mean_value && !green) {
     throw std::invalid_argument(
         "measure_map_error: only mean-value and green maps are evaluated exactly");
   }
   const RestMesh& mesh = prepared.mesh;
-  const ExactMap exact_map(scene);
+  const ExactMap exact_map(settings);
   std::vector<Vec2> deformed(mesh.vertices.size());
-  deform_points(prepared.table, scene.cage, pose, deformed);
+  deform_points(prepared.table, settings.rest_cage, pose, deformed);
 
   static constexpr double kBary[4][3] = {{1.0 / 3, 1.0 / 3, 1.0 / 3},
                                          {2.0 / 3, 1.0 / 6, 1.0 / 6},
                                          {1.0 / 6, 2.0 / 3, 1.0 / 6},
                                          {1.0 / 6, 1.0 / 6, 2.0 / 3}};
   std::vector<double> errors(mesh.triangles.size() * 4, -1.0);
-  const bool clear = scene.coordinates.exterior == Exterior::clear;
+  const bool clear = settings.exterior == Exterior::clear;
   // Green: each triangle is compared with the exact map of its own branch (interior, or the
   // continuation through an open edge); undrawn triangles are skipped.
   const std::vector<int> branches =
-      green ? green_triangle_branches(mesh, scene.cage, scene.coordinates.green.open_edges)
+      green ? green_triangle_branches(mesh, settings.rest_cage, settings.green_open_edges)
             : std::vector<int>{};
   parallel_for_blocks(0, mesh.triangles.size(), 256, [&](std::size_t begin, std::size_t end) {
     std::vector<double> scratch;

@@ -20,6 +20,6 @@ struct MapError {
 /// the points with barycentrics (2/3, 1/6, 1/6) and permutations), the triangle-interpolated
 /// deformed position with the exact one Σ c_i(x) v'_i for `pose` (for green, green_map of the
 /// triangle's branch, so open-edge regions are measured too). Forward mapping only.
-MapError measure_map_error(const PreparedScene& prepared, const Scene& scene, const Pose& pose);
+MapError measure_map_error(const PreparedScene& prepared, const Pose& pose);
 
 }  // namespace morphox

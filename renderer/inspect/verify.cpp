@@ -6,18 +6,17 @@
 
 #include "core/parallel.h"
 #include "renderer/inspect/exact_map.h"
+#include "renderer/render/coverage.h"
 #include "renderer/render/frame_passes.h"
-#include "renderer/render/frame_renderer.h"
 
 namespace morphox {
 
-FrameVerification verify_frame(const PreparedScene& prepared, const Scene& scene, double frame) {
-  Scene st_only = scene;
-  st_only.output.passes = {Pass::st};
-  const FramePasses passes = render_frame_with_passes(prepared, st_only, frame).passes;
+FrameVerification verify_frame(const PreparedScene& prepared, double frame) {
+  const FramePasses passes = render_frame_with_passes(prepared, frame, {Pass::st}).passes;
   const Pose pose = prepared.timeline.pose_at(frame);
-  const std::vector<std::int32_t> claimed = coverage_counts(prepared, st_only, pose);
-  const ExactMap exact(scene);
+  const std::vector<std::int32_t> claimed = coverage_counts(prepared, pose);
+  const Vec2 offset = prepared.settings.canvas_offset;
+  const ExactMap exact(prepared.settings);
   const int width = passes.width, height = passes.height;
   const double source_w = prepared.source.width, source_h = prepared.source.height;
   // Per row, then concatenated in row order: the same list for any thread count.
@@ -32,7 +31,7 @@ FrameVerification verify_frame(const PreparedScene& prepared, const Scene& scene
                    (1.0 - double(passes.st[2 * i + 1])) * source_h};
       const std::optional<Vec2> y = exact(x, pose, scratch);
       if (!y) continue;
-      rows[row].push_back(length(*y + scene.canvas.offset - Vec2{col + 0.5, double(row) + 0.5}));
+      rows[row].push_back(length(*y + offset - Vec2{col + 0.5, double(row) + 0.5}));
     }
   });
   std::vector<double> errors;

@@ -23,6 +23,6 @@ struct FrameVerification {
 /// rest cage, green inside it or beyond an open edge, mean value everywhere. F includes the
 /// canvas offset. Forward mapping only (`prepared` from prepare_scene of the same scene).
 /// Deterministic for any thread count.
-FrameVerification verify_frame(const PreparedScene& prepared, const Scene& scene, double frame);
+FrameVerification verify_frame(const PreparedScene& prepared, double frame);
 
 }  // namespace morphox

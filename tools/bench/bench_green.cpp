@@ -43,11 +43,11 @@ void BM_GreenFrame1080p(benchmark::State& state) {
   const PreparedScene prepared = prepare_scene(scene, gradient_image(1920, 1080));
   const Pose pose = non_affine_pose(scene.cage);
   for (auto _ : state) {
-    Image frame = render_pose(prepared, scene, pose);
+    Image frame = render_pose(prepared, pose);
     benchmark::DoNotOptimize(frame.pixels.data());
   }
   state.SetLabel(variant_name(state.range(0)));
-  const MapError e = measure_map_error(prepared, scene, pose);
+  const MapError e = measure_map_error(prepared, pose);
   state.counters["map_err_max_px"] = e.max_px;
 }
 BENCHMARK(BM_GreenFrame1080p)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();

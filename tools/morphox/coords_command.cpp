@@ -51,13 +51,13 @@ bool read_points_file(const std::string& path, std::vector<Vec2>& points) {
 
 int run_coords(const CoordsOptions& o) {
   std::vector<Vec2> cage;
-  Scene settings;  // the scene's settings (open edges, mesh), or the defaults
+  RenderSettings settings;  // the scene's settings (open edges, mesh), or the defaults
   std::optional<Scene> scene;
   if (!o.scene.empty()) {
     scene = load_scene_or_report(o.scene, o.overrides);
     if (!scene) return kExitUsage;
     cage = scene->cage;
-    settings = *scene;
+    settings = render_settings_for(*scene, 0, 0);  // no canvas is drawn
   } else if (!read_points_file(o.cage, cage)) {
     return kExitUsage;
   }
@@ -78,16 +78,16 @@ int run_coords(const CoordsOptions& o) {
 
   // The cage and settings the coordinates are evaluated with: the scene's (its open edges and
   // mesh settings), or the defaults for --cage.
-  settings.cage = cage;
+  settings.rest_cage = cage;
   if (o.method == "green") {
-    settings.coordinates.method = CoordinateMethod::green;
+    settings.method = CoordinateMethod::green;
   } else if (o.method == "harmonic") {
-    settings.coordinates.method = CoordinateMethod::harmonic;
-    settings.coordinates.exterior = Exterior::clear;
-    if (o.spacing) settings.coordinates.mesh.spacing = *o.spacing;
-    if (o.tolerance) settings.coordinates.mesh.tolerance = *o.tolerance;
+    settings.method = CoordinateMethod::harmonic;
+    settings.exterior = Exterior::clear;
+    if (o.spacing) settings.mesh.spacing = *o.spacing;
+    if (o.tolerance) settings.mesh.tolerance = *o.tolerance;
   } else {
-    settings.coordinates.method = CoordinateMethod::mean_value;
+    settings.method = CoordinateMethod::mean_value;
   }
   if (o.jacobian) {
     // The pose: the scene's timeline at --frame, else the rest cage (identity).

@@ -34,7 +34,7 @@ int run_verify(const VerifyOptions& o) {
   FrameVerification result;
   try {
     const PreparedScene prepared = prepare_scene(*scene);
-    result = verify_frame(prepared, *scene, o.frame);
+    result = verify_frame(prepared, o.frame);
   } catch (const SceneError& e) {
     print_diagnostics(e.diagnostics);
     return kExitUsage;

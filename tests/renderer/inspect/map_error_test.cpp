@@ -27,8 +27,7 @@ void expect_within_target(const Scene& scene, int width, int height,
                           const std::vector<double>& frames) {
   const PreparedScene prepared = prepare_scene(scene, Image(width, height));
   for (double frame : frames) {
-    const MapError e =
-        measure_map_error(prepared, scene, pose_at(scene, prepared.key_poses, frame));
+    const MapError e = measure_map_error(prepared, prepared.timeline.pose_at(frame));
     EXPECT_LT(e.max_px, kTargetPx) << "frame " << frame << " median " << e.median_px;
     EXPECT_GT(e.samples, 1000u);
   }
@@ -58,7 +57,7 @@ TEST(MapError, FullHdNonAffinePoseIsWithinTarget) {
   scene.timeline.keys[0].pose.base = PoseSpec::Base::vertices;
   scene.timeline.keys[0].pose.vertices = pose;
   const PreparedScene prepared = prepare_scene(scene, Image(1920, 1080));
-  const MapError e = measure_map_error(prepared, scene, pose);
+  const MapError e = measure_map_error(prepared, pose);
   EXPECT_LT(e.max_px, kTargetPx) << "median " << e.median_px;
 }
 
@@ -68,7 +67,7 @@ TEST(MapError, AffinePoseHasNoError) {
   const PreparedScene prepared = prepare_scene(scene, Image(100, 100));
   Pose pose;
   for (Vec2 v : cage) pose.push_back({0.8 * v.x - 0.3 * v.y + 5, 0.2 * v.x + 1.1 * v.y - 7});
-  EXPECT_LT(measure_map_error(prepared, scene, pose).max_px, 1e-9);
+  EXPECT_LT(measure_map_error(prepared, pose).max_px, 1e-9);
 }
 
 }  // namespace

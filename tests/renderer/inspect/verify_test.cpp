@@ -22,7 +22,7 @@ Scene load_example(const std::string& name) {
 TEST(VerifyFrame, ExampleIsWithinATenthOfAPixel) {
   const Scene scene = load_example("01_star_to_circle");
   const PreparedScene prepared = prepare_scene(scene, Image(512, 512));
-  const FrameVerification v = verify_frame(prepared, scene, 24);
+  const FrameVerification v = verify_frame(prepared, 24);
   EXPECT_GT(v.pixels, 10000u);
   EXPECT_LT(v.max_px, 0.1);
   EXPECT_LE(v.median_px, v.max_px);
@@ -37,7 +37,7 @@ TEST(VerifyFrame, AWrongTableGivesALargeError) {
   const std::size_t n = prepared.table.cage_size;
   std::rotate(prepared.table.phi.begin(), prepared.table.phi.begin() + std::ptrdiff_t(n),
               prepared.table.phi.end());
-  const FrameVerification v = verify_frame(prepared, scene, 24);
+  const FrameVerification v = verify_frame(prepared, 24);
   EXPECT_GT(v.pixels, 1000u);
   EXPECT_GT(v.max_px, 10.0);
   EXPECT_GT(v.median_px, 1.0);
@@ -48,8 +48,8 @@ TEST(VerifyFrame, ACoarseMeshIsWorseThanTheDefault) {
   Scene coarse = scene;
   coarse.coordinates.mesh.spacing = 400;
   coarse.coordinates.mesh.tolerance = 10;
-  const FrameVerification fine = verify_frame(prepare_scene(scene, Image(512, 512)), scene, 24);
-  const FrameVerification rough = verify_frame(prepare_scene(coarse, Image(512, 512)), coarse, 24);
+  const FrameVerification fine = verify_frame(prepare_scene(scene, Image(512, 512)), 24);
+  const FrameVerification rough = verify_frame(prepare_scene(coarse, Image(512, 512)), 24);
   EXPECT_GT(rough.max_px, 0.1);
   EXPECT_GT(rough.max_px, 10 * fine.max_px);
 }
@@ -60,7 +60,7 @@ TEST(VerifyFrame, GreenPartialCageChecksOnlyWhereTheMapIsDefined) {
   scene.coordinates.exterior = Exterior::clear;
   scene.coordinates.green.open_edges = {0};
   const PreparedScene prepared = prepare_scene(scene, Image(512, 512));
-  const FrameVerification v = verify_frame(prepared, scene, 24);
+  const FrameVerification v = verify_frame(prepared, 24);
   EXPECT_GT(v.pixels, 10000u);
   EXPECT_LT(v.max_px, 0.1);
 }
