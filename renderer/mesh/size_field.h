@@ -27,31 +27,31 @@ class SizeField {
   /// Σ_i ρ(∇²c_i))) from the coordinates' Hessians, estimated by second differences on a
   /// grid of spacing/2 (an edge e of a P1 triangle interpolates c with error eᵀ∇²c e / 8 at
   /// its midpoint). kSafety < 1: that bound assumes every coordinate's worst direction at
-  /// once; calibrated so the a-posteriori check adds few points (1080p, 32-vertex star:
-  /// 41k seeds → 84k vertices, fewest total of the values tried).
+  /// once. Larger values seed more points, smaller ones leave more for the a-posteriori check
+  /// to add; this one gives the fewest vertices in total.
   static constexpr double kSafety = 0.35;
   /// Harmonic FEM (grade_singular_vertices), vertex of interior angle θ > π/2: the solution
   /// has a c·r^λ term, λ = π/θ < 2, c ∝ ℓ^−λ (ℓ: the shorter edge at the vertex), which P1
   /// interpolates with error ∝ h²·c·λ|1 − λ|·r^(λ−2). Equidistributing it to the tolerance τ:
   /// h = kSingularScale·sqrt(τ / max(λ|1 − λ|, kStraightFloor))·ℓ·(r/ℓ)^(1 − λ/2) (scale
-  /// invariant, like the mean value vertex term). Calibrated on the seed and 1080p workloads
-  /// (docs/performance.md): with kSmoothReach = 1, 1.5 left 0.08 px at 1080p, 1.0 cost the
-  /// seed 44k nodes.
+  /// invariant, like the mean value vertex term). Calibrated together with kSmoothReach
+  /// (docs/performance.md): coarser scales miss the map-error target next to reflex
+  /// vertices, finer ones add many nodes for little gain.
   static constexpr double kSingularScale = 1.2;
   /// Near θ = π the factor λ|1 − λ| vanishes but the singularity does not: the hat functions
   /// kink there, and at θ = π itself that gives an r·log r term (second derivatives ∝ 1/(ℓ·r),
   /// the λ → 1 limit of c·λ|1 − λ| with c ∝ 1/|1 − λ|). The floor keeps that grading; without
-  /// it the seed workload's worst error (1.1e-3, next to a 157° vertex) exceeded 1e-3.
+  /// it the worst error sits next to nearly straight vertices, above the tolerance.
   static constexpr double kStraightFloor = 0.1;
   /// Harmonic FEM with a (mean value) coordinate criterion and !check_sharp_vertices:
   /// harmonic coordinates behave like
   /// r^(π/θ) at a vertex of interior angle θ, smooth where θ ≤ kSmoothAngle (λ ≥ 3), while mean
   /// value coordinates' second derivatives still grow like 1/(ℓ·d) there. Within
   /// kSmoothReach·ℓ of such a vertex the criterion is not applied (neither its a-priori sizes
-  /// nor the a-posteriori check): the plain grading decides. At 1080p (64-vertex star, 18°
-  /// spikes) this saves 20k of 120k nodes; reaches 0.5 and 0.75 saved less.
-  /// (Not at right angles: the r² term there is smooth too, but rectangles kept 1.7× their
-  /// error without the check.)
+  /// nor the a-posteriori check): the plain grading decides, which saves the nodes the mean
+  /// value criterion would spend there; smaller reaches save fewer (docs/performance.md).
+  /// (Not at right angles: the r² term there is smooth too, but without the check rectangles
+  /// keep clearly larger errors.)
   static constexpr double kSmoothAngle = 3.14159265358979323846 / 3.0;
   static constexpr double kSmoothReach = 1.0;
 
@@ -110,8 +110,6 @@ class EdgeDistance {
  public:
   EdgeDistance(std::span<const Vec2> cage, double range);
   double at(Vec2 p) const;
-  /// False where the coordinate criterion is not applied (see kSmoothReach).
-  bool coordinate_check_at(Vec2 p) const;
 
  private:
   std::vector<Vec2> cage_;
