@@ -19,7 +19,11 @@ add_executable(morphox_tests
   renderer/image/image_io_test.cpp
   renderer/inspect/coordinate_fields_test.cpp
   renderer/inspect/map_error_test.cpp
+  renderer/mesh/element_key_map_test.cpp
+  renderer/mesh/interpolation_error_test.cpp
   renderer/mesh/rest_mesh_test.cpp
+  renderer/mesh/spatial_order_test.cpp
+  renderer/mesh/split_choice_test.cpp
   renderer/raster/ewa_test.cpp
   renderer/raster/mesh_snapping_test.cpp
   renderer/raster/rasterizer_test.cpp

@@ -1,3 +1,4 @@
 morphox_add_layer(morphox_mesh
-  SOURCES mesh_seeding.cpp rest_mesh.cpp size_field.cpp triangle_locator.cpp
+  SOURCES interpolation_error.cpp mesh_seeding.cpp rest_mesh.cpp size_field.cpp
+          spatial_order.cpp split_choice.cpp triangle_locator.cpp
   PRIVATE_LIBS CGAL::CGAL)

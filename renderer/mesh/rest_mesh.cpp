@@ -3,22 +3,28 @@
 #include <CGAL/Polygon_2_algorithms.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <cstdint>
 #include <deque>
-#include <numeric>
+#include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
-#include "core/memory_policy.h"
+#include "renderer/mesh/interpolation_error.h"
 #include "renderer/mesh/mesh_types.h"
 #include "renderer/mesh/size_field.h"
+#include "renderer/mesh/spatial_order.h"
+#include "renderer/mesh/split_choice.h"
 // The one parallel-loop wrapper of the library (harmonic.cpp uses it the same way).
 #include "core/parallel.h"
 
 namespace morphox {
 namespace {
 
+using mesh_detail::EdgeSplit;
+using mesh_detail::FaceErrors;
 using mesh_detail::FaceHandle;
 using mesh_detail::Kernel;
 using mesh_detail::Point;
@@ -64,69 +70,6 @@ void validate(std::span<const Vec2> cage, const MeshOptions& options) {
   }
 }
 
-// ---- Caches of the a-posteriori check ------------------------------------------------------
-
-// Open-addressing map from a non-zero 64-bit key to a value; flat arrays, no per-entry
-// allocation.
-class KeyMap {
- public:
-  // Room for `count` keys without growing; the slots are advised huge pages (fresh memory
-  // faults are what a growing table costs most on the benchmark VM).
-  void reserve(std::size_t count) {
-    std::size_t size = 1024;
-    while (size < 2 * (count + 1)) size *= 2;
-    if (size > keys_.size()) rehash(size);
-  }
-
-  // Pointer to the value for key (inserted as `absent` if missing), valid until the next call.
-  double* find_or_insert(std::uint64_t key, double absent) {
-    if (2 * (count_ + 1) > keys_.size()) grow();
-    std::size_t i = slot_of(key);
-    while (keys_[i] != 0 && keys_[i] != key) i = (i + 1) & (keys_.size() - 1);
-    if (keys_[i] == 0) {
-      keys_[i] = key;
-      values_[i] = absent;
-      ++count_;
-    }
-    return &values_[i];
-  }
-
- private:
-  std::size_t slot_of(std::uint64_t key) const {
-    return std::size_t((key * 0x9E3779B97F4A7C15ull) >> 17) & (keys_.size() - 1);
-  }
-  void grow() { rehash(std::max<std::size_t>(1024, 2 * keys_.size())); }
-  void rehash(std::size_t size) {
-    std::vector<std::uint64_t> keys = huge_page_vector<std::uint64_t>(size, 0);
-    std::vector<double> values = huge_page_vector<double>(size, 0.0);
-    keys.swap(keys_);
-    values.swap(values_);
-    for (std::size_t j = 0; j < keys.size(); ++j) {
-      if (keys[j] == 0) continue;
-      std::size_t i = slot_of(keys[j]);
-      while (keys_[i] != 0) i = (i + 1) & (keys_.size() - 1);
-      keys_[i] = keys[j];
-      values_[i] = values[j];
-    }
-  }
-  std::vector<std::uint64_t> keys_;  // 0 = empty slot
-  std::vector<double> values_;
-  std::size_t count_ = 0;
-};
-
-std::uint64_t edge_key(int a, int b) {
-  return (std::uint64_t(std::min(a, b)) << 32) | std::uint64_t(std::max(a, b));
-}
-
-// Key of a triangle by its sorted vertex ids; 0 (uncached) when an id does not fit 21 bits.
-std::uint64_t face_key(int a, int b, int c) {
-  int v[3] = {a, b, c};
-  std::sort(v, v + 3);
-  if (v[2] >= (1 << 21)) return 0;
-  return (std::uint64_t(v[0]) << 42) | (std::uint64_t(v[1]) << 21) | std::uint64_t(v[2]) |
-         (std::uint64_t(1) << 63);
-}
-
 // ---- The build -------------------------------------------------------------------------------
 
 class MeshBuilder {
@@ -135,7 +78,8 @@ class MeshBuilder {
       : cage_(cage),
         options_(options),
         n_(int(cage.size())),
-        parameters_(cage, std::min(options.min_spacing, options.spacing)) {}
+        parameters_(cage, std::min(options.min_spacing, options.spacing)),
+        errors_(options.coordinates, int(cage.size())) {}
 
   RestMesh build();
 
@@ -146,8 +90,11 @@ class MeshBuilder {
   void classify_faces();
   std::vector<FaceHandle> domain_faces();
   std::vector<FaceHandle> faces_around(int first_id);
+  // One round of the a-posteriori refinement, in named steps; false when nothing was split.
   bool refine_round();
-  void evaluate_new_vertices();
+  std::vector<std::array<int, 3>> round_faces();
+  std::vector<std::optional<FaceErrors>> evaluate(std::span<const std::array<int, 3>> faces);
+  void insert_splits(std::span<const EdgeSplit> splits);
   // The a-posteriori coordinate check runs (and needs the vertices' coordinates).
   bool checks_coordinates() const {
     return bool(options_.coordinates) && options_.refine_a_posteriori;
@@ -166,15 +113,12 @@ class MeshBuilder {
   std::vector<Vec2> position_;
   std::vector<CageLocation> location_;
   std::vector<VertexHandle> handle_;
-  // Coordinates of vertices [0, evaluated_): n per vertex.
-  std::vector<double> coordinates_;
-  int evaluated_ = 0;
+  // The coordinates at the vertices and the interpolation errors (checks_coordinates() only).
+  mesh_detail::InterpolationErrors errors_;
   // Vertices inserted by the last round start at this id; -1 before the first round.
   int round_first_id_ = -1;
   int round_ = 0;
   double orientation_ = 1.0;  // sign of the cage's signed area
-  KeyMap edge_errors_;        // midpoint error per edge (< 0: not evaluated)
-  KeyMap face_errors_;        // centroid error per triangle
 };
 
 void MeshBuilder::insert_seeds(const Seeds& seeds) {
@@ -250,21 +194,6 @@ std::vector<FaceHandle> MeshBuilder::domain_faces() {
   return faces;
 }
 
-void MeshBuilder::evaluate_new_vertices() {
-  const int count = int(position_.size());
-  if (!options_.coordinates || evaluated_ == count) return;
-  const std::size_t n = std::size_t(n_);
-  coordinates_.resize(std::size_t(count) * n);
-  const int first = evaluated_;
-  parallel_for_blocks(
-      std::size_t(first), std::size_t(count), 512, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t v = begin; v < end; ++v) {
-          options_.coordinates(position_[v], std::span<double>(coordinates_.data() + v * n, n));
-        }
-      });
-  evaluated_ = count;
-}
-
 // The cage location of the midpoint of a constrained edge between vertices a and b: both lie
 // on one cage edge j (a cage vertex lies on two: t = 0 on its own edge, t = 1 on the one before).
 CageLocation MeshBuilder::split_location(int a, int b) const {
@@ -281,10 +210,6 @@ CageLocation MeshBuilder::split_location(int a, int b) const {
   throw std::logic_error("build_rest_mesh: constrained edge off the cage");
 }
 
-// One round of the a-posteriori check: every domain triangle whose edges are too long, or
-// whose coordinate interpolation error Σ_i |c_i − I_h c_i| exceeds the tolerance at an edge
-// midpoint or its centroid (MATH.md §4.2), gets edges split at their midpoints. Errors are
-// evaluated in parallel; points are inserted serially in face order (deterministic).
 // The domain faces incident to vertices [first_id, end): after a round of insertions these
 // are exactly the new faces (Delaunay insertion only creates faces around the new vertex).
 std::vector<FaceHandle> MeshBuilder::faces_around(int first_id) {
@@ -316,173 +241,61 @@ std::vector<FaceHandle> MeshBuilder::faces_around(int first_id) {
   return faces;
 }
 
+// One round of the a-posteriori check: every domain triangle whose edges are too long, or
+// whose coordinate interpolation error Σ_i |c_i − I_h c_i| exceeds the tolerance at an edge
+// midpoint or its centroid (MATH.md §4.2), gets edges split at their midpoints: list the faces,
+// evaluate their errors (in parallel), choose the edges to split, insert the midpoints
+// (serially, in the order chosen: deterministic).
 bool MeshBuilder::refine_round() {
   ++round_;
-  std::vector<FaceHandle> faces;
+  const std::vector<std::array<int, 3>> faces = round_faces();
+  const std::vector<std::optional<FaceErrors>> errors = evaluate(faces);
+  const mesh_detail::SplitRule rule{options_.spacing, options_.tolerance,
+                                    2.0 * std::min(options_.min_spacing, options_.spacing)};
+  const std::vector<EdgeSplit> splits = mesh_detail::choose_splits(position_, faces, errors, rule);
+  if (splits.empty()) return false;
+  insert_splits(splits);
+  return true;
+}
+
+// The faces the round checks, by vertex ids: every domain face in the first round, later the
+// faces the previous round created.
+std::vector<std::array<int, 3>> MeshBuilder::round_faces() {
+  std::vector<FaceHandle> handles;
   if (round_first_id_ < 0) {
     classify_faces();
-    faces = domain_faces();
+    handles = domain_faces();
   } else {
-    faces = faces_around(round_first_id_);
+    handles = faces_around(round_first_id_);
   }
   round_first_id_ = int(position_.size());
-  const bool check = checks_coordinates();
-  if (check && round_ == 1) {
-    // Each face adds about 1.5 edges and one centroid; later rounds add few.
-    edge_errors_.reserve(faces.size() * 2);
-    face_errors_.reserve(faces.size() + faces.size() / 4);
-  }
-  const std::size_t n = std::size_t(n_);
-  const double tolerance = options_.tolerance;
-  const double min_split = 2.0 * std::min(options_.min_spacing, options_.spacing);
-
-  std::vector<std::array<int, 3>> ids(faces.size());
+  std::vector<std::array<int, 3>> faces(handles.size());
   for (std::size_t k = 0; k < faces.size(); ++k) {
-    for (int i = 0; i < 3; ++i) ids[k][i] = faces[k]->vertex(i)->info().id;
+    for (int i = 0; i < 3; ++i) faces[k][i] = handles[k]->vertex(i)->info().id;
   }
+  return faces;
+}
 
-  // Faces the coordinate criterion does not apply to (SizeField::kSmoothReach).
-  std::vector<char> checked(faces.size(), 1);
-  if (check) {
-    for (std::size_t k = 0; k < faces.size(); ++k) {
-      const auto& t = ids[k];
-      const Vec2 centre = (1.0 / 3.0) * (position_[t[0]] + position_[t[1]] + position_[t[2]]);
-      checked[k] = size_->coordinate_check_at(centre);
-    }
-  }
-
-  std::vector<double> edge_error, face_error;
-  // Per checked face: its edges' errors, or −(1 + w) for todo_edges[w] (errors are ≥ 0 or
-  // NaN, never negative), and its centroid error; read by the decisions without looking the
-  // caches up again.
-  std::vector<std::array<double, 3>> face_edge_error;
-  std::vector<double> face_centroid_error;
-  if (check) {
-    evaluate_new_vertices();
-    std::vector<std::pair<int, int>> todo_edges;
-    std::vector<std::size_t> todo_faces;
-    face_edge_error.resize(faces.size());
-    face_centroid_error.assign(faces.size(), -1.0);
-    for (std::size_t k = 0; k < faces.size(); ++k) {
-      if (!checked[k]) continue;
-      const auto& t = ids[k];
-      for (int i = 0; i < 3; ++i) {
-        const int a = t[(i + 1) % 3], b = t[(i + 2) % 3];
-        double* e = edge_errors_.find_or_insert(edge_key(a, b), -2.0);
-        if (*e == -2.0) {
-          // Queued: −3 − w until the write-back below.
-          *e = -3.0 - double(todo_edges.size());
-          todo_edges.push_back({a, b});
-        }
-        face_edge_error[k][i] = *e <= -3.0 ? *e + 2.0 : *e;
-      }
-      const std::uint64_t key = face_key(t[0], t[1], t[2]);
-      const double centroid = key == 0 ? -1.0 : *face_errors_.find_or_insert(key, -1.0);
-      if (centroid < 0.0) {
-        todo_faces.push_back(k);
-      } else {
-        face_centroid_error[k] = centroid;
-      }
-    }
-    // Σ_i |c_i(p) − Σ_k λ_k c_i(p_k)| at p = Σ_k λ_k p_k.
-    auto error_at = [&](const int* v, const double* l, int count, std::vector<double>& scratch) {
-      Vec2 p{0.0, 0.0};
-      for (int k = 0; k < count; ++k) p += l[k] * position_[v[k]];
-      options_.coordinates(p, std::span<double>(scratch));
-      double error = 0.0;
-      for (std::size_t i = 0; i < n; ++i) {
-        double interpolated = 0.0;
-        for (int k = 0; k < count; ++k) interpolated += l[k] * coordinates_[v[k] * n + i];
-        error += std::abs(scratch[i] - interpolated);
-      }
-      return error;
-    };
-    edge_error.resize(todo_edges.size());
-    face_error.resize(todo_faces.size());
-    const std::size_t edges = todo_edges.size();
-    parallel_for_blocks(0, edges + todo_faces.size(), 256, [&](std::size_t begin, std::size_t end) {
-      std::vector<double> scratch(n);
-      static constexpr double kHalf[2] = {0.5, 0.5};
-      static constexpr double kThird[3] = {1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0};
-      for (std::size_t w = begin; w < end; ++w) {
-        if (w < edges) {
-          const int v[2] = {todo_edges[w].first, todo_edges[w].second};
-          edge_error[w] = error_at(v, kHalf, 2, scratch);
-        } else {
-          const auto& t = ids[todo_faces[w - edges]];
-          face_error[w - edges] = error_at(t.data(), kThird, 3, scratch);
-        }
-      }
-    });
-    for (std::size_t w = 0; w < edges; ++w) {
-      *edge_errors_.find_or_insert(edge_key(todo_edges[w].first, todo_edges[w].second), 0.0) =
-          edge_error[w];
-    }
-    for (std::size_t w = 0; w < todo_faces.size(); ++w) {
-      const auto& t = ids[todo_faces[w]];
-      const std::uint64_t key = face_key(t[0], t[1], t[2]);
-      if (key != 0) *face_errors_.find_or_insert(key, 0.0) = face_error[w];
-    }
-    for (std::size_t w = 0; w < todo_faces.size(); ++w) {
-      face_centroid_error[todo_faces[w]] = face_error[w];
-    }
-    for (std::size_t k = 0; k < faces.size(); ++k) {
-      if (!checked[k]) continue;
-      for (double& e : face_edge_error[k]) {
-        if (e < 0.0) e = edge_error[std::size_t(-1.0 - e)];
-      }
-    }
-  }
-
-  // Decide the splits, in face order.
-  std::vector<std::pair<int, int>> splits;
-  KeyMap chosen;
-  auto choose = [&](int a, int b) {
-    double* c = chosen.find_or_insert(edge_key(a, b), 0.0);
-    if (*c == 0.0) {
-      *c = 1.0;
-      splits.push_back({a, b});
-    }
-  };
+// The errors of the faces the coordinate criterion applies to; none without the check.
+std::vector<std::optional<FaceErrors>> MeshBuilder::evaluate(
+    std::span<const std::array<int, 3>> faces) {
+  if (!checks_coordinates()) return {};
+  if (round_ == 1) errors_.reserve_faces(faces.size());
+  // Not near the vertices where the criterion is not applied (SizeField::kSmoothReach).
+  std::vector<char> checked(faces.size());
   for (std::size_t k = 0; k < faces.size(); ++k) {
-    const auto& t = ids[k];
-    double len[3];
-    int longest = 0;
-    for (int i = 0; i < 3; ++i) {
-      len[i] = length(position_[t[(i + 1) % 3]] - position_[t[(i + 2) % 3]]);
-      if (len[i] > len[longest]) longest = i;
-    }
-    bool split_any = false;
-    for (int i = 0; i < 3; ++i) {
-      if (len[i] > options_.spacing) {
-        choose(t[(i + 1) % 3], t[(i + 2) % 3]);
-        split_any = true;
-      }
-    }
-    if (!check || !checked[k] || split_any) continue;
-    bool fails = false;
-    for (int i = 0; i < 3; ++i) {
-      const int a = t[(i + 1) % 3], b = t[(i + 2) % 3];
-      if (face_edge_error[k][i] > tolerance) {
-        fails = true;
-        if (len[i] > min_split) {
-          choose(a, b);
-          split_any = true;
-        }
-      }
-    }
-    if (!fails) fails = face_centroid_error[k] > tolerance;
-    if (fails && !split_any && len[longest] > min_split) {
-      choose(t[(longest + 1) % 3], t[(longest + 2) % 3]);
-    }
+    const auto& t = faces[k];
+    const Vec2 centre = (1.0 / 3.0) * (position_[t[0]] + position_[t[1]] + position_[t[2]]);
+    checked[k] = size_->coordinate_check_at(centre);
   }
-  if (splits.empty()) return false;
+  return errors_.evaluate(position_, faces, checked);
+}
 
+void MeshBuilder::insert_splits(std::span<const EdgeSplit> splits) {
   for (const auto& [a, b] : splits) {
     const VertexHandle va = handle_[a], vb = handle_[b];
     FaceHandle f;
     int i = 0;
-    const Vec2 mid = 0.5 * (position_[a] + position_[b]);
     if (!cdt_.is_edge(va, vb, f, i)) {
       // Flipped away by an earlier split of this round (its midpoint could be next to that
       // split's point); the new triangles there are checked in the next round.
@@ -498,85 +311,16 @@ bool MeshBuilder::refine_round() {
       const Vec2 p0 = cage_[location.edge], p1 = cage_[(location.edge + 1) % n_];
       insert_point(p0 + location.t * (p1 - p0), location, Triangulation::EDGE, f, i, true);
     } else {
-      Vec2 p = mid;
+      Vec2 p = 0.5 * (position_[a] + position_[b]);
       // Sides of the domain rectangle: exactly on them.
       if (position_[a].x == position_[b].x) p.x = position_[a].x;
       if (position_[a].y == position_[b].y) p.y = position_[a].y;
       insert_point(p, {}, Triangulation::FACE, f, 0, false);
     }
   }
-  return true;
 }
 
 // ---- Output ----------------------------------------------------------------------------------
-
-// Interleaves the bits of two 16-bit numbers (a Morton / Z-order key).
-std::uint32_t morton_key(std::uint32_t x, std::uint32_t y) {
-  auto spread = [](std::uint32_t v) {
-    v &= 0xFFFF;
-    v = (v | (v << 8)) & 0x00FF00FF;
-    v = (v | (v << 4)) & 0x0F0F0F0F;
-    v = (v | (v << 2)) & 0x33333333;
-    v = (v | (v << 1)) & 0x55555555;
-    return v;
-  };
-  return spread(x) | (spread(y) << 1);
-}
-
-// Renumbers vertices (after the n cage vertices) and triangles in Z-order of their positions:
-// per frame, neighbouring triangles are then read from neighbouring memory, which keeps
-// rasterization and sampling in cache.
-void reorder_spatially(RestMesh& mesh, int n) {
-  Vec2 lo = mesh.vertices[0], hi = mesh.vertices[0];
-  for (Vec2 v : mesh.vertices) {
-    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
-    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
-  }
-  const double sx = 65535.0 / std::max(hi.x - lo.x, 1e-300);
-  const double sy = 65535.0 / std::max(hi.y - lo.y, 1e-300);
-  auto key_of = [&](Vec2 p) {
-    return morton_key(std::uint32_t((p.x - lo.x) * sx), std::uint32_t((p.y - lo.y) * sy));
-  };
-
-  const std::size_t vertex_count = mesh.vertices.size();
-  std::vector<int> order(vertex_count);
-  std::iota(order.begin(), order.end(), 0);
-  std::vector<std::uint32_t> vertex_keys(vertex_count);
-  for (std::size_t v = 0; v < vertex_count; ++v) vertex_keys[v] = key_of(mesh.vertices[v]);
-  std::stable_sort(order.begin() + n, order.end(),
-                   [&](int a, int b) { return vertex_keys[a] < vertex_keys[b]; });
-  std::vector<int> new_index(vertex_count);
-  std::vector<Vec2> vertices(vertex_count);
-  std::vector<CageLocation> locations(vertex_count);
-  for (std::size_t k = 0; k < vertex_count; ++k) {
-    new_index[order[k]] = int(k);
-    vertices[k] = mesh.vertices[order[k]];
-    locations[k] = mesh.cage_location[order[k]];
-  }
-  mesh.vertices = std::move(vertices);
-  mesh.cage_location = std::move(locations);
-
-  const std::size_t triangle_count = mesh.triangles.size();
-  std::vector<std::uint32_t> triangle_keys(triangle_count);
-  for (std::size_t t = 0; t < triangle_count; ++t) {
-    auto& tri = mesh.triangles[t];
-    for (int& v : tri) v = new_index[v];
-    triangle_keys[t] = key_of(
-        (1.0 / 3.0) * (mesh.vertices[tri[0]] + mesh.vertices[tri[1]] + mesh.vertices[tri[2]]));
-  }
-  std::vector<int> triangle_order(triangle_count);
-  std::iota(triangle_order.begin(), triangle_order.end(), 0);
-  std::stable_sort(triangle_order.begin(), triangle_order.end(),
-                   [&](int a, int b) { return triangle_keys[a] < triangle_keys[b]; });
-  std::vector<std::array<int, 3>> triangles(triangle_count);
-  std::vector<bool> inside(triangle_count);
-  for (std::size_t k = 0; k < triangle_count; ++k) {
-    triangles[k] = mesh.triangles[triangle_order[k]];
-    inside[k] = mesh.inside_cage[triangle_order[k]];
-  }
-  mesh.triangles = std::move(triangles);
-  mesh.inside_cage = std::move(inside);
-}
 
 RestMesh MeshBuilder::extract() {
   classify_faces();
@@ -603,7 +347,7 @@ RestMesh MeshBuilder::extract() {
     mesh.triangles.push_back(triangle);
     mesh.inside_cage.push_back(f->info().inside_cage == 1);
   }
-  reorder_spatially(mesh, n_);
+  mesh_detail::reorder_spatially(mesh, n_);
   return mesh;
 }
 
@@ -627,18 +371,16 @@ RestMesh MeshBuilder::build() {
   const Seeds seeds = mesh_detail::make_seeds(cage_, options_, lo_, hi_, size);
   position_ = seeds.points;
   location_ = seeds.locations;
-  // Address space only (pages are touched as the rounds fill it): refinement rarely more
-  // than doubles the seeds, and growing the table by reallocation copied it each time.
+  // Refinement rarely more than doubles the seeds.
   if (checks_coordinates()) {
-    coordinates_.reserve(4 * seeds.points.size() * std::size_t(n_));
-    advise_huge_pages(coordinates_.data(), coordinates_.capacity() * sizeof(double));
+    errors_.reserve_vertices(4 * seeds.points.size());
     // The seeds' coordinates do not depend on the triangulation: evaluated (in parallel)
     // while the triangulation is built. The values are the same either way.
     parallel_for(0, 2, [&](std::size_t task) {
       if (task == 0) {
         insert_seeds(seeds);
       } else {
-        evaluate_new_vertices();
+        errors_.evaluate_vertices(position_);
       }
     });
   } else {

@@ -1,0 +1,128 @@
+#include "renderer/mesh/interpolation_error.h"
+
+#include <cmath>
+
+#include "core/memory_policy.h"
+#include "core/parallel.h"
+
+namespace morphox::mesh_detail {
+
+InterpolationErrors::InterpolationErrors(const CoordinateFunction& coordinates, int n)
+    : coordinates_function_(coordinates), n_(std::size_t(n)) {}
+
+void InterpolationErrors::reserve_vertices(std::size_t count) {
+  // Reserved once up front: growing the table by reallocation copied it each time.
+  coordinates_.reserve(count * n_);
+  advise_huge_pages(coordinates_.data(), coordinates_.capacity() * sizeof(double));
+}
+
+void InterpolationErrors::reserve_faces(std::size_t count) {
+  // Each face adds about 1.5 edges and one centroid; later rounds add few.
+  edge_errors_.reserve(count * 2);
+  face_errors_.reserve(count + count / 4);
+}
+
+void InterpolationErrors::evaluate_vertices(std::span<const Vec2> positions) {
+  const int count = int(positions.size());
+  if (evaluated_ == count) return;
+  const std::size_t n = n_;
+  coordinates_.resize(std::size_t(count) * n);
+  parallel_for_blocks(
+      std::size_t(evaluated_), std::size_t(count), 512, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t v = begin; v < end; ++v) {
+          coordinates_function_(positions[v], std::span<double>(coordinates_.data() + v * n, n));
+        }
+      });
+  evaluated_ = count;
+}
+
+double InterpolationErrors::error_at(std::span<const Vec2> positions, const int* v, const double* l,
+                                     int count, std::span<double> scratch) const {
+  Vec2 p{0.0, 0.0};
+  for (int k = 0; k < count; ++k) p += l[k] * positions[v[k]];
+  coordinates_function_(p, scratch);
+  double error = 0.0;
+  for (std::size_t i = 0; i < n_; ++i) {
+    double interpolated = 0.0;
+    for (int k = 0; k < count; ++k) interpolated += l[k] * coordinates_[v[k] * n_ + i];
+    error += std::abs(scratch[i] - interpolated);
+  }
+  return error;
+}
+
+std::vector<std::optional<FaceErrors>> InterpolationErrors::evaluate(
+    std::span<const Vec2> positions, std::span<const std::array<int, 3>> faces,
+    std::span<const char> checked) {
+  evaluate_vertices(positions);
+
+  // What is known, and the evaluations still to do (each edge and triangle once).
+  std::vector<std::pair<int, int>> edge_jobs;
+  std::vector<std::size_t> centroid_jobs;  // face indices
+  struct Pending {
+    std::array<PendingError, 3> edge_midpoint;
+    PendingError centroid;
+  };
+  std::vector<Pending> pending(faces.size());
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    if (!checked[k]) continue;
+    const auto& t = faces[k];
+    for (int i = 0; i < 3; ++i) {
+      const int a = t[(i + 1) % 3], b = t[(i + 2) % 3];
+      auto [entry, inserted] = edge_errors_.try_emplace(edge_key(a, b));
+      if (inserted) {
+        entry->queued = std::uint32_t(edge_jobs.size());
+        edge_jobs.push_back({a, b});
+      }
+      pending[k].edge_midpoint[i] = {entry->error, entry->queued};
+    }
+    const std::uint64_t key = face_key(t[0], t[1], t[2]);
+    const double* centroid = key == 0 ? nullptr : face_errors_.find(key);
+    if (centroid) {
+      pending[k].centroid.known = *centroid;
+    } else {
+      pending[k].centroid.job = std::uint32_t(centroid_jobs.size());
+      centroid_jobs.push_back(k);
+    }
+  }
+
+  std::vector<double> edge_results(edge_jobs.size()), centroid_results(centroid_jobs.size());
+  const std::size_t edges = edge_jobs.size();
+  parallel_for_blocks(
+      0, edges + centroid_jobs.size(), 256, [&](std::size_t begin, std::size_t end) {
+        std::vector<double> scratch(n_);
+        static constexpr double kHalf[2] = {0.5, 0.5};
+        static constexpr double kThird[3] = {1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0};
+        for (std::size_t w = begin; w < end; ++w) {
+          if (w < edges) {
+            const int v[2] = {edge_jobs[w].first, edge_jobs[w].second};
+            edge_results[w] = error_at(positions, v, kHalf, 2, scratch);
+          } else {
+            const auto& t = faces[centroid_jobs[w - edges]];
+            centroid_results[w - edges] = error_at(positions, t.data(), kThird, 3, scratch);
+          }
+        }
+      });
+
+  for (std::size_t w = 0; w < edges; ++w) {
+    EdgeError* entry =
+        edge_errors_.try_emplace(edge_key(edge_jobs[w].first, edge_jobs[w].second)).first;
+    *entry = {edge_results[w], std::nullopt};
+  }
+  for (std::size_t w = 0; w < centroid_jobs.size(); ++w) {
+    const auto& t = faces[centroid_jobs[w]];
+    const std::uint64_t key = face_key(t[0], t[1], t[2]);
+    if (key != 0) *face_errors_.try_emplace(key).first = centroid_results[w];
+  }
+
+  std::vector<std::optional<FaceErrors>> errors(faces.size());
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    if (!checked[k]) continue;
+    FaceErrors& e = errors[k].emplace();
+    for (int i = 0; i < 3; ++i)
+      e.edge_midpoint[i] = pending[k].edge_midpoint[i].resolve(edge_results);
+    e.centroid = pending[k].centroid.resolve(centroid_results);
+  }
+  return errors;
+}
+
+}  // namespace morphox::mesh_detail
