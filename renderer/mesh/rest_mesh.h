@@ -9,7 +9,10 @@
 /// on a nested equilateral lattice elsewhere — which go into the triangulation in one batch.
 /// Then rounds of an a-posteriori check evaluate the interpolation error of every new triangle
 /// in parallel and split the edges of the failing ones at their midpoints, in one batch per
-/// round, until every triangle passes.
+/// round, until every triangle passes. Last, the vertices and triangles are renumbered in
+/// Z-order of their positions. (Files: size_field, mesh_seeding, interpolation_error — the
+/// evaluate step —, split_choice — the choose step —, spatial_order; rest_mesh.cpp drives the
+/// CGAL triangulation.)
 
 #include <array>
 #include <functional>
