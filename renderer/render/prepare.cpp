@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/geometry.h"
 #include "renderer/cache/coordinate_cache.h"
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/deform/build_coordinates.h"
@@ -34,13 +35,10 @@ MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, i
   // Green partial cages draw the regions beyond their open edges too (MATH.md §3.5).
   options.include_exterior = settings.exterior == Exterior::deform || settings.green_partial();
   // The exterior domain is the source rectangle, grown to hold the whole cage.
-  Vec2 lo{0.0, 0.0}, hi{double(source_width), double(source_height)};
-  for (const Vec2& v : settings.rest_cage) {
-    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
-    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
-  }
-  options.domain_min = lo;
-  options.domain_max = hi;
+  const Box2 domain = bounding_box(settings.rest_cage,
+                                   Box2{{0.0, 0.0}, {double(source_width), double(source_height)}});
+  options.domain_min = domain.lo;
+  options.domain_max = domain.hi;
   std::vector<Vec2> cage = settings.rest_cage;
   // Mesh sizes are driven by mean value coordinates for every method: they share the
   // singular behaviour at cage vertices that makes the mesh fine there.
