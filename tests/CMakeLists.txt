@@ -1,4 +1,5 @@
 add_executable(morphox_tests
+  core/atomic_file_test.cpp
   core/geometry_test.cpp
   core/memory_policy_test.cpp
   core/polygon_test.cpp

@@ -1,12 +1,11 @@
 #include "renderer/cache/coordinate_cache.h"
 
-#include <unistd.h>
+#include "core/atomic_file.h"
 
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <string_view>
 #include <system_error>
 #include <type_traits>
@@ -273,25 +272,19 @@ void store_cached_coordinates(CoordinateCache& cache, const Scene& scene, int so
 
   const std::string name = coordinate_cache_file_name(scene, source_width, source_height);
   const fs::path final_path = fs::path(cache.dir) / name;
-  // Unique per process and call, so writers on many nodes never share a temp file.
-  std::random_device random;
-  const fs::path temp = fs::path(cache.dir) / (name + ".tmp-" + std::to_string(::getpid()) + "-" +
-                                               hex((std::uint64_t(random()) << 32) | random()));
+  const std::string temp = temp_path_beside(final_path.string());
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     out.write(w.bytes().data(), std::streamsize(w.bytes().size()));
     out.close();
     if (!out) {
-      fs::remove(temp, ec);
-      cache.store_error = "cannot write '" + temp.string() + "'";
+      remove_quietly(temp);
+      cache.store_error = "cannot write '" + temp + "'";
       return;
     }
   }
-  fs::rename(temp, final_path, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    cache.store_error = "cannot rename into '" + final_path.string() + "': " + ec.message();
+  if (const std::string problem = rename_into_place(temp, final_path.string()); !problem.empty()) {
+    cache.store_error = "cannot rename into '" + final_path.string() + "': " + problem;
     return;
   }
   cache.stored = true;

@@ -14,12 +14,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <mutex>
-#include <sstream>
-#include <thread>
 #include <vector>
 
-#include <unistd.h>
+#include "core/atomic_file.h"
 
 namespace morphox {
 namespace {
@@ -55,18 +52,6 @@ std::string default_colour_space(const OIIO::ImageSpec& spec) {
   const bool floating = base == OIIO::TypeDesc::HALF || base == OIIO::TypeDesc::FLOAT ||
                         base == OIIO::TypeDesc::DOUBLE;
   return floating ? "linear" : "sRGB";
-}
-
-// A temp name that no other thread or process uses: pid, thread and a counter, with the
-// real extension last so the format is still recognised.
-std::string temp_path_for(const std::string& path) {
-  static std::atomic<unsigned long> counter{0};
-  std::filesystem::path p(path);
-  std::ostringstream name;
-  name << p.stem().string() << ".tmp-" << ::getpid() << "-"
-       << std::hash<std::thread::id>{}(std::this_thread::get_id()) % 100000 << "-"
-       << counter.fetch_add(1) << p.extension().string();
-  return (p.parent_path() / name.str()).string();
 }
 
 std::string format_name_for(const std::string& ext) {
@@ -336,24 +321,19 @@ bool write_frame(const std::string& path, const Image& image, const FrameWriteSe
     buf.set_write_format(eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16);
   }
 
-  const std::string temp = temp_path_for(path);
+  const std::string temp = temp_path_beside(path);
   buf.threads(1);
   if (!buf.write(temp, OIIO::TypeUnknown, format)) {
     std::string err = buf.geterror();
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
+    remove_quietly(temp);
     throw ImageIoError("cannot write '" + path + "': " + err);
   }
-  std::error_code ec;
   if (cancel && cancel->load()) {
-    std::filesystem::remove(temp, ec);
+    remove_quietly(temp);
     return false;
   }
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    throw ImageIoError("cannot rename '" + temp + "' to '" + path + "': " + ec.message());
+  if (const std::string problem = rename_into_place(temp, path); !problem.empty()) {
+    throw ImageIoError("cannot rename '" + temp + "' to '" + path + "': " + problem);
   }
   return true;
 }
