@@ -96,7 +96,7 @@ double edge_cross(Vec2 a, Vec2 b, Vec2 c, double log_b, double log_c) {
   return log_c < log_b ? cross(c, a) : cross(b, a);
 }
 
-// MATH.md §3.3 for eta off the vertices. Each user edge is evaluated in its CCW-normalised
+// docs/math.md §3.3 for eta off the vertices. Each user edge is evaluated in its CCW-normalised
 // direction p → q (swapped endpoints when σ < 0), so the formulas see a positively oriented
 // cage without reversing any list: φ goes to the same vertices, ψ belongs to the same segment
 // (−∫G dσ does not depend on the direction), and the outward normal is geometric.

@@ -1,6 +1,6 @@
 #pragma once
 /// Green coordinates (Lipman, Levin, Cohen-Or 2008) in the sign-consistent, singularity-free
-/// form of MATH.md §3.3, their exterior extension through open edges (§3.5), and the exact
+/// form of docs/math.md §3.3, their exterior extension through open edges (§3.5), and the exact
 /// complex derivative of the deformed map via Cauchy–Green coordinates (§3.6).
 ///
 /// Shared conventions: vertices in pixel space (any orientation; it is normalised internally
@@ -38,19 +38,19 @@ void green_edge_normals(std::span<const Vec2> cage, std::span<Vec2> normals);
 Vec2 green_deform(std::span<const Vec2> rest, std::span<const Vec2> pose,
                   std::span<const double> phi, std::span<const double> psi);
 
-/// The complex derivative f'(z) of the deformed map at `eta` (MATH.md §3.6); the Jacobian
+/// The complex derivative f'(z) of the deformed map at `eta` (docs/math.md §3.6); the Jacobian
 /// of F is [[Re f', −Im f'], [Im f', Re f']].
 std::complex<double> green_derivative(std::span<const Vec2> rest, std::span<const Vec2> pose,
                                       Vec2 eta);
 
-/// Cauchy–Green coordinates C_i(z) (Weber, Ben-Chen, Gotsman 2009; MATH.md §3.6) of `eta`.
+/// Cauchy–Green coordinates C_i(z) (Weber, Ben-Chen, Gotsman 2009; docs/math.md §3.6) of `eta`.
 /// - out: n complex values in user order with Σ C_i w_i = green_deform(...) for any pose
 ///   w_i = x'_i + i·y'_i; equivalently C_i = φ_i − i·σ·(ψ_{i−1}/ℓ_{i−1} − ψ_i/ℓ_i) with σ = +1
 ///   for signed area > 0 and −1 otherwise. Σ C_i = 1 inside, 0 outside.
 void cauchy_green_coordinates(std::span<const Vec2> cage, Vec2 eta,
                               std::span<std::complex<double>> out);
 
-/// Exterior extension through the open edge `open_edge` (MATH.md §3.5, partial cages): adds
+/// Exterior extension through the open edge `open_edge` (docs/math.md §3.5, partial cages): adds
 /// the exact representation eta = α₁ v_j + α₂ v_{j+1} + β n_j to raw coordinates computed at
 /// `eta` (φ_j += α₁, φ_{j+1} += α₂, ψ_j += β), so the deformed map continues analytically
 /// through edge j. Only meaningful in the exit region of that edge (see below); across any

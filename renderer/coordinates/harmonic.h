@@ -1,6 +1,6 @@
 #pragma once
 /// Harmonic coordinates (Joshi et al. 2007) by P1 finite elements on the rest mesh
-/// (MATH.md §2.3): cotangent stiffness, piecewise-linear Dirichlet data read from each
+/// (docs/math.md §2.3): cotangent stiffness, piecewise-linear Dirichlet data read from each
 /// boundary node's recorded cage location, one sparse Cholesky (LDLᵀ) factorization, then any
 /// number of right-hand sides.
 ///

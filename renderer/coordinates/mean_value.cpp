@@ -11,8 +11,8 @@
 namespace morphox {
 namespace {
 
-// x is on edge i when D_i < 0 and |A_i| ≤ ε_e·r_i·r_{i+1}, i.e. |sin α_i| ≤ ε_e (MATH.md §1.2).
-// Relative, hence scale invariant; with the branch form this snap only avoids ÷0 and moves
+// x is on edge i when D_i < 0 and |A_i| ≤ ε_e·r_i·r_{i+1}, i.e. |sin α_i| ≤ ε_e (docs/math.md
+// §1.2). Relative, hence scale invariant; with the branch form this snap only avoids ÷0 and moves
 // results by < 1e-15.
 constexpr double kEdgeSine = 8.0 * 0x1p-53;
 

@@ -1,6 +1,6 @@
 #pragma once
 /// Mean value coordinates (Floater 2003; Hormann & Floater 2006), robust O(n) form
-/// (MATH.md §1.2: tangent half-angle chosen per edge by the sign of D_i).
+/// (docs/math.md §1.2: tangent half-angle chosen per edge by the sign of D_i).
 
 #include <span>
 
@@ -17,7 +17,7 @@ namespace morphox {
 /// builds too). No heap allocation; safe to call concurrently.
 void mean_value_coordinates(std::span<const Vec2> cage, Vec2 x, std::span<double> out);
 
-/// Unnormalised mean value weights w_i = (t_{i−1} + t_i) / r_i of MATH.md §1.1, so that
+/// Unnormalised mean value weights w_i = (t_{i−1} + t_i) / r_i of docs/math.md §1.1, so that
 /// λ_i = w_i / W. Same inputs, conventions and exceptions as mean_value_coordinates.
 /// - out: n values w_i in the cage's vertex order.
 /// - returns W = Σ w_i: W > 0 inside and W < 0 outside when the cage has signed area > 0

@@ -116,7 +116,7 @@ Jacobian2 green_jacobian(std::span<const Vec2> rest, std::span<const Vec2> pose,
                          Vec2 eta) {
   std::complex<double> d = green_derivative(rest, pose, eta);
   if (branch >= 0) {
-    // The added term is the similarity z ↦ v'_j + (z − v_j)·e'_j/e_j (MATH.md §3.5).
+    // The added term is the similarity z ↦ v'_j + (z − v_j)·e'_j/e_j (docs/math.md §3.5).
     const std::size_t j = std::size_t(branch), k = next_index(j, rest.size());
     const Vec2 e = rest[k] - rest[j], e_pose = pose[k] - pose[j];
     d += std::complex<double>{e_pose.x, e_pose.y} / std::complex<double>{e.x, e.y};

@@ -1,5 +1,5 @@
 #pragma once
-/// Green coordinates in the product (MATH.md §3.3–§3.6): the partial-cage map, i.e. the Green
+/// Green coordinates in the product (docs/math.md §3.3–§3.6): the partial-cage map, i.e. the Green
 /// map inside the rest cage plus its analytic continuation through each open edge, the branch
 /// each rest point belongs to, the mesh preparation that keeps the branches apart, and the
 /// exact Jacobian the renderer uses for filter footprints.
@@ -17,7 +17,7 @@ namespace morphox {
 inline constexpr int kGreenInterior = -1;
 /// Branch of the partial-cage map: outside the cage and beyond no open edge (transparent).
 inline constexpr int kGreenNotDrawn = -2;
-// Any other branch value j ≥ 0 is the continuation through open edge j (MATH.md §3.5).
+// Any other branch value j ≥ 0 is the continuation through open edge j (docs/math.md §3.5).
 
 /// Branch of the rest point `eta`: kGreenInterior inside the cage (point_in_polygon), else the
 /// lowest-indexed edge of `open_edges` whose exit region holds it (projection parameter
@@ -45,7 +45,7 @@ Vec2 green_map(std::span<const Vec2> rest, std::span<const Vec2> pose, int branc
 /// Row-major 2×2 Jacobian ∂F/∂η: {∂Fx/∂x, ∂Fx/∂y, ∂Fy/∂x, ∂Fy/∂y}.
 using Jacobian2 = std::array<double, 4>;
 
-/// The exact Jacobian of green_map at `eta`, from the complex derivative f'(η) (MATH.md §3.6;
+/// The exact Jacobian of green_map at `eta`, from the complex derivative f'(η) (docs/math.md §3.6;
 /// beyond open edge j plus the constant e'_j / e_j of the added similarity). It is always a
 /// similarity [[a, −b], [b, a]] with a + i·b = f'; the renderer may call it per pixel or per
 /// triangle (O(n), no allocation).

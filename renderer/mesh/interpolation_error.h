@@ -1,6 +1,6 @@
 #pragma once
 // Internal to renderer/mesh: the evaluate step of the a-posteriori refinement. The
-// interpolation error of the coordinates, Σ_i |c_i(p) − I_h c_i(p)| (MATH.md §4.2), at the
+// interpolation error of the coordinates, Σ_i |c_i(p) − I_h c_i(p)| (docs/math.md §4.2), at the
 // edge midpoints and centroids of triangles, in parallel, with every value computed once.
 
 #include <array>

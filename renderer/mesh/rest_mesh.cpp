@@ -245,8 +245,8 @@ std::vector<FaceHandle> MeshBuilder::faces_around(int first_id) {
 
 // One round of the a-posteriori check: every domain triangle whose edges are too long, or
 // whose coordinate interpolation error Σ_i |c_i − I_h c_i| exceeds the tolerance at an edge
-// midpoint or its centroid (MATH.md §4.2), gets edges split at their midpoints: list the faces,
-// evaluate their errors (in parallel), choose the edges to split, insert the midpoints
+// midpoint or its centroid (docs/math.md §4.2), gets edges split at their midpoints: list the
+// faces, evaluate their errors (in parallel), choose the edges to split, insert the midpoints
 // (serially, in the order chosen: deterministic).
 bool MeshBuilder::refine_round() {
   ++round_;

@@ -49,7 +49,7 @@ struct MeshOptions {
   /// Longest edge allowed anywhere, pixels (> 0).
   double spacing = 16.0;
   /// With `coordinates` set: refine until Σ_i |c_i(p) − I_h c_i(p)| ≤ tolerance at each
-  /// triangle's edge midpoints and centroid (MATH.md §4.2).
+  /// triangle's edge midpoints and centroid (docs/math.md §4.2).
   double tolerance = 1.2e-3;
   /// Smallest edge the refinement may create, pixels (stops refinement at singular corners).
   double min_spacing = 0.05;

@@ -1,5 +1,5 @@
 #pragma once
-/// Elliptical weighted average filtering (Heckbert 1989, MS thesis p. 59; MATH.md §4.4) over a
+/// Elliptical weighted average filtering (Heckbert 1989, MS thesis p. 59; docs/math.md §4.4) over a
 /// mip pyramid. For an output pixel whose canvas → source Jacobian is J⁻¹ (columns ∂x/∂p_x and
 /// ∂x/∂p_y, in source texels per output pixel), the footprint of a unit output pixel is the
 /// ellipse dᵀ M⁻¹ d ≤ 1 with M = J⁻¹ J⁻ᵀ + I: the "+ I" adds a unit-texel reconstruction filter,

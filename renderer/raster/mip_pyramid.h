@@ -1,5 +1,5 @@
 #pragma once
-/// A mip pyramid of the source for minification (MATH.md §4.4): level k has
+/// A mip pyramid of the source for minification (docs/math.md §4.4): level k has
 /// ceil(width / 2^k) × ceil(height / 2^k) texels, texel (i, j) of level k being the box average
 /// of the source pixels of [i·2^k, (i+1)·2^k) × [j·2^k, (j+1)·2^k) that exist (texels on the
 /// last column or row of an odd-sized level average fewer parents: the pyramid describes the

@@ -21,7 +21,7 @@ void fill_background(Image& image, const std::array<float, 4>& background) {
 // G(y) = Σ_i h_i(y; pose) v_i, with h the harmonic coordinates of the deformed cage. G is itself
 // the harmonic extension of the piecewise-linear boundary map pose → rest, so one mesh of the
 // pose, one factorization and 2 right-hand sides (x, y) per frame give it at every node
-// (MATH.md §2.4), instead of n. Pixels are then located in that mesh and interpolated
+// (docs/math.md §2.4), instead of n. Pixels are then located in that mesh and interpolated
 // barycentrically, which is what rasterizing the pose mesh does.
 Image render_inverse_harmonic(const PreparedScene& prepared, const Pose& pose) {
   const RenderSettings& settings = prepared.settings;

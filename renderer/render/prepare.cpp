@@ -32,7 +32,7 @@ MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, i
   MeshOptions options;
   options.spacing = settings.mesh.spacing;
   options.tolerance = settings.mesh.tolerance;
-  // Green partial cages draw the regions beyond their open edges too (MATH.md §3.5).
+  // Green partial cages draw the regions beyond their open edges too (docs/math.md §3.5).
   options.include_exterior = settings.exterior == Exterior::deform || settings.green_partial();
   // The exterior domain is the source rectangle, grown to hold the whole cage.
   const Box2 domain = bounding_box(settings.rest_cage,

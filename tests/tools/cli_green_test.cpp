@@ -44,7 +44,7 @@ TEST(CliGreen, CoordsPrintsPhiThenPsiPerPoint) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::vector<double> v = numbers(r.out);
   ASSERT_EQ(v.size(), 16u);
-  // MATH.md §6.3 reference values at (¼, ¼).
+  // docs/math.md §6.3 reference values at (¼, ¼).
   const double phi[4] = {0.421650213396978, 0.210041913056813, 0.158265960489395,
                          0.210041913056813};
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(v[i], phi[i], 1e-12);

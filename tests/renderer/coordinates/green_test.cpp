@@ -1,4 +1,4 @@
-// Property tests for Green / Cauchy–Green coordinates (MATH.md §3, table §6.3).
+// Property tests for Green / Cauchy–Green coordinates (docs/math.md §3, table §6.3).
 
 #include "renderer/coordinates/green.h"
 
@@ -435,7 +435,7 @@ TEST(GreenRobustness, ExactlyAtVerticesMovesInward) {
 
 TEST(GreenOpenEdge, ExtensionMismatchesAcrossOtherEdges) {
   // The extension through edge j is the continuation through j only; applied beyond another
-  // edge k it differs from the interior map by S_j − S_k (MATH.md §3.5).
+  // edge k it differs from the interior map by S_j − S_k (docs/math.md §3.5).
   const Cage pose = random_pose(kP7, 15);
   const std::vector<Vec2> normals = normals_of(kP7);
   const std::size_t j = 2, k = 5;

@@ -1,4 +1,4 @@
-// Harmonic coordinates by P1 FEM on the rest mesh: MATH.md §6.2 and issue 3's list.
+// Harmonic coordinates by P1 FEM on the rest mesh: docs/math.md §6.2 and issue 3's list.
 
 #include "renderer/coordinates/harmonic.h"
 
@@ -255,7 +255,7 @@ TEST(Harmonic, SceneMeshIsWithinTheSeedTargetOfAFinerSolve) {
 }
 
 // In a U, the coordinate of the tip of one arm is tiny in the other arm; mean value
-// coordinates "see" straight across the gap and are much larger there (MATH.md §6.2).
+// coordinates "see" straight across the gap and are much larger there (docs/math.md §6.2).
 TEST(Harmonic, LocalInAUShapedCage) {
   // Arms of width 40 px, 200 px long, 40 px apart; vertex 3 is the right arm's outer tip.
   const Cage u = {{0, 0}, {120, 0}, {120, 240}, {80, 240}, {80, 40}, {40, 40}, {40, 240}, {0, 240}};

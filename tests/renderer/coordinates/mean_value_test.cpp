@@ -1,4 +1,4 @@
-// Property tests for mean value coordinates (MATH.md §1, table §6.1).
+// Property tests for mean value coordinates (docs/math.md §1, table §6.1).
 
 #include "renderer/coordinates/mean_value.h"
 
@@ -282,7 +282,7 @@ TEST(MeanValueReference, SixtyDigitValues) {
        {0.6, 1.8},
        {0.015268294900836, 0.042635751263606, 0.038991762607736, 0.041300258251069,
         0.149882779787525, 0.177980288297307, 0.533940864891922}},
-      // Seed-formula regression point (MATH.md §1.5): on the line of edge 3 through the
+      // Seed-formula regression point (docs/math.md §1.5): on the line of edge 3 through the
       // reflex vertex, where the three-point formula is off by 0.072.
       {"P7 (0.7,1.8) seed regression",
        &kP7,

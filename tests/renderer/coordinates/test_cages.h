@@ -1,5 +1,5 @@
 #pragma once
-// Test cages and small helpers shared by the coordinate tests (MATH.md §6).
+// Test cages and small helpers shared by the coordinate tests (docs/math.md §6).
 
 #include <algorithm>
 #include <cmath>

@@ -181,7 +181,7 @@ TEST(GreenRender, NoSeamAcrossAnOpenEdge) {
     }
   }
   EXPECT_GT(checked, 200);
-  // And the exact map is continuous there (MATH.md §3.5): both sides meet on the edge.
+  // And the exact map is continuous there (docs/math.md §3.5): both sides meet on the edge.
   for (double t = 0.1; t <= 0.9; t += 0.1) {
     const Vec2 on = a + t * (b - a);
     const Vec2 inside = green_map(scene.cage, pose, kGreenInterior, on - 1e-6 * normal[1]);
