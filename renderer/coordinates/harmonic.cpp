@@ -14,9 +14,9 @@ namespace morphox {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-// Most right-hand sides solved together (see solve()). Single-threaded on the 1080p,
-// 64-vertex star (2.8M entries in L), 32 takes 0.8 s of CPU where Eigen's column-by-column
-// solve takes 1.2 s; 8 and 64 were slower.
+// Most right-hand sides solved together (see solve()): wide enough that each entry of L is
+// reused across many columns while a block's rows stay in cache (the width is chosen in
+// docs/performance.md, "Sharp convex vertices … blocked solves").
 constexpr std::size_t kMaxBlockWidth = 32;
 
 struct HarmonicSolver::Impl {
@@ -157,7 +157,7 @@ std::vector<double> HarmonicSolver::solve(std::span<const double> vertex_values,
   // up to kMaxBlockWidth: every entry of L is read once per block instead of once per column
   // (Eigen's dense solve), and the inner loops run over contiguous values. At least one block
   // per thread; blocks run in parallel. Each block forms its own part of −K_IB G, already
-  // permuted (no interior × k dense right-hand side: at 1080p that was 50 MB of fresh pages).
+  // permuted, so no interior × k dense right-hand side is ever allocated.
   const SparseMatrix& l = s.cholesky.matrixL().nestedExpression();  // strictly lower, CSC
   const auto& d = s.cholesky.vectorD();
   const auto& p = s.cholesky.permutationP().indices();  // P K Pᵀ = L D Lᵀ
