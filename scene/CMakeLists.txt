@@ -6,7 +6,14 @@ morphox_add_layer(morphox_scene
     frame_spec.cpp
     hermite.cpp
     pose_ops.cpp
+    read_output.cpp
+    read_pose.cpp
+    read_settings.cpp
+    read_timeline.cpp
+    scene_defaults.cpp
     scene_io.cpp
+    scene_overrides.cpp
     scene_validate.cpp
     timeline.cpp
+    yaml_reader.cpp
   PRIVATE_LIBS yaml-cpp Eigen3::Eigen)

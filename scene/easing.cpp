@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scene/enum_names.h"
+
 namespace morphox {
 namespace {
 
@@ -20,11 +22,9 @@ constexpr double solve_epsilon = 1e-9;
 }  // namespace
 
 std::optional<Easing> easing_from_keyword(std::string_view keyword) {
-  if (keyword == "linear") return Easing{{0.0, 0.0, 1.0, 1.0}};
-  if (keyword == "ease") return Easing{{0.25, 0.1, 0.25, 1.0}};
-  if (keyword == "ease-in") return Easing{{0.42, 0.0, 1.0, 1.0}};
-  if (keyword == "ease-out") return Easing{{0.0, 0.0, 0.58, 1.0}};
-  if (keyword == "ease-in-out") return Easing{{0.42, 0.0, 0.58, 1.0}};
+  for (const EasingKeyword& k : easing_keywords) {
+    if (k.name == keyword) return k.easing;
+  }
   return std::nullopt;
 }
 

@@ -1,5 +1,7 @@
 #pragma once
-/// Loading and validating scene files. The only place that includes yaml-cpp.
+/// Loading and validating scene files. scene/ is the only folder that includes yaml-cpp: the
+/// loader reads the YAML tree (yaml_reader.h, read_sections.h), applies `--set` overrides to it
+/// (scene_overrides.h) and fills defaults from scene_defaults.h.
 
 #include <string>
 #include <vector>

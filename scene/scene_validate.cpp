@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/polygon.h"
+#include "scene/enum_names.h"
 #include "scene/scene_io.h"
 
 namespace morphox {
@@ -127,7 +128,7 @@ void check_pose(const Scene& scene, Checker& c, bool cage_ok, std::size_t k) {
     }
   }
   for (const PoseOperation& op : pose.operations) {
-    const std::string op_path = path + "." + pose_operation_name(op.kind);
+    const std::string op_path = path + "." + std::string(enum_name(op.kind));
     if (!op.group.empty() && !scene.groups.contains(op.group)) {
       c.error(op_path + ".group",
               op_path + ": group '" + op.group + "' is not defined in 'groups'");
@@ -170,24 +171,6 @@ void check_key_order(const Scene& scene, Checker& c) {
 
 }  // namespace
 
-const char* pose_operation_name(PoseOperation::Kind kind) {
-  switch (kind) {
-    case PoseOperation::Kind::translate:
-      return "translate";
-    case PoseOperation::Kind::rotate:
-      return "rotate";
-    case PoseOperation::Kind::scale:
-      return "scale";
-    case PoseOperation::Kind::move:
-      return "move";
-    case PoseOperation::Kind::circle:
-      return "circle";
-    case PoseOperation::Kind::regular:
-      return "regular";
-  }
-  return "?";
-}
-
 // Green coordinates: the map beyond the cage exists only through open edges (partial cages),
 // and the forward mesh is the only mapping (the Green map has no closed-form inverse).
 void check_green(const Scene& scene, Checker& c) {
@@ -211,9 +194,8 @@ void check_passes(const Scene& scene, Checker& c) {
   for (std::size_t i = 0; i < scene.output.passes.size(); ++i) {
     const Pass p = scene.output.passes[i];
     if (p == Pass::rgba) continue;
-    const char* name = p == Pass::st ? "st" : p == Pass::coverage ? "coverage" : "motion";
     c.error("output.passes[" + std::to_string(i) + "]",
-            std::string("output.passes: pass '") + name +
+            "output.passes: pass '" + std::string(enum_name(p)) +
                 "' needs coordinates.mapping: forward (the inverse mapping has no mesh to take "
                 "it from)");
   }

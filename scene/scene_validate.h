@@ -17,7 +17,4 @@ using UnparsedPaths = std::set<std::string>;
 
 std::vector<Diagnostic> validate_scene(const Scene& scene, const UnparsedPaths& unparsed);
 
-/// Name of an operation as written in the file ("translate", "rotate", …).
-const char* pose_operation_name(PoseOperation::Kind kind);
-
 }  // namespace morphox

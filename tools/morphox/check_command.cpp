@@ -4,9 +4,11 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "renderer/image/image_io.h"
+#include "scene/enum_names.h"
 #include "scene/frame_spec.h"
 #include "scene/scene_io.h"
 #include "tools/morphox/commands.h"
@@ -15,78 +17,8 @@
 namespace morphox::cli {
 namespace {
 
-const char* method_name(CoordinateMethod m) {
-  switch (m) {
-    case CoordinateMethod::mean_value:
-      return "mean-value";
-    case CoordinateMethod::harmonic:
-      return "harmonic";
-    case CoordinateMethod::green:
-      return "green";
-  }
-  return "?";
-}
-
-const char* filter_name(Filter f) {
-  switch (f) {
-    case Filter::nearest:
-      return "nearest";
-    case Filter::bilinear:
-      return "bilinear";
-    case Filter::bicubic:
-      return "bicubic";
-    case Filter::ewa:
-      return "ewa";
-  }
-  return "?";
-}
-
-const char* interpolation_name(Interpolation i) {
-  switch (i) {
-    case Interpolation::step:
-      return "step";
-    case Interpolation::linear:
-      return "linear";
-    case Interpolation::catmull_rom:
-      return "catmull-rom";
-    case Interpolation::tcb:
-      return "tcb";
-    case Interpolation::arap:
-      return "arap";
-  }
-  return "?";
-}
-
-const char* depth_name(OutputDepth d) {
-  switch (d) {
-    case OutputDepth::uint8:
-      return "8";
-    case OutputDepth::uint16:
-      return "16";
-    case OutputDepth::half:
-      return "half";
-    case OutputDepth::float32:
-      return "float";
-  }
-  return "?";
-}
-
-const char* pass_name(Pass p) {
-  switch (p) {
-    case Pass::rgba:
-      return "rgba";
-    case Pass::st:
-      return "st";
-    case Pass::coverage:
-      return "coverage";
-    case Pass::motion:
-      return "motion";
-  }
-  return "?";
-}
-
 // JSON text for a string: quotes, backslashes and control characters escaped.
-std::string json_string(const std::string& s) {
+std::string json_string(std::string_view s) {
   std::string out = "\"";
   for (unsigned char c : s) {
     if (c == '"' || c == '\\') {
@@ -137,16 +69,15 @@ void print_json(const Scene& scene, ImageSize size, int cw, int ch) {
              scene.cage,
              [](const Vec2& v) { return "[" + json_number(v.x) + ", " + json_number(v.y) + "]"; })
       << "},\n"
-      << "  \"coordinates\": {\"method\": " << json_string(method_name(c.method))
-      << ", \"mapping\": " << json_string(c.mapping == Mapping::forward ? "forward" : "inverse")
-      << ", \"exterior\": " << json_string(c.exterior == Exterior::deform ? "deform" : "clear")
+      << "  \"coordinates\": {\"method\": " << json_string(enum_name(c.method))
+      << ", \"mapping\": " << json_string(enum_name(c.mapping))
+      << ", \"exterior\": " << json_string(enum_name(c.exterior))
       << ", \"mesh\": {\"spacing\": " << json_number(c.mesh.spacing)
       << ", \"tolerance\": " << json_number(c.mesh.tolerance)
       << "}, \"open_edges\": " << json_list(c.green.open_edges, integer) << "},\n"
-      << "  \"sampling\": {\"filter\": " << json_string(filter_name(scene.sampling.filter))
-      << "},\n"
+      << "  \"sampling\": {\"filter\": " << json_string(enum_name(scene.sampling.filter)) << "},\n"
       << "  \"timeline\": {\"fps\": [" << t.fps.numerator << ", " << t.fps.denominator
-      << "], \"interpolation\": " << json_string(interpolation_name(t.interpolation))
+      << "], \"interpolation\": " << json_string(enum_name(t.interpolation))
       << ", \"keys\": " << json_list(t.keys, [](const Key& k) { return std::to_string(k.frame); })
       << ", \"frame_count\": " << t.frames.size();
   if (!t.frames.empty()) {
@@ -154,8 +85,8 @@ void print_json(const Scene& scene, ImageSize size, int cw, int ch) {
   }
   out << ", \"frames\": " << json_list(t.frames, integer) << "},\n"
       << "  \"output\": {\"pattern\": " << json_string(scene.output.path)
-      << ", \"depth\": " << json_string(depth_name(scene.output.depth)) << ", \"passes\": "
-      << json_list(scene.output.passes, [](Pass p) { return json_string(pass_name(p)); });
+      << ", \"depth\": " << json_string(enum_name(scene.output.depth)) << ", \"passes\": "
+      << json_list(scene.output.passes, [](Pass p) { return json_string(enum_name(p)); });
   if (!scene.output.path.empty() && !t.frames.empty()) {
     out << ", \"first\": " << json_string(expand_frame_pattern(scene.output.path, t.frames.front()))
         << ", \"last\": " << json_string(expand_frame_pattern(scene.output.path, t.frames.back()));
@@ -194,11 +125,10 @@ int run_check(const std::string& path, const std::vector<std::string>& overrides
             << ")\n"
             << "  canvas:      " << cw << "x" << ch << "\n"
             << "  cage:        " << scene->cage.size() << " vertices\n"
-            << "  coordinates: " << method_name(scene->coordinates.method) << ", "
-            << (scene->coordinates.mapping == Mapping::forward ? "forward" : "inverse") << ", "
-            << (scene->coordinates.exterior == Exterior::deform ? "exterior deform"
-                                                                : "exterior clear")
-            << ", mesh spacing " << scene->coordinates.mesh.spacing << " px\n"
+            << "  coordinates: " << enum_name(scene->coordinates.method) << ", "
+            << enum_name(scene->coordinates.mapping) << ", exterior "
+            << enum_name(scene->coordinates.exterior) << ", mesh spacing "
+            << scene->coordinates.mesh.spacing << " px\n"
             << "  timeline:    " << t.keys.size() << " key(s), " << t.frames.size() << " frame(s)";
   if (!t.frames.empty()) std::cout << " " << t.frames.front() << ".." << t.frames.back();
   std::cout << " at " << t.fps.numerator;
