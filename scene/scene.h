@@ -54,7 +54,8 @@ struct GreenSettings {
 struct CoordinateSettings {
   CoordinateMethod method = CoordinateMethod::mean_value;
   Mapping mapping = Mapping::forward;
-  /// Resolved by the loader: deform for mean-value, clear for harmonic and green.
+  /// Resolved by the loader with default_exterior(method) (scene_defaults.h): deform for
+  /// mean-value, clear for harmonic and green.
   Exterior exterior = Exterior::deform;
   MeshSettings mesh;
   GreenSettings green;
@@ -119,7 +120,8 @@ struct Key {
 
 struct Timeline {
   Rational fps;
-  /// The frames `render` renders without --frames, in order, duplicates removed.
+  /// The frames `render` renders without --frames, in order, duplicates removed; the loader
+  /// fills default_frames(keys) (scene_defaults.h) when the file gives none.
   std::vector<int> frames;
   std::string frames_spec = "";
   Interpolation interpolation = Interpolation::linear;

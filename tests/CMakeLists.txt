@@ -3,10 +3,12 @@ add_executable(morphox_tests
   core/polygon_test.cpp
   scene/arap_interpolation_test.cpp
   scene/easing_test.cpp
+  scene/enum_names_test.cpp
   scene/frame_chunk_test.cpp
   scene/frame_spec_test.cpp
   scene/hermite_test.cpp
   scene/pose_ops_test.cpp
+  scene/scene_defaults_test.cpp
   scene/scene_harmonic_test.cpp
   scene/scene_io_test.cpp
   scene/scene_overrides_test.cpp

@@ -3,14 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "scene/scene_io.h"
+#include "tests/scene/scene_text.h"
 
 namespace morphox {
 namespace {
 
-const std::string head =
-    "morphox: 1\n"
-    "image: star.png\n"
-    "cage: [[0, 0], [100, 0], [100, 100], [0, 100]]\n";
+const std::string& head = testing::square_scene_head;
 
 TEST(SceneHarmonic, IsSupportedForwardAndInverse) {
   for (const char* mapping : {"forward", "inverse"}) {

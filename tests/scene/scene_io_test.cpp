@@ -5,23 +5,16 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tests/scene/scene_text.h"
+
 namespace morphox {
 namespace {
 
-// Three lines every test scene starts with (a 100 px square cage).
-const std::string head =
-    "morphox: 1\n"
-    "image: star.png\n"
-    "cage: [[0, 0], [100, 0], [100, 100], [0, 100]]\n";
+using testing::all_errors;
+const std::string& head = testing::square_scene_head;
 
 SceneLoadResult load(const std::string& text) {
   return load_scene_string(text, "s.yaml", "/shots/a");
-}
-
-std::string all_errors(const SceneLoadResult& r) {
-  std::string out;
-  for (const Diagnostic& d : r.errors) out += format_diagnostic(d) + "\n";
-  return out;
 }
 
 // Expects exactly one error, at line:column, whose message contains `fragment`.

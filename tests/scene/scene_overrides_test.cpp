@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "scene/scene_io.h"
+#include "scene/scene_overrides.h"
+#include "tests/scene/scene_text.h"
 
 namespace morphox {
 namespace {
@@ -24,11 +26,7 @@ SceneLoadResult load(const std::vector<std::string>& overrides, const std::strin
   return load_scene_string(text, overrides, "s.yaml", "/shots/a");
 }
 
-std::string all_errors(const SceneLoadResult& r) {
-  std::string out;
-  for (const Diagnostic& d : r.errors) out += format_diagnostic(d) + "\n";
-  return out;
-}
+using testing::all_errors;
 
 // Exactly one error, attributed to the override (no file position), containing `fragment`.
 void expect_override_error(const std::string& assignment, const std::string& fragment) {
@@ -125,6 +123,78 @@ TEST(SceneOverrides, FileErrorsKeepTheirPositions) {
   ASSERT_EQ(r.errors.size(), 1u) << all_errors(r);
   EXPECT_EQ(r.errors[0].file, "s.yaml");
   EXPECT_EQ(r.errors[0].location.line, 12);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The engine's parts (scene/scene_overrides.h).
+// ---------------------------------------------------------------------------------------------
+
+TEST(SceneOverrides, SplitsKeysIntoSteps) {
+  std::vector<OverrideStep> steps;
+  ASSERT_EQ(split_override_path("timeline.keys[1].pose", steps), "");
+  ASSERT_EQ(steps.size(), 4u);
+  EXPECT_EQ(steps[0].key, "timeline");
+  EXPECT_EQ(steps[1].key, "keys");
+  EXPECT_TRUE(steps[2].bracketed);
+  EXPECT_EQ(steps[2].index, 1u);
+  EXPECT_EQ(steps[3].key, "pose");
+  EXPECT_FALSE(steps[3].index);
+  // `.N` stays a key until it meets a sequence.
+  steps.clear();
+  ASSERT_EQ(split_override_path("cage.3", steps), "");
+  ASSERT_EQ(steps.size(), 2u);
+  EXPECT_EQ(steps[1].key, "3");
+  EXPECT_FALSE(steps[1].index);
+  EXPECT_FALSE(steps[1].bracketed);
+}
+
+TEST(SceneOverrides, SplitReportsMalformedKeys) {
+  auto error = [](const std::string& path) {
+    std::vector<OverrideStep> steps;
+    return split_override_path(path, steps);
+  };
+  EXPECT_EQ(error("a..b"), "'a..b' has an empty key");
+  EXPECT_EQ(error("a."), "'a.' has an empty key");
+  EXPECT_EQ(error(""), "'' has an empty key");
+  EXPECT_EQ(error("[0]"), "'[0]' must start with a key");
+  EXPECT_EQ(error("cage[x]"), "'cage[x]': '[' must hold a sequence index, e.g. cage[0]");
+  EXPECT_EQ(error("cage[]"), "'cage[]': '[' must hold a sequence index, e.g. cage[0]");
+  EXPECT_EQ(error("cage[0]x"), "'cage[0]x': expected '.' or '[' after 'cage[0]'");
+  EXPECT_EQ(error("a$b"), "'a$b': expected '.' or '[' after 'a'");
+  EXPECT_EQ(error("$a"), "'$a': unexpected '$' in the key");
+}
+
+TEST(SceneOverrides, LineCountCountsAnUnterminatedLastLine) {
+  EXPECT_EQ(line_count(""), 1);
+  EXPECT_EQ(line_count("a"), 1);
+  EXPECT_EQ(line_count("a\n"), 2);
+  EXPECT_EQ(line_count("a\nb"), 2);
+}
+
+TEST(SceneOverrides, DiagnosticsOnAnOverridesLinesAreRenamedToIt) {
+  std::vector<Diagnostic> d = {{"s.yaml", {3, 1}, "in the file"},
+                               {"s.yaml", {20, 4}, "first override"},
+                               {"s.yaml", {23, 2}, "second override"},
+                               {"s.yaml", {22, 1}, "between"}};
+  attribute_to_overrides(d, {{20, 21, "--set a=1"}, {23, 23, "--set b=2"}});
+  EXPECT_EQ(d[0].file, "s.yaml");
+  EXPECT_EQ(d[0].location.line, 3);
+  EXPECT_EQ(d[1].file, "--set a=1");
+  EXPECT_EQ(d[1].location.line, 0);
+  EXPECT_EQ(d[2].file, "--set b=2");
+  EXPECT_EQ(d[2].location.column, 0);
+  EXPECT_EQ(d[3].file, "s.yaml");
+  EXPECT_EQ(d[3].location.line, 22);
+}
+
+TEST(SceneOverrides, MultiLineValuesGetTheirOwnLines) {
+  // A value spanning lines is still attributed to its override, and the next override's lines
+  // start after it.
+  const SceneLoadResult r =
+      load({"coordinates.mesh={spacing: 2,\n tolerance: -1}", "sampling.filter=cubic"});
+  ASSERT_EQ(r.errors.size(), 2u) << all_errors(r);
+  EXPECT_EQ(r.errors[0].file, "--set coordinates.mesh={spacing: 2,\n tolerance: -1}");
+  EXPECT_EQ(r.errors[1].file, "--set sampling.filter=cubic");
 }
 
 }  // namespace

@@ -68,7 +68,9 @@ TEST_P(TimelineModes, KeysAreReproducedExactlyAndApproachedContinuously) {
     EXPECT_EQ(timeline.pose_at(f), keys[k]) << "key " << k;
     EXPECT_EQ(pose_at(scene, keys, f), keys[k]) << "key " << k;
     // Leaving a key (every mode) and arriving at one (all but step) is continuous.
-    if (k + 1 < keys.size()) EXPECT_LT(max_distance(timeline.pose_at(f + 1e-7), keys[k]), 1e-4);
+    if (k + 1 < keys.size()) {
+      EXPECT_LT(max_distance(timeline.pose_at(f + 1e-7), keys[k]), 1e-4);
+    }
     if (k > 0 && GetParam() != Interpolation::step) {
       EXPECT_LT(max_distance(timeline.pose_at(f - 1e-7), keys[k]), 1e-4);
     }

@@ -13,6 +13,7 @@
 #include "renderer/render/prepare.h"
 #include "renderer/render/sequence.h"
 #include "scene/frame_spec.h"
+#include "scene/scene_defaults.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
 #include "tools/morphox/progress.h"
@@ -49,16 +50,6 @@ int resolve_threads(int requested) {
     }
   }
   return 0;
-}
-
-// A depth chosen for one format does not carry over when --output picks another.
-OutputDepth depth_for(const std::string& path, OutputDepth depth) {
-  const bool exr = path.size() >= 4 && (path.substr(path.size() - 4) == ".exr" ||
-                                        path.substr(path.size() - 4) == ".EXR");
-  const bool float_depth = depth == OutputDepth::half || depth == OutputDepth::float32;
-  if (exr && !float_depth) return OutputDepth::half;
-  if (!exr && float_depth) return OutputDepth::uint8;
-  return depth;
 }
 
 int run_render(const RenderOptions& o) {
@@ -109,7 +100,8 @@ int run_render(const RenderOptions& o) {
                 std::to_string(frames.size()) + " frames are rendered");
     return kExitUsage;
   }
-  scene.output.depth = depth_for(pattern, scene.output.depth);
+  // A depth chosen for one format does not carry over when --output picks another.
+  scene.output.depth = depth_for_output(pattern, scene.output.depth);
 
   if (o.dry_run) {
     // One "frame path" line per frame on stdout (" exists" appended when the file is there);
