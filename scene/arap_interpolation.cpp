@@ -29,7 +29,7 @@ struct Polar {
 };
 
 // A = R(θ)·S for A = [[a, b], [c, d]]: θ = atan2(c − b, a + d) maximises tr(R(θ)ᵀA), which
-// makes S = R(θ)ᵀA symmetric (MATH.md §5.3 step 2).
+// makes S = R(θ)ᵀA symmetric (docs/math.md §5.3 step 2).
 Polar polar_decomposition(double a, double b, double c, double d) {
   Polar p;
   p.theta = std::atan2(c - b, a + d);

@@ -1,5 +1,5 @@
 #pragma once
-/// As-rigid-as-possible (ARAP) shape interpolation of a cage (MATH.md §5.3, after Alexa,
+/// As-rigid-as-possible (ARAP) shape interpolation of a cage (docs/math.md §5.3, after Alexa,
 /// Cohen-Or and Levin 2000): the rest polygon is triangulated once; every key pose is described
 /// per triangle by a rotation angle and a symmetric stretch (polar decomposition of the
 /// triangle's rest → key linear map), plus the vertex average as an anchor. Those parameters are

@@ -1,5 +1,5 @@
 #pragma once
-/// CSS-style easing of a segment's local time (MATH.md §5.2).
+/// CSS-style easing of a segment's local time (docs/math.md §5.2).
 
 #include <optional>
 #include <string_view>

@@ -1,5 +1,5 @@
 #pragma once
-/// Cubic Hermite splines through keyed channel vectors (MATH.md §5.1): non-uniform
+/// Cubic Hermite splines through keyed channel vectors (docs/math.md §5.1): non-uniform
 /// Catmull–Rom and Kochanek–Bartels (TCB) tangents, natural end conditions.
 ///
 /// A spline runs through N keys; key i sits at time `times[i]` (strictly increasing) with

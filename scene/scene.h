@@ -42,7 +42,7 @@ struct MeshSettings {
   double spacing = 16.0;
   /// Bound on the summed coordinate interpolation error Σ_i |c_i − I_h c_i| inside a triangle;
   /// the rendered position error is at most this times the pose's largest non-affine
-  /// displacement (MATH.md §4.2). Triangles are refined until they meet it.
+  /// displacement (docs/math.md §4.2). Triangles are refined until they meet it.
   double tolerance = 1.2e-3;
 };
 
@@ -54,7 +54,8 @@ struct GreenSettings {
 struct CoordinateSettings {
   CoordinateMethod method = CoordinateMethod::mean_value;
   Mapping mapping = Mapping::forward;
-  /// Resolved by the loader: deform for mean-value, clear for harmonic and green.
+  /// Resolved by the loader with default_exterior(method) (scene_defaults.h): deform for
+  /// mean-value, clear for harmonic and green.
   Exterior exterior = Exterior::deform;
   MeshSettings mesh;
   GreenSettings green;
@@ -119,7 +120,8 @@ struct Key {
 
 struct Timeline {
   Rational fps;
-  /// The frames `render` renders without --frames, in order, duplicates removed.
+  /// The frames `render` renders without --frames, in order, duplicates removed; the loader
+  /// fills default_frames(keys) (scene_defaults.h) when the file gives none.
   std::vector<int> frames;
   std::string frames_spec = "";
   Interpolation interpolation = Interpolation::linear;

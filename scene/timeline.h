@@ -1,5 +1,5 @@
 #pragma once
-/// Key poses and their interpolation in time (docs/scene-format.md, MATH.md §5).
+/// Key poses and their interpolation in time (docs/scene-format.md, docs/math.md §5).
 
 #include <memory>
 #include <vector>

@@ -3,20 +3,12 @@
 #include <chrono>
 
 #include "renderer/render/prepare.h"
+#include "scene/scene_defaults.h"
 
 namespace morphox {
 
 std::string output_pattern_for(const Scene& scene, const std::string& requested) {
   return requested.empty() ? scene.output.path : requested;
-}
-
-OutputDepth output_depth_for(const std::string& path, OutputDepth depth) {
-  const bool exr = path.size() >= 4 && (path.substr(path.size() - 4) == ".exr" ||
-                                        path.substr(path.size() - 4) == ".EXR");
-  const bool float_depth = depth == OutputDepth::half || depth == OutputDepth::float32;
-  if (exr && !float_depth) return OutputDepth::half;
-  if (!exr && float_depth) return OutputDepth::uint8;
-  return depth;
 }
 
 RenderSceneReport render_scene(const Scene& scene, const RenderJob& job) {
@@ -30,7 +22,7 @@ RenderSceneReport render_scene(const Scene& scene, const RenderJob& job) {
 
   const auto prepare_start = std::chrono::steady_clock::now();
   Scene adjusted = scene;
-  adjusted.output.depth = output_depth_for(report.output_pattern, scene.output.depth);
+  adjusted.output.depth = depth_for_output(report.output_pattern, scene.output.depth);
   CoordinateCache cache;
   cache.dir = job.cache_dir;
   const PreparedScene prepared = prepare_scene(adjusted, job.cache_dir.empty() ? nullptr : &cache);

@@ -49,11 +49,6 @@ struct RenderSceneReport {
 /// `requested`, or the scene's output.path when it is empty.
 std::string output_pattern_for(const Scene& scene, const std::string& requested);
 
-/// The depth written to `path`: `depth` when the format stores it, else the format's own
-/// (half for EXR, 8 bits otherwise): a depth chosen for one format does not carry over when
-/// the output picks another.
-OutputDepth output_depth_for(const std::string& path, OutputDepth depth);
-
 /// Renders `job.frames` of `scene`. Throws ExistingOutputsError (refuse policy, before
 /// anything is prepared), SceneError (the source cannot be read) and ImageIoError /
 /// std::runtime_error for render and write failures.

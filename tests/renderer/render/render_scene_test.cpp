@@ -99,11 +99,7 @@ TEST(RenderScene, CancelBeforeTheFramesWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir.file("out.0001.png")));
 }
 
-TEST(RenderScene, OutputDepthFollowsTheFormat) {
-  EXPECT_EQ(output_depth_for("a.exr", OutputDepth::uint8), OutputDepth::half);
-  EXPECT_EQ(output_depth_for("a.EXR", OutputDepth::float32), OutputDepth::float32);
-  EXPECT_EQ(output_depth_for("a.png", OutputDepth::half), OutputDepth::uint8);
-  EXPECT_EQ(output_depth_for("a.png", OutputDepth::uint16), OutputDepth::uint16);
+TEST(RenderScene, OutputPatternIsTheRequestedOneOrTheScenes) {
   Scene scene;
   scene.output.path = "scene.#.png";
   EXPECT_EQ(output_pattern_for(scene, ""), "scene.#.png");
