@@ -58,23 +58,21 @@ function(morphox_check_layers source_dir)
   endif()
 endfunction()
 
-# add_library(<target>) for a layer of layers.cmake, linked PUBLIC to the layers it builds on.
-#   morphox_add_layer(<target> SOURCES <files>... [PUBLIC_LIBS <libs>...] [PRIVATE_LIBS <libs>...])
+# The target of a layer of layers.cmake: a library linked PUBLIC to the layers it builds on, or
+# with PROGRAM an executable linked to them.
+#   morphox_add_layer(<target> [PROGRAM] SOURCES <files>... [PUBLIC_LIBS <libs>...]
+#                     [PRIVATE_LIBS <libs>...])
 function(morphox_add_layer target)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;PUBLIC_LIBS;PRIVATE_LIBS")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "PROGRAM" "" "SOURCES;PUBLIC_LIBS;PRIVATE_LIBS")
   get_property(deps GLOBAL PROPERTY MORPHOX_LAYER_DEPS_${target})
-  add_library(${target} ${arg_SOURCES})
-  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${target} PUBLIC ${deps} ${arg_PUBLIC_LIBS}
+  if(arg_PROGRAM)
+    add_executable(${target} ${arg_SOURCES})
+    set(scope PRIVATE)
+  else()
+    add_library(${target} ${arg_SOURCES})
+    set(scope PUBLIC)
+  endif()
+  target_include_directories(${target} ${scope} ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${target} ${scope} ${deps} ${arg_PUBLIC_LIBS}
                         PRIVATE ${arg_PRIVATE_LIBS} morphox_warnings)
-endfunction()
-
-# The same for a program of layers.cmake.
-#   morphox_add_program(<target> SOURCES <files>... [LIBS <libs>...])
-function(morphox_add_program target)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LIBS")
-  get_property(deps GLOBAL PROPERTY MORPHOX_LAYER_DEPS_${target})
-  add_executable(${target} ${arg_SOURCES})
-  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${target} PRIVATE ${deps} ${arg_LIBS} morphox_warnings)
 endfunction()

@@ -1,4 +1,4 @@
-morphox_add_program(morphox
+morphox_add_layer(morphox PROGRAM
   SOURCES
     morphox/check_command.cpp
     morphox/common.cpp
@@ -11,10 +11,10 @@ morphox_add_program(morphox
     morphox/render_command.cpp
     morphox/signals.cpp
     morphox/verify_command.cpp
-  LIBS CLI11::CLI11)
+  PRIVATE_LIBS CLI11::CLI11)
 target_compile_definitions(morphox PRIVATE MORPHOX_VERSION="${PROJECT_VERSION}")
 
-morphox_add_program(morphox_make_examples SOURCES make_examples/make_examples.cpp)
+morphox_add_layer(morphox_make_examples PROGRAM SOURCES make_examples/make_examples.cpp)
 
 if(MORPHOX_BUILD_BENCH)
   find_package(benchmark REQUIRED)

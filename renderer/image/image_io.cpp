@@ -17,18 +17,12 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "scene/scene_defaults.h"
 
 namespace morphox {
 namespace {
 
 namespace OIIO = OIIO_NAMESPACE;
-
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
-  return ext;
-}
 
 bool is_linear_space(const std::string& name) {
   std::string n = name;
@@ -171,7 +165,7 @@ void configure_image_library() {
 }
 
 bool is_writable_image_path(const std::string& path) {
-  return !format_name_for(lower_extension(path)).empty();
+  return !format_name_for(output_extension(path)).empty();
 }
 
 ImageSize read_image_size(const std::string& path) {
@@ -260,7 +254,7 @@ Image read_source_image(const std::string& path, const std::string& requested_co
 bool write_frame(const std::string& path, const Image& image, const FrameWriteSettings& settings,
                  const std::atomic<bool>* cancel, std::span<const DataLayer> layers) {
   configure_image_library();
-  const std::string ext = lower_extension(path);
+  const std::string ext = output_extension(path);
   const std::string format = format_name_for(ext);
   if (format.empty()) throw ImageIoError(path + ": unsupported output format '" + ext + "'");
   const bool exr = format == "openexr";

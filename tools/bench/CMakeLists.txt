@@ -1,6 +1,6 @@
 # bench_sequence.cpp calls OpenImageIO directly for its reference measurement;
 # bench_harmonic.cpp runs CGAL's Harmonic_coordinates_2 (Eigen-based) as its comparison.
-morphox_add_program(morphox_bench
+morphox_add_layer(morphox_bench PROGRAM
   SOURCES
     bench_harmonic.cpp
     bench_filters.cpp
@@ -9,4 +9,4 @@ morphox_add_program(morphox_bench
     bench_poses.cpp
     bench_render.cpp
     bench_sequence.cpp
-  LIBS benchmark::benchmark OpenImageIO::OpenImageIO Eigen3::Eigen CGAL::CGAL)
+  PRIVATE_LIBS benchmark::benchmark OpenImageIO::OpenImageIO Eigen3::Eigen CGAL::CGAL)

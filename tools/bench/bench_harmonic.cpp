@@ -29,6 +29,7 @@
 #include "renderer/mesh/rest_mesh.h"
 #include "renderer/mesh/triangle_locator.h"
 #include "renderer/render/prepare.h"
+#include "scene/scene_defaults.h"
 #include "tools/bench/bench_scenes.h"
 
 namespace morphox::bench {
@@ -71,7 +72,7 @@ MeshOptions renderer_options(const std::vector<Vec2>& cage, double spacing, int 
   Scene scene;
   scene.cage = cage;
   scene.coordinates.method = CoordinateMethod::harmonic;
-  scene.coordinates.exterior = Exterior::clear;
+  scene.coordinates.exterior = default_exterior(scene.coordinates.method);
   scene.coordinates.mesh.spacing = spacing;
   return mesh_options_for(scene, width, height);
 }

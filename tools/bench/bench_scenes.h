@@ -6,6 +6,7 @@
 
 #include "renderer/image/image.h"
 #include "scene/scene.h"
+#include "scene/scene_defaults.h"
 #include "scene/timeline.h"
 
 namespace morphox::bench {
@@ -58,7 +59,7 @@ inline Scene full_hd_scene(int cage_size, Exterior exterior = Exterior::deform) 
   moved.pose.base = PoseSpec::Base::vertices;
   moved.pose.vertices = non_affine_pose(scene.cage);
   scene.timeline.keys = {rest, moved};
-  for (int f = 1; f <= 48; ++f) scene.timeline.frames.push_back(f);
+  scene.timeline.frames = default_frames(scene.timeline.keys);  // 1-48
   return scene;
 }
 

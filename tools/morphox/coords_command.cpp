@@ -8,6 +8,8 @@
 
 #include "core/polygon.h"
 #include "renderer/inspect/exact_map.h"
+#include "scene/enum_names.h"
+#include "scene/scene_defaults.h"
 #include "scene/timeline.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
@@ -65,11 +67,12 @@ int run_coords(const CoordsOptions& o) {
     print_error("the cage must be a simple polygon with at least 3 vertices");
     return kExitUsage;
   }
-  if (o.method != "mean-value" && o.method != "harmonic" && o.method != "green") {
-    print_error("--method " + o.method + ": expected mean-value, harmonic or green");
+  const std::optional<CoordinateMethod> method = enum_from_name<CoordinateMethod>(o.method);
+  if (!method) {
+    print_error("--method " + o.method + ": expected " + enum_name_list<CoordinateMethod>());
     return kExitUsage;
   }
-  if (o.jacobian && o.method != "green") {
+  if (o.jacobian && *method != CoordinateMethod::green) {
     print_error("--jacobian is available for --method green only");
     return kExitUsage;
   }
@@ -79,15 +82,11 @@ int run_coords(const CoordsOptions& o) {
   // The cage and settings the coordinates are evaluated with: the scene's (its open edges and
   // mesh settings), or the defaults for --cage.
   settings.rest_cage = cage;
-  if (o.method == "green") {
-    settings.method = CoordinateMethod::green;
-  } else if (o.method == "harmonic") {
-    settings.method = CoordinateMethod::harmonic;
-    settings.exterior = Exterior::clear;
+  settings.method = *method;
+  if (*method == CoordinateMethod::harmonic) {
+    settings.exterior = default_exterior(*method);
     if (o.spacing) settings.mesh.spacing = *o.spacing;
     if (o.tolerance) settings.mesh.tolerance = *o.tolerance;
-  } else {
-    settings.method = CoordinateMethod::mean_value;
   }
   if (o.jacobian) {
     // The pose: the scene's timeline at --frame, else the rest cage (identity).
@@ -124,9 +123,13 @@ int run_coords(const CoordsOptions& o) {
 Command add_coords_command(CLI::App& app) {
   auto options = std::make_shared<CoordsOptions>();
   CLI::App* sub = app.add_subcommand("coords", "Print cage coordinates of points");
-  sub->add_option("--method", options->method, "mean-value, harmonic or green")
+  std::vector<std::string> methods;
+  for (const EnumName<CoordinateMethod>& m : enum_names<CoordinateMethod>()) {
+    methods.emplace_back(m.name);
+  }
+  sub->add_option("--method", options->method, enum_name_list<CoordinateMethod>())
       ->required()
-      ->check(CLI::IsMember({"mean-value", "harmonic", "green"}));
+      ->check(CLI::IsMember(methods));
   auto* scene = sub->add_option("--scene", options->scene, "Take the rest cage from a scene");
   auto* cage = sub->add_option("--cage", options->cage, "Cage file: one \"x y\" vertex per line");
   scene->excludes(cage);

@@ -12,6 +12,7 @@
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/mesh/triangle_locator.h"
 #include "renderer/render/prepare.h"
+#include "scene/scene_defaults.h"
 #include "tests/renderer/coordinates/test_cages.h"
 
 namespace morphox {
@@ -148,7 +149,7 @@ TEST(Harmonic, RectangleIsBilinearToSecondOrder) {
   Scene scene;
   scene.cage = rectangle;
   scene.coordinates.method = CoordinateMethod::harmonic;
-  scene.coordinates.exterior = Exterior::clear;
+  scene.coordinates.exterior = default_exterior(scene.coordinates.method);
   const RestMesh mesh = build_rest_mesh(rectangle, mesh_options_for(scene, int(w), int(hgt)));
   const std::vector<double> h = harmonic_coordinates(mesh, 4);
   auto bilinear = [&](Vec2 p, int i) {
