@@ -47,6 +47,11 @@ add_subdirectory(scene)
 add_subdirectory(renderer)
 add_subdirectory(tools)
 
+# `cmake --install build --prefix <dir>`: <dir>/bin/morphox and the OpenImageIO module it loads
+# on first use, <dir>/lib/morphox/libmorphox_image_oiio.so (found relative to the executable).
+install(TARGETS morphox RUNTIME DESTINATION bin)
+install(TARGETS morphox_image_oiio LIBRARY DESTINATION ${MORPHOX_IMAGE_MODULE_INSTALL_DIR})
+
 if(MORPHOX_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -13,8 +13,11 @@ morphox_add_layer(morphox PROGRAM
     morphox/verify_command.cpp
   PRIVATE_LIBS CLI11::CLI11)
 target_compile_definitions(morphox PRIVATE MORPHOX_VERSION="${PROJECT_VERSION}")
+# OpenImageIO is loaded at run time from the module beside the executable (image_module.h).
+add_dependencies(morphox morphox_image_oiio)
 
 morphox_add_layer(morphox_make_examples PROGRAM SOURCES make_examples/make_examples.cpp)
+add_dependencies(morphox_make_examples morphox_image_oiio)
 
 if(MORPHOX_BUILD_BENCH)
   find_package(benchmark REQUIRED)

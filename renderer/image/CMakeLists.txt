@@ -1,4 +1,37 @@
+# The library the executables link: image_io.h without OpenImageIO (image_module.cpp loads
+# the OIIO module on first use; image_header.cpp reads PNG/EXR sizes itself).
 morphox_add_layer(morphox_image
-  SOURCES colour_map.cpp image_io.cpp
-  PRIVATE_LIBS OpenImageIO::OpenImageIO OpenEXR::OpenEXR)
-target_compile_definitions(morphox_image PRIVATE MORPHOX_VERSION="${PROJECT_VERSION}")
+  SOURCES colour_map.cpp image_header.cpp image_module.cpp
+  PRIVATE_LIBS ${CMAKE_DL_LIBS})
+# Relative to the installed executable's folder's parent (install rules: CMakeLists.txt).
+set(MORPHOX_IMAGE_MODULE_INSTALL_DIR "lib/morphox" CACHE INTERNAL "")
+target_compile_definitions(morphox_image
+  PRIVATE MORPHOX_IMAGE_MODULE_INSTALL_DIR="${MORPHOX_IMAGE_MODULE_INSTALL_DIR}")
+
+# The module with everything that calls OpenImageIO (image_io.cpp), written beside the morphox
+# executable (build/tools/) so that the build tree runs as it is. It links its own copy of the
+# few core/scene functions it uses, so those static libraries are built position-independent.
+add_library(morphox_image_oiio MODULE image_io.cpp)
+target_include_directories(morphox_image_oiio PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(morphox_image_oiio PRIVATE morphox_scene morphox_core
+                      OpenImageIO::OpenImageIO OpenEXR::OpenEXR morphox_warnings)
+target_compile_definitions(morphox_image_oiio PRIVATE MORPHOX_VERSION="${PROJECT_VERSION}")
+set_target_properties(morphox_image_oiio PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tools
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+# Export only the table, not the core/scene functions linked in.
+target_link_options(morphox_image_oiio PRIVATE -Wl,--exclude-libs,ALL)
+set_target_properties(morphox_core morphox_scene PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Makes `target` (an executable outside build/tools, e.g. the tests) find the module beside
+# itself: a copy refreshed whenever the module is rebuilt.
+function(morphox_image_module_beside target)
+  get_target_property(dir ${target} BINARY_DIR)
+  set(copy ${dir}/libmorphox_image_oiio.so)
+  add_custom_command(OUTPUT ${copy}
+    COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:morphox_image_oiio> ${copy}
+    DEPENDS morphox_image_oiio $<TARGET_FILE:morphox_image_oiio>
+    COMMENT "Copying the image module beside ${target}")
+  add_custom_target(${target}_image_module DEPENDS ${copy})
+  add_dependencies(${target} ${target}_image_module)
+endfunction()

@@ -17,7 +17,11 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "renderer/image/image_module.h"
 #include "scene/scene_defaults.h"
+
+// The OpenImageIO side of image_io.h, built as the module libmorphox_image_oiio.so that
+// image_module.cpp loads on first use: these are the functions of its table (image_module.h).
 
 namespace morphox {
 namespace {
@@ -155,6 +159,8 @@ std::vector<float> interleave_layers(const std::string& path, const Image& image
 
 }  // namespace
 
+namespace oiio_module {
+
 void configure_image_library() {
   static std::once_flag once;
   std::call_once(once, [] {
@@ -162,10 +168,6 @@ void configure_image_library() {
     OIIO::attribute("threads", 1);
     OIIO::attribute("exr_threads", -1);
   });
-}
-
-bool is_writable_image_path(const std::string& path) {
-  return !format_name_for(output_extension(path)).empty();
 }
 
 ImageSize read_image_size(const std::string& path) {
@@ -332,4 +334,16 @@ bool write_frame(const std::string& path, const Image& image, const FrameWriteSe
   return true;
 }
 
+}  // namespace oiio_module
 }  // namespace morphox
+
+extern "C" const morphox::image_module::Table* morphox_image_module_table() {
+  using namespace morphox::oiio_module;
+  static const morphox::image_module::Table table{morphox::image_module::kAbiVersion,
+                                                  configure_image_library,
+                                                  read_source_image,
+                                                  colour_space_error,
+                                                  read_image_size,
+                                                  write_frame};
+  return &table;
+}

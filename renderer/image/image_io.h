@@ -1,6 +1,7 @@
 #pragma once
-/// Reading sources and writing frames. The only place that includes OpenImageIO.
-/// Every OIIO call is checked; errors are raised as ImageIoError with the file named.
+/// Reading sources and writing frames. The only place that includes OpenImageIO (image_io.cpp,
+/// built as a module loaded on first use: image_module.h). Every OIIO call is checked; errors
+/// are raised as ImageIoError with the file named, ImageModuleError if the module is missing.
 
 #include <atomic>
 #include <span>
@@ -17,8 +18,15 @@ struct ImageIoError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Process-wide OIIO settings for running inside the TBB pool: OIIO's own pools off.
-/// Idempotent; called by every entry point that touches images.
+/// The image module (OpenImageIO, image_module.h) could not be loaded: an installation
+/// problem rather than a bad file, so not an ImageIoError (render exits 1, not 2).
+struct ImageModuleError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Loads the image module if needed, which applies the process-wide OIIO settings for running
+/// inside the TBB pool (OIIO's own pools off). Idempotent; every function here that needs OIIO
+/// does it itself.
 void configure_image_library();
 
 /// Reads any OIIO-readable image, converts it from its colour space to linear light, and
@@ -40,7 +48,8 @@ struct ImageSize {
   int height = 0;
 };
 
-/// Reads only the header of an image. Throws ImageIoError if it cannot be opened.
+/// Reads only the header of an image: PNG and OpenEXR without OIIO (image_header.h), other
+/// formats through the module. Throws ImageIoError if it cannot be opened.
 ImageSize read_image_size(const std::string& path);
 
 struct FrameWriteSettings {

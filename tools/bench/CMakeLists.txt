@@ -10,3 +10,4 @@ morphox_add_layer(morphox_bench PROGRAM
     bench_render.cpp
     bench_sequence.cpp
   PRIVATE_LIBS benchmark::benchmark OpenImageIO::OpenImageIO Eigen3::Eigen CGAL::CGAL)
+morphox_image_module_beside(morphox_bench)

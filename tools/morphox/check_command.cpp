@@ -105,9 +105,19 @@ int run_check(const std::string& path, const std::vector<std::string>& overrides
     print_diagnostics({Diagnostic{scene->file, scene->image_location,
                                   "cannot read image '" + scene->image + "': " + e.what()}});
     return kExitUsage;
+  } catch (const ImageModuleError& e) {  // a PNG/EXR size needs no module; others do
+    print_error(e.what());
+    return kExitFailure;
   }
   if (!scene->image_colorspace.empty()) {
-    if (const std::string problem = colour_space_error(scene->image_colorspace); !problem.empty()) {
+    std::string problem;
+    try {
+      problem = colour_space_error(scene->image_colorspace);
+    } catch (const ImageModuleError& e) {
+      print_error(e.what());
+      return kExitFailure;
+    }
+    if (!problem.empty()) {
       print_diagnostics({Diagnostic{scene->file, location_of(*scene, "image_colorspace"),
                                     "image_colorspace: " + problem}});
       return kExitUsage;

@@ -1,0 +1,18 @@
+#pragma once
+/// Image sizes read from a file's header without OpenImageIO, so that `morphox check` and
+/// other commands that only need a size do not load the image module.
+
+#include <optional>
+#include <string>
+
+#include "renderer/image/image_io.h"
+
+namespace morphox {
+
+/// The size of a PNG (its IHDR chunk) or OpenEXR file (the first part's dataWindow), read from
+/// its first bytes. Nothing if the file cannot be opened, is in another format, or its header
+/// is truncated or malformed: the caller then asks OIIO, which reports the problem in its own
+/// words.
+std::optional<ImageSize> read_header_size(const std::string& path);
+
+}  // namespace morphox

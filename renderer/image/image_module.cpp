@@ -1,0 +1,128 @@
+// image_io.h for the executable: forwards to the OIIO module (image_io.cpp), loaded on first
+// use, except what needs no OIIO (header sizes of PNG/EXR, writable extensions).
+
+#include "renderer/image/image_module.h"
+
+#include <dlfcn.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "renderer/image/image_header.h"
+#include "scene/scene_defaults.h"
+
+namespace morphox {
+namespace image_module {
+namespace {
+
+std::atomic<bool> loaded_flag{false};
+
+struct LoadResult {
+  const Table* table = nullptr;
+  std::string failure;  // why not, naming every path tried
+};
+
+std::string executable_dir() {
+  std::error_code error;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  return error ? std::string() : exe.parent_path().string();
+}
+
+// dlopen one candidate: the table, or the reason it is not usable.
+const Table* open_module(const std::string& path, std::string& reason) {
+  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    const char* error = dlerror();
+    reason = error ? error : "cannot be loaded";
+    if (!std::filesystem::exists(path)) reason = "no such file";
+    return nullptr;
+  }
+  using TableFunction = const Table* (*)();
+  auto get = reinterpret_cast<TableFunction>(dlsym(handle, kTableSymbol));
+  if (!get) {
+    reason = std::string("no symbol ") + kTableSymbol;
+    return nullptr;
+  }
+  const Table* t = get();
+  if (!t || t->abi_version != kAbiVersion) {
+    reason = "built for another morphox (interface version " +
+             std::to_string(t ? t->abi_version : 0) + ", expected " + std::to_string(kAbiVersion) +
+             ")";
+    return nullptr;
+  }
+  return t;
+}
+
+LoadResult load() {
+  LoadResult result;
+  std::string tried;
+  for (const std::string& path : search_paths()) {
+    std::string reason;
+    if (const Table* t = open_module(path, reason)) {
+      t->configure_image_library();
+      result.table = t;
+      loaded_flag.store(true);
+      return result;
+    }
+    tried += "\n  " + path + ": " + reason;
+  }
+  result.failure = std::string("the image module ") + kFileName +
+                   " (OpenImageIO) is not installed or cannot be loaded; tried:" + tried +
+                   "\n  (reinstall morphox, or set MORPHOX_IMAGE_MODULE to the module's path)";
+  return result;
+}
+
+const LoadResult& load_once() {
+  static const LoadResult result = load();  // thread-safe, once (a magic static)
+  return result;
+}
+
+}  // namespace
+
+std::vector<std::string> search_paths() {
+  if (const char* path = std::getenv("MORPHOX_IMAGE_MODULE"); path && *path) return {path};
+  const std::string dir = executable_dir();
+  if (dir.empty()) return {};
+  return {dir + "/" + kFileName, dir + "/../" MORPHOX_IMAGE_MODULE_INSTALL_DIR "/" + kFileName};
+}
+
+const Table& table(const std::string& doing) {
+  const LoadResult& result = load_once();
+  if (!result.table) throw ImageModuleError("cannot " + doing + ": " + result.failure);
+  return *result.table;
+}
+
+bool loaded() {
+  return loaded_flag.load();
+}
+
+}  // namespace image_module
+
+void configure_image_library() {
+  image_module::table("set up OpenImageIO");
+}
+
+Image read_source_image(const std::string& path, const std::string& colour_space) {
+  return image_module::table("read image '" + path + "'").read_source_image(path, colour_space);
+}
+
+std::string colour_space_error(const std::string& name) {
+  return image_module::table("check colour space '" + name + "'").colour_space_error(name);
+}
+
+ImageSize read_image_size(const std::string& path) {
+  if (const std::optional<ImageSize> size = read_header_size(path)) return *size;
+  return image_module::table("read the size of image '" + path + "'").read_image_size(path);
+}
+
+bool write_frame(const std::string& path, const Image& image, const FrameWriteSettings& settings,
+                 const std::atomic<bool>* cancel, std::span<const DataLayer> layers) {
+  return image_module::table("write '" + path + "'")
+      .write_frame(path, image, settings, cancel, layers);
+}
+
+bool is_writable_image_path(const std::string& path) {
+  return default_depth(output_extension(path)).has_value();
+}
+
+}  // namespace morphox
