@@ -21,6 +21,7 @@ add_executable(morphox_tests
   renderer/coordinates/mean_value_test.cpp
   renderer/cache/coordinate_cache_test.cpp
   renderer/deform/build_coordinates_test.cpp
+  renderer/image/image_header_test.cpp
   renderer/image/image_io_test.cpp
   renderer/inspect/coordinate_fields_test.cpp
   renderer/inspect/exact_map_test.cpp
@@ -49,6 +50,7 @@ add_executable(morphox_tests
   tools/cli_fields_test.cpp
   tools/cli_keys_test.cpp
   tools/cli_green_test.cpp
+  tools/cli_image_module_test.cpp
   tools/cli_test.cpp
   tools/cli_ocio_test.cpp
   tools/cli_verify_test.cpp
@@ -64,6 +66,8 @@ target_compile_definitions(morphox_tests PRIVATE
   MORPHOX_BINARY="$<TARGET_FILE:morphox>"
   MORPHOX_MAKE_EXAMPLES="$<TARGET_FILE:morphox_make_examples>")
 add_dependencies(morphox_tests morphox morphox_make_examples)
+# The tests call image_io.h, which loads the OIIO module from beside the test executable.
+morphox_image_module_beside(morphox_tests)
 
 # One CTest entry for the whole GoogleTest binary: every test process loads OpenImageIO's
 # ~260 shared libraries, which made one process per test (gtest_discover_tests) spend most
@@ -92,3 +96,12 @@ add_test(NAME layer_order_detects_upward_include
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
 set_tests_properties(layer_order_detects_upward_include PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "renderer/mesh/upward.h: includes \"renderer/render/prepare.h\", but morphox_mesh")
+
+# The installed layout: `cmake --install` to a temporary prefix, then render from there and
+# compare with the build tree's frames. Run alone with `ctest --test-dir build -L install`.
+add_test(NAME install_layout
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_MORPHOX=$<TARGET_FILE:morphox>
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_layout
+                 -P ${PROJECT_SOURCE_DIR}/tests/tools/install_test.cmake)
+set_tests_properties(install_layout PROPERTIES LABELS install TIMEOUT 120)

@@ -1,0 +1,188 @@
+// The lazily loaded image module (renderer/image/image_module.h): commands that touch no pixels
+// run without it, the ones that do find it beside the executable or in the installed layout,
+// and its absence is a clear error (exit 1) naming every path searched. The `install` CTest
+// entry (install_test.cmake) runs a real `cmake --install`.
+
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "renderer/image/image_module.h"
+#include "tests/tools/cli_support.h"
+
+namespace morphox {
+namespace {
+
+namespace fs = std::filesystem;
+namespace OIIO = OIIO_NAMESPACE;
+using testing::CommandResult;
+using testing::slurp;
+using testing::TempDir;
+
+const std::string kExample = std::string(MORPHOX_SOURCE_DIR) + "/examples/01_star_to_circle";
+const std::string kStar = kExample + "/scene.yaml";
+const std::string kNoModule = "MORPHOX_IMAGE_MODULE=/nonexistent/libmorphox_image_oiio.so";
+
+// Runs `binary ARGS` with `env` in front; stdout and stderr captured in `dir`.
+CommandResult run_binary(const std::string& binary, const std::string& args, const TempDir& dir,
+                         const std::string& env = "") {
+  const std::string out = dir.file("out.txt"), err = dir.file("err.txt");
+  const std::string command = "env -u MORPHOX_IMAGE_MODULE " + env + " " + binary + " " + args +
+                              " </dev/null >" + out + " 2>" + err;
+  const int status = std::system(command.c_str());
+  CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+CommandResult run_morphox(const std::string& args, const TempDir& dir, const std::string& env) {
+  return run_binary(MORPHOX_BINARY, args, dir, env);
+}
+
+// The star scene with its image replaced by `image` (an absolute path).
+std::string star_scene_with_image(const TempDir& dir, const std::string& image) {
+  std::string text = slurp(kStar);
+  const std::string key = "image: star.png";
+  text.replace(text.find(key), key.size(), "image: " + image);
+  const std::string path = dir.file("scene.yaml");
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string exe_dir() {
+  return fs::path(MORPHOX_BINARY).parent_path().string();
+}
+
+TEST(ImageModule, TheExecutableDoesNotLinkOpenImageIO) {
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(
+      popen(("readelf -d " + std::string(MORPHOX_BINARY)).c_str(), "r"), pclose);
+  ASSERT_TRUE(pipe);
+  std::string dynamic;
+  char buffer[4096];
+  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe.get()))
+    dynamic.append(buffer, n);
+  ASSERT_NE(dynamic.find("NEEDED"), std::string::npos) << dynamic;
+  EXPECT_EQ(dynamic.find("OpenImageIO"), std::string::npos) << dynamic;
+  EXPECT_EQ(dynamic.find("OpenEXR"), std::string::npos) << dynamic;
+  EXPECT_TRUE(fs::exists(exe_dir() + "/" + image_module::kFileName));
+}
+
+TEST(ImageModule, CommandsThatTouchNoPixelsRunWithoutIt) {
+  TempDir dir;
+  EXPECT_EQ(run_morphox("--help", dir, kNoModule).exit_code, 0);
+  const CommandResult poses = run_morphox("poses " + kStar + " --frames 1,48", dir, kNoModule);
+  EXPECT_EQ(poses.exit_code, 0) << poses.err;
+  std::ofstream(dir.file("cage.txt")) << "0 0\n1 0\n1 1\n0 1\n";
+  std::ofstream(dir.file("points.txt")) << "0.5 0.5\n";
+  const CommandResult coords =
+      run_morphox("coords --method harmonic --cage " + dir.file("cage.txt") + " --points " +
+                      dir.file("points.txt"),
+                  dir, kNoModule);
+  EXPECT_EQ(coords.exit_code, 0) << coords.err;
+  EXPECT_EQ(testing::lines_of(coords.out).size(), 1u) << coords.out;
+  // check reads a PNG's or an EXR's size from its header.
+  const CommandResult png = run_morphox("check " + kStar, dir, kNoModule);
+  EXPECT_EQ(png.exit_code, 0) << png.err;
+  EXPECT_NE(png.out.find("(512x512)"), std::string::npos) << png.out;
+  const std::string exr = dir.file("plate.exr");
+  {
+    auto out = OIIO::ImageOutput::create(exr);
+    OIIO::ImageSpec spec(300, 200, 4, OIIO::TypeDesc::HALF);
+    std::vector<float> zeros(300 * 200 * 4, 0.0f);
+    ASSERT_TRUE(out && out->open(exr, spec) &&
+                out->write_image(OIIO::TypeDesc::FLOAT, zeros.data()));
+    ASSERT_TRUE(out->close());
+  }
+  const CommandResult exr_check =
+      run_morphox("check " + star_scene_with_image(dir, exr), dir, kNoModule);
+  EXPECT_EQ(exr_check.exit_code, 0) << exr_check.err;
+  EXPECT_NE(exr_check.out.find("(300x200)"), std::string::npos) << exr_check.out;
+}
+
+TEST(ImageModule, ItsAbsenceIsAClearErrorNamingThePathsSearched) {
+  TempDir dir;
+  const std::string render = "render " + kStar + " --frames 1 -o " + dir.file("f.#.png");
+  const CommandResult r = run_morphox(render, dir, kNoModule);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("cannot read image"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("/nonexistent/libmorphox_image_oiio.so: no such file"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("MORPHOX_IMAGE_MODULE"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.file("f.1.png")));
+
+  // A copy of the executable alone: both places it looks are named.
+  const std::string bin = dir.file("bin");
+  fs::create_directories(bin);
+  fs::copy_file(MORPHOX_BINARY, bin + "/morphox");
+  const CommandResult alone = run_binary(bin + "/morphox", render, dir);
+  EXPECT_EQ(alone.exit_code, 1) << alone.err;
+  EXPECT_NE(alone.err.find(bin + "/libmorphox_image_oiio.so: no such file"), std::string::npos)
+      << alone.err;
+  EXPECT_NE(alone.err.find(bin + "/../lib/morphox/libmorphox_image_oiio.so: no such file"),
+            std::string::npos)
+      << alone.err;
+
+  // check of a format without a header reader needs the module: exit 1, not a crash.
+  std::ofstream(dir.file("plate.jpg")) << "not really a jpeg";
+  const CommandResult jpg =
+      run_morphox("check " + star_scene_with_image(dir, dir.file("plate.jpg")), dir, kNoModule);
+  EXPECT_EQ(jpg.exit_code, 1) << jpg.err;
+  EXPECT_NE(jpg.err.find("cannot read the size of image"), std::string::npos) << jpg.err;
+
+  // A file that is not a module is refused with the loader's reason.
+  std::ofstream(dir.file("fake.so")) << "not a shared object";
+  const CommandResult fake =
+      run_morphox(render, dir, "MORPHOX_IMAGE_MODULE=" + dir.file("fake.so"));
+  EXPECT_EQ(fake.exit_code, 1) << fake.err;
+  EXPECT_NE(fake.err.find(dir.file("fake.so") + ": "), std::string::npos) << fake.err;
+}
+
+TEST(ImageModule, FoundInTheInstalledLayoutAndThroughTheVariable) {
+  TempDir dir;
+  // prefix/bin/morphox and prefix/lib/morphox/<module>, as `cmake --install` lays them out.
+  const std::string prefix = dir.file("prefix");
+  fs::create_directories(prefix + "/bin");
+  fs::create_directories(prefix + "/lib/morphox");
+  fs::copy_file(MORPHOX_BINARY, prefix + "/bin/morphox");
+  const std::string module = exe_dir() + "/" + image_module::kFileName;
+  fs::copy_file(module, prefix + "/lib/morphox/" + image_module::kFileName);
+  const std::string args = " --frames 24 --progress none -o ";
+  ASSERT_EQ(run_morphox("render " + kStar + args + dir.file("build.#.png"), dir, "").exit_code, 0);
+  const CommandResult installed =
+      run_binary(prefix + "/bin/morphox", "render " + kStar + args + dir.file("inst.#.png"), dir);
+  ASSERT_EQ(installed.exit_code, 0) << installed.err;
+  EXPECT_EQ(slurp(dir.file("inst.24.png")), slurp(dir.file("build.24.png")));
+  // The variable wins over the executable's folder.
+  fs::copy_file(module, dir.file("elsewhere.so"));
+  fs::copy_file(MORPHOX_BINARY, dir.file("morphox"));
+  const CommandResult variable =
+      run_binary(dir.file("morphox"), "render " + kStar + args + dir.file("var.#.png"), dir,
+                 "MORPHOX_IMAGE_MODULE=" + dir.file("elsewhere.so"));
+  ASSERT_EQ(variable.exit_code, 0) << variable.err;
+  EXPECT_EQ(slurp(dir.file("var.24.png")), slurp(dir.file("build.24.png")));
+}
+
+TEST(ImageModule, SearchPathsFollowTheEnvironment) {
+  ::unsetenv("MORPHOX_IMAGE_MODULE");
+  const std::vector<std::string> paths = image_module::search_paths();
+  ASSERT_EQ(paths.size(), 2u);
+  const std::string here = fs::read_symlink("/proc/self/exe").parent_path().string();
+  EXPECT_EQ(paths[0], here + "/libmorphox_image_oiio.so");
+  EXPECT_EQ(paths[1], here + "/../lib/morphox/libmorphox_image_oiio.so");
+  ::setenv("MORPHOX_IMAGE_MODULE", "/x/y.so", 1);
+  EXPECT_EQ(image_module::search_paths(), std::vector<std::string>{"/x/y.so"});
+  ::unsetenv("MORPHOX_IMAGE_MODULE");
+  // The test process itself loads it from beside its executable (a copy the build makes).
+  EXPECT_NO_THROW(image_module::table("test"));
+  EXPECT_TRUE(image_module::loaded());
+}
+
+}  // namespace
+}  // namespace morphox
