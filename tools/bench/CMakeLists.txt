@@ -11,3 +11,8 @@ morphox_add_layer(morphox_bench PROGRAM
     bench_sequence.cpp
   PRIVATE_LIBS benchmark::benchmark OpenImageIO::OpenImageIO Eigen3::Eigen CGAL::CGAL)
 morphox_image_module_beside(morphox_bench)
+
+# CGAL's harmonic coordinates as a whole process, timed against `morphox coords` (no morphox
+# code: a plain program on CGAL and Eigen).
+add_executable(cgal_harmonic_points cgal_harmonic_points.cpp)
+target_link_libraries(cgal_harmonic_points PRIVATE CGAL::CGAL Eigen3::Eigen)
