@@ -28,18 +28,10 @@ const std::string kExample = std::string(MORPHOX_SOURCE_DIR) + "/examples/01_sta
 const std::string kStar = kExample + "/scene.yaml";
 const std::string kNoModule = "MORPHOX_IMAGE_MODULE=/nonexistent/libmorphox_image_oiio.so";
 
-// Runs `binary ARGS` with `env` in front; stdout and stderr captured in `dir`.
+// Runs `binary ARGS` with `env` and without any MORPHOX_IMAGE_MODULE of the caller's.
 CommandResult run_binary(const std::string& binary, const std::string& args, const TempDir& dir,
                          const std::string& env = "") {
-  const std::string out = dir.file("out.txt"), err = dir.file("err.txt");
-  const std::string command = "env -u MORPHOX_IMAGE_MODULE " + env + " " + binary + " " + args +
-                              " </dev/null >" + out + " 2>" + err;
-  const int status = std::system(command.c_str());
-  CommandResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+  return testing::run_cli(args, dir, "", "env -u MORPHOX_IMAGE_MODULE " + env, binary);
 }
 
 CommandResult run_morphox(const std::string& args, const TempDir& dir, const std::string& env) {

@@ -26,9 +26,11 @@ inline std::string slurp(const std::string& path) {
 }
 
 /// Runs `morphox ARGS` with `stdin_text` on its standard input and `env` (e.g. "A=1 B=2")
-/// in its environment; its output files live in `dir`.
+/// in its environment; its output files live in `dir`. `binary`: another morphox executable
+/// (e.g. a copy elsewhere).
 inline CommandResult run_cli(const std::string& args, const TempDir& dir,
-                             const std::string& stdin_text = "", const std::string& env = "") {
+                             const std::string& stdin_text = "", const std::string& env = "",
+                             const std::string& binary = MORPHOX_BINARY) {
   // No input file unless there is input: some tests count the files in `dir`.
   std::string in = "/dev/null";
   if (!stdin_text.empty()) {
@@ -37,7 +39,7 @@ inline CommandResult run_cli(const std::string& args, const TempDir& dir,
   }
   const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
   const std::string command =
-      env + " " + std::string(MORPHOX_BINARY) + " " + args + " <" + in + " >" + out + " 2>" + err;
+      env + " " + binary + " " + args + " <" + in + " >" + out + " 2>" + err;
   const int status = std::system(command.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
