@@ -316,7 +316,11 @@ bool write_frame(const std::string& path, const Image& image, const FrameWriteSe
   }
 
   const std::string temp = temp_path_beside(path);
-  buf.threads(1);
+  buf.threads(std::max(1, settings.encoder_threads));
+  // OpenEXR compresses on its own pool, sized when the writer opens; -1 = the calling thread.
+  if (exr) {
+    OIIO::attribute("exr_threads", settings.encoder_threads > 1 ? settings.encoder_threads : -1);
+  }
   if (!buf.write(temp, OIIO::TypeUnknown, format)) {
     std::string err = buf.geterror();
     remove_quietly(temp);

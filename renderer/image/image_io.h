@@ -46,6 +46,8 @@ ImageSize read_image_size(const std::string& path);
 struct FrameWriteSettings {
   OutputDepth depth = OutputDepth::uint8;
   Rational fps;
+  /// Threads the encoder may use (OIIO's and OpenEXR's; PNG encodes on one); bytes unchanged.
+  int encoder_threads = 1;
 };
 
 /// A data layer written after RGBA into the same (single-part) EXR, as float channels named

@@ -8,6 +8,7 @@
 #include "renderer/deform/build_coordinates.h"
 #include "renderer/deform/green_map.h"
 #include "renderer/image/image_io.h"
+#include "renderer/render/stopwatch.h"
 #include "scene/scene_io.h"
 
 namespace morphox {
@@ -63,7 +64,7 @@ PreparedScene prepare_scene(const Scene& scene) {
   return prepare_scene(scene, nullptr);
 }
 
-PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache) {
+PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache, PrepareTimes* times) {
   if (!scene.image_colorspace.empty()) {
     if (std::string problem = colour_space_error(scene.image_colorspace); !problem.empty()) {
       throw SceneError{{Diagnostic{scene.file, location_of(scene, "image_colorspace"),
@@ -71,20 +72,25 @@ PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache) {
     }
   }
   Image source;
+  const Stopwatch reading;
   try {
     source = read_source_image(scene.image, scene.image_colorspace);
   } catch (const ImageIoError& e) {
     throw SceneError{{Diagnostic{scene.file, scene.image_location,
                                  "cannot read image '" + scene.image + "': " + e.what()}}};
   }
-  return prepare_scene(scene, std::move(source), cache);
+  if (times) times->read += reading.seconds();
+  return prepare_scene(scene, std::move(source), cache, times);
 }
 
 PreparedScene prepare_scene(const Scene& scene, Image source) {
   return prepare_scene(scene, std::move(source), nullptr);
 }
 
-PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* cache) {
+PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* cache,
+                            PrepareTimes* times) {
+  PrepareTimes local;
+  PrepareTimes& spent = times ? *times : local;
   PreparedScene prepared;
   prepared.source = std::move(source);
   const int source_width = prepared.source.width, source_height = prepared.source.height;
@@ -92,16 +98,25 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
   const RenderSettings& settings = prepared.settings;
   if (settings.filter == Filter::ewa) prepared.pyramid = build_mip_pyramid(prepared.source);
   prepared.timeline = TimelineEvaluator(scene);
-  if (scene.coordinates.mapping == Mapping::forward &&
-      !(cache && load_cached_coordinates(*cache, scene, source_width, source_height, prepared.mesh,
-                                         prepared.table))) {
+  bool loaded = false;
+  if (scene.coordinates.mapping == Mapping::forward && cache) {
+    Stopwatch load;
+    loaded = load_cached_coordinates(*cache, scene, source_width, source_height, prepared.mesh,
+                                     prepared.table);
+    spent.cache_load += load.seconds();
+  }
+  if (scene.coordinates.mapping == Mapping::forward && !loaded) {
+    Stopwatch phase;
     prepared.mesh = build_rest_mesh(
         scene.cage, mesh_options_for(scene, prepared.source.width, prepared.source.height));
+    spent.mesh += phase.lap();
     prepared.table =
         build_coordinates(scene.cage, prepared.mesh, coordinate_options(scene.coordinates));
+    spent.coordinates += phase.lap();
     if (cache) {
       store_cached_coordinates(*cache, scene, source_width, source_height, prepared.mesh,
                                prepared.table);
+      spent.cache_store += phase.lap();
     }
   }
   if (settings.mapping == Mapping::forward && settings.green_partial()) {

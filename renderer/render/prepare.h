@@ -49,9 +49,22 @@ PreparedScene prepare_scene(const Scene& scene, Image source);
 
 struct CoordinateCache;
 
+/// Wall seconds of the phases of prepare_scene that it ran (0 for those it did not).
+struct PrepareTimes {
+  double read = 0.0;         ///< reading and linearising the source image
+  double mesh = 0.0;         ///< build_rest_mesh
+  double coordinates = 0.0;  ///< build_coordinates
+  double cache_load = 0.0;   ///< looking up and reading the coordinate cache entry
+  double cache_store = 0.0;  ///< writing the coordinate cache entry
+  double total() const { return read + mesh + coordinates + cache_load + cache_store; }
+};
+
 /// Same, taking the mesh and table from `cache` (coordinate_cache.h) when it holds a valid
-/// entry and storing them there otherwise; cache = nullptr builds them as above.
-PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache);
-PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* cache);
+/// entry and storing them there otherwise; cache = nullptr builds them as above. When `times`
+/// is given, the phases' wall times are added to it.
+PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache,
+                            PrepareTimes* times = nullptr);
+PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* cache,
+                            PrepareTimes* times = nullptr);
 
 }  // namespace morphox

@@ -1,11 +1,16 @@
 #include "renderer/render/render_scene.h"
 
-#include <chrono>
+#include <algorithm>
 
 #include "renderer/render/prepare.h"
+#include "renderer/render/stopwatch.h"
 #include "scene/scene_defaults.h"
 
 namespace morphox {
+
+double PrepareReport::other_seconds() const {
+  return std::max(0.0, seconds - times.total());
+}
 
 std::string output_pattern_for(const Scene& scene, const std::string& requested) {
   return requested.empty() ? scene.output.path : requested;
@@ -20,15 +25,15 @@ RenderSceneReport render_scene(const Scene& scene, const RenderJob& job) {
   }
   if (job.on_preparing) job.on_preparing();
 
-  const auto prepare_start = std::chrono::steady_clock::now();
+  const Stopwatch preparing;
+  PrepareReport& prepare = report.prepare;
   Scene adjusted = scene;
   adjusted.output.depth = depth_for_output(report.output_pattern, scene.output.depth);
   CoordinateCache cache;
   cache.dir = job.cache_dir;
-  const PreparedScene prepared = prepare_scene(adjusted, job.cache_dir.empty() ? nullptr : &cache);
-  PrepareReport& prepare = report.prepare;
-  prepare.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - prepare_start).count();
+  const PreparedScene prepared =
+      prepare_scene(adjusted, job.cache_dir.empty() ? nullptr : &cache, &prepare.times);
+  prepare.seconds = preparing.seconds();
   prepare.cache_used = !job.cache_dir.empty();
   prepare.cache_lookup = cache.lookup;
   prepare.cache_stored = cache.stored;

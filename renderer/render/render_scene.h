@@ -16,11 +16,15 @@ namespace morphox {
 
 /// What preparing the scene did.
 struct PrepareReport {
-  double seconds = 0.0;
+  double seconds = 0.0;  ///< wall time of the whole preparation
+  /// Its phases (image read, mesh, coordinates, cache); the rest of `seconds` is other_seconds.
+  PrepareTimes times;
   bool cache_used = false;  ///< RenderJob::cache_dir was given
   CacheLookup cache_lookup = CacheLookup::missing;
   bool cache_stored = false;
   std::string cache_store_error;  ///< why the entry was not written (best effort)
+  /// `seconds` outside the timed phases (settings, timeline, mip pyramid, silhouette edges).
+  double other_seconds() const;
 };
 
 struct RenderJob {
@@ -35,7 +39,7 @@ struct RenderJob {
   /// Called after preparing, before the first frame.
   std::function<void(const PrepareReport&)> on_prepared;
   /// As SequenceOptions::on_frame_done.
-  std::function<void(int frame, int done, int total, double seconds)> on_frame_done;
+  std::function<void(const FrameDone&)> on_frame_done;
 };
 
 struct RenderSceneReport {

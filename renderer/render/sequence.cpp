@@ -1,6 +1,6 @@
 #include "renderer/render/sequence.h"
 
-#include <chrono>
+#include <algorithm>
 #include <exception>
 #include <filesystem>
 #include <mutex>
@@ -11,16 +11,15 @@
 #include "renderer/image/image_io.h"
 #include "renderer/render/frame_passes.h"
 #include "renderer/render/frame_renderer.h"
+#include "renderer/render/stopwatch.h"
 #include "scene/frame_spec.h"
 
 namespace morphox {
-namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+int encoder_threads_for(int threads, int unstarted, int in_flight) {
+  if (unstarted > 0) return 1;
+  return std::max(1, threads / std::max(1, in_flight));
 }
-
-}  // namespace
 
 std::vector<std::string> frame_paths(const std::string& pattern, const std::vector<int>& frames) {
   std::vector<std::string> paths;
@@ -47,7 +46,7 @@ void refuse_existing_outputs(const std::string& pattern, const std::vector<int>&
 }
 
 SequenceReport render_sequence(const PreparedScene& prepared, const SequenceOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch elapsed;
   const std::vector<std::string> paths = frame_paths(options.output_pattern, options.frames);
   if (options.existing == ExistingFiles::refuse) {
     refuse_existing_outputs(options.output_pattern, options.frames);
@@ -64,44 +63,69 @@ SequenceReport render_sequence(const PreparedScene& prepared, const SequenceOpti
   std::atomic<bool> failed{false};
   const int total = int(paths.size());
   int done = 0;
+  const int threads = current_concurrency();
+  // Frames whose task has begun / ended, for the encoder's share of idle threads.
+  std::atomic<int> started{0}, finished{0};
   const RenderSettings& settings = prepared.settings;
   const FrameWriteSettings write_settings{settings.depth, settings.fps};
   auto stopped = [&] { return failed.load() || (options.cancel && options.cancel->load()); };
 
   parallel_for(0, paths.size(), [&](std::size_t i) {
     if (stopped()) return;
-    const auto frame_start = std::chrono::steady_clock::now();
-    bool wrote = false, skipped = false;
+    ++started;
+    struct Finish {
+      std::atomic<int>& count;
+      ~Finish() { ++count; }
+    } finish{finished};
+    Stopwatch phase;
+    FrameDone timing;
+    bool wrote = false;
+    // Called once the frame is rendered: the write settings with the encoder's thread share.
+    auto encoder_settings = [&] {
+      timing.render_seconds = phase.lap();
+      const int begun = started.load();
+      timing.encoder_threads = encoder_threads_for(threads, total - begun, begun - finished);
+      FrameWriteSettings s = write_settings;
+      s.encoder_threads = timing.encoder_threads;
+      return s;
+    };
     try {
       std::error_code ec;
       if (options.existing == ExistingFiles::skip && std::filesystem::exists(paths[i], ec)) {
-        skipped = true;
+        timing.skipped = true;
       } else {
         const double frame = double(options.frames[i]);
         if (has_data_passes(settings.passes)) {
           const RenderedFrame rendered = render_frame_with_passes(prepared, frame);
           if (stopped()) return;
-          wrote = write_frame(paths[i], rendered.rgba, write_settings, options.cancel,
+          wrote = write_frame(paths[i], rendered.rgba, encoder_settings(), options.cancel,
                               exr_layers(rendered.passes));
         } else {
           const Image image = render_frame(prepared, frame);
           if (stopped()) return;
-          wrote = write_frame(paths[i], image, write_settings, options.cancel);
+          wrote = write_frame(paths[i], image, encoder_settings(), options.cancel);
         }
+        timing.encode_seconds = phase.lap();
       }
     } catch (...) {
       failures[i] = std::current_exception();
       failed = true;
       return;
     }
+    timing.seconds =
+        timing.skipped ? phase.seconds() : timing.render_seconds + timing.encode_seconds;
     std::lock_guard<std::mutex> lock(mutex);
-    if (skipped) ++report.skipped;
-    if (wrote) ++report.rendered;
-    if (wrote || skipped) {
-      ++done;
-      if (options.on_frame_done) {
-        options.on_frame_done(options.frames[i], done, total, seconds_since(frame_start));
-      }
+    if (timing.skipped) ++report.skipped;
+    if (wrote) {
+      ++report.rendered;
+      report.render_seconds += timing.render_seconds;
+      report.encode_seconds += timing.encode_seconds;
+    }
+    if (wrote || timing.skipped) {
+      timing.frame = options.frames[i];
+      timing.done = ++done;
+      timing.total = total;
+      if (options.on_frame_done) options.on_frame_done(timing);
     }
   });
 
@@ -109,7 +133,7 @@ SequenceReport render_sequence(const PreparedScene& prepared, const SequenceOpti
     if (failure) std::rethrow_exception(failure);
   }
   report.cancelled = options.cancel && options.cancel->load();
-  report.seconds = seconds_since(start);
+  report.seconds = elapsed.seconds();
   return report;
 }
 

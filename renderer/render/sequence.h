@@ -15,23 +15,45 @@ namespace morphox {
 
 enum class ExistingFiles { refuse, overwrite, skip };
 
+/// One finished frame, as SequenceOptions::on_frame_done reports it.
+struct FrameDone {
+  int frame = 0;  ///< frame number
+  int done = 0;   ///< frames finished so far (written or skipped), this one included
+  int total = 0;  ///< frames in the sequence
+  /// The frame's wall time: render_seconds + encode_seconds (for a skipped frame, the check
+  /// that its output exists).
+  double seconds = 0.0;
+  double render_seconds = 0.0;  ///< rendering the frame (and its data passes)
+  double encode_seconds = 0.0;  ///< write_frame: conversion, encoding, rename
+  int encoder_threads = 1;      ///< threads the encoder was given (encoder_threads_for)
+  bool skipped = false;         ///< its output existed (ExistingFiles::skip)
+};
+
 struct SequenceOptions {
   std::vector<int> frames;     ///< frames to render, in order
   std::string output_pattern;  ///< resolved path pattern (`#` runs, `%04d`)
   ExistingFiles existing = ExistingFiles::refuse;
   /// Checked between frames and before every rename; set it to stop early.
   const std::atomic<bool>* cancel = nullptr;
-  /// Called once per finished frame, serialised: frame number, frames done, frames total,
-  /// seconds the frame took.
-  std::function<void(int frame, int done, int total, double seconds)> on_frame_done;
+  /// Called once per finished frame, serialised.
+  std::function<void(const FrameDone&)> on_frame_done;
 };
 
 struct SequenceReport {
   int rendered = 0;
   int skipped = 0;
   bool cancelled = false;
-  double seconds = 0.0;
+  double seconds = 0.0;  ///< elapsed wall time of the whole sequence
+  /// FrameDone::render_seconds and encode_seconds summed over the `rendered` frames. Each is a
+  /// frame's own wall time, so with frames in parallel the sums exceed `seconds`.
+  double render_seconds = 0.0;
+  double encode_seconds = 0.0;
 };
+
+/// Threads a frame's encoder may use: 1 while frames are still unstarted (each thread has a
+/// frame), else an equal share of `threads` among the `in_flight` frames (this one
+/// included): a single frame, or the tail of a chunk, gets the threads left idle.
+int encoder_threads_for(int threads, int unstarted, int in_flight);
 
 /// Output path of every frame in `frames` (same order).
 std::vector<std::string> frame_paths(const std::string& pattern, const std::vector<int>& frames);

@@ -28,6 +28,18 @@ std::string openjd_progress_line(int done, int total) {
   return line;
 }
 
+std::string seconds_text(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f s", seconds);
+  return text;
+}
+
+std::string frame_timing_text(const FrameDone& f) {
+  if (f.skipped) return seconds_text(f.seconds) + " | skipped";
+  return seconds_text(f.seconds) + " | render " + seconds_text(f.render_seconds) + ", encode " +
+         seconds_text(f.encode_seconds);
+}
+
 std::string progress_line(int frame, int done, int total) {
   const int percent = total > 0 ? done * 100 / total : 100;
   return "ALF_PROGRESS " + std::to_string(percent) + "% | Progress: " + std::to_string(percent) +
@@ -42,18 +54,19 @@ void ProgressReporter::start() {
   start_ = std::chrono::steady_clock::now();
 }
 
-void ProgressReporter::frame_done(int frame, int done, int total, double seconds) {
+void ProgressReporter::frame_done(const FrameDone& f) {
+  const int frame = f.frame, done = f.done, total = f.total;
   if (style_ == ProgressStyle::lines) {
     if (format_ == ProgressFormat::openjd) {
       std::cout << openjd_progress_line(done, total);
       // OpenJD reads only the number; the frame goes on its own status line.
       if (verbose_) {
         std::cout << "\nopenjd_status: frame " << frame << " (" << done << " of " << total << ") "
-                  << seconds << " s";
+                  << frame_timing_text(f);
       }
     } else {
       std::cout << progress_line(frame, done, total);
-      if (verbose_) std::cout << " | " << seconds << " s";
+      if (verbose_) std::cout << " | " << frame_timing_text(f);
     }
     std::cout << std::endl;  // flushed: farm parsers read it live
   } else if (style_ == ProgressStyle::bar) {
@@ -67,9 +80,9 @@ void ProgressReporter::frame_done(int frame, int done, int total, double seconds
     std::snprintf(line, sizeof line, "\r[%-*s] %d/%d frames  %.1f fps  %.0f s left ", kWidth,
                   std::string(filled, '#').c_str(), done, total, rate, left);
     std::cerr << line << std::flush;
-    if (verbose_) std::cerr << "\nframe " << frame << ": " << seconds << " s\n";
+    if (verbose_) std::cerr << "\nframe " << frame << ": " << frame_timing_text(f) << "\n";
   } else if (verbose_) {
-    std::cerr << "frame " << frame << ": " << seconds << " s\n";
+    std::cerr << "frame " << frame << ": " << frame_timing_text(f) << "\n";
   }
 }
 

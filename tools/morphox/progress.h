@@ -4,6 +4,8 @@
 #include <chrono>
 #include <string>
 
+#include "renderer/render/sequence.h"
+
 namespace morphox::cli {
 
 enum class ProgressStyle { none, bar, lines };
@@ -26,8 +28,9 @@ class ProgressReporter {
   /// Restarts the clock the bar's rate and time left are measured from (call it when the
   /// frames start, so that preparation does not count as rendering time).
   void start();
-  /// Called once per finished frame (already serialised by the renderer).
-  void frame_done(int frame, int done, int total, double seconds);
+  /// Called once per finished frame (already serialised by the renderer). Verbose output
+  /// appends the frame's seconds and their split into render and encode.
+  void frame_done(const FrameDone& frame);
   /// Ends the bar line, if one is showing.
   void finish();
 
@@ -44,5 +47,13 @@ std::string progress_line(int frame, int done, int total);
 
 /// `openjd_progress: 42.0` (percent with one decimal).
 std::string openjd_progress_line(int done, int total);
+
+/// `0.031 s`: seconds with three decimals, so that a printed split adds up to its printed
+/// total to the last digit or two.
+std::string seconds_text(double seconds);
+
+/// `0.031 s | render 0.010 s, encode 0.021 s` (a skipped frame: `0.000 s | skipped`): what -v
+/// appends to a progress line.
+std::string frame_timing_text(const FrameDone& frame);
 
 }  // namespace morphox::cli

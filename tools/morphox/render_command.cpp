@@ -126,6 +126,29 @@ void print_dry_run(const RenderOptions& o, const std::string& pattern, const Cho
   }
 }
 
+// "image 0.100 s + mesh 0.500 s + coordinates 0.600 s + other 0.000 s", with "+ cache load …
+// + cache store …" before "other" when a cache was used: the parts of PrepareReport::seconds.
+std::string prepare_parts(const PrepareReport& prepare) {
+  const PrepareTimes& t = prepare.times;
+  std::string text = "image " + seconds_text(t.read) + " + mesh " + seconds_text(t.mesh) +
+                     " + coordinates " + seconds_text(t.coordinates);
+  if (prepare.cache_used) {
+    text += " + cache load " + seconds_text(t.cache_load) + " + cache store " +
+            seconds_text(t.cache_store);
+  }
+  return text + " + other " + seconds_text(prepare.other_seconds());
+}
+
+// "render 1.200 s + encode 14.800 s = 16.000 s over 48 frame(s), 8.100 s elapsed": each frame's
+// own wall time, summed, so with frames in parallel the sum exceeds the elapsed time.
+std::string frames_split(const SequenceReport& frames) {
+  return "render " + seconds_text(frames.render_seconds) + " + encode " +
+         seconds_text(frames.encode_seconds) + " = " +
+         seconds_text(frames.render_seconds + frames.encode_seconds) + " over " +
+         std::to_string(frames.rendered) + " frame(s), " + seconds_text(frames.seconds) +
+         " elapsed";
+}
+
 void print_prepared(const RenderOptions& o, const PrepareReport& prepare) {
   if (prepare.cache_used && !prepare.cache_store_error.empty() && !o.quiet) {
     std::cerr << "morphox: warning: coordinate cache not written: " << prepare.cache_store_error
@@ -137,11 +160,12 @@ void print_prepared(const RenderOptions& o, const PrepareReport& prepare) {
       std::cerr << " (coordinate cache " << cache_lookup_name(prepare.cache_lookup)
                 << (prepare.cache_stored ? ", stored" : "") << ")";
     }
-    std::cerr << "\n";
+    std::cerr << ": " << prepare_parts(prepare) << "\n";
   }
 }
 
-// The summary: frames, seconds, frames per second (of the frames actually rendered).
+// The summary: frames, seconds, frames per second (of the frames actually rendered), then
+// where the time went (docs/farm.md spells out the fields).
 void print_summary(const RenderSceneReport& report) {
   const SequenceReport& frames = report.frames;
   const double prepare_seconds = report.prepare.seconds;
@@ -150,7 +174,8 @@ void print_summary(const RenderSceneReport& report) {
   std::cerr << " in " << (prepare_seconds + frames.seconds) << " s (prepare " << prepare_seconds
             << " s, frames " << frames.seconds << " s, "
             << (frames.seconds > 0 ? frames.rendered / frames.seconds : 0.0) << " frames/s) to "
-            << report.output_pattern << "\n";
+            << report.output_pattern << "; " << frames_split(frames) << "; prepare "
+            << seconds_text(prepare_seconds) << " = " << prepare_parts(report.prepare) << "\n";
 }
 
 int run_render(const RenderOptions& o) {
@@ -193,9 +218,7 @@ int run_render(const RenderOptions& o) {
     print_prepared(o, prepare);
     progress.start();
   };
-  job.on_frame_done = [&](int frame, int done, int total, double seconds) {
-    progress.frame_done(frame, done, total, seconds);
-  };
+  job.on_frame_done = [&](const FrameDone& frame) { progress.frame_done(frame); };
 
   try {
     const RenderSceneReport report = render_scene(*scene, job);

@@ -41,9 +41,9 @@ TEST(RenderScene, PreparesRendersAndReports) {
     EXPECT_EQ(report.cache_lookup, CacheLookup::missing);
     EXPECT_TRUE(report.cache_stored);
   };
-  job.on_frame_done = [&](int, int, int total, double) {
+  job.on_frame_done = [&](const FrameDone& frame) {
     ++done;
-    EXPECT_EQ(total, 3);
+    EXPECT_EQ(frame.total, 3);
   };
   const RenderSceneReport report = render_scene(scene, job);
   EXPECT_EQ(report.output_pattern, scene.output.path);  // empty job pattern: the scene's
