@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "tests/tools/cli_support.h"
@@ -174,6 +175,68 @@ TEST(Cli, PosesCoordsAndFieldsTakeSetOverridesLikeRender) {
                 .exit_code,
             0);
   EXPECT_NE(slurp(sheet), mean_value);
+}
+
+// The summary's trailing split, parsed back: frames' render + encode and prepare's phases each
+// add up to the total the line claims (to the printed digits).
+TEST(Cli, RenderSummarySplitAddsUpToItsTotals) {
+  TempDir dir;
+  const std::string cache = " --cache " + dir.file("cache");
+  for (const char* run_args : {" --threads 1", " --threads 2 -v --overwrite"}) {
+    const CommandResult r = run("render " + kStar + " --frames 1-5 -o " + dir.file("s.####.exr") +
+                                    " --progress lines" + cache + run_args,
+                                dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    // The leading part, unchanged, then " to PATTERN; " and the split.
+    const std::string to = " to " + dir.file("s.####.exr") + "; ";
+    ASSERT_NE(r.err.find(to), std::string::npos) << r.err;
+    const std::size_t start = r.err.find("morphox: 5 frame(s) written in ");
+    ASSERT_NE(start, std::string::npos) << r.err;
+    const std::string from = r.err.substr(start);
+    const std::string text = from.substr(0, from.find('\n'));
+    const std::string number = "([0-9.]+)", general = "([0-9.e+-]+)";
+    const std::regex summary(
+        "^morphox: 5 frame\\(s\\) written in " + general + " s \\(prepare " + general +
+        " s, frames " + general + " s, " + general + " frames/s\\) to .*; render " + number +
+        " s \\+ encode " + number + " s = " + number + " s over 5 frame\\(s\\), " + number +
+        " s elapsed; prepare " + number + " s = image " + number + " s \\+ mesh " + number +
+        " s \\+ coordinates " + number + " s \\+ cache load " + number + " s \\+ cache store " +
+        number + " s \\+ other " + number + " s$");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(text, m, summary)) << text;
+    auto at = [&](int i) { return std::stod(m[i].str()); };
+    const double render = at(5), encode = at(6), frames_sum = at(7), elapsed = at(8);
+    const double prepare = at(9), image = at(10), mesh = at(11), coordinates = at(12),
+                 load = at(13), store = at(14), other = at(15);
+    // Each printed term is rounded to 1 ms: n terms differ from their total by < n × 0.5 ms.
+    EXPECT_NEAR(render + encode, frames_sum, 1.5e-3) << r.err;
+    EXPECT_NEAR(image + mesh + coordinates + load + store + other, prepare, 3.5e-3) << r.err;
+    EXPECT_NEAR(prepare, at(2), 1e-3);  // the leading part's prepare and frames seconds
+    EXPECT_NEAR(elapsed, at(3), 1e-3);
+    EXPECT_GT(render, 0.0);
+    EXPECT_GT(encode, 0.0);
+    EXPECT_GT(image, 0.0);
+    if (std::string(run_args) == " --threads 1") {
+      // First run: the cache is missing, so the mesh and table are built and stored; one
+      // thread, so the frames' summed time fits in the elapsed time.
+      EXPECT_GT(mesh, 0.0);
+      EXPECT_GT(store, 0.0);
+      EXPECT_LE(frames_sum, elapsed + 1.5e-3);
+    } else {
+      EXPECT_EQ(mesh, 0.0);  // cache hit
+      EXPECT_EQ(coordinates, 0.0);
+      EXPECT_GT(load, 0.0);
+    }
+    if (std::string(run_args).find("-v") == std::string::npos) continue;
+    // -v: every progress line ends with the frame's seconds, then render and encode.
+    const std::regex line("\\(([0-9]) of 5\\) \\| " + number + " s \\| render " + number +
+                          " s, encode " + number + " s$");
+    for (const std::string& l : testing::lines_of(r.out)) {
+      std::smatch f;
+      ASSERT_TRUE(std::regex_search(l, f, line)) << l;
+      EXPECT_NEAR(std::stod(f[3].str()) + std::stod(f[4].str()), std::stod(f[2].str()), 1e-3) << l;
+    }
+  }
 }
 
 TEST(Cli, UsageErrorsExitWith2) {

@@ -1,4 +1,5 @@
-# bench_sequence.cpp calls OpenImageIO directly for its reference measurement;
+# bench_sequence.cpp and bench_threads.cpp call OpenImageIO directly for their reference
+# measurements;
 # bench_harmonic.cpp runs CGAL's Harmonic_coordinates_2 (Eigen-based) as its comparison.
 morphox_add_layer(morphox_bench PROGRAM
   SOURCES
@@ -9,4 +10,5 @@ morphox_add_layer(morphox_bench PROGRAM
     bench_poses.cpp
     bench_render.cpp
     bench_sequence.cpp
+    bench_threads.cpp
   PRIVATE_LIBS benchmark::benchmark OpenImageIO::OpenImageIO Eigen3::Eigen CGAL::CGAL)

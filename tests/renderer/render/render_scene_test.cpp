@@ -64,6 +64,34 @@ TEST(RenderScene, PreparesRendersAndReports) {
   EXPECT_EQ(render_scene(scene, job).frames.rendered, 3);
 }
 
+TEST(RenderScene, ReportsWhereThePreparationAndFrameTimeWent) {
+  TempDir dir;
+  const Scene scene = file_scene(dir);
+  RenderJob job;
+  job.frames = {1, 2, 3};
+  job.cache_dir = dir.file("cache");
+  const RenderSceneReport built = render_scene(scene, job);
+  const PrepareReport& first = built.prepare;
+  EXPECT_GT(first.times.read, 0.0);
+  EXPECT_GT(first.times.mesh, 0.0);
+  EXPECT_GT(first.times.coordinates, 0.0);
+  EXPECT_GT(first.times.cache_load, 0.0);  // the lookup that missed
+  EXPECT_GT(first.times.cache_store, 0.0);
+  EXPECT_LE(first.times.total(), first.seconds);
+  EXPECT_NEAR(first.times.total() + first.other_seconds(), first.seconds, 1e-12);
+  EXPECT_GT(built.frames.render_seconds, 0.0);
+  EXPECT_GT(built.frames.encode_seconds, 0.0);
+  // From the cache: nothing is meshed or solved.
+  job.existing = ExistingFiles::overwrite;
+  const PrepareReport hit = render_scene(scene, job).prepare;
+  EXPECT_EQ(hit.cache_lookup, CacheLookup::hit);
+  EXPECT_EQ(hit.times.mesh, 0.0);
+  EXPECT_EQ(hit.times.coordinates, 0.0);
+  EXPECT_EQ(hit.times.cache_store, 0.0);
+  EXPECT_GT(hit.times.cache_load, 0.0);
+  EXPECT_NEAR(hit.times.total() + hit.other_seconds(), hit.seconds, 1e-12);
+}
+
 TEST(RenderScene, RefusesExistingOutputsBeforePreparing) {
   TempDir dir;
   Scene scene = file_scene(dir);

@@ -125,6 +125,114 @@ TEST(Sequence, CancelledRenderLeavesNoFiles) {
   EXPECT_TRUE(files_in(dir.path()).empty());
 }
 
+TEST(Sequence, EncoderThreadsForShareIdleThreads) {
+  EXPECT_EQ(encoder_threads_for(2, 3, 2), 1);  // frames still unstarted: every thread has one
+  EXPECT_EQ(encoder_threads_for(8, 1, 7), 1);
+  EXPECT_EQ(encoder_threads_for(2, 0, 1), 2);  // a single frame, or the last of a chunk
+  EXPECT_EQ(encoder_threads_for(2, 0, 2), 1);
+  EXPECT_EQ(encoder_threads_for(8, 0, 3), 2);  // the tail: an equal share
+  EXPECT_EQ(encoder_threads_for(8, 0, 9), 1);  // more frames in flight than threads
+  EXPECT_EQ(encoder_threads_for(1, 0, 1), 1);
+  EXPECT_EQ(encoder_threads_for(4, 0, 0), 4);
+}
+
+TEST(Sequence, EncoderThreadsDoNotChangeAByte) {
+  TempDir dir;
+  const Image image = testing::pattern_image(640, 360);  // many EXR zip blocks of 16 rows
+  std::vector<float> st(std::size_t(640) * 360 * 2, 0.25f);
+  const DataLayer layer{"st", {"s", "t"}, st};
+  for (const std::string name : {"h.exr", "f.exr", "l.exr", "p.png"}) {
+    std::string first;
+    for (int threads : {1, 2, 4}) {
+      FrameWriteSettings settings{name == "f.exr" ? OutputDepth::float32 : OutputDepth::half,
+                                  {24, 1}};
+      if (name == "p.png") settings.depth = OutputDepth::uint8;
+      settings.encoder_threads = threads;
+      const std::string path = dir.file(std::to_string(threads) + name);
+      if (name == "l.exr") {
+        ASSERT_TRUE(write_frame(path, image, settings, nullptr, {&layer, 1}));
+      } else {
+        ASSERT_TRUE(write_frame(path, image, settings));
+      }
+      const std::string bytes = read_bytes(path);
+      ASSERT_GT(bytes.size(), 1000u);
+      if (first.empty()) first = bytes;
+      EXPECT_EQ(bytes, first) << name << " with " << threads << " encoder threads";
+    }
+  }
+}
+
+TEST(Sequence, SingleFrameAndChunkTailGetIdleThreadsAndTheSameBytes) {
+  TempDir dir;
+  Scene scene = moving_scene();
+  scene.output.depth = OutputDepth::half;
+  const PreparedScene prepared = prepare_scene(scene, testing::pattern_image(32, 32));
+  auto render = [&](int threads, std::vector<int> frames, const std::string& name) {
+    ThreadLimit limit(threads);
+    std::vector<int> encoder_threads;
+    SequenceOptions options;
+    options.frames = std::move(frames);
+    options.output_pattern = dir.file(name + ".#.exr");
+    options.on_frame_done = [&](const FrameDone& f) {
+      encoder_threads.push_back(f.encoder_threads);
+    };
+    render_sequence(prepared, options);
+    return encoder_threads;
+  };
+  // A single frame: the encoder gets both threads.
+  EXPECT_EQ(render(1, {2}, "one"), std::vector<int>{1});
+  EXPECT_EQ(render(2, {2}, "two"), std::vector<int>{2});
+  EXPECT_EQ(read_bytes(dir.file("one.2.exr")), read_bytes(dir.file("two.2.exr")));
+  // A chunk's tail: frames finishing while fewer remain than threads share the idle ones.
+  EXPECT_EQ(render(1, {1, 2, 3}, "serial"), (std::vector<int>{1, 1, 1}));
+  for (int threads : render(2, {1, 2, 3}, "tail")) {
+    EXPECT_GE(threads, 1);
+    EXPECT_LE(threads, 2);
+  }
+  for (const char* f : {"1", "2", "3"}) {
+    EXPECT_EQ(read_bytes(dir.file(std::string("serial.") + f + ".exr")),
+              read_bytes(dir.file(std::string("tail.") + f + ".exr")))
+        << "frame " << f;
+  }
+}
+
+TEST(Sequence, ReportSplitsFrameTimeIntoRenderAndEncode) {
+  TempDir dir;
+  const Scene scene = moving_scene();
+  const PreparedScene prepared = prepare_scene(scene, testing::pattern_image(32, 32));
+  ThreadLimit limit(1);  // serial: the frames' summed time fits in the elapsed time
+  SequenceOptions options;
+  options.frames = {2};
+  options.output_pattern = dir.file("f.####.png");
+  render_sequence(prepared, options);
+  std::vector<FrameDone> done;
+  options.frames = {1, 2, 3, 4};
+  options.existing = ExistingFiles::skip;
+  options.on_frame_done = [&](const FrameDone& f) { done.push_back(f); };
+  const SequenceReport report = render_sequence(prepared, options);
+  ASSERT_EQ(done.size(), 4u);
+  double render = 0.0, encode = 0.0;
+  for (const FrameDone& f : done) {
+    EXPECT_EQ(f.total, 4);
+    if (f.frame == 2) {
+      EXPECT_TRUE(f.skipped);
+      EXPECT_EQ(f.render_seconds, 0.0);
+      EXPECT_EQ(f.encode_seconds, 0.0);
+      continue;
+    }
+    EXPECT_FALSE(f.skipped);
+    EXPECT_GT(f.render_seconds, 0.0);
+    EXPECT_GT(f.encode_seconds, 0.0);
+    EXPECT_EQ(f.seconds, f.render_seconds + f.encode_seconds);
+    render += f.render_seconds;
+    encode += f.encode_seconds;
+  }
+  EXPECT_EQ(report.rendered, 3);
+  EXPECT_NEAR(report.render_seconds, render, 1e-12);
+  EXPECT_NEAR(report.encode_seconds, encode, 1e-12);
+  EXPECT_LE(report.render_seconds + report.encode_seconds, report.seconds);
+}
+
 TEST(Sequence, PngIsSrgbAndExrIsLinearPremultiplied) {
   TempDir dir;
   Image image(2, 1);
