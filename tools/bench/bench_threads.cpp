@@ -48,6 +48,7 @@ BENCHMARK(BM_WriteFrameExr4kHalfZip)
     ->Arg(1)
     ->Arg(2)
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()  // CPU includes OpenEXR's pool threads
     ->UseRealTime();
 
 // Args: compression (0 zip, 1 piz), encoder threads.
@@ -78,6 +79,7 @@ BENCHMARK(BM_OiioEncodeExr4kHalf)
     ->Args({1, 1})
     ->Args({1, 2})
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()  // CPU includes OpenEXR's pool threads
     ->UseRealTime();
 
 }  // namespace

@@ -27,12 +27,18 @@ Scene file_scene(const TempDir& dir) {
   return scene;
 }
 
-TEST(RenderScene, PreparesRendersAndReports) {
-  TempDir dir;
-  const Scene scene = file_scene(dir);
+// Frames 1-3 of file_scene, through a coordinate cache in `dir`.
+RenderJob cached_job(const TempDir& dir) {
   RenderJob job;
   job.frames = {1, 2, 3};
   job.cache_dir = dir.file("cache");
+  return job;
+}
+
+TEST(RenderScene, PreparesRendersAndReports) {
+  TempDir dir;
+  const Scene scene = file_scene(dir);
+  RenderJob job = cached_job(dir);
   int preparing = 0, prepared = 0, done = 0;
   job.on_preparing = [&] { ++preparing; };
   job.on_prepared = [&](const PrepareReport& report) {
@@ -67,9 +73,7 @@ TEST(RenderScene, PreparesRendersAndReports) {
 TEST(RenderScene, ReportsWhereThePreparationAndFrameTimeWent) {
   TempDir dir;
   const Scene scene = file_scene(dir);
-  RenderJob job;
-  job.frames = {1, 2, 3};
-  job.cache_dir = dir.file("cache");
+  RenderJob job = cached_job(dir);
   const RenderSceneReport built = render_scene(scene, job);
   const PrepareReport& first = built.prepare;
   EXPECT_GT(first.times.read, 0.0);
