@@ -27,12 +27,18 @@ Scene file_scene(const TempDir& dir) {
   return scene;
 }
 
-TEST(RenderScene, PreparesRendersAndReports) {
-  TempDir dir;
-  const Scene scene = file_scene(dir);
+// Frames 1-3 of file_scene, through a coordinate cache in `dir`.
+RenderJob cached_job(const TempDir& dir) {
   RenderJob job;
   job.frames = {1, 2, 3};
   job.cache_dir = dir.file("cache");
+  return job;
+}
+
+TEST(RenderScene, PreparesRendersAndReports) {
+  TempDir dir;
+  const Scene scene = file_scene(dir);
+  RenderJob job = cached_job(dir);
   int preparing = 0, prepared = 0, done = 0;
   job.on_preparing = [&] { ++preparing; };
   job.on_prepared = [&](const PrepareReport& report) {
@@ -41,9 +47,9 @@ TEST(RenderScene, PreparesRendersAndReports) {
     EXPECT_EQ(report.cache_lookup, CacheLookup::missing);
     EXPECT_TRUE(report.cache_stored);
   };
-  job.on_frame_done = [&](int, int, int total, double) {
+  job.on_frame_done = [&](const FrameDone& frame) {
     ++done;
-    EXPECT_EQ(total, 3);
+    EXPECT_EQ(frame.total, 3);
   };
   const RenderSceneReport report = render_scene(scene, job);
   EXPECT_EQ(report.output_pattern, scene.output.path);  // empty job pattern: the scene's
@@ -62,6 +68,32 @@ TEST(RenderScene, PreparesRendersAndReports) {
     EXPECT_EQ(report.cache_lookup, CacheLookup::hit);
   };
   EXPECT_EQ(render_scene(scene, job).frames.rendered, 3);
+}
+
+TEST(RenderScene, ReportsWhereThePreparationAndFrameTimeWent) {
+  TempDir dir;
+  const Scene scene = file_scene(dir);
+  RenderJob job = cached_job(dir);
+  const RenderSceneReport built = render_scene(scene, job);
+  const PrepareReport& first = built.prepare;
+  EXPECT_GT(first.times.read, 0.0);
+  EXPECT_GT(first.times.mesh, 0.0);
+  EXPECT_GT(first.times.coordinates, 0.0);
+  EXPECT_GT(first.times.cache_load, 0.0);  // the lookup that missed
+  EXPECT_GT(first.times.cache_store, 0.0);
+  EXPECT_LE(first.times.total(), first.seconds);
+  EXPECT_NEAR(first.times.total() + first.other_seconds(), first.seconds, 1e-12);
+  EXPECT_GT(built.frames.render_seconds, 0.0);
+  EXPECT_GT(built.frames.encode_seconds, 0.0);
+  // From the cache: nothing is meshed or solved.
+  job.existing = ExistingFiles::overwrite;
+  const PrepareReport hit = render_scene(scene, job).prepare;
+  EXPECT_EQ(hit.cache_lookup, CacheLookup::hit);
+  EXPECT_EQ(hit.times.mesh, 0.0);
+  EXPECT_EQ(hit.times.coordinates, 0.0);
+  EXPECT_EQ(hit.times.cache_store, 0.0);
+  EXPECT_GT(hit.times.cache_load, 0.0);
+  EXPECT_NEAR(hit.times.total() + hit.other_seconds(), hit.seconds, 1e-12);
 }
 
 TEST(RenderScene, RefusesExistingOutputsBeforePreparing) {
