@@ -98,20 +98,21 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
   const RenderSettings& settings = prepared.settings;
   if (settings.filter == Filter::ewa) prepared.pyramid = build_mip_pyramid(prepared.source);
   prepared.timeline = TimelineEvaluator(scene);
+  const bool forward = settings.mapping == Mapping::forward;
   bool loaded = false;
-  if (scene.coordinates.mapping == Mapping::forward && cache) {
+  if (forward && cache) {
     Stopwatch load;
     loaded = load_cached_coordinates(*cache, scene, source_width, source_height, prepared.mesh,
                                      prepared.table);
     spent.cache_load += load.seconds();
   }
-  if (scene.coordinates.mapping == Mapping::forward && !loaded) {
+  if (forward && !loaded) {
     Stopwatch phase;
-    prepared.mesh = build_rest_mesh(
-        scene.cage, mesh_options_for(scene, prepared.source.width, prepared.source.height));
+    prepared.mesh = build_rest_mesh(settings.rest_cage,
+                                    mesh_options_for(settings, source_width, source_height));
     spent.mesh += phase.lap();
-    prepared.table =
-        build_coordinates(scene.cage, prepared.mesh, coordinate_options(scene.coordinates));
+    prepared.table = build_coordinates(settings.rest_cage, prepared.mesh,
+                                       {settings.method, settings.green_open_edges});
     spent.coordinates += phase.lap();
     if (cache) {
       store_cached_coordinates(*cache, scene, source_width, source_height, prepared.mesh,
@@ -119,16 +120,16 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
       spent.cache_store += phase.lap();
     }
   }
-  if (settings.mapping == Mapping::forward && settings.green_partial()) {
+  if (forward && settings.green_partial()) {
     // Derived from the mesh geometry, so a cached mesh gives the same mask.
     const std::vector<int> branches =
-        green_triangle_branches(prepared.mesh, scene.cage, scene.coordinates.green.open_edges);
+        green_triangle_branches(prepared.mesh, settings.rest_cage, settings.green_open_edges);
     prepared.drawn_triangles.resize(branches.size());
     for (std::size_t t = 0; t < branches.size(); ++t) {
       prepared.drawn_triangles[t] = branches[t] != kGreenNotDrawn;
     }
   }
-  if (settings.mapping == Mapping::forward) {
+  if (forward) {
     prepared.boundary_edges = drawn_boundary_edges(prepared);
   }
   return prepared;
