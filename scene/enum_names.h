@@ -42,6 +42,18 @@ inline constexpr EnumName<OutputDepth> depth_names[] = {{"8", OutputDepth::uint8
                                                         {"16", OutputDepth::uint16},
                                                         {"half", OutputDepth::half},
                                                         {"float", OutputDepth::float32}};
+/// `output.compression` for .exr; dwaa and dwab may add a level (`dwaa:45`).
+inline constexpr EnumName<ExrCompression> exr_compression_names[] = {
+    {"none", ExrCompression::none}, {"rle", ExrCompression::rle},
+    {"zips", ExrCompression::zips}, {"zip", ExrCompression::zip},
+    {"piz", ExrCompression::piz},   {"pxr24", ExrCompression::pxr24},
+    {"b44", ExrCompression::b44},   {"b44a", ExrCompression::b44a},
+    {"dwaa", ExrCompression::dwaa}, {"dwab", ExrCompression::dwab}};
+/// The row filter of a PNG `output.compression` (`1:up`).
+inline constexpr EnumName<PngFilter> png_filter_names[] = {
+    {"none", PngFilter::none},   {"sub", PngFilter::sub},
+    {"up", PngFilter::up},       {"average", PngFilter::average},
+    {"paeth", PngFilter::paeth}, {"adaptive", PngFilter::adaptive}};
 /// The operations of a pose map (`translate: [dx, dy]`, …).
 inline constexpr EnumName<PoseOperation::Kind> pose_operation_names[] = {
     {"translate", PoseOperation::Kind::translate}, {"rotate", PoseOperation::Kind::rotate},
@@ -92,6 +104,14 @@ constexpr std::span<const EnumName<OutputDepth>> enum_names() {
   return depth_names;
 }
 template <>
+constexpr std::span<const EnumName<ExrCompression>> enum_names() {
+  return exr_compression_names;
+}
+template <>
+constexpr std::span<const EnumName<PngFilter>> enum_names() {
+  return png_filter_names;
+}
+template <>
 constexpr std::span<const EnumName<PoseOperation::Kind>> enum_names() {
   return pose_operation_names;
 }
@@ -113,6 +133,21 @@ constexpr std::optional<E> enum_from_name(std::string_view name) {
     if (n.name == name) return n.value;
   }
   return std::nullopt;
+}
+
+/// Whether an EXR method takes a level after a colon (`dwaa:45`).
+constexpr bool exr_compression_has_level(ExrCompression c) {
+  return c == ExrCompression::dwaa || c == ExrCompression::dwab;
+}
+
+/// `c` as a scene file spells it: "zips", "dwaa:45" (.exr); "1:up" (.png: level, filter).
+inline std::string compression_name(const Compression& c) {
+  if (c.format == Compression::Format::png) {
+    return std::to_string(c.level) + ":" + std::string(enum_name(c.filter));
+  }
+  std::string name(enum_name(c.exr));
+  if (exr_compression_has_level(c.exr)) name += ":" + std::to_string(c.level);
+  return name;
 }
 
 /// "a, b or c": `count` words, the i-th given by `word(i)`, for a message.

@@ -21,6 +21,10 @@ enum class Filter { nearest, bilinear, bicubic, ewa };
 enum class Interpolation { step, linear, catmull_rom, tcb, arap };
 enum class Pass { rgba, st, coverage, motion };
 enum class OutputDepth { uint8, uint16, half, float32 };
+/// OpenEXR's compression methods (`output.compression` of an .exr output).
+enum class ExrCompression { none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa, dwab };
+/// PNG row filters (libpng's; `adaptive` picks one of the other four per row).
+enum class PngFilter { none, sub, up, average, paeth, adaptive };
 
 /// A frame rate such as 24 or 24000/1001.
 struct Rational {
@@ -136,10 +140,26 @@ struct MotionBlurSettings {
   bool enabled() const { return samples > 1 && shutter > 0.0; }
 };
 
+/// How frames are packed (`output.compression`, docs/scene-format.md): an OpenEXR method for
+/// .exr (dwaa/dwab with a level), a zlib level and a row filter for .png. The members of the
+/// other format are unused; defaults come from default_compression (scene_defaults.h).
+struct Compression {
+  enum class Format { exr, png };
+  Format format = Format::png;
+  ExrCompression exr = ExrCompression::zips;
+  /// exr dwaa/dwab: OpenEXR's dwaCompressionLevel (1 to 1000); png: the zlib level (0 to 9).
+  int level = 0;
+  PngFilter filter = PngFilter::none;  ///< png only
+  bool operator==(const Compression&) const = default;
+};
+
 struct OutputSettings {
   /// Frame path pattern, resolved against the scene's folder (`#` = one digit, or `%04d`).
   std::string path;
   OutputDepth depth = OutputDepth::uint8;
+  /// Unset = the default of the format written (compression_for_output, scene_defaults.h);
+  /// the loader fills it for the format of `path`.
+  std::optional<Compression> compression;
   std::vector<Pass> passes{Pass::rgba};
   MotionBlurSettings motion_blur;
 };

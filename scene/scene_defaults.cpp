@@ -15,11 +15,18 @@ constexpr OutputDepth float_depths[] = {OutputDepth::half, OutputDepth::float32}
 constexpr OutputDepth tiff_depths[] = {OutputDepth::uint8, OutputDepth::uint16,
                                        OutputDepth::float32};
 
+// Why these two: docs/performance.md, "Encoding".
+constexpr Compression png_default{Compression::Format::png, ExrCompression::zips, 1, PngFilter::up};
+constexpr Compression exr_default{Compression::Format::exr, ExrCompression::zips, 0,
+                                  PngFilter::none};
+
 // 8-bit for the integer formats, half for EXR.
-constexpr OutputFormat formats[] = {
-    {".png", OutputDepth::uint8, integer_depths}, {".exr", OutputDepth::half, float_depths},
-    {".tif", OutputDepth::uint8, tiff_depths},    {".tiff", OutputDepth::uint8, tiff_depths},
-    {".jpg", OutputDepth::uint8, eight_bit},      {".jpeg", OutputDepth::uint8, eight_bit}};
+constexpr OutputFormat formats[] = {{".png", OutputDepth::uint8, integer_depths, png_default},
+                                    {".exr", OutputDepth::half, float_depths, exr_default},
+                                    {".tif", OutputDepth::uint8, tiff_depths, std::nullopt},
+                                    {".tiff", OutputDepth::uint8, tiff_depths, std::nullopt},
+                                    {".jpg", OutputDepth::uint8, eight_bit, std::nullopt},
+                                    {".jpeg", OutputDepth::uint8, eight_bit, std::nullopt}};
 
 }  // namespace
 
@@ -82,6 +89,19 @@ OutputDepth depth_for_output(const std::string& path, OutputDepth depth) {
   const OutputFormat* f = output_format(extension);
   if (!f || depth_allowed(extension, depth)) return depth;
   return f->default_depth;
+}
+
+std::optional<Compression> default_compression(std::string_view extension) {
+  const OutputFormat* f = output_format(extension);
+  if (!f) return std::nullopt;
+  return f->default_compression;
+}
+
+std::optional<Compression> compression_for_output(const std::string& path,
+                                                  const std::optional<Compression>& compression) {
+  const std::optional<Compression> fallback = default_compression(output_extension(path));
+  if (compression && fallback && compression->format == fallback->format) return compression;
+  return fallback;
 }
 
 }  // namespace morphox

@@ -25,6 +25,9 @@ struct OutputFormat {
   std::string_view extension;           ///< lower case, with the dot: ".png"
   OutputDepth default_depth;            ///< the depth without `output.depth`
   std::span<const OutputDepth> depths;  ///< the depths `output.depth` may name, in enum order
+  /// Without `output.compression` (chosen by the encoding table of docs/performance.md);
+  /// nothing for formats without the setting (OIIO's own choice is used).
+  std::optional<Compression> default_compression;
 };
 
 /// Every output format, in the order messages list them (.png, .exr, .tif, .tiff, .jpg, .jpeg).
@@ -53,5 +56,21 @@ std::string allowed_depths(std::string_view extension);
 /// as when `render --output` changes it): `depth` if the format allows it, else the format's
 /// default. An unsupported format keeps `depth`.
 OutputDepth depth_for_output(const std::string& path, OutputDepth depth);
+
+/// The DWA level of `dwaa` / `dwab` written without one (OpenEXR's and Nuke's default).
+inline constexpr int default_dwa_level = 45;
+/// The largest DWA level `output.compression` accepts (OpenEXR takes any; this is far past
+/// visibly lossless).
+inline constexpr int max_dwa_level = 1000;
+
+/// The compression frames of `extension` get without `output.compression`; nothing for a format
+/// without the setting (.tif, .jpg) or an unsupported one.
+std::optional<Compression> default_compression(std::string_view extension);
+
+/// The compression to write `path` with when a scene asked for `compression` (possibly for
+/// another format, as when `render --output` changes it): `compression` if it is for the
+/// format of `path`, else that format's default.
+std::optional<Compression> compression_for_output(const std::string& path,
+                                                  const std::optional<Compression>& compression);
 
 }  // namespace morphox

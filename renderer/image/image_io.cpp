@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "scene/enum_names.h"
 #include "scene/scene_defaults.h"
 
 namespace morphox {
@@ -293,10 +294,11 @@ bool write_frame(const std::string& path, const Image& image, const FrameWriteSe
   out.attribute("Software", "morphox " MORPHOX_VERSION);
   // A fixed stamp: OIIO's EXR writer would otherwise stamp "now" and reruns would differ.
   out.attribute("DateTime", "2000:01:01 00:00:00");
+  const std::optional<Compression> compression = compression_for_output(path, settings.compression);
   if (exr) {
     int fps[2] = {settings.fps.numerator, settings.fps.denominator};
     out.attribute("framesPerSecond", OIIO::TypeRational, fps);
-    out.attribute("compression", "zip");
+    if (compression) out.attribute("compression", compression_name(*compression));
     const OIIO::TypeDesc colour =
         settings.depth == OutputDepth::float32 ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF;
     if (layers.empty()) {
@@ -312,6 +314,12 @@ bool write_frame(const std::string& path, const Image& image, const FrameWriteSe
     out.attribute("oiio:ColorSpace", "sRGB");
     // We hand the writer straight alpha already; stop it from un-premultiplying again.
     out.attribute("oiio:UnassociatedAlpha", 1);
+    if (compression && compression->format == Compression::Format::png) {
+      // libpng's PNG_FILTER_NONE … PNG_FILTER_PAETH, and PNG_ALL_FILTERS for adaptive.
+      constexpr int png_filters[] = {0x08, 0x10, 0x20, 0x40, 0x80, 0xf8};
+      out.attribute("png:compressionLevel", compression->level);
+      out.attribute("png:filter", png_filters[int(compression->filter)]);
+    }
     buf.set_write_format(eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16);
   }
 

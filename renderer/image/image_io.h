@@ -3,6 +3,7 @@
 /// Every OIIO call is checked; errors are raised as ImageIoError with the file named.
 
 #include <atomic>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -46,6 +47,9 @@ ImageSize read_image_size(const std::string& path);
 struct FrameWriteSettings {
   OutputDepth depth = OutputDepth::uint8;
   Rational fps;
+  /// Unset, or for another format than the path's: that format's default
+  /// (compression_for_output, scene_defaults.h). Ignored by formats without the setting.
+  std::optional<Compression> compression;
 };
 
 /// A data layer written after RGBA into the same (single-part) EXR, as float channels named

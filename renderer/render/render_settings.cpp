@@ -19,6 +19,7 @@ RenderSettings render_settings_for(const Scene& scene, int source_width, int sou
   s.motion_blur = scene.output.motion_blur;
   s.passes = scene.output.passes;
   s.depth = scene.output.depth;
+  s.compression = scene.output.compression;
   s.fps = scene.timeline.fps;
   return s;
 }

@@ -1,10 +1,11 @@
 #pragma once
 /// What rendering a frame needs from the scene, read once when the scene is prepared: the
 /// canvas, the rest cage, the coordinate method and mapping, the look (filter, feather, motion
-/// blur) and the output (passes, depth, frame rate). Frames are rendered from these and the
-/// prepared data alone, so the two cannot disagree.
+/// blur) and the output (passes, depth, compression, frame rate). Frames are rendered from these
+/// and the prepared data alone, so the two cannot disagree.
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "core/vec2.h"
@@ -28,6 +29,8 @@ struct RenderSettings {
   MotionBlurSettings motion_blur;
   std::vector<Pass> passes{Pass::rgba};
   OutputDepth depth = OutputDepth::uint8;
+  /// output.compression; unset = the written format's default (compression_for_output).
+  std::optional<Compression> compression;
   Rational fps;
 
   /// Green with open edges: the mesh also covers, and frames draw, the regions beyond them.

@@ -65,7 +65,7 @@ SequenceReport render_sequence(const PreparedScene& prepared, const SequenceOpti
   const int total = int(paths.size());
   int done = 0;
   const RenderSettings& settings = prepared.settings;
-  const FrameWriteSettings write_settings{settings.depth, settings.fps};
+  const FrameWriteSettings write_settings{settings.depth, settings.fps, settings.compression};
   auto stopped = [&] { return failed.load() || (options.cancel && options.cancel->load()); };
 
   parallel_for(0, paths.size(), [&](std::size_t i) {

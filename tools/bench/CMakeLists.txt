@@ -4,6 +4,7 @@ morphox_add_layer(morphox_bench PROGRAM
   SOURCES
     bench_harmonic.cpp
     bench_filters.cpp
+    bench_encoding.cpp
     bench_green.cpp
     bench_main.cpp
     bench_poses.cpp
