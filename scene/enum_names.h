@@ -54,6 +54,13 @@ inline constexpr EnumName<PngFilter> png_filter_names[] = {
     {"none", PngFilter::none},   {"sub", PngFilter::sub},
     {"up", PngFilter::up},       {"average", PngFilter::average},
     {"paeth", PngFilter::paeth}, {"adaptive", PngFilter::adaptive}};
+/// The zlib strategy of a PNG `output.compression` (`1:paeth:rle`).
+inline constexpr EnumName<ZlibStrategy> zlib_strategy_names[] = {
+    {"default", ZlibStrategy::standard},
+    {"filtered", ZlibStrategy::filtered},
+    {"huffman", ZlibStrategy::huffman},
+    {"rle", ZlibStrategy::rle},
+    {"fixed", ZlibStrategy::fixed}};
 /// The operations of a pose map (`translate: [dx, dy]`, …).
 inline constexpr EnumName<PoseOperation::Kind> pose_operation_names[] = {
     {"translate", PoseOperation::Kind::translate}, {"rotate", PoseOperation::Kind::rotate},
@@ -112,6 +119,10 @@ constexpr std::span<const EnumName<PngFilter>> enum_names() {
   return png_filter_names;
 }
 template <>
+constexpr std::span<const EnumName<ZlibStrategy>> enum_names() {
+  return zlib_strategy_names;
+}
+template <>
 constexpr std::span<const EnumName<PoseOperation::Kind>> enum_names() {
   return pose_operation_names;
 }
@@ -140,10 +151,12 @@ constexpr bool exr_compression_has_level(ExrCompression c) {
   return c == ExrCompression::dwaa || c == ExrCompression::dwab;
 }
 
-/// `c` as a scene file spells it: "zips", "dwaa:45" (.exr); "1:up" (.png: level, filter).
+/// `c` as a scene file spells it: "zips", "dwaa:45" (.exr); "1:paeth:rle" (.png: level, row
+/// filter, zlib strategy).
 inline std::string compression_name(const Compression& c) {
   if (c.format == Compression::Format::png) {
-    return std::to_string(c.level) + ":" + std::string(enum_name(c.filter));
+    return std::to_string(c.level) + ":" + std::string(enum_name(c.filter)) + ":" +
+           std::string(enum_name(c.strategy));
   }
   std::string name(enum_name(c.exr));
   if (exr_compression_has_level(c.exr)) name += ":" + std::to_string(c.level);

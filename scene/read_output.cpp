@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <vector>
 
 #include "scene/scene_defaults.h"
 
@@ -52,44 +53,55 @@ std::string exr_compression_list() {
 }
 
 std::string png_compression_expected() {
-  return "a zlib level 0 to 9, or level:filter with a row filter " + enum_name_list<PngFilter>();
+  return "a zlib level 0 to 9, optionally followed by :filter (" + enum_name_list<PngFilter>() +
+         ") and :strategy (" + enum_name_list<ZlibStrategy>() + ")";
 }
 
-// The text after `head:`, if any.
-struct Spelling {
-  std::string head;
-  std::optional<std::string> tail;
-};
-Spelling split_colon(const std::string& text) {
-  const std::size_t colon = text.find(':');
-  if (colon == std::string::npos) return {text, std::nullopt};
-  return {text.substr(0, colon), text.substr(colon + 1)};
+// `text` split at its colons: "1:paeth:rle" → {"1", "paeth", "rle"}.
+std::vector<std::string> split_colons(const std::string& text) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (std::size_t colon; (colon = text.find(':', start)) != std::string::npos; start = colon + 1) {
+    parts.push_back(text.substr(start, colon - start));
+  }
+  parts.push_back(text.substr(start));
+  return parts;
 }
 
-// A PNG compression: `level` or `level:filter`; the filter defaults to that of `fallback`.
-std::optional<Compression> png_compression(Reader& r, const Entry& e, const std::string& ext,
-                                           const Compression& fallback) {
+// One word of a compression spelling, from the table of `E`; reports `what` otherwise.
+template <typename E>
+bool compression_word(Reader& r, const Entry& e, const std::string& word, const char* what,
+                      E& out) {
+  if (std::optional<E> value = enum_from_name<E>(word)) {
+    out = *value;
+    return true;
+  }
+  r.error(e.where(), "output.compression: the " + std::string(what) + " must be " +
+                         enum_name_list<E>() + ", got '" + word + "'");
+  return false;
+}
+
+// A PNG compression: `level[:filter[:strategy]]`. An omitted filter is adaptive and an omitted
+// strategy zlib's default, so a bare level writes what OIIO writes at that level.
+std::optional<Compression> png_compression(Reader& r, const Entry& e, const std::string& ext) {
   const std::string path = "output.compression";
   const std::string text = e.value.Scalar();
-  const Spelling s = split_colon(text);
-  Compression c = fallback;
-  if (!parse_int(s.head, c.level)) {
+  const std::vector<std::string> parts = split_colons(text);
+  Compression c{Compression::Format::png};
+  if (parts.size() > 3 || !parse_int(parts[0], c.level)) {
     r.error(e.where(), path + ": " + text + " is not valid for " + ext + " (expected " +
                            png_compression_expected() + ")");
     return std::nullopt;
   }
   if (c.level < 0 || c.level > 9) {
-    r.error(e.where(), path + ": the zlib level must be from 0 to 9, got " + s.head);
+    r.error(e.where(), path + ": the zlib level must be from 0 to 9, got " + parts[0]);
     return std::nullopt;
   }
-  if (s.tail) {
-    const std::optional<PngFilter> filter = enum_from_name<PngFilter>(*s.tail);
-    if (!filter) {
-      r.error(e.where(), path + ": the row filter after the level must be " +
-                             enum_name_list<PngFilter>() + ", got '" + *s.tail + "'");
-      return std::nullopt;
-    }
-    c.filter = *filter;
+  if (parts.size() > 1 && !compression_word(r, e, parts[1], "row filter", c.filter)) {
+    return std::nullopt;
+  }
+  if (parts.size() > 2 && !compression_word(r, e, parts[2], "zlib strategy", c.strategy)) {
+    return std::nullopt;
   }
   return c;
 }
@@ -98,25 +110,26 @@ std::optional<Compression> png_compression(Reader& r, const Entry& e, const std:
 std::optional<Compression> exr_compression(Reader& r, const Entry& e, const std::string& ext) {
   const std::string path = "output.compression";
   const std::string text = e.value.Scalar();
-  const Spelling s = split_colon(text);
-  const std::optional<ExrCompression> method = enum_from_name<ExrCompression>(s.head);
-  if (!method) {
+  const std::vector<std::string> parts = split_colons(text);
+  const std::optional<ExrCompression> method = enum_from_name<ExrCompression>(parts[0]);
+  if (!method || parts.size() > 2) {
     r.error(e.where(), path + ": " + text + " is not valid for " + ext + " (expected " +
                            exr_compression_list() + ")");
     return std::nullopt;
   }
-  Compression c{Compression::Format::exr, *method, 0, PngFilter::none};
+  Compression c{Compression::Format::exr, *method};
   if (!exr_compression_has_level(*method)) {
-    if (s.tail) {
+    if (parts.size() > 1) {
       r.error(e.where(),
-              path + ": " + s.head + " takes no level (only dwaa and dwab do), got " + text);
+              path + ": " + parts[0] + " takes no level (only dwaa and dwab do), got " + text);
       return std::nullopt;
     }
     return c;
   }
   c.level = default_dwa_level;
-  if (s.tail && (!parse_int(*s.tail, c.level) || c.level < 1 || c.level > max_dwa_level)) {
-    r.error(e.where(), path + ": the " + s.head + " level must be a whole number from 1 to " +
+  if (parts.size() > 1 &&
+      (!parse_int(parts[1], c.level) || c.level < 1 || c.level > max_dwa_level)) {
+    r.error(e.where(), path + ": the " + parts[0] + " level must be a whole number from 1 to " +
                            std::to_string(max_dwa_level) + ", got " + text);
     return std::nullopt;
   }
@@ -147,8 +160,7 @@ void read_compression(Reader& r, const Entry& e, const std::string& extension,
                             : (std::isdigit(static_cast<unsigned char>(text[0])) ||
                                text[0] == '+' || text[0] == '-');
   const std::optional<Compression> c =
-      png ? png_compression(r, e, extension.empty() ? ".png" : extension,
-                            fallback ? *fallback : *default_compression(".png"))
+      png ? png_compression(r, e, extension.empty() ? ".png" : extension)
           : exr_compression(r, e, extension.empty() ? ".exr" : extension);
   if (c) {
     out.compression = c;

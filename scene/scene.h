@@ -25,6 +25,8 @@ enum class OutputDepth { uint8, uint16, half, float32 };
 enum class ExrCompression { none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa, dwab };
 /// PNG row filters (libpng's; `adaptive` picks one of the other four per row).
 enum class PngFilter { none, sub, up, average, paeth, adaptive };
+/// zlib's strategies for a PNG (`standard` is zlib's Z_DEFAULT_STRATEGY, spelled `default`).
+enum class ZlibStrategy { standard, filtered, huffman, rle, fixed };
 
 /// A frame rate such as 24 or 24000/1001.
 struct Rational {
@@ -141,15 +143,16 @@ struct MotionBlurSettings {
 };
 
 /// How frames are packed (`output.compression`, docs/scene-format.md): an OpenEXR method for
-/// .exr (dwaa/dwab with a level), a zlib level and a row filter for .png. The members of the
-/// other format are unused; defaults come from default_compression (scene_defaults.h).
+/// .exr (dwaa/dwab with a level), a zlib level, row filter and zlib strategy for .png. The members
+/// of the other format are unused; defaults come from default_compression (scene_defaults.h).
 struct Compression {
   enum class Format { exr, png };
   Format format = Format::png;
   ExrCompression exr = ExrCompression::zips;
   /// exr dwaa/dwab: OpenEXR's dwaCompressionLevel (1 to 1000); png: the zlib level (0 to 9).
   int level = 0;
-  PngFilter filter = PngFilter::none;  ///< png only
+  PngFilter filter = PngFilter::adaptive;          ///< png only
+  ZlibStrategy strategy = ZlibStrategy::standard;  ///< png only
   bool operator==(const Compression&) const = default;
 };
 

@@ -16,9 +16,9 @@ constexpr OutputDepth tiff_depths[] = {OutputDepth::uint8, OutputDepth::uint16,
                                        OutputDepth::float32};
 
 // Why these two: docs/performance.md, "Encoding".
-constexpr Compression png_default{Compression::Format::png, ExrCompression::zips, 1, PngFilter::up};
-constexpr Compression exr_default{Compression::Format::exr, ExrCompression::zips, 0,
-                                  PngFilter::none};
+constexpr Compression png_default{Compression::Format::png, ExrCompression::zips, 1,
+                                  PngFilter::paeth, ZlibStrategy::rle};
+constexpr Compression exr_default{Compression::Format::exr, ExrCompression::zips};
 
 // 8-bit for the integer formats, half for EXR.
 constexpr OutputFormat formats[] = {{".png", OutputDepth::uint8, integer_depths, png_default},

@@ -319,6 +319,8 @@ bool write_frame(const std::string& path, const Image& image, const FrameWriteSe
       constexpr int png_filters[] = {0x08, 0x10, 0x20, 0x40, 0x80, 0xf8};
       out.attribute("png:compressionLevel", compression->level);
       out.attribute("png:filter", png_filters[int(compression->filter)]);
+      // OIIO's PNG writer takes the zlib strategy as `compression`, by our names.
+      out.attribute("compression", std::string(enum_name(compression->strategy)));
     }
     buf.set_write_format(eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16);
   }

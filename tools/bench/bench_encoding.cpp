@@ -118,35 +118,44 @@ void encode(benchmark::State& state, const std::string& extension, const FrameWr
                  compression_name(*s.compression));
 }
 
-// Args: plate (0 photo, 1 flat, 2 render), zlib level, filter (PngFilter).
+// Args: plate (0 photo, 1 flat, 2 render), zlib level, filter (PngFilter), strategy
+// (ZlibStrategy).
 void BM_EncodePng(benchmark::State& state) {
-  Compression c{Compression::Format::png, ExrCompression::zips, int(state.range(1)),
-                PngFilter(state.range(2))};
+  const Compression c{Compression::Format::png, ExrCompression::zips, int(state.range(1)),
+                      PngFilter(state.range(2)), ZlibStrategy(state.range(3))};
   encode(state, ".png", FrameWriteSettings{OutputDepth::uint8, {}, c});
 }
 
 void png_args(benchmark::internal::Benchmark* b) {
+  const int standard = int(ZlibStrategy::standard);
   for (int plate = 0; plate < 3; ++plate) {
-    for (int level = 0; level <= 9; ++level) b->Args({plate, level, int(PngFilter::none)});
+    // OIIO's own choice at every level (libpng's adaptive filter, zlib's default strategy).
+    for (int level = 0; level <= 9; ++level)
+      b->Args({plate, level, int(PngFilter::adaptive), standard});
     for (int level : {1, 2, 3, 6}) {
-      for (PngFilter f : {PngFilter::sub, PngFilter::up, PngFilter::average, PngFilter::paeth,
-                          PngFilter::adaptive}) {
-        b->Args({plate, level, int(f)});
+      for (PngFilter f : {PngFilter::none, PngFilter::sub, PngFilter::up, PngFilter::paeth}) {
+        b->Args({plate, level, int(f), standard});
       }
     }
+    for (PngFilter f : {PngFilter::none, PngFilter::sub, PngFilter::up, PngFilter::average,
+                        PngFilter::paeth, PngFilter::adaptive}) {
+      b->Args({plate, 1, int(f), int(ZlibStrategy::rle)});
+    }
+    b->Args({plate, 1, int(PngFilter::paeth), int(ZlibStrategy::huffman)});
+    b->Args({plate, 1, int(PngFilter::paeth), int(ZlibStrategy::filtered)});
   }
 }
 BENCHMARK(BM_EncodePng)
     ->Apply(png_args)
-    ->ArgNames({"plate", "level", "filter"})
+    ->ArgNames({"plate", "level", "filter", "strategy"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(2);
 
 // Args: plate, method (ExrCompression), DWA level.
 void BM_EncodeExr(benchmark::State& state) {
-  Compression c{Compression::Format::exr, ExrCompression(state.range(1)), int(state.range(2)),
-                PngFilter::none};
+  const Compression c{Compression::Format::exr, ExrCompression(state.range(1)),
+                      int(state.range(2))};
   encode(state, ".exr", FrameWriteSettings{OutputDepth::half, {}, c});
 }
 

@@ -1,5 +1,6 @@
-// A whole 48-frame 1080p sequence to 8-bit PNG (render + encode, frames in parallel) against
-// OpenImageIO alone writing the same 48 images one after another. Both are measured in the
+// A whole 48-frame 1080p sequence to 8-bit PNG at the default compression (render + encode,
+// frames in parallel) against OpenImageIO alone writing the same 48 images one after another at
+// its own default (zlib level 6, adaptive filter); `bytes` sums each side's files. Both are measured in the
 // same process so the ratio compares like with like.
 
 #include <benchmark/benchmark.h>
@@ -18,6 +19,18 @@
 namespace morphox::bench {
 namespace {
 
+// The summed size of the files `dir/<prefix>*.png`.
+double png_bytes(const std::filesystem::path& dir, const std::string& prefix) {
+  double bytes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) == 0 && entry.path().extension() == ".png") {
+      bytes += double(entry.file_size());
+    }
+  }
+  return bytes;
+}
+
 std::filesystem::path scratch_dir() {
   auto dir = std::filesystem::temp_directory_path() / "morphox-bench-sequence";
   std::filesystem::create_directories(dir);
@@ -34,6 +47,7 @@ void BM_Sequence48FramesPng(benchmark::State& state) {
   options.existing = ExistingFiles::overwrite;
   for (auto _ : state) render_sequence(prepared, options);
   state.counters["frames"] = 48;
+  state.counters["bytes"] = png_bytes(dir, "seq.");
 }
 BENCHMARK(BM_Sequence48FramesPng)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
@@ -59,6 +73,7 @@ void BM_OiioWrites48PngSerially(benchmark::State& state) {
     }
   }
   state.counters["frames"] = 48;
+  state.counters["bytes"] = png_bytes(dir, "ref-out.");
 }
 BENCHMARK(BM_OiioWrites48PngSerially)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
