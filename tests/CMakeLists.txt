@@ -4,6 +4,7 @@ add_executable(morphox_tests
   core/memory_policy_test.cpp
   core/polygon_test.cpp
   scene/arap_interpolation_test.cpp
+  scene/compression_test.cpp
   scene/easing_test.cpp
   scene/enum_names_test.cpp
   scene/frame_chunk_test.cpp
@@ -21,6 +22,7 @@ add_executable(morphox_tests
   renderer/coordinates/mean_value_test.cpp
   renderer/cache/coordinate_cache_test.cpp
   renderer/deform/build_coordinates_test.cpp
+  renderer/image/compression_io_test.cpp
   renderer/image/image_io_test.cpp
   renderer/inspect/coordinate_fields_test.cpp
   renderer/inspect/exact_map_test.cpp

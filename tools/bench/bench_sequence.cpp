@@ -1,7 +1,7 @@
 // A whole 48-frame 1080p sequence to 8-bit PNG at the default compression (render + encode,
 // frames in parallel) against OpenImageIO alone writing the same 48 images one after another at
-// its own default (zlib level 6, adaptive filter); `bytes` sums each side's files. Both are measured in the
-// same process so the ratio compares like with like.
+// its own default (zlib level 6, adaptive filter); `bytes` sums each side's files. Both are
+// measured in the same process so the ratio compares like with like.
 
 #include <benchmark/benchmark.h>
 
@@ -9,6 +9,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <filesystem>
+#include <string>
 
 #include "renderer/image/image_io.h"
 #include "renderer/render/frame_renderer.h"
