@@ -18,7 +18,7 @@ constexpr OutputDepth tiff_depths[] = {OutputDepth::uint8, OutputDepth::uint16,
 // Why these two: docs/performance.md, "Encoding".
 constexpr Compression png_default{Compression::Format::png, ExrCompression::zips, 1,
                                   PngFilter::paeth, ZlibStrategy::rle};
-constexpr Compression exr_default{Compression::Format::exr, ExrCompression::zips};
+constexpr Compression exr_default{Compression::Format::exr, ExrCompression::zip};
 
 // 8-bit for the integer formats, half for EXR.
 constexpr OutputFormat formats[] = {{".png", OutputDepth::uint8, integer_depths, png_default},

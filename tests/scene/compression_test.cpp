@@ -72,7 +72,7 @@ TEST(Compression, EveryPngLevelFilterAndStrategyLoads) {
 
 TEST(Compression, DefaultsPerFormatComeFromSceneDefaults) {
   EXPECT_EQ(loaded("a.####.png", ""), "1:paeth:rle");
-  EXPECT_EQ(loaded("a.####.exr", ""), "zips");
+  EXPECT_EQ(loaded("a.####.exr", ""), "zip");
   for (const OutputFormat& f : output_formats()) {
     const SceneLoadResult r = load_with("a" + std::string(f.extension), "");
     ASSERT_TRUE(r.ok());
@@ -100,48 +100,37 @@ TEST(Compression, ForOutputKeepsAFittingValueAndFallsBackOtherwise) {
 }
 
 TEST(Compression, ValuesThatDoNotFitTheFormatAreErrors) {
-  const std::string png_expected =
+  const std::string png =
       "a zlib level 0 to 9, optionally followed by :filter (none, sub, up, average, paeth or "
       "adaptive) and :strategy (default, filtered, huffman, rle or fixed)";
-  const std::string exr_expected =
+  const std::string exr =
       "none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa[:level] or dwab[:level]";
-  EXPECT_EQ(first_error("a.png", "piz"),
-            "output.compression: piz is not valid for .png (expected " + png_expected + ")");
-  EXPECT_EQ(first_error("a.exr", "6"),
-            "output.compression: 6 is not valid for .exr (expected " + exr_expected + ")");
-  EXPECT_EQ(first_error("a.png", "10"),
-            "output.compression: the zlib level must be from 0 to 9, got 10");
-  EXPECT_EQ(first_error("a.png", "-1"),
-            "output.compression: the zlib level must be from 0 to 9, got -1");
-  EXPECT_EQ(first_error("a.png", "1.5"),
-            "output.compression: 1.5 is not valid for .png (expected " + png_expected + ")");
-  EXPECT_EQ(first_error("a.png", "3:blur"),
-            "output.compression: the row filter must be none, sub, up, average, paeth or "
-            "adaptive, got 'blur'");
-  EXPECT_EQ(first_error("a.png", "3:up:lz4"),
-            "output.compression: the zlib strategy must be default, filtered, huffman, rle or "
-            "fixed, got 'lz4'");
-  EXPECT_EQ(first_error("a.png", "3:up:rle:9"),
-            "output.compression: 3:up:rle:9 is not valid for .png (expected " + png_expected + ")");
-  EXPECT_EQ(first_error("a.exr", "dwaa:0"),
-            "output.compression: the dwaa level must be a whole number from 1 to 1000, got "
-            "dwaa:0");
-  EXPECT_EQ(first_error("a.exr", "dwab:1001"),
-            "output.compression: the dwab level must be a whole number from 1 to 1000, got "
-            "dwab:1001");
-  EXPECT_EQ(first_error("a.exr", "dwaa:high"),
-            "output.compression: the dwaa level must be a whole number from 1 to 1000, got "
-            "dwaa:high");
-  EXPECT_EQ(first_error("a.exr", "zip:4"),
-            "output.compression: zip takes no level (only dwaa and dwab do), got zip:4");
-  EXPECT_EQ(first_error("a.exr", "ZIP"),
-            "output.compression: ZIP is not valid for .exr (expected " + exr_expected + ")");
-  EXPECT_EQ(first_error("a.tif", "zip"),
-            "output.compression: .tif frames take no compression setting (only .exr and .png "
-            "do)");
-  EXPECT_EQ(first_error("a.png", "[1, 2]"), "output.compression: expected " + png_expected +
-                                                " for .png, or " + exr_expected +
-                                                " for .exr, got a list");
+  const std::string level = "the zlib level must be from 0 to 9, got ";
+  const std::string dwa = " level must be a whole number from 1 to 1000, got ";
+  struct Case {
+    std::string path, value, message;
+  };
+  const Case cases[] = {
+      {"a.png", "piz", "piz is not valid for .png (expected " + png + ")"},
+      {"a.exr", "6", "6 is not valid for .exr (expected " + exr + ")"},
+      {"a.png", "10", level + "10"},
+      {"a.png", "-1", level + "-1"},
+      {"a.png", "1.5", "1.5 is not valid for .png (expected " + png + ")"},
+      {"a.png", "3:blur",
+       "the row filter must be none, sub, up, average, paeth or adaptive, got 'blur'"},
+      {"a.png", "3:up:lz4",
+       "the zlib strategy must be default, filtered, huffman, rle or fixed, got 'lz4'"},
+      {"a.png", "3:up:rle:9", "3:up:rle:9 is not valid for .png (expected " + png + ")"},
+      {"a.exr", "dwaa:0", "the dwaa" + dwa + "dwaa:0"},
+      {"a.exr", "dwab:1001", "the dwab" + dwa + "dwab:1001"},
+      {"a.exr", "dwaa:high", "the dwaa" + dwa + "dwaa:high"},
+      {"a.exr", "zip:4", "zip takes no level (only dwaa and dwab do), got zip:4"},
+      {"a.exr", "ZIP", "ZIP is not valid for .exr (expected " + exr + ")"},
+      {"a.tif", "zip", ".tif frames take no compression setting (only .exr and .png do)"},
+      {"a.png", "[1, 2]", "expected " + png + " for .png, or " + exr + " for .exr, got a list"}};
+  for (const Case& c : cases) {
+    EXPECT_EQ(first_error(c.path, c.value), "output.compression: " + c.message) << c.value;
+  }
 }
 
 TEST(Compression, ErrorsPointAtTheValueInTheFile) {
