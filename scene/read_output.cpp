@@ -142,8 +142,8 @@ void read_compression(Reader& r, const Entry& e, const std::string& extension,
                       OutputSettings& out) {
   const std::string path = "output.compression";
   r.record(path, e.where());
-  const std::optional<Compression> fallback = default_compression(extension);
-  if (!extension.empty() && !fallback) {
+  const std::optional<Compression> format_default = default_compression(extension);
+  if (!extension.empty() && !format_default) {
     r.error(e.where(), path + ": " + extension +
                            " frames take no compression setting (only .exr and .png do)");
     r.fail(path);
@@ -156,9 +156,9 @@ void read_compression(Reader& r, const Entry& e, const std::string& extension,
     return;
   }
   const std::string text = e.value.Scalar();
-  const bool png = fallback ? fallback->format == Compression::Format::png
-                            : (std::isdigit(static_cast<unsigned char>(text[0])) ||
-                               text[0] == '+' || text[0] == '-');
+  const bool png = format_default ? format_default->format == Compression::Format::png
+                                  : (std::isdigit(static_cast<unsigned char>(text[0])) ||
+                                     text[0] == '+' || text[0] == '-');
   const std::optional<Compression> c =
       png ? png_compression(r, e, extension.empty() ? ".png" : extension)
           : exr_compression(r, e, extension.empty() ? ".exr" : extension);
