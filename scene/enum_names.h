@@ -154,12 +154,15 @@ constexpr bool exr_compression_has_level(ExrCompression c) {
 /// `c` as a scene file spells it: "zips", "dwaa:45" (.exr); "1:paeth:rle" (.png: level, row
 /// filter, zlib strategy).
 inline std::string compression_name(const Compression& c) {
+  std::string name;
   if (c.format == Compression::Format::png) {
-    return std::to_string(c.level) + ":" + std::string(enum_name(c.filter)) + ":" +
-           std::string(enum_name(c.strategy));
+    name = std::to_string(c.level);
+    name.append(1, ':').append(enum_name(c.filter));
+    name.append(1, ':').append(enum_name(c.strategy));
+    return name;
   }
-  std::string name(enum_name(c.exr));
-  if (exr_compression_has_level(c.exr)) name += ":" + std::to_string(c.level);
+  name = enum_name(c.exr);
+  if (exr_compression_has_level(c.exr)) name.append(1, ':').append(std::to_string(c.level));
   return name;
 }
 

@@ -74,7 +74,7 @@ TEST(Compression, DefaultsPerFormatComeFromSceneDefaults) {
   EXPECT_EQ(loaded("a.####.png", ""), "1:paeth:rle");
   EXPECT_EQ(loaded("a.####.exr", ""), "zip");
   for (const OutputFormat& f : output_formats()) {
-    const SceneLoadResult r = load_with("a" + std::string(f.extension), "");
+    const SceneLoadResult r = load_with(std::string("a").append(f.extension), "");
     ASSERT_TRUE(r.ok());
     EXPECT_EQ(r.scene.output.compression, f.default_compression) << f.extension;
     EXPECT_EQ(default_compression(f.extension), f.default_compression);
