@@ -1,8 +1,10 @@
-// The output section: frame path, depth, passes and motion blur.
+// The output section: frame path, depth, compression, passes and motion blur.
 
 #include "scene/read_sections.h"
 
 #include <algorithm>
+#include <cctype>
+#include <vector>
 
 #include "scene/scene_defaults.h"
 
@@ -42,10 +44,135 @@ void read_motion_blur(Reader& r, const Entry& e, MotionBlurSettings& blur) {
   }
 }
 
+// "none, rle, …, dwaa[:level] or dwab[:level]", for a message.
+std::string exr_compression_list() {
+  return or_list(std::size(exr_compression_names), [](std::size_t i) {
+    const EnumName<ExrCompression>& n = exr_compression_names[i];
+    return std::string(n.name) + (exr_compression_has_level(n.value) ? "[:level]" : "");
+  });
+}
+
+std::string png_compression_expected() {
+  return "a zlib level 0 to 9, optionally followed by :filter (" + enum_name_list<PngFilter>() +
+         ") and :strategy (" + enum_name_list<ZlibStrategy>() + ")";
+}
+
+// `text` split at its colons: "1:paeth:rle" → {"1", "paeth", "rle"}.
+std::vector<std::string> split_colons(const std::string& text) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (std::size_t colon; (colon = text.find(':', start)) != std::string::npos; start = colon + 1) {
+    parts.push_back(text.substr(start, colon - start));
+  }
+  parts.push_back(text.substr(start));
+  return parts;
+}
+
+// One word of a compression spelling, from the table of `E`; reports `what` otherwise.
+template <typename E>
+bool compression_word(Reader& r, const Entry& e, const std::string& word, const char* what,
+                      E& out) {
+  if (std::optional<E> value = enum_from_name<E>(word)) {
+    out = *value;
+    return true;
+  }
+  r.error(e.where(), "output.compression: the " + std::string(what) + " must be " +
+                         enum_name_list<E>() + ", got '" + word + "'");
+  return false;
+}
+
+// A PNG compression: `level[:filter[:strategy]]`. An omitted filter is adaptive and an omitted
+// strategy zlib's default, so a bare level writes what OIIO writes at that level.
+std::optional<Compression> png_compression(Reader& r, const Entry& e, const std::string& ext) {
+  const std::string path = "output.compression";
+  const std::string text = e.value.Scalar();
+  const std::vector<std::string> parts = split_colons(text);
+  Compression c{Compression::Format::png};
+  if (parts.size() > 3 || !parse_int(parts[0], c.level)) {
+    r.error(e.where(), path + ": " + text + " is not valid for " + ext + " (expected " +
+                           png_compression_expected() + ")");
+    return std::nullopt;
+  }
+  if (c.level < 0 || c.level > 9) {
+    r.error(e.where(), path + ": the zlib level must be from 0 to 9, got " + parts[0]);
+    return std::nullopt;
+  }
+  if (parts.size() > 1 && !compression_word(r, e, parts[1], "row filter", c.filter)) {
+    return std::nullopt;
+  }
+  if (parts.size() > 2 && !compression_word(r, e, parts[2], "zlib strategy", c.strategy)) {
+    return std::nullopt;
+  }
+  return c;
+}
+
+// An EXR compression: a method, dwaa and dwab optionally with `:level`.
+std::optional<Compression> exr_compression(Reader& r, const Entry& e, const std::string& ext) {
+  const std::string path = "output.compression";
+  const std::string text = e.value.Scalar();
+  const std::vector<std::string> parts = split_colons(text);
+  const std::optional<ExrCompression> method = enum_from_name<ExrCompression>(parts[0]);
+  if (!method || parts.size() > 2) {
+    r.error(e.where(), path + ": " + text + " is not valid for " + ext + " (expected " +
+                           exr_compression_list() + ")");
+    return std::nullopt;
+  }
+  Compression c{Compression::Format::exr, *method};
+  if (!exr_compression_has_level(*method)) {
+    if (parts.size() > 1) {
+      r.error(e.where(),
+              path + ": " + parts[0] + " takes no level (only dwaa and dwab do), got " + text);
+      return std::nullopt;
+    }
+    return c;
+  }
+  c.level = default_dwa_level;
+  if (parts.size() > 1 &&
+      (!parse_int(parts[1], c.level) || c.level < 1 || c.level > max_dwa_level)) {
+    r.error(e.where(), path + ": the " + parts[0] + " level must be a whole number from 1 to " +
+                           std::to_string(max_dwa_level) + ", got " + text);
+    return std::nullopt;
+  }
+  return c;
+}
+
+// output.compression for frames of `extension` (.exr or .png). Without a known output.path
+// the spelling says which format it is for: a level is PNG's, a method name EXR's.
+void read_compression(Reader& r, const Entry& e, const std::string& extension,
+                      OutputSettings& out) {
+  const std::string path = "output.compression";
+  r.record(path, e.where());
+  const std::optional<Compression> format_default = default_compression(extension);
+  if (!extension.empty() && !format_default) {
+    r.error(e.where(), path + ": " + extension +
+                           " frames take no compression setting (only .exr and .png do)");
+    r.fail(path);
+    return;
+  }
+  if (!e.value.IsScalar() || e.value.Scalar().empty()) {
+    r.error(e.where(), path + ": expected " + png_compression_expected() + " for .png, or " +
+                           exr_compression_list() + " for .exr, got " + quoted_scalar(e.value));
+    r.fail(path);
+    return;
+  }
+  const std::string text = e.value.Scalar();
+  const bool png = format_default ? format_default->format == Compression::Format::png
+                                  : (std::isdigit(static_cast<unsigned char>(text[0])) ||
+                                     text[0] == '+' || text[0] == '-');
+  const std::optional<Compression> c =
+      png ? png_compression(r, e, extension.empty() ? ".png" : extension)
+          : exr_compression(r, e, extension.empty() ? ".exr" : extension);
+  if (c) {
+    out.compression = c;
+  } else {
+    r.fail(path);
+  }
+}
+
 }  // namespace
 
 void read_output(Reader& r, const Entry& e) {
-  auto f = r.map(e, "output", {"path", "depth", "passes", "motion_blur"});
+  auto f = r.map(e, "output", {"path", "depth", "compression", "passes", "motion_blur"});
   if (!f) return;
   Scene& scene = r.scene();
   OutputSettings& out = scene.output;
@@ -66,6 +193,7 @@ void read_output(Reader& r, const Entry& e) {
       } else {
         out.path = resolve_path(scene.base_dir, value);
         out.depth = *default_depth(extension);
+        out.compression = default_compression(extension);
       }
     }
   }
@@ -80,6 +208,9 @@ void read_output(Reader& r, const Entry& e) {
         out.depth = value;
       }
     }
+  }
+  if (const Entry* compression = f->find("compression")) {
+    read_compression(r, *compression, extension, out);
   }
   if (const Entry* passes = f->find("passes")) {
     const std::string path = "output.passes";

@@ -4,6 +4,7 @@
 /// are raised as ImageIoError with the file named, ImageModuleError if the module is missing.
 
 #include <atomic>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -55,6 +56,9 @@ ImageSize read_image_size(const std::string& path);
 struct FrameWriteSettings {
   OutputDepth depth = OutputDepth::uint8;
   Rational fps;
+  /// Unset, or for another format than the path's: that format's default
+  /// (compression_for_output, scene_defaults.h). Ignored by formats without the setting.
+  std::optional<Compression> compression;
   /// Threads the encoder may use (OIIO's and OpenEXR's; PNG encodes on one); bytes unchanged.
   int encoder_threads = 1;
 };

@@ -20,7 +20,8 @@
 namespace morphox::image_module {
 
 /// Bumped whenever Table changes, so a stale module is refused rather than called wrongly.
-inline constexpr int kAbiVersion = 1;
+inline constexpr int kAbiVersion =
+    2;  // 2: FrameWriteSettings gained compression and encoder_threads
 
 /// The module's file name and the C symbol it exports.
 inline constexpr const char* kFileName = "libmorphox_image_oiio.so";

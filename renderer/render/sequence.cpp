@@ -67,7 +67,7 @@ SequenceReport render_sequence(const PreparedScene& prepared, const SequenceOpti
   // Frames whose task has begun / ended, for the encoder's share of idle threads.
   std::atomic<int> started{0}, finished{0};
   const RenderSettings& settings = prepared.settings;
-  const FrameWriteSettings write_settings{settings.depth, settings.fps};
+  const FrameWriteSettings write_settings{settings.depth, settings.fps, settings.compression};
   auto stopped = [&] { return failed.load() || (options.cancel && options.cancel->load()); };
 
   parallel_for(0, paths.size(), [&](std::size_t i) {
