@@ -5,8 +5,11 @@
 
 #include <dlfcn.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "renderer/image/image_header.h"
 #include "scene/scene_defaults.h"
