@@ -221,8 +221,8 @@ TEST(FarmCli, CheckJsonDescribesTheResolvedScene) {
        {"\"image\": {\"path\": ", "\"width\": 512, \"height\": 512}",
         "\"cage\": {\"vertices\": 40, \"points\": [[256, 55], ",
         "\"method\": \"mean-value\", \"mapping\": \"forward\", \"exterior\": \"clear\"",
-        "\"mesh\": {\"spacing\": 6,", "\"fps\": [24, 1]", "\"frame_count\": 48",
-        "\"first_frame\": 1, \"last_frame\": 48", "\"frames\": [1, 2, 3,",
+        "\"mesh\": {\"spacing\": 6,", "\"fps\": [24, 1]", "\"compression\": \"1:paeth:rle\"",
+        "\"frame_count\": 48", "\"first_frame\": 1, \"last_frame\": 48", "\"frames\": [1, 2, 3,",
         "\"pattern\": \"" MORPHOX_SOURCE_DIR "/examples/01_star_to_circle/out/star.####.png\"",
         "\"last\": \"" MORPHOX_SOURCE_DIR "/examples/01_star_to_circle/out/star.0048.png\""}) {
     EXPECT_NE(r.out.find(fragment), std::string::npos) << fragment << "\n" << r.out;

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string_view>
 #include <vector>
@@ -10,12 +11,20 @@
 #include "renderer/image/image_io.h"
 #include "scene/enum_names.h"
 #include "scene/frame_spec.h"
+#include "scene/scene_defaults.h"
 #include "scene/scene_io.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
 
 namespace morphox::cli {
 namespace {
+
+// The compression frames of the output path are written with ("zip", "1:paeth:rle"), or null
+// for a format without the setting.
+std::string compression_json(const OutputSettings& output) {
+  const std::optional<Compression> c = compression_for_output(output.path, output.compression);
+  return c ? "\"" + compression_name(*c) + "\"" : "null";
+}
 
 // JSON text for a string: quotes, backslashes and control characters escaped.
 std::string json_string(std::string_view s) {
@@ -85,7 +94,8 @@ void print_json(const Scene& scene, ImageSize size, int cw, int ch) {
   }
   out << ", \"frames\": " << json_list(t.frames, integer) << "},\n"
       << "  \"output\": {\"pattern\": " << json_string(scene.output.path)
-      << ", \"depth\": " << json_string(enum_name(scene.output.depth)) << ", \"passes\": "
+      << ", \"depth\": " << json_string(enum_name(scene.output.depth))
+      << ", \"compression\": " << compression_json(scene.output) << ", \"passes\": "
       << json_list(scene.output.passes, [](Pass p) { return json_string(enum_name(p)); });
   if (!scene.output.path.empty() && !t.frames.empty()) {
     out << ", \"first\": " << json_string(expand_frame_pattern(scene.output.path, t.frames.front()))
