@@ -100,7 +100,8 @@ std::optional<Fields> Reader::map(const YAML::Node& node, SourceLocation at,
   fields.location = at;
   std::vector<Entry> seen;  // every key so far, known or not, for duplicate detection
   for (auto it = node.begin(); it != node.end(); ++it) {
-    const YAML::Node& key_node = it->first;
+    // A copy: `it->first` lives in a proxy that dies with the statement.
+    const YAML::Node key_node = it->first;
     SourceLocation key_at = to_location(key_node.Mark());
     if (!key_node.IsScalar()) {
       error(key_at, label(path) + ": keys must be plain words");

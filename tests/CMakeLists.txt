@@ -9,6 +9,7 @@ add_executable(morphox_tests
   scene/enum_names_test.cpp
   scene/frame_chunk_test.cpp
   scene/frame_spec_test.cpp
+  scene/fuzz_regression_test.cpp
   scene/hermite_test.cpp
   scene/pose_ops_test.cpp
   scene/scene_defaults_test.cpp

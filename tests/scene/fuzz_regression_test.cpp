@@ -1,0 +1,39 @@
+// Inputs found by the fuzzers of tools/fuzz (run.sh); each failed under ASan before its fix.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "scene/scene_io.h"
+#include "tests/scene/scene_text.h"
+
+namespace morphox {
+namespace {
+
+using testing::all_errors;
+
+// yaml_reader.cpp kept a reference to `it->first` of a yaml-cpp map iterator, a member of a
+// temporary proxy: every mapping key was read after its lifetime (stack-use-after-scope on
+// examples/01_star_to_circle/scene.yaml, the first seed).
+TEST(FuzzRegression, MapKeysOutliveTheIterator) {
+  const SceneLoadResult example =
+      load_scene_file(MORPHOX_SOURCE_DIR "/examples/01_star_to_circle/scene.yaml");
+  EXPECT_TRUE(example.ok()) << all_errors(example);
+
+  // The key's location, scalar and duplicate check all read that key node.
+  const SceneLoadResult r = load_scene_string(testing::square_scene_head +
+                                                  "canvas: {size: [8, 8]}\n"
+                                                  "sampling: {filter: nearest, filter: ewa}\n"
+                                                  "? [a, b]\n"
+                                                  ": 1\n",
+                                              "s.yaml", ".");
+  ASSERT_EQ(r.errors.size(), 2u) << all_errors(r);
+  EXPECT_EQ(format_diagnostic(r.errors[0]),
+            "s.yaml:5:29: error: duplicate key 'filter' in sampling (first given at line 5)");
+  EXPECT_EQ(r.errors[1].location.line, 6) << all_errors(r);
+  EXPECT_NE(r.errors[1].message.find("keys must be plain words"), std::string::npos)
+      << all_errors(r);
+}
+
+}  // namespace
+}  // namespace morphox
