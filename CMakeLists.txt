@@ -10,6 +10,9 @@ endif()
 
 option(MORPHOX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MORPHOX_BUILD_BENCH "Build tools/bench (needs Google Benchmark)" ON)
+# libFuzzer targets (tools/fuzz, run by tools/fuzz/run.sh): configure with
+# CC=clang-14 CXX=clang++-14; every target is then built with ASan and UBSan.
+option(MORPHOX_FUZZ "Build the libFuzzer targets of tools/fuzz (needs clang)" OFF)
 
 find_package(yaml-cpp 0.7 REQUIRED)
 find_package(OpenImageIO 2.4 REQUIRED)
@@ -42,10 +45,23 @@ include(cmake/layer_rules.cmake)
 include(cmake/layers.cmake)
 morphox_check_layers(${PROJECT_SOURCE_DIR})
 
+if(MORPHOX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MORPHOX_FUZZ needs clang: configure with CC=clang-14 CXX=clang++-14")
+  endif()
+  # Instrument every library the fuzzers link; the fuzz targets add libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(core)
 add_subdirectory(scene)
 add_subdirectory(renderer)
 add_subdirectory(tools)
+if(MORPHOX_FUZZ)
+  add_subdirectory(tools/fuzz)
+endif()
 
 # `cmake --install build --prefix <dir>`: <dir>/bin/morphox and the OpenImageIO module it loads
 # on first use, <dir>/lib/morphox/libmorphox_image_oiio.so (found relative to the executable).

@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang-14, ASan + UBSan) in build-fuzz/ and runs each for
+# SECONDS (default 60). Exits 0 iff no target found a crash, sanitizer report, timeout (an
+# input taking > 1 s) or out-of-memory (> 2 GB); otherwise names the target and reproducer.
+#   tools/fuzz/run.sh [SECONDS] [TARGET...]    TARGET: scene overrides frame_spec point_list
+# Reproduce a finding with: build-fuzz/tools/fuzz/fuzz_<target> <reproducer file>
+set -euo pipefail
+
+seconds=${1:-60}
+shift || true
+targets=("$@")
+[[ ${#targets[@]} -gt 0 ]] || targets=(scene overrides frame_spec point_list)
+
+root=$(cd "$(dirname "$0")/../.." && pwd)
+build=$root/build-fuzz
+work=$build/fuzz  # working corpora and findings; the committed seeds stay untouched
+fuzz_dir=$root/tools/fuzz
+
+launcher=()
+if command -v ccache > /dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -G Ninja \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMORPHOX_FUZZ=ON \
+  -DMORPHOX_BUILD_TESTS=OFF -DMORPHOX_BUILD_BENCH=OFF "${launcher[@]}" > /dev/null
+ninja -C "$build" -j2 morphox_fuzzers
+
+# Seeds: the committed ones plus inputs taken from the examples and the tests.
+seed() {  # seed <target> <name> <text>
+  printf '%s\n' "$3" > "$work/corpus/$1/seed_$2"
+}
+for t in "${targets[@]}"; do
+  mkdir -p "$work/corpus/$t" "$work/findings/$t"
+  cp "$fuzz_dir/corpus/$t"/* "$work/corpus/$t/"
+done
+if [[ -d $work/corpus/scene ]]; then
+  for f in "$root"/examples/*/*.yaml; do
+    cp "$f" "$work/corpus/scene/example_$(basename "$(dirname "$f")")_$(basename "$f")"
+  done
+fi
+if [[ -d $work/corpus/overrides ]]; then
+  n=0
+  # The KEY=VALUE literals of the override tests.
+  while IFS= read -r o; do
+    seed overrides "test$((n++))" "$o"
+  done < <(grep -ho '"[a-z_]*\.[a-z_.0-9]*\(\[[0-9]*\]\)\?[a-z_.]*=[^"]*"' \
+             "$root"/tests/scene/*.cpp "$root"/tests/tools/*.cpp | tr -d '"' | sort -u)
+fi
+if [[ -d $work/corpus/frame_spec ]]; then
+  n=0
+  # Frame lists and patterns from the tests and the examples' `frames:` / `path:`.
+  while IFS= read -r s; do
+    seed frame_spec "test$((n++))" "$s"$'\n1/1\nf.####.png'
+  done < <({ grep -ho 'parse_frame_spec("[^"]*")' "$root"/tests -r | sed 's/.*("\(.*\)")/\1/'
+             grep -ho '^ *frames: .*' "$root"/examples/*/*.yaml | sed 's/.*frames: //'; } | sort -u)
+  while IFS= read -r p; do
+    seed frame_spec "test$((n++))" $'1-4\n2/3\n'"$p"
+  done < <(grep -ho 'expand_frame_pattern("[^"]*"' "$root"/tests -r | sed 's/.*("//; s/"$//' | sort -u)
+fi
+
+status=0
+for t in "${targets[@]}"; do
+  echo "== fuzz_$t: ${seconds} s"
+  log=$work/findings/$t/log.txt
+  # Findings of an earlier run must not count for this one.
+  rm -f "$work/findings/$t"/{crash,leak,timeout,oom,slow-unit}-*
+  if "$build/tools/fuzz/fuzz_$t" "$work/corpus/$t" \
+       -dict="$fuzz_dir/scene.dict" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 \
+       -print_final_stats=1 -artifact_prefix="$work/findings/$t/" > "$log" 2>&1; then
+    grep -E '^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)' "$log" || true
+    grep -E '^#[0-9]+.*(DONE|cov:)' "$log" | tail -1 || true
+  else
+    status=1
+    echo "fuzz_$t FAILED (log: $log)"
+    grep -E '^==[0-9]+==ERROR|SUMMARY|runtime error|Test unit written|ALARM|out-of-memory' "$log" |
+      head -8 || true
+    for f in "$work/findings/$t"/{crash,leak,timeout,oom}-*; do
+      if [[ -e $f ]]; then echo "reproducer: $f"; fi
+    done
+  fi
+done
+if [[ $status -eq 0 ]]; then
+  echo "fuzz: nothing found"
+fi
+exit $status
