@@ -117,7 +117,7 @@ std::size_t printf_placeholder(const std::string& s, std::size_t pos, int& width
     ++i;
     std::size_t digits_start = i;
     while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) {
-      width = width * 10 + (s[i] - '0');
+      if (width <= 32) width = width * 10 + (s[i] - '0');  // any wider is refused below
       ++i;
     }
     if (i == digits_start || width > 32) return 0;

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "scene/frame_spec.h"
 #include "scene/scene_io.h"
 #include "tests/scene/scene_text.h"
 
@@ -33,6 +34,16 @@ TEST(FuzzRegression, MapKeysOutliveTheIterator) {
   EXPECT_EQ(r.errors[1].location.line, 6) << all_errors(r);
   EXPECT_NE(r.errors[1].message.find("keys must be plain words"), std::string::npos)
       << all_errors(r);
+}
+
+// printf_placeholder accumulated the width of `%0Nd` in an int before refusing N > 32, so a
+// long run of digits overflowed (UBSan: signed integer overflow in frame_spec.cpp).
+TEST(FuzzRegression, HugePrintfWidthIsNoPlaceholder) {
+  const std::string pattern = "f%0400000000000000000d.png";
+  EXPECT_FALSE(has_frame_placeholder(pattern));
+  EXPECT_EQ(expand_frame_pattern(pattern, 7), pattern);
+  EXPECT_EQ(expand_frame_pattern("f%033d.png", 7), "f%033d.png");
+  EXPECT_EQ(expand_frame_pattern("f%032d.png", 7), "f" + std::string(31, '0') + "7.png");
 }
 
 }  // namespace
