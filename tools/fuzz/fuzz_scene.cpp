@@ -10,9 +10,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   const morphox::SceneLoadResult result = morphox::load_scene_string(text, "<fuzz>", ".");
-  if (result.ok()) {
-    // A scene that loaded must validate again without new problems.
-    (void)morphox::validate_scene(result.scene);
-  }
+  // load_scene_string validated the scene; validating the decoded scene again, as code that
+  // builds scenes does, must agree.
+  if (result.ok() && !morphox::validate_scene(result.scene).empty()) __builtin_trap();
   return 0;
 }
