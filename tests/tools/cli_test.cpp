@@ -234,7 +234,9 @@ TEST(Cli, RenderSummarySplitAddsUpToItsTotals) {
     for (const std::string& l : testing::lines_of(r.out)) {
       std::smatch f;
       ASSERT_TRUE(std::regex_search(l, f, line)) << l;
-      EXPECT_NEAR(std::stod(f[3].str()) + std::stod(f[4].str()), std::stod(f[2].str()), 1e-3) << l;
+      // Three terms printed to 1 ms: they differ by < 3 × 0.5 ms.
+      EXPECT_NEAR(std::stod(f[3].str()) + std::stod(f[4].str()), std::stod(f[2].str()), 1.5e-3)
+          << l;
     }
   }
 }
