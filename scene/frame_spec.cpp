@@ -5,7 +5,7 @@
 #include <charconv>
 #include <cstdint>
 #include <string_view>
-#include <unordered_set>
+#include <vector>
 
 namespace morphox {
 namespace {
@@ -55,6 +55,37 @@ bool parse_item(std::string_view item, Range& range) {
   return range.step > 0;
 }
 
+// `frames` without repeats, each at its first position, in time linear in the list: a flag per
+// frame number over the listed span (at most a few times the list's length, since lists are
+// capped), and a sort only for sparse lists. A hash set of a million entries takes over a second
+// in sanitizer builds.
+std::vector<int> first_occurrences(const std::vector<int>& frames) {
+  std::vector<int> result;
+  if (frames.empty()) return result;
+  result.reserve(frames.size());
+  auto [lo, hi] = std::minmax_element(frames.begin(), frames.end());
+  const std::int64_t low = *lo, span = std::int64_t(*hi) - low + 1;
+  if (span <= 4 * max_frames) {
+    std::vector<char> taken(std::size_t(span), 0);
+    for (int f : frames) {
+      char& t = taken[std::size_t(f - low)];
+      if (!t) result.push_back(f);
+      t = 1;
+    }
+    return result;
+  }
+  std::vector<int> sorted = frames;
+  std::sort(sorted.begin(), sorted.end());
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  std::vector<char> taken(sorted.size(), 0);
+  for (int f : frames) {
+    char& t = taken[std::lower_bound(sorted.begin(), sorted.end(), f) - sorted.begin()];
+    if (!t) result.push_back(f);
+    t = 1;
+  }
+  return result;
+}
+
 }  // namespace
 
 FrameSpecResult parse_frame_spec(const std::string& spec) {
@@ -63,7 +94,7 @@ FrameSpecResult parse_frame_spec(const std::string& spec) {
     result.error = "empty frame list";
     return result;
   }
-  std::unordered_set<int> seen;
+  std::vector<int> listed;  // every frame as written, repeats included
   std::string_view rest = spec;
   while (true) {
     std::size_t comma = rest.find(',');
@@ -80,20 +111,18 @@ FrameSpecResult parse_frame_spec(const std::string& spec) {
     }
     std::int64_t span = std::int64_t(range.last) - range.first;
     std::int64_t count = (span < 0 ? -span : span) / range.step + 1;
-    if (count > max_frames || std::int64_t(result.frames.size()) + count > max_frames) {
+    if (count > max_frames || std::int64_t(listed.size()) + count > max_frames) {
       result.error = "frame range '" + std::string(item) + "' makes more than " +
                      std::to_string(max_frames) + " frames";
       break;
     }
     // A reverse range (A > B) counts down by the step.
     std::int64_t delta = span < 0 ? -range.step : range.step;
-    for (std::int64_t i = 0, f = range.first; i < count; ++i, f += delta) {
-      if (seen.insert(int(f)).second) result.frames.push_back(int(f));
-    }
+    for (std::int64_t i = 0, f = range.first; i < count; ++i, f += delta) listed.push_back(int(f));
     if (comma == std::string_view::npos) break;
     rest.remove_prefix(comma + 1);
   }
-  if (!result.ok()) result.frames.clear();
+  if (result.ok()) result.frames = first_occurrences(listed);
   return result;
 }
 

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "scene/frame_spec.h"
 #include "scene/scene_io.h"
@@ -44,6 +46,22 @@ TEST(FuzzRegression, HugePrintfWidthIsNoPlaceholder) {
   EXPECT_EQ(expand_frame_pattern(pattern, 7), pattern);
   EXPECT_EQ(expand_frame_pattern("f%033d.png", 7), "f%033d.png");
   EXPECT_EQ(expand_frame_pattern("f%032d.png", 7), "f" + std::string(31, '0') + "7.png");
+}
+
+// fuzz_frame_spec: `1-1000000` took over a second in the sanitizer build while a hash set
+// removed repeats; the list at the cap must come back whole, in order, and repeats must still
+// keep their first position.
+TEST(FuzzRegression, MillionFrameListKeepsOrderWithoutRepeats) {
+  FrameSpecResult million = parse_frame_spec("1-1000000");
+  ASSERT_TRUE(million.ok()) << million.error;
+  ASSERT_EQ(million.frames.size(), 1'000'000u);
+  EXPECT_EQ(million.frames.front(), 1);
+  EXPECT_EQ(million.frames.back(), 1'000'000);
+  EXPECT_TRUE(std::is_sorted(million.frames.begin(), million.frames.end()));
+
+  FrameSpecResult repeats = parse_frame_spec("5,1-3,9-1x4,2,5");
+  ASSERT_TRUE(repeats.ok()) << repeats.error;
+  EXPECT_EQ(repeats.frames, (std::vector<int>{5, 1, 2, 3, 9}));
 }
 
 }  // namespace
