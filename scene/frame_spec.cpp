@@ -55,33 +55,37 @@ bool parse_item(std::string_view item, Range& range) {
   return range.step > 0;
 }
 
-// `frames` without repeats, each at its first position, in time linear in the list: a flag per
-// frame number over the listed span (at most a few times the list's length, since lists are
-// capped), and a sort only for sparse lists. A hash set of a million entries takes over a second
-// in sanitizer builds.
+// `frames` without repeats, each at its first position, in time linear in the list (a million
+// frames through std::unordered_set or a sort take over a second in the fuzzers' instrumented
+// builds): a flag per frame number when the listed span is at most a few times the cap, else an
+// open-addressing set, at most half full.
 std::vector<int> first_occurrences(const std::vector<int>& frames) {
   std::vector<int> result;
   if (frames.empty()) return result;
   result.reserve(frames.size());
   auto [lo, hi] = std::minmax_element(frames.begin(), frames.end());
-  const std::int64_t low = *lo, span = std::int64_t(*hi) - low + 1;
-  if (span <= 4 * max_frames) {
-    std::vector<char> taken(std::size_t(span), 0);
+  const std::int64_t low = *lo;
+  if (std::int64_t(*hi) - low < 4 * max_frames) {
+    std::vector<char> seen(std::size_t(*hi - low + 1), 0);
     for (int f : frames) {
-      char& t = taken[std::size_t(f - low)];
-      if (!t) result.push_back(f);
-      t = 1;
+      if (!seen[std::size_t(f - low)]) result.push_back(f);
+      seen[std::size_t(f - low)] = 1;
     }
     return result;
   }
-  std::vector<int> sorted = frames;
-  std::sort(sorted.begin(), sorted.end());
-  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
-  std::vector<char> taken(sorted.size(), 0);
+  int bits = 4;
+  while ((std::size_t(1) << bits) < 2 * frames.size()) ++bits;
+  const std::size_t mask = (std::size_t(1) << bits) - 1;
+  std::vector<int> slot(mask + 1);
+  std::vector<char> used(mask + 1, 0);
   for (int f : frames) {
-    char& t = taken[std::lower_bound(sorted.begin(), sorted.end(), f) - sorted.begin()];
-    if (!t) result.push_back(f);
-    t = 1;
+    // Fibonacci hashing: the product's top bits spread strided lists over the table.
+    std::size_t i = (std::uint64_t(std::uint32_t(f)) * 0x9E3779B97F4A7C15ull) >> (64 - bits);
+    while (used[i] && slot[i] != f) i = (i + 1) & mask;
+    if (used[i]) continue;
+    used[i] = 1;
+    slot[i] = f;
+    result.push_back(f);
   }
   return result;
 }

@@ -48,9 +48,9 @@ TEST(FuzzRegression, HugePrintfWidthIsNoPlaceholder) {
   EXPECT_EQ(expand_frame_pattern("f%032d.png", 7), "f" + std::string(31, '0') + "7.png");
 }
 
-// fuzz_frame_spec: `1-1000000` took over a second in the sanitizer build while a hash set
-// removed repeats; the list at the cap must come back whole, in order, and repeats must still
-// keep their first position.
+// fuzz_frame_spec: `1-1000000` and `5-214748,-2147483648,5` took over a second in the
+// instrumented build while a hash set (then a sort) removed repeats; the list at the cap must come
+// back whole, in order, and repeats must still keep their first position.
 TEST(FuzzRegression, MillionFrameListKeepsOrderWithoutRepeats) {
   FrameSpecResult million = parse_frame_spec("1-1000000");
   ASSERT_TRUE(million.ok()) << million.error;
@@ -62,6 +62,11 @@ TEST(FuzzRegression, MillionFrameListKeepsOrderWithoutRepeats) {
   FrameSpecResult repeats = parse_frame_spec("5,1-3,9-1x4,2,5");
   ASSERT_TRUE(repeats.ok()) << repeats.error;
   EXPECT_EQ(repeats.frames, (std::vector<int>{5, 1, 2, 3, 9}));
+
+  // A span far wider than the list takes the hashed path.
+  FrameSpecResult sparse = parse_frame_spec("2000000000,1-3,2000000000,-2000000000,2,1-1000x999");
+  ASSERT_TRUE(sparse.ok()) << sparse.error;
+  EXPECT_EQ(sparse.frames, (std::vector<int>{2000000000, 1, 2, 3, -2000000000, 1000}));
 }
 
 }  // namespace
