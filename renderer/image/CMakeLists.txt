@@ -1,8 +1,13 @@
-# The library the executables link: image_io.h without OpenImageIO (image_module.cpp loads
-# the OIIO module on first use; image_header.cpp reads PNG/EXR sizes itself).
+# The library the executables link: image_io.h without OpenImageIO. PNG and EXR are read and
+# written with libpng and OpenEXR directly (direct_io.cpp: a few light libraries, ≈ 7 ms of
+# start-up); image_module.cpp loads the OIIO module for everything else on first use.
+find_package(PNG 1.6 REQUIRED)
+set(MORPHOX_IMAGE_SHARED_SOURCES display_encoding.cpp transfer_function.cpp)
 morphox_add_layer(morphox_image
-  SOURCES colour_map.cpp image_header.cpp image_module.cpp
-  PRIVATE_LIBS ${CMAKE_DL_LIBS})
+  SOURCES colour_map.cpp direct_io.cpp exr_file.cpp image_header.cpp image_limits.cpp
+          image_module.cpp png_file.cpp ${MORPHOX_IMAGE_SHARED_SOURCES}
+  PRIVATE_LIBS ${CMAKE_DL_LIBS} PNG::PNG OpenEXR::OpenEXR)
+target_compile_definitions(morphox_image PRIVATE MORPHOX_VERSION="${PROJECT_VERSION}")
 # Relative to the installed executable's folder's parent (install rules: CMakeLists.txt).
 set(MORPHOX_IMAGE_MODULE_INSTALL_DIR "lib/morphox" CACHE INTERNAL "")
 target_compile_definitions(morphox_image
@@ -11,7 +16,7 @@ target_compile_definitions(morphox_image
 # The module with everything that calls OpenImageIO (image_io.cpp), written beside the morphox
 # executable (build/tools/) so that the build tree runs as it is. It links its own copy of the
 # few core/scene functions it uses, so those static libraries are built position-independent.
-add_library(morphox_image_oiio MODULE image_io.cpp)
+add_library(morphox_image_oiio MODULE image_io.cpp ${MORPHOX_IMAGE_SHARED_SOURCES})
 target_include_directories(morphox_image_oiio PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(morphox_image_oiio PRIVATE morphox_scene morphox_core
                       OpenImageIO::OpenImageIO OpenEXR::OpenEXR morphox_warnings)

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "renderer/image/display_encoding.h"
 #include "renderer/image/image_module.h"
 #include "scene/enum_names.h"
 #include "scene/scene_defaults.h"
@@ -68,52 +69,6 @@ void to_display_srgb(OIIO::ImageBuf& buf, const std::string& path) {
                                         nullptr, {}, 1)) {
     throw ImageIoError(path + ": cannot convert to sRGB: " + buf.geterror());
   }
-}
-
-// Linear light → 8-bit sRGB code values for 65536 evenly spaced linear values in [0, 1],
-// tabulated once through OIIO's own colour conversion (quantising linear light to 1/65535
-// moves the sRGB result by < 0.05 of an 8-bit step, even in the darkest values).
-const std::array<std::uint8_t, 65536>& srgb8_table() {
-  static const std::array<std::uint8_t, 65536> table = [] {
-    std::vector<float> ramp(65536);
-    for (int i = 0; i < 65536; ++i) ramp[i] = float(i) / 65535.0f;
-    OIIO::ImageBuf buf(OIIO::ImageSpec(65536, 1, 1, OIIO::TypeDesc::FLOAT), ramp.data());
-    if (!OIIO::ImageBufAlgo::colorconvert(buf, buf, "linear", "sRGB", false, "", "", nullptr, {},
-                                          1)) {
-      throw ImageIoError("cannot build the sRGB table: " + buf.geterror());
-    }
-    std::array<std::uint8_t, 65536> t{};
-    for (int i = 0; i < 65536; ++i) {
-      t[i] = std::uint8_t(std::clamp(int(ramp[i] * 255.0f + 0.5f), 0, 255));
-    }
-    return t;
-  }();
-  return table;
-}
-
-// Linear premultiplied float RGBA → straight-alpha 8-bit sRGB RGBA.
-std::vector<std::uint8_t> to_display_srgb8(const Image& image) {
-  const auto& table = srgb8_table();
-  std::vector<std::uint8_t> out(image.pixels.size());
-  auto code = [&](float v) {
-    // Also maps NaN to 0: the comparison is false.
-    const float c = v > 0.0f ? std::min(v, 1.0f) : 0.0f;
-    return table[std::size_t(c * 65535.0f + 0.5f)];
-  };
-  for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
-    const float* p = image.pixels.data() + i;
-    const float a = p[3] > 0.0f ? std::min(p[3], 1.0f) : 0.0f;
-    if (a > 0.0f) {
-      const float inv = 1.0f / p[3];
-      out[i] = code(p[0] * inv);
-      out[i + 1] = code(p[1] * inv);
-      out[i + 2] = code(p[2] * inv);
-    } else {
-      out[i] = out[i + 1] = out[i + 2] = 0;
-    }
-    out[i + 3] = std::uint8_t(a * 255.0f + 0.5f);
-  }
-  return out;
 }
 
 // RGBA (when the image has pixels) and every layer's channels in one float buffer that `buf`

@@ -1,5 +1,5 @@
-// image_io.h for the executable: forwards to the OIIO module (image_io.cpp), loaded on first
-// use, except what needs no OIIO (header sizes of PNG/EXR, writable extensions).
+// image_io.h for the executable: PNG and EXR through the direct path (direct_io.h), the rest
+// forwarded to the OIIO module (image_io.cpp), loaded on first use.
 
 #include "renderer/image/image_module.h"
 
@@ -11,7 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "renderer/image/direct_io.h"
 #include "renderer/image/image_header.h"
+#include "renderer/image/image_limits.h"
 #include "scene/scene_defaults.h"
 
 namespace morphox {
@@ -106,10 +108,17 @@ void configure_image_library() {
 }
 
 Image read_source_image(const std::string& path, const std::string& colour_space) {
+  if (std::optional<Image> image = direct_io::read_source_image(path, colour_space)) return *image;
+  // Any other format: its header's size checked first (OIIO would allocate what it claims).
+  const ImageSize size = read_image_size(path);
+  if (const std::string problem = source_size_error(size.width, size.height); !problem.empty()) {
+    throw ImageIoError(path + ": " + problem);
+  }
   return image_module::table("read image '" + path + "'").read_source_image(path, colour_space);
 }
 
 std::string colour_space_error(const std::string& name) {
+  if (direct_io::knows_colour_space(name)) return "";
   return image_module::table("check colour space '" + name + "'").colour_space_error(name);
 }
 
@@ -120,6 +129,7 @@ ImageSize read_image_size(const std::string& path) {
 
 bool write_frame(const std::string& path, const Image& image, const FrameWriteSettings& settings,
                  const std::atomic<bool>* cancel, std::span<const DataLayer> layers) {
+  if (direct_io::writes(path)) return direct_io::write_frame(path, image, settings, cancel, layers);
   return image_module::table("write '" + path + "'")
       .write_frame(path, image, settings, cancel, layers);
 }

@@ -62,7 +62,8 @@ TEST(ImageModule, TheExecutableDoesNotLinkOpenImageIO) {
     dynamic.append(buffer, n);
   ASSERT_NE(dynamic.find("NEEDED"), std::string::npos) << dynamic;
   EXPECT_EQ(dynamic.find("OpenImageIO"), std::string::npos) << dynamic;
-  EXPECT_EQ(dynamic.find("OpenEXR"), std::string::npos) << dynamic;
+  // OpenEXR and libpng are linked: PNG and EXR are read and written without the module.
+  EXPECT_NE(dynamic.find("libpng"), std::string::npos) << dynamic;
   EXPECT_TRUE(fs::exists(exe_dir() + "/" + image_module::kFileName));
 }
 
@@ -98,16 +99,29 @@ TEST(ImageModule, CommandsThatTouchNoPixelsRunWithoutIt) {
   EXPECT_NE(exr_check.out.find("(300x200)"), std::string::npos) << exr_check.out;
 }
 
+TEST(ImageModule, PngAndExrNeedNoModule) {
+  TempDir dir;
+  for (const char* out : {"f.#.png", "f.#.exr"}) {
+    const CommandResult r = run_morphox(
+        "render " + kStar + " --frames 1 --set output.passes=[rgba] -o " + dir.file(out), dir,
+        kNoModule);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  }
+  EXPECT_TRUE(fs::exists(dir.file("f.1.png")));
+  EXPECT_TRUE(fs::exists(dir.file("f.1.exr")));
+}
+
 TEST(ImageModule, ItsAbsenceIsAClearErrorNamingThePathsSearched) {
   TempDir dir;
-  const std::string render = "render " + kStar + " --frames 1 -o " + dir.file("f.#.png");
+  // A TIFF frame needs the module (PNG and EXR do not).
+  const std::string render = "render " + kStar + " --frames 1 -o " + dir.file("f.#.tif");
   const CommandResult r = run_morphox(render, dir, kNoModule);
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_NE(r.err.find("cannot read image"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cannot write"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("/nonexistent/libmorphox_image_oiio.so: no such file"), std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("MORPHOX_IMAGE_MODULE"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(dir.file("f.1.png")));
+  EXPECT_FALSE(fs::exists(dir.file("f.1.tif")));
 
   // A copy of the executable alone: both places it looks are named.
   const std::string bin = dir.file("bin");

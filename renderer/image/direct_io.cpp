@@ -1,0 +1,210 @@
+#include "renderer/image/direct_io.h"
+
+#include <array>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "renderer/image/display_encoding.h"
+#include "renderer/image/exr_file.h"
+#include "renderer/image/png_file.h"
+#include "renderer/image/transfer_function.h"
+#include "scene/scene_defaults.h"
+
+// Each step mirrors image_io.cpp's OIIO calls (read as float with unassociated alpha kept,
+// expand to RGBA, colorconvert the colour channels, premultiply), so that the two paths agree
+// value for value; tests/renderer/image/direct_io_test.cpp compares them.
+
+namespace morphox::direct_io {
+namespace {
+
+constexpr const char* kSoftware = "morphox " MORPHOX_VERSION;
+// A fixed stamp, as the OIIO module writes: reruns are byte-identical.
+constexpr const char* kDateTime = "2000:01:01 00:00:00";
+
+enum class FileKind { png, exr, other };
+
+FileKind sniff(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::array<unsigned char, 8> magic{};
+  if (!in.read(reinterpret_cast<char*>(magic.data()), 8)) {
+    // Shorter than any PNG or EXR: OIIO's reader reports it.
+    return FileKind::other;
+  }
+  if (std::memcmp(magic.data(), "\x89PNG\r\n\x1a\n", 8) == 0) return FileKind::png;
+  if (std::memcmp(magic.data(), "\x76\x2f\x31\x01", 4) == 0) return FileKind::exr;
+  return FileKind::other;
+}
+
+bool ocio_configured() {
+  const char* ocio = std::getenv("OCIO");
+  return ocio && *ocio;
+}
+
+std::optional<Image> read_png_source(const std::string& path, const std::string& requested) {
+  const std::string colour_space = requested;
+  // With $OCIO set, OIIO resolves even "sRGB" through that config: leave it to the module.
+  const bool requested_linear =
+      !requested.empty() && builtin_transfer_function(requested) &&
+      builtin_transfer_function(requested)->kind == TransferFunction::Kind::linear;
+  if (ocio_configured() && !requested_linear) return std::nullopt;
+  if (!requested.empty() && !builtin_transfer_function(requested)) return std::nullopt;
+
+  PngPixels png = read_png(path);
+  const std::optional<TransferFunction> transfer =
+      builtin_transfer_function(requested.empty() ? png.colour_space : requested);
+  if (!transfer) return std::nullopt;  // a text chunk naming an OpenColorIO space
+  const int n = png.channels;
+  const bool grey = n <= 2;
+  const int alpha = (n == 2 || n == 4) ? n - 1 : -1;
+  Image image = Image::uninitialised(png.width, png.height);
+  const std::size_t pixels = std::size_t(png.width) * std::size_t(png.height);
+  for (std::size_t i = 0; i < pixels; ++i) {
+    const float* s = png.samples.data() + i * std::size_t(n);
+    float* d = image.pixels.data() + 4 * i;
+    d[0] = s[0];
+    d[1] = s[grey ? 0 : 1];
+    d[2] = s[grey ? 0 : 2];
+    d[3] = alpha >= 0 ? s[alpha] : 1.0f;
+    if (transfer->kind != TransferFunction::Kind::linear) {
+      for (int c = 0; c < 3; ++c) d[c] = to_linear(*transfer, d[c]);
+    }
+    // OIIO's premult: colour × alpha, skipped where alpha is 1.
+    if (d[3] != 1.0f) {
+      for (int c = 0; c < 3; ++c) d[c] *= d[3];
+    }
+  }
+  return image;
+}
+
+std::optional<Image> read_exr_source(const std::string& path, const std::string& requested) {
+  // An EXR is linear; converting from another space needs OIIO's unpremultiplying transform.
+  if (!requested.empty()) {
+    const std::optional<TransferFunction> t = builtin_transfer_function(requested);
+    if (!t || t->kind != TransferFunction::Kind::linear) return std::nullopt;
+  }
+  return read_exr(path);
+}
+
+// write_png / write_exr into a temp file beside `path`, renamed into place unless cancelled.
+template <typename Write>
+bool write_atomically(const std::string& path, const std::atomic<bool>* cancel, Write&& write) {
+  const std::string temp = temp_path_beside(path);
+  try {
+    write(temp);
+  } catch (const ImageIoError& e) {
+    remove_quietly(temp);
+    // Name the frame's path rather than the temp file's, which is gone.
+    std::string reason = e.what();
+    const std::string prefix = "cannot write '" + temp + "': ";
+    if (reason.starts_with(prefix)) reason.erase(0, prefix.size());
+    throw ImageIoError("cannot write '" + path + "': " + reason);
+  } catch (...) {
+    remove_quietly(temp);
+    throw;
+  }
+  if (cancel && cancel->load()) {
+    remove_quietly(temp);
+    return false;
+  }
+  if (const std::string problem = rename_into_place(temp, path); !problem.empty()) {
+    throw ImageIoError("cannot rename '" + temp + "' to '" + path + "': " + problem);
+  }
+  return true;
+}
+
+void write_png_frame(const std::string& temp, const Image& image, const FrameWriteSettings& s,
+                     const Compression& compression) {
+  if (s.depth == OutputDepth::uint16) {
+    const std::vector<std::uint16_t> pixels = to_display_srgb16(image);
+    // The OIIO module's colour conversion tags the image before its own attributes are set.
+    write_png(temp, image.width, image.height, 16, pixels.data(), compression, kDateTime,
+              {{"oiio:ColorSpace", "sRGB"}, {"Software", kSoftware}});
+  } else {
+    const std::vector<std::uint8_t> pixels = to_display_srgb8(image);
+    write_png(temp, image.width, image.height, 8, pixels.data(), compression, kDateTime,
+              {{"Software", kSoftware}, {"oiio:ColorSpace", "sRGB"}});
+  }
+}
+
+void write_exr_frame(const std::string& temp, const Image& image, const FrameWriteSettings& s,
+                     const Compression& compression, std::span<const DataLayer> layers) {
+  const std::size_t pixels = std::size_t(image.width) * std::size_t(image.height);
+  const bool rgba = !image.pixels.empty();
+  if (rgba && image.pixels.size() != pixels * 4) {
+    throw ImageIoError(temp + ": the RGBA frame does not match its size");
+  }
+  std::vector<ExrChannel> channels;
+  if (rgba) {
+    // RGBA at the requested depth (half unless float).
+    const bool half = s.depth != OutputDepth::float32;
+    const char* names[] = {"R", "G", "B", "A"};
+    for (int c = 0; c < 4; ++c) channels.push_back({names[c], half, image.pixels.data() + c, 4});
+  }
+  for (const DataLayer& layer : layers) {
+    if (layer.values.size() != pixels * layer.channels.size()) {
+      throw ImageIoError(temp + ": data layer '" + layer.layer + "' does not match the frame size");
+    }
+    for (std::size_t c = 0; c < layer.channels.size(); ++c) {
+      // Data always float: half would move a normalised st coordinate by up to 2^-11 of the
+      // image (about 1 px at 2K).
+      channels.push_back({layer.layer + "." + layer.channels[c], false, layer.values.data() + c,
+                          layer.channels.size()});
+    }
+  }
+  if (channels.empty()) throw ImageIoError(temp + ": nothing to write");
+  ExrWriteHeader header;
+  header.width = image.width;
+  header.height = image.height;
+  header.compression = compression;
+  header.fps = s.fps;
+  header.software = kSoftware;
+  header.date_time = kDateTime;
+  header.threads = s.encoder_threads;
+  write_exr(temp, header, channels);
+}
+
+}  // namespace
+
+std::optional<Image> read_source_image(const std::string& path, const std::string& colour_space) {
+  switch (sniff(path)) {
+    case FileKind::png:
+      return read_png_source(path, colour_space);
+    case FileKind::exr:
+      return read_exr_source(path, colour_space);
+    case FileKind::other:
+      break;
+  }
+  return std::nullopt;
+}
+
+bool knows_colour_space(const std::string& name) {
+  return !ocio_configured() && builtin_transfer_function(name).has_value();
+}
+
+bool writes(const std::string& path) {
+  const std::string ext = output_extension(path);
+  return ext == ".png" || ext == ".exr";
+}
+
+bool write_frame(const std::string& path, const Image& image, const FrameWriteSettings& settings,
+                 const std::atomic<bool>* cancel, std::span<const DataLayer> layers) {
+  const std::string ext = output_extension(path);
+  const bool exr = ext == ".exr";
+  if (!layers.empty() && !exr) {
+    throw ImageIoError(path + ": data passes need an .exr output, not '" + ext + "'");
+  }
+  const std::optional<Compression> compression = compression_for_output(path, settings.compression);
+  if (!compression) throw ImageIoError(path + ": no compression for '" + ext + "'");
+  return write_atomically(path, cancel, [&](const std::string& temp) {
+    if (exr) {
+      write_exr_frame(temp, image, settings, *compression, layers);
+    } else {
+      write_png_frame(temp, image, settings, *compression);
+    }
+  });
+}
+
+}  // namespace morphox::direct_io

@@ -1,0 +1,32 @@
+#pragma once
+/// PNG and OpenEXR without OpenImageIO: libpng (png_file.h) and OpenEXR (exr_file.h) called
+/// directly, producing the bytes and pixel values the OIIO module produces, so that a render
+/// of PNG or EXR frames from a PNG or EXR source never loads the module and its ~260 shared
+/// libraries (docs/performance.md, Start-up). image_module.cpp calls these first and the
+/// module for everything they leave (other formats, OpenColorIO names, unusual EXR layouts).
+
+#include <atomic>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "renderer/image/image_io.h"
+
+namespace morphox::direct_io {
+
+/// read_source_image for a PNG or EXR file (recognised by its first bytes, whatever its
+/// extension); nothing if the file or the colour space is one this path leaves to OIIO.
+std::optional<Image> read_source_image(const std::string& path, const std::string& colour_space);
+
+/// Whether colour_space_error accepts `name` without OIIO: a built-in name
+/// (transfer_function.h) while $OCIO is unset.
+bool knows_colour_space(const std::string& name);
+
+/// Whether write_frame below writes `path` (.png and .exr).
+bool writes(const std::string& path);
+
+/// write_frame of image_io.h for .png and .exr.
+bool write_frame(const std::string& path, const Image& image, const FrameWriteSettings& settings,
+                 const std::atomic<bool>* cancel, std::span<const DataLayer> layers);
+
+}  // namespace morphox::direct_io

@@ -1,0 +1,73 @@
+#include "renderer/image/display_encoding.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "renderer/image/transfer_function.h"
+
+namespace morphox {
+namespace {
+
+const std::array<std::uint8_t, 65536>& srgb8_table() {
+  static const std::array<std::uint8_t, 65536> table = [] {
+    std::array<std::uint8_t, 65536> t{};
+    for (int i = 0; i < 65536; ++i) {
+      const float srgb = linear_to_srgb(float(i) / 65535.0f);
+      t[std::size_t(i)] = std::uint8_t(std::clamp(int(srgb * 255.0f + 0.5f), 0, 255));
+    }
+    return t;
+  }();
+  return table;
+}
+
+// OIIO's SSE float → uint16: round (half away from zero without SSE4), clamp to [0, 65535]
+// with _mm_max_ps / _mm_min_ps semantics (NaN → 0), truncate.
+std::uint16_t quantise16(float v) {
+  float r = std::round(v * 65535.0f);
+  r = r > 0.0f ? r : 0.0f;
+  r = r < 65535.0f ? r : 65535.0f;
+  return std::uint16_t(r);
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> to_display_srgb8(const Image& image) {
+  const auto& table = srgb8_table();
+  std::vector<std::uint8_t> out(image.pixels.size());
+  auto code = [&](float v) {
+    // Also maps NaN to 0: the comparison is false.
+    const float c = v > 0.0f ? std::min(v, 1.0f) : 0.0f;
+    return table[std::size_t(c * 65535.0f + 0.5f)];
+  };
+  for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
+    const float* p = image.pixels.data() + i;
+    const float a = p[3] > 0.0f ? std::min(p[3], 1.0f) : 0.0f;
+    if (a > 0.0f) {
+      const float inv = 1.0f / p[3];
+      out[i] = code(p[0] * inv);
+      out[i + 1] = code(p[1] * inv);
+      out[i + 2] = code(p[2] * inv);
+    } else {
+      out[i] = out[i + 1] = out[i + 2] = 0;
+    }
+    out[i + 3] = std::uint8_t(a * 255.0f + 0.5f);
+  }
+  return out;
+}
+
+std::vector<std::uint16_t> to_display_srgb16(const Image& image) {
+  std::vector<std::uint16_t> out(image.pixels.size());
+  for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
+    const float* p = image.pixels.data() + i;
+    const float a = p[3];
+    for (int c = 0; c < 3; ++c) {
+      const float straight = (a == 0.0f || a == 1.0f) ? p[c] : p[c] / a;
+      out[i + std::size_t(c)] = quantise16(linear_to_srgb(straight));
+    }
+    out[i + 3] = quantise16(a);
+  }
+  return out;
+}
+
+}  // namespace morphox

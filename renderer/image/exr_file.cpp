@@ -1,0 +1,213 @@
+#include "renderer/image/exr_file.h"
+
+#include <Iex.h>
+#include <IlmThreadPool.h>
+#include <ImfChannelList.h>
+#include <ImfFloatAttribute.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfIO.h>
+#include <ImfInputFile.h>
+#include <ImfMultiPartInputFile.h>
+#include <ImfOutputFile.h>
+#include <ImfPartType.h>
+#include <ImfRationalAttribute.h>
+#include <ImfStandardAttributes.h>
+#include <ImfStringAttribute.h>
+#include <ImfThreading.h>
+
+#include <Imath/half.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+#include <vector>
+
+#include "renderer/image/image_header.h"
+#include "renderer/image/image_limits.h"
+#include "scene/enum_names.h"
+
+namespace morphox {
+namespace {
+
+// An OStream over a FILE* that remembers the first failure, so that an error OpenEXR meets
+// while closing (and swallows) still fails the write.
+class CheckedOutputStream : public Imf::OStream {
+ public:
+  CheckedOutputStream(const std::string& path, std::FILE* file)
+      : Imf::OStream(path.c_str()), file_(file) {}
+
+  void write(const char c[], int n) override {
+    if (std::fwrite(c, 1, std::size_t(n), file_) != std::size_t(n)) fail();
+  }
+  std::uint64_t tellp() override { return std::uint64_t(::ftello(file_)); }
+  void seekp(std::uint64_t pos) override {
+    if (::fseeko(file_, off_t(pos), SEEK_SET) != 0) fail();
+  }
+  // errno of the first failure; 0 if none.
+  int error() const { return error_; }
+
+ private:
+  [[noreturn]] void fail() {
+    if (error_ == 0) error_ = errno ? errno : EIO;
+    throw Iex::ErrnoExc(std::string(fileName()) + ": " + std::strerror(error_));
+  }
+  std::FILE* file_;
+  int error_ = 0;
+};
+
+Imf::Compression imf_compression(ExrCompression c) {
+  switch (c) {
+    case ExrCompression::none:
+      return Imf::NO_COMPRESSION;
+    case ExrCompression::rle:
+      return Imf::RLE_COMPRESSION;
+    case ExrCompression::zips:
+      return Imf::ZIPS_COMPRESSION;
+    case ExrCompression::zip:
+      return Imf::ZIP_COMPRESSION;
+    case ExrCompression::piz:
+      return Imf::PIZ_COMPRESSION;
+    case ExrCompression::pxr24:
+      return Imf::PXR24_COMPRESSION;
+    case ExrCompression::b44:
+      return Imf::B44_COMPRESSION;
+    case ExrCompression::b44a:
+      return Imf::B44A_COMPRESSION;
+    case ExrCompression::dwaa:
+      return Imf::DWAA_COMPRESSION;
+    case ExrCompression::dwab:
+      return Imf::DWAB_COMPRESSION;
+  }
+  return Imf::ZIP_COMPRESSION;
+}
+
+// OpenEXR compresses on its global pool, sized when a file opens (as OIIO's `exr_threads`);
+// 0 = on the calling thread. Resized only when the count changes.
+void use_global_threads(int threads) {
+  static std::mutex mutex;
+  const std::lock_guard<std::mutex> lock(mutex);
+  const int wanted = threads > 1 ? threads : 0;
+  if (Imf::globalThreadCount() != wanted) Imf::setGlobalThreadCount(wanted);
+}
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+
+}  // namespace
+
+void write_exr(const std::string& path, const ExrWriteHeader& h,
+               std::span<const ExrChannel> channels) {
+  Imf::Header header(h.width, h.height);
+  header.compression() = imf_compression(h.compression.exr);
+  if (exr_compression_has_level(h.compression.exr)) {
+    // The attribute, as OIIO writes it, and the header field OpenEXR 3.1's compressor reads.
+    header.insert("dwaCompressionLevel", Imf::FloatAttribute(float(h.compression.level)));
+    header.dwaCompressionLevel() = float(h.compression.level);
+  }
+  header.insert("Software", Imf::StringAttribute(h.software));
+  header.insert("capDate", Imf::StringAttribute(h.date_time));
+  header.insert("framesPerSecond", Imf::RationalAttribute(Imf::Rational(
+                                       h.fps.numerator, unsigned(h.fps.denominator))));
+  Imf::FrameBuffer frame;
+  const std::size_t row = std::size_t(h.width), pixels = row * std::size_t(h.height);
+  // OpenEXR converts types when reading only: half channels are converted here (Imath's
+  // round-to-nearest-even, as OIIO converts them), one plane each.
+  std::vector<std::vector<Imath::half>> planes;
+  for (const ExrChannel& c : channels) {
+    header.channels().insert(c.name, Imf::Channel(c.half ? Imf::HALF : Imf::FLOAT));
+    if (c.half) {
+      std::vector<Imath::half>& plane = planes.emplace_back(pixels);
+      for (std::size_t i = 0; i < pixels; ++i) plane[i] = Imath::half(c.values[i * c.stride]);
+      frame.insert(c.name, Imf::Slice(Imf::HALF, reinterpret_cast<char*>(plane.data()),
+                                      sizeof(Imath::half), sizeof(Imath::half) * row));
+    } else {
+      frame.insert(c.name,
+                   Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(c.values)),
+                              sizeof(float) * c.stride, sizeof(float) * c.stride * row));
+    }
+  }
+  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "wb"));
+  if (!file) throw ImageIoError("cannot create '" + path + "': " + std::strerror(errno));
+  CheckedOutputStream stream(path, file.get());
+  try {
+    use_global_threads(h.threads);
+    Imf::OutputFile out(stream, header, Imf::globalThreadCount());
+    out.setFrameBuffer(frame);
+    out.writePixels(h.height);
+  } catch (const std::exception& e) {
+    throw ImageIoError("cannot write '" + path +
+                       "': " + (stream.error() ? std::strerror(stream.error()) : e.what()));
+  }
+  if (stream.error()) {  // met while OpenEXR wrote the offset table on closing
+    throw ImageIoError("cannot write '" + path + "': " + std::strerror(stream.error()));
+  }
+  errno = 0;
+  if (std::fclose(file.release()) != 0) {
+    throw ImageIoError("cannot write '" + path + "': " + std::strerror(errno ? errno : EIO));
+  }
+}
+
+std::optional<Image> read_exr(const std::string& path) {
+  // The size from our own header reader first: OpenEXR allocates its offset table from the
+  // data window before reading a pixel.
+  const std::optional<ImageSize> size = read_header_size(path);
+  if (!size) return std::nullopt;  // malformed: OIIO says how, in its words
+  if (const std::string problem = source_size_error(size->width, size->height); !problem.empty()) {
+    throw ImageIoError(path + ": " + problem);
+  }
+  try {
+    Imf::MultiPartInputFile parts(path.c_str());
+    if (parts.parts() != 1) return std::nullopt;
+    const Imf::Header& header = parts.header(0);
+    if (header.hasType() && Imf::isDeepData(header.type())) return std::nullopt;
+    if (header.find("oiio:ColorSpace") != header.end()) return std::nullopt;
+    const Imf::ChannelList& list = header.channels();
+    auto usable = [&](const char* name) {
+      const Imf::Channel* c = list.findChannel(name);
+      return c && (c->type == Imf::HALF || c->type == Imf::FLOAT) && c->xSampling == 1 &&
+             c->ySampling == 1;
+    };
+    // OIIO moves R, G, B, A to the front and takes A as alpha; with RGB and no A it would
+    // take a fourth channel as alpha, and a lone Y is grey. Other layouts are left to it.
+    int count = 0;
+    for (auto it = list.begin(); it != list.end(); ++it) ++count;
+    const bool rgb = usable("R") && usable("G") && usable("B");
+    const bool alpha = usable("A");
+    const bool grey = count == 1 && usable("Y");
+    if (!((rgb && (alpha || count == 3)) || grey)) return std::nullopt;
+
+    const Imath::Box2i window = header.dataWindow();
+    const int width = window.max.x - window.min.x + 1, height = window.max.y - window.min.y + 1;
+    Image image = Image::uninitialised(width, height);
+    float* base = image.pixels.data();
+    const std::size_t xs = 4 * sizeof(float), ys = xs * std::size_t(width);
+    Imf::FrameBuffer frame;
+    auto slice = [&](int offset, double fill = 0.0) {
+      return Imf::Slice::Make(Imf::FLOAT, base + offset, window, xs, ys, 1, 1, fill);
+    };
+    if (grey) {
+      frame.insert("Y", slice(0));
+    } else {
+      frame.insert("R", slice(0));
+      frame.insert("G", slice(1));
+      frame.insert("B", slice(2));
+    }
+    frame.insert("A", slice(3, 1.0));  // absent from the file: filled with 1
+    Imf::InputFile in(path.c_str(), 1);
+    in.setFrameBuffer(frame);
+    in.readPixels(window.min.y, window.max.y);
+    if (grey) {
+      for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
+        image.pixels[i + 1] = image.pixels[i + 2] = image.pixels[i];
+      }
+    }
+    return image;
+  } catch (const std::exception& e) {
+    throw ImageIoError(path + ": not a readable OpenEXR file (" + e.what() + ")");
+  }
+}
+
+}  // namespace morphox

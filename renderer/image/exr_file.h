@@ -1,0 +1,46 @@
+#pragma once
+/// OpenEXR files through the OpenEXR library, written with the header OpenImageIO 2.4's EXR
+/// plugin writes for morphox's frames and read for the channel layouts whose meaning needs no
+/// interpretation, for the direct path of direct_io.h. Failures throw ImageIoError naming the
+/// file.
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "renderer/image/image_io.h"
+#include "scene/scene.h"
+
+namespace morphox {
+
+/// One channel to write: `values` are read at values[(y · width + x) · stride].
+struct ExrChannel {
+  std::string name;
+  bool half = false;  ///< stored as half (converted with round-to-nearest-even), else float
+  const float* values = nullptr;
+  std::size_t stride = 1;
+};
+
+struct ExrWriteHeader {
+  int width = 0;
+  int height = 0;
+  Compression compression;  ///< an EXR compression
+  Rational fps;
+  std::string software;
+  std::string date_time;  ///< "YYYY:MM:DD hh:mm:ss", stored as `capDate`
+  int threads = 1;        ///< > 1: OpenEXR's global pool compresses with that many threads
+};
+
+/// Writes a single-part scanline file. Every write is checked, including the offset table
+/// OpenEXR writes when the file is closed (its destructor would swallow that error).
+void write_exr(const std::string& path, const ExrWriteHeader& header,
+               std::span<const ExrChannel> channels);
+
+/// A linear EXR as premultiplied RGBA (grey copied to RGB, missing alpha = 1), the data window
+/// being the image (as OIIO reads it). Nothing if the file is an EXR this reader leaves to
+/// OIIO: other channel layouts (layers only, chroma, subsampled, integer), deep or multi-part
+/// files, or a header naming its own colour space.
+std::optional<Image> read_exr(const std::string& path);
+
+}  // namespace morphox

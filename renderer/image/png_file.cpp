@@ -1,0 +1,268 @@
+#include "renderer/image/png_file.h"
+
+#include <png.h>
+#include <zlib.h>
+
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+
+#include "renderer/image/image_io.h"
+#include "renderer/image/image_limits.h"
+#include "scene/scene.h"
+
+// libpng reports errors by longjmp to the setjmp of the function calling it. Each function
+// that calls libpng below therefore holds only trivially destructible locals between its
+// setjmp and its last libpng call; C++ objects live in the caller.
+
+namespace morphox {
+namespace {
+
+struct PngError {
+  char message[256] = {};
+};
+
+[[noreturn]] void on_error(png_structp png, png_const_charp message) {
+  auto* error = static_cast<PngError*>(png_get_error_ptr(png));
+  std::snprintf(error->message, sizeof error->message, "%s", message ? message : "error");
+  png_longjmp(png, 1);
+}
+
+void on_warning(png_structp, png_const_charp) {}  // as OIIO: libpng's warnings are not shown
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+using File = std::unique_ptr<std::FILE, FileCloser>;
+
+// The header and the transforms OIIO's reader asks for (expand palettes, low bit depths and
+// tRNS; 16-bit samples in native byte order). False on a libpng error.
+bool read_info(png_structp png, png_infop info, png_uint_32& width, png_uint_32& height,
+               int& channels, int& bit_depth, int& interlace) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_info(png, info);
+  png_set_expand(png);
+  png_set_swap(png);  // PNG is big-endian; x86 and ARM are little-endian
+  interlace = png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  int colour_type = 0;
+  png_get_IHDR(png, info, &width, &height, &bit_depth, &colour_type, nullptr, nullptr, nullptr);
+  channels = png_get_channels(png, info);
+  return true;
+}
+
+// The colour space OIIO 2.4's reader reports: sRGB chunk, else gAMA, else sRGB; a
+// `oiio:ColorSpace` text chunk (read after them) overrides either.
+bool read_colour_space(png_structp png, png_infop info, char* out, std::size_t size) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  int intent = 0;
+  double gamma = 0.0;
+  if (png_get_sRGB(png, info, &intent)) {
+    std::snprintf(out, size, "sRGB");
+  } else if (png_get_gAMA(png, info, &gamma)) {
+    const float g = float(1.0 / gamma);
+    if (gamma == 1.0) {
+      std::snprintf(out, size, "linear");
+    } else {
+      std::snprintf(out, size, "Gamma%.2g", double(g));
+    }
+  } else {
+    std::snprintf(out, size, "sRGB");
+  }
+  png_textp text = nullptr;
+  const int count = png_get_text(png, info, &text, nullptr);
+  for (int i = 0; i < count; ++i) {
+    if (std::strcmp(text[i].key, "oiio:ColorSpace") == 0)
+      std::snprintf(out, size, "%s", text[i].text);
+  }
+  return true;
+}
+
+bool read_rows(png_structp png, png_infop info, png_bytep* rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_image(png, rows);
+  png_read_end(png, info);
+  return true;
+}
+
+struct WriteParams {
+  int width, height, bit_depth;
+  int level, filter, strategy;
+  png_time time;
+  png_text* texts;
+  int text_count;
+};
+
+bool write_all(png_structp png, png_infop info, std::FILE* file, const WriteParams& p,
+               png_bytep* rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_init_io(png, file);
+  png_set_IHDR(png, info, png_uint_32(p.width), png_uint_32(p.height), p.bit_depth,
+               PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_set_oFFs(png, info, 0, 0, PNG_OFFSET_PIXEL);
+  png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_ABSOLUTE);
+  png_set_compression_strategy(png, p.strategy);
+  png_set_compression_level(png, p.level);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, p.filter);
+  png_time time = p.time;
+  png_set_tIME(png, info, &time);
+  if (p.text_count > 0) png_set_text(png, info, p.texts, p.text_count);
+  png_write_info(png, info);
+  if (p.bit_depth == 16) png_set_swap(png);
+  png_write_image(png, rows);
+  png_write_end(png, nullptr);
+  return true;
+}
+
+int zlib_strategy(ZlibStrategy s) {
+  switch (s) {
+    case ZlibStrategy::standard:
+      return Z_DEFAULT_STRATEGY;
+    case ZlibStrategy::filtered:
+      return Z_FILTERED;
+    case ZlibStrategy::huffman:
+      return Z_HUFFMAN_ONLY;
+    case ZlibStrategy::rle:
+      return Z_RLE;
+    case ZlibStrategy::fixed:
+      return Z_FIXED;
+  }
+  return Z_DEFAULT_STRATEGY;
+}
+
+int png_filter(PngFilter f) {
+  switch (f) {
+    case PngFilter::none:
+      return PNG_FILTER_NONE;
+    case PngFilter::sub:
+      return PNG_FILTER_SUB;
+    case PngFilter::up:
+      return PNG_FILTER_UP;
+    case PngFilter::average:
+      return PNG_FILTER_AVG;
+    case PngFilter::paeth:
+      return PNG_FILTER_PAETH;
+    case PngFilter::adaptive:
+      return PNG_ALL_FILTERS;
+  }
+  return PNG_ALL_FILTERS;
+}
+
+}  // namespace
+
+PngPixels read_png(const std::string& path) {
+  File file(std::fopen(path.c_str(), "rb"));
+  if (!file) throw ImageIoError("cannot open '" + path + "': " + std::strerror(errno));
+  PngError error;
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &error, on_error, on_warning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!info) {
+    png_destroy_read_struct(&png, nullptr, nullptr);
+    throw ImageIoError(path + ": cannot set up libpng");
+  }
+  struct Destroy {
+    png_structp& png;
+    png_infop& info;
+    ~Destroy() { png_destroy_read_struct(&png, &info, nullptr); }
+  } destroy{png, info};
+  auto fail = [&](const char* doing) {
+    return ImageIoError(path + ": not a readable PNG file (" + doing + ": " + error.message + ")");
+  };
+  png_init_io(png, file.get());
+  png_uint_32 width = 0, height = 0;
+  int channels = 0, bit_depth = 0, interlace = 0;
+  if (!read_info(png, info, width, height, channels, bit_depth, interlace)) {
+    throw fail("reading its header");
+  }
+  if (const std::string problem = source_size_error(width, height); !problem.empty()) {
+    throw ImageIoError(path + ": " + problem);
+  }
+  char colour_space[64] = {};
+  if (!read_colour_space(png, info, colour_space, sizeof colour_space)) throw fail("reading tags");
+
+  const std::size_t row_samples = std::size_t(width) * std::size_t(channels);
+  const std::size_t sample_bytes = bit_depth == 16 ? 2 : 1;
+  std::vector<unsigned char> bytes(row_samples * sample_bytes * height);
+  std::vector<png_bytep> rows(height);
+  for (png_uint_32 y = 0; y < height; ++y) rows[y] = bytes.data() + y * row_samples * sample_bytes;
+  if (!read_rows(png, info, rows.data())) throw fail("reading its pixels");
+
+  PngPixels out;
+  out.width = int(width);
+  out.height = int(height);
+  out.channels = channels;
+  out.bit_depth = bit_depth;
+  out.colour_space = colour_space;
+  out.samples.resize(row_samples * height);
+  if (bit_depth == 16) {
+    const auto* s = reinterpret_cast<const std::uint16_t*>(bytes.data());
+    for (std::size_t i = 0; i < out.samples.size(); ++i) {
+      out.samples[i] = float(s[i]) * (1.0f / 65535.0f);
+    }
+  } else {
+    for (std::size_t i = 0; i < out.samples.size(); ++i) {
+      out.samples[i] = float(bytes[i]) * (1.0f / 255.0f);
+    }
+  }
+  return out;
+}
+
+void write_png(const std::string& path, int width, int height, int bit_depth, const void* pixels,
+               const Compression& compression, const std::string& date_time,
+               const std::vector<PngTextChunk>& texts) {
+  WriteParams p{};
+  p.width = width;
+  p.height = height;
+  p.bit_depth = bit_depth;
+  p.level = compression.level;
+  p.filter = png_filter(compression.filter);
+  p.strategy = zlib_strategy(compression.strategy);
+  int year = 0, month = 0, day = 0, hour = 0, minute = 0, second = 0;
+  if (std::sscanf(date_time.c_str(), "%4d:%02d:%02d %02d:%02d:%02d", &year, &month, &day, &hour,
+                  &minute, &second) != 6) {
+    throw ImageIoError(path + ": bad time stamp '" + date_time + "'");
+  }
+  p.time = png_time{png_uint_16(year), png_byte(month),  png_byte(day),
+                    png_byte(hour),    png_byte(minute), png_byte(second)};
+  std::vector<png_text> text(texts.size());
+  for (std::size_t i = 0; i < texts.size(); ++i) {
+    text[i].compression = PNG_TEXT_COMPRESSION_NONE;
+    text[i].key = const_cast<char*>(texts[i].key.c_str());
+    text[i].text = const_cast<char*>(texts[i].text.c_str());
+  }
+  p.texts = text.data();
+  p.text_count = int(text.size());
+  const std::size_t row_bytes = std::size_t(width) * 4 * std::size_t(bit_depth / 8);
+  std::vector<png_bytep> rows(static_cast<std::size_t>(height));
+  for (int y = 0; y < height; ++y) {
+    rows[std::size_t(y)] = const_cast<png_bytep>(static_cast<const unsigned char*>(pixels) +
+                                                 std::size_t(y) * row_bytes);
+  }
+
+  File file(std::fopen(path.c_str(), "wb"));
+  if (!file) throw ImageIoError("cannot create '" + path + "': " + std::strerror(errno));
+  PngError error;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, on_error, on_warning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!info) {
+    png_destroy_write_struct(&png, nullptr);
+    throw ImageIoError(path + ": cannot set up libpng");
+  }
+  errno = 0;
+  const bool ok = write_all(png, info, file.get(), p, rows.data());
+  png_destroy_write_struct(&png, &info);
+  const int write_errno = errno;
+  if (!ok) {
+    throw ImageIoError("cannot write '" + path +
+                       "': " + (write_errno ? std::strerror(write_errno) : error.message));
+  }
+  // fclose flushes the last buffer: a full disk may only show here.
+  errno = 0;
+  if (std::fclose(file.release()) != 0) {
+    throw ImageIoError("cannot write '" + path + "': " + std::strerror(errno));
+  }
+}
+
+}  // namespace morphox

@@ -1,0 +1,44 @@
+#pragma once
+/// PNG files through libpng, written and read as OpenImageIO 2.4's PNG plugin does (the same
+/// chunks, the same zlib settings, the same tags on reading), for the direct path of
+/// direct_io.h. Failures throw ImageIoError naming the file.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace morphox {
+
+/// Interleaved samples as stored, and the colour space OIIO's reader reports for the file.
+struct PngPixels {
+  int width = 0;
+  int height = 0;
+  int channels = 0;   ///< 1 grey, 2 grey + alpha, 3 RGB, 4 RGBA (palettes and tRNS expanded)
+  int bit_depth = 8;  ///< 8 or 16 (1, 2 and 4 are expanded to 8)
+  /// width × height × channels samples as OIIO converts them to float: v · (1 / (2^depth − 1)).
+  std::vector<float> samples;
+  /// "sRGB" (an sRGB chunk, or no tag), "linear" (gAMA 1), "GammaX.Y" (another gAMA,
+  /// formatted %.2g), or the value of a `oiio:ColorSpace` text chunk, which overrides.
+  std::string colour_space;
+};
+
+/// Reads `path`. The size in its header is checked against check_source_size (image_limits.h)
+/// before any pixel memory is allocated.
+PngPixels read_png(const std::string& path);
+
+/// What write_png stores beside the pixels: OIIO's tEXt chunks in OIIO's order.
+struct PngTextChunk {
+  std::string key;
+  std::string text;
+};
+
+/// Writes interleaved RGBA rows (8-bit, or 16-bit in native byte order) to `path` with OIIO's
+/// chunks for an sRGB image: gAMA/sRGB/cHRM, oFFs 0,0, tIME from `date_time`
+/// ("YYYY:MM:DD hh:mm:ss"), then `texts`. `compression` must be a PNG compression.
+void write_png(const std::string& path, int width, int height, int bit_depth, const void* pixels,
+               const Compression& compression, const std::string& date_time,
+               const std::vector<PngTextChunk>& texts);
+
+}  // namespace morphox

@@ -1,0 +1,248 @@
+// The direct PNG/EXR path (libpng and OpenEXR, renderer/image/direct_io.h) against the OIIO
+// module it stands in for: the same bytes written for every depth, compression and data
+// layer, the same values read for every PNG layout and tag, byte-identical across encoder
+// thread counts; other formats still go through the module.
+
+#include "renderer/image/direct_io.h"
+
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "renderer/image/image_module.h"
+#include "scene/enum_names.h"
+#include "tests/test_support.h"
+#include "tests/tools/cli_support.h"
+
+namespace morphox {
+namespace {
+
+namespace OIIO = OIIO_NAMESPACE;
+using testing::slurp;
+using testing::TempDir;
+
+const image_module::Table& oiio() {
+  return image_module::table("compare with the OIIO module");
+}
+
+// Odd-sized, with every kind of pixel a render produces: smooth colour, alpha 0, 1 and in
+// between, colour above 1 and below 0 (filters ring), colour under zero alpha.
+Image test_frame() {
+  Image image(67, 43);
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      float* p = image.at(x, y);
+      const float a = x < 5 ? 0.0f : x > 60 ? 1.0f : float(x % 17) / 16.0f;
+      p[0] = a * float(x) / 66.0f;
+      p[1] = a * float(y) / 42.0f;
+      p[2] = a * 0.5f * (1.0f + std::sin(0.3f * float(x + y)));
+      p[3] = a;
+    }
+  }
+  image.at(3, 3)[0] = 0.25f;  // colour under zero alpha
+  image.at(62, 5)[1] = 1.7f;
+  image.at(62, 6)[2] = -0.1f;
+  return image;
+}
+
+std::vector<float> layer_values(const Image& image, int channels) {
+  std::vector<float> v(std::size_t(image.width) * image.height * channels);
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = float(i % 1013) / 977.0f - 0.2f;
+  return v;
+}
+
+void expect_same_bytes(const std::string& path, const Image& image, const FrameWriteSettings& s,
+                       std::span<const DataLayer> layers = {}) {
+  TempDir dir;
+  const std::string ext = path.substr(path.rfind('.'));
+  const std::string by_oiio = dir.file("oiio" + ext), direct = dir.file("direct" + ext);
+  ASSERT_TRUE(oiio().write_frame(by_oiio, image, s, nullptr, layers));
+  ASSERT_TRUE(direct_io::write_frame(direct, image, s, nullptr, layers));
+  const std::string a = slurp(by_oiio), b = slurp(direct);
+  ASSERT_FALSE(a.empty());
+  EXPECT_TRUE(a == b) << path << ": " << a.size() << " bytes by OIIO, " << b.size() << " direct";
+}
+
+TEST(DirectIo, PngBytesAreOiiosForEveryDepthAndCompression) {
+  const Image image = test_frame();
+  for (OutputDepth depth : {OutputDepth::uint8, OutputDepth::uint16}) {
+    for (int level = 0; level <= 9; ++level) {
+      for (const EnumName<PngFilter>& f : png_filter_names) {
+        for (const EnumName<ZlibStrategy>& z : zlib_strategy_names) {
+          if (level > 2 && (f.value != PngFilter::adaptive || z.value != ZlibStrategy::standard)) {
+            continue;  // every filter and strategy at levels 0-2, the levels alone above
+          }
+          FrameWriteSettings s;
+          s.depth = depth;
+          s.compression =
+              Compression{Compression::Format::png, ExrCompression::zips, level, f.value, z.value};
+          expect_same_bytes(compression_name(*s.compression) + ".png", image, s);
+        }
+      }
+    }
+  }
+}
+
+TEST(DirectIo, ExrBytesAreOiiosForEveryDepthCompressionAndLayer) {
+  const Image image = test_frame();
+  const std::vector<float> st = layer_values(image, 2), coverage = layer_values(image, 1);
+  const DataLayer layers[] = {{"st", {"s", "t"}, st}, {"coverage", {"A"}, coverage}};
+  for (OutputDepth depth : {OutputDepth::half, OutputDepth::float32}) {
+    for (const EnumName<ExrCompression>& c : exr_compression_names) {
+      FrameWriteSettings s;
+      s.depth = depth;
+      s.fps = Rational{30000, 1001};
+      s.compression = Compression{Compression::Format::exr, c.value,
+                                  exr_compression_has_level(c.value) ? 45 : 0};
+      expect_same_bytes(std::string(c.name) + ".exr", image, s);
+      expect_same_bytes(std::string(c.name) + ".exr", image, s, layers);
+      if (exr_compression_has_level(c.value)) {
+        s.compression->level = 200;
+        expect_same_bytes(std::string(c.name) + "200.exr", image, s, layers);
+      }
+    }
+  }
+  // Layers alone (no RGBA pass).
+  Image empty;
+  empty.width = image.width;
+  empty.height = image.height;
+  expect_same_bytes("layers.exr", empty, FrameWriteSettings{OutputDepth::half}, layers);
+}
+
+TEST(DirectIo, BytesDoNotDependOnEncoderThreads) {
+  TempDir dir;
+  Image image(640, 300);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = float(i % 701) / 700.0f;
+  for (const char* name : {"a.exr", "a.png"}) {
+    std::string first;
+    for (int threads : {1, 2, 4, 1}) {
+      FrameWriteSettings s;
+      s.depth = std::string(name) == "a.exr" ? OutputDepth::half : OutputDepth::uint8;
+      s.encoder_threads = threads;
+      const std::string path = dir.file(std::to_string(threads) + name);
+      ASSERT_TRUE(write_frame(path, image, s));
+      if (first.empty()) first = slurp(path);
+      EXPECT_TRUE(slurp(path) == first) << name << " with " << threads << " threads";
+    }
+  }
+}
+
+// Writes a PNG with OIIO: `channels` of `depth` bits, values (x·7 + y·13 + c·50) mod 2^depth,
+// tagged `colour_space` (OIIO writes sRGB or gAMA chunks for it; "" = untagged).
+std::string write_test_png(const TempDir& dir, const std::string& name, int channels, int depth,
+                           const std::string& colour_space) {
+  const std::string path = dir.file(name);
+  const int w = 23, h = 11;
+  const OIIO::TypeDesc type = depth == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
+  OIIO::ImageSpec spec(w, h, channels, type);
+  spec.attribute("oiio:UnassociatedAlpha", 1);
+  if (!colour_space.empty()) spec.attribute("oiio:ColorSpace", colour_space);
+  std::vector<std::uint16_t> values(std::size_t(w) * h * channels);
+  const int modulus = depth == 16 ? 65536 : 256;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      for (int c = 0; c < channels; ++c) {
+        values[(std::size_t(y) * w + x) * channels + c] =
+            std::uint16_t((x * 7 * (depth == 16 ? 257 : 1) + y * 13 + c * 50) % modulus);
+      }
+    }
+  }
+  auto out = OIIO::ImageOutput::create(path);
+  EXPECT_TRUE(out && out->open(path, spec));
+  EXPECT_TRUE(out->write_image(OIIO::TypeDesc::UINT16, values.data()));
+  EXPECT_TRUE(out->close());
+  return path;
+}
+
+void expect_same_pixels(const std::string& path, const std::string& colour_space = "") {
+  const Image by_oiio = oiio().read_source_image(path, colour_space);
+  const std::optional<Image> direct = direct_io::read_source_image(path, colour_space);
+  ASSERT_TRUE(direct) << path << " left to OIIO";
+  ASSERT_EQ(direct->width, by_oiio.width);
+  ASSERT_EQ(direct->height, by_oiio.height);
+  int differ = 0;
+  for (std::size_t i = 0; i < by_oiio.pixels.size(); ++i) {
+    differ += std::memcmp(&by_oiio.pixels[i], &direct->pixels[i], sizeof(float)) != 0;
+  }
+  EXPECT_EQ(differ, 0) << path << " '" << colour_space << "': values differing from OIIO's";
+}
+
+TEST(DirectIo, PngValuesAreOiiosForEveryLayoutAndTag) {
+  TempDir dir;
+  for (int channels = 1; channels <= 4; ++channels) {
+    for (int depth : {8, 16}) {
+      for (const char* tag : {"", "sRGB", "linear", "Gamma2.2", "Gamma1.8"}) {
+        const std::string name =
+            std::to_string(channels) + "-" + std::to_string(depth) + "-" + tag + ".png";
+        const std::string path = write_test_png(dir, name, channels, depth, tag);
+        expect_same_pixels(path);
+        for (const char* space : {"linear", "sRGB", "Rec709", "Gamma2.4"}) {
+          expect_same_pixels(path, space);
+        }
+      }
+    }
+  }
+}
+
+TEST(DirectIo, ExrValuesAreOiios) {
+  TempDir dir;
+  const Image image = test_frame();
+  for (OutputDepth depth : {OutputDepth::half, OutputDepth::float32}) {
+    const std::string path = dir.file(std::to_string(int(depth)) + ".exr");
+    ASSERT_TRUE(write_frame(path, image, FrameWriteSettings{depth}));
+    expect_same_pixels(path);
+    expect_same_pixels(path, "linear");
+  }
+  // RGB, grey, and a data window away from the display window, written by OIIO.
+  for (const std::vector<std::string>& names :
+       {std::vector<std::string>{"R", "G", "B"}, std::vector<std::string>{"Y"}}) {
+    const std::string path = dir.file(names[0] + std::to_string(names.size()) + ".exr");
+    OIIO::ImageSpec spec(9, 5, int(names.size()), OIIO::TypeDesc::HALF);
+    spec.channelnames = names;
+    spec.x = 1000;
+    spec.y = -700;
+    std::vector<float> values(std::size_t(9 * 5) * names.size());
+    for (std::size_t i = 0; i < values.size(); ++i) values[i] = float(i) / 7.0f;
+    auto out = OIIO::ImageOutput::create(path);
+    ASSERT_TRUE(out && out->open(path, spec));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data()));
+    ASSERT_TRUE(out->close());
+    expect_same_pixels(path);
+  }
+}
+
+TEST(DirectIo, LeavesOtherFormatsAndColourSpacesToOiio) {
+  TempDir dir;
+  const Image image = test_frame();
+  EXPECT_FALSE(direct_io::writes("a.tif"));
+  EXPECT_FALSE(direct_io::writes("a.jpg"));
+  EXPECT_TRUE(direct_io::writes("a.PNG"));
+  ASSERT_TRUE(write_frame(dir.file("a.tif"), image, {}));
+  EXPECT_TRUE(image_module::loaded());
+  EXPECT_FALSE(direct_io::read_source_image(dir.file("a.tif"), ""));
+  const Image tif = read_source_image(dir.file("a.tif"));  // through the module
+  EXPECT_EQ(tif.width, image.width);
+  const std::string png = write_test_png(dir, "a.png", 3, 8, "");
+  EXPECT_FALSE(direct_io::read_source_image(png, "ACEScg"));  // an OpenColorIO name
+  EXPECT_FALSE(direct_io::knows_colour_space("ACEScg"));
+  EXPECT_TRUE(direct_io::knows_colour_space("Gamma2.2"));
+}
+
+TEST(DirectIo, ReadsByContentWhateverTheExtension) {
+  TempDir dir;
+  const std::string png = write_test_png(dir, "a.png", 4, 8, "");
+  const std::string misnamed = dir.file("really_a_png.exr");
+  std::filesystem::copy_file(png, misnamed);
+  const std::optional<Image> image = direct_io::read_source_image(misnamed, "");
+  ASSERT_TRUE(image);
+  EXPECT_EQ(image->width, 23);
+  expect_same_pixels(misnamed);
+}
+
+}  // namespace
+}  // namespace morphox
