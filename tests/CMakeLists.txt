@@ -52,6 +52,8 @@ add_executable(morphox_tests
   renderer/render/render_scene_test.cpp
   renderer/render/render_settings_test.cpp
   renderer/render/sequence_test.cpp
+  faults/disk_full_test.cpp
+  faults/image_faults_test.cpp
   tools/cli_fields_test.cpp
   tools/cli_keys_test.cpp
   tools/cli_green_test.cpp

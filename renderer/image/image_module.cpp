@@ -110,10 +110,7 @@ void configure_image_library() {
 Image read_source_image(const std::string& path, const std::string& colour_space) {
   if (std::optional<Image> image = direct_io::read_source_image(path, colour_space)) return *image;
   // Any other format: its header's size checked first (OIIO would allocate what it claims).
-  const ImageSize size = read_image_size(path);
-  if (const std::string problem = source_size_error(size.width, size.height); !problem.empty()) {
-    throw ImageIoError(path + ": " + problem);
-  }
+  read_image_size(path);
   return image_module::table("read image '" + path + "'").read_source_image(path, colour_space);
 }
 
@@ -123,8 +120,17 @@ std::string colour_space_error(const std::string& name) {
 }
 
 ImageSize read_image_size(const std::string& path) {
-  if (const std::optional<ImageSize> size = read_header_size(path)) return *size;
-  return image_module::table("read the size of image '" + path + "'").read_image_size(path);
+  ImageSize size;
+  if (const std::optional<ImageSize> header = read_header_size(path)) {
+    size = *header;
+  } else {
+    size = image_module::table("read the size of image '" + path + "'").read_image_size(path);
+  }
+  // Refused here too, so that `check` reports what the render would.
+  if (const std::string problem = source_size_error(size.width, size.height); !problem.empty()) {
+    throw ImageIoError(path + ": " + problem);
+  }
+  return size;
 }
 
 bool write_frame(const std::string& path, const Image& image, const FrameWriteSettings& settings,

@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <optional>
 
+#include "renderer/image/image_header.h"
 #include "renderer/image/image_io.h"
 #include "renderer/image/image_limits.h"
 #include "scene/scene.h"
@@ -153,6 +155,14 @@ int png_filter(PngFilter f) {
 }  // namespace
 
 PngPixels read_png(const std::string& path) {
+  // The claimed size first, in our words: libpng refuses sides over 1,000,000 itself, but only
+  // as "Invalid IHDR data".
+  if (const std::optional<ImageSize> size = read_header_size(path)) {
+    if (const std::string problem = source_size_error(size->width, size->height);
+        !problem.empty()) {
+      throw ImageIoError(path + ": " + problem);
+    }
+  }
   File file(std::fopen(path.c_str(), "rb"));
   if (!file) throw ImageIoError("cannot open '" + path + "': " + std::strerror(errno));
   PngError error;
