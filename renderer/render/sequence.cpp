@@ -107,6 +107,12 @@ SequenceReport render_sequence(const PreparedScene& prepared, const SequenceOpti
         }
         timing.encode_seconds = phase.lap();
       }
+    } catch (const ImageIoError& e) {
+      // Which frame, as well as the path the writer names (a full disk fails one frame).
+      failures[i] = std::make_exception_ptr(
+          ImageIoError("frame " + std::to_string(options.frames[i]) + ": " + e.what()));
+      failed = true;
+      return;
     } catch (...) {
       failures[i] = std::current_exception();
       failed = true;
