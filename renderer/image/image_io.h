@@ -1,7 +1,9 @@
 #pragma once
-/// Reading sources and writing frames. The only place that includes OpenImageIO (image_io.cpp,
-/// built as a module loaded on first use: image_module.h). Every OIIO call is checked; errors
-/// are raised as ImageIoError with the file named, ImageModuleError if the module is missing.
+/// Reading sources and writing frames. PNG and EXR go through libpng and OpenEXR directly
+/// (direct_io.h), with the bytes and values OpenImageIO would produce; every other format
+/// through OpenImageIO (image_io.cpp, built as a module loaded on first use: image_module.h).
+/// Every call is checked; errors are raised as ImageIoError with the file named,
+/// ImageModuleError if the module is needed and missing.
 
 #include <atomic>
 #include <optional>
@@ -30,7 +32,8 @@ struct ImageModuleError : std::runtime_error {
 /// does it itself.
 void configure_image_library();
 
-/// Reads any OIIO-readable image, converts it from its colour space to linear light, and
+/// Reads any OIIO-readable image (PNG and EXR recognised by content, whatever the extension),
+/// refusing one whose header claims more pixels than image_limits.h allows, converts it from its colour space to linear light, and
 /// returns premultiplied RGBA (grey expanded, missing alpha = 1). Colour is linearised on
 /// straight (unassociated) values, then premultiplied.
 /// - colour_space: the space of the file's pixel values (scene `image_colorspace:`), any name
@@ -50,7 +53,8 @@ struct ImageSize {
 };
 
 /// Reads only the header of an image: PNG and OpenEXR without OIIO (image_header.h), other
-/// formats through the module. Throws ImageIoError if it cannot be opened.
+/// formats through the module. Throws ImageIoError if it cannot be opened or claims more pixels
+/// than image_limits.h allows.
 ImageSize read_image_size(const std::string& path);
 
 struct FrameWriteSettings {

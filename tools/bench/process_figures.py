@@ -6,6 +6,10 @@ against CGAL's Harmonic_coordinates_2 (tools/bench/cgal_harmonic_points) on the 
 points, with each one's accuracy against a fine reference. Runs are interleaved; medians.
 
     tools/bench/process_figures.py [--build build] [--runs 7] [--skip-harmonic]
+                                   [--reference-build OTHER_BUILD]
+
+--reference-build adds the render rows for another build's morphox (e.g. one that still reads
+and writes PNG through the OIIO module), interleaved with ours, for a ratio in the same run.
 """
 import argparse, math, os, random, statistics, struct, subprocess, sys, tempfile, time, zlib
 
@@ -93,6 +97,7 @@ def main():
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--runs", type=int, default=7)
     ap.add_argument("--skip-harmonic", action="store_true")
+    ap.add_argument("--reference-build")
     args = ap.parse_args()
     morphox = os.path.join(args.build, "tools", "morphox")
     cgal = os.path.join(args.build, "tools", "bench", "cgal_harmonic_points")
@@ -105,6 +110,10 @@ def main():
     subprocess.run(flags + ["-o", os.path.join(tmp, "bare")], check=True)
     subprocess.run(flags + ["-o", os.path.join(tmp, "bare_oiio"), "-Wl,--no-as-needed",
                             "-lOpenImageIO", "-lOpenImageIO_Util"], check=True)
+    # What the executable links for its direct PNG/EXR path (renderer/image/direct_io.h).
+    subprocess.run(flags + ["-o", os.path.join(tmp, "bare_png_exr"), "-Wl,--no-as-needed",
+                            "-lpng16", "-lOpenEXR-3_1", "-lIex-3_1", "-lIlmThread-3_1",
+                            "-lImath-3_1"], check=True)
 
     star = os.path.join(ROOT, "examples", "01_star_to_circle", "scene.yaml")
     square = os.path.join(tmp, "square.txt")
@@ -122,6 +131,7 @@ def main():
     commands = {
         "bare C++ program": [os.path.join(tmp, "bare")],
         "bare C++ program linked to OpenImageIO": [os.path.join(tmp, "bare_oiio")],
+        "bare C++ program linked to libpng and OpenEXR": [os.path.join(tmp, "bare_png_exr")],
         "morphox --help": [morphox, "--help"],
         "morphox poses (example 01, 48 frames)": [morphox, "poses", star],
         "morphox coords --method mean-value --cage (square, 1 point)":
@@ -134,7 +144,17 @@ def main():
         "morphox render, 1 frame of the 512 x 512 example 01":
             [morphox, "render", star, "--frames", "1", "--progress", "none", "-q", "--overwrite",
              "-o", os.path.join(tmp, "f.#.png")],
+        "morphox render, 1 frame of a 16 x 16 PNG to EXR":
+            [morphox, "render", tiny_scene, "--progress", "none", "-q", "--overwrite",
+             "-o", os.path.join(tmp, "f.#.exr")],
     }
+    if args.reference_build:
+        other = os.path.join(args.reference_build, "tools", "morphox")
+        for name in [n for n in commands if n.startswith("morphox render")]:
+            argv = list(commands[name])
+            argv[0] = other
+            argv[-1] = argv[-1].replace("f.#", "ref.#")
+            commands["reference " + name] = argv
     print("load average before: %.2f %.2f %.2f" % os.getloadavg())
     for name, (wall, rss) in medians(commands, args.runs).items():
         print("%-62s %8.1f ms %7.1f MB" % (name, wall * 1e3, rss))
