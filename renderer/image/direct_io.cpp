@@ -9,6 +9,7 @@
 #include "core/atomic_file.h"
 #include "renderer/image/display_encoding.h"
 #include "renderer/image/exr_file.h"
+#include "renderer/image/frame_file.h"
 #include "renderer/image/png_file.h"
 #include "renderer/image/transfer_function.h"
 #include "scene/scene_defaults.h"
@@ -44,7 +45,6 @@ bool ocio_configured() {
 }
 
 std::optional<Image> read_png_source(const std::string& path, const std::string& requested) {
-  const std::string colour_space = requested;
   // With $OCIO set, OIIO resolves even "sRGB" through that config: leave it to the module.
   const bool requested_linear =
       !requested.empty() && builtin_transfer_function(requested) &&
@@ -105,18 +105,14 @@ bool write_atomically(const std::string& path, const std::atomic<bool>* cancel, 
     remove_quietly(temp);
     throw;
   }
-  if (cancel && cancel->load()) {
-    remove_quietly(temp);
-    return false;
-  }
-  if (const std::string problem = rename_into_place(temp, path); !problem.empty()) {
-    throw ImageIoError("cannot rename '" + temp + "' to '" + path + "': " + problem);
-  }
-  return true;
+  return finish_frame_file(temp, path, cancel);
 }
 
 void write_png_frame(const std::string& temp, const Image& image, const FrameWriteSettings& s,
                      const Compression& compression) {
+  if (image.pixels.size() != std::size_t(image.width) * std::size_t(image.height) * 4) {
+    throw ImageIoError(temp + ": the RGBA frame does not match its size");
+  }
   if (s.depth == OutputDepth::uint16) {
     const std::vector<std::uint16_t> pixels = to_display_srgb16(image);
     // The OIIO module's colour conversion tags the image before its own attributes are set.

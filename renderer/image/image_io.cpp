@@ -18,6 +18,7 @@
 
 #include "core/atomic_file.h"
 #include "renderer/image/display_encoding.h"
+#include "renderer/image/frame_file.h"
 #include "renderer/image/image_module.h"
 #include "scene/enum_names.h"
 #include "scene/scene_defaults.h"
@@ -293,14 +294,7 @@ bool write_frame(const std::string& path, const Image& image, const FrameWriteSe
     remove_quietly(temp);
     throw ImageIoError("cannot write '" + path + "': " + err);
   }
-  if (cancel && cancel->load()) {
-    remove_quietly(temp);
-    return false;
-  }
-  if (const std::string problem = rename_into_place(temp, path); !problem.empty()) {
-    throw ImageIoError("cannot rename '" + temp + "' to '" + path + "': " + problem);
-  }
-  return true;
+  return finish_frame_file(temp, path, cancel);
 }
 
 }  // namespace oiio_module

@@ -33,9 +33,9 @@ struct ImageModuleError : std::runtime_error {
 void configure_image_library();
 
 /// Reads any OIIO-readable image (PNG and EXR recognised by content, whatever the extension),
-/// refusing one whose header claims more pixels than image_limits.h allows, converts it from its colour space to linear light, and
-/// returns premultiplied RGBA (grey expanded, missing alpha = 1). Colour is linearised on
-/// straight (unassociated) values, then premultiplied.
+/// refusing one whose header claims more pixels than image_limits.h allows, converts it from its
+/// colour space to linear light, and returns premultiplied RGBA (grey expanded, missing alpha = 1).
+/// Colour is linearised on straight (unassociated) values, then premultiplied.
 /// - colour_space: the space of the file's pixel values (scene `image_colorspace:`), any name
 ///   colour_space_error accepts; empty = the file's own tag (PNG sRGB/gAMA chunks, JPEG Exif,
 ///   EXR always linear), and for an untagged file sRGB if it stores integers (8/16-bit),

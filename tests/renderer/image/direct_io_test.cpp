@@ -50,6 +50,12 @@ Image test_frame() {
   return image;
 }
 
+FrameWriteSettings with_depth(OutputDepth depth) {
+  FrameWriteSettings s;
+  s.depth = depth;
+  return s;
+}
+
 std::vector<float> layer_values(const Image& image, int channels) {
   std::vector<float> v(std::size_t(image.width) * image.height * channels);
   for (std::size_t i = 0; i < v.size(); ++i) v[i] = float(i % 1013) / 977.0f - 0.2f;
@@ -111,7 +117,7 @@ TEST(DirectIo, ExrBytesAreOiiosForEveryDepthCompressionAndLayer) {
   Image empty;
   empty.width = image.width;
   empty.height = image.height;
-  expect_same_bytes("layers.exr", empty, FrameWriteSettings{OutputDepth::half}, layers);
+  expect_same_bytes("layers.exr", empty, with_depth(OutputDepth::half), layers);
 }
 
 TEST(DirectIo, BytesDoNotDependOnEncoderThreads) {
@@ -194,7 +200,7 @@ TEST(DirectIo, ExrValuesAreOiios) {
   const Image image = test_frame();
   for (OutputDepth depth : {OutputDepth::half, OutputDepth::float32}) {
     const std::string path = dir.file(std::to_string(int(depth)) + ".exr");
-    ASSERT_TRUE(write_frame(path, image, FrameWriteSettings{depth}));
+    ASSERT_TRUE(write_frame(path, image, with_depth(depth)));
     expect_same_pixels(path);
     expect_same_pixels(path, "linear");
   }

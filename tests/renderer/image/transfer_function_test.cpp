@@ -39,7 +39,8 @@ void expect_identical_decode(const std::string& name) {
 }
 
 TEST(TransferFunction, DecodesExactlyAsOiio) {
-  for (const char* name : {"sRGB", "srgb", "Rec709", "Gamma2.2", "Gamma1.8", "gamma2.4"}) {
+  for (const char* name :
+       {"sRGB", "srgb", "Rec709", "rec709", "Gamma2.2", "Gamma1.8", "gamma2.4"}) {
     expect_identical_decode(name);
   }
 }
