@@ -6,14 +6,13 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include <zlib.h>
-
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include "renderer/image/image_limits.h"
+#include "tests/renderer/image/handmade_png.h"
 #include "tests/test_support.h"
 #include "tests/tools/cli_support.h"
 
@@ -49,27 +48,9 @@ void write_bytes(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
 }
 
-std::string be32(std::uint32_t v) {
-  return {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
-}
-
-std::string png_chunk(const std::string& type, const std::string& data) {
-  const std::string body = type + data;
-  const auto crc =
-      std::uint32_t(crc32(0, reinterpret_cast<const Bytef*>(body.data()), uInt(body.size())));
-  return be32(std::uint32_t(data.size())) + body + be32(crc);
-}
-
 // A PNG whose IHDR claims width × height RGBA pixels, followed by a few bytes of image data.
 std::string png_claiming(std::uint32_t width, std::uint32_t height) {
-  const std::string ihdr = be32(width) + be32(height) + std::string("\x08\x06\x00\x00\x00", 5);
-  std::string zeros(64, '\0');
-  std::vector<Bytef> packed(256);
-  uLongf size = packed.size();
-  compress(packed.data(), &size, reinterpret_cast<const Bytef*>(zeros.data()), zeros.size());
-  return std::string("\x89PNG\r\n\x1a\n", 8) + png_chunk("IHDR", ihdr) +
-         png_chunk("IDAT", std::string(reinterpret_cast<char*>(packed.data()), size)) +
-         png_chunk("IEND", "");
+  return testing::handmade_png(width, height, 8, 6, "", std::string(64, '\0'));
 }
 
 void expect_refused(const CommandResult& r, const std::string& file, const std::string& why) {

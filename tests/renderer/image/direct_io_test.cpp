@@ -9,8 +9,6 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include <zlib.h>
-
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -19,6 +17,7 @@
 
 #include "renderer/image/image_module.h"
 #include "scene/enum_names.h"
+#include "tests/renderer/image/handmade_png.h"
 #include "tests/test_support.h"
 #include "tests/tools/cli_support.h"
 
@@ -26,6 +25,8 @@ namespace morphox {
 namespace {
 
 namespace OIIO = OIIO_NAMESPACE;
+using testing::handmade_png;
+using testing::png_chunk;
 using testing::slurp;
 using testing::TempDir;
 
@@ -198,44 +199,20 @@ TEST(DirectIo, PngValuesAreOiiosForEveryLayoutAndTag) {
   }
 }
 
-std::string be32(std::uint32_t v) {
-  return {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
-}
-
-std::string chunk(const std::string& type, const std::string& data) {
-  const std::string body = type + data;
-  const auto crc =
-      std::uint32_t(crc32(0, reinterpret_cast<const Bytef*>(body.data()), uInt(body.size())));
-  return be32(std::uint32_t(data.size())) + body + be32(crc);
-}
-
-// A PNG of `rows` (each with its filter byte) and extra chunks before IDAT, written by hand:
-// layouts OIIO does not write (palettes, bit depths below 8, tRNS).
-std::string handmade_png(int width, int height, int depth, int colour_type,
-                         const std::string& before_idat, const std::string& rows) {
-  std::vector<Bytef> packed(rows.size() + 64);
-  uLongf size = packed.size();
-  compress(packed.data(), &size, reinterpret_cast<const Bytef*>(rows.data()), rows.size());
-  const std::string ihdr = be32(std::uint32_t(width)) + be32(std::uint32_t(height)) + char(depth) +
-                           char(colour_type) + std::string(3, '\0');
-  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + before_idat +
-         chunk("IDAT", std::string(reinterpret_cast<char*>(packed.data()), size)) +
-         chunk("IEND", "");
-}
-
 TEST(DirectIo, PalettesLowBitDepthsAndTransparencyReadAsOiio) {
   TempDir dir;
   // 8 × 2, 4-bit palette of three colours, tRNS making them opaque, half and clear.
   const std::string palette =
-      chunk("PLTE", std::string("\xff\x00\x00\x20\xc0\x40\x00\x00\xff", 9)) +
-      chunk("tRNS", std::string("\xff\x80\x00", 3));
+      png_chunk("PLTE", std::string("\xff\x00\x00\x20\xc0\x40\x00\x00\xff", 9)) +
+      png_chunk("tRNS", std::string("\xff\x80\x00", 3));
   const std::string rows4 =
       std::string("\0\x01\x20\x12\x00", 5) + std::string("\0\x21\x02\x10\x22", 5);
   std::ofstream(dir.file("palette.png"), std::ios::binary)
       << handmade_png(8, 2, 4, 3, palette, rows4);
   expect_same_pixels(dir.file("palette.png"));
   // 2-bit grey with a tRNS key (grey level 2 transparent), tagged gAMA 1/2.2.
-  const std::string grey = chunk("tRNS", std::string("\0\x02", 2)) + chunk("gAMA", be32(45455));
+  const std::string grey =
+      png_chunk("tRNS", std::string("\0\x02", 2)) + png_chunk("gAMA", testing::be32(45455));
   const std::string rows2 = std::string("\0\x1b\xe4", 3) + std::string("\0\xe4\x1b", 3);
   std::ofstream(dir.file("grey2.png"), std::ios::binary) << handmade_png(8, 2, 2, 0, grey, rows2);
   expect_same_pixels(dir.file("grey2.png"));
