@@ -27,13 +27,14 @@ using testing::TempDir;
 
 const std::string kExample = std::string(MORPHOX_SOURCE_DIR) + "/examples/01_star_to_circle";
 
-// The star scene reading `image` instead of its plate.
+// A scene reading `image` (at least 44 × 44 px) under a small square cage that shrinks over two
+// frames: quick to prepare whatever the image.
 std::string scene_with_image(const TempDir& dir, const std::string& image) {
-  std::string text = slurp(kExample + "/scene.yaml");
-  const std::string key = "image: star.png";
-  text.replace(text.find(key), key.size(), "image: " + image);
   const std::string path = dir.file("scene.yaml");
-  std::ofstream(path) << text;
+  std::ofstream(path) << "morphox: 1\nimage: " << image
+                      << "\ncage: [[4, 4], [40, 4], [40, 40], [4, 40]]\n"
+                         "timeline:\n  keys:\n    - {frame: 1, pose: rest}\n"
+                         "    - frame: 2\n      pose: {from: rest, scale: {by: 0.5}}\n";
   return path;
 }
 
@@ -55,10 +56,26 @@ std::string png_claiming(std::uint32_t width, std::uint32_t height) {
 
 void expect_refused(const CommandResult& r, const std::string& file, const std::string& why) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("scene.yaml:5:8: error: cannot read image '" + file + "'"),
+  EXPECT_NE(r.err.find("scene.yaml:2:8: error: cannot read image '" + file + "'"),
             std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find(why), std::string::npos) << r.err;
+}
+
+// A plate written by OIIO with `channels` of `type`, origin (x, y).
+std::string write_plate(const TempDir& dir, const std::string& name, int channels,
+                        OIIO::TypeDesc type, int x = 0, int y = 0) {
+  const std::string path = dir.file(name);
+  OIIO::ImageSpec spec(64, 48, channels, type);
+  spec.x = x;
+  spec.y = y;
+  std::vector<float> values(std::size_t(64 * 48 * channels));
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = float(i % 97) / 96.0f;
+  auto out = OIIO::ImageOutput::create(path);
+  EXPECT_TRUE(out && out->open(path, spec));
+  EXPECT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data()));
+  EXPECT_TRUE(out->close());
+  return path;
 }
 
 TEST(ImageFaults, TruncatedFilesAreRefusedNamingTheFile) {
@@ -70,15 +87,8 @@ TEST(ImageFaults, TruncatedFilesAreRefusedNamingTheFile) {
   write_bytes(dir.file("head.png"), plate.substr(0, 12));
   expect_refused(render(dir, dir.file("head.png")), dir.file("head.png"), "");
   // An EXR cut inside its pixels.
-  const std::string exr = dir.file("whole.exr");
-  ASSERT_EQ(testing::run_cli("render " + kExample +
-                                 "/scene.yaml --frames 1 --progress none -q "
-                                 "--set output.passes=[rgba] -o " +
-                                 dir.file("whole.#.exr"),
-                             dir)
-                .exit_code,
-            0);
-  const std::string whole = slurp(dir.file("whole.1.exr"));
+  const std::string whole = slurp(write_plate(dir, "whole.exr", 4, OIIO::TypeDesc::HALF));
+  const std::string exr = dir.file("cut.exr");
   write_bytes(exr, whole.substr(0, whole.size() / 3));
   expect_refused(render(dir, exr), exr, "not a readable OpenEXR file");
   EXPECT_FALSE(fs::exists(dir.file("f.1.png")));
@@ -105,28 +115,12 @@ TEST(ImageFaults, AHeaderClaimingAnEnormousSizeIsRefusedBeforeReading) {
 
 TEST(ImageFaults, AWrongExtensionIsReadByContent) {
   TempDir dir;
-  fs::copy_file(kExample + "/star.png", dir.file("plate.exr"));
+  fs::copy_file(write_plate(dir, "plate.png", 3, OIIO::TypeDesc::UINT8), dir.file("plate.exr"));
   EXPECT_EQ(render(dir, dir.file("plate.exr")).exit_code, 0);
   write_bytes(dir.file("text.png"), "this is not an image at all, whatever its name says");
   const CommandResult r = render(dir, dir.file("text.png"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find(dir.file("text.png")), std::string::npos) << r.err;
-}
-
-// A plate written by OIIO with `channels` of `type`, origin (x, y).
-std::string write_plate(const TempDir& dir, const std::string& name, int channels,
-                        OIIO::TypeDesc type, int x = 0, int y = 0) {
-  const std::string path = dir.file(name);
-  OIIO::ImageSpec spec(64, 48, channels, type);
-  spec.x = x;
-  spec.y = y;
-  std::vector<float> values(std::size_t(64 * 48 * channels));
-  for (std::size_t i = 0; i < values.size(); ++i) values[i] = float(i % 97) / 96.0f;
-  auto out = OIIO::ImageOutput::create(path);
-  EXPECT_TRUE(out && out->open(path, spec));
-  EXPECT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data()));
-  EXPECT_TRUE(out->close());
-  return path;
 }
 
 TEST(ImageFaults, GreyGreyAlphaSixteenBitAndOffsetDataWindowsRender) {
