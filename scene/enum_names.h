@@ -29,7 +29,8 @@ inline constexpr EnumName<Exterior> exterior_names[] = {{"deform", Exterior::def
 inline constexpr EnumName<Filter> filter_names[] = {{"nearest", Filter::nearest},
                                                     {"bilinear", Filter::bilinear},
                                                     {"bicubic", Filter::bicubic},
-                                                    {"ewa", Filter::ewa}};
+                                                    {"ewa", Filter::ewa},
+                                                    {"adaptive", Filter::adaptive}};
 inline constexpr EnumName<Interpolation> interpolation_names[] = {
     {"step", Interpolation::step},
     {"linear", Interpolation::linear},

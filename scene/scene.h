@@ -17,7 +17,7 @@ namespace morphox {
 enum class CoordinateMethod { mean_value, harmonic, green };
 enum class Mapping { forward, inverse };
 enum class Exterior { deform, clear };
-enum class Filter { nearest, bilinear, bicubic, ewa };
+enum class Filter { nearest, bilinear, bicubic, ewa, adaptive };
 enum class Interpolation { step, linear, catmull_rom, tcb, arap };
 enum class Pass { rgba, st, coverage, motion };
 enum class OutputDepth { uint8, uint16, half, float32 };
@@ -69,7 +69,7 @@ struct CoordinateSettings {
 
 struct SamplingSettings {
   /// Reconstruction / antialiasing filter (docs/scene-format.md `sampling`).
-  Filter filter = Filter::ewa;
+  Filter filter = Filter::adaptive;
   /// Softens the drawn region's edge over this many canvas pixels (≥ 0; 0 = off): a pixel's
   /// alpha is multiplied by smoothstep(0, feather, d), d the distance of its centre to the
   /// deformed boundary (docs/scene-format.md `sampling`).

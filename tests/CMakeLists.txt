@@ -35,6 +35,7 @@ add_executable(morphox_tests
   renderer/mesh/rest_mesh_test.cpp
   renderer/mesh/spatial_order_test.cpp
   renderer/mesh/split_choice_test.cpp
+  renderer/raster/adaptive_filter_test.cpp
   renderer/raster/ewa_test.cpp
   renderer/raster/mesh_snapping_test.cpp
   renderer/raster/rasterizer_test.cpp

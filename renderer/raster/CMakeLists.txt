@@ -1,5 +1,6 @@
 morphox_add_layer(morphox_raster
   SOURCES
+    adaptive_filter.cpp
     coverage_cells.cpp
     ewa.cpp
     mesh_snapping.cpp

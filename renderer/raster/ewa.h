@@ -28,6 +28,7 @@
 #include "renderer/image/image.h"
 #include "renderer/raster/mip_pyramid.h"
 #include "renderer/raster/rgba.h"
+#include "renderer/raster/sampling.h"
 
 namespace morphox {
 
@@ -126,13 +127,6 @@ inline Rgba filter_level(const Image& level, const EwaEllipse& e, double px, dou
   return sum;
 }
 
-// The part of the unit box around `v` inside [0, size]: bilinear's fade at an image edge.
-inline float inside_fraction(double v, int size) {
-  const double lo = std::min(1.0, std::max(0.0, v + 0.5));
-  const double hi = std::min(1.0, std::max(0.0, double(size) + 0.5 - v));
-  return float(lo * hi);
-}
-
 }  // namespace ewa_detail
 
 /// EWA-filtered premultiplied RGBA at source position `p` (source pixel space).
@@ -156,8 +150,8 @@ inline Rgba ewa_rgba(const Image& source, const MipPyramid& pyramid, const EwaFo
     const Rgba coarse = wsum1 > 0.0f ? sum1 / wsum1 : Rgba{};
     result += f.blend * (coarse - result);
   }
-  const float fade = ewa_detail::inside_fraction(p.x, source.width) *
-                     ewa_detail::inside_fraction(p.y, source.height);
+  const float fade = sampling_detail::inside_fraction(p.x, source.width) *
+                     sampling_detail::inside_fraction(p.y, source.height);
   return fade < 1.0f ? fade * result : result;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "renderer/image/image.h"
+#include "scene/scene.h"
 
 namespace morphox {
 
@@ -27,5 +28,10 @@ struct MipPyramid {
 /// averaging the one above it. Levels are computed in parallel rows; the result does not
 /// depend on the thread count.
 MipPyramid build_mip_pyramid(const Image& source);
+
+/// Whether rendering with `filter` reads the pyramid (ewa, adaptive): built once per render.
+inline bool filter_uses_pyramid(Filter filter) {
+  return filter == Filter::ewa || filter == Filter::adaptive;
+}
 
 }  // namespace morphox

@@ -32,6 +32,14 @@ inline long floor_small(double v) {
   return i - (v < double(i));
 }
 
+// The part of the unit box around `v` inside [0, size]: bilinear's fade at an image edge, which
+// the filters that do not fade by themselves (ewa, adaptive) apply at the sample point.
+inline float inside_fraction(double v, int size) {
+  const double lo = std::min(1.0, std::max(0.0, v + 0.5));
+  const double hi = std::min(1.0, std::max(0.0, double(size) + 0.5 - v));
+  return float(lo * hi);
+}
+
 }  // namespace sampling_detail
 
 /// The texel containing `p`.

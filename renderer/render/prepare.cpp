@@ -96,7 +96,7 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
   const int source_width = prepared.source.width, source_height = prepared.source.height;
   prepared.settings = render_settings_for(scene, source_width, source_height);
   const RenderSettings& settings = prepared.settings;
-  if (settings.filter == Filter::ewa) prepared.pyramid = build_mip_pyramid(prepared.source);
+  if (filter_uses_pyramid(settings.filter)) prepared.pyramid = build_mip_pyramid(prepared.source);
   prepared.timeline = TimelineEvaluator(scene);
   const bool forward = settings.mapping == Mapping::forward;
   bool loaded = false;

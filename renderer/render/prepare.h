@@ -21,7 +21,7 @@ namespace morphox {
 struct PreparedScene {
   RenderSettings settings;
   Image source;                ///< linear, premultiplied RGBA
-  MipPyramid pyramid;          ///< levels 1… of `source`; built when settings.filter is ewa
+  MipPyramid pyramid;          ///< levels 1… of `source`; built when the filter reads it (ewa, adaptive)
   RestMesh mesh;               ///< empty for mapping: inverse
   CoordinateTable table;       ///< coordinates of the mesh vertices against the rest cage
   TimelineEvaluator timeline;  ///< pose at any frame and the resolved key poses

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "renderer/image/image.h"
+#include "renderer/raster/adaptive_filter.h"
 #include "renderer/raster/coverage_cells.h"
 #include "renderer/raster/ewa.h"
 #include "renderer/raster/mesh_snapping.h"
@@ -48,6 +49,12 @@ void with_filter(const Image& source, Filter filter, const MipPyramid& pyramid, 
       body([&source, &pyramid](const Affine& m) {
         const EwaFootprint f = ewa_footprint(m.a, m.b, m.d, m.e, pyramid.level_count());
         return [&source, &pyramid, f](Vec2 p) { return ewa_rgba(source, pyramid, f, p); };
+      });
+      return;
+    case Filter::adaptive:
+      body([&source, &pyramid](const Affine& m) {
+        const AdaptiveFootprint f = adaptive_footprint(m.a, m.b, m.d, m.e, pyramid.level_count());
+        return [&source, &pyramid, f](Vec2 p) { return adaptive_rgba(source, pyramid, f, p); };
       });
       return;
   }

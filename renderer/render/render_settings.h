@@ -24,7 +24,7 @@ struct RenderSettings {
   Exterior exterior = Exterior::deform;
   MeshSettings mesh;                  ///< also meshes each pose for harmonic inverse mapping
   std::vector<int> green_open_edges;  ///< coordinates.green.open_edges
-  Filter filter = Filter::ewa;
+  Filter filter = Filter::adaptive;
   double feather = 0.0;
   MotionBlurSettings motion_blur;
   std::vector<Pass> passes{Pass::rgba};

@@ -39,6 +39,7 @@ TEST(EnumNames, EveryValueRoundTripsThroughItsName) {
   expect_round_trip(Mapping::inverse);
   expect_round_trip(Exterior::clear);
   expect_round_trip(Filter::ewa);
+  expect_round_trip(Filter::adaptive);
   expect_round_trip(Interpolation::arap);
   expect_round_trip(Pass::motion);
   expect_round_trip(OutputDepth::float32);
@@ -50,7 +51,7 @@ TEST(EnumNames, SpellingsAreTheDocumentedOnes) {
   EXPECT_EQ(enum_name(Interpolation::catmull_rom), "catmull-rom");
   EXPECT_EQ(enum_name(OutputDepth::uint16), "16");
   EXPECT_EQ(enum_name(OutputDepth::float32), "float");
-  EXPECT_EQ(enum_name_list<Filter>(), "nearest, bilinear, bicubic or ewa");
+  EXPECT_EQ(enum_name_list<Filter>(), "nearest, bilinear, bicubic, ewa or adaptive");
   EXPECT_EQ(enum_name_list<Mapping>(), "forward or inverse");
   EXPECT_EQ(enum_name_list<CoordinateMethod>(), "mean-value, harmonic or green");
   EXPECT_FALSE(enum_from_name<Filter>("Bilinear"));  // exact match only
@@ -146,7 +147,7 @@ TEST(EnumNames, LoaderMessagesListTheTable) {
   const SceneLoadResult r = load_scene_string(kScene, {"sampling.filter=cubic"}, "s.yaml", "/");
   ASSERT_EQ(r.errors.size(), 1u);
   EXPECT_EQ(r.errors[0].message,
-            "sampling.filter: expected nearest, bilinear, bicubic or ewa, got 'cubic'");
+            "sampling.filter: expected nearest, bilinear, bicubic, ewa or adaptive, got 'cubic'");
   const SceneLoadResult e =
       load_scene_string(kScene, {"timeline.keys[0].ease=slow"}, "s.yaml", "/");
   ASSERT_EQ(e.errors.size(), 1u);

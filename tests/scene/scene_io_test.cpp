@@ -41,7 +41,7 @@ TEST(SceneLoad, MinimalSceneAndDefaults) {
   EXPECT_EQ(s.coordinates.method, CoordinateMethod::mean_value);
   EXPECT_EQ(s.coordinates.mapping, Mapping::forward);
   EXPECT_EQ(s.coordinates.exterior, Exterior::deform);
-  EXPECT_EQ(s.sampling.filter, Filter::ewa);
+  EXPECT_EQ(s.sampling.filter, Filter::adaptive);
   EXPECT_EQ(s.timeline.fps.numerator, 24);
   EXPECT_EQ(s.timeline.fps.denominator, 1);
   EXPECT_EQ(s.timeline.interpolation, Interpolation::linear);

@@ -1,0 +1,71 @@
+#include "renderer/raster/adaptive_filter.h"
+
+#include <cmath>
+
+namespace morphox {
+namespace {
+
+// Level blends and lods below this are dropped: at rest the Jacobian is the identity only up to
+// rounding, and a blend of 1e-12 towards the next level would move exact texels by as much.
+constexpr double kNegligibleBlend = 1e-6;
+
+// ewa.h's weight: a Gaussian (σ half the support) shifted to reach 0 at the rim q = 1.
+double rim_gaussian(double q) {
+  const double floor_value = std::exp(-2.0);
+  return (std::exp(-2.0 * q) - floor_value) / (1.0 - floor_value);
+}
+
+}  // namespace
+
+AdaptiveFootprint adaptive_footprint(double jxx, double jxy, double jyx, double jyy,
+                                     int level_count) {
+  AdaptiveFootprint f;
+  // J⁻¹J⁻ᵀ: its eigenvalues are σ₁², σ₂².
+  const double m00 = jxx * jxx + jxy * jxy;
+  const double m01 = jxx * jyx + jxy * jyy;
+  const double m11 = jyx * jyx + jyy * jyy;
+  if (!(std::isfinite(m00) && std::isfinite(m01) && std::isfinite(m11))) return f;
+  const double half_trace = 0.5 * (m00 + m11);
+  const double spread = std::sqrt(0.25 * (m00 - m11) * (m00 - m11) + m01 * m01);
+  const double major2 = half_trace + spread;
+  const double minor2 = std::max(0.0, half_trace - spread);
+  const double major = std::sqrt(major2);
+  const double extent = std::max({1.0, std::sqrt(minor2), major / kAdaptiveMaxAnisotropy});
+
+  const int top = level_count - 1;
+  double lod = std::min(std::log2(extent), double(top));
+  if (lod < kNegligibleBlend) lod = 0.0;
+  f.level = int(std::floor(lod));
+  f.blend = float(lod - f.level);
+  if (f.level >= top || f.blend < kNegligibleBlend) f.blend = 0.0f;
+  f.scale = std::ldexp(1.0, -f.level);
+
+  // Along the major axis, the extent beyond what the level filters.
+  const double reach2 = major2 - extent * extent;
+  const double spacing = 0.5 * extent;
+  if (!(reach2 > spacing * spacing)) return f;  // no probe besides the centre has weight
+  const double reach = std::sqrt(reach2);
+  // Unit major axis: an eigenvector of J⁻¹J⁻ᵀ for major2, from the row of M − major2·I that
+  // gives the larger one (the better conditioned; they are parallel). Here major2 > minor2, so
+  // at least one is non-zero.
+  double ex = m01, ey = major2 - m00;
+  if (std::abs(major2 - m11) + std::abs(m01) > std::abs(ex) + std::abs(ey)) {
+    ex = major2 - m11, ey = m01;
+  }
+  const double norm = std::hypot(ex, ey);
+  f.step_x = spacing * ex / norm;
+  f.step_y = spacing * ey / norm;
+  f.probes = std::min(kAdaptiveMaxProbes, int(std::ceil(reach / spacing)) - 1);
+  double total = 1.0;
+  f.weight[0] = 1.0f;
+  double w[kAdaptiveMaxProbes + 1] = {1.0};
+  for (int k = 1; k <= f.probes; ++k) {
+    const double x = k * spacing / reach;
+    w[k] = rim_gaussian(x * x);
+    total += 2.0 * w[k];
+  }
+  for (int k = 0; k <= f.probes; ++k) f.weight[std::size_t(k)] = float(w[k] / total);
+  return f;
+}
+
+}  // namespace morphox

@@ -1,0 +1,183 @@
+#pragma once
+/// The adaptive filter (the default; docs/math.md §4.4): interpolation where the map does not
+/// minify, filtering only along the directions in which it does.
+///
+/// For an output pixel whose canvas → source Jacobian is J⁻¹ (texels per output pixel), let
+/// σ₁ ≥ σ₂ be its singular values (the semi-axes of the footprint ellipse of a unit output
+/// pixel, in level-0 texels) and e₁ the major axis. Then
+///   m = max(1, σ₂, σ₁ / kAdaptiveMaxAnisotropy)     the extent the pyramid level filters,
+///   lod = log₂ m                                    levels ⌊lod⌋ and ⌊lod⌋ + 1, blended linearly,
+///   ℓ = sqrt(σ₁² − m²)                              the extent left along e₁ beyond it,
+/// and the sample is Σₖ wₖ · interp(p + k·h·e₁) over the probes |k·h| < ℓ spaced h = m / 2,
+/// with wₖ ∝ w((k·h / ℓ)²) (ewa.h's Gaussian, 0 at the rim) normalised to sum 1, and interp the
+/// clamped Catmull-Rom interpolation of that level (sampling.h's bicubic, with edge texels
+/// repeated beyond the image; the image's own half-texel fade is applied once, at p).
+///
+/// So where σ₁ ≤ 1 (identity, translation, rotation, magnification) the sample is the
+/// interpolation of level 0 alone; it is exact on texel centres (fractions within
+/// kTexelCentreSnap of a centre are snapped onto it, weights exactly 1 and 0). As σ₁ grows past
+/// one texel the probes along e₁ enter one by one with weight 0 and the level blend starts at
+/// 0 as σ₂ passes 1, so the filter changes continuously with the Jacobian: a smooth change of
+/// squash shows no jump in sharpness, and neighbouring triangles differ only as much as their
+/// Jacobians do.
+
+#include <algorithm>
+#include <array>
+
+#include "core/vec2.h"
+#include "renderer/image/image.h"
+#include "renderer/raster/mip_pyramid.h"
+#include "renderer/raster/rgba.h"
+#include "renderer/raster/sampling.h"
+
+namespace morphox {
+
+/// Beyond this ratio of major to minor extent the minor one is widened (coarser level).
+constexpr double kAdaptiveMaxAnisotropy = 8.0;
+/// Probes on each side of the centre: 2·ℓ/m < 2·kAdaptiveMaxAnisotropy.
+constexpr int kAdaptiveMaxProbes = 2 * int(kAdaptiveMaxAnisotropy);
+/// Fractions of a texel this close to 0 or 1 are snapped to the texel centre (exactness at rest:
+/// the mesh map is the identity only up to rounding, ~1e-10 texel).
+constexpr double kTexelCentreSnap = 1.0 / 65536.0;
+
+/// Everything per-pixel filtering needs that depends only on the Jacobian (constant per mesh
+/// triangle, so computed once per triangle).
+struct AdaptiveFootprint {
+  int level = 0;        ///< the finer of the two levels filtered
+  float blend = 0.0f;   ///< weight of level + 1 (0: level only)
+  double scale = 1.0;   ///< 2^−level: level-0 texels to `level` texels
+  double step_x = 0.0;  ///< probe spacing h·e₁, level-0 texels
+  double step_y = 0.0;
+  int probes = 0;  ///< probes on each side of the centre (0: the centre alone)
+  /// weight[k] for the probes at ±k (weight[0] the centre); Σ over all probes is 1.
+  std::array<float, kAdaptiveMaxProbes + 1> weight{1.0f};
+};
+
+/// The footprint for canvas → source Jacobian [[jxx, jxy], [jyx, jyy]] (∂x/∂p_x = (jxx, jyx),
+/// ∂x/∂p_y = (jxy, jyy)) on a pyramid of `level_count` levels. Non-finite Jacobians give the
+/// footprint of the identity.
+AdaptiveFootprint adaptive_footprint(double jxx, double jxy, double jyx, double jyy,
+                                     int level_count);
+
+namespace adaptive_detail {
+
+// Texel-centre coordinate → (first of the 4 taps + 1, fraction), snapped onto centres.
+inline long split_snapped(double u, float& t) {
+  const long i = sampling_detail::floor_small(u);
+  const double f = u - double(i);
+  if (f < kTexelCentreSnap) {
+    t = 0.0f;
+    return i;
+  }
+  if (f > 1.0 - kTexelCentreSnap) {
+    t = 0.0f;
+    return i + 1;
+  }
+  t = float(f);
+  return i;
+}
+
+inline long clamp_index(long i, int size) {
+  return i < 0 ? 0 : (i >= size ? size - 1 : i);
+}
+
+}  // namespace adaptive_detail
+
+/// Clamped Catmull-Rom at texel-centre coordinates (u, v) (= position − 0.5) of `level`, with
+/// the edge texels repeated beyond it. On a texel centre (after snapping) the texel itself;
+/// elsewhere sampling.h's bicubic: each channel within the range of the 2 × 2 texels around the
+/// point, colour at most alpha.
+inline Rgba catmull_rom_edge_clamped(ImageView level, double u, double v) {
+  using namespace sampling_detail;
+  using adaptive_detail::clamp_index;
+  // Far outside, the repeated edge is constant: bound the coordinates (also for the conversion).
+  u = std::min(std::max(u, -4.0), double(level.width) + 3.0);
+  v = std::min(std::max(v, -4.0), double(level.height) + 3.0);
+  float tx, ty;
+  const long x0 = adaptive_detail::split_snapped(u, tx);
+  const long y0 = adaptive_detail::split_snapped(v, ty);
+  const bool inside = x0 >= 1 && y0 >= 1 && x0 + 2 < level.width && y0 + 2 < level.height;
+  if (tx == 0.0f && ty == 0.0f) {
+    return load_rgba(
+        level.at(int(clamp_index(x0, level.width)), int(clamp_index(y0, level.height))));
+  }
+  float wx[4], wy[4];
+  catmull_rom_weights(tx, wx);
+  catmull_rom_weights(ty, wy);
+  Rgba sum{}, lo, hi;
+  if (inside) {
+    for (int j = 0; j < 4; ++j) {
+      const float* row = level.at(int(x0 - 1), int(y0 - 1 + j));
+      const Rgba line = wx[0] * load_rgba(row) + wx[1] * load_rgba(row + 4) +
+                        wx[2] * load_rgba(row + 8) + wx[3] * load_rgba(row + 12);
+      sum += wy[j] * line;
+    }
+    const float* a = level.at(int(x0), int(y0));
+    const float* c = a + std::size_t(level.width) * 4;
+    lo = min_rgba(min_rgba(load_rgba(a), load_rgba(a + 4)),
+                  min_rgba(load_rgba(c), load_rgba(c + 4)));
+    hi = max_rgba(max_rgba(load_rgba(a), load_rgba(a + 4)),
+                  max_rgba(load_rgba(c), load_rgba(c + 4)));
+  } else {
+    int xs[4], ys[4];
+    for (int k = 0; k < 4; ++k) {
+      xs[k] = int(clamp_index(x0 - 1 + k, level.width));
+      ys[k] = int(clamp_index(y0 - 1 + k, level.height));
+    }
+    for (int j = 0; j < 4; ++j) {
+      Rgba line{};
+      for (int i = 0; i < 4; ++i) line += wx[i] * load_rgba(level.at(xs[i], ys[j]));
+      sum += wy[j] * line;
+    }
+    const Rgba t00 = load_rgba(level.at(xs[1], ys[1])), t10 = load_rgba(level.at(xs[2], ys[1]));
+    const Rgba t01 = load_rgba(level.at(xs[1], ys[2])), t11 = load_rgba(level.at(xs[2], ys[2]));
+    lo = min_rgba(min_rgba(t00, t10), min_rgba(t01, t11));
+    hi = max_rgba(max_rgba(t00, t10), max_rgba(t01, t11));
+  }
+  const Rgba r = min_rgba(max_rgba(sum, lo), hi);
+  const Rgba alpha = {r[3], r[3], r[3], r[3]};
+  return min_rgba(r, alpha);
+}
+
+namespace adaptive_detail {
+
+// The probes of `f` on one level: centre (x, y) and spacing (sx, sy) in that level's texels.
+inline Rgba probe_level(ImageView level, const AdaptiveFootprint& f, double x, double y, double sx,
+                        double sy) {
+  const double u = x - 0.5, v = y - 0.5;
+  Rgba sum = catmull_rom_edge_clamped(level, u, v);
+  if (f.probes == 0) return sum;
+  sum *= f.weight[0];
+  for (int k = 1; k <= f.probes; ++k) {
+    const double dx = k * sx, dy = k * sy;
+    sum += f.weight[std::size_t(k)] * (catmull_rom_edge_clamped(level, u + dx, v + dy) +
+                                       catmull_rom_edge_clamped(level, u - dx, v - dy));
+  }
+  return sum;
+}
+
+}  // namespace adaptive_detail
+
+/// The adaptive filter's premultiplied RGBA at source position `p` (source pixel space).
+inline Rgba adaptive_rgba(const Image& source, const MipPyramid& pyramid,
+                          const AdaptiveFootprint& f, Vec2 p) {
+  // Beyond half a texel outside the image everything is transparent (also rejects NaN).
+  if (!(p.x > -0.5 && p.y > -0.5 && p.x < source.width + 0.5 && p.y < source.height + 0.5)) {
+    return Rgba{};
+  }
+  const double s = f.scale;
+  Rgba result = adaptive_detail::probe_level(pyramid.level(source, f.level), f, p.x * s, p.y * s,
+                                             f.step_x * s, f.step_y * s);
+  if (f.blend > 0.0f) {
+    const double s1 = 0.5 * s;
+    const Rgba coarse = adaptive_detail::probe_level(
+        pyramid.level(source, f.level + 1), f, p.x * s1, p.y * s1, f.step_x * s1, f.step_y * s1);
+    result += f.blend * (coarse - result);
+  }
+  // The image's edge: bilinear's fade of a unit texel box around p (1 on every texel centre).
+  const float fade = sampling_detail::inside_fraction(p.x, source.width) *
+                     sampling_detail::inside_fraction(p.y, source.height);
+  return fade < 1.0f ? fade * result : result;
+}
+
+}  // namespace morphox

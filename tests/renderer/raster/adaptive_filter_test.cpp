@@ -1,0 +1,182 @@
+#include "renderer/raster/adaptive_filter.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "tests/test_support.h"
+
+namespace morphox {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Uniform noise in [0, 1] per channel (opaque): every frequency up to the source's Nyquist.
+Image noise_image(int width, int height, unsigned seed) {
+  Image image(width, height);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      float* p = image.at(x, y);
+      p[0] = u(rng), p[1] = u(rng), p[2] = u(rng), p[3] = 1.0f;
+    }
+  }
+  return image;
+}
+
+// The Jacobian (texels per output pixel) of a rotation by `angle` after scaling the axes by
+// (sx, sy): columns ∂x/∂p_x, ∂x/∂p_y.
+AdaptiveFootprint footprint_of(double sx, double sy, double angle, int levels) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return adaptive_footprint(c * sx, -s * sy, s * sx, c * sy, levels);
+}
+
+TEST(AdaptiveFilter, IdentityRotationAndMagnificationInterpolateLevelZeroAlone) {
+  for (const double angle : {0.0, 0.3, kPi / 2, 2.0}) {
+    for (const double scale : {1.0, 1.0 + 1e-12, 1.0 - 1e-9, 0.5, 0.01}) {
+      const AdaptiveFootprint f = footprint_of(scale, scale, angle, 10);
+      EXPECT_EQ(f.level, 0) << angle << " " << scale;
+      EXPECT_EQ(f.blend, 0.0f) << angle << " " << scale;
+      EXPECT_EQ(f.probes, 0) << angle << " " << scale;
+      EXPECT_EQ(f.weight[0], 1.0f);
+    }
+  }
+  // Stretched along one axis and not squashed along the other: still interpolation.
+  const AdaptiveFootprint stretch = footprint_of(1.0, 0.25, 0.7, 10);
+  EXPECT_EQ(stretch.level, 0);
+  EXPECT_EQ(stretch.probes, 0);
+  EXPECT_EQ(stretch.blend, 0.0f);
+}
+
+TEST(AdaptiveFilter, SquashAlongOneAxisProbesAlongItOnLevelZero) {
+  const AdaptiveFootprint f = footprint_of(4.0, 1.0, 0.0, 10);
+  EXPECT_EQ(f.level, 0);
+  EXPECT_EQ(f.blend, 0.0f);
+  // ℓ = sqrt(16 − 1), spacing ½: probes at ±0.5 … ±3.5.
+  EXPECT_EQ(f.probes, 7);
+  EXPECT_NEAR(std::abs(f.step_x), 0.5, 1e-12);
+  EXPECT_NEAR(f.step_y, 0.0, 1e-12);
+  double total = f.weight[0];
+  for (int k = 1; k <= f.probes; ++k) {
+    total += 2.0 * f.weight[std::size_t(k)];
+    EXPECT_LT(f.weight[std::size_t(k)], f.weight[std::size_t(k - 1)]);  // decreasing outwards
+    EXPECT_GT(f.weight[std::size_t(k)], 0.0f);
+  }
+  EXPECT_NEAR(total, 1.0, 1e-6);
+  // The same squash rotated probes along the rotated axis.
+  const AdaptiveFootprint r = footprint_of(4.0, 1.0, 0.5, 10);
+  EXPECT_NEAR(std::atan2(r.step_y, r.step_x), 0.5 - (r.step_x < 0 ? kPi : 0.0), 1e-9);
+}
+
+TEST(AdaptiveFilter, UniformSquashUsesTheLevelOfItsExtent) {
+  const AdaptiveFootprint f = footprint_of(4.0, 4.0, 0.4, 10);
+  EXPECT_EQ(f.level, 2);
+  EXPECT_EQ(f.blend, 0.0f);
+  EXPECT_EQ(f.probes, 0);
+  const AdaptiveFootprint g = footprint_of(3.0, 3.0, 0.0, 10);
+  EXPECT_EQ(g.level, 1);
+  EXPECT_NEAR(g.blend, std::log2(3.0) - 1.0, 1e-6);
+  // Capped by the pyramid's top level.
+  const AdaptiveFootprint top = footprint_of(1e6, 1e6, 0.0, 4);
+  EXPECT_EQ(top.level, 3);
+  EXPECT_EQ(top.blend, 0.0f);
+  // Anisotropy beyond the cap widens the minor extent: a coarser level, bounded probes.
+  const AdaptiveFootprint thin = footprint_of(64.0, 1.0, 0.0, 12);
+  EXPECT_EQ(thin.level, 3);  // 64 / 8
+  EXPECT_LE(thin.probes, kAdaptiveMaxProbes);
+  // Non-finite Jacobians: the identity's footprint.
+  const AdaptiveFootprint bad = adaptive_footprint(std::nan(""), 0, 0, 1, 5);
+  EXPECT_EQ(bad.level, 0);
+  EXPECT_EQ(bad.probes, 0);
+}
+
+// On texel centres (up to the rounding of a rest-pose mesh map) the filter returns the texel
+// bit for bit, including edge texels and partly transparent ones.
+TEST(AdaptiveFilter, ReturnsTheTexelExactlyOnTexelCentres) {
+  const Image image = testing::pattern_image(13, 9);
+  const MipPyramid pyramid = build_mip_pyramid(image);
+  const AdaptiveFootprint f = footprint_of(1.0, 1.0, 0.0, pyramid.level_count());
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      for (const double e : {0.0, 1e-9, -1e-9}) {
+        const Rgba s = adaptive_rgba(image, pyramid, f, {x + 0.5 + e, y + 0.5 - e});
+        for (int c = 0; c < 4; ++c) ASSERT_EQ(s[c], image.at(x, y)[c]) << x << "," << y;
+      }
+    }
+  }
+}
+
+// Between centres under magnification: the clamped Catmull-Rom (sampling.h's bicubic) inside.
+TEST(AdaptiveFilter, MagnificationIsTheClampedBicubicAwayFromTheEdges) {
+  const Image image = noise_image(16, 16, 3);
+  const MipPyramid pyramid = build_mip_pyramid(image);
+  const AdaptiveFootprint f = footprint_of(0.5, 0.5, 0.2, pyramid.level_count());
+  for (double y = 2.5; y < 14.0; y += 0.37) {
+    for (double x = 2.5; x < 14.0; x += 0.41) {
+      const Rgba a = adaptive_rgba(image, pyramid, f, {x, y});
+      const Rgba b = bicubic_rgba(image, {x, y});
+      for (int c = 0; c < 4; ++c) ASSERT_NEAR(a[c], b[c], 1e-6) << x << "," << y;
+    }
+  }
+}
+
+// A constant image stays constant for every footprint away from the edges, and fades to
+// transparent at the edge as bilinear does.
+TEST(AdaptiveFilter, ReproducesAConstantImageForAnyFootprint) {
+  Image image(40, 30);
+  for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
+    image.pixels[i] = 0.2f, image.pixels[i + 1] = 0.4f, image.pixels[i + 2] = 0.6f;
+    image.pixels[i + 3] = 0.8f;
+  }
+  const MipPyramid pyramid = build_mip_pyramid(image);
+  for (const double sx : {0.5, 1.0, 1.7, 4.0, 9.0}) {
+    for (const double sy : {0.5, 1.0, 2.5}) {
+      const AdaptiveFootprint f = footprint_of(sx, sy, 0.3, pyramid.level_count());
+      for (const Vec2 p : {Vec2{20.2, 15.1}, Vec2{0.6, 0.5}, Vec2{39.5, 29.4}, Vec2{3.3, 27.9}}) {
+        const Rgba s = adaptive_rgba(image, pyramid, f, p);
+        EXPECT_NEAR(s[0], 0.2f, 1e-6) << sx << " " << sy << " " << p.x;
+        EXPECT_NEAR(s[3], 0.8f, 1e-6) << sx << " " << sy << " " << p.x;
+      }
+      // Half a texel outside: half the value (the edge fade), then nothing.
+      EXPECT_NEAR(adaptive_rgba(image, pyramid, f, {0.0, 15.5})[3], 0.4f, 1e-6);
+      EXPECT_EQ(adaptive_rgba(image, pyramid, f, {-0.6, 15.5})[3], 0.0f);
+    }
+  }
+}
+
+// Continuity in the Jacobian: a smooth sweep of the footprint through the transition (from
+// magnification through σ = 1 to a 6× squash, isotropic and along one axis) changes the sample
+// at every point by an amount that shrinks with the step — a jump would not.
+TEST(AdaptiveFilter, TheSampleIsContinuousInTheJacobian) {
+  const Image image = noise_image(96, 96, 7);
+  const MipPyramid pyramid = build_mip_pyramid(image);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> pos(30.0, 66.0);
+  std::vector<Vec2> points(40);
+  for (Vec2& p : points) p = {pos(rng), pos(rng)};
+  for (const bool anisotropic : {false, true}) {
+    auto largest_change = [&](double step) {
+      double worst = 0.0;
+      for (double s = 0.8; s < 6.0; s += step) {
+        const double sy0 = anisotropic ? 1.0 : s, sy1 = anisotropic ? 1.0 : s + step;
+        const AdaptiveFootprint f0 = footprint_of(s, sy0, 0.25, pyramid.level_count());
+        const AdaptiveFootprint f1 = footprint_of(s + step, sy1, 0.25, pyramid.level_count());
+        for (const Vec2 p : points) {
+          const Rgba a = adaptive_rgba(image, pyramid, f0, p);
+          const Rgba b = adaptive_rgba(image, pyramid, f1, p);
+          for (int c = 0; c < 3; ++c) worst = std::max(worst, double(std::abs(a[c] - b[c])));
+        }
+      }
+      return worst;
+    };
+    const double coarse = largest_change(1e-2), fine = largest_change(1e-3);
+    SCOPED_TRACE(anisotropic ? "one axis" : "both axes");
+    EXPECT_LT(coarse, 0.05);
+    EXPECT_LT(fine, 0.25 * coarse);  // roughly linear in the step: no jump anywhere
+  }
+}
+
+}  // namespace
+}  // namespace morphox
