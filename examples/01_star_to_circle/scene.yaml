@@ -18,7 +18,6 @@ cage: [
 coordinates:
   method: mean-value
   exterior: clear
-sampling: {filter: bilinear}
 timeline:
   fps: 24
   frames: 1-48

@@ -7,7 +7,6 @@ coordinates:
   method: green
   green:
     open_edges: [2]
-sampling: {filter: bilinear}
 timeline:
   fps: 24
   frames: 1-24

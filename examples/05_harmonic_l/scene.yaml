@@ -7,7 +7,6 @@ cage: [[36, 36], [114, 36], [114, 146], [220, 146], [220, 220], [36, 220]]
 coordinates:
   method: harmonic
   mesh: {spacing: 8}
-sampling: {filter: bilinear}
 timeline:
   fps: 24
   frames: 1-24

@@ -9,6 +9,14 @@ namespace {
 // rounding, and a blend of 1e-12 towards the next level would move exact texels by as much.
 constexpr double kNegligibleBlend = 1e-6;
 
+// Within each octave of lod the blend towards the coarser level runs from 0 to 1 over
+// [kBlendStart, kBlendEnd], linearly; outside it one level alone is read (half the cost where
+// lod is near an integer, at most 2^¼ = 1.19× under- or over-filtering there). The first
+// octave starts later, at σ₂ = √2: up to there interpolation alone does not visibly alias
+// (bilinear's and bicubic's limit, docs/scene-format.md), and most pixels of a pose that
+// squashes a little stay at one interpolation.
+constexpr double kBlendStart = 0.25, kFirstBlendStart = 0.5, kBlendEnd = 0.75;
+
 // ewa.h's weight: a Gaussian (σ half the support) shifted to reach 0 at the rim q = 1.
 double rim_gaussian(double q) {
   const double floor_value = std::exp(-2.0);
@@ -36,13 +44,19 @@ AdaptiveFootprint adaptive_footprint(double jxx, double jxy, double jyx, double 
   double lod = std::min(std::log2(extent), double(top));
   if (lod < kNegligibleBlend) lod = 0.0;
   f.level = int(std::floor(lod));
-  f.blend = float(lod - f.level);
-  if (f.level >= top || f.blend < kNegligibleBlend) f.blend = 0.0f;
+  // The two levels are blended over part of each octave only (kBlendStart … kBlendEnd).
+  const double start = f.level == 0 ? kFirstBlendStart : kBlendStart;
+  const double blend = std::clamp((lod - f.level - start) / (kBlendEnd - start), 0.0, 1.0);
+  if (blend >= 1.0 && f.level < top) {
+    f.level += 1;
+  } else if (f.level < top && blend >= kNegligibleBlend) {
+    f.blend = float(blend);
+  }
   f.scale = std::ldexp(1.0, -f.level);
 
   // Along the major axis, the extent beyond what the level filters.
   const double reach2 = major2 - extent * extent;
-  const double spacing = 0.5 * extent;
+  const double spacing = extent;                // one texel of the level
   if (!(reach2 > spacing * spacing)) return f;  // no probe besides the centre has weight
   const double reach = std::sqrt(reach2);
   // Unit major axis: an eigenvector of J⁻¹J⁻ᵀ for major2, from the row of M − major2·I that

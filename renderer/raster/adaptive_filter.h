@@ -5,21 +5,23 @@
 /// For an output pixel whose canvas → source Jacobian is J⁻¹ (texels per output pixel), let
 /// σ₁ ≥ σ₂ be its singular values (the semi-axes of the footprint ellipse of a unit output
 /// pixel, in level-0 texels) and e₁ the major axis. Then
-///   m = max(1, σ₂, σ₁ / kAdaptiveMaxAnisotropy)     the extent the pyramid level filters,
-///   lod = log₂ m                                    levels ⌊lod⌋ and ⌊lod⌋ + 1, blended linearly,
-///   ℓ = sqrt(σ₁² − m²)                              the extent left along e₁ beyond it,
-/// and the sample is Σₖ wₖ · interp(p + k·h·e₁) over the probes |k·h| < ℓ spaced h = m / 2,
-/// with wₖ ∝ w((k·h / ℓ)²) (ewa.h's Gaussian, 0 at the rim) normalised to sum 1, and interp the
-/// clamped Catmull-Rom interpolation of that level (sampling.h's bicubic, with edge texels
-/// repeated beyond the image; the image's own half-texel fade is applied once, at p).
+///   m = max(1, σ₂, σ₁ / kAdaptiveMaxAnisotropy)   the extent the pyramid level filters,
+///   lod = log₂ m                                  levels ⌊lod⌋ and ⌊lod⌋ + 1, blended linearly
+///                                                 over lod ∈ [¼, ¾] of an octave only
+///                                                 ([½, ¾] for the first),
+///   ℓ = sqrt(σ₁² − m²)                            the extent left along e₁ beyond it,
+/// and the sample is Σₖ wₖ · interp(p + k·m·e₁) over the probes |k·m| < ℓ (one texel of the
+/// level apart), with wₖ ∝ w((k·m / ℓ)²) (ewa.h's Gaussian, 0 at the rim) normalised to sum 1,
+/// and interp the clamped Catmull-Rom interpolation of the level (sampling.h's bicubic, with
+/// edge texels repeated beyond the image; the image's own half-texel fade is applied once, at p).
 ///
 /// So where σ₁ ≤ 1 (identity, translation, rotation, magnification) the sample is the
 /// interpolation of level 0 alone; it is exact on texel centres (fractions within
-/// kTexelCentreSnap of a centre are snapped onto it, weights exactly 1 and 0). As σ₁ grows past
-/// one texel the probes along e₁ enter one by one with weight 0 and the level blend starts at
-/// 0 as σ₂ passes 1, so the filter changes continuously with the Jacobian: a smooth change of
-/// squash shows no jump in sharpness, and neighbouring triangles differ only as much as their
-/// Jacobians do.
+/// kTexelCentreSnap of a centre are snapped onto it, weights exactly 1 and 0). Past one texel
+/// the probes along e₁ enter one by one with weight 0 (the first at σ₁ = √2·m) and the level
+/// blend grows from 0 (from σ₂ = √2), so the filter changes continuously with the Jacobian: a
+/// smooth change of squash shows no jump in sharpness, and neighbouring triangles differ only as
+/// much as their Jacobians do.
 
 #include <algorithm>
 #include <array>
@@ -34,8 +36,8 @@ namespace morphox {
 
 /// Beyond this ratio of major to minor extent the minor one is widened (coarser level).
 constexpr double kAdaptiveMaxAnisotropy = 8.0;
-/// Probes on each side of the centre: 2·ℓ/m < 2·kAdaptiveMaxAnisotropy.
-constexpr int kAdaptiveMaxProbes = 2 * int(kAdaptiveMaxAnisotropy);
+/// Probes on each side of the centre: ℓ/m < kAdaptiveMaxAnisotropy.
+constexpr int kAdaptiveMaxProbes = int(kAdaptiveMaxAnisotropy);
 /// Fractions of a texel this close to 0 or 1 are snapped to the texel centre (exactness at rest:
 /// the mesh map is the identity only up to rounding, ~1e-10 texel).
 constexpr double kTexelCentreSnap = 1.0 / 65536.0;
@@ -46,7 +48,7 @@ struct AdaptiveFootprint {
   int level = 0;        ///< the finer of the two levels filtered
   float blend = 0.0f;   ///< weight of level + 1 (0: level only)
   double scale = 1.0;   ///< 2^−level: level-0 texels to `level` texels
-  double step_x = 0.0;  ///< probe spacing h·e₁, level-0 texels
+  double step_x = 0.0;  ///< probe spacing m·e₁, level-0 texels
   double step_y = 0.0;
   int probes = 0;  ///< probes on each side of the centre (0: the centre alone)
   /// weight[k] for the probes at ±k (weight[0] the centre); Σ over all probes is 1.
@@ -106,18 +108,7 @@ inline Rgba catmull_rom_edge_clamped(ImageView level, double u, double v) {
   catmull_rom_weights(ty, wy);
   Rgba sum{}, lo, hi;
   if (inside) {
-    for (int j = 0; j < 4; ++j) {
-      const float* row = level.at(int(x0 - 1), int(y0 - 1 + j));
-      const Rgba line = wx[0] * load_rgba(row) + wx[1] * load_rgba(row + 4) +
-                        wx[2] * load_rgba(row + 8) + wx[3] * load_rgba(row + 12);
-      sum += wy[j] * line;
-    }
-    const float* a = level.at(int(x0), int(y0));
-    const float* c = a + std::size_t(level.width) * 4;
-    lo = min_rgba(min_rgba(load_rgba(a), load_rgba(a + 4)),
-                  min_rgba(load_rgba(c), load_rgba(c + 4)));
-    hi = max_rgba(max_rgba(load_rgba(a), load_rgba(a + 4)),
-                  max_rgba(load_rgba(c), load_rgba(c + 4)));
+    sum = catmull_rom_inside(level, x0, y0, wx, wy, lo, hi);
   } else {
     int xs[4], ys[4];
     for (int k = 0; k < 4; ++k) {
@@ -134,9 +125,7 @@ inline Rgba catmull_rom_edge_clamped(ImageView level, double u, double v) {
     lo = min_rgba(min_rgba(t00, t10), min_rgba(t01, t11));
     hi = max_rgba(max_rgba(t00, t10), max_rgba(t01, t11));
   }
-  const Rgba r = min_rgba(max_rgba(sum, lo), hi);
-  const Rgba alpha = {r[3], r[3], r[3], r[3]};
-  return min_rgba(r, alpha);
+  return clamp_to_range(sum, lo, hi);
 }
 
 namespace adaptive_detail {

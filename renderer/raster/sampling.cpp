@@ -17,7 +17,8 @@ void sample(const Image& source, Filter filter, Vec2 p, float out[4]) {
       store_rgba(bicubic_rgba(source, p), out);
       return;
     default:
-      throw std::invalid_argument("sample: the ewa filter needs a footprint (ewa_rgba)");
+      throw std::invalid_argument(
+          "sample: the ewa and adaptive filters need a footprint (ewa_rgba, adaptive_rgba)");
   }
 }
 

@@ -144,6 +144,32 @@ inline Rgba max_rgba(Rgba a, Rgba b) {
   return a > b ? a : b;
 }
 
+// The Catmull-Rom sum over the 4 × 4 texels from (x0 − 1, y0 − 1), all inside the image, and
+// in lo, hi the range of the 2 × 2 texels from (x0, y0).
+inline Rgba catmull_rom_inside(ImageView s, long x0, long y0, const float wx[4], const float wy[4],
+                               Rgba& lo, Rgba& hi) {
+  Rgba sum{};
+  for (int j = 0; j < 4; ++j) {
+    const float* row = s.at(int(x0 - 1), int(y0 - 1 + j));
+    const Rgba line = wx[0] * load_rgba(row) + wx[1] * load_rgba(row + 4) +
+                      wx[2] * load_rgba(row + 8) + wx[3] * load_rgba(row + 12);
+    sum += wy[j] * line;
+  }
+  const float* a = s.at(int(x0), int(y0));
+  const float* c = a + std::size_t(s.width) * 4;
+  lo = min_rgba(min_rgba(load_rgba(a), load_rgba(a + 4)), min_rgba(load_rgba(c), load_rgba(c + 4)));
+  hi = max_rgba(max_rgba(load_rgba(a), load_rgba(a + 4)), max_rgba(load_rgba(c), load_rgba(c + 4)));
+  return sum;
+}
+
+// The ringing clamp: each channel into [lo, hi], then colour at most alpha (a valid
+// premultiplied value).
+inline Rgba clamp_to_range(Rgba sum, Rgba lo, Rgba hi) {
+  const Rgba r = min_rgba(max_rgba(sum, lo), hi);
+  const Rgba alpha = {r[3], r[3], r[3], r[3]};
+  return min_rgba(r, alpha);
+}
+
 }  // namespace sampling_detail
 
 /// Bicubic: Catmull-Rom (B = 0, C = 1/2; interpolating, so exact at texel centres) over the
@@ -161,18 +187,7 @@ inline Rgba bicubic_rgba(ImageView source, Vec2 p) {
   catmull_rom_weights(float(v - double(y0)), wy);
   Rgba sum{}, lo, hi;
   if (x0 >= 1 && y0 >= 1 && x0 + 2 < source.width && y0 + 2 < source.height) {
-    for (int j = 0; j < 4; ++j) {
-      const float* row = source.at(int(x0 - 1), int(y0 - 1 + j));
-      const Rgba line = wx[0] * load_rgba(row) + wx[1] * load_rgba(row + 4) +
-                        wx[2] * load_rgba(row + 8) + wx[3] * load_rgba(row + 12);
-      sum += wy[j] * line;
-    }
-    const float* a = source.at(int(x0), int(y0));
-    const float* c = a + std::size_t(source.width) * 4;
-    lo = min_rgba(min_rgba(load_rgba(a), load_rgba(a + 4)),
-                  min_rgba(load_rgba(c), load_rgba(c + 4)));
-    hi = max_rgba(max_rgba(load_rgba(a), load_rgba(a + 4)),
-                  max_rgba(load_rgba(c), load_rgba(c + 4)));
+    sum = catmull_rom_inside(source, x0, y0, wx, wy, lo, hi);
   } else {
     for (int j = 0; j < 4; ++j) {
       Rgba line{};
@@ -185,9 +200,7 @@ inline Rgba bicubic_rgba(ImageView source, Vec2 p) {
     lo = min_rgba(min_rgba(t00, t10), min_rgba(t01, t11));
     hi = max_rgba(max_rgba(t00, t10), max_rgba(t01, t11));
   }
-  Rgba r = min_rgba(max_rgba(sum, lo), hi);
-  const Rgba alpha = {r[3], r[3], r[3], r[3]};
-  return min_rgba(r, alpha);
+  return clamp_to_range(sum, lo, hi);
 }
 
 /// Dispatches on `filter`: nearest, bilinear or bicubic (ewa needs a footprint and a pyramid:

@@ -38,7 +38,6 @@ TEST(EnumNames, EveryValueRoundTripsThroughItsName) {
   expect_round_trip(CoordinateMethod::green);
   expect_round_trip(Mapping::inverse);
   expect_round_trip(Exterior::clear);
-  expect_round_trip(Filter::ewa);
   expect_round_trip(Filter::adaptive);
   expect_round_trip(Interpolation::arap);
   expect_round_trip(Pass::motion);

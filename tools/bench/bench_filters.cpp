@@ -1,10 +1,12 @@
-// Image quality: the ewa frame against bilinear at 1080p / 32 vertices (same workload as
-// BM_ForwardFrame1080p, silhouette antialiasing included in both), and the aliasing of a
-// squashed checkerboard against its box-filtered reference with each filter.
+// Image quality: the filters' frames against bilinear at 1080p / 32 vertices (same workload as
+// BM_ForwardFrame1080p, silhouette antialiasing included), the same with the whole frame
+// minified, and the aliasing of a squashed checkerboard against its box-filtered reference.
 
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <cmath>
+#include <string>
 
 #include "renderer/render/frame_renderer.h"
 #include "renderer/render/prepare.h"
@@ -12,6 +14,22 @@
 
 namespace morphox::bench {
 namespace {
+
+const char* filter_label(Filter filter) {
+  switch (filter) {
+    case Filter::nearest:
+      return "nearest";
+    case Filter::bilinear:
+      return "bilinear";
+    case Filter::bicubic:
+      return "bicubic";
+    case Filter::ewa:
+      return "ewa";
+    case Filter::adaptive:
+      return "adaptive";
+  }
+  return "?";
+}
 
 void BM_FilterFrame1080p(benchmark::State& state) {
   Scene scene = full_hd_scene(32);
@@ -22,11 +40,37 @@ void BM_FilterFrame1080p(benchmark::State& state) {
     Image frame = render_pose(prepared, pose);
     benchmark::DoNotOptimize(frame.pixels.data());
   }
-  state.SetLabel(state.range(0) == int(Filter::ewa) ? "ewa" : "bilinear");
+  state.SetLabel(filter_label(scene.sampling.filter));
 }
 BENCHMARK(BM_FilterFrame1080p)
     ->Arg(int(Filter::bilinear))
+    ->Arg(int(Filter::bicubic))
     ->Arg(int(Filter::ewa))
+    ->Arg(int(Filter::adaptive))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+// The same frame with the whole canvas minified: the source is (2·1920) × (1080·s_y) and the
+// cage is the 1080p star scaled by (2, s_y), posed by the 1080p pose, so every output pixel
+// covers about 2 × s_y texels. Arg 0: the filter; Arg 1: s_y = 2 (uniform 2×) or 1 (2× along x
+// only, the anisotropic case).
+void BM_FilterFrameMinified1080p(benchmark::State& state) {
+  const double sy = double(state.range(1));
+  Scene scene = full_hd_scene(32);
+  const Pose pose = non_affine_pose(scene.cage);
+  for (Vec2& v : scene.cage) v = {2.0 * v.x, sy * v.y};
+  scene.canvas.size = std::array<int, 2>{1920, 1080};
+  scene.sampling.filter = Filter(state.range(0));
+  const PreparedScene prepared = prepare_scene(scene, gradient_image(3840, int(1080 * sy)));
+  for (auto _ : state) {
+    Image frame = render_pose(prepared, pose);
+    benchmark::DoNotOptimize(frame.pixels.data());
+  }
+  state.SetLabel(std::string(filter_label(scene.sampling.filter)) + (sy == 1.0 ? " 2x1" : " 2x2"));
+}
+BENCHMARK(BM_FilterFrameMinified1080p)
+    ->ArgsProduct({{int(Filter::bilinear), int(Filter::ewa), int(Filter::adaptive)}, {2, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
@@ -50,10 +94,10 @@ void BM_SquashedCheckerboardAliasing(benchmark::State& state) {
   scene.timeline.frames = {1};
   Pose pose;
   for (Vec2 v : scene.cage) pose.push_back((1.0 / squash) * v);
-  double rms[2] = {0, 0};
-  const Filter filters[2] = {Filter::bilinear, Filter::ewa};
+  double rms[3] = {0, 0, 0};
+  const Filter filters[3] = {Filter::bilinear, Filter::ewa, Filter::adaptive};
   for (auto _ : state) {
-    for (int k = 0; k < 2; ++k) {
+    for (int k = 0; k < 3; ++k) {
       scene.sampling.filter = filters[k];
       const PreparedScene prepared = prepare_scene(scene, source);
       const Image frame = render_pose(prepared, pose);
@@ -73,6 +117,7 @@ void BM_SquashedCheckerboardAliasing(benchmark::State& state) {
   }
   state.counters["rms_bilinear"] = rms[0];
   state.counters["rms_ewa"] = rms[1];
+  state.counters["rms_adaptive"] = rms[2];
   state.counters["bilinear_over_ewa"] = rms[0] / rms[1];
 }
 BENCHMARK(BM_SquashedCheckerboardAliasing)->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -54,9 +54,9 @@ TEST(AdaptiveFilter, SquashAlongOneAxisProbesAlongItOnLevelZero) {
   const AdaptiveFootprint f = footprint_of(4.0, 1.0, 0.0, 10);
   EXPECT_EQ(f.level, 0);
   EXPECT_EQ(f.blend, 0.0f);
-  // ℓ = sqrt(16 − 1), spacing ½: probes at ±0.5 … ±3.5.
-  EXPECT_EQ(f.probes, 7);
-  EXPECT_NEAR(std::abs(f.step_x), 0.5, 1e-12);
+  // ℓ = sqrt(16 − 1) = 3.87, spacing 1: probes at ±1, ±2, ±3.
+  EXPECT_EQ(f.probes, 3);
+  EXPECT_NEAR(std::abs(f.step_x), 1.0, 1e-12);
   EXPECT_NEAR(f.step_y, 0.0, 1e-12);
   double total = f.weight[0];
   for (int k = 1; k <= f.probes; ++k) {
@@ -75,9 +75,19 @@ TEST(AdaptiveFilter, UniformSquashUsesTheLevelOfItsExtent) {
   EXPECT_EQ(f.level, 2);
   EXPECT_EQ(f.blend, 0.0f);
   EXPECT_EQ(f.probes, 0);
+  // lod = log₂ 3 = 1.585: blended over the middle half of the octave, (0.585 − ¼) / ½.
   const AdaptiveFootprint g = footprint_of(3.0, 3.0, 0.0, 10);
   EXPECT_EQ(g.level, 1);
-  EXPECT_NEAR(g.blend, std::log2(3.0) - 1.0, 1e-6);
+  EXPECT_NEAR(g.blend, (std::log2(3.0) - 1.25) / 0.5, 1e-6);
+  // The first octave blends from lod ½ (σ = √2) to ¾ only.
+  EXPECT_EQ(footprint_of(1.4, 1.4, 0.0, 10).blend, 0.0f);
+  EXPECT_EQ(footprint_of(1.4, 1.4, 0.0, 10).level, 0);
+  EXPECT_NEAR(footprint_of(std::exp2(0.625), std::exp2(0.625), 0.0, 10).blend, 0.5, 1e-6);
+  // Near an integer lod, one level alone: 2^1.2 → level 1, 2^1.8 → level 2.
+  EXPECT_EQ(footprint_of(std::exp2(1.2), std::exp2(1.2), 0.0, 10).blend, 0.0f);
+  EXPECT_EQ(footprint_of(std::exp2(1.2), std::exp2(1.2), 0.0, 10).level, 1);
+  EXPECT_EQ(footprint_of(std::exp2(1.8), std::exp2(1.8), 0.0, 10).blend, 0.0f);
+  EXPECT_EQ(footprint_of(std::exp2(1.8), std::exp2(1.8), 0.0, 10).level, 2);
   // Capped by the pyramid's top level.
   const AdaptiveFootprint top = footprint_of(1e6, 1e6, 0.0, 4);
   EXPECT_EQ(top.level, 3);
