@@ -10,25 +10,14 @@
 
 #include "renderer/render/frame_renderer.h"
 #include "renderer/render/prepare.h"
+#include "scene/enum_names.h"
 #include "tools/bench/bench_scenes.h"
 
 namespace morphox::bench {
 namespace {
 
-const char* filter_label(Filter filter) {
-  switch (filter) {
-    case Filter::nearest:
-      return "nearest";
-    case Filter::bilinear:
-      return "bilinear";
-    case Filter::bicubic:
-      return "bicubic";
-    case Filter::ewa:
-      return "ewa";
-    case Filter::adaptive:
-      return "adaptive";
-  }
-  return "?";
+std::string filter_label(Filter filter) {
+  return std::string(enum_name(filter));
 }
 
 void BM_FilterFrame1080p(benchmark::State& state) {
@@ -67,7 +56,7 @@ void BM_FilterFrameMinified1080p(benchmark::State& state) {
     Image frame = render_pose(prepared, pose);
     benchmark::DoNotOptimize(frame.pixels.data());
   }
-  state.SetLabel(std::string(filter_label(scene.sampling.filter)) + (sy == 1.0 ? " 2x1" : " 2x2"));
+  state.SetLabel(filter_label(scene.sampling.filter) + (sy == 1.0 ? " 2x1" : " 2x2"));
 }
 BENCHMARK(BM_FilterFrameMinified1080p)
     ->ArgsProduct({{int(Filter::bilinear), int(Filter::ewa), int(Filter::adaptive)}, {2, 1}})
