@@ -13,6 +13,8 @@ option(MORPHOX_BUILD_BENCH "Build tools/bench (needs Google Benchmark)" ON)
 # libFuzzer targets (tools/fuzz, run by tools/fuzz/run.sh): configure with
 # CC=clang-14 CXX=clang++-14; every target is then built with ASan and UBSan.
 option(MORPHOX_FUZZ "Build the libFuzzer targets of tools/fuzz (needs clang)" OFF)
+# -DMORPHOX_SANITIZE=address,undefined: every target built with those sanitizers.
+include(cmake/sanitize.cmake)
 
 find_package(yaml-cpp 0.7 REQUIRED)
 find_package(OpenImageIO 2.4 REQUIRED)
