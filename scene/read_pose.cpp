@@ -83,7 +83,7 @@ bool read_operation(Reader& r, const Entry& e, const std::string& path, PoseOper
           ok = r.vec2(*by, by_path, op.factor);
         } else {
           double s = 1.0;
-          ok = r.number(*by, by_path, s);
+          ok = r.number(*by, by_path, s) && r.within_coordinate_range(by->where(), by_path, s);
           op.factor = {s, s};
         }
       }
@@ -127,7 +127,8 @@ bool read_operation(Reader& r, const Entry& e, const std::string& path, PoseOper
       const Entry* center = r.required(*f, "center", path);
       bool ok = center && r.vec2(*center, join_path(path, "center"), op.center);
       const Entry* radius = r.required(*f, "radius", path);
-      ok = radius && r.positive(*radius, join_path(path, "radius"), op.radius) && ok;
+      ok = radius && r.positive(*radius, join_path(path, "radius"), op.radius) &&
+           r.within_coordinate_range(radius->where(), join_path(path, "radius"), op.radius) && ok;
       if (regular) {
         if (const Entry* rot = f->find("rotation")) {
           ok = r.number(*rot, join_path(path, "rotation"), op.degrees) && ok;

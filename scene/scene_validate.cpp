@@ -1,11 +1,13 @@
 #include "scene/scene_validate.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "core/polygon.h"
 #include "scene/enum_names.h"
 #include "scene/scene_io.h"
+#include "scene/timeline.h"
 
 namespace morphox {
 namespace {
@@ -25,6 +27,9 @@ class Checker {
   void error(const std::string& path, std::string message) {
     errors_.push_back({scene_.file, location_of(scene_, path), std::move(message)});
   }
+
+  /// Nothing reported and nothing unparsed: the scene is complete and consistent so far.
+  bool clean() const { return errors_.empty() && unparsed_.empty(); }
 
   std::vector<Diagnostic> take() { return std::move(errors_); }
 
@@ -169,6 +174,23 @@ void check_key_order(const Scene& scene, Checker& c) {
   }
 }
 
+// Every number is within ±kMaxCoordinate, but operations can carry a key's pose beyond it
+// (scale by 1000 of a 2000 px cage); such a pose would reach the renderer only as an overflow.
+void check_key_pose_range(const Scene& scene, Checker& c) {
+  const std::vector<Pose> poses = resolve_key_poses(scene);
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    for (std::size_t v = 0; v < poses[k].size(); ++v) {
+      const Vec2 p = poses[k][v];
+      if (std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate) continue;
+      const std::string path = "timeline.keys[" + std::to_string(k) + "].pose";
+      c.error(path, path + ": moves cage vertex " + std::to_string(v) + " to " + point_text(p) +
+                        ", out of range (a pose must stay within ±" +
+                        std::to_string(int(kMaxCoordinate)) + " px)");
+      break;
+    }
+  }
+}
+
 }  // namespace
 
 // Green coordinates: the map beyond the cage exists only through open edges (partial cages),
@@ -212,6 +234,8 @@ std::vector<Diagnostic> validate_scene(const Scene& scene, const UnparsedPaths& 
   check_key_order(scene, c);
   check_green(scene, c);
   check_passes(scene, c);
+  // Resolving poses needs consistent keys, groups and vertex counts.
+  if (c.clean()) check_key_pose_range(scene, c);
   return c.take();
 }
 

@@ -15,6 +15,12 @@ namespace morphox {
 /// on them are skipped.
 using UnparsedPaths = std::set<std::string>;
 
+/// The largest |x| or |y| of any position, offset or radius a scene may give or its key poses
+/// may reach, in pixels (docs/scene-format.md): far beyond any canvas, yet small enough that
+/// the rasterizer's fixed point (rasterizer.h, |x| < 2^21 px) and the coordinate sums stay
+/// exact and finite.
+constexpr double kMaxCoordinate = 1e6;
+
 std::vector<Diagnostic> validate_scene(const Scene& scene, const UnparsedPaths& unparsed);
 
 }  // namespace morphox

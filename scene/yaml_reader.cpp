@@ -199,9 +199,24 @@ bool Reader::vec2(const YAML::Node& node, SourceLocation at, const std::string& 
                                      : quoted_scalar(node)));
     return fail(path);
   }
-  bool ok = number(node[0], to_location(node[0].Mark()), index_path(path, 0), out.x);
-  ok = number(node[1], to_location(node[1].Mark()), index_path(path, 1), out.y) && ok;
+  bool ok = true;
+  for (int i = 0; i < 2; ++i) {
+    const SourceLocation item_at = to_location(node[i].Mark());
+    double& v = i == 0 ? out.x : out.y;
+    if (!number(node[i], item_at, index_path(path, i), v)) {
+      ok = false;
+    } else if (!within_coordinate_range(item_at, index_path(path, i), v)) {
+      ok = false;
+    }
+  }
   return ok || fail(path);
+}
+
+bool Reader::within_coordinate_range(SourceLocation at, const std::string& path, double value) {
+  if (std::abs(value) <= kMaxCoordinate) return true;
+  error(at, path + ": " + format_number(value) + " is out of range (positions, offsets, radii " +
+                "and scale factors must be within ±" + format_number(kMaxCoordinate) + ")");
+  return fail(path);
 }
 bool Reader::vec2(const Entry& e, const std::string& path, Vec2& out) {
   return vec2(e.value, e.where(), path, out);

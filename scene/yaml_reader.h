@@ -96,6 +96,9 @@ class Reader {
   /// A point [x, y].
   bool vec2(const YAML::Node& node, SourceLocation at, const std::string& path, Vec2& out);
   bool vec2(const Entry& e, const std::string& path, Vec2& out);
+  /// Checks |value| ≤ kMaxCoordinate (scene_validate.h); vec2 and points check it for both
+  /// numbers.
+  bool within_coordinate_range(SourceLocation at, const std::string& path, double value);
   /// A list of points [[x, y], …].
   bool points(const YAML::Node& node, SourceLocation at, const std::string& path,
               std::vector<Vec2>& out);
