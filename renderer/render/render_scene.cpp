@@ -1,6 +1,8 @@
 #include "renderer/render/render_scene.h"
 
 #include <algorithm>
+#include <new>
+#include <stdexcept>
 
 #include "renderer/render/prepare.h"
 #include "renderer/render/stopwatch.h"
@@ -11,6 +13,26 @@ namespace morphox {
 double PrepareReport::other_seconds() const {
   return std::max(0.0, seconds - times.total());
 }
+
+namespace {
+
+// Prepares the scene, saying which scene a failure came from: the libraries below (CGAL,
+// Eigen, the coordinate routines) report only what went wrong, not for which input.
+PreparedScene prepare_or_explain(const Scene& scene, CoordinateCache* cache, PrepareTimes* times) {
+  const std::string doing = "preparing '" + scene.file + "' (image '" + scene.image + "', " +
+                            std::to_string(scene.cage.size()) + "-vertex cage)";
+  try {
+    return prepare_scene(scene, cache, times);
+  } catch (const SceneError&) {
+    throw;  // already located in the scene file
+  } catch (const std::bad_alloc&) {
+    throw std::runtime_error(doing + ": out of memory");
+  } catch (const std::exception& e) {
+    throw std::runtime_error(doing + ": " + e.what());
+  }
+}
+
+}  // namespace
 
 std::string output_pattern_for(const Scene& scene, const std::string& requested) {
   return requested.empty() ? scene.output.path : requested;
@@ -32,7 +54,7 @@ RenderSceneReport render_scene(const Scene& scene, const RenderJob& job) {
   CoordinateCache cache;
   cache.dir = job.cache_dir;
   const PreparedScene prepared =
-      prepare_scene(adjusted, job.cache_dir.empty() ? nullptr : &cache, &prepare.times);
+      prepare_or_explain(adjusted, job.cache_dir.empty() ? nullptr : &cache, &prepare.times);
   prepare.seconds = preparing.seconds();
   prepare.cache_used = !job.cache_dir.empty();
   prepare.cache_lookup = cache.lookup;

@@ -4,6 +4,7 @@
 #include <exception>
 #include <filesystem>
 #include <mutex>
+#include <new>
 #include <stdexcept>
 #include <utility>
 
@@ -45,6 +46,24 @@ void refuse_existing_outputs(const std::string& pattern, const std::vector<int>&
   if (!found.empty()) throw ExistingOutputsError(std::move(found), frames.size());
 }
 
+namespace {
+
+// A frame's failure as "frame 7 ('out/s.0007.png'): reason", so that a message from deep in the
+// renderer or an image library says which frame and file it was about.
+[[noreturn]] void rethrow_naming_frame(const std::exception_ptr& failure, int frame,
+                                       const std::string& path) {
+  const std::string doing = "frame " + std::to_string(frame) + " ('" + path + "')";
+  try {
+    std::rethrow_exception(failure);
+  } catch (const std::bad_alloc&) {
+    throw std::runtime_error(doing + ": out of memory");
+  } catch (const std::exception& e) {
+    throw std::runtime_error(doing + ": " + e.what());
+  }
+}
+
+}  // namespace
+
 SequenceReport render_sequence(const PreparedScene& prepared, const SequenceOptions& options) {
   const Stopwatch elapsed;
   const std::vector<std::string> paths = frame_paths(options.output_pattern, options.frames);
@@ -54,7 +73,12 @@ SequenceReport render_sequence(const PreparedScene& prepared, const SequenceOpti
   // Folders are made up front, once, rather than racing inside the frame tasks.
   for (const std::string& p : paths) {
     const auto parent = std::filesystem::path(p).parent_path();
-    if (!parent.empty()) std::filesystem::create_directories(parent);
+    std::error_code ec;
+    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+    if (ec) {
+      throw std::runtime_error("cannot create the folder '" + parent.string() + "' for '" + p +
+                               "': " + ec.message());
+    }
   }
 
   SequenceReport report;
@@ -129,8 +153,8 @@ SequenceReport render_sequence(const PreparedScene& prepared, const SequenceOpti
     }
   });
 
-  for (const auto& failure : failures) {
-    if (failure) std::rethrow_exception(failure);
+  for (std::size_t i = 0; i < failures.size(); ++i) {
+    if (failures[i]) rethrow_naming_frame(failures[i], options.frames[i], paths[i]);
   }
   report.cancelled = options.cancel && options.cancel->load();
   report.seconds = elapsed.seconds();

@@ -108,6 +108,18 @@ void print_json(const Scene& scene, ImageSize size, int cw, int ch) {
 int run_check(const std::string& path, const std::vector<std::string>& overrides, bool json) {
   std::optional<Scene> scene = load_scene_or_report(path, overrides);
   if (!scene) return kExitUsage;
+  // What `render` would refuse before preparing: the frames cannot be written as the scene
+  // says (several frames to one file, a folder that cannot be created).
+  if (!scene->output.path.empty()) {
+    const OutputPattern output{scene->output.path, false};
+    const auto& frames = scene->timeline.frames;
+    const std::string problem =
+        output_problem(output, frames.size(), frames.empty() ? 0 : frames.front());
+    if (!problem.empty()) {
+      report_output_problem(*scene, output, problem);
+      return kExitUsage;
+    }
+  }
   ImageSize size;
   try {
     size = read_image_size(scene->image);
@@ -116,7 +128,7 @@ int run_check(const std::string& path, const std::vector<std::string>& overrides
                                   "cannot read image '" + scene->image + "': " + e.what()}});
     return kExitUsage;
   } catch (const ImageModuleError& e) {  // a PNG/EXR size needs no module; others do
-    print_error(e.what());
+    print_failure("reading the size of image '" + scene->image + "'", e);
     return kExitFailure;
   }
   if (!scene->image_colorspace.empty()) {
@@ -124,7 +136,7 @@ int run_check(const std::string& path, const std::vector<std::string>& overrides
     try {
       problem = colour_space_error(scene->image_colorspace);
     } catch (const ImageModuleError& e) {
-      print_error(e.what());
+      print_failure("checking image_colorspace '" + scene->image_colorspace + "'", e);
       return kExitFailure;
     }
     if (!problem.empty()) {

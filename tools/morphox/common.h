@@ -1,6 +1,7 @@
 #pragma once
 // Helpers shared by the subcommands: loading a scene with its diagnostics, exit codes.
 
+#include <exception>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,5 +42,25 @@ std::optional<std::vector<int>> frames_or_report(const Scene& scene, const std::
 
 /// Prints `morphox: error: message` to stderr.
 void print_error(const std::string& message);
+
+/// Prints `morphox: error: DOING: REASON` for a failure while DOING (which names the file it
+/// was about); REASON is "out of memory" for std::bad_alloc, else e.what().
+void print_failure(const std::string& doing, const std::exception& e);
+
+/// Where a render's output pattern came from, for messages that name it.
+struct OutputPattern {
+  std::string pattern;
+  bool from_flag = false;  ///< -o/--output rather than the scene's output.path
+};
+
+/// Why frames written to `output` as `frame_count` frames (the first one `first_frame`) would
+/// fail: no placeholder for several frames, an unwritable format, a folder that cannot be
+/// created or written. Empty when none. Nothing is created.
+std::string output_problem(const OutputPattern& output, std::size_t frame_count, int first_frame);
+
+/// Prints an output problem: `scene.yaml:line:col: error: output.path: …` for the scene's
+/// pattern, `morphox: error: --output 'PATTERN': …` for the flag's.
+void report_output_problem(const Scene& scene, const OutputPattern& output,
+                           const std::string& problem);
 
 }  // namespace morphox::cli

@@ -1,6 +1,8 @@
 // `morphox coords`: prints the cage coordinates of points, one line per point.
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -38,7 +40,7 @@ bool read_points_file(const std::string& path, std::vector<Vec2>& points) {
   } else {
     std::ifstream in(path);
     if (!in) {
-      print_error("cannot open '" + path + "'");
+      print_error("cannot open '" + path + "': " + std::strerror(errno));
       return false;
     }
     result = read_point_list(in, path);
@@ -49,6 +51,34 @@ bool read_points_file(const std::string& path, std::vector<Vec2>& points) {
   }
   points = std::move(result.points);
   return true;
+}
+
+// Prints one line per point (the Jacobian with --jacobian).
+int print_coordinates(const CoordsOptions& o, const std::optional<Scene>& scene,
+                      const RenderSettings& settings, const std::vector<Vec2>& points) {
+  if (o.jacobian) {
+    // The pose: the scene's timeline at --frame, else the rest cage (identity).
+    const Pose pose =
+        o.has_frame ? TimelineEvaluator(*scene).pose_at(o.frame) : Pose(settings.rest_cage);
+    const ExactMap map(settings);
+    for (const Vec2& p : points) {
+      const Jacobian2 j = map.jacobian(p, pose);
+      std::printf("%.17g %.17g %.17g %.17g\n", j[0], j[1], j[2], j[3]);
+    }
+    return kExitOk;
+  }
+  // Harmonic solves on the rest mesh here (zeros outside the cage); green prints the
+  // partial-cage map's φ then ψ, the raw values outside the cage and beyond no open edge.
+  const CoordinateSampler sampler(settings);
+  std::vector<double> values(sampler.size());
+  for (const Vec2& p : points) {
+    sampler.evaluate_or_raw(p, values);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      std::printf(i ? " %.17g" : "%.17g", values[i]);
+    }
+    std::printf("\n");
+  }
+  return kExitOk;
 }
 
 int run_coords(const CoordsOptions& o) {
@@ -64,7 +94,8 @@ int run_coords(const CoordsOptions& o) {
     return kExitUsage;
   }
   if (cage.size() < 3 || !is_simple_polygon(cage)) {
-    print_error("the cage must be a simple polygon with at least 3 vertices");
+    print_error("--cage '" + o.cage + "': the cage must be a simple polygon with at least 3 " +
+                "vertices");
     return kExitUsage;
   }
   const std::optional<CoordinateMethod> method = enum_from_name<CoordinateMethod>(o.method);
@@ -88,34 +119,14 @@ int run_coords(const CoordsOptions& o) {
     if (o.spacing) settings.mesh.spacing = *o.spacing;
     if (o.tolerance) settings.mesh.tolerance = *o.tolerance;
   }
-  if (o.jacobian) {
-    // The pose: the scene's timeline at --frame, else the rest cage (identity).
-    const Pose pose = o.has_frame ? TimelineEvaluator(*scene).pose_at(o.frame) : Pose(cage);
-    const ExactMap map(settings);
-    for (const Vec2& p : points) {
-      const Jacobian2 j = map.jacobian(p, pose);
-      std::printf("%.17g %.17g %.17g %.17g\n", j[0], j[1], j[2], j[3]);
-    }
-    return kExitOk;
-  }
-  // Harmonic solves on the rest mesh here (zeros outside the cage); green prints the
-  // partial-cage map's φ then ψ, the raw values outside the cage and beyond no open edge.
-  std::unique_ptr<CoordinateSampler> sampler;
+  const std::string doing =
+      "computing " + o.method + " coordinates for '" + (o.scene.empty() ? o.cage : o.scene) + "'";
   try {
-    sampler = std::make_unique<CoordinateSampler>(settings);
+    return print_coordinates(o, scene, settings, points);
   } catch (const std::exception& e) {
-    print_error(e.what());
+    print_failure(doing, e);
     return kExitFailure;
   }
-  std::vector<double> values(sampler->size());
-  for (const Vec2& p : points) {
-    sampler->evaluate_or_raw(p, values);
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      std::printf(i ? " %.17g" : "%.17g", values[i]);
-    }
-    std::printf("\n");
-  }
-  return kExitOk;
 }
 
 }  // namespace

@@ -62,7 +62,8 @@ int run_fields(const FieldsOptions& o) {
       std::printf("%s\n", path.c_str());
     }
   } catch (const std::exception& e) {
-    print_error(e.what());
+    print_failure("writing the coordinate fields of '" + scene->file + "' to '" + o.output + "'",
+                  e);
     return kExitFailure;
   }
   return kExitOk;

@@ -4,6 +4,17 @@
 #include <sstream>
 
 namespace morphox::cli {
+namespace {
+
+// `file:line:col: error: …`, the column at the line's first non-blank character.
+std::string bad_line(const std::string& name, int number, const std::string& line) {
+  const std::size_t first = line.find_first_not_of(" \t");
+  const std::size_t column = first == std::string::npos ? 1 : first + 1;
+  return name + ":" + std::to_string(number) + ":" + std::to_string(column) +
+         ": error: expected two finite numbers \"x y\"";
+}
+
+}  // namespace
 
 PointListResult read_point_list(std::istream& in, const std::string& name) {
   PointListResult result;
@@ -18,11 +29,11 @@ PointListResult read_point_list(std::istream& in, const std::string& name) {
     std::string extra;
     if (!(fields >> x)) {
       if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank
-      result.error = name + ":" + std::to_string(number) + ": expected two numbers \"x y\"";
+      result.error = bad_line(name, number, line);
       return result;
     }
     if (!(fields >> y) || (fields >> extra) || !std::isfinite(x) || !std::isfinite(y)) {
-      result.error = name + ":" + std::to_string(number) + ": expected two numbers \"x y\"";
+      result.error = bad_line(name, number, line);
       return result;
     }
     result.points.push_back({x, y});

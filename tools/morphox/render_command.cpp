@@ -1,5 +1,6 @@
 // `morphox render SCENE`: renders the scene's frames to files.
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -88,24 +89,21 @@ bool choose_frames(const RenderOptions& o, const Scene& scene, ChosenFrames& cho
   return true;
 }
 
-// Prints the error and returns false when `pattern` cannot hold the chosen frames.
-bool check_output_pattern(const Scene& scene, const std::string& pattern,
+// Prints the error and returns false when the frames cannot be written to `output`.
+bool check_output_pattern(const Scene& scene, const OutputPattern& output,
                           const ChosenFrames& chosen) {
-  if (pattern.empty()) {
-    print_error(scene.file + ": no output path: give output.path in the scene or --output");
+  if (output.pattern.empty()) {
+    print_diagnostics(
+        {Diagnostic{scene.file, {}, "no output path: give output.path in the scene or --output"}});
     return false;
   }
-  if (!is_writable_image_path(pattern)) {
-    print_error("output '" + pattern + "': use .png, .exr, .tif or .jpg");
-    return false;
-  }
-  const std::size_t count = chosen.frames.size();
-  if ((count > 1 || (chosen.chunk && chosen.all_frames > 1)) && !has_frame_placeholder(pattern)) {
-    print_error("output '" + pattern + "' has no frame number placeholder (# or %04d) but " +
-                std::to_string(count) + " frames are rendered");
-    return false;
-  }
-  return true;
+  // A chunk of one frame from a longer list still needs a pattern: its siblings share it.
+  const std::size_t count = std::max(chosen.frames.size(), chosen.chunk ? chosen.all_frames : 0);
+  const int first = chosen.frames.empty() ? 0 : chosen.frames.front();
+  const std::string problem = output_problem(output, count, first);
+  if (problem.empty()) return true;
+  report_output_problem(scene, output, problem);
+  return false;
 }
 
 // --dry-run: one "frame path" line per frame on stdout (" exists" appended when the file is
@@ -150,6 +148,11 @@ std::string frames_split(const SequenceReport& frames) {
 }
 
 void print_prepared(const RenderOptions& o, const PrepareReport& prepare) {
+  if (prepare.cache_used && prepare.cache_lookup == CacheLookup::corrupt && !o.quiet) {
+    std::cerr << "morphox: warning: coordinate cache entry in '" << o.cache
+              << "' is corrupt; ignored it and computed the coordinates"
+              << (prepare.cache_stored ? " (the entry is replaced)" : "") << "\n";
+  }
   if (prepare.cache_used && !prepare.cache_store_error.empty() && !o.quiet) {
     std::cerr << "morphox: warning: coordinate cache not written: " << prepare.cache_store_error
               << "\n";
@@ -186,7 +189,7 @@ int run_render(const RenderOptions& o) {
   if (!choose_frames(o, *scene, chosen)) return kExitUsage;
   const std::vector<int>& frames = chosen.frames;
   const std::string pattern = output_pattern_for(*scene, o.output);
-  if (!check_output_pattern(*scene, pattern, chosen)) return kExitUsage;
+  if (!check_output_pattern(*scene, {pattern, !o.output.empty()}, chosen)) return kExitUsage;
   if (o.dry_run) {
     print_dry_run(o, pattern, chosen);
     return kExitOk;
@@ -236,7 +239,7 @@ int run_render(const RenderOptions& o) {
   } catch (const std::exception& e) {
     progress.finish();
     if (cancel.load()) return exit_code_for_signal();
-    print_error(e.what());
+    print_failure("rendering '" + scene->file + "'", e);
     return kExitFailure;
   }
   return kExitOk;

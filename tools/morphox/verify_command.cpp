@@ -39,7 +39,7 @@ int run_verify(const VerifyOptions& o) {
     print_diagnostics(e.diagnostics);
     return kExitUsage;
   } catch (const std::exception& e) {
-    print_error(e.what());
+    print_failure("verifying frame " + std::to_string(o.frame) + " of '" + scene->file + "'", e);
     return kExitFailure;
   }
   const bool pass = result.max_px < o.tolerance;
