@@ -5,6 +5,7 @@ add_executable(morphox_tests
   core/polygon_test.cpp
   scene/arap_interpolation_test.cpp
   scene/compression_test.cpp
+  scene/coordinate_range_test.cpp
   scene/easing_test.cpp
   scene/enum_names_test.cpp
   scene/frame_chunk_test.cpp
@@ -50,6 +51,8 @@ add_executable(morphox_tests
   renderer/render/render_scene_test.cpp
   renderer/render/render_settings_test.cpp
   renderer/render/sequence_test.cpp
+  tools/cli_errors_test.cpp
+  tools/cli_faults_test.cpp
   tools/cli_fields_test.cpp
   tools/cli_keys_test.cpp
   tools/cli_green_test.cpp
@@ -108,3 +111,17 @@ add_test(NAME install_layout
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_layout
                  -P ${PROJECT_SOURCE_DIR}/tests/tools/install_test.cmake)
 set_tests_properties(install_layout PROPERTIES LABELS install TIMEOUT 120)
+
+# The suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer in the build
+# folder MORPHOX_SANITIZED_BUILD names (tools/setup.sh makes build-asan/ under CI). Tests that
+# only repeat a render at a larger size are left out to keep the entry within a few minutes;
+# every render path (forward, inverse, harmonic, Green, passes, CLI frames) stays in.
+set(MORPHOX_SANITIZED_BUILD "" CACHE PATH
+    "A -DMORPHOX_SANITIZE=address,undefined build folder whose suite ctest also runs")
+if(MORPHOX_SANITIZED_BUILD)
+  set(_slow_under_sanitizers "FarmCli.SigtermMidRender*")
+  add_test(NAME sanitized_suite
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/sanitized_suite.sh ${MORPHOX_SANITIZED_BUILD}
+                   "*-${_slow_under_sanitizers}")
+  set_tests_properties(sanitized_suite PROPERTIES LABELS sanitize TIMEOUT 1500)
+endif()

@@ -2,6 +2,8 @@
 
 #include "core/atomic_file.h"
 
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -174,6 +176,35 @@ bool read_payload(std::string_view bytes, RestMesh& mesh, CoordinateTable& table
   return true;
 }
 
+// What an entry must satisfy beyond its checksum before the renderer may use it: the table
+// belongs to this scene's method and cage, every vertex and coordinate is finite, and every
+// index stays in bounds. An entry failing this is corrupt (written by a faulty program, or
+// altered with its checksum recomputed).
+bool fits_scene(const Scene& scene, const RestMesh& mesh, const CoordinateTable& table) {
+  const std::size_t n = scene.cage.size();
+  if (table.method != scene.coordinates.method || table.cage_size != n ||
+      mesh.vertices.size() < n || mesh.cage_location.size() != mesh.vertices.size()) {
+    return false;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (mesh.vertices[i].x != scene.cage[i].x || mesh.vertices[i].y != scene.cage[i].y) {
+      return false;  // the first vertices are the rest cage, exactly (rest_mesh.h)
+    }
+  }
+  for (const Vec2& v : mesh.vertices) {
+    if (!std::isfinite(v.x) || !std::isfinite(v.y)) return false;
+  }
+  for (const CageLocation& c : mesh.cage_location) {
+    if (c.edge < -1 || c.edge >= int(n) || !std::isfinite(c.t)) return false;
+  }
+  for (const std::vector<double>* values : {&table.phi, &table.psi}) {
+    for (double v : *values) {
+      if (!std::isfinite(v)) return false;
+    }
+  }
+  return true;
+}
+
 std::string hex(std::uint64_t value) {
   char text[17];
   std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(value));
@@ -204,18 +235,31 @@ bool load_cached_coordinates(CoordinateCache& cache, const Scene& scene, int sou
                              int source_height, RestMesh& mesh, CoordinateTable& table) {
   const fs::path file =
       fs::path(cache.dir) / coordinate_cache_file_name(scene, source_width, source_height);
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(file, ec);
+  if (!fs::exists(status)) {
     cache.lookup = CacheLookup::missing;
     return false;
   }
-  // Read in one piece: entries are megabytes, and a stream copy would double the cost.
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  in.seekg(0, std::ios::beg);
-  std::string bytes(size > 0 ? std::size_t(size) : 0, '\0');
-  if (size <= 0 || !in.read(bytes.data(), size)) {
+  // A folder or device under the entry's name is no entry (a stream would open a folder and
+  // report its size as 2^63 bytes).
+  const std::uintmax_t size = fs::is_regular_file(status) ? fs::file_size(file, ec) : 0;
+  std::ifstream in(file, std::ios::binary);
+  if (ec || size == 0 || !in) {
     cache.lookup = CacheLookup::corrupt;
+    return false;
+  }
+  // Read in one piece: entries are megabytes, and a stream copy would double the cost. An entry
+  // too large for memory is as unusable as a corrupt one: the caller rebuilds.
+  std::string bytes;
+  try {
+    bytes.resize(size);
+  } catch (const std::exception&) {
+    cache.lookup = CacheLookup::corrupt;
+    return false;
+  }
+  if (!in.read(bytes.data(), std::streamsize(size)) || in.peek() != std::char_traits<char>::eof()) {
+    cache.lookup = CacheLookup::corrupt;  // shorter or longer than when it was measured
     return false;
   }
   Reader r(bytes.data(), bytes.size());
@@ -242,19 +286,24 @@ bool load_cached_coordinates(CoordinateCache& cache, const Scene& scene, int sou
     cache.lookup = CacheLookup::mismatch;  // a hash collision, or a hand-copied file
     return false;
   }
+  RestMesh loaded_mesh;
+  CoordinateTable loaded_table;
   if (!r.get(checksum) || !r.get_bytes(body) || !r.at_end() || fnv1a(body) != checksum ||
-      !read_payload(body, mesh, table)) {
+      !read_payload(body, loaded_mesh, loaded_table) ||
+      !fits_scene(scene, loaded_mesh, loaded_table)) {
     cache.lookup = CacheLookup::corrupt;
     return false;
   }
+  mesh = std::move(loaded_mesh);
+  table = std::move(loaded_table);
   cache.lookup = CacheLookup::hit;
   return true;
 }
 
-void store_cached_coordinates(CoordinateCache& cache, const Scene& scene, int source_width,
-                              int source_height, const RestMesh& mesh,
-                              const CoordinateTable& table) {
-  cache.stored = false;
+namespace {
+
+void store_entry(CoordinateCache& cache, const Scene& scene, int source_width, int source_height,
+                 const RestMesh& mesh, const CoordinateTable& table) {
   std::error_code ec;
   fs::create_directories(cache.dir, ec);
   if (ec) {
@@ -274,12 +323,15 @@ void store_cached_coordinates(CoordinateCache& cache, const Scene& scene, int so
   const fs::path final_path = fs::path(cache.dir) / name;
   const std::string temp = temp_path_beside(final_path.string());
   {
+    errno = 0;
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     out.write(w.bytes().data(), std::streamsize(w.bytes().size()));
     out.close();
     if (!out) {
+      // errno from the failing open, write or close (ENOSPC, EFBIG, EACCES, EROFS, …).
+      const std::string reason = errno ? std::strerror(errno) : "write failed";
       remove_quietly(temp);
-      cache.store_error = "cannot write '" + temp + "'";
+      cache.store_error = "cannot write '" + temp + "': " + reason;
       return;
     }
   }
@@ -288,6 +340,19 @@ void store_cached_coordinates(CoordinateCache& cache, const Scene& scene, int so
     return;
   }
   cache.stored = true;
+}
+
+}  // namespace
+
+void store_cached_coordinates(CoordinateCache& cache, const Scene& scene, int source_width,
+                              int source_height, const RestMesh& mesh,
+                              const CoordinateTable& table) {
+  cache.stored = false;
+  try {
+    store_entry(cache, scene, source_width, source_height, mesh, table);
+  } catch (const std::exception& e) {  // e.g. no memory for the entry's bytes: skip the store
+    cache.store_error = "cannot store an entry in '" + cache.dir + "': " + e.what();
+  }
 }
 
 }  // namespace morphox

@@ -1,7 +1,9 @@
 #pragma once
 // Running the morphox binary from end-to-end tests.
 
+#include <fcntl.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -46,6 +48,30 @@ inline CommandResult run_cli(const std::string& args, const TempDir& dir,
   r.out = slurp(out);
   r.err = slurp(err);
   return r;
+}
+
+/// Starts `morphox ARGS…` with its standard output on a pipe, whose read end is returned in
+/// `out_fd`, and its standard error discarded; returns its pid (-1 on failure). For tests that
+/// signal a render while it runs.
+inline pid_t spawn_cli(const std::vector<std::string>& args, int& out_fd) {
+  int pipe_fds[2];
+  if (::pipe(pipe_fds) != 0) return -1;
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::dup2(pipe_fds[1], STDOUT_FILENO);
+    const int null_fd = ::open("/dev/null", O_WRONLY);
+    ::dup2(null_fd, STDERR_FILENO);
+    ::close(pipe_fds[0]);
+    ::close(pipe_fds[1]);
+    std::vector<char*> argv{const_cast<char*>(MORPHOX_BINARY)};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(MORPHOX_BINARY, argv.data());
+    ::_exit(127);
+  }
+  ::close(pipe_fds[1]);
+  out_fd = pipe_fds[0];
+  return pid;
 }
 
 inline std::vector<std::string> lines_of(const std::string& text) {

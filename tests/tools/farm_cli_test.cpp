@@ -324,37 +324,26 @@ std::string heavy_scene(const TempDir& dir) {
 TEST(FarmCli, SigtermMidRenderLeavesOnlyCompleteFramesAndExits143) {
   TempDir dir;
   const std::string scene = heavy_scene(dir);
-  int pipe_fds[2];
-  ASSERT_EQ(::pipe(pipe_fds), 0);
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    ::dup2(pipe_fds[1], STDOUT_FILENO);
-    const int null_fd = ::open("/dev/null", O_WRONLY);
-    ::dup2(null_fd, STDERR_FILENO);
-    ::close(pipe_fds[0]);
-    ::close(pipe_fds[1]);
-    ::execl(MORPHOX_BINARY, MORPHOX_BINARY, "render", scene.c_str(), "--progress", "lines",
-            "--threads", "2", static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  ::close(pipe_fds[1]);
+  int out_fd = -1;
+  const pid_t pid =
+      testing::spawn_cli({"render", scene, "--progress", "lines", "--threads", "2"}, out_fd);
+  ASSERT_GT(pid, 0);
   // Wait for the first finished frame, then send SIGTERM while the rest are in flight.
   std::string out;
   char buffer[4096];
   while (out.find('\n') == std::string::npos) {
-    const ssize_t n = ::read(pipe_fds[0], buffer, sizeof buffer);
+    const ssize_t n = ::read(out_fd, buffer, sizeof buffer);
     if (n <= 0) break;
     out.append(buffer, std::size_t(n));
   }
   ASSERT_NE(out.find("ALF_PROGRESS"), std::string::npos) << out;
   ::kill(pid, SIGTERM);
   while (true) {
-    const ssize_t n = ::read(pipe_fds[0], buffer, sizeof buffer);
+    const ssize_t n = ::read(out_fd, buffer, sizeof buffer);
     if (n <= 0) break;
     out.append(buffer, std::size_t(n));
   }
-  ::close(pipe_fds[0]);
+  ::close(out_fd);
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFEXITED(status));

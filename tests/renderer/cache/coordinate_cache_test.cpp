@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 
 #include "renderer/render/frame_renderer.h"
 #include "renderer/render/prepare.h"
@@ -202,6 +204,49 @@ TEST(CoordinateCache, CorruptEntriesAreIgnoredAndRebuilt) {
     EXPECT_TRUE(read_bytes(entry) == good)
         << "entry not restored after a " << bad.size() << "-byte file";
   }
+}
+
+// The entry layout (coordinate_cache.cpp): magic, version, byte order, key (u64 length +
+// bytes), FNV-1a checksum of the body, body (u64 length + bytes). Replaces the body's last
+// double before its final u64 (for a mean value table: the last φ, before the empty ψ's count)
+// with `value` and recomputes the checksum, as a faulty writer or a hand edit would.
+std::string with_last_coordinate(std::string entry, double value) {
+  std::uint64_t key_size = 0;
+  std::memcpy(&key_size, entry.data() + 16, 8);
+  const std::size_t checksum_at = 24 + key_size, body_at = checksum_at + 16;
+  std::memcpy(entry.data() + entry.size() - 16, &value, 8);
+  std::uint64_t hash = 1469598103934665603ull;
+  for (std::size_t i = body_at; i < entry.size(); ++i) {
+    hash ^= static_cast<unsigned char>(entry[i]);
+    hash *= 1099511628211ull;
+  }
+  std::memcpy(entry.data() + checksum_at, &hash, 8);
+  return entry;
+}
+
+// Checksums catch accidents, not a writer that computed a bad table: an entry must also fit
+// the scene (finite values, indices and shapes in bounds) before it is used.
+TEST(CoordinateCache, AnEntryWithAValidChecksumButANonFiniteCoordinateIsNotUsed) {
+  TempDir dir;
+  const Scene scene = cached_scene();
+  CoordinateCache cache;
+  cache.dir = dir.file("cache");
+  const PreparedScene built = prepare_scene(scene, testing::pattern_image(48, 40), &cache);
+  const std::filesystem::path entry = only_entry(dir);
+  const std::string good = read_bytes(entry);
+  // The edit itself is sound: the same value back gives a hit.
+  write_bytes(entry, with_last_coordinate(good, built.table.phi.back()));
+  CoordinateCache same;
+  same.dir = cache.dir;
+  prepare_scene(scene, testing::pattern_image(48, 40), &same);
+  EXPECT_EQ(same.lookup, CacheLookup::hit);
+
+  write_bytes(entry, with_last_coordinate(good, std::numeric_limits<double>::quiet_NaN()));
+  CoordinateCache again;
+  again.dir = cache.dir;
+  const PreparedScene rebuilt = prepare_scene(scene, testing::pattern_image(48, 40), &again);
+  EXPECT_EQ(again.lookup, CacheLookup::corrupt);
+  expect_same(built, rebuilt);
 }
 
 TEST(CoordinateCache, AnEntryForOtherInputsIsAMismatchNotTrusted) {

@@ -1,0 +1,287 @@
+// Faults a farm render meets: the process killed mid-render, two chunks writing one folder at
+// once, and a coordinate cache folder that cannot be written, is full, or holds a corrupt or
+// foreign entry. Each ends with frames byte-identical to an undisturbed render.
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "renderer/image/image_io.h"
+#include "tests/tools/cli_support.h"
+
+namespace morphox {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::CommandResult;
+using testing::slurp;
+using testing::TempDir;
+
+CommandResult run(const std::string& args, const TempDir& dir, const std::string& env = "") {
+  return testing::run_cli(args, dir, "", env);
+}
+
+std::vector<std::string> files_in(const fs::path& dir) {
+  std::vector<std::string> names;
+  if (!fs::exists(dir)) return names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+bool is_temp_name(const std::string& name) {
+  return name.find(".tmp-") != std::string::npos;
+}
+
+// 12 frames of a 192×128 source under an eight-vertex cage turning by `degrees`, to
+// out/f.####.png.
+std::string fault_scene(const TempDir& dir, double degrees = 30.0) {
+  if (!fs::exists(dir.file("src.png"))) {
+    write_frame(dir.file("src.png"), testing::pattern_image(192, 128), {});
+  }
+  const std::string path = dir.file("scene-" + std::to_string(int(degrees)) + ".yaml");
+  std::ofstream(path) << "morphox: 1\n"
+                         "image: src.png\n"
+                         "cage: [[20, 20], [96, 6], [172, 20], [186, 64], [172, 108],\n"
+                         "       [96, 122], [20, 108], [6, 64]]\n"
+                         "coordinates: {method: mean-value, exterior: deform}\n"
+                         "timeline:\n"
+                         "  frames: 1-12\n"
+                         "  keys:\n"
+                         "    - {frame: 1, pose: rest}\n"
+                         "    - {frame: 12, pose: {rotate: {degrees: "
+                      << degrees
+                      << "}}}\n"
+                         "output: {path: out/f.####.png}\n";
+  return path;
+}
+
+// Every frame of `ref` is in `out` with the same bytes; returns the names in `out` that are not
+// final frames.
+std::vector<std::string> compare_frames(const TempDir& dir, const std::string& ref,
+                                        const std::string& out) {
+  const std::vector<std::string> names = files_in(dir.path() / ref);
+  EXPECT_EQ(names.size(), 12u);
+  for (const std::string& n : names) {
+    EXPECT_EQ(slurp(dir.file(out + "/" + n)), slurp(dir.file(ref + "/" + n))) << out << "/" << n;
+  }
+  std::vector<std::string> others;
+  for (const std::string& n : files_in(dir.path() / out)) {
+    if (!std::binary_search(names.begin(), names.end(), n)) others.push_back(n);
+  }
+  return others;
+}
+
+void render_reference(const TempDir& dir, const std::string& scene) {
+  const CommandResult r = run("render " + scene + " -q -o " + dir.file("ref/f.####.png"), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+}
+
+TEST(CliFaults, SigkillMidRenderThenSkipExistingGivesIdenticalFrames) {
+  TempDir dir;
+  const std::string scene = fault_scene(dir);
+  render_reference(dir, scene);
+
+  int out_fd = -1;
+  const pid_t pid =
+      testing::spawn_cli({"render", scene, "--progress", "lines", "--threads", "2"}, out_fd);
+  ASSERT_GT(pid, 0);
+  // SIGKILL (no handler runs, no clean-up) once the first frame is written.
+  char buffer[256];
+  const ssize_t n = ::read(out_fd, buffer, sizeof buffer);
+  EXPECT_GT(n, 0);
+  ::kill(pid, SIGKILL);
+  ::close(out_fd);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  const std::vector<std::string> left = files_in(dir.path() / "out");
+  EXPECT_LT(left.size(), 12u);
+
+  // What a kill during an encode leaves: a partial temp file beside its frame (a kill at that
+  // instant cannot be timed, so one is planted), and a zero-byte one.
+  std::ofstream(dir.file("out/f.0007.tmp-999999-00000000deadbeef.png")) << "\x89PNG\r\n";
+  std::ofstream(dir.file("out/f.0008.tmp-999998-00000000deadbeef.png"));
+  const CommandResult resume = run("render " + scene + " -q --skip-existing", dir);
+  ASSERT_EQ(resume.exit_code, 0) << resume.err;
+  // All frames as an undisturbed render; the debris is left alone (another process could own
+  // it) and the rerun adds none.
+  for (const std::string& n : compare_frames(dir, "ref", "out")) {
+    EXPECT_TRUE(is_temp_name(n)) << n;
+    EXPECT_TRUE(std::find(left.begin(), left.end(), n) != left.end() ||
+                n.find("deadbeef") != std::string::npos)
+        << n;
+  }
+}
+
+TEST(CliFaults, TwoChunksAtOnceIntoOneFolderAndOneCacheCollideOnNothing) {
+  TempDir dir;
+  const std::string scene = fault_scene(dir);
+  render_reference(dir, scene);
+  const std::string common = std::string(MORPHOX_BINARY) + " render " + scene + " -q --cache " +
+                             dir.file("cache") + " --chunk ";
+  const std::string both = common + "1/2 & " + common + "2/2 & wait";
+  ASSERT_EQ(std::system(("sh -c '" + both + "'").c_str()), 0);
+  EXPECT_TRUE(compare_frames(dir, "ref", "out").empty());
+  // Both stored the same entry (or one found the other's): one complete file, no temp files.
+  const std::vector<std::string> cache = files_in(dir.path() / "cache");
+  ASSERT_EQ(cache.size(), 1u);
+  EXPECT_FALSE(is_temp_name(cache[0]));
+  const CommandResult hit = run("render " + scene + " -v --progress none --overwrite --cache " +
+                                    dir.file("cache") + " --frames 5",
+                                dir);
+  ASSERT_EQ(hit.exit_code, 0) << hit.err;
+  EXPECT_NE(hit.err.find("coordinate cache hit"), std::string::npos) << hit.err;
+}
+
+// The render succeeds with a warning whenever the cache cannot serve or keep the entry.
+void expect_render_with_warning(const TempDir& dir, const std::string& scene,
+                                const std::string& cache, const std::string& warning,
+                                const std::string& prefix = "") {
+  fs::remove_all(dir.path() / "out");
+  const std::string command = "render " + scene + " --progress none --cache " + cache;
+  const CommandResult r = run(command, dir, prefix);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find(warning), std::string::npos) << r.err;
+  EXPECT_TRUE(compare_frames(dir, "ref", "out").empty());
+}
+
+TEST(CliFaults, CacheFolderThatCannotBeCreatedOrIsFullOnlyWarns) {
+  TempDir dir;
+  const std::string scene = fault_scene(dir);
+  render_reference(dir, scene);
+  std::ofstream(dir.file("file")) << "not a folder\n";
+  expect_render_with_warning(dir, scene, dir.file("file/cache"),
+                             "morphox: warning: coordinate cache not written: cannot create '" +
+                                 dir.file("file/cache") + "'");
+  // Full: a file size limit below the entry's 1.3 MB and above a frame's 70 kB (with SIGXFSZ
+  // ignored, the write fails with EFBIG as on a full disk with ENOSPC).
+  expect_render_with_warning(dir, scene, dir.file("cache"), "File too large",
+                             "trap \"\" XFSZ; ulimit -f 400;");
+  EXPECT_TRUE(files_in(dir.path() / "cache").empty());
+}
+
+// A shared cache folder this user may read but not write: entries are used, none are added.
+TEST(CliFaults, ReadOnlyCacheFolderIsReadButNotWritten) {
+  TempDir dir;
+  const std::string scene = fault_scene(dir);
+  render_reference(dir, scene);
+  const std::string cache = dir.file("cache");
+  fs::create_directories(cache);
+  // Root may write anywhere, so the render runs as `nobody` then (and the test folder is opened
+  // to it); otherwise the folder loses its write permission.
+  std::string as_reader;
+  if (::geteuid() == 0) {
+    as_reader = "setpriv --reuid=65534 --regid=65534 --clear-groups";
+    fs::permissions(dir.path(), fs::perms::all);
+  } else {
+    fs::permissions(cache, fs::perms::owner_read | fs::perms::owner_exec);
+  }
+  expect_render_with_warning(dir, scene, cache, "coordinate cache not written: cannot write '",
+                             as_reader);
+  EXPECT_TRUE(files_in(cache).empty());
+  // With an entry in it (put there by its owner), the read-only cache is a hit.
+  const fs::perms readable = fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                             fs::perms::others_read | fs::perms::others_exec;
+  fs::permissions(cache, readable);
+  stored_entry(dir, scene, "cache");
+  if (::geteuid() != 0) fs::permissions(cache, fs::perms::owner_read | fs::perms::owner_exec);
+  fs::remove_all(dir.path() / "out");
+  const CommandResult hit =
+      run("render " + scene + " -v --progress none --cache " + cache, dir, as_reader);
+  EXPECT_EQ(hit.exit_code, 0) << hit.err;
+  EXPECT_NE(hit.err.find("coordinate cache hit"), std::string::npos) << hit.err;
+  EXPECT_TRUE(compare_frames(dir, "ref", "out").empty());
+  fs::permissions(cache, fs::perms::owner_all);
+}
+
+// Renders frame 1 of `scene` (to a scratch folder) with the cache `dir`/`cache`; returns the
+// path of the one entry it stored.
+std::string stored_entry(const TempDir& dir, const std::string& scene, const std::string& cache) {
+  const CommandResult r =
+      run("render " + scene + " -q --frames 1 -o " + dir.file("scratch-" + cache + "/f.####.png") +
+              " --cache " + dir.file(cache),
+          dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<std::string> names = files_in(dir.path() / cache);
+  EXPECT_EQ(names.size(), 1u);
+  return names.empty() ? "" : dir.file(cache + "/" + names[0]);
+}
+
+TEST(CliFaults, CorruptCacheEntriesAreIgnoredWithAWarningAndReplaced) {
+  TempDir dir;
+  const std::string scene = fault_scene(dir);
+  render_reference(dir, scene);
+  const std::string entry = stored_entry(dir, scene, "cache");
+  const std::string good = slurp(entry);
+  ASSERT_GT(good.size(), 100000u);
+  auto replace_entry = [&](const std::string& bytes) {
+    fs::remove_all(entry);
+    std::ofstream(entry, std::ios::binary) << bytes;
+  };
+  std::string flipped = good;
+  flipped[flipped.size() / 2] ^= 0x10;  // in the payload: the checksum catches it
+  std::string header_only = good.substr(0, 64);
+  std::string longer = good + "trailing bytes";
+  const std::vector<std::pair<std::string, std::string>> corruptions = {
+      {"a flipped bit", flipped},
+      {"truncated", good.substr(0, good.size() - 1000)},
+      {"only a header", header_only},
+      {"trailing bytes", longer},
+      {"empty", ""},
+      {"garbage", std::string(good.size(), 'x')},
+  };
+  const std::string warning = "morphox: warning: coordinate cache entry in '" + dir.file("cache") +
+                              "' is corrupt; ignored it and computed the coordinates (the entry "
+                              "is replaced)";
+  for (const auto& [what, bytes] : corruptions) {
+    SCOPED_TRACE(what);
+    replace_entry(bytes);
+    // Two frames are enough to see the coordinates are right (the first and the most turned).
+    const CommandResult r = run("render " + scene + " --progress none --overwrite --frames 1,12" +
+                                    " --cache " + dir.file("cache"),
+                                dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find(warning), std::string::npos) << r.err;
+    for (const std::string n : {"f.0001.png", "f.0012.png"}) {
+      EXPECT_EQ(slurp(dir.file("out/" + n)), slurp(dir.file("ref/" + n))) << n;
+    }
+    EXPECT_EQ(slurp(entry), good);  // rebuilt and stored again, byte-identical
+  }
+  // A folder where the entry should be: ignored, and the entry cannot be stored over it.
+  fs::remove(entry);
+  fs::create_directories(entry + "/inside");
+  expect_render_with_warning(dir, scene, dir.file("cache"), "coordinate cache not written");
+}
+
+// An entry of another scene under this scene's name (copied by hand, or a hash collision) is
+// never used: its stored key inputs differ.
+TEST(CliFaults, AnotherScenesEntryUnderThisNameIsNotUsed) {
+  TempDir dir;
+  const std::string scene = fault_scene(dir);
+  render_reference(dir, scene);
+  const std::string other = fault_scene(dir, 10.0);
+  // Another cage: the same scene with the cage's first vertex moved.
+  std::string text = slurp(other);
+  text.replace(text.find("[[20, 20]"), 9, "[[30, 25]");
+  std::ofstream(other) << text;
+  const std::string foreign = stored_entry(dir, other, "other");
+  const std::string entry = stored_entry(dir, scene, "cache");
+  fs::copy_file(foreign, entry, fs::copy_options::overwrite_existing);
+  const CommandResult r =
+      run("render " + scene + " -v --progress none --cache " + dir.file("cache"), dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("coordinate cache mismatch"), std::string::npos) << r.err;
+  EXPECT_TRUE(compare_frames(dir, "ref", "out").empty());
+}
+
+}  // namespace
+}  // namespace morphox
