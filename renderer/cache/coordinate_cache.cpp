@@ -72,7 +72,9 @@ class Reader {
     std::uint64_t count = 0;
     if (!get(count) || count > (size_ - offset_) / sizeof(T)) return false;
     values.resize(count);
-    std::memcpy(values.data(), data_ + offset_, count * sizeof(T));
+    // An empty vector's data() may be null, which memcpy must not get even for 0 bytes
+    // (UndefinedBehaviorSanitizer: the empty ψ of a mean value table).
+    if (count > 0) std::memcpy(values.data(), data_ + offset_, count * sizeof(T));
     offset_ += count * sizeof(T);
     return true;
   }
