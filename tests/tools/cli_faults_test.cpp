@@ -22,19 +22,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::CommandResult;
+using testing::files_in;
 using testing::slurp;
 using testing::TempDir;
 
 CommandResult run(const std::string& args, const TempDir& dir, const std::string& env = "") {
   return testing::run_cli(args, dir, "", env);
-}
-
-std::vector<std::string> files_in(const fs::path& dir) {
-  std::vector<std::string> names;
-  if (!fs::exists(dir)) return names;
-  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
 }
 
 bool is_temp_name(const std::string& name) {
@@ -169,6 +162,19 @@ TEST(CliFaults, CacheFolderThatCannotBeCreatedOrIsFullOnlyWarns) {
   EXPECT_TRUE(files_in(dir.path() / "cache").empty());
 }
 
+// Renders frame 1 of `scene` (to a scratch folder) with the cache `dir`/`cache`; returns the
+// path of the one entry it stored.
+std::string stored_entry(const TempDir& dir, const std::string& scene, const std::string& cache) {
+  const CommandResult r =
+      run("render " + scene + " -q --frames 1 -o " + dir.file("scratch-" + cache + "/f.####.png") +
+              " --cache " + dir.file(cache),
+          dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<std::string> names = files_in(dir.path() / cache);
+  EXPECT_EQ(names.size(), 1u);
+  return names.empty() ? "" : dir.file(cache + "/" + names[0]);
+}
+
 // A shared cache folder this user may read but not write: entries are used, none are added.
 TEST(CliFaults, ReadOnlyCacheFolderIsReadButNotWritten) {
   TempDir dir;
@@ -201,19 +207,6 @@ TEST(CliFaults, ReadOnlyCacheFolderIsReadButNotWritten) {
   EXPECT_NE(hit.err.find("coordinate cache hit"), std::string::npos) << hit.err;
   EXPECT_TRUE(compare_frames(dir, "ref", "out").empty());
   fs::permissions(cache, fs::perms::owner_all);
-}
-
-// Renders frame 1 of `scene` (to a scratch folder) with the cache `dir`/`cache`; returns the
-// path of the one entry it stored.
-std::string stored_entry(const TempDir& dir, const std::string& scene, const std::string& cache) {
-  const CommandResult r =
-      run("render " + scene + " -q --frames 1 -o " + dir.file("scratch-" + cache + "/f.####.png") +
-              " --cache " + dir.file(cache),
-          dir);
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  const std::vector<std::string> names = files_in(dir.path() / cache);
-  EXPECT_EQ(names.size(), 1u);
-  return names.empty() ? "" : dir.file(cache + "/" + names[0]);
 }
 
 TEST(CliFaults, CorruptCacheEntriesAreIgnoredWithAWarningAndReplaced) {

@@ -5,7 +5,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -72,6 +74,17 @@ inline pid_t spawn_cli(const std::vector<std::string>& args, int& out_fd) {
   ::close(pipe_fds[1]);
   out_fd = pipe_fds[0];
   return pid;
+}
+
+/// The names in folder `dir`, sorted (none if it does not exist).
+inline std::vector<std::string> files_in(const std::filesystem::path& dir) {
+  std::vector<std::string> names;
+  if (!std::filesystem::exists(dir)) return names;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    names.push_back(e.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 inline std::vector<std::string> lines_of(const std::string& text) {

@@ -21,20 +21,13 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::CommandResult;
+using testing::files_in;
 using testing::lines_of;
 using testing::slurp;
 using testing::TempDir;
 
 CommandResult run(const std::string& args, const TempDir& dir, const std::string& env = "") {
   return testing::run_cli(args, dir, "", env);
-}
-
-std::vector<std::string> files_in(const fs::path& dir) {
-  std::vector<std::string> names;
-  if (!fs::exists(dir)) return names;
-  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
 }
 
 const std::string kStar =
