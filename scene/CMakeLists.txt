@@ -6,6 +6,7 @@ morphox_add_layer(morphox_scene
     frame_spec.cpp
     hermite.cpp
     pose_ops.cpp
+    read_cage.cpp
     read_output.cpp
     read_pose.cpp
     read_settings.cpp

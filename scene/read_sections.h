@@ -9,6 +9,8 @@
 
 namespace morphox::yaml_io {
 
+/// `cage:`, a list of points or `{trace: {…}}` (Scene::cage_trace).
+void read_cage(Reader& r, const Entry& e);
 void read_canvas(Reader& r, const Entry& e);
 void read_groups(Reader& r, const Entry& e);
 void read_coordinates(Reader& r, const Entry& e);

@@ -167,6 +167,16 @@ struct OutputSettings {
   MotionBlurSettings motion_blur;
 };
 
+/// `cage: {trace: {…}}`: the rest cage is traced from the image's alpha when the scene is
+/// used (renderer/trace/traced_scene.h, docs/scene-format.md "cage"). Ranges are checked there.
+struct CageTrace {
+  std::optional<double> alpha;     ///< threshold; unset = visible after 8-bit rounding
+  double margin = 4.0;             ///< px between the visible pixels and the cage
+  double tolerance = 1.0;          ///< px the simplified cage may stray beyond the grown outline
+  std::optional<int> vertices;     ///< exactly this many vertices (then tolerance is searched)
+  bool largest = false;            ///< only the largest shape instead of bridging all
+};
+
 struct Scene {
   std::string file = "-";      ///< the scene path as given ("-" = standard input)
   std::string base_dir = ".";  ///< folder relative paths resolve against
@@ -183,6 +193,8 @@ struct Scene {
   CanvasSettings canvas;
   std::vector<Vec2> cage;  ///< rest cage, user's vertex order
   SourceLocation cage_location;
+  /// Set for `cage: {trace: …}`: `cage` stays empty until resolve_traced_cage fills it.
+  std::optional<CageTrace> cage_trace;
   std::map<std::string, std::vector<int>> groups;  ///< named vertex groups (user order)
 
   CoordinateSettings coordinates;

@@ -72,10 +72,7 @@ void read_scene(Reader& r, const YAML::Node& root) {
       }
     }
   }
-  if (const Entry* cage = r.required(*f, "cage", "")) {
-    scene.cage_location = cage->where();
-    if (!r.points(cage->value, cage->where(), "cage", scene.cage)) scene.cage.clear();
-  }
+  if (const Entry* cage = r.required(*f, "cage", "")) read_cage(r, *cage);
   // Sections are read in a fixed order (coordinates before timeline) whatever their order in
   // the file; diagnostics are sorted by position afterwards.
   if (const Entry* e = f->find("canvas")) read_canvas(r, *e);

@@ -201,9 +201,32 @@ void check_passes(const Scene& scene, Checker& c) {
   }
 }
 
+// An explicit pose of a traced cage needs the count fixed by `cage.trace.vertices`.
+void check_traced_pose_counts(const Scene& scene, Checker& c) {
+  const std::optional<int> n = scene.cage_trace->vertices;
+  for (std::size_t k = 0; k < scene.timeline.keys.size(); ++k) {
+    const PoseSpec& pose = scene.timeline.keys[k].pose;
+    if (pose.base != PoseSpec::Base::vertices) continue;
+    const std::string path = "timeline.keys[" + std::to_string(k) + "].pose";
+    const std::string count = std::to_string(pose.vertices.size());
+    if (!n) {
+      c.error(path, path + ": lists " + count +
+                        " vertices, but the traced cage's count is not fixed; set "
+                        "cage.trace.vertices: " + count);
+    } else if (int(pose.vertices.size()) != *n) {
+      c.error(path, path + ": lists " + count + " vertices, but cage.trace.vertices is " +
+                        std::to_string(*n));
+    }
+  }
+}
+
 std::vector<Diagnostic> validate_scene(const Scene& scene, const UnparsedPaths& unparsed) {
   Checker c(scene, unparsed);
-  const bool cage_ok = c.parsed("cage");
+  // A traced cage is not known before the image is read: its checks wait for it
+  // (renderer/trace/traced_scene.h validates again), except explicit poses' counts.
+  const bool cage_pending = scene.cage_trace && scene.cage.empty();
+  if (cage_pending) check_traced_pose_counts(scene, c);
+  const bool cage_ok = c.parsed("cage") && !cage_pending;
   if (cage_ok) check_cage(scene, c);
   check_groups(scene, c, cage_ok);
   check_open_edges(scene, c, cage_ok);

@@ -1,0 +1,4 @@
+# Tracing cages from an image's alpha (trace_cage.h) and `cage: {trace: …}` scenes.
+morphox_add_layer(morphox_trace
+  SOURCES cell_grid.cpp trace_cage.cpp traced_scene.cpp
+  PRIVATE_LIBS CGAL::CGAL)

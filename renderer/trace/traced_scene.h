@@ -1,0 +1,23 @@
+#pragma once
+/// `cage: {trace: …}` scenes (docs/scene-format.md "cage"): the rest cage is traced from the
+/// scene's image when the scene is used, so the scene follows a changed image.
+
+#include <vector>
+
+#include "renderer/trace/trace_cage.h"
+#include "scene/diagnostic.h"
+#include "scene/scene.h"
+
+namespace morphox {
+
+/// The trace_cage options a scene's `cage.trace` asks for.
+TraceOptions trace_options_for(const CageTrace& trace);
+
+/// For a scene with `cage_trace` and no cage yet: reads the image, traces the cage into
+/// `scene.cage` and validates the scene again now that its vertices are known (groups, moves,
+/// open edges). Returns every problem, located in the scene (an unreadable image at `image:`,
+/// a bad option or a fully transparent image at `cage.trace`); empty on success. Scenes with
+/// an explicit cage are left alone. Throws ImageModuleError if the image module is missing.
+std::vector<Diagnostic> resolve_traced_cage(Scene& scene);
+
+}  // namespace morphox

@@ -1,0 +1,61 @@
+// The rest cage: a list of points, or `{trace: {…}}` to trace it from the image's alpha
+// (docs/scene-format.md "cage"). The traced cage itself is filled in above the scene layer
+// (renderer/trace/traced_scene.h), which reads the image; here only the options are read.
+
+#include "scene/read_sections.h"
+
+namespace morphox::yaml_io {
+namespace {
+
+void read_trace_options(Reader& r, const Entry& e, CageTrace& trace) {
+  const std::string path = "cage.trace";
+  r.record(path, e.where());
+  if (e.value.IsNull()) return;  // `trace:` alone: every option at its default
+  auto f = r.map(e, path, {"alpha", "margin", "tolerance", "vertices", "largest"});
+  if (!f) return;
+  if (const Entry* alpha = f->find("alpha")) {
+    double value = 0.0;
+    if (r.number(*alpha, path + ".alpha", value)) trace.alpha = value;
+  }
+  if (const Entry* margin = f->find("margin")) r.number(*margin, path + ".margin", trace.margin);
+  if (const Entry* tolerance = f->find("tolerance")) {
+    r.number(*tolerance, path + ".tolerance", trace.tolerance);
+  }
+  if (const Entry* vertices = f->find("vertices")) {
+    int value = 0;
+    if (r.integer(*vertices, path + ".vertices", value)) trace.vertices = value;
+  }
+  if (const Entry* largest = f->find("largest")) {
+    r.record(path + ".largest", largest->where());
+    const std::string text = largest->value.IsScalar() ? largest->value.Scalar() : "";
+    if (text == "true" || text == "false") {
+      trace.largest = text == "true";
+    } else {
+      r.error(largest->where(),
+              path + ".largest: expected true or false, got " + quoted_scalar(largest->value));
+      r.fail(path + ".largest");
+    }
+  }
+}
+
+}  // namespace
+
+void read_cage(Reader& r, const Entry& e) {
+  Scene& scene = r.scene();
+  scene.cage_location = e.where();
+  if (!e.value.IsMap()) {
+    if (!r.points(e.value, e.where(), "cage", scene.cage)) scene.cage.clear();
+    return;
+  }
+  r.record("cage", e.where());
+  auto f = r.map(e, "cage", {"trace"});
+  const Entry* trace = f ? r.required(*f, "trace", "cage") : nullptr;
+  if (!trace) {
+    r.fail("cage");
+    return;
+  }
+  scene.cage_trace.emplace();
+  read_trace_options(r, *trace, *scene.cage_trace);
+}
+
+}  // namespace morphox::yaml_io

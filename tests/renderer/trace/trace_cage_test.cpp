@@ -1,0 +1,185 @@
+#include "renderer/trace/trace_cage.h"
+
+#include <gtest/gtest.h>
+
+#include "renderer/image/image_io.h"
+#include "tests/renderer/trace/trace_support.h"
+#include "tests/test_support.h"
+
+namespace morphox {
+namespace {
+
+using testing::alpha_image;
+using testing::blob;
+using testing::expect_cage_bounds;
+
+TEST(TraceCage, ContainsEveryVisiblePixelWithTheMarginAndStaysWithinTheBound) {
+  const Image image = alpha_image(96, 80, blob(46, 40, 24));
+  for (double margin : {0.0, 1.0, 4.0}) {
+    for (double tolerance : {0.0, 1.0, 3.0}) {
+      SCOPED_TRACE(::testing::Message() << "margin " << margin << " tolerance " << tolerance);
+      TraceOptions options;
+      options.margin = margin;
+      options.tolerance = tolerance;
+      const TracedCage cage = trace_cage(image, options);
+      EXPECT_EQ(cage.shapes, 1);
+      EXPECT_EQ(cage.bridges, 0);
+      expect_cage_bounds(cage.vertices, image, kVisibleAlpha, margin, margin + tolerance + 1.0);
+    }
+  }
+}
+
+TEST(TraceCage, LargerToleranceNeedsFewerVerticesAndEdgesAreNotSlivers) {
+  const Image image = alpha_image(96, 80, blob(46, 40, 24));
+  TraceOptions fine, coarse;
+  fine.tolerance = 0.5;
+  coarse.tolerance = 3.0;
+  const TracedCage a = trace_cage(image, fine);
+  const TracedCage b = trace_cage(image, coarse);
+  EXPECT_LT(b.vertices.size(), a.vertices.size());
+  EXPECT_GT(b.vertices.size(), 5u);
+  EXPECT_GE(b.shortest_edge, 1.0);
+}
+
+TEST(TraceCage, ExactVertexCount) {
+  const Image image = alpha_image(96, 80, blob(46, 40, 24));
+  for (int n : {6, 12, 24, 80}) {
+    SCOPED_TRACE(n);
+    TraceOptions options;
+    options.vertices = n;
+    const TracedCage cage = trace_cage(image, options);
+    ASSERT_EQ(int(cage.vertices.size()), n);
+    expect_cage_bounds(cage.vertices, image, kVisibleAlpha, options.margin,
+                       options.margin + cage.tolerance + 1.0);
+  }
+}
+
+TEST(TraceCage, VertexCountOutOfRangeIsAnError) {
+  const Image image = alpha_image(32, 32, blob(16, 16, 8));
+  TraceOptions options;
+  options.vertices = 2;
+  EXPECT_THROW(trace_cage(image, options), TraceError);
+  options.vertices = 3;  // a triangle around the blob: the search widens the tolerance
+  const TracedCage cage = trace_cage(image, options);
+  ASSERT_EQ(cage.vertices.size(), 3u);
+  expect_cage_bounds(cage.vertices, image, kVisibleAlpha, 4.0, 4.0 + cage.tolerance + 1.0);
+}
+
+TEST(TraceCage, IsDeterministic) {
+  const Image image = alpha_image(96, 80, blob(46, 40, 24));
+  TraceOptions options;
+  options.vertices = 17;
+  const TracedCage a = trace_cage(image, options);
+  const TracedCage b = trace_cage(image, options);
+  ASSERT_EQ(a.vertices.size(), b.vertices.size());
+  for (std::size_t i = 0; i < a.vertices.size(); ++i) {
+    EXPECT_EQ(a.vertices[i], b.vertices[i]);
+  }
+  // Vertices lie on the quarter-pixel lattice or halfway (split edges): exact decimals.
+  for (const Vec2& v : a.vertices) {
+    EXPECT_EQ(v.x * 8, std::round(v.x * 8));
+    EXPECT_EQ(v.y * 8, std::round(v.y * 8));
+  }
+}
+
+TEST(TraceCage, SeparateShapesAreBridgedIntoOneCage) {
+  auto two = [a = blob(20, 24, 10), b = blob(70, 40, 14)](double x, double y) {
+    return std::max(a(x, y), b(x, y));
+  };
+  const Image image = alpha_image(96, 64, two);
+  TraceOptions options;
+  const TracedCage cage = trace_cage(image, options);
+  EXPECT_EQ(cage.shapes, 2);
+  EXPECT_EQ(cage.bridges, 1);
+  ASSERT_TRUE(is_simple_polygon(cage.vertices));
+  const auto v = testing::visible_pixels(image, kVisibleAlpha);
+  for (const auto& [x, y] : v.rim) {
+    ASSERT_TRUE(point_in_polygon(cage.vertices, {x + 0.5, y + 0.5}));
+    ASSERT_GE(testing::clearance(cage.vertices, x, y), options.margin - 1e-9);
+  }
+}
+
+TEST(TraceCage, LargestKeepsOnlyTheBiggestShape) {
+  auto two = [a = blob(20, 24, 10), b = blob(70, 40, 14)](double x, double y) {
+    return std::max(a(x, y), b(x, y));
+  };
+  const Image image = alpha_image(96, 64, two);
+  const Image big = alpha_image(96, 64, blob(70, 40, 14));
+  TraceOptions options;
+  options.largest = true;
+  const TracedCage cage = trace_cage(image, options);
+  EXPECT_EQ(cage.shapes, 2);
+  EXPECT_EQ(cage.bridges, 0);
+  EXPECT_FALSE(point_in_polygon(cage.vertices, {20, 24}));
+  expect_cage_bounds(cage.vertices, big, kVisibleAlpha, options.margin,
+                     options.margin + options.tolerance + 1.0);
+}
+
+TEST(TraceCage, HolesAreFilled) {
+  auto ring = [](double x, double y) {
+    const double r = std::hypot(x - 32, y - 32);
+    return (r > 10 && r < 24) ? 1.0 : 0.0;
+  };
+  const Image image = alpha_image(64, 64, ring);
+  const TracedCage cage = trace_cage(image, {});
+  EXPECT_TRUE(point_in_polygon(cage.vertices, {32, 32}));
+  expect_cage_bounds(cage.vertices, image, kVisibleAlpha, 4.0, 6.0);
+}
+
+TEST(TraceCage, AThresholdAboveTheSoftEdgeTracesInside) {
+  const Image image = alpha_image(96, 80, blob(46, 40, 24));
+  TraceOptions options;
+  options.alpha = 0.9;
+  const TracedCage cage = trace_cage(image, options);
+  expect_cage_bounds(cage.vertices, image, 0.9, 4.0, 6.0);
+  EXPECT_LT(cage.visible_pixels, trace_cage(image, {}).visible_pixels);
+}
+
+TEST(TraceCage, TransparentImageIsAClearError) {
+  const Image image(20, 10);
+  try {
+    trace_cage(image, {});
+    FAIL() << "expected TraceError";
+  } catch (const TraceError& e) {
+    EXPECT_NE(std::string(e.what()).find("fully transparent"), std::string::npos) << e.what();
+  }
+}
+
+TEST(TraceCage, BadOptionsNameTheOption) {
+  TraceOptions options;
+  options.margin = -1;
+  EXPECT_NE(trace_options_error(options).find("margin:"), std::string::npos);
+  options = {};
+  options.alpha = 1.0;
+  EXPECT_NE(trace_options_error(options).find("alpha:"), std::string::npos);
+  options = {};
+  options.tolerance = -0.5;
+  EXPECT_NE(trace_options_error(options).find("tolerance:"), std::string::npos);
+  EXPECT_EQ(trace_options_error({}), "");
+}
+
+TEST(TraceCage, EightAndSixteenBitFiles) {
+  testing::TempDir dir;
+  // 16-bit: alpha 200/65535 is visible (it rounds to 1/255), 100/65535 is not.
+  Image image(40, 30);
+  for (int y = 8; y < 20; ++y) {
+    for (int x = 10; x < 26; ++x) image.at(x, y)[3] = 1.0f;
+  }
+  image.at(30, 12)[3] = 200.0f / 65535.0f;
+  image.at(34, 25)[3] = 100.0f / 65535.0f;
+  write_frame(dir.file("a16.png"), image, {OutputDepth::uint16, {24, 1}});
+  const Image read16 = read_source_image(dir.file("a16.png"));
+  const TracedCage c16 = trace_cage(read16, {});
+  EXPECT_TRUE(point_in_polygon(c16.vertices, {30.5, 12.5}));
+  EXPECT_FALSE(point_in_polygon(c16.vertices, {34.5, 25.5}));
+  expect_cage_bounds(c16.vertices, read16, kVisibleAlpha, 4.0, 6.0);
+
+  write_frame(dir.file("a8.png"), image, {OutputDepth::uint8, {24, 1}});
+  const Image read8 = read_source_image(dir.file("a8.png"));
+  const TracedCage c8 = trace_cage(read8, {});
+  EXPECT_EQ(c8.visible_pixels, 12 * 16 + 1);
+  EXPECT_EQ(c8.vertices, c16.vertices);
+}
+
+}  // namespace
+}  // namespace morphox
