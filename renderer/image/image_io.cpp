@@ -348,6 +348,38 @@ bool write_frame(const std::string& path, const Image& image, const FrameWriteSe
   return true;
 }
 
+void write_animated_gif(const std::string& path, int width, int height, int count, Rational fps,
+                        const std::function<Image(int)>& frame_at) {
+  configure_image_library();
+  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create("gif");
+  if (!out) throw ImageIoError("cannot write '" + path + "': OpenImageIO has no GIF writer");
+  OIIO::ImageSpec spec(width, height, 4, OIIO::TypeDesc::UINT8);
+  spec.alpha_channel = 3;
+  const int rate[2] = {fps.numerator, fps.denominator};
+  spec.attribute("FramesPerSecond", OIIO::TypeRational, rate);
+  spec.attribute("oiio:Movie", 1);
+  const std::string temp = temp_path_beside(path);
+  auto fail = [&](const std::string& why) {
+    out.reset();
+    remove_quietly(temp);
+    throw ImageIoError("cannot write '" + path + "': " + why);
+  };
+  for (int i = 0; i < count; ++i) {
+    const Image frame = frame_at(i);
+    if (frame.width != width || frame.height != height) fail("frames differ in size");
+    const std::vector<std::uint8_t> display8 = to_display_srgb8(frame);
+    const bool opened = i == 0 ? out->open(temp, spec)
+                               : out->open(temp, spec, OIIO::ImageOutput::AppendSubimage);
+    if (!opened || !out->write_image(OIIO::TypeDesc::UINT8, display8.data())) {
+      fail(out->geterror());
+    }
+  }
+  if (!out->close()) fail(out->geterror());
+  if (const std::string problem = rename_into_place(temp, path); !problem.empty()) {
+    throw ImageIoError("cannot rename '" + temp + "' to '" + path + "': " + problem);
+  }
+}
+
 }  // namespace oiio_module
 }  // namespace morphox
 
@@ -358,6 +390,7 @@ extern "C" const morphox::image_module::Table* morphox_image_module_table() {
                                                   read_source_image,
                                                   colour_space_error,
                                                   read_image_size,
-                                                  write_frame};
+                                                  write_frame,
+                                                  write_animated_gif};
   return &table;
 }

@@ -4,6 +4,7 @@
 /// are raised as ImageIoError with the file named, ImageModuleError if the module is missing.
 
 #include <atomic>
+#include <functional>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -83,6 +84,13 @@ struct DataLayer {
 /// before the rename, the temp file is removed and the frame is not written (returns false).
 bool write_frame(const std::string& path, const Image& image, const FrameWriteSettings& settings,
                  const std::atomic<bool>* cancel = nullptr, std::span<const DataLayer> layers = {});
+
+/// Writes an animated GIF of `count` frames of `width` × `height` at `fps` (OIIO writes each
+/// subimage as a frame, 8-bit sRGB with a palette per frame, looping), asking `frame_at(i)`
+/// for frame i in order: linear premultiplied, composited opaque (GIF transparency is 1-bit).
+/// Temp name and rename as write_frame; throws ImageIoError.
+void write_animated_gif(const std::string& path, int width, int height, int count, Rational fps,
+                        const std::function<Image(int)>& frame_at);
 
 /// True for extensions morphox can write (.png .exr .tif .tiff .jpg .jpeg), any case.
 bool is_writable_image_path(const std::string& path);

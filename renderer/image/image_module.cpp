@@ -124,6 +124,12 @@ bool write_frame(const std::string& path, const Image& image, const FrameWriteSe
       .write_frame(path, image, settings, cancel, layers);
 }
 
+void write_animated_gif(const std::string& path, int width, int height, int count, Rational fps,
+                        const std::function<Image(int)>& frame_at) {
+  image_module::table("write '" + path + "'")
+      .write_animated_gif(path, width, height, count, fps, frame_at);
+}
+
 bool is_writable_image_path(const std::string& path) {
   return default_depth(output_extension(path)).has_value();
 }

@@ -21,7 +21,7 @@ namespace morphox::image_module {
 
 /// Bumped whenever Table changes, so a stale module is refused rather than called wrongly.
 inline constexpr int kAbiVersion =
-    2;  // 2: FrameWriteSettings gained compression and encoder_threads
+    3;  // 2: FrameWriteSettings gained compression and encoder_threads; 3: write_animated_gif
 
 /// The module's file name and the C symbol it exports.
 inline constexpr const char* kFileName = "libmorphox_image_oiio.so";
@@ -36,6 +36,8 @@ struct Table {
   bool (*write_frame)(const std::string& path, const Image& image,
                       const FrameWriteSettings& settings, const std::atomic<bool>* cancel,
                       std::span<const DataLayer> layers) = nullptr;
+  void (*write_animated_gif)(const std::string& path, int width, int height, int count,
+                             Rational fps, const std::function<Image(int)>& frame_at) = nullptr;
 };
 
 /// The paths tried, in the order above, for the running executable and environment.

@@ -1,0 +1,51 @@
+#pragma once
+/// Previews of a scene's animation for review (docs/preview.md): frames rendered by the same
+/// code as `render` (prepare_scene, render_frame), scaled, optionally with the deformed cage,
+/// the render mesh or onion-skinned cage outlines drawn over them, over a checkerboard.
+
+#include <array>
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "renderer/image/image.h"
+#include "renderer/render/prepare.h"
+
+namespace morphox {
+
+enum class PreviewOverlay { none, cage, mesh };
+
+struct PreviewLook {
+  double scale = 1.0;  ///< output pixels per canvas pixel (> 0)
+  PreviewOverlay overlay = PreviewOverlay::none;
+  /// Ghost the cage outlines of this many earlier and later frames (of `frame_range`).
+  int onion = 0;
+  /// First and last frame onion skins may show (the frames previewed).
+  int first_frame = 1;
+  int last_frame = 1;
+};
+
+/// The size of a preview frame of `prepared` at `scale`: round(canvas size · scale), ≥ 1.
+std::array<int, 2> preview_size(const PreparedScene& prepared, double scale);
+
+/// Frame `frame` of `prepared`: render_frame, scaled, with the overlays of `look`, over a
+/// checkerboard (opaque). Forward mapping is needed for PreviewOverlay::mesh (the mesh is
+/// empty otherwise, and nothing is drawn).
+Image preview_frame(const PreparedScene& prepared, int frame, const PreviewLook& look);
+
+/// Renders preview_frame for every frame of `frames`, several at a time in parallel, and hands
+/// them to `sink(index, image)` in order; stops early (returns false) once `cancel` is set.
+bool render_preview_frames(const PreparedScene& prepared, const std::vector<int>& frames,
+                           const PreviewLook& look,
+                           const std::function<void(std::size_t, Image&&)>& sink,
+                           const std::atomic<bool>* cancel = nullptr);
+
+/// Up to `count` frames spread evenly over `frames` (first and last included), in order.
+std::vector<int> evenly_spaced(const std::vector<int>& frames, int count);
+
+/// The tiles in rows of `columns`, 4 px apart on dark grey, each labelled with its frame
+/// number in its top-left corner. All tiles must have one size.
+Image contact_sheet(const std::vector<Image>& tiles, const std::vector<int>& frames, int columns);
+
+}  // namespace morphox

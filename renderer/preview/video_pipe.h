@@ -1,0 +1,57 @@
+#pragma once
+/// Videos through the `ffmpeg` program (docs/preview.md): frames are piped to it as raw 8-bit
+/// sRGB, never written to disk first. ffmpeg writes a temp name beside the output, renamed
+/// into place once it exits cleanly.
+
+#include <sys/types.h>
+#include <stdexcept>
+#include <string>
+
+#include "renderer/image/image.h"
+#include "scene/scene.h"
+
+namespace morphox {
+
+/// ffmpeg is missing or failed (exit 1).
+struct VideoError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// True for the extensions written through ffmpeg: .mp4 .mov (H.264) and .webm (VP9), any case.
+bool is_video_path(const std::string& path);
+
+/// The ffmpeg to run: $MORPHOX_FFMPEG when set (it must be an executable file), else the first
+/// executable `ffmpeg` on $PATH. Throws VideoError naming the program and where it was looked
+/// for when there is none.
+std::string find_ffmpeg();
+
+class VideoPipe {
+ public:
+  /// Starts `ffmpeg` encoding width × height frames at `fps` into `path`.
+  VideoPipe(const std::string& ffmpeg, const std::string& path, int width, int height,
+            Rational fps);
+  /// Without finish(): stops ffmpeg and removes its temp file.
+  ~VideoPipe();
+  VideoPipe(const VideoPipe&) = delete;
+  VideoPipe& operator=(const VideoPipe&) = delete;
+
+  /// Sends one frame (linear premultiplied, composited opaque; width × height).
+  void write(const Image& frame);
+  /// Ends the stream, waits for ffmpeg and renames its file into place; throws VideoError if
+  /// ffmpeg failed.
+  void finish();
+
+ private:
+  void stop();
+  std::string path_;
+  std::string temp_;
+  int width_ = 0;
+  int height_ = 0;
+  int input_ = -1;  // the write end of ffmpeg's standard input
+  pid_t child_ = -1;
+};
+
+/// 8-bit sRGB RGB bytes of an opaque linear image, row-major (the video and GIF frames).
+std::string to_srgb8_rgb(const Image& image);
+
+}  // namespace morphox
