@@ -50,11 +50,18 @@ add_executable(morphox_tests
   renderer/render/render_scene_test.cpp
   renderer/render/render_settings_test.cpp
   renderer/render/sequence_test.cpp
+  renderer/overlay/overlay_test.cpp
+  renderer/preview/preview_test.cpp
+  renderer/trace/cell_grid_test.cpp
+  renderer/trace/trace_cage_test.cpp
+  renderer/trace/traced_scene_test.cpp
   tools/cli_fields_test.cpp
   tools/cli_keys_test.cpp
   tools/cli_green_test.cpp
   tools/cli_image_module_test.cpp
   tools/cli_test.cpp
+  tools/cli_trace_test.cpp
+  tools/cli_preview_test.cpp
   tools/cli_ocio_test.cpp
   tools/cli_verify_test.cpp
   tools/farm_cli_test.cpp
@@ -62,7 +69,7 @@ add_executable(morphox_tests
 target_include_directories(morphox_tests PRIVATE ${PROJECT_SOURCE_DIR})
 # Tests read and write images with OpenImageIO directly, to check the renderer's files
 # independently of its own image_io (which stays the only product code using OIIO).
-target_link_libraries(morphox_tests PRIVATE morphox_inspect GTest::gtest_main
+target_link_libraries(morphox_tests PRIVATE morphox_inspect morphox_trace morphox_preview GTest::gtest_main
                       OpenImageIO::OpenImageIO morphox_warnings)
 target_compile_definitions(morphox_tests PRIVATE
   MORPHOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,12 +1,15 @@
 morphox_add_layer(morphox PROGRAM
   SOURCES
+    morphox/cage_command.cpp
     morphox/check_command.cpp
     morphox/common.cpp
     morphox/coords_command.cpp
     morphox/fields_command.cpp
+    morphox/init_command.cpp
     morphox/main.cpp
     morphox/point_list.cpp
     morphox/poses_command.cpp
+    morphox/preview_command.cpp
     morphox/progress.cpp
     morphox/render_command.cpp
     morphox/signals.cpp

@@ -144,7 +144,8 @@ int run_check(const std::string& path, const std::vector<std::string>& overrides
             << "  image:       " << scene->image << " (" << size.width << "x" << size.height
             << ")\n"
             << "  canvas:      " << cw << "x" << ch << "\n"
-            << "  cage:        " << scene->cage.size() << " vertices\n"
+            << "  cage:        " << scene->cage.size() << " vertices"
+            << (scene->cage_trace ? ", traced: " + cage_points_text(scene->cage) : "") << "\n"
             << "  coordinates: " << enum_name(scene->coordinates.method) << ", "
             << enum_name(scene->coordinates.mapping) << ", exterior "
             << enum_name(scene->coordinates.exterior) << ", mesh spacing "

@@ -16,5 +16,8 @@ Command add_coords_command(CLI::App& app);
 Command add_fields_command(CLI::App& app);
 Command add_poses_command(CLI::App& app);
 Command add_verify_command(CLI::App& app);
+Command add_cage_command(CLI::App& app);
+Command add_init_command(CLI::App& app);
+Command add_preview_command(CLI::App& app);
 
 }  // namespace morphox::cli

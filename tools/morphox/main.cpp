@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
   std::vector<std::pair<CLI::App*, morphox::cli::Command>> commands;
   using namespace morphox::cli;
   for (auto add : {add_render_command, add_check_command, add_coords_command, add_poses_command,
-                   add_fields_command, add_verify_command}) {
+                   add_fields_command, add_verify_command, add_cage_command, add_init_command,
+                   add_preview_command}) {
     const std::size_t before = app.get_subcommands({}).size();
     Command run = add(app);
     commands.emplace_back(app.get_subcommands({}).at(before), std::move(run));

@@ -24,6 +24,9 @@ int run_poses(const PosesOptions& o) {
   if (!frames) return kExitUsage;
   // Built once: every interpolation mode (ARAP's triangulation and factorisation included).
   const TimelineEvaluator timeline(*scene);
+  if (scene->cage_trace) {
+    std::printf("# traced rest cage: %s\n", cage_points_text(scene->cage).c_str());
+  }
   for (int frame : *frames) {
     std::printf("%d", frame);
     for (const Vec2& v : timeline.pose_at(frame)) std::printf(" %.17g %.17g", v.x, v.y);

@@ -1,0 +1,135 @@
+// End-to-end: `morphox preview` contact sheets, GIFs and videos (through ffmpeg, and its
+// clear error when ffmpeg is missing).
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "renderer/image/image_io.h"
+#include "tests/renderer/trace/trace_support.h"
+#include "tests/tools/cli_support.h"
+
+namespace morphox::testing {
+namespace {
+
+// A 72 × 64 blob with a traced cage, 12 frames at 12 fps.
+std::string write_scene(const TempDir& dir) {
+  write_frame(dir.file("shape.png"), alpha_image(72, 64, blob(36, 32, 18)), {});
+  std::ofstream(dir.file("scene.yaml"))
+      << "morphox: 1\nimage: shape.png\ncage: {trace: {vertices: 10}}\n"
+         "coordinates: {exterior: clear}\n"
+         "timeline: {fps: 12, keys: [{frame: 1, pose: rest}, "
+         "{frame: 12, pose: {scale: {by: [1.2, 0.8]}}}]}\n"
+         "output: {path: out/f.#.png}\n";
+  return dir.file("scene.yaml");
+}
+
+int subimages(const std::string& path, int& width, int& height) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) return -1;
+  width = in->spec().width;
+  height = in->spec().height;
+  int n = 0;
+  while (in->seek_subimage(n, 0)) ++n;
+  return n;
+}
+
+TEST(CliPreview, ContactSheetOfTwelveEvenlySpacedFrames) {
+  TempDir dir;
+  const std::string scene = write_scene(dir);
+  const CommandResult r = run_cli(
+      "preview " + scene + " -o " + dir.file("sheet.png") + " --scale 0.5 --progress lines", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("frame 12 (12 of 12)"), std::string::npos) << r.err;  // progress
+  const ImageSize size = read_image_size(dir.file("sheet.png"));
+  EXPECT_EQ(size.width, 4 * 36 + 5 * 4);  // 4 columns of 36 px tiles, 4 px gaps
+  EXPECT_EQ(size.height, 3 * 32 + 4 * 4);
+  const CommandResult some = run_cli(
+      "preview " + scene + " -o " + dir.file("two.jpg") + " --frames 1,12 --overlay cage --onion 2",
+      dir);
+  ASSERT_EQ(some.exit_code, 0) << some.err;
+  int w = 0, h = 0;
+  ASSERT_EQ(subimages(dir.file("two.jpg"), w, h), 1);
+  EXPECT_EQ(w, 2 * 72 + 3 * 4);  // unscaled: fits 1280 px
+}
+
+TEST(CliPreview, GifHasEveryFrameAtTheScenesRate) {
+  TempDir dir;
+  const std::string scene = write_scene(dir);
+  const CommandResult r =
+      run_cli("preview " + scene + " -o " + dir.file("a.gif") + " --overlay mesh", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  int w = 0, h = 0;
+  EXPECT_EQ(subimages(dir.file("a.gif"), w, h), 12);
+  EXPECT_EQ(w, 72);
+  EXPECT_EQ(h, 64);
+  auto in = OIIO::ImageInput::open(dir.file("a.gif"));
+  ASSERT_TRUE(in);
+  const OIIO::ParamValue* fps = in->spec().find_attribute("FramesPerSecond");
+  ASSERT_NE(fps, nullptr);
+  EXPECT_NEAR(double(fps->get_int_indexed(0)) / fps->get_int_indexed(1), 12.5,
+              0.6);  // 1/100 s delays
+  const CommandResult scaled =
+      run_cli("preview " + scene + " -o " + dir.file("b.gif") + " --frames 1-4 --scale 2", dir);
+  ASSERT_EQ(scaled.exit_code, 0) << scaled.err;
+  EXPECT_EQ(subimages(dir.file("b.gif"), w, h), 4);
+  EXPECT_EQ(w, 144);
+}
+
+bool have_ffmpeg() {
+  return std::system("command -v ffmpeg >/dev/null 2>&1") == 0;
+}
+
+TEST(CliPreview, VideoThroughFfmpeg) {
+  if (!have_ffmpeg()) GTEST_SKIP() << "ffmpeg is not installed (tools/setup.sh installs it)";
+  TempDir dir;
+  const std::string scene = write_scene(dir);
+  for (const std::string ext : {"mp4", "webm"}) {
+    const std::string out = dir.file("a." + ext);
+    const CommandResult r = run_cli("preview " + scene + " -o " + out, dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string probe = dir.file("probe.txt");
+    ASSERT_EQ(std::system(("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                           "stream=nb_read_frames,width,height -of csv=p=0 " +
+                           out + " > " + probe)
+                              .c_str()),
+              0);
+    EXPECT_EQ(slurp(probe), "72,64,12\n") << ext;
+  }
+  // Nothing but the outputs is left behind: the frames went through the pipe.
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+    files += entry.path().extension() != ".txt";
+  }
+  EXPECT_EQ(files, 4);  // shape.png, scene.yaml, a.mp4, a.webm
+}
+
+TEST(CliPreview, WithoutFfmpegAClearErrorAndNoFile) {
+  TempDir dir;
+  const std::string scene = write_scene(dir);
+  CommandResult r = run_cli("preview " + scene + " -o " + dir.file("a.mp4"), dir, "",
+                            "env PATH=" + dir.path().string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("the ffmpeg program is needed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not installed"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("a.mp4")));
+  r = run_cli("preview " + scene + " -o " + dir.file("a.mov"), dir, "",
+              "MORPHOX_FFMPEG=/no/such/ffmpeg");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("'/no/such/ffmpeg'"), std::string::npos) << r.err;
+}
+
+TEST(CliPreview, BadRequestsExitTwo) {
+  TempDir dir;
+  const std::string scene = write_scene(dir);
+  EXPECT_EQ(run_cli("preview " + scene + " -o " + dir.file("a.exr"), dir).exit_code, 2);
+  EXPECT_EQ(
+      run_cli("preview " + scene + " -o " + dir.file("a.gif") + " --overlay cages", dir).exit_code,
+      2);
+  EXPECT_EQ(
+      run_cli("preview " + scene + " -o " + dir.file("a.gif") + " --frames 3-1", dir).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace morphox::testing

@@ -1,0 +1,108 @@
+// `morphox cage IMAGE`: traces a cage from the image's alpha (renderer/trace/trace_cage.h).
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "renderer/image/image_io.h"
+#include "renderer/overlay/overlay.h"
+#include "renderer/trace/trace_cage.h"
+#include "tools/morphox/commands.h"
+#include "tools/morphox/common.h"
+
+namespace morphox::cli {
+namespace {
+
+struct CageOptions {
+  std::string image;
+  TraceOptions trace;
+  std::string output;   // -o FILE; empty = standard output
+  bool yaml = false;    // a `cage: [...]` line instead of "x y" lines
+  std::string preview;  // --preview PNG
+};
+
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+std::string cage_text(const TracedCage& cage, const CageOptions& o) {
+  std::ostringstream out;
+  if (o.yaml) return "cage: " + cage_points_text(cage.vertices) + "\n";
+  out << "# cage traced from " << o.image << ": " << cage.vertices.size() << " vertices, margin "
+      << number(o.trace.margin) << " px, tolerance " << number(cage.tolerance)
+      << " px, shortest edge " << number(cage.shortest_edge) << " px\n";
+  for (const Vec2& v : cage.vertices) out << number(v.x) << " " << number(v.y) << "\n";
+  return out.str();
+}
+
+// The source enlarged so labels are legible, over a checkerboard, with the cage in yellow and
+// every vertex's index beside it.
+Image cage_preview(const Image& source, const std::vector<Vec2>& cage) {
+  const double scale = std::max(1.0, std::floor(768.0 / std::max(source.width, source.height)));
+  Image image = resized(source, scale);
+  put_over_checkerboard(image, 8);
+  for (std::size_t i = 0; i < cage.size(); ++i) {
+    draw_line(image, cage[i] * scale, cage[(i + 1) % cage.size()] * scale, 1.5,
+              {0.9f, 0.75f, 0.05f, 1.0f});
+  }
+  for (std::size_t i = 0; i < cage.size(); ++i) {
+    const Vec2 p = cage[i] * scale;
+    draw_dot(image, p, 3.0, {0.8f, 0.05f, 0.05f, 1.0f});
+    draw_label(image, int(p.x) + 4, int(p.y) + 4, std::to_string(i), 2, {1, 1, 1, 1},
+               {0, 0, 0, 0.75f});
+  }
+  return image;
+}
+
+int run_cage(const CageOptions& o) {
+  Image source;
+  TracedCage cage;
+  if (!trace_image_or_report(o.image, o.trace, source, cage)) return kExitUsage;
+  const std::string text = cage_text(cage, o);
+  if (o.output.empty()) {
+    std::cout << text;
+  } else if (!write_text_or_report(o.output, text)) {
+    return kExitFailure;
+  }
+  if (!o.preview.empty()) {
+    try {
+      write_frame(o.preview, cage_preview(source, cage.vertices), {});
+    } catch (const ImageIoError& e) {
+      print_error(e.what());
+      return kExitFailure;
+    }
+  }
+  std::cerr << "morphox: traced " << cage.vertices.size() << " vertices around "
+            << cage.visible_pixels << " visible pixels (" << cage.shapes << " shape(s), "
+            << cage.bridges << " bridge(s)); tolerance " << number(cage.tolerance)
+            << " px, shortest edge " << number(cage.shortest_edge) << " px\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_cage_command(CLI::App& app) {
+  auto o = std::make_shared<CageOptions>();
+  CLI::App* sub = app.add_subcommand("cage", "Trace a cage from an image's alpha");
+  sub->add_option("image", o->image, "Image to trace (any format OpenImageIO reads)")->required();
+  sub->add_option("--alpha", o->trace.alpha,
+                  "Trace pixels with alpha above this (default: any pixel visible in 8 bits)");
+  sub->add_option("--margin", o->trace.margin, "Clearance around the visible pixels, px")
+      ->capture_default_str();
+  auto* vertices = sub->add_option("--vertices", o->trace.vertices, "Exactly this many vertices");
+  sub->add_option("--tolerance", o->trace.tolerance,
+                  "Fewest vertices keeping the cage within this of the grown outline, px")
+      ->capture_default_str()
+      ->excludes(vertices);
+  sub->add_flag("--largest", o->trace.largest, "Trace only the largest shape (else all, bridged)");
+  sub->add_option("-o,--output", o->output,
+                  "Write the cage here (\"x y\" lines, as coords --cage)");
+  sub->add_flag("--yaml", o->yaml, "Print a 'cage: [...]' line for a scene instead");
+  sub->add_option("--preview", o->preview, "Also draw the cage, vertices numbered, over the image");
+  return [o] { return run_cage(*o); };
+}
+
+}  // namespace morphox::cli

@@ -1,0 +1,139 @@
+// `morphox init IMAGE [-o scene.yaml]`: writes a commented starter scene for an image, with a
+// traced cage and a squash-and-stretch and a turn keyed on it; `morphox render` renders it.
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "core/geometry.h"
+#include "renderer/image/image_io.h"
+#include "renderer/trace/trace_cage.h"
+#include "tools/morphox/commands.h"
+#include "tools/morphox/common.h"
+
+namespace morphox::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct InitOptions {
+  std::string image;
+  std::string output = "scene.yaml";
+  int vertices = 16;
+  double margin = 4.0;
+  bool force = false;
+};
+
+std::string number(double v) {
+  std::ostringstream out;
+  out << std::round(v * 100) / 100;
+  return out.str();
+}
+
+std::string point(Vec2 p) {
+  return "[" + number(p.x) + ", " + number(p.y) + "]";
+}
+
+std::string starter_scene(const InitOptions& o, const std::string& image_path, const Image& source,
+                          const TracedCage& cage) {
+  const Box2 box = bounding_box(cage.vertices);
+  // Squash and stretch stand on the shape's bottom; the turn leans about the same point.
+  const Vec2 base{(box.lo.x + box.hi.x) / 2, box.hi.y};
+  const std::string stem = fs::path(o.image).stem().string();
+  std::ostringstream s;
+  s << "# A starter scene for " << fs::path(o.image).filename().string() << " (" << source.width
+    << "x" << source.height << "), written by `morphox init`.\n"
+    << "# Render it:   morphox render " << o.output << "\n"
+    << "# Review it:   morphox preview " << o.output << " -o preview.gif --overlay cage\n"
+    << "# The format is described in docs/scene-format.md.\n"
+    << "morphox: 1\n"
+    << "image: " << image_path << "\n"
+    << "\n"
+    << "# The rest cage is traced from the image's alpha whenever the scene is used, so it "
+       "follows\n"
+    << "# the image when that changes: " << o.vertices << " vertices, at least " << number(o.margin)
+    << " px clear of every\n"
+    << "# visible pixel. `morphox cage " << image_path << " --vertices " << o.vertices
+    << " --preview cage.png`\n"
+    << "# draws it with its vertex numbers (for `move:` and groups); `--yaml` prints it as a\n"
+    << "# list to paste here instead, to keep it fixed.\n"
+    << "cage: {trace: {margin: " << number(o.margin) << ", vertices: " << o.vertices << "}}\n"
+    << "\n"
+    << "coordinates:\n"
+    << "  method: mean-value    # or harmonic, green\n"
+    << "  exterior: clear       # draw nothing outside the cage\n"
+    << "\n"
+    << "timeline:\n"
+    << "  fps: 24\n"
+    << "  frames: 1-48\n"
+    << "  keys:\n"
+    << "    - frame: 1\n"
+    << "      pose: rest\n"
+    << "      ease: ease-in-out\n"
+    << "    # Squash: wider and shorter, standing on the bottom of the shape.\n"
+    << "    - frame: 10\n"
+    << "      pose: {scale: {by: [1.15, 0.85], pivot: " << point(base) << "}}\n"
+    << "      ease: ease-out\n"
+    << "    # Stretch: taller and narrower, as it springs up.\n"
+    << "    - frame: 18\n"
+    << "      pose: {scale: {by: [0.92, 1.1], pivot: " << point(base) << "}}\n"
+    << "      ease: ease-in-out\n"
+    << "    - frame: 24\n"
+    << "      pose: rest\n"
+    << "      ease: ease-in-out\n"
+    << "    # A turn: lean 12 degrees (counter-clockwise on screen) and back.\n"
+    << "    - frame: 36\n"
+    << "      pose: {rotate: {degrees: 12, pivot: " << point(base) << "}}\n"
+    << "      ease: ease-in-out\n"
+    << "    - frame: 48\n"
+    << "      pose: rest\n"
+    << "\n"
+    << "output:\n"
+    << "  path: out/" << stem << ".####.png   # beside this scene; # = one digit of the frame\n";
+  return s.str();
+}
+
+int run_init(const InitOptions& o) {
+  if (!o.force && fs::exists(o.output)) {
+    print_error("'" + o.output + "' exists (use --force to replace it)");
+    return kExitUsage;
+  }
+  TraceOptions trace;
+  trace.margin = o.margin;
+  trace.vertices = o.vertices;
+  Image source;
+  TracedCage cage;
+  if (!trace_image_or_report(o.image, trace, source, cage)) return kExitUsage;
+  // The image as the scene names it: relative to the scene's folder.
+  const fs::path scene_dir = fs::absolute(o.output).parent_path();
+  const std::string image_path =
+      fs::absolute(o.image).lexically_normal().lexically_relative(scene_dir).string();
+  std::error_code ignored;  // a failure shows as the write's error below
+  fs::create_directories(scene_dir, ignored);
+  if (!write_text_or_report(o.output, starter_scene(o, image_path, source, cage))) {
+    return kExitFailure;
+  }
+  std::cerr << "morphox: wrote " << o.output << " (" << cage.vertices.size()
+            << "-vertex traced cage, 48 frames); render it with: morphox render " << o.output
+            << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_init_command(CLI::App& app) {
+  auto o = std::make_shared<InitOptions>();
+  CLI::App* sub = app.add_subcommand("init", "Write a commented starter scene for an image");
+  sub->add_option("image", o->image, "The image to animate")->required();
+  sub->add_option("-o,--output", o->output, "The scene file to write")->capture_default_str();
+  sub->add_option("--vertices", o->vertices, "Vertices of the traced cage")->capture_default_str();
+  sub->add_option("--margin", o->margin, "Clearance of the cage around the image, px")
+      ->capture_default_str();
+  sub->add_flag("--force", o->force, "Replace an existing scene file");
+  return [o] { return run_init(*o); };
+}
+
+}  // namespace morphox::cli
