@@ -9,6 +9,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libopenimageio-dev openimageio-tools libopenexr-dev libyaml-cpp-dev libtbb-dev
   libeigen3-dev libcgal-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
+  ffmpeg
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -7,6 +7,7 @@
 // EXAMPLES_DIR/03_green_partial/figure.png.
 
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <functional>
 #include <string>
@@ -99,6 +100,32 @@ int main(int argc, char** argv) {
       band_texture(p, Vec2{110, 120}, rgb);
     });
     morphox::write_frame(dir + "/03_green_partial/figure.png", f, {});
+
+    // An organic shape for the traced-cage example: a wobbly body and a round head that
+    // overlaps it (one shape, curved all round, with a neck), the head drawn over the body.
+    auto polar = [](Vec2 c, double r, double sy, auto wobble) {
+      std::vector<Vec2> outline;
+      for (int i = 0; i < 720; ++i) {
+        const double t = 2 * std::numbers::pi * i / 720;
+        const double radius = r * wobble(t);
+        outline.push_back({c.x + radius * std::cos(t), c.y + sy * radius * std::sin(t)});
+      }
+      return outline;
+    };
+    const auto creature_texture = [&](Vec2 p, float rgb[3]) {
+      band_texture(p, Vec2{160, 170}, rgb);
+    };
+    Image c = draw(320, 320, polar(Vec2{160, 206}, 100, 0.8, [](double t) {
+                     return 1 + 0.12 * std::sin(3 * t) + 0.06 * std::cos(5 * t);
+                   }), creature_texture);
+    const Image head = draw(320, 320, polar(Vec2{146, 96}, 56, 1.0, [](double t) {
+                              return 1 + 0.06 * std::sin(4 * t);
+                            }), creature_texture);
+    for (std::size_t i = 0; i < c.pixels.size(); i += 4) {
+      const float a = head.pixels[i + 3];
+      for (int k = 0; k < 4; ++k) c.pixels[i + k] = head.pixels[i + k] + (1 - a) * c.pixels[i + k];
+    }
+    morphox::write_frame(dir + "/07_traced/creature.png", c, {});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "morphox_make_examples: %s\n", e.what());
     return 1;
