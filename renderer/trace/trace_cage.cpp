@@ -29,6 +29,8 @@ using trace::CellGrid;
 // to 0.884 px, inside the promised +1 px (docs/tracing.md, "Bounds").
 constexpr int kFine = 4;
 const double kRootTwo = std::sqrt(2.0);
+// Edges shorter than this (px) lose a corner wherever that keeps the promises (docs/tracing.md).
+constexpr double kMinEdge = 1.0;
 
 struct PixelMask {
   int width = 0;
@@ -245,6 +247,72 @@ void check_contains(const std::vector<Vec2>& cage, const CellGrid& required) {
   }
 }
 
+// Segments a-b and c-d share a point (lattice or half-lattice coordinates: exact).
+bool segments_meet(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  auto side = [](Vec2 p, Vec2 q, Vec2 r) {
+    const double v = cross(q - p, r - p);
+    return (v > 0) - (v < 0);
+  };
+  auto within = [](Vec2 p, Vec2 q, Vec2 r) {  // r on the line pq: inside its box?
+    return std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= r.y &&
+           r.y <= std::max(p.y, q.y);
+  };
+  const int d1 = side(a, b, c), d2 = side(a, b, d), d3 = side(c, d, a), d4 = side(c, d, b);
+  if (d1 * d2 < 0 && d3 * d4 < 0) return true;
+  return (d1 == 0 && within(a, b, c)) || (d2 == 0 && within(a, b, d)) ||
+         (d3 == 0 && within(c, d, a)) || (d4 == 0 && within(c, d, b));
+}
+
+// Whether corner i of `cage` (in cells) can go while keeping every promise: the new edge
+// meets no other edge, the triangle given up holds no required cell (nor comes within a
+// half-diagonal of one), and the new edge runs through outline cells only (closeness).
+bool can_remove(const std::vector<Vec2>& cage, std::size_t i, const Regions& regions) {
+  const std::size_t n = cage.size();
+  const Vec2 u = cage[(i + n - 1) % n], v = cage[i], w = cage[(i + 1) % n];
+  for (std::size_t j = 0; j < n; ++j) {
+    const std::size_t k = (j + 1) % n;
+    if (j == (i + n - 1) % n || j == i || k == (i + n - 1) % n || j == (i + 1) % n) continue;
+    if (segments_meet(u, w, cage[j], cage[k])) return false;
+  }
+  const double reach = kRootTwo / 2 + 1e-9;
+  const int x0 = std::max(0, int(std::floor(std::min({u.x, v.x, w.x}))) - 1);
+  const int x1 = std::min(regions.required.width - 1, int(std::max({u.x, v.x, w.x})) + 1);
+  const int y0 = std::max(0, int(std::floor(std::min({u.y, v.y, w.y}))) - 1);
+  const int y1 = std::min(regions.required.height - 1, int(std::max({u.y, v.y, w.y})) + 1);
+  const std::array<Vec2, 3> triangle{u, v, w};
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      if (!regions.required.in(x, y)) continue;
+      const Vec2 c{x + 0.5, y + 0.5};
+      if (point_in_polygon(triangle, c) || distance_to_segment(c, u, w) < reach) return false;
+    }
+  }
+  const int steps = int(std::ceil(length(w - u) * 2)) + 1;
+  for (int s = 0; s <= steps; ++s) {
+    const Vec2 p = u + (double(s) / steps) * (w - u);
+    const int cx = std::min(int(p.x), regions.outline.width - 1);
+    const int cy = std::min(int(p.y), regions.outline.height - 1);
+    if (!regions.outline.in(cx, cy)) return false;
+  }
+  return true;
+}
+
+// Removes corners of edges shorter than `min_edge` cells where can_remove allows, first
+// corner first, until no more can go: the simplification keeps such slivers at sharp turns.
+void merge_short_edges(std::vector<Vec2>& cage, const Regions& regions, double min_edge) {
+  for (bool changed = true; changed && cage.size() > 3;) {
+    changed = false;
+    for (std::size_t i = 0; i < cage.size() && cage.size() > 3; ++i) {
+      const std::size_t n = cage.size();
+      const double shortest =
+          std::min(length(cage[i] - cage[(i + n - 1) % n]), length(cage[(i + 1) % n] - cage[i]));
+      if (shortest >= min_edge || !can_remove(cage, i, regions)) continue;
+      cage.erase(cage.begin() + std::ptrdiff_t(i));
+      changed = true;
+    }
+  }
+}
+
 struct Attempt {
   std::vector<Vec2> vertices;  // pixel space
   int shapes = 0;
@@ -256,6 +324,7 @@ Attempt trace_once(const PixelMask& mask, const TraceOptions& options, double to
   const Frame frame = make_frame(mask, pad);
   const Regions regions = grow(frame, options.margin, tolerance, true);
   std::vector<Vec2> cage = simplify(trace::trace_boundary(regions.outline), tolerance);
+  merge_short_edges(cage, regions, kMinEdge * kFine);
   check_contains(cage, regions.required);
   for (Vec2& v : cage) {
     v = {frame.origin_x + v.x / kFine, frame.origin_y + v.y / kFine};

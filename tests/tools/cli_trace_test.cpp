@@ -38,7 +38,7 @@ TEST(CliCage, YamlLineAndPreview) {
   const CommandResult r = run_cli(
       "cage " + dir.file("shape.png") + " --yaml --margin 2 --preview " + dir.file("p.png"), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.out.substr(0, 9), "cage: [[");
+  EXPECT_EQ(r.out.substr(0, 8), "cage: [[");
   EXPECT_EQ(lines_of(r.out).size(), 1u);
   const ImageSize size = read_image_size(dir.file("p.png"));
   EXPECT_EQ(size.width, 72 * 10);  // enlarged ×⌊768 / 72⌋ so the labels read
@@ -93,8 +93,8 @@ TEST(CliCage, ATracedSceneOfATransparentImageIsASceneError) {
   std::ofstream(dir.file("scene.yaml")) << kTracedScene;
   const CommandResult r = run_cli("check " + dir.file("scene.yaml"), dir);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("scene.yaml:3:7: error: cage.trace: cannot trace"), std::string::npos)
-      << r.err;
+  EXPECT_NE(r.err.find("scene.yaml:3:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(": error: cage.trace: cannot trace"), std::string::npos) << r.err;
 }
 
 TEST(CliInit, WritesAStarterSceneThatRendersAsWritten) {

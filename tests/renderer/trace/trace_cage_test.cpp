@@ -59,9 +59,17 @@ TEST(TraceCage, VertexCountOutOfRangeIsAnError) {
   TraceOptions options;
   options.vertices = 2;
   EXPECT_THROW(trace_cage(image, options), TraceError);
-  options.vertices = 3;  // a triangle around the blob: the search widens the tolerance
+  // Fewer than the simplification reaches at the widest tolerance searched: a clear error.
+  options.vertices = 3;
+  try {
+    trace_cage(image, options);
+    FAIL() << "expected TraceError";
+  } catch (const TraceError& e) {
+    EXPECT_NE(std::string(e.what()).find("too few for this shape"), std::string::npos);
+  }
+  options.vertices = 8;
   const TracedCage cage = trace_cage(image, options);
-  ASSERT_EQ(cage.vertices.size(), 3u);
+  ASSERT_EQ(cage.vertices.size(), 8u);
   expect_cage_bounds(cage.vertices, image, kVisibleAlpha, 4.0, 4.0 + cage.tolerance + 1.0);
 }
 
