@@ -88,12 +88,15 @@ void read_coordinates(Reader& r, const Entry& e) {
     r.choice(*x, "coordinates.exterior", c.exterior);
   }
   if (const Entry* mesh = fields->find("mesh")) {
-    if (auto mf = r.map(*mesh, "coordinates.mesh", {"spacing", "tolerance"})) {
+    if (auto mf = r.map(*mesh, "coordinates.mesh", {"spacing", "tolerance", "map_tolerance"})) {
       if (const Entry* s = mf->find("spacing")) {
         r.positive(*s, "coordinates.mesh.spacing", c.mesh.spacing);
       }
       if (const Entry* t = mf->find("tolerance")) {
         r.positive(*t, "coordinates.mesh.tolerance", c.mesh.tolerance);
+      }
+      if (const Entry* t = mf->find("map_tolerance")) {
+        r.positive(*t, "coordinates.mesh.map_tolerance", c.mesh.map_tolerance);
       }
     }
   }

@@ -46,10 +46,15 @@ struct CanvasSettings {
 struct MeshSettings {
   /// Longest edge of the rest-domain mesh, in pixels.
   double spacing = 16.0;
-  /// Bound on the summed coordinate interpolation error Σ_i |c_i − I_h c_i| inside a triangle;
-  /// the rendered position error is at most this times the pose's largest non-affine
-  /// displacement (docs/math.md §4.2). Triangles are refined until they meet it.
+  /// Bound on the summed coordinate interpolation error Σ_i |c_i − I_h c_i| inside a triangle
+  /// (docs/math.md §4.2): the pose-independent criterion. Forward renders use it for the
+  /// harmonic singular-vertex grading only; meshes of one pose (harmonic `mapping: inverse`)
+  /// and the harmonic reference of `verify` are refined to it.
   double tolerance = 1.2e-3;
+  /// Bound on the error of the rendered piecewise-linear map, in output pixels, at the checked
+  /// points of every triangle for the scene's own poses (docs/math.md §4.2): what forward
+  /// renders refine to.
+  double map_tolerance = 0.05;
 };
 
 struct GreenSettings {

@@ -23,6 +23,8 @@ add_executable(morphox_tests
   renderer/coordinates/mean_value_test.cpp
   renderer/cache/coordinate_cache_test.cpp
   renderer/deform/build_coordinates_test.cpp
+  renderer/deform/coordinate_table_test.cpp
+  renderer/deform/refinement_poses_test.cpp
   renderer/image/image_header_test.cpp
   renderer/image/compression_io_test.cpp
   renderer/image/image_io_test.cpp
@@ -32,6 +34,7 @@ add_executable(morphox_tests
   renderer/inspect/verify_test.cpp
   renderer/mesh/element_key_map_test.cpp
   renderer/mesh/interpolation_error_test.cpp
+  renderer/mesh/refinement_criterion_test.cpp
   renderer/mesh/rest_mesh_test.cpp
   renderer/mesh/spatial_order_test.cpp
   renderer/mesh/split_choice_test.cpp
@@ -45,6 +48,7 @@ add_executable(morphox_tests
   renderer/render/frame_renderer_test.cpp
   renderer/render/green_render_test.cpp
   renderer/render/harmonic_render_test.cpp
+  renderer/render/memory_estimate_test.cpp
   renderer/render/motion_blur_test.cpp
   renderer/render/prepare_colour_test.cpp
   renderer/render/render_scene_test.cpp
@@ -52,6 +56,7 @@ add_executable(morphox_tests
   renderer/render/sequence_test.cpp
   tools/cli_fields_test.cpp
   tools/cli_keys_test.cpp
+  tools/cli_memory_test.cpp
   tools/cli_green_test.cpp
   tools/cli_image_module_test.cpp
   tools/cli_test.cpp

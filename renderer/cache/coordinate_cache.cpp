@@ -1,6 +1,7 @@
 #include "renderer/cache/coordinate_cache.h"
 
 #include "core/atomic_file.h"
+#include "renderer/deform/refinement_poses.h"
 
 #include <cstdio>
 #include <cstring>
@@ -16,8 +17,9 @@ namespace {
 namespace fs = std::filesystem;
 
 // Bump when the file layout or anything the key does not capture changes, such as the mesher
-// (2: the size-field mesher; 3: harmonic meshes without the mean value check at sharp vertices).
-constexpr std::uint32_t kFormatVersion = 4;
+// (2: the size-field mesher; 3: harmonic meshes without the mean value check at sharp vertices;
+// 5: meshes refined for the scene's poses, tables of 32-bit floats).
+constexpr std::uint32_t kFormatVersion = 5;
 constexpr char kMagic[8] = {'M', 'O', 'R', 'P', 'H', 'O', 'X', 'C'};
 // Written natively; a file from a machine with the other byte order fails this check.
 constexpr std::uint32_t kByteOrderMark = 0x01020304;
@@ -108,6 +110,11 @@ std::string key_inputs(const Scene& scene, int source_width, int source_height) 
   w.put(std::int32_t(c.exterior));
   w.put(c.mesh.spacing);
   w.put(c.mesh.tolerance);
+  w.put(c.mesh.map_tolerance);
+  // The mesh is refined for these poses (the timeline decides them).
+  const std::vector<Pose> poses = refinement_poses(scene, TimelineEvaluator(scene));
+  w.put(std::uint64_t(poses.size()));
+  for (const Pose& pose : poses) w.put_vector(pose);
   std::vector<std::int32_t> open_edges(c.green.open_edges.begin(), c.green.open_edges.end());
   w.put_vector(open_edges);
   return std::move(w.bytes());
@@ -156,6 +163,7 @@ bool read_payload(std::string_view bytes, RestMesh& mesh, CoordinateTable& table
     return false;
   }
   t.method = CoordinateMethod(method);
+  t.points = m.vertices;
   t.point_count = points;
   t.cage_size = cage_size;
   m.inside_cage.assign(inside.begin(), inside.end());

@@ -131,12 +131,23 @@ std::size_t HarmonicSolver::interior_count() const {
 
 std::vector<double> HarmonicSolver::solve(std::span<const double> vertex_values,
                                           std::size_t k) const {
+  return solve_as<double>(vertex_values, k);
+}
+
+std::vector<float> HarmonicSolver::solve_float(std::span<const double> vertex_values,
+                                               std::size_t k) const {
+  return solve_as<float>(vertex_values, k);
+}
+
+template <typename T>
+std::vector<T> HarmonicSolver::solve_as(std::span<const double> vertex_values,
+                                        std::size_t k) const {
   const Impl& s = *impl_;
   const std::size_t n = s.cage_size;
   if (vertex_values.size() != n * k) {
     throw std::invalid_argument("HarmonicSolver::solve: vertex_values must be cage_size × k");
   }
-  std::vector<double> out = huge_page_vector<double>(s.node_count * k, 0.0);
+  std::vector<T> out = huge_page_vector<T>(s.node_count * k, T(0));
   if (k == 0) return out;
 
   // Dirichlet data at the boundary nodes: linear along the edge they were inserted on.
@@ -147,8 +158,8 @@ std::vector<double> HarmonicSolver::solve(std::span<const double> vertex_values,
     return (1.0 - location.t) * vertex_values[j0 * k + c] + location.t * vertex_values[j1 * k + c];
   };
   for (Eigen::Index b = 0; b < boundary; ++b) {
-    double* row = out.data() + std::size_t(s.boundary_nodes[b]) * k;
-    for (std::size_t c = 0; c < k; ++c) row[c] = dirichlet(b, c);
+    T* row = out.data() + std::size_t(s.boundary_nodes[b]) * k;
+    for (std::size_t c = 0; c < k; ++c) row[c] = T(dirichlet(b, c));
   }
   const auto interior = Eigen::Index(s.interior_nodes.size());
   if (interior == 0) return out;
@@ -207,18 +218,31 @@ std::vector<double> HarmonicSolver::solve(std::span<const double> vertex_values,
     }
     for (Eigen::Index i = 0; i < interior; ++i) {  // u = Pᵀ z
       const double* xi = x.data() + std::size_t(p[i]) * w;
-      double* row = out.data() + std::size_t(s.interior_nodes[i]) * k + c0;
-      for (std::size_t c = 0; c < w; ++c) row[c] = xi[c];
+      T* row = out.data() + std::size_t(s.interior_nodes[i]) * k + c0;
+      for (std::size_t c = 0; c < w; ++c) row[c] = T(xi[c]);
     }
   });
   return out;
 }
 
-std::vector<double> harmonic_coordinates(const RestMesh& mesh, std::size_t cage_size) {
-  const HarmonicSolver solver(mesh, cage_size);
+namespace {
+
+std::vector<double> identity_values(std::size_t cage_size) {
   std::vector<double> identity(cage_size * cage_size, 0.0);
   for (std::size_t j = 0; j < cage_size; ++j) identity[j * cage_size + j] = 1.0;
-  return solver.solve(identity, cage_size);
+  return identity;
+}
+
+}  // namespace
+
+std::vector<double> harmonic_coordinates(const RestMesh& mesh, std::size_t cage_size) {
+  const HarmonicSolver solver(mesh, cage_size);
+  return solver.solve(identity_values(cage_size), cage_size);
+}
+
+std::vector<float> harmonic_coordinates_float(const RestMesh& mesh, std::size_t cage_size) {
+  const HarmonicSolver solver(mesh, cage_size);
+  return solver.solve_float(identity_values(cage_size), cage_size);
 }
 
 }  // namespace morphox

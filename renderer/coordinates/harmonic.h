@@ -42,6 +42,9 @@ class HarmonicSolver {
   /// given by `vertex_values` (cage_size × k, row-major). Returns node_count × k, row-major.
   /// Thread-safe (const); the k columns are solved in parallel.
   std::vector<double> solve(std::span<const double> vertex_values, std::size_t k) const;
+  /// Same, each value rounded to float once at the end (solved in double): half the memory of
+  /// the result, for coordinate tables (coordinate_table.h).
+  std::vector<float> solve_float(std::span<const double> vertex_values, std::size_t k) const;
 
   std::size_t node_count() const;
   std::size_t cage_size() const;
@@ -49,6 +52,8 @@ class HarmonicSolver {
   std::size_t interior_count() const;
 
  private:
+  template <typename T>
+  std::vector<T> solve_as(std::span<const double> vertex_values, std::size_t k) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
@@ -56,5 +61,8 @@ class HarmonicSolver {
 /// Harmonic coordinates at every node of `mesh`: node_count × cage_size, row-major
 /// (see the conventions above). Equivalent to HarmonicSolver(mesh, n).solve(identity, n).
 std::vector<double> harmonic_coordinates(const RestMesh& mesh, std::size_t cage_size);
+
+/// Same, rounded to float (HarmonicSolver::solve_float).
+std::vector<float> harmonic_coordinates_float(const RestMesh& mesh, std::size_t cage_size);
 
 }  // namespace morphox

@@ -21,7 +21,8 @@ CoordinateTable build_coordinates(std::span<const Vec2> rest_cage, RestMesh& mes
       table.method = CoordinateMethod::harmonic;
       table.point_count = mesh.vertices.size();
       table.cage_size = rest_cage.size();
-      table.phi = harmonic_coordinates(mesh, rest_cage.size());
+      table.points = mesh.vertices;
+      table.phi = harmonic_coordinates_float(mesh, rest_cage.size());
       return table;
     }
     case CoordinateMethod::green: {

@@ -1,5 +1,6 @@
 #include "renderer/deform/coordinate_table.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -22,14 +23,16 @@ CoordinateTable build_green_point_coordinates(std::span<const Vec2> cage,
   table.method = CoordinateMethod::green;
   table.point_count = points.size();
   table.cage_size = cage.size();
+  table.points.assign(points.begin(), points.end());
   const std::size_t n = cage.size();
-  table.phi.assign(points.size() * n, 0.0);
-  table.psi.assign(points.size() * n, 0.0);
+  table.phi.assign(points.size() * n, 0.0f);
+  table.psi.assign(points.size() * n, 0.0f);
   parallel_for_blocks(0, points.size(), 512, [&](std::size_t begin, std::size_t end) {
+    std::vector<double> phi(n), psi(n);
     for (std::size_t p = begin; p < end; ++p) {
-      green_branch_coordinates(cage, points[p], locations[p], branches[p],
-                               std::span<double>(table.phi.data() + p * n, n),
-                               std::span<double>(table.psi.data() + p * n, n));
+      green_branch_coordinates(cage, points[p], locations[p], branches[p], phi, psi);
+      std::copy(phi.begin(), phi.end(), table.phi.begin() + std::ptrdiff_t(p * n));
+      std::copy(psi.begin(), psi.end(), table.psi.begin() + std::ptrdiff_t(p * n));
     }
   });
   return table;
@@ -50,41 +53,58 @@ CoordinateTable build_point_coordinates(CoordinateMethod method, std::span<const
   table.method = method;
   table.point_count = points.size();
   table.cage_size = cage.size();
-  table.phi.assign(points.size() * cage.size(), 0.0);
+  table.points.assign(points.begin(), points.end());
+  table.phi.assign(points.size() * cage.size(), 0.0f);
   const std::size_t n = cage.size();
   parallel_for_blocks(0, points.size(), 1024, [&](std::size_t begin, std::size_t end) {
+    std::vector<double> c(n);
     for (std::size_t p = begin; p < end; ++p) {
-      mean_value_coordinates(cage, points[p], std::span<double>(table.phi.data() + p * n, n));
+      mean_value_coordinates(cage, points[p], c);
+      std::copy(c.begin(), c.end(), table.phi.begin() + std::ptrdiff_t(p * n));
     }
   });
   return table;
 }
 
+std::size_t coordinate_table_bytes(CoordinateMethod method, std::size_t points,
+                                   std::size_t cage_size) {
+  const std::size_t arrays = method == CoordinateMethod::green ? 2 : 1;
+  return arrays * points * cage_size * sizeof(float);
+}
+
 void deform_points(const CoordinateTable& table, std::span<const Vec2> rest,
                    std::span<const Vec2> pose, std::span<Vec2> out) {
   const std::size_t n = table.cage_size;
-  if (rest.size() != n || pose.size() != n || out.size() != table.point_count) {
+  if (rest.size() != n || pose.size() != n || out.size() != table.point_count ||
+      table.points.size() != table.point_count) {
     throw std::invalid_argument("deform_points: sizes do not match the coordinate table");
   }
   const bool green = table.method == CoordinateMethod::green;
-  std::vector<Vec2> scaled_normals(green ? n : 0);
-  if (green) green_scaled_normals(rest, pose, scaled_normals);
+  // Displacements of the vertices (and, for Green, of the scaled edge normals).
+  std::vector<Vec2> moved(n), moved_normals(green ? n : 0);
+  for (std::size_t i = 0; i < n; ++i) moved[i] = pose[i] - rest[i];
+  if (green) {
+    std::vector<Vec2> rest_normals(n);
+    green_scaled_normals(rest, rest, rest_normals);
+    green_scaled_normals(rest, pose, moved_normals);
+    for (std::size_t j = 0; j < n; ++j) moved_normals[j] -= rest_normals[j];
+  }
   parallel_for_blocks(0, table.point_count, 4096, [&](std::size_t begin, std::size_t end) {
     for (std::size_t p = begin; p < end; ++p) {
-      const double* c = table.phi.data() + p * n;
+      const float* c = table.phi.data() + p * n;
       double x = 0.0, y = 0.0;
       for (std::size_t i = 0; i < n; ++i) {
-        x += c[i] * pose[i].x;
-        y += c[i] * pose[i].y;
+        x += double(c[i]) * moved[i].x;
+        y += double(c[i]) * moved[i].y;
       }
       if (green) {
-        const double* d = table.psi.data() + p * n;
+        const float* d = table.psi.data() + p * n;
         for (std::size_t j = 0; j < n; ++j) {
-          x += d[j] * scaled_normals[j].x;
-          y += d[j] * scaled_normals[j].y;
+          x += double(d[j]) * moved_normals[j].x;
+          y += double(d[j]) * moved_normals[j].y;
         }
       }
-      out[p] = {x, y};
+      out[p] = table.points[p] + Vec2{x, y};
     }
   });
 }

@@ -11,15 +11,30 @@
 
 namespace morphox {
 
+/// The coordinates are stored as 32-bit floats, each rounded once from its double value, and
+/// used in the displacement form Y = X + Σ c_i (pose_i − rest_i) (deform_points), whose
+/// rounding error is at most 2⁻²⁴ · Σ_i |c_i| · max_i |pose_i − rest_i| (docs/math.md §4.2:
+/// 6e-5 px per 1000 px of motion for coordinates with Σ|c_i| = 1, against 1/256 px snapping).
 struct CoordinateTable {
   CoordinateMethod method = CoordinateMethod::mean_value;
   std::size_t point_count = 0;
   std::size_t cage_size = 0;
+  /// The rest positions of the points (the mesh vertices): deform_points adds the
+  /// displacement to them.
+  std::vector<Vec2> points;
   /// point_count × cage_size, row-major: phi[p * cage_size + i] = c_i(point p).
-  std::vector<double> phi;
+  std::vector<float> phi;
   /// Green only: point_count × cage_size, psi[p * cage_size + j] for edge j.
-  std::vector<double> psi;
+  std::vector<float> psi;
+
+  /// Bytes of phi and psi.
+  std::size_t bytes() const { return (phi.size() + psi.size()) * sizeof(float); }
 };
+
+/// Bytes of the table of `points` points against a cage of `cage_size` vertices (Green stores
+/// ψ too): the size estimate before building it.
+std::size_t coordinate_table_bytes(CoordinateMethod method, std::size_t points,
+                                   std::size_t cage_size);
 
 /// Mean-value (or raw Green: φ and ψ) coordinates of every point against `cage` (user order),
 /// in parallel.
@@ -37,7 +52,9 @@ CoordinateTable build_green_point_coordinates(std::span<const Vec2> cage,
 
 /// Deformed positions of the table's points for the deformed cage `pose` (same vertex order as
 /// `rest`): Σ φ_i pose_i, plus Σ ψ_j s_j n'_j for Green (the deformed edge normals × scales are
-/// computed once per call). out.size() must equal table.point_count.
+/// computed once per call), evaluated as X + Σ φ_i (pose_i − rest_i) (+ Σ ψ_j (s_j n'_j −
+/// n_j)), which is the same by linear reproduction and exact for pose = rest.
+/// out.size() must equal table.point_count.
 void deform_points(const CoordinateTable& table, std::span<const Vec2> rest,
                    std::span<const Vec2> pose, std::span<Vec2> out);
 

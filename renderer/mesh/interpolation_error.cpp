@@ -1,5 +1,6 @@
 #include "renderer/mesh/interpolation_error.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/memory_policy.h"
@@ -7,8 +8,9 @@
 
 namespace morphox::mesh_detail {
 
-InterpolationErrors::InterpolationErrors(const CoordinateFunction& coordinates, int n)
-    : coordinates_function_(coordinates), n_(std::size_t(n)) {}
+InterpolationErrors::InterpolationErrors(const CoordinateFunction& coordinates, int n,
+                                         bool positions)
+    : coordinates_function_(coordinates), n_(std::size_t(n)), positions_(positions) {}
 
 void InterpolationErrors::reserve_vertices(std::size_t count) {
   // Reserved once up front: growing the table by reallocation copied it each time.
@@ -45,7 +47,12 @@ double InterpolationErrors::error_at(std::span<const Vec2> positions, const int*
   for (std::size_t i = 0; i < n_; ++i) {
     double interpolated = 0.0;
     for (int k = 0; k < count; ++k) interpolated += l[k] * coordinates_[v[k] * n_ + i];
-    error += std::abs(scratch[i] - interpolated);
+    if (!positions_) {
+      error += std::abs(scratch[i] - interpolated);
+    } else {
+      scratch[i] -= interpolated;  // (x, y) of pose i / 2: its length is taken below
+      if (i % 2 == 1) error = std::max(error, std::hypot(scratch[i - 1], scratch[i]));
+    }
   }
   return error;
 }

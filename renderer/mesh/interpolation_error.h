@@ -28,8 +28,10 @@ struct FaceErrors {
 /// shares its edges with its neighbours, and refinement rounds re-check them).
 class InterpolationErrors {
  public:
-  /// coordinates: n values per point; must outlive this object.
-  InterpolationErrors(const CoordinateFunction& coordinates, int n);
+  /// coordinates: n values per point; must outlive this object. positions = false: a point's
+  /// error is Σ_i |c_i − I_h c_i|; true: the values are (x, y) pairs (pose maps) and the error
+  /// is the largest pair's |F − I_h F| (refinement_criterion.h).
+  InterpolationErrors(const CoordinateFunction& coordinates, int n, bool positions = false);
 
   /// Room for the coordinates of `count` vertices (address space: pages are touched as they
   /// fill).
@@ -66,6 +68,7 @@ class InterpolationErrors {
 
   const CoordinateFunction& coordinates_function_;
   std::size_t n_;
+  bool positions_ = false;
   std::vector<double> coordinates_;  // n per vertex of [0, evaluated_)
   int evaluated_ = 0;
   ElementKeyMap<EdgeError> edge_errors_;  // midpoint error per edge

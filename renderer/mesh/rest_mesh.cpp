@@ -15,6 +15,7 @@
 #include "core/geometry.h"
 #include "renderer/mesh/interpolation_error.h"
 #include "renderer/mesh/mesh_types.h"
+#include "renderer/mesh/refinement_criterion.h"
 #include "renderer/mesh/size_field.h"
 #include "renderer/mesh/spatial_order.h"
 #include "renderer/mesh/split_choice.h"
@@ -55,6 +56,16 @@ void validate(std::span<const Vec2> cage, const MeshOptions& options) {
   if (options.coordinates && !(std::isfinite(options.tolerance) && options.tolerance > 0.0)) {
     fail("tolerance must be finite and > 0");
   }
+  if (!options.poses.empty() &&
+      !(std::isfinite(options.map_tolerance) && options.map_tolerance > 0.0)) {
+    fail("map_tolerance must be finite and > 0");
+  }
+  for (const std::vector<Vec2>& pose : options.poses) {
+    if (pose.size() != cage.size()) fail("every pose needs one position per cage vertex");
+    for (Vec2 v : pose) {
+      if (!finite(v)) fail("pose positions must be finite");
+    }
+  }
   if (cage.size() < 3) fail("the cage needs at least 3 vertices");
   for (Vec2 v : cage) {
     if (!finite(v)) fail("cage vertices must be finite");
@@ -81,7 +92,9 @@ class MeshBuilder {
         options_(options),
         n_(int(cage.size())),
         parameters_(cage, std::min(options.min_spacing, options.spacing)),
-        errors_(options.coordinates, int(cage.size())) {}
+        criterion_(options.coordinates ? mesh_detail::refinement_criterion(cage, options)
+                                       : mesh_detail::RefinementCriterion{}),
+        errors_(criterion_.values, criterion_.count, criterion_.positions) {}
 
   RestMesh build();
 
@@ -102,6 +115,11 @@ class MeshBuilder {
     return bool(options_.coordinates) && options_.refine_a_posteriori;
   }
   CageLocation split_location(int a, int b) const;
+  void check_budget() const {
+    if (options_.max_vertices > 0 && position_.size() > options_.max_vertices) {
+      throw MeshTooLarge(position_.size(), options_.max_vertices);
+    }
+  }
   RestMesh extract();
 
   std::span<const Vec2> cage_;
@@ -115,7 +133,9 @@ class MeshBuilder {
   std::vector<Vec2> position_;
   std::vector<CageLocation> location_;
   std::vector<VertexHandle> handle_;
-  // The coordinates at the vertices and the interpolation errors (checks_coordinates() only).
+  // What the refinement measures (coordinates or pose maps; refinement_criterion.h).
+  mesh_detail::RefinementCriterion criterion_;
+  // The values at the vertices and the interpolation errors (checks_coordinates() only).
   mesh_detail::InterpolationErrors errors_;
   // Vertices inserted by the last round start at this id; -1 before the first round.
   int round_first_id_ = -1;
@@ -252,10 +272,14 @@ bool MeshBuilder::refine_round() {
   ++round_;
   const std::vector<std::array<int, 3>> faces = round_faces();
   const std::vector<std::optional<FaceErrors>> errors = evaluate(faces);
-  const mesh_detail::SplitRule rule{options_.spacing, options_.tolerance,
+  const mesh_detail::SplitRule rule{options_.spacing, criterion_.tolerance,
                                     2.0 * std::min(options_.min_spacing, options_.spacing)};
   const std::vector<EdgeSplit> splits = mesh_detail::choose_splits(position_, faces, errors, rule);
   if (splits.empty()) return false;
+  // Each split adds one vertex: refused before the round is inserted.
+  if (options_.max_vertices > 0 && position_.size() + splits.size() > options_.max_vertices) {
+    throw MeshTooLarge(position_.size() + splits.size(), options_.max_vertices);
+  }
   insert_splits(splits);
   return true;
 }
@@ -364,11 +388,12 @@ RestMesh MeshBuilder::build() {
            std::max({hi_.y, options_.domain_min.y, options_.domain_max.y})};
   }
   orientation_ = signed_area(cage_) > 0.0 ? 1.0 : -1.0;
-  const SizeField size(cage_, options_, lo_, hi_);
+  const SizeField size(cage_, options_, criterion_, lo_, hi_);
   size_ = &size;
   const Seeds seeds = mesh_detail::make_seeds(cage_, options_, lo_, hi_, size);
   position_ = seeds.points;
   location_ = seeds.locations;
+  check_budget();
   // Refinement rarely more than doubles the seeds.
   if (checks_coordinates()) {
     errors_.reserve_vertices(4 * seeds.points.size());

@@ -17,6 +17,8 @@
 #include <array>
 #include <functional>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "core/vec2.h"
@@ -60,6 +62,17 @@ struct MeshOptions {
   Vec2 domain_max{0.0, 0.0};
   /// Optional: the coordinates whose interpolation error drives refinement.
   CoordinateFunction coordinates;
+  /// Optional, with `coordinates`: the deformed cages (user order, pixels) the mesh is refined
+  /// for. Then the criterion is the error of the piecewise-linear map itself,
+  /// max_p |F_p − I_h F_p| ≤ map_tolerance pixels with F_p = Σ_i c_i pose_p,i, and `tolerance`
+  /// is used only for the harmonic singular-vertex grading (docs/math.md §4.2). Empty = the
+  /// pose-independent coordinate criterion above.
+  std::vector<std::vector<Vec2>> poses;
+  /// Bound on the map error at the checked points, output pixels (with `poses`).
+  double map_tolerance = 0.05;
+  /// Most vertices the mesh may get (0 = no limit): the build throws MeshTooLarge as soon as
+  /// its seeds or a refinement round would exceed it, before the memory is spent.
+  std::size_t max_vertices = 0;
   /// With `coordinates`: after meshing to the a-priori sizes, split triangles until the
   /// criterion holds at their edge midpoints and centroids. false = the a-priori sizes alone
   /// (harmonic scenes: there the mean value coordinates only stand in for the harmonic ones,
@@ -73,6 +86,21 @@ struct MeshOptions {
   /// are smooth there while the mean value ones that drive the check are not).
   bool check_sharp_vertices = true;
 };
+
+/// Thrown by build_rest_mesh when the mesh would exceed MeshOptions::max_vertices.
+struct MeshTooLarge : std::runtime_error {
+  MeshTooLarge(std::size_t needed, std::size_t limit)
+      : std::runtime_error("the mesh needs more than " + std::to_string(limit) + " vertices"),
+        vertices(needed) {}
+  std::size_t vertices;  ///< vertices when the build stopped (a lower bound of what it needs)
+};
+
+/// Per cage vertex i, the largest over the poses of |pose_i − A(cage_i)|, A the least-squares
+/// affine map of cage vertices i−2 … i+2 onto their pose positions: how far the poses bend the
+/// cage at i beyond an affine motion of its neighbourhood (0 for affine poses). Sizes the
+/// mesh next to the vertex for the map criterion.
+std::vector<double> local_displacements(std::span<const Vec2> cage,
+                                        std::span<const std::vector<Vec2>> poses);
 
 /// Builds the mesh. cage: simple polygon, either orientation, user order.
 /// Every interior edge of the result is locally Delaunay (cot weights ≥ 0) except across

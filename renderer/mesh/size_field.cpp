@@ -4,9 +4,11 @@
 #include "core/memory_policy.h"
 #include "core/parallel.h"
 #include "core/polygon.h"
+#include "renderer/mesh/refinement_criterion.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace morphox::mesh_detail {
@@ -59,8 +61,8 @@ int cell_of(const GridShape& g, Vec2 p) {
 
 }  // namespace
 
-SizeField::SizeField(std::span<const Vec2> cage, const MeshOptions& options, Vec2 domain_lo,
-                     Vec2 domain_hi) {
+SizeField::SizeField(std::span<const Vec2> cage, const MeshOptions& options,
+                     const RefinementCriterion& criterion, Vec2 domain_lo, Vec2 domain_hi) {
   spacing_ = options.spacing;
   floor_ = std::min(options.min_spacing, spacing_);
   near_ = std::max(spacing_ / 4.0, floor_);
@@ -88,7 +90,8 @@ SizeField::SizeField(std::span<const Vec2> cage, const MeshOptions& options, Vec
       }
     }
   }
-  if (error_driven_) build_hessian_grid(cage, options, domain_lo, domain_hi);
+  interior_only_ = !options.include_exterior;
+  if (error_driven_) build_hessian_grid(cage, criterion, domain_lo, domain_hi);
 
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 e_in = cage[i] - cage[(i + n - 1) % n];
@@ -96,9 +99,12 @@ SizeField::SizeField(std::span<const Vec2> cage, const MeshOptions& options, Vec
     const double theta = interior_angle(i);
     Source s;
     s.position = cage[i];
+    // error_scale 0: no criterion term at this vertex (skipped sharp vertex, or no pose
+    // bends the cage here).
     if (error_driven_ && !(skip_sharp && theta <= kSmoothAngle)) {
       const double shorter = std::min(length(e_in), length(e_out));
-      s.error_scale = kErrorScale * std::sqrt(options.tolerance * shorter);
+      s.error_scale = kErrorScale * std::sqrt(criterion.vertex_tolerance[i] * shorter);
+      s.error_reach = criterion.positions ? shorter : std::numeric_limits<double>::infinity();
     }
     const bool reflex = theta > std::numbers::pi + 1e-9;
     if (options.grade_singular_vertices && reflex)
@@ -148,7 +154,8 @@ double SizeField::size_from(const Source& s, double d) const {
   if (error_driven_ && graded_) {
     if (s.error_scale > 0.0) h = std::min(h, s.error_scale * std::sqrt(d));  // 0: unchecked
   } else if (error_driven_) {
-    h = s.error_scale * std::sqrt(d);
+    const double r = std::min(d, s.error_reach);
+    h = s.error_scale > 0.0 ? s.error_scale * std::sqrt(r) + kGrade * (d - r) : spacing_;
   }
   if (s.reflex_exponent > 0.0 && d < near_radius_) {
     h = std::min(h, std::max(reflex_floor_, near_ * std::pow(d / near_radius_, s.reflex_exponent)));
@@ -168,8 +175,8 @@ double SizeField::size_from(const Source& s, double d) const {
   return std::clamp(h, floor_, spacing_);
 }
 
-void SizeField::build_hessian_grid(std::span<const Vec2> cage, const MeshOptions& options, Vec2 lo,
-                                   Vec2 hi) {
+void SizeField::build_hessian_grid(std::span<const Vec2> cage, const RefinementCriterion& criterion,
+                                   Vec2 lo, Vec2 hi) {
   const double area = std::max((hi.x - lo.x) * (hi.y - lo.y), 1e-9);
   const double g = std::max(0.5 * spacing_, std::sqrt(area / 250000.0));
   const int columns = int(std::ceil((hi.x - lo.x) / g)) + 1;
@@ -178,14 +185,14 @@ void SizeField::build_hessian_grid(std::span<const Vec2> cage, const MeshOptions
   hessian_cell_ = g;
   hessian_columns_ = columns;
   hessian_rows_ = rows;
-  const std::size_t n = cage.size();
+  const std::size_t n = std::size_t(criterion.count);
   const std::size_t nodes = std::size_t(columns) * rows;
   auto node_position = [&](int x, int y) { return Vec2{lo.x + g * x, lo.y + g * y}; };
   std::vector<double> c = huge_page_vector<double>(nodes * n);
   parallel_for_blocks(0, nodes, 256, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
-      options.coordinates(node_position(int(k % columns), int(k / columns)),
-                          std::span<double>(c.data() + k * n, n));
+      criterion.values(node_position(int(k % columns), int(k / columns)),
+                       std::span<double>(c.data() + k * n, n));
     }
   });
   // Coordinates are only C⁰ across cage edges: no stencil may straddle one.
@@ -198,6 +205,12 @@ void SizeField::build_hessian_grid(std::span<const Vec2> cage, const MeshOptions
       if (x == 0 || y == 0 || x == columns - 1 || y == rows - 1) continue;
       if (edge_distance.at(node_position(x, y)) < 1.45 * g) continue;
       if (!coordinate_check_at(node_position(x, y))) continue;
+      // Pose maps of a cage-interior mesh: the map outside the cage is never drawn, and its
+      // Hessians there (mean value coordinates of a non-convex cage outside it) are huge —
+      // through the grading sweep they would shrink the sizes inside.
+      if (criterion.positions && interior_only_ && !point_in_polygon(cage, node_position(x, y))) {
+        continue;
+      }
       const double* m = c.data() + k * n;
       const double* l = m - n;
       const double* r = m + n;
@@ -207,18 +220,27 @@ void SizeField::build_hessian_grid(std::span<const Vec2> cage, const MeshOptions
       const double* ur = u + n;
       const double* dl = d - n;
       const double* dr = d + n;
-      double total = 0.0;
+      // Coordinates: Σ_i ρ(∇²c_i); pose maps: max_p ρ(∇²F_p,x) + ρ(∇²F_p,y).
+      double total = 0.0, pair = 0.0;
       for (std::size_t i = 0; i < n; ++i) {
         const double hxx = (l[i] + r[i] - 2.0 * m[i]) / g2;
         const double hyy = (u[i] + d[i] - 2.0 * m[i]) / g2;
         const double hxy = (dr[i] + ul[i] - ur[i] - dl[i]) / (4.0 * g2);
         const double mean = 0.5 * (hxx + hyy);
         const double half = std::hypot(0.5 * (hxx - hyy), hxy);
-        total += std::abs(mean) + half;  // spectral radius of the 2×2 Hessian
+        const double radius = std::abs(mean) + half;  // spectral radius of the 2×2 Hessian
+        if (!criterion.positions) {
+          total += radius;
+        } else if (i % 2 == 0) {
+          pair = radius;
+        } else {
+          total = std::max(total, pair + radius);
+        }
       }
+      const double safety = criterion.positions ? kMapSafety : kSafety;
       if (total > 0.0) {
         hessian_h_[k] =
-            std::clamp(std::sqrt(8.0 * options.tolerance / (kSafety * total)), floor_, spacing_);
+            std::clamp(std::sqrt(8.0 * criterion.tolerance / (safety * total)), floor_, spacing_);
       }
     }
   });

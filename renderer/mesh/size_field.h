@@ -10,6 +10,8 @@
 
 namespace morphox::mesh_detail {
 
+struct RefinementCriterion;
+
 /// Target edge length h(x) in pixels: at most options.spacing, graded down towards every cage
 /// vertex (most at reflex ones with grade_singular_vertices) and, with a coordinate criterion,
 /// wherever the coordinates' second derivatives need it. Away from the vertices h changes by
@@ -55,8 +57,15 @@ class SizeField {
   static constexpr double kSmoothAngle = 3.14159265358979323846 / 3.0;
   static constexpr double kSmoothReach = 1.0;
 
-  /// cage: validated simple polygon (user order); domain: the box every query lies in.
-  SizeField(std::span<const Vec2> cage, const MeshOptions& options, Vec2 domain_lo, Vec2 domain_hi);
+  /// With pose maps (refinement_criterion.h): h = sqrt(8·map_tolerance / (kMapSafety·
+  /// max_p (ρ(∇²F_p,x) + ρ(∇²F_p,y)))) away from the vertices. That bound is nearly tight for a
+  /// single vector-valued map (|eᵀ∇²F e| ≤ (ρ_x + ρ_y)|e|²), so no extra safety.
+  static constexpr double kMapSafety = 1.0;
+
+  /// cage: validated simple polygon (user order); criterion: what the coordinate criterion
+  /// measures (unused without options.coordinates); domain: the box every query lies in.
+  SizeField(std::span<const Vec2> cage, const MeshOptions& options,
+            const RefinementCriterion& criterion, Vec2 domain_lo, Vec2 domain_hi);
 
   double at(Vec2 p) const;
   /// False where the coordinate criterion is not applied (see kSmoothReach).
@@ -73,6 +82,10 @@ class SizeField {
     double singular_scale = 0.0;     // h = singular_scale · r^singular_exponent
     double singular_reach = 0.0;     // ℓ
     double error_scale = 0.0;        // kErrorScale·sqrt(tolerance·ℓ), coordinate criterion only
+    // Pose maps: the vertex's 1/(ℓ·d) term reaches only about ℓ (beyond it the neighbours'
+    // bends average out and the Hessian sizes take over); h grows by kGrade from there.
+    // Infinite for the coordinate criterion, where each coordinate's own term persists.
+    double error_reach = 0.0;
   };
   double size_from(const Source& s, double d) const;
 
@@ -83,9 +96,11 @@ class SizeField {
   double near_radius_ = 32.0;
   double reflex_floor_ = 1.0;
   bool error_driven_ = false;
-  bool graded_ = false;  // grade_singular_vertices
+  bool graded_ = false;         // grade_singular_vertices
+  bool interior_only_ = false;  // !include_exterior
   // Hessian-based sizes on a grid (coordinate criterion only); empty otherwise.
-  void build_hessian_grid(std::span<const Vec2> cage, const MeshOptions& options, Vec2 lo, Vec2 hi);
+  void build_hessian_grid(std::span<const Vec2> cage, const RefinementCriterion& criterion, Vec2 lo,
+                          Vec2 hi);
   double hessian_size(Vec2 p) const;
   Vec2 hessian_origin_{};
   double hessian_cell_ = 1.0;

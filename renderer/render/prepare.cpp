@@ -3,10 +3,13 @@
 #include <algorithm>
 
 #include "core/geometry.h"
+#include "core/parallel.h"
 #include "renderer/cache/coordinate_cache.h"
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/deform/build_coordinates.h"
 #include "renderer/deform/green_map.h"
+#include "renderer/deform/refinement_poses.h"
+#include "renderer/image/image_header.h"
 #include "renderer/image/image_io.h"
 #include "renderer/render/stopwatch.h"
 #include "scene/scene_io.h"
@@ -28,6 +31,17 @@ std::vector<MeshBoundaryEdge> drawn_boundary_edges(const PreparedScene& prepared
 }
 
 }  // namespace
+
+std::vector<Pose> refinement_poses_for(const Scene& scene, const RenderSettings& settings,
+                                       const TimelineEvaluator& timeline) {
+  // Harmonic: see mesh_options_for. Green partial cages: beyond the open edges the map is the
+  // continuation, which the mean value map of the poses does not predict (measured 0.29 px).
+  if (settings.mapping != Mapping::forward || settings.method == CoordinateMethod::harmonic ||
+      settings.green_partial()) {
+    return {};
+  }
+  return refinement_poses(scene, timeline);
+}
 
 MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, int source_height) {
   MeshOptions options;
@@ -55,6 +69,18 @@ MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, i
   return options;
 }
 
+MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, int source_height,
+                             std::vector<Pose> poses) {
+  MeshOptions options = mesh_options_for(settings, source_width, source_height);
+  // Harmonic meshes are FEM meshes: their error is the solve's, which the mean value map of
+  // the poses does not predict (measured: 0.2 px on examples/05 with pose-driven sizes), so
+  // they keep the coordinate criterion's a-priori sizes.
+  if (settings.method == CoordinateMethod::harmonic) return options;
+  options.poses = std::move(poses);
+  options.map_tolerance = settings.mesh.map_tolerance;
+  return options;
+}
+
 MeshOptions mesh_options_for(const Scene& scene, int source_width, int source_height) {
   return mesh_options_for(render_settings_for(scene, source_width, source_height), source_width,
                           source_height);
@@ -64,12 +90,46 @@ PreparedScene prepare_scene(const Scene& scene) {
   return prepare_scene(scene, nullptr);
 }
 
-PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache, PrepareTimes* times) {
+void check_memory_budget(const Scene& scene, const MemoryEstimate& estimate, std::uint64_t limit) {
+  if (estimate.total() <= limit) return;
+  const std::string field = estimate.responsible_field(scene.canvas.size.has_value());
+  std::string detail;
+  if (field == "canvas.size" || field == "image") {
+    detail = format_bytes(estimate.frames) + " for the frames in flight and " +
+             format_bytes(estimate.source) + " for the source";
+  } else {
+    detail = format_bytes(estimate.mesh + estimate.table) + " for a mesh of about " +
+             std::to_string(estimate.mesh_vertices) + " vertices and its coordinate table (" +
+             std::to_string(estimate.mesh_vertices) + " × " + std::to_string(scene.cage.size()) +
+             " cage vertices)";
+  }
+  const SourceLocation location = field == "image"  ? scene.image_location
+                                  : field == "cage" ? scene.cage_location
+                                                    : location_of(scene, field);
+  throw SceneError{{Diagnostic{
+      scene.file, location,
+      field + ": the render would need about " + format_bytes(estimate.total()) + " (" + detail +
+          "), more than the memory limit of " + format_bytes(limit) + " (--memory-limit)"}}};
+}
+
+PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache, PrepareTimes* times,
+                            std::uint64_t memory_limit) {
   if (!scene.image_colorspace.empty()) {
     if (std::string problem = colour_space_error(scene.image_colorspace); !problem.empty()) {
       throw SceneError{{Diagnostic{scene.file, location_of(scene, "image_colorspace"),
                                    "image_colorspace: " + problem}}};
     }
+  }
+  // Refused before the source is even read when its header gives the size.
+  const std::uint64_t limit = memory_limit > 0 ? memory_limit : default_memory_limit();
+  if (const std::optional<ImageSize> size = read_header_size(scene.image)) {
+    const RenderSettings settings = render_settings_for(scene, size->width, size->height);
+    const TimelineEvaluator timeline(scene);
+    check_memory_budget(
+        scene,
+        estimate_memory(settings, size->width, size->height,
+                        refinement_poses_for(scene, settings, timeline), current_concurrency()),
+        limit);
   }
   Image source;
   const Stopwatch reading;
@@ -80,7 +140,7 @@ PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache, PrepareT
                                  "cannot read image '" + scene.image + "': " + e.what()}}};
   }
   if (times) times->read += reading.seconds();
-  return prepare_scene(scene, std::move(source), cache, times);
+  return prepare_scene(scene, std::move(source), cache, times, limit);
 }
 
 PreparedScene prepare_scene(const Scene& scene, Image source) {
@@ -88,7 +148,7 @@ PreparedScene prepare_scene(const Scene& scene, Image source) {
 }
 
 PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* cache,
-                            PrepareTimes* times) {
+                            PrepareTimes* times, std::uint64_t memory_limit) {
   PrepareTimes local;
   PrepareTimes& spent = times ? *times : local;
   PreparedScene prepared;
@@ -99,6 +159,11 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
   if (settings.filter == Filter::ewa) prepared.pyramid = build_mip_pyramid(prepared.source);
   prepared.timeline = TimelineEvaluator(scene);
   const bool forward = settings.mapping == Mapping::forward;
+  const std::vector<Pose> poses = refinement_poses_for(scene, settings, prepared.timeline);
+  prepared.memory_limit = memory_limit > 0 ? memory_limit : default_memory_limit();
+  prepared.estimate =
+      estimate_memory(settings, source_width, source_height, poses, current_concurrency());
+  check_memory_budget(scene, prepared.estimate, prepared.memory_limit);
   bool loaded = false;
   if (forward && cache) {
     Stopwatch load;
@@ -108,8 +173,27 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
   }
   if (forward && !loaded) {
     Stopwatch phase;
-    prepared.mesh = build_rest_mesh(settings.rest_cage,
-                                    mesh_options_for(settings, source_width, source_height));
+    MeshOptions options = mesh_options_for(settings, source_width, source_height, poses);
+    // What is left of the budget once the source and the frames are counted bounds the
+    // mesh (and so its table): refining past it stops before the memory is spent.
+    const MemoryEstimate& e = prepared.estimate;
+    const std::uint64_t fixed = e.source + e.frames;
+    const std::uint64_t per_vertex =
+        bytes_per_mesh_vertex(settings.method, settings.rest_cage.size(),
+                              poses.empty() ? settings.rest_cage.size() : 2 * poses.size());
+    options.max_vertices = std::max<std::uint64_t>(
+        1, (prepared.memory_limit - std::min(fixed, prepared.memory_limit)) / per_vertex);
+    try {
+      prepared.mesh = build_rest_mesh(settings.rest_cage, options);
+    } catch (const MeshTooLarge& too_large) {
+      MemoryEstimate grown = e;
+      grown.mesh_vertices = too_large.vertices;
+      grown.mesh = std::uint64_t(too_large.vertices) * per_vertex;
+      grown.table = 0;
+      grown.spacing_share = e.spacing_share;
+      check_memory_budget(scene, grown, prepared.memory_limit);
+      throw;  // not reached: the grown estimate exceeds the limit
+    }
     spent.mesh += phase.lap();
     prepared.table = build_coordinates(settings.rest_cage, prepared.mesh,
                                        {settings.method, settings.green_open_edges});

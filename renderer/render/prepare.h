@@ -3,6 +3,7 @@
 /// settings, the linearised source, the rest-domain mesh, the coordinate table and the
 /// timeline.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "renderer/mesh/rest_mesh.h"
 #include "renderer/raster/mip_pyramid.h"
 #include "renderer/raster/silhouette.h"
+#include "renderer/render/memory_estimate.h"
 #include "renderer/render/render_settings.h"
 #include "scene/scene.h"
 #include "scene/timeline.h"
@@ -32,10 +34,29 @@ struct PreparedScene {
   /// The edges of the drawn triangles that bound the drawn region (antialiased silhouettes;
   /// forward mapping).
   std::vector<MeshBoundaryEdge> boundary_edges;
+  /// The memory estimate the scene was checked against before the mesh and table were built,
+  /// and the budget it was checked against.
+  MemoryEstimate estimate;
+  std::uint64_t memory_limit = 0;
 };
 
-/// Mesh options the settings ask for (domain, spacing, tolerance, refinement driver).
+/// The budget check of prepare_scene: throws SceneError on the responsible field
+/// (MemoryEstimate::responsible_field) when `estimate` exceeds `limit`, saying what it needs.
+void check_memory_budget(const Scene& scene, const MemoryEstimate& estimate, std::uint64_t limit);
+
+/// The poses the forward mesh of `settings` is refined for (refinement_poses.h); empty for
+/// harmonic scenes (coordinate criterion) and inverse mapping (no rest mesh).
+std::vector<Pose> refinement_poses_for(const Scene& scene, const RenderSettings& settings,
+                                       const TimelineEvaluator& timeline);
+
+/// Mesh options the settings ask for (domain, spacing, tolerance, refinement driver), with the
+/// pose-independent coordinate criterion (meshes of one pose, reference meshes).
 MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, int source_height);
+
+/// Same, refined for the map of `poses` to settings.mesh.map_tolerance output pixels
+/// (refinement_poses_for): the forward render's mesh. Harmonic scenes ignore the poses.
+MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, int source_height,
+                             std::vector<Pose> poses);
 
 /// Same, for the settings of `scene`.
 MeshOptions mesh_options_for(const Scene& scene, int source_width, int source_height);
@@ -61,10 +82,13 @@ struct PrepareTimes {
 
 /// Same, taking the mesh and table from `cache` (coordinate_cache.h) when it holds a valid
 /// entry and storing them there otherwise; cache = nullptr builds them as above. When `times`
-/// is given, the phases' wall times are added to it.
+/// is given, the phases' wall times are added to it. memory_limit: bytes the render may use
+/// (0 = default_memory_limit()); a scene whose estimate (memory_estimate.h) exceeds it, or
+/// whose mesh outgrows it while refining, throws SceneError on the responsible field before
+/// the memory is allocated.
 PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache,
-                            PrepareTimes* times = nullptr);
+                            PrepareTimes* times = nullptr, std::uint64_t memory_limit = 0);
 PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* cache,
-                            PrepareTimes* times = nullptr);
+                            PrepareTimes* times = nullptr, std::uint64_t memory_limit = 0);
 
 }  // namespace morphox

@@ -32,12 +32,18 @@ RenderSceneReport render_scene(const Scene& scene, const RenderJob& job) {
   CoordinateCache cache;
   cache.dir = job.cache_dir;
   const PreparedScene prepared =
-      prepare_scene(adjusted, job.cache_dir.empty() ? nullptr : &cache, &prepare.times);
+      prepare_scene(adjusted, job.cache_dir.empty() ? nullptr : &cache, &prepare.times,
+                    job.memory_limit);
   prepare.seconds = preparing.seconds();
   prepare.cache_used = !job.cache_dir.empty();
   prepare.cache_lookup = cache.lookup;
   prepare.cache_stored = cache.stored;
   prepare.cache_store_error = cache.store_error;
+  prepare.mesh_vertices = prepared.mesh.vertices.size();
+  prepare.mesh_triangles = prepared.mesh.triangles.size();
+  prepare.table_bytes = prepared.table.bytes();
+  prepare.estimated_bytes = prepared.estimate.total();
+  prepare.memory_limit = prepared.memory_limit;
   if (job.on_prepared) job.on_prepared(prepare);
   if (job.cancel && job.cancel->load()) {
     report.cancelled = true;

@@ -4,6 +4,7 @@
 /// is given), then renders and writes the frames (sequence.h).
 
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -23,6 +24,12 @@ struct PrepareReport {
   CacheLookup cache_lookup = CacheLookup::missing;
   bool cache_stored = false;
   std::string cache_store_error;  ///< why the entry was not written (best effort)
+  /// The mesh and table built or loaded, and the memory estimate checked before (bytes).
+  std::size_t mesh_vertices = 0;
+  std::size_t mesh_triangles = 0;
+  std::size_t table_bytes = 0;
+  std::uint64_t estimated_bytes = 0;
+  std::uint64_t memory_limit = 0;
   /// `seconds` outside the timed phases (settings, timeline, mip pyramid, silhouette edges).
   double other_seconds() const;
 };
@@ -32,6 +39,8 @@ struct RenderJob {
   std::string output_pattern;  ///< `#` runs or `%04d`; empty = the scene's output.path
   ExistingFiles existing = ExistingFiles::refuse;
   std::string cache_dir;  ///< coordinate cache folder; empty = no cache
+  /// Bytes the render may use; 0 = default_memory_limit() (prepare.h, memory_estimate.h).
+  std::uint64_t memory_limit = 0;
   /// Checked after preparing, between frames and before every rename.
   const std::atomic<bool>* cancel = nullptr;
   /// Called once the existing-file policy passed, before preparing.

@@ -46,7 +46,7 @@ TEST(CliVerify, CoarseMeshReportsALargerError) {
   const std::string fine = run_cli("verify " + kExample + "/scene.yaml --frame 24 --json", dir).out;
   const std::string scene = example_with(dir,
                                          "coordinates:\n  method: mean-value\n  exterior: clear\n"
-                                         "  mesh: {spacing: 400, tolerance: 10}\n");
+                                         "  mesh: {spacing: 400, tolerance: 10, map_tolerance: 100}\n");
   const CommandResult coarse = run_cli("verify " + scene + " --frame 24 --json", dir);
   EXPECT_EQ(coarse.exit_code, 1) << coarse.out << coarse.err;
   EXPECT_GT(json_number(coarse.out, "max_px"), 10 * json_number(fine, "max_px"));
@@ -73,7 +73,7 @@ TEST(CliVerify, SetOverridesTheScene) {
   // The same coarse mesh as above, given on the command line instead of in the file.
   const CommandResult r = run_cli(
       "verify " + kExample + "/scene.yaml --frame 24 --json --set coordinates.mesh.spacing=400" +
-          " --set coordinates.mesh.tolerance=10",
+          " --set coordinates.mesh.tolerance=10 --set coordinates.mesh.map_tolerance=100",
       dir);
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_GT(json_number(r.out, "max_px"), 0.1);

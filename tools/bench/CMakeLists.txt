@@ -10,6 +10,7 @@ morphox_add_layer(morphox_bench PROGRAM
     bench_main.cpp
     bench_poses.cpp
     bench_render.cpp
+    bench_scale.cpp
     bench_sequence.cpp
     bench_threads.cpp
   PRIVATE_LIBS benchmark::benchmark OpenImageIO::OpenImageIO Eigen3::Eigen CGAL::CGAL)

@@ -8,11 +8,15 @@
 #include <string_view>
 #include <vector>
 
+#include "core/parallel.h"
 #include "renderer/image/image_io.h"
+#include "renderer/render/memory_estimate.h"
+#include "renderer/render/prepare.h"
 #include "scene/enum_names.h"
 #include "scene/frame_spec.h"
 #include "scene/scene_defaults.h"
 #include "scene/scene_io.h"
+#include "scene/timeline.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
 
@@ -59,6 +63,22 @@ std::string json_list(const std::vector<T>& items, F&& format) {
 }
 
 // The resolved scene for scripts: one JSON object on stdout (docs/farm.md lists the fields).
+// The estimate prepare_scene checks before building anything (memory_estimate.h): the mesh
+// and table are not built here, so these are the estimate's figures.
+std::string memory_json(const Scene& scene, ImageSize size) {
+  const RenderSettings settings = render_settings_for(scene, size.width, size.height);
+  const TimelineEvaluator timeline(scene);
+  const MemoryEstimate e =
+      estimate_memory(settings, size.width, size.height,
+                      refinement_poses_for(scene, settings, timeline), current_concurrency());
+  std::ostringstream out;
+  out << "  \"memory\": {\"estimated\": true, \"mesh_vertices\": " << e.mesh_vertices
+      << ", \"mesh_triangles\": " << e.mesh_triangles << ", \"table_bytes\": " << e.table
+      << ", \"total_bytes\": " << e.total() << ", \"limit_bytes\": " << default_memory_limit()
+      << "}";
+  return out.str();
+}
+
 void print_json(const Scene& scene, ImageSize size, int cw, int ch) {
   const auto& t = scene.timeline;
   const auto& c = scene.coordinates;
@@ -83,6 +103,7 @@ void print_json(const Scene& scene, ImageSize size, int cw, int ch) {
       << ", \"exterior\": " << json_string(enum_name(c.exterior))
       << ", \"mesh\": {\"spacing\": " << json_number(c.mesh.spacing)
       << ", \"tolerance\": " << json_number(c.mesh.tolerance)
+      << ", \"map_tolerance\": " << json_number(c.mesh.map_tolerance)
       << "}, \"open_edges\": " << json_list(c.green.open_edges, integer) << "},\n"
       << "  \"sampling\": {\"filter\": " << json_string(enum_name(scene.sampling.filter)) << "},\n"
       << "  \"timeline\": {\"fps\": [" << t.fps.numerator << ", " << t.fps.denominator
@@ -101,7 +122,7 @@ void print_json(const Scene& scene, ImageSize size, int cw, int ch) {
     out << ", \"first\": " << json_string(expand_frame_pattern(scene.output.path, t.frames.front()))
         << ", \"last\": " << json_string(expand_frame_pattern(scene.output.path, t.frames.back()));
   }
-  out << "}\n}\n";
+  out << "},\n" << memory_json(scene, size) << "\n}\n";
   std::cout << out.str();
 }
 

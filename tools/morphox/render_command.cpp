@@ -8,6 +8,7 @@
 
 #include "core/parallel.h"
 #include "renderer/image/image_io.h"
+#include "renderer/render/memory_estimate.h"
 #include "renderer/render/render_scene.h"
 #include "scene/frame_spec.h"
 #include "tools/morphox/commands.h"
@@ -31,6 +32,7 @@ struct RenderOptions {
   std::string progress_format = "auto";
   bool quiet = false;
   bool verbose = false;
+  std::uint64_t memory_limit = 0;  // 0 = default_memory_limit()
   bool dry_run = false;
   std::vector<std::string> overrides;  // --set KEY=VALUE
   std::string cache;                   // --cache DIR
@@ -161,6 +163,10 @@ void print_prepared(const RenderOptions& o, const PrepareReport& prepare) {
                 << (prepare.cache_stored ? ", stored" : "") << ")";
     }
     std::cerr << ": " << prepare_parts(prepare) << "\n";
+    std::cerr << "morphox: mesh " << prepare.mesh_vertices << " vertices, "
+              << prepare.mesh_triangles << " triangles; coordinate table " << prepare.table_bytes
+              << " bytes; memory estimate " << format_bytes(prepare.estimated_bytes) << " of "
+              << format_bytes(prepare.memory_limit) << " allowed\n";
   }
 }
 
@@ -207,6 +213,7 @@ int run_render(const RenderOptions& o) {
                  : o.skip_existing ? ExistingFiles::skip
                                    : ExistingFiles::refuse;
   job.cache_dir = o.cache;
+  job.memory_limit = o.memory_limit;
   job.cancel = &cancel;
   job.on_preparing = [&] {
     if (!o.verbose || o.quiet) return;
@@ -277,6 +284,11 @@ Command add_render_command(CLI::App& app) {
                 "Print the frames and output paths that would be rendered, render nothing");
   sub->add_flag("-q,--quiet", options->quiet, "No progress and no summary");
   sub->add_flag("-v,--verbose", options->verbose, "Per-frame timings");
+  sub->add_option("--memory-limit", options->memory_limit,
+                  "Bytes the render may use (suffixes k, M, G = 10^3, 10^6, 10^9; KiB, MiB, GiB); "
+                  "a scene estimated to need more is refused (exit 2). Default: 75% of physical "
+                  "memory, or of ulimit -v")
+      ->transform(CLI::AsSizeValue(true));
   return [options] { return run_render(*options); };
 }
 

@@ -67,7 +67,8 @@ TEST(MapError, AffinePoseHasNoError) {
   const PreparedScene prepared = prepare_scene(scene, Image(100, 100));
   Pose pose;
   for (Vec2 v : cage) pose.push_back({0.8 * v.x - 0.3 * v.y + 5, 0.2 * v.x + 1.1 * v.y - 7});
-  EXPECT_LT(measure_map_error(prepared, pose).max_px, 1e-9);
+  // Float table (coordinate_table.h): 2⁻²⁴ · Σ|c| · motion, far below the 1/256 px grid.
+  EXPECT_LT(measure_map_error(prepared, pose).max_px, 1e-4);
 }
 
 }  // namespace

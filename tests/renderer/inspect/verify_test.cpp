@@ -40,7 +40,9 @@ TEST(VerifyFrame, AWrongTableGivesALargeError) {
   const FrameVerification v = verify_frame(prepared, 24);
   EXPECT_GT(v.pixels, 1000u);
   EXPECT_GT(v.max_px, 10.0);
-  EXPECT_GT(v.median_px, 1.0);
+  // The table is applied to the displacements (coordinate_table.h), so a wrong row errs by the
+  // motion, not the position: still far above the 0.1 px target.
+  EXPECT_GT(v.median_px, 0.3);
 }
 
 TEST(VerifyFrame, ACoarseMeshIsWorseThanTheDefault) {
@@ -48,6 +50,7 @@ TEST(VerifyFrame, ACoarseMeshIsWorseThanTheDefault) {
   Scene coarse = scene;
   coarse.coordinates.mesh.spacing = 400;
   coarse.coordinates.mesh.tolerance = 10;
+  coarse.coordinates.mesh.map_tolerance = 100;
   const FrameVerification fine = verify_frame(prepare_scene(scene, Image(512, 512)), 24);
   const FrameVerification rough = verify_frame(prepare_scene(coarse, Image(512, 512)), 24);
   EXPECT_GT(rough.max_px, 0.1);

@@ -202,7 +202,7 @@ TEST(GreenRender, VerticesOnTheCageGetTheInteriorLimitAndOpenEdgesStayShared) {
     for (std::size_t i = 0; i < n; ++i) sum += prepared.table.phi[v * n + i];
     // 1 for the interior branch and on the open edges; the exterior limit (0) plus a
     // partition-of-unity similarity (1) on closed edges seen from an open edge's region.
-    EXPECT_NEAR(sum, 1.0, 1e-9) << v;
+    EXPECT_NEAR(sum, 1.0, 1e-6) << v;  // float table: n roundings of 2⁻²⁴
     const int e = mesh.cage_location[v].edge;
     if ((e == 1 || e == 3) && mesh.cage_location[v].t > 0) ++on_open_edge;
   }
@@ -225,11 +225,12 @@ TEST(GreenRender, DeformPointsMatchesGreenDeform) {
   std::vector<Vec2> out(points.size());
   deform_points(table, cage, pose, out);
   const std::size_t n = cage.size();
+  std::vector<double> phi(n), psi(n);
   for (std::size_t p = 0; p < points.size(); ++p) {
-    const Vec2 expected =
-        green_deform(cage, pose, std::span<const double>(table.phi.data() + p * n, n),
-                     std::span<const double>(table.psi.data() + p * n, n));
-    EXPECT_LT(length(out[p] - expected), 1e-10);
+    green_coordinates(cage, points[p], phi, psi);
+    const Vec2 expected = green_deform(cage, pose, phi, psi);
+    // The table is float (coordinate_table.h): within its rounding budget, 2⁻²⁴·Σ|c|·motion.
+    EXPECT_LT(length(out[p] - expected), 1e-4);
   }
 }
 

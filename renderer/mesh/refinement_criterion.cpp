@@ -1,0 +1,134 @@
+#include "renderer/mesh/refinement_criterion.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+namespace morphox::mesh_detail {
+namespace {
+
+// Least-squares affine map of points a onto b, evaluated at q. Falls back to the translation
+// of the centroids when the points are (nearly) collinear.
+Vec2 affine_fit_at(std::span<const Vec2> a, std::span<const Vec2> b, Vec2 q) {
+  const std::size_t m = a.size();
+  Vec2 ca{0.0, 0.0}, cb{0.0, 0.0};
+  for (std::size_t k = 0; k < m; ++k) {
+    ca += a[k];
+    cb += b[k];
+  }
+  ca = (1.0 / double(m)) * ca;
+  cb = (1.0 / double(m)) * cb;
+  // Normal equations of the linear part L: L·S = T, S = Σ da daᵀ, T = Σ db daᵀ.
+  double sxx = 0.0, sxy = 0.0, syy = 0.0, txx = 0.0, txy = 0.0, tyx = 0.0, tyy = 0.0;
+  for (std::size_t k = 0; k < m; ++k) {
+    const Vec2 da = a[k] - ca, db = b[k] - cb;
+    sxx += da.x * da.x;
+    sxy += da.x * da.y;
+    syy += da.y * da.y;
+    txx += db.x * da.x;
+    txy += db.x * da.y;
+    tyx += db.y * da.x;
+    tyy += db.y * da.y;
+  }
+  const double det = sxx * syy - sxy * sxy;
+  const Vec2 dq = q - ca;
+  if (!(det > 1e-12 * (sxx + syy) * (sxx + syy))) return cb + dq;
+  // L = T·S⁻¹.
+  const double ixx = syy / det, ixy = -sxy / det, iyy = sxx / det;
+  const double lxx = txx * ixx + txy * ixy, lxy = txx * ixy + txy * iyy;
+  const double lyx = tyx * ixx + tyy * ixy, lyy = tyx * ixy + tyy * iyy;
+  return cb + Vec2{lxx * dq.x + lxy * dq.y, lyx * dq.x + lyy * dq.y};
+}
+
+}  // namespace
+}  // namespace morphox::mesh_detail
+
+namespace morphox {
+
+std::vector<double> local_displacements(std::span<const Vec2> cage,
+                                        std::span<const std::vector<Vec2>> poses) {
+  const std::size_t n = cage.size();
+  std::vector<double> delta(n, 0.0);
+  const std::size_t reach = std::min<std::size_t>(2, (n - 1) / 2);
+  std::vector<Vec2> a, b;
+  for (const std::vector<Vec2>& pose : poses) {
+    if (pose.size() != n)
+      throw std::invalid_argument("local_displacements: pose size != cage size");
+    for (std::size_t i = 0; i < n; ++i) {
+      a.clear();
+      b.clear();
+      for (std::size_t k = 0; k < 2 * reach + 1; ++k) {
+        const std::size_t j = (i + n + k - reach) % n;
+        a.push_back(cage[j]);
+        b.push_back(pose[j]);
+      }
+      delta[i] = std::max(delta[i], length(pose[i] - mesh_detail::affine_fit_at(a, b, cage[i])));
+    }
+  }
+  return delta;
+}
+
+}  // namespace morphox
+
+namespace morphox::mesh_detail {
+
+double RefinementCriterion::error(std::span<const double> difference) const {
+  double e = 0.0;
+  if (positions) {
+    for (std::size_t k = 0; k + 1 < difference.size(); k += 2) {
+      e = std::max(e, std::hypot(difference[k], difference[k + 1]));
+    }
+  } else {
+    for (double d : difference) e += std::abs(d);
+  }
+  return e;
+}
+
+RefinementCriterion refinement_criterion(std::span<const Vec2> cage, const MeshOptions& options) {
+  RefinementCriterion c;
+  const int n = int(cage.size());
+  if (options.poses.empty()) {
+    c.values = options.coordinates;
+    c.count = n;
+    c.positions = false;
+    c.tolerance = options.tolerance;
+    c.vertex_tolerance.assign(cage.size(), options.tolerance);
+    return c;
+  }
+  // The map of every pose, from the coordinates: Σ_i c_i(x) pose_i. The poses are stored
+  // interleaved per vertex so the loop reads them in order.
+  const std::size_t poses = options.poses.size();
+  auto interleaved = std::make_shared<std::vector<Vec2>>(std::size_t(n) * poses);
+  for (std::size_t p = 0; p < poses; ++p) {
+    for (int i = 0; i < n; ++i) (*interleaved)[std::size_t(i) * poses + p] = options.poses[p][i];
+  }
+  const CoordinateFunction coordinates = options.coordinates;
+  c.values = [coordinates, interleaved, n, poses](Vec2 x, std::span<double> out) {
+    thread_local std::vector<double> scratch;
+    scratch.resize(std::size_t(n));
+    coordinates(x, scratch);
+    std::fill(out.begin(), out.end(), 0.0);
+    const Vec2* pose = interleaved->data();
+    for (int i = 0; i < n; ++i) {
+      const double ci = scratch[std::size_t(i)];
+      for (std::size_t p = 0; p < poses; ++p) {
+        out[2 * p] += ci * pose->x;
+        out[2 * p + 1] += ci * pose->y;
+        ++pose;
+      }
+    }
+  };
+  c.count = int(2 * poses);
+  c.positions = true;
+  c.tolerance = options.map_tolerance;
+  const std::vector<double> delta = local_displacements(cage, options.poses);
+  c.vertex_tolerance.resize(cage.size());
+  for (std::size_t i = 0; i < cage.size(); ++i) {
+    c.vertex_tolerance[i] = delta[i] > 0.0 ? options.map_tolerance / delta[i] : 0.0;
+  }
+  return c;
+}
+
+}  // namespace morphox::mesh_detail

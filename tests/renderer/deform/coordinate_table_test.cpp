@@ -1,0 +1,124 @@
+// The float coordinate table: its deformed positions stay inside the stated rounding budget
+// 2⁻²⁴ · Σ|c_i| · max|pose_i − rest_i| (coordinate_table.h) of the exact double map, for mean
+// value and Green coordinates, and the rest pose comes back exactly.
+
+#include "renderer/deform/coordinate_table.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "core/polygon.h"
+#include "renderer/coordinates/green.h"
+#include "renderer/coordinates/mean_value.h"
+#include "renderer/deform/green_map.h"
+
+namespace morphox {
+namespace {
+
+std::vector<Vec2> ring(int n, double r) {
+  std::vector<Vec2> cage;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / n;
+    const double radius = r * (i % 2 == 0 ? 1.05 : 0.95);
+    cage.push_back({2000 + radius * std::cos(a), 1100 + radius * std::sin(a)});
+  }
+  return cage;
+}
+
+// Large motion on a 4K-sized plate: the positions are ~4000 px, the displacements ~900 px.
+std::vector<Vec2> big_pose(const std::vector<Vec2>& cage) {
+  std::vector<Vec2> pose;
+  for (std::size_t i = 0; i < cage.size(); ++i) {
+    const Vec2 v = cage[i];
+    pose.push_back({1.2 * v.x - 0.1 * v.y + 300 + 40 * std::sin(0.7 * double(i)),
+                    0.15 * v.x + 0.9 * v.y + 500});
+  }
+  return pose;
+}
+
+std::vector<Vec2> sample_points(const std::vector<Vec2>& cage) {
+  std::vector<Vec2> points;
+  for (int y = 0; y < 24; ++y) {
+    for (int x = 0; x < 24; ++x) points.push_back({1300 + 60.0 * x, 400 + 60.0 * y});
+  }
+  points.push_back(cage[3]);  // on the cage
+  return points;
+}
+
+double largest_displacement(const std::vector<Vec2>& rest, const std::vector<Vec2>& pose) {
+  double d = 0.0;
+  for (std::size_t i = 0; i < rest.size(); ++i) d = std::max(d, length(pose[i] - rest[i]));
+  return d;
+}
+
+TEST(CoordinateTable, MeanValueFloatTableStaysInsideItsRoundingBudget) {
+  const std::vector<Vec2> cage = ring(256, 700), pose = big_pose(cage);
+  const std::vector<Vec2> points = sample_points(cage);
+  const CoordinateTable table = build_point_coordinates(CoordinateMethod::mean_value, cage, points);
+  EXPECT_EQ(table.bytes(), points.size() * cage.size() * sizeof(float));
+  std::vector<Vec2> deformed(points.size()), rest(points.size());
+  deform_points(table, cage, pose, deformed);
+  deform_points(table, cage, cage, rest);
+  const double moved = largest_displacement(cage, pose);
+  std::vector<double> c(cage.size());
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    mean_value_coordinates(cage, points[p], c);
+    Vec2 exact{0.0, 0.0};
+    double total = 0.0;
+    for (std::size_t i = 0; i < cage.size(); ++i) {
+      exact += c[i] * pose[i];
+      total += std::abs(c[i]);
+    }
+    const double budget = std::ldexp(1.0, -24) * total * moved + 1e-9 * 4000;  // + double round-off
+    EXPECT_LE(length(deformed[p] - exact), budget) << p;
+    EXPECT_LE(budget, 1e-3);             // far below the 1/256 px snapping grid
+    EXPECT_EQ(rest[p], points[p]) << p;  // the rest pose is exact
+  }
+}
+
+TEST(CoordinateTable, GreenFloatTableStaysInsideItsRoundingBudget) {
+  const std::vector<Vec2> cage = ring(128, 700), pose = big_pose(cage);
+  // Green reproduces the identity inside the cage only (the map is 0 outside, and frames
+  // draw only the interior and the open edges' continuations, which reproduce it too).
+  std::vector<Vec2> points;
+  for (Vec2 p : sample_points(cage)) {
+    if (point_in_polygon(cage, p) && p != cage[3]) points.push_back(p);
+  }
+  ASSERT_GT(points.size(), 100u);
+  const CoordinateTable table = build_point_coordinates(CoordinateMethod::green, cage, points);
+  EXPECT_EQ(table.bytes(), 2 * points.size() * cage.size() * sizeof(float));
+  std::vector<Vec2> deformed(points.size());
+  deform_points(table, cage, pose, deformed);
+  std::vector<Vec2> moved_normals(cage.size()), rest_normals(cage.size());
+  green_scaled_normals(cage, pose, moved_normals);
+  green_scaled_normals(cage, cage, rest_normals);
+  const double moved = largest_displacement(cage, pose);
+  const double turned = largest_displacement(rest_normals, moved_normals);
+  std::vector<double> phi(cage.size()), psi(cage.size());
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    green_coordinates(cage, points[p], phi, psi);
+    const Vec2 exact = green_deform(cage, pose, phi, psi);
+    double phi_total = 0.0, psi_total = 0.0;
+    for (std::size_t i = 0; i < cage.size(); ++i) {
+      phi_total += std::abs(phi[i]);
+      psi_total += std::abs(psi[i]);
+    }
+    // φ multiplies the vertex displacements, ψ the change of the scaled edge normals.
+    const double budget =
+        std::ldexp(1.0, -24) * (phi_total * moved + psi_total * turned) + 1e-9 * 4000;
+    EXPECT_LE(budget, 1e-3);
+    EXPECT_LE(length(deformed[p] - exact), budget) << p;
+  }
+}
+
+TEST(CoordinateTable, SizeEstimateMatchesTheBuiltTable) {
+  EXPECT_EQ(coordinate_table_bytes(CoordinateMethod::mean_value, 1000, 64), 1000u * 64 * 4);
+  EXPECT_EQ(coordinate_table_bytes(CoordinateMethod::harmonic, 1000, 64), 1000u * 64 * 4);
+  EXPECT_EQ(coordinate_table_bytes(CoordinateMethod::green, 1000, 64), 2u * 1000 * 64 * 4);
+}
+
+}  // namespace
+}  // namespace morphox

@@ -1,0 +1,147 @@
+// Refinement for the scene's poses (docs/math.md §4.2): the piecewise-linear map of a mesh
+// refined to map_tolerance stays within the rendered-error target everywhere inside its
+// triangles, a looser tolerance visibly does not, and the mesh size follows the poses rather
+// than the cage's vertex count.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "renderer/coordinates/mean_value.h"
+#include "renderer/mesh/refinement_criterion.h"
+#include "renderer/mesh/rest_mesh.h"
+
+namespace morphox {
+namespace {
+
+using Cage = std::vector<Vec2>;
+
+// n vertices on alternating radii r ± a around (200, 200): a zig-zag ring.
+Cage zigzag(int n, double r, double a) {
+  Cage cage;
+  for (int i = 0; i < n; ++i) {
+    const double angle = 2.0 * std::numbers::pi * i / n;
+    const double radius = r + (i % 2 == 0 ? a : -a);
+    cage.push_back({200 + radius * std::cos(angle), 200 + radius * std::sin(angle)});
+  }
+  return cage;
+}
+
+// The zig-zag straightened onto the circle of radius r, then sheared: non-affine.
+Cage circle_pose(const Cage& cage, double r) {
+  Cage pose;
+  for (std::size_t i = 0; i < cage.size(); ++i) {
+    const double angle = 2.0 * std::numbers::pi * double(i) / double(cage.size());
+    const Vec2 p{r * std::cos(angle), r * std::sin(angle)};
+    pose.push_back({210 + p.x + 0.2 * p.y, 190 + p.y});
+  }
+  return pose;
+}
+
+MeshOptions map_options(const Cage& cage, std::vector<Cage> poses, double map_tolerance) {
+  MeshOptions options;
+  options.coordinates = [cage](Vec2 p, std::span<double> out) {
+    mean_value_coordinates(cage, p, out);
+  };
+  options.poses = std::move(poses);
+  options.map_tolerance = map_tolerance;
+  return options;
+}
+
+Vec2 exact_map(const Cage& cage, const Cage& pose, Vec2 x) {
+  std::vector<double> c(cage.size());
+  mean_value_coordinates(cage, x, c);
+  Vec2 y{0.0, 0.0};
+  for (std::size_t i = 0; i < cage.size(); ++i) y += c[i] * pose[i];
+  return y;
+}
+
+// Largest |F − I_h F| over 24 random barycentric points per triangle and its edge midpoints.
+double largest_map_error(const RestMesh& mesh, const Cage& cage, const Cage& pose) {
+  std::vector<Vec2> mapped(mesh.vertices.size());
+  for (std::size_t v = 0; v < mapped.size(); ++v)
+    mapped[v] = exact_map(cage, pose, mesh.vertices[v]);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  double worst = 0.0;
+  for (const auto& t : mesh.triangles) {
+    for (int s = 0; s < 27; ++s) {
+      double l0, l1;
+      if (s < 3) {  // the edge midpoints
+        l0 = s == 1 ? 0.0 : 0.5;
+        l1 = s == 2 ? 0.0 : 0.5;
+      } else {
+        l0 = unit(random);
+        l1 = unit(random);
+        if (l0 + l1 > 1.0) {
+          l0 = 1.0 - l0;
+          l1 = 1.0 - l1;
+        }
+      }
+      const double l2 = 1.0 - l0 - l1;
+      const Vec2 x = l0 * mesh.vertices[t[0]] + l1 * mesh.vertices[t[1]] + l2 * mesh.vertices[t[2]];
+      const Vec2 interpolated = l0 * mapped[t[0]] + l1 * mapped[t[1]] + l2 * mapped[t[2]];
+      worst = std::max(worst, length(exact_map(cage, pose, x) - interpolated));
+    }
+  }
+  return worst;
+}
+
+// The rendered-error target `morphox verify` checks.
+constexpr double kTargetPx = 0.1;
+
+TEST(MapRefinement, MapErrorStaysWithinTheTargetAndTheUnrefinedMeshDoesNot) {
+  const Cage cage = zigzag(24, 80, 24);
+  const Cage pose = circle_pose(cage, 80);
+  const RestMesh refined = build_rest_mesh(cage, map_options(cage, {pose}, 0.05));
+  const double error = largest_map_error(refined, cage, pose);
+  EXPECT_LE(error, kTargetPx);
+  // Without the criterion (a 32 px spacing alone) the same check fails: it measures the refinement.
+  MeshOptions plain;
+  plain.spacing = 32;
+  const RestMesh loose = build_rest_mesh(cage, plain);
+  EXPECT_GT(largest_map_error(loose, cage, pose), kTargetPx);
+}
+
+TEST(MapRefinement, EveryPoseIsMetNotJustTheFirst) {
+  const Cage cage = zigzag(16, 80, 6);
+  Cage bent = cage;
+  bent[5] += Vec2{15, -8};  // one vertex pulled: a second, local deformation
+  const RestMesh both =
+      build_rest_mesh(cage, map_options(cage, {circle_pose(cage, 80), bent}, 0.05));
+  EXPECT_LE(largest_map_error(both, cage, circle_pose(cage, 80)), kTargetPx);
+  EXPECT_LE(largest_map_error(both, cage, bent), kTargetPx);
+}
+
+TEST(LocalDisplacements, ZeroForAffinePosesAndTheBendWhereOneVertexMoves) {
+  const Cage cage = zigzag(16, 100, 8);
+  Cage affine;
+  for (Vec2 v : cage) affine.push_back({0.8 * v.x - 0.4 * v.y + 30, 0.5 * v.x + 1.1 * v.y});
+  for (double d : local_displacements(cage, std::vector<Cage>{affine})) EXPECT_NEAR(d, 0.0, 1e-9);
+  Cage bent = cage;
+  bent[3] += Vec2{0, 10};
+  const std::vector<double> delta = local_displacements(cage, std::vector<Cage>{bent});
+  EXPECT_GT(delta[3], 5.0);
+  EXPECT_NEAR(delta[10], 0.0, 1e-9);  // far from the bend
+}
+
+TEST(MapRefinement, BadPosesAreRefused) {
+  const Cage cage = zigzag(8, 100, 8);
+  MeshOptions options = map_options(cage, {Cage(3, Vec2{0, 0})}, 0.05);
+  EXPECT_THROW(build_rest_mesh(cage, options), std::invalid_argument);
+  options = map_options(cage, {cage}, 0.0);
+  EXPECT_THROW(build_rest_mesh(cage, options), std::invalid_argument);
+}
+
+TEST(MapRefinement, StopsAtTheVertexBudget) {
+  const Cage cage = zigzag(48, 150, 12);
+  MeshOptions options = map_options(cage, {circle_pose(cage, 150)}, 0.05);
+  options.max_vertices = 500;
+  EXPECT_THROW(build_rest_mesh(cage, options), MeshTooLarge);
+}
+
+}  // namespace
+}  // namespace morphox
