@@ -18,11 +18,12 @@ namespace {
 
 // Prepares the scene, saying which scene a failure came from: the libraries below (CGAL,
 // Eigen, the coordinate routines) report only what went wrong, not for which input.
-PreparedScene prepare_or_explain(const Scene& scene, CoordinateCache* cache, PrepareTimes* times) {
+PreparedScene prepare_or_explain(const Scene& scene, CoordinateCache* cache, PrepareTimes* times,
+                                 std::uint64_t memory_limit) {
   const std::string doing = "preparing '" + scene.file + "' (image '" + scene.image + "', " +
                             std::to_string(scene.cage.size()) + "-vertex cage)";
   try {
-    return prepare_scene(scene, cache, times);
+    return prepare_scene(scene, cache, times, memory_limit);
   } catch (const SceneError&) {
     throw;  // already located in the scene file
   } catch (const std::bad_alloc&) {
@@ -53,13 +54,18 @@ RenderSceneReport render_scene(const Scene& scene, const RenderJob& job) {
   adjusted.output.depth = depth_for_output(report.output_pattern, scene.output.depth);
   CoordinateCache cache;
   cache.dir = job.cache_dir;
-  const PreparedScene prepared =
-      prepare_or_explain(adjusted, job.cache_dir.empty() ? nullptr : &cache, &prepare.times);
+  const PreparedScene prepared = prepare_or_explain(
+      adjusted, job.cache_dir.empty() ? nullptr : &cache, &prepare.times, job.memory_limit);
   prepare.seconds = preparing.seconds();
   prepare.cache_used = !job.cache_dir.empty();
   prepare.cache_lookup = cache.lookup;
   prepare.cache_stored = cache.stored;
   prepare.cache_store_error = cache.store_error;
+  prepare.mesh_vertices = prepared.mesh.vertices.size();
+  prepare.mesh_triangles = prepared.mesh.triangles.size();
+  prepare.table_bytes = prepared.table.bytes();
+  prepare.estimated_bytes = prepared.estimate.total();
+  prepare.memory_limit = prepared.memory_limit;
   if (job.on_prepared) job.on_prepared(prepare);
   if (job.cancel && job.cancel->load()) {
     report.cancelled = true;
