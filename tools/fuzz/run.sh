@@ -58,18 +58,47 @@ if [[ -d $work/corpus/frame_spec ]]; then
   done < <(grep -ho 'expand_frame_pattern("[^"]*"' "$root"/tests -r | sed 's/.*("//; s/"$//' | sort -u)
 fi
 
+# A timeout on a loaded machine may be the machine, not the input: a reported timeout is run again
+# alone, and only one that is still slower than 1 s there counts. Fuzzing then carries on for
+# the rest of the target's time.
+reproduces() {  # reproduces <target> <unit>
+  ! "$build/tools/fuzz/fuzz_$1" -timeout=1 -rss_limit_mb=2048 "$2" > /dev/null 2>&1
+}
+
 status=0
 for t in "${targets[@]}"; do
   echo "== fuzz_$t: ${seconds} s"
   log=$work/findings/$t/log.txt
   # Findings of an earlier run must not count for this one.
   rm -f "$work/findings/$t"/{crash,leak,timeout,oom,slow-unit}-*
-  if "$build/tools/fuzz/fuzz_$t" "$work/corpus/$t" \
-       -dict="$fuzz_dir/scene.dict" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 \
-       -print_final_stats=1 -artifact_prefix="$work/findings/$t/" > "$log" 2>&1; then
-    grep -E '^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)' "$log" || true
-    grep -E '^#[0-9]+.*(DONE|cov:)' "$log" | tail -1 || true
-  else
+  : > "$log"
+  end=$((SECONDS + seconds))
+  failed=0
+  while ((SECONDS < end)); do
+    if "$build/tools/fuzz/fuzz_$t" "$work/corpus/$t" \
+         -dict="$fuzz_dir/scene.dict" -max_total_time=$((end - SECONDS)) -timeout=1 \
+         -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$work/findings/$t/" \
+         >> "$log" 2>&1; then
+      break
+    fi
+    spurious=()
+    for f in "$work/findings/$t"/timeout-*; do
+      [[ -e $f ]] || continue
+      if reproduces "$t" "$f"; then
+        failed=1
+      else
+        spurious+=("$f")
+      fi
+    done
+    if ((failed)) || ! ls "$work/findings/$t"/timeout-* > /dev/null 2>&1 ||
+       ls "$work/findings/$t"/{crash,leak,oom,slow-unit}-* > /dev/null 2>&1; then
+      failed=1
+      break
+    fi
+    echo "   a timeout that does not recur when run alone (machine load); fuzzing on"
+    rm -f "${spurious[@]}"
+  done
+  if ((failed)); then
     status=1
     echo "fuzz_$t FAILED (log: $log)"
     grep -E '^==[0-9]+==ERROR|SUMMARY|runtime error|Test unit written|ALARM|out-of-memory' "$log" |
@@ -77,6 +106,9 @@ for t in "${targets[@]}"; do
     for f in "$work/findings/$t"/{crash,leak,timeout,oom}-*; do
       if [[ -e $f ]]; then echo "reproducer: $f"; fi
     done
+  else
+    grep -E '^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)' "$log" || true
+    grep -E '^#[0-9]+.*(DONE|cov:)' "$log" | tail -1 || true
   fi
 done
 if [[ $status -eq 0 ]]; then
