@@ -207,8 +207,8 @@ bool fits_scene(const Scene& scene, const RestMesh& mesh, const CoordinateTable&
   for (const CageLocation& c : mesh.cage_location) {
     if (c.edge < -1 || c.edge >= int(n) || !std::isfinite(c.t)) return false;
   }
-  for (const std::vector<double>* values : {&table.phi, &table.psi}) {
-    for (double v : *values) {
+  for (const std::vector<float>* values : {&table.phi, &table.psi}) {
+    for (float v : *values) {
       if (!std::isfinite(v)) return false;
     }
   }

@@ -10,6 +10,7 @@
 #include "renderer/deform/green_map.h"
 #include "renderer/deform/refinement_poses.h"
 #include "renderer/image/image_header.h"
+#include "renderer/image/image_limits.h"
 #include "renderer/image/image_io.h"
 #include "renderer/render/stopwatch.h"
 #include "scene/scene_io.h"
@@ -123,6 +124,12 @@ PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache, PrepareT
   // Refused before the source is even read when its header gives the size.
   const std::uint64_t limit = memory_limit > 0 ? memory_limit : default_memory_limit();
   if (const std::optional<ImageSize> size = read_header_size(scene.image)) {
+    // A header beyond what morphox reads at all is named as such, not as a memory estimate.
+    if (const std::string problem = source_size_error(size->width, size->height);
+        !problem.empty()) {
+      throw SceneError{{Diagnostic{scene.file, scene.image_location,
+                                   "cannot read image '" + scene.image + "': " + problem}}};
+    }
     const RenderSettings settings = render_settings_for(scene, size->width, size->height);
     const TimelineEvaluator timeline(scene);
     check_memory_budget(

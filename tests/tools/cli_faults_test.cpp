@@ -35,7 +35,8 @@ bool is_temp_name(const std::string& name) {
 }
 
 // 12 frames of a 192×128 source under an eight-vertex cage turning by `degrees`, to
-// out/f.####.png.
+// out/f.####.png. Harmonic, whose mesh is refined for the coordinates rather than the poses,
+// so that a cache entry (about 1 MB) is larger than a frame, as the full-cache case needs.
 std::string fault_scene(const TempDir& dir, double degrees = 30.0) {
   if (!fs::exists(dir.file("src.png"))) {
     write_frame(dir.file("src.png"), testing::pattern_image(192, 128), {});
@@ -45,7 +46,7 @@ std::string fault_scene(const TempDir& dir, double degrees = 30.0) {
                          "image: src.png\n"
                          "cage: [[20, 20], [96, 6], [172, 20], [186, 64], [172, 108],\n"
                          "       [96, 122], [20, 108], [6, 64]]\n"
-                         "coordinates: {method: mean-value, exterior: deform}\n"
+                         "coordinates: {method: harmonic}\n"
                          "timeline:\n"
                          "  frames: 1-12\n"
                          "  keys:\n"
