@@ -7,7 +7,6 @@ cage: {trace: {margin: 4, vertices: 24}}
 coordinates:
   method: mean-value
   exterior: clear
-sampling: {filter: bilinear}   # the rest pose shows the image exactly
 timeline:
   fps: 24
   frames: 1-48

@@ -66,7 +66,7 @@ std::string starter_scene(const InitOptions& o, const std::string& image_path, c
     << "  method: mean-value    # or harmonic, green\n"
     << "  exterior: clear       # draw nothing outside the cage\n"
     << "sampling:\n"
-    << "  filter: bilinear      # the rest pose shows the image exactly (ewa softens it)\n"
+    << "  filter: adaptive      # the default: the rest pose shows the image exactly\n"
     << "\n"
     << "timeline:\n"
     << "  fps: 24\n"

@@ -106,13 +106,16 @@ TEST(TracedScene, BadOptionsAndTransparentImagesPointAtTheTrace) {
 
 TEST(TracedScene, RestPoseRenderReproducesTheSourceExactly) {
   TempDir dir;
-  // The interpolating filters reproduce the source at the rest pose; EWA blurs by design.
-  for (const std::string filter : {"bilinear", "nearest"}) {
+  // The default (adaptive) and the interpolating filters reproduce the source at the rest pose;
+  // EWA blurs by design.
+  for (const std::string filter : {"adaptive", "bilinear", "nearest"}) {
     SCOPED_TRACE(filter);
     SceneLoadResult loaded = traced_scene(dir, "{trace: {}}");
     ASSERT_TRUE(loaded.ok());
     Scene& scene = loaded.scene;
-    scene.sampling.filter = filter == "nearest" ? Filter::nearest : Filter::bilinear;
+    scene.sampling.filter = filter == "nearest"    ? Filter::nearest
+                            : filter == "bilinear" ? Filter::bilinear
+                                                   : Filter::adaptive;
     ASSERT_TRUE(resolve_traced_cage(scene).empty());
     const PreparedScene prepared = prepare_scene(scene);
     const Image frame = render_frame(prepared, 1.0);
