@@ -1,6 +1,7 @@
 #include "renderer/image/direct_io.h"
 
 #include <array>
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -29,6 +30,12 @@ enum class FileKind { png, exr, other };
 
 FileKind sniff(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    // Said here, with the system's reason, rather than by loading OIIO just to be told.
+    const int reason = errno;
+    throw ImageIoError("cannot open '" + path + "': " +
+                       (reason ? std::strerror(reason) : "cannot be opened"));
+  }
   std::array<unsigned char, 8> magic{};
   if (!in.read(reinterpret_cast<char*>(magic.data()), 8)) {
     // Shorter than any PNG or EXR: OIIO's reader reports it.

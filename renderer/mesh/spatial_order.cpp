@@ -22,7 +22,9 @@ std::uint32_t morton_key(std::uint32_t x, std::uint32_t y) {
 
 void reorder_spatially(RestMesh& mesh, int fixed) {
   if (mesh.vertices.empty()) return;
-  const auto [lo, hi] = bounding_box(mesh.vertices);
+  // Named members rather than a structured binding: clang 14 cannot capture bindings in a lambda.
+  const Box2 box = bounding_box(mesh.vertices);
+  const Vec2 lo = box.lo, hi = box.hi;
   const double sx = 65535.0 / std::max(hi.x - lo.x, 1e-300);
   const double sy = 65535.0 / std::max(hi.y - lo.y, 1e-300);
   auto key_of = [&](Vec2 p) {
