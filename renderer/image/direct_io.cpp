@@ -33,8 +33,8 @@ FileKind sniff(const std::string& path) {
   if (!in) {
     // Said here, with the system's reason, rather than by loading OIIO just to be told.
     const int reason = errno;
-    throw ImageIoError("cannot open '" + path + "': " +
-                       (reason ? std::strerror(reason) : "cannot be opened"));
+    throw ImageIoError("cannot open '" + path +
+                       "': " + (reason ? std::strerror(reason) : "cannot be opened"));
   }
   std::array<unsigned char, 8> magic{};
   if (!in.read(reinterpret_cast<char*>(magic.data()), 8)) {
