@@ -1,11 +1,12 @@
 #include "renderer/deform/coordinate_table.h"
 
 #include <algorithm>
-#include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "core/affine_fit.h"
 #include "core/parallel.h"
 #include "renderer/coordinates/green.h"
 #include "renderer/coordinates/mean_value.h"
@@ -75,49 +76,14 @@ std::size_t coordinate_table_bytes(CoordinateMethod method, std::size_t points,
 
 namespace {
 
-// x ↦ M x + b; the default is the identity, applied without rounding.
-struct AffineMap {
-  double m00 = 1, m01 = 0, m10 = 0, m11 = 1;
-  Vec2 b{0, 0};
-  bool identity = true;
-  Vec2 operator()(Vec2 x) const {
-    if (identity) return x;
-    return Vec2{m00 * x.x + m01 * x.y, m10 * x.x + m11 * x.y} + b;
+// The pose's least-squares affine fit to the rest cage; none for the rest pose itself (so that
+// it comes back bit for bit) or a degenerate fit.
+std::optional<AffineFit> pose_affine_fit(std::span<const Vec2> rest, std::span<const Vec2> pose) {
+  if (rest.size() < 3 || std::equal(rest.begin(), rest.end(), pose.begin(),
+                                    [](Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; })) {
+    return std::nullopt;
   }
-};
-
-// The least-squares affine map taking `rest` to `pose` (about the centroids). The identity when
-// the pose is the rest pose, so that it comes back bit for bit, or when the fit is degenerate.
-AffineMap best_affine_fit(std::span<const Vec2> rest, std::span<const Vec2> pose) {
-  AffineMap fit;
-  const std::size_t n = rest.size();
-  if (n < 3 || std::equal(rest.begin(), rest.end(), pose.begin(),
-                          [](Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; })) {
-    return fit;
-  }
-  Vec2 cr{0, 0}, cp{0, 0};
-  for (std::size_t i = 0; i < n; ++i) {
-    cr += rest[i];
-    cp += pose[i];
-  }
-  cr = cr * (1.0 / double(n));
-  cp = cp * (1.0 / double(n));
-  double rxx = 0, rxy = 0, ryy = 0, pxrx = 0, pxry = 0, pyrx = 0, pyry = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 r = rest[i] - cr, q = pose[i] - cp;
-    rxx += r.x * r.x, rxy += r.x * r.y, ryy += r.y * r.y;
-    pxrx += q.x * r.x, pxry += q.x * r.y, pyrx += q.y * r.x, pyry += q.y * r.y;
-  }
-  const double det = rxx * ryy - rxy * rxy;
-  if (!(std::abs(det) > 1e-12 * (rxx * ryy)) || !std::isfinite(det)) return fit;
-  // M = (Σ q rᵀ)(Σ r rᵀ)⁻¹
-  fit.m00 = (pxrx * ryy - pxry * rxy) / det;
-  fit.m01 = (pxry * rxx - pxrx * rxy) / det;
-  fit.m10 = (pyrx * ryy - pyry * rxy) / det;
-  fit.m11 = (pyry * rxx - pyrx * rxy) / det;
-  fit.b = cp - Vec2{fit.m00 * cr.x + fit.m01 * cr.y, fit.m10 * cr.x + fit.m11 * cr.y};
-  fit.identity = false;
-  return fit;
+  return fit_affine(rest, pose);
 }
 
 }  // namespace
@@ -134,7 +100,8 @@ void deform_points(const CoordinateTable& table, std::span<const Vec2> rest,
   // the pose's best affine fit A is applied to the points in double and the float table only
   // carries the rest, pose_i − A(rest_i): translations, rotations and scales come out exact
   // whatever the table's rounding. Green reproduces similarities only, so it keeps A = identity.
-  const AffineMap fit = green ? AffineMap{} : best_affine_fit(rest, pose);
+  const std::optional<AffineFit> affine = green ? std::nullopt : pose_affine_fit(rest, pose);
+  auto fit = [&](Vec2 x) { return affine ? (*affine)(x) : x; };
   // Displacements of the vertices (and, for Green, of the scaled edge normals).
   std::vector<Vec2> moved(n), moved_normals(green ? n : 0);
   for (std::size_t i = 0; i < n; ++i) moved[i] = pose[i] - fit(rest[i]);

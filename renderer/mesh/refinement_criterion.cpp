@@ -4,42 +4,24 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
+
+#include "core/affine_fit.h"
 
 namespace morphox::mesh_detail {
 namespace {
 
-// Least-squares affine map of points a onto b, evaluated at q. Falls back to the translation
-// of the centroids when the points are (nearly) collinear.
+// The least-squares affine map of points a onto b, evaluated at q; the translation of the
+// centroids when the points are (nearly) collinear.
 Vec2 affine_fit_at(std::span<const Vec2> a, std::span<const Vec2> b, Vec2 q) {
-  const std::size_t m = a.size();
+  if (const std::optional<AffineFit> fit = fit_affine(a, b)) return (*fit)(q);
   Vec2 ca{0.0, 0.0}, cb{0.0, 0.0};
-  for (std::size_t k = 0; k < m; ++k) {
+  for (std::size_t k = 0; k < a.size(); ++k) {
     ca += a[k];
     cb += b[k];
   }
-  ca = (1.0 / double(m)) * ca;
-  cb = (1.0 / double(m)) * cb;
-  // Normal equations of the linear part L: L·S = T, S = Σ da daᵀ, T = Σ db daᵀ.
-  double sxx = 0.0, sxy = 0.0, syy = 0.0, txx = 0.0, txy = 0.0, tyx = 0.0, tyy = 0.0;
-  for (std::size_t k = 0; k < m; ++k) {
-    const Vec2 da = a[k] - ca, db = b[k] - cb;
-    sxx += da.x * da.x;
-    sxy += da.x * da.y;
-    syy += da.y * da.y;
-    txx += db.x * da.x;
-    txy += db.x * da.y;
-    tyx += db.y * da.x;
-    tyy += db.y * da.y;
-  }
-  const double det = sxx * syy - sxy * sxy;
-  const Vec2 dq = q - ca;
-  if (!(det > 1e-12 * (sxx + syy) * (sxx + syy))) return cb + dq;
-  // L = T·S⁻¹.
-  const double ixx = syy / det, ixy = -sxy / det, iyy = sxx / det;
-  const double lxx = txx * ixx + txy * ixy, lxy = txx * ixy + txy * iyy;
-  const double lyx = tyx * ixx + tyy * ixy, lyy = tyx * ixy + tyy * iyy;
-  return cb + Vec2{lxx * dq.x + lxy * dq.y, lyx * dq.x + lyy * dq.y};
+  return (1.0 / double(a.size())) * cb + (q - (1.0 / double(a.size())) * ca);
 }
 
 }  // namespace
