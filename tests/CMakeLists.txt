@@ -2,6 +2,7 @@ add_executable(morphox_tests
   core/atomic_file_test.cpp
   core/geometry_test.cpp
   core/memory_policy_test.cpp
+  core/ordered_sum_test.cpp
   core/polygon_test.cpp
   scene/arap_interpolation_test.cpp
   scene/compression_test.cpp

@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/ordered_sum.h"
 #include "renderer/coordinates/robust_length.h"
 
 namespace morphox {
@@ -21,6 +22,15 @@ constexpr double kEdgeSine = 8.0 * 0x1p-53;
 constexpr double kVertexRatio = 1e-250;
 
 using coordinates_detail::robust_length;
+
+// x86-64: an AVX2 copy of the blocked loops beside the baseline one, chosen at load time. Both
+// copies do the same IEEE operations in the same order (no FMA contraction: this file is built
+// with -ffp-contract=off), so their results are identical.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define MORPHOX_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define MORPHOX_VECTOR_CLONES
+#endif
 
 void check_sizes(std::span<const Vec2> cage, Vec2 x, std::span<double> out) {
   if (cage.size() < 3) throw std::invalid_argument("mean value coordinates: cage needs n >= 3");
@@ -52,7 +62,10 @@ void set_edge(std::span<double> out, std::size_t i, std::size_t j, double r_i, d
 // Writes the weights w_i into `out` and returns W = Σw_i, or writes the boundary coordinates
 // and returns +∞. One pass over the edges, no scratch: w_i needs t_{i−1} (carried) and t_i;
 // w_0 is completed after the last edge.
-double weights_or_boundary(std::span<const Vec2> cage, Vec2 x, std::span<double> out) {
+
+// The reference form, edge by edge: handles every case, and is what the blocked form below
+// falls back to when a point is on the boundary or a length leaves the normal range.
+double weights_edge_by_edge(std::span<const Vec2> cage, Vec2 x, std::span<double> out) {
   const std::size_t n = cage.size();
   const Vec2 s_first = cage[0] - x;
   const double r_first = robust_length(s_first);
@@ -105,12 +118,84 @@ double weights_or_boundary(std::span<const Vec2> cage, Vec2 x, std::span<double>
   }
   out[0] = (t_prev + t_first) / r_first;
 
+  return ordered_sum(out);
+}
+
+// The same arithmetic as weights_edge_by_edge, operation for operation, in blocks of kBlock
+// vertices laid out as arrays so that the compiler vectorises each pass (lengths, tangents,
+// weights). The branch on sign(D_i) becomes a select; the boundary and range tests become one
+// flag. Returns false (out unspecified) where the edge-by-edge form must decide instead.
+constexpr std::size_t kBlock = 64;
+constexpr std::size_t kBlockedFrom = 24;
+
+MORPHOX_VECTOR_CLONES
+bool weights_blocked(std::span<const Vec2> cage, Vec2 x, std::span<double> out, double& w_sum) {
+  const std::size_t n = cage.size();
+  const Vec2* c = cage.data();
+  double sx[kBlock + 1], sy[kBlock + 1], r[kBlock + 1];
+  double t[kBlock + 1];  // t[k + 1]: edge base + k; t[0]: the edge before the block
+  long special = 0;
+  double t_first = 0.0, r_first = 0.0;
+  t[0] = 0.0;
+  for (std::size_t base = 0; base < n; base += kBlock) {
+    const std::size_t m = std::min(kBlock, n - base);
+    for (std::size_t k = 0; k < m; ++k) {
+      sx[k] = c[base + k].x - x.x;
+      sy[k] = c[base + k].y - x.y;
+    }
+    const Vec2 last = c[base + m == n ? 0 : base + m];
+    sx[m] = last.x - x.x;
+    sy[m] = last.y - x.y;
+    for (std::size_t k = 0; k <= m; ++k) {
+      const double q = sx[k] * sx[k] + sy[k] * sy[k];
+      // robust_length's normal range (NaN fails both tests too).
+      special |= long(!(q > 1e-290)) | long(!(q < 1e290));
+      r[k] = std::sqrt(q);
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      const double a = sx[k] * sy[k + 1] - sy[k] * sx[k + 1];
+      const double d = sx[k] * sx[k + 1] + sy[k] * sy[k + 1];
+      const double rr = r[k] * r[k + 1];
+      // At a vertex (r ≤ ε_v·r') or on the edge (D < 0 and |A| ≤ ε_e·r r').
+      const double vertex = std::min(r[k], r[k + 1]) - kVertexRatio * std::max(r[k], r[k + 1]);
+      const double edge = std::max(d, std::abs(a) - kEdgeSine * rr);
+      special |= long(vertex <= 0.0) | long(edge <= 0.0);
+      const double numerator = d < 0.0 ? rr - d : a;
+      const double denominator = d < 0.0 ? a : rr + d;
+      t[k + 1] = numerator / denominator;
+    }
+    if (base == 0) {
+      t_first = t[1];
+      r_first = r[0];
+    }
+    for (std::size_t k = base == 0 ? 1 : 0; k < m; ++k) out[base + k] = (t[k] + t[k + 1]) / r[k];
+    t[0] = t[m];
+  }
+  if (special) return false;
+  out[0] = (t[0] + t_first) / r_first;
+  w_sum = ordered_sum(out);
+  return true;
+}
+
+// Division rather than multiplication by 1/W: one rounding per coordinate.
+MORPHOX_VECTOR_CLONES
+void normalise(std::span<double> w, double w_sum) {
+  for (double& v : w) v /= w_sum;
+}
+
+double weights_or_boundary(std::span<const Vec2> cage, Vec2 x, std::span<double> out) {
+  // Small cages: the blocked passes' fixed cost outweighs what they save.
   double w_sum = 0.0;
-  for (const double w : out) w_sum += w;
-  return w_sum;
+  if (cage.size() >= kBlockedFrom && weights_blocked(cage, x, out, w_sum)) return w_sum;
+  return weights_edge_by_edge(cage, x, out);
 }
 
 }  // namespace
+
+double coordinates_detail::mean_value_weights_edge_by_edge(std::span<const Vec2> cage, Vec2 x,
+                                                           std::span<double> out) {
+  return weights_edge_by_edge(cage, x, out);
+}
 
 double mean_value_weights(std::span<const Vec2> cage, Vec2 x, std::span<double> out) {
   check_sizes(cage, x, out);
@@ -121,8 +206,7 @@ void mean_value_coordinates(std::span<const Vec2> cage, Vec2 x, std::span<double
   check_sizes(cage, x, out);
   const double w_sum = weights_or_boundary(cage, x, out);
   if (std::isinf(w_sum)) return;  // boundary coordinates already written
-  // Division rather than multiplication by 1/W: one rounding per coordinate.
-  for (double& w : out) w /= w_sum;
+  normalise(out, w_sum);
 }
 
 }  // namespace morphox

@@ -27,4 +27,12 @@ void mean_value_coordinates(std::span<const Vec2> cage, Vec2 x, std::span<double
 /// function returns +infinity.
 double mean_value_weights(std::span<const Vec2> cage, Vec2 x, std::span<double> out);
 
+namespace coordinates_detail {
+/// The edge-by-edge form of mean_value_weights (same contract, no input checks), which it uses
+/// for cages under 24 vertices and wherever its vectorised blocked form meets a boundary point
+/// or a length outside the normal range. Exposed so that tests can hold the two forms to the
+/// same bits.
+double mean_value_weights_edge_by_edge(std::span<const Vec2> cage, Vec2 x, std::span<double> out);
+}  // namespace coordinates_detail
+
 }  // namespace morphox

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/affine_fit.h"
+#include "core/ordered_sum.h"
 
 namespace morphox::mesh_detail {
 namespace {
@@ -79,27 +80,24 @@ RefinementCriterion refinement_criterion(std::span<const Vec2> cage, const MeshO
     c.vertex_tolerance.assign(cage.size(), options.tolerance);
     return c;
   }
-  // The map of every pose, from the coordinates: Σ_i c_i(x) pose_i. The poses are stored
-  // interleaved per vertex so the loop reads them in order.
+  // The map of every pose, from the coordinates: Σ_i c_i(x) pose_i, as two dot products per
+  // pose over its x and its y column (pose-major, so each is one contiguous vectorised loop).
   const std::size_t poses = options.poses.size();
-  auto interleaved = std::make_shared<std::vector<Vec2>>(std::size_t(n) * poses);
+  auto columns = std::make_shared<std::vector<double>>(2 * std::size_t(n) * poses);
   for (std::size_t p = 0; p < poses; ++p) {
-    for (int i = 0; i < n; ++i) (*interleaved)[std::size_t(i) * poses + p] = options.poses[p][i];
+    for (int i = 0; i < n; ++i) {
+      (*columns)[(2 * p) * n + i] = options.poses[p][i].x;
+      (*columns)[(2 * p + 1) * n + i] = options.poses[p][i].y;
+    }
   }
   const CoordinateFunction coordinates = options.coordinates;
-  c.values = [coordinates, interleaved, n, poses](Vec2 x, std::span<double> out) {
+  c.values = [coordinates, columns, n](Vec2 x, std::span<double> out) {
     thread_local std::vector<double> scratch;
     scratch.resize(std::size_t(n));
     coordinates(x, scratch);
-    std::fill(out.begin(), out.end(), 0.0);
-    const Vec2* pose = interleaved->data();
-    for (int i = 0; i < n; ++i) {
-      const double ci = scratch[std::size_t(i)];
-      for (std::size_t p = 0; p < poses; ++p) {
-        out[2 * p] += ci * pose->x;
-        out[2 * p + 1] += ci * pose->y;
-        ++pose;
-      }
+    const std::span<const double> all(*columns);
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      out[k] = ordered_dot(scratch, all.subspan(k * std::size_t(n), std::size_t(n)));
     }
   };
   c.count = int(2 * poses);

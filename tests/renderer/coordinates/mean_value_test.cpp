@@ -326,3 +326,37 @@ TEST(MeanValueValidation, RejectsBadInputsInReleaseBuilds) {
 
 }  // namespace
 }  // namespace morphox
+
+namespace morphox {
+namespace {
+
+// Cages of 24 vertices and more take the vectorised blocked form, which must give the
+// edge-by-edge form's bits everywhere: generic points inside and outside, points at and next to
+// vertices and edges (where it hands over), and far away.
+TEST(MeanValueBlockedForm, GivesTheEdgeByEdgeBitsEverywhere) {
+  for (const coordinate_test::Cage& cage :
+       {coordinate_test::render_cage(), coordinate_test::star(100, {500, 400}, 380, 300, 0.1),
+        coordinate_test::star(12, {0, 0}, 1, 0.5, 0.0)}) {
+    std::vector<Vec2> points = coordinate_test::random_points(cage, 400, 11);
+    for (std::size_t i = 0; i < cage.size(); i += 7) {
+      const Vec2 a = cage[i], b = cage[(i + 1) % cage.size()];
+      points.push_back(a);
+      points.push_back(0.5 * (a + b));
+      points.push_back(a + Vec2{1e-9, -2e-9});
+      points.push_back(a + Vec2{3e-160, 0.0});
+      points.push_back(0.25 * a + 0.75 * b + Vec2{1e-13, 1e-13});
+    }
+    points.push_back({1e7, -3e6});
+    std::vector<double> blocked(cage.size()), reference(cage.size());
+    for (const Vec2 x : points) {
+      const double w_blocked = mean_value_weights(cage, x, blocked);
+      const double w_reference =
+          coordinates_detail::mean_value_weights_edge_by_edge(cage, x, reference);
+      ASSERT_EQ(w_blocked, w_reference) << "n = " << cage.size() << " at " << x.x << ", " << x.y;
+      ASSERT_EQ(blocked, reference) << "n = " << cage.size() << " at " << x.x << ", " << x.y;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace morphox
