@@ -82,6 +82,7 @@ std::vector<std::optional<FaceErrors>> InterpolationErrors::evaluate(
       }
       pending[k].edge_midpoint[i] = {entry->error, entry->queued};
     }
+    if (checked[k] != kEdgeMidpointsAndCentroid) continue;  // centroid stays 0
     const std::uint64_t key = face_key(t[0], t[1], t[2]);
     const double* centroid = key == 0 ? nullptr : face_errors_.find(key);
     if (centroid) {

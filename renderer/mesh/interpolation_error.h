@@ -43,7 +43,10 @@ class InterpolationErrors {
   void evaluate_vertices(std::span<const Vec2> positions);
   int evaluated() const { return evaluated_; }
 
-  /// Per face: its errors where checked[k], nullopt elsewhere. Each edge midpoint is evaluated
+  /// What evaluate checks of a face.
+  enum Check : char { kNone = 0, kEdgeMidpoints = 1, kEdgeMidpointsAndCentroid = 2 };
+  /// Per face: its errors where checked[k] != kNone, nullopt elsewhere (centroid 0 where only
+  /// the edge midpoints are checked). Each edge midpoint is evaluated
   /// between its vertices in the order of its first appearance (face order, edge order); a
   /// value known from an earlier call is reused. Evaluates the coordinates at new vertices first.
   std::vector<std::optional<FaceErrors>> evaluate(std::span<const Vec2> positions,

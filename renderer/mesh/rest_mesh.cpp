@@ -26,9 +26,11 @@
 namespace morphox {
 namespace {
 
+using mesh_detail::EdgeDistance;
 using mesh_detail::EdgeSplit;
 using mesh_detail::FaceErrors;
 using mesh_detail::FaceHandle;
+using mesh_detail::InterpolationErrors;
 using mesh_detail::Kernel;
 using mesh_detail::Point;
 using mesh_detail::Seeds;
@@ -85,6 +87,12 @@ void validate(std::span<const Vec2> cage, const MeshOptions& options) {
 
 // ---- The build -------------------------------------------------------------------------------
 
+// Map criterion: a triangle farther than this × its longest edge from every cage vertex has its
+// centroid error predicted by its edge midpoints (F is smooth there: the quadratic model of
+// docs/math.md §4.2 holds), so only triangles nearer a vertex — where F has its r·g(θ)
+// singularity and the model fails — have their centroids evaluated too.
+constexpr double kCentroidReach = 3.0;
+
 class MeshBuilder {
  public:
   MeshBuilder(std::span<const Vec2> cage, const MeshOptions& options)
@@ -115,6 +123,11 @@ class MeshBuilder {
     return bool(options_.coordinates) && options_.refine_a_posteriori;
   }
   CageLocation split_location(int a, int b) const;
+  double longest_edge(const std::array<int, 3>& t) const {
+    return std::max({length(position_[t[1]] - position_[t[0]]),
+                     length(position_[t[2]] - position_[t[1]]),
+                     length(position_[t[0]] - position_[t[2]])});
+  }
   void check_budget() const {
     if (options_.max_vertices > 0 && position_.size() > options_.max_vertices) {
       throw MeshTooLarge(position_.size(), options_.max_vertices);
@@ -129,6 +142,8 @@ class MeshBuilder {
   Vec2 lo_{}, hi_{};
   Triangulation cdt_;
   const SizeField* size_ = nullptr;  // set by build()
+  // Distance to the nearest cage vertex (map criterion only: which centroids are checked).
+  std::optional<EdgeDistance> vertex_distance_;
   // Per vertex id.
   std::vector<Vec2> position_;
   std::vector<CageLocation> location_;
@@ -312,7 +327,14 @@ std::vector<std::optional<FaceErrors>> MeshBuilder::evaluate(
   for (std::size_t k = 0; k < faces.size(); ++k) {
     const auto& t = faces[k];
     const Vec2 centre = (1.0 / 3.0) * (position_[t[0]] + position_[t[1]] + position_[t[2]]);
-    checked[k] = size_->coordinate_check_at(centre);
+    if (!size_->coordinate_check_at(centre)) {
+      checked[k] = InterpolationErrors::kNone;
+    } else if (!vertex_distance_ ||
+               vertex_distance_->at(centre) < kCentroidReach * longest_edge(t)) {
+      checked[k] = InterpolationErrors::kEdgeMidpointsAndCentroid;
+    } else {
+      checked[k] = InterpolationErrors::kEdgeMidpoints;
+    }
   }
   return errors_.evaluate(position_, faces, checked);
 }
@@ -390,6 +412,10 @@ RestMesh MeshBuilder::build() {
   orientation_ = signed_area(cage_) > 0.0 ? 1.0 : -1.0;
   const SizeField size(cage_, options_, criterion_, lo_, hi_);
   size_ = &size;
+  if (criterion_.positions) {
+    vertex_distance_.emplace(cage_, kCentroidReach * options_.spacing,
+                             EdgeDistance::Sites::vertices);
+  }
   const Seeds seeds = mesh_detail::make_seeds(cage_, options_, lo_, hi_, size);
   position_ = seeds.points;
   location_ = seeds.locations;

@@ -310,8 +310,8 @@ bool SizeField::coordinate_check_at(Vec2 p) const {
   return true;
 }
 
-EdgeDistance::EdgeDistance(std::span<const Vec2> cage, double range)
-    : cage_(cage.begin(), cage.end()), range_(range) {
+EdgeDistance::EdgeDistance(std::span<const Vec2> cage, double range, Sites sites)
+    : cage_(cage.begin(), cage.end()), range_(range), vertices_(sites == Sites::vertices) {
   auto [lo, hi] = bounding_box(cage);
   lo -= Vec2{range, range};
   hi += Vec2{range, range};
@@ -323,7 +323,7 @@ EdgeDistance::EdgeDistance(std::span<const Vec2> cage, double range)
   std::vector<std::pair<Vec2, Vec2>> boxes;
   const std::size_t n = cage_.size();
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 a = cage_[i], b = cage_[(i + 1) % n];
+    const Vec2 a = cage_[i], b = vertices_ ? a : cage_[(i + 1) % n];
     boxes.push_back({Vec2{std::min(a.x, b.x) - range, std::min(a.y, b.y) - range},
                      Vec2{std::max(a.x, b.x) + range, std::max(a.y, b.y) + range}});
   }
@@ -341,7 +341,8 @@ double EdgeDistance::at(Vec2 p) const {
   const std::size_t n = cage_.size();
   for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
     const int i = cell_items_[k];
-    best = std::min(best, distance_to_segment(p, cage_[i], cage_[(i + 1) % n]));
+    best = std::min(best, vertices_ ? length(p - cage_[i])
+                                    : distance_to_segment(p, cage_[i], cage_[(i + 1) % n]));
   }
   return best;
 }

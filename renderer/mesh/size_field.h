@@ -119,16 +119,18 @@ class SizeField {
   std::vector<int> cell_start_, cell_items_;
 };
 
-/// Distance from points to the nearest cage edge, for distances up to `range` (beyond it,
-/// returns ≥ range). Bucket grid over the edges.
+/// Distance from points to the nearest cage edge (or, with Sites::vertices, the nearest cage
+/// vertex), for distances up to `range` (beyond it, returns ≥ range). Bucket grid over the edges.
 class EdgeDistance {
  public:
-  EdgeDistance(std::span<const Vec2> cage, double range);
+  enum class Sites { edges, vertices };
+  EdgeDistance(std::span<const Vec2> cage, double range, Sites sites = Sites::edges);
   double at(Vec2 p) const;
 
  private:
   std::vector<Vec2> cage_;
   double range_ = 0.0;
+  bool vertices_ = false;
   Vec2 origin_{};
   double cell_ = 1.0;
   int columns_ = 1, rows_ = 1;

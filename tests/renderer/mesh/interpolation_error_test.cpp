@@ -17,6 +17,9 @@ namespace {
 const std::vector<Vec2> kPositions = {{0, 0}, {4, 0}, {4, 2}, {0, 2}, {2, 6}};
 const std::vector<std::array<int, 3>> kFaces = {{0, 1, 2}, {0, 2, 3}};
 
+constexpr char kAll = InterpolationErrors::kEdgeMidpointsAndCentroid;
+constexpr char kNone = InterpolationErrors::kNone;
+
 // An evaluator of the coordinates (x², y, 1), counting their evaluations.
 class InterpolationErrorsTest : public testing::Test {
  protected:
@@ -31,7 +34,7 @@ class InterpolationErrorsTest : public testing::Test {
 };
 
 TEST_F(InterpolationErrorsTest, MeasuresTheErrorOfLinearInterpolation) {
-  const std::vector<char> checked = {1, 1};
+  const std::vector<char> checked = {kAll, kAll};
   const auto errors = evaluator.evaluate(kPositions, kFaces, checked);
   EXPECT_EQ(evaluator.evaluated(), int(kPositions.size()));
   ASSERT_EQ(errors.size(), 2u);
@@ -52,7 +55,7 @@ TEST_F(InterpolationErrorsTest, MeasuresTheErrorOfLinearInterpolation) {
 }
 
 TEST_F(InterpolationErrorsTest, SkipsUncheckedFacesAndReusesKnownValues) {
-  const std::vector<char> first_only = {1, 0};
+  const std::vector<char> first_only = {kAll, kNone};
   const auto first = evaluator.evaluate(kPositions, kFaces, first_only);
   ASSERT_TRUE(first[0]);
   EXPECT_FALSE(first[1]);
@@ -61,7 +64,7 @@ TEST_F(InterpolationErrorsTest, SkipsUncheckedFacesAndReusesKnownValues) {
   // Again, with the second face: only its two new edges and its centroid are evaluated; the
   // first face's values are the cached ones, bit for bit.
   calls = 0;
-  const std::vector<char> both = {1, 1};
+  const std::vector<char> both = {kAll, kAll};
   const auto second = evaluator.evaluate(kPositions, kFaces, both);
   EXPECT_EQ(calls, 2 + 1);
   ASSERT_TRUE(second[0] && second[1]);
@@ -72,11 +75,22 @@ TEST_F(InterpolationErrorsTest, SkipsUncheckedFacesAndReusesKnownValues) {
   // others).
   calls = 0;
   const std::vector<std::array<int, 3>> more = {{3, 2, 4}};
-  const std::vector<char> one = {1};
+  const std::vector<char> one = {kAll};
   const auto third = evaluator.evaluate(kPositions, more, one);
   EXPECT_EQ(calls, 2 + 1);
   ASSERT_TRUE(third[0]);
   EXPECT_EQ(third[0]->edge_midpoint[2], second[1]->edge_midpoint[0]);  // 3–2 = 2–3
+}
+
+TEST_F(InterpolationErrorsTest, EdgeMidpointsOnlyLeaveTheCentroidUnevaluated) {
+  const std::vector<char> midpoints = {InterpolationErrors::kEdgeMidpoints, kAll};
+  const auto errors = evaluator.evaluate(kPositions, kFaces, midpoints);
+  ASSERT_TRUE(errors[0] && errors[1]);
+  EXPECT_EQ(errors[0]->centroid, 0.0);
+  EXPECT_NEAR(errors[0]->edge_midpoint[1], 4.0, 1e-12);
+  EXPECT_GT(errors[1]->centroid, 0.0);
+  // 5 vertices, 5 distinct edges, the second face's centroid only.
+  EXPECT_EQ(calls, 5 + 5 + 1);
 }
 
 TEST(InterpolationErrors, IndependentOfTheThreadCount) {
@@ -94,7 +108,7 @@ TEST(InterpolationErrors, IndependentOfTheThreadCount) {
       faces.push_back({a, a + side + 2, a + side + 1});
     }
   }
-  const std::vector<char> checked(faces.size(), 1);
+  const std::vector<char> checked(faces.size(), kAll);
   const CoordinateFunction f = [](Vec2 p, std::span<double> out) {
     out[0] = std::sin(p.x) * p.y;
     out[1] = 1.0 / (1.0 + p.x * p.x + p.y);
