@@ -54,7 +54,7 @@ struct MeshSettings {
   /// Bound on the error of the rendered piecewise-linear map, in output pixels, at the checked
   /// points of every triangle for the scene's own poses (docs/math.md §4.2): what forward
   /// renders refine to.
-  double map_tolerance = 0.05;
+  double map_tolerance = 0.07;
 };
 
 struct GreenSettings {

@@ -10,24 +10,6 @@
 #include "core/affine_fit.h"
 #include "core/ordered_sum.h"
 
-namespace morphox::mesh_detail {
-namespace {
-
-// The least-squares affine map of points a onto b, evaluated at q; the translation of the
-// centroids when the points are (nearly) collinear.
-Vec2 affine_fit_at(std::span<const Vec2> a, std::span<const Vec2> b, Vec2 q) {
-  if (const std::optional<AffineFit> fit = fit_affine(a, b)) return (*fit)(q);
-  Vec2 ca{0.0, 0.0}, cb{0.0, 0.0};
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    ca += a[k];
-    cb += b[k];
-  }
-  return (1.0 / double(a.size())) * cb + (q - (1.0 / double(a.size())) * ca);
-}
-
-}  // namespace
-}  // namespace morphox::mesh_detail
-
 namespace morphox {
 
 std::vector<double> local_displacements(std::span<const Vec2> cage,
@@ -35,19 +17,25 @@ std::vector<double> local_displacements(std::span<const Vec2> cage,
   const std::size_t n = cage.size();
   std::vector<double> delta(n, 0.0);
   const std::size_t reach = std::min<std::size_t>(2, (n - 1) / 2);
-  std::vector<Vec2> a, b;
+  std::vector<Vec2> moved(n), a, b;
   for (const std::vector<Vec2>& pose : poses) {
     if (pose.size() != n)
       throw std::invalid_argument("local_displacements: pose size != cage size");
+    // The pose's affine part over the whole cage first, so that affine poses give 0; then a
+    // similarity per neighbourhood, which — unlike an affine fit — cannot collapse the
+    // neighbourhood's normal: a zig-zag straightened onto a line is a bend, not an affine map,
+    // for the interior points next to it.
+    const std::optional<AffineFit> global = fit_affine(cage, pose);
+    for (std::size_t j = 0; j < n; ++j) moved[j] = global ? (*global)(cage[j]) : cage[j];
     for (std::size_t i = 0; i < n; ++i) {
       a.clear();
       b.clear();
       for (std::size_t k = 0; k < 2 * reach + 1; ++k) {
         const std::size_t j = (i + n + k - reach) % n;
-        a.push_back(cage[j]);
+        a.push_back(moved[j]);
         b.push_back(pose[j]);
       }
-      delta[i] = std::max(delta[i], length(pose[i] - mesh_detail::affine_fit_at(a, b, cage[i])));
+      delta[i] = std::max(delta[i], length(pose[i] - fit_similarity(a, b)(moved[i])));
     }
   }
   return delta;

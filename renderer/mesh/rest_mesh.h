@@ -69,7 +69,7 @@ struct MeshOptions {
   /// pose-independent coordinate criterion above.
   std::vector<std::vector<Vec2>> poses;
   /// Bound on the map error at the checked points, output pixels (with `poses`).
-  double map_tolerance = 0.05;
+  double map_tolerance = 0.07;
   /// Most vertices the mesh may get (0 = no limit): the build throws MeshTooLarge as soon as
   /// its seeds or a refinement round would exceed it, before the memory is spent.
   std::size_t max_vertices = 0;
@@ -95,10 +95,11 @@ struct MeshTooLarge : std::runtime_error {
   std::size_t vertices;  ///< vertices when the build stopped (a lower bound of what it needs)
 };
 
-/// Per cage vertex i, the largest over the poses of |pose_i − A(cage_i)|, A the least-squares
-/// affine map of cage vertices i−2 … i+2 onto their pose positions: how far the poses bend the
-/// cage at i beyond an affine motion of its neighbourhood (0 for affine poses). Sizes the
-/// mesh next to the vertex for the map criterion.
+/// Per cage vertex i, the largest over the poses of |pose_i − S(G(cage_i))|, G the least-squares
+/// affine map of the whole cage onto the pose and S the least-squares similarity of the
+/// G-mapped vertices i−2 … i+2 onto their pose positions: how far the poses bend the cage at i
+/// beyond their affine part and a rigid, uniformly scaled motion of its neighbourhood (0 for
+/// affine poses). Sizes the mesh next to the vertex for the map criterion.
 std::vector<double> local_displacements(std::span<const Vec2> cage,
                                         std::span<const std::vector<Vec2>> poses);
 

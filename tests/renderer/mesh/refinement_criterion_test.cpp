@@ -125,7 +125,20 @@ TEST(LocalDisplacements, ZeroForAffinePosesAndTheBendWhereOneVertexMoves) {
   bent[3] += Vec2{0, 10};
   const std::vector<double> delta = local_displacements(cage, std::vector<Cage>{bent});
   EXPECT_GT(delta[3], 5.0);
-  EXPECT_NEAR(delta[10], 0.0, 1e-9);  // far from the bend
+  // Far from the bend only what the whole cage's affine fit took of it (it is fitted first).
+  EXPECT_LT(delta[10], 0.05 * delta[3]);
+}
+
+TEST(LocalDisplacements, AZigZagStraightenedOntoACircleIsABend) {
+  // Every neighbourhood of the pose is nearly a line, which an affine fit of five vertices
+  // matches by collapsing the zig-zag; the interior next to it is still bent by the amplitude.
+  const Cage cage = zigzag(256, 100, 4);
+  Cage straightened;
+  for (int i = 0; i < 256; ++i) {
+    const double angle = 2.0 * std::numbers::pi * i / 256;
+    straightened.push_back({200 + 100 * std::cos(angle), 200 + 100 * std::sin(angle)});
+  }
+  for (double d : local_displacements(cage, std::vector<Cage>{straightened})) EXPECT_GT(d, 1.0);
 }
 
 TEST(MapRefinement, BadPosesAreRefused) {
