@@ -58,7 +58,7 @@ TEST(CliMemory, CheckJsonHasTheEstimate) {
                         "\"mesh_triangles\": [1-9][0-9]*, \"table_bytes\": [1-9][0-9]*, "
                         "\"total_bytes\": [1-9][0-9]*, \"limit_bytes\": [1-9][0-9]*\\}")))
       << r.out;
-  EXPECT_NE(r.out.find("\"map_tolerance\": 0.05"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"map_tolerance\": 0.07"), std::string::npos) << r.out;
 }
 
 }  // namespace
