@@ -29,6 +29,7 @@ add_executable(morphox_tests
   renderer/image/image_header_test.cpp
   renderer/image/compression_io_test.cpp
   renderer/image/image_io_test.cpp
+  renderer/image/gif_timing_test.cpp
   renderer/image/transfer_function_test.cpp
   renderer/image/direct_io_test.cpp
   renderer/inspect/coordinate_fields_test.cpp

@@ -2,7 +2,8 @@
 # written with libpng and OpenEXR directly (direct_io.cpp: a few light libraries, ≈ 7 ms of
 # start-up); image_module.cpp loads the OIIO module for everything else on first use.
 find_package(PNG 1.6 REQUIRED)
-set(MORPHOX_IMAGE_SHARED_SOURCES display_encoding.cpp frame_file.cpp transfer_function.cpp)
+set(MORPHOX_IMAGE_SHARED_SOURCES display_encoding.cpp frame_file.cpp gif_timing.cpp
+                                   transfer_function.cpp)
 morphox_add_layer(morphox_image
   SOURCES colour_map.cpp direct_io.cpp exr_file.cpp image_header.cpp image_limits.cpp
           image_module.cpp png_file.cpp ${MORPHOX_IMAGE_SHARED_SOURCES}

@@ -19,6 +19,7 @@
 #include "core/atomic_file.h"
 #include "renderer/image/display_encoding.h"
 #include "renderer/image/frame_file.h"
+#include "renderer/image/gif_timing.h"
 #include "renderer/image/image_module.h"
 #include "scene/enum_names.h"
 #include "scene/scene_defaults.h"
@@ -314,16 +315,28 @@ void write_animated_gif(const std::string& path, int width, int height, int coun
     throw ImageIoError("cannot write '" + path + "': " + why);
   };
   for (int i = 0; i < count; ++i) {
-    const Image frame = frame_at(i);
+    Image frame;
+    try {
+      frame = frame_at(i);
+    } catch (...) {  // e.g. cancelled: no partial GIF may stay behind
+      out.reset();
+      remove_quietly(temp);
+      throw;
+    }
     if (frame.width != width || frame.height != height) fail("frames differ in size");
     const std::vector<std::uint8_t> display8 = to_display_srgb8(frame);
-    const bool opened = i == 0 ? out->open(temp, spec)
-                               : out->open(temp, spec, OIIO::ImageOutput::AppendSubimage);
+    const bool opened =
+        i == 0 ? out->open(temp, spec) : out->open(temp, spec, OIIO::ImageOutput::AppendSubimage);
     if (!opened || !out->write_image(OIIO::TypeDesc::UINT8, display8.data())) {
       fail(out->geterror());
     }
   }
   if (!out->close()) fail(out->geterror());
+  // OIIO writes one delay, ⌊100 / fps⌋, for every frame; each frame gets its own instead.
+  if (const std::string problem = set_gif_file_delays(temp, gif_frame_delays(count, fps));
+      !problem.empty()) {
+    fail("frame delays: " + problem);
+  }
   if (const std::string problem = rename_into_place(temp, path); !problem.empty()) {
     throw ImageIoError("cannot rename '" + temp + "' to '" + path + "': " + problem);
   }

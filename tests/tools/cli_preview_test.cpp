@@ -3,8 +3,13 @@
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
+#include <vector>
 
 #include "renderer/image/image_io.h"
 #include "tests/renderer/trace/trace_support.h"
@@ -64,9 +69,17 @@ TEST(CliPreview, GifHasEveryFrameAtTheScenesRate) {
   EXPECT_EQ(subimages(dir.file("a.gif"), w, h), 12);
   EXPECT_EQ(w, 72);
   EXPECT_EQ(h, 64);
+  // 12 fps: 8 1/3 hundredths a frame, so delays of 8 and 9 that add up to 1 s.
+  std::vector<int> delays;
   auto in = OIIO::ImageInput::open(dir.file("a.gif"));
   ASSERT_TRUE(in);
-  EXPECT_NE(in->spec().find_attribute("FramesPerSecond"), nullptr);
+  for (int n = 0; in->seek_subimage(n, 0); ++n) {
+    const OIIO::ParamValue* p = in->spec().find_attribute("FramesPerSecond", OIIO::TypeRational);
+    ASSERT_NE(p, nullptr);
+    const int* rate = static_cast<const int*>(p->data());
+    delays.push_back(int(std::lround(100.0 * rate[1] / rate[0])));
+  }
+  EXPECT_EQ(delays, (std::vector<int>{8, 9, 8, 8, 9, 8, 8, 9, 8, 8, 9, 8}));
   const CommandResult scaled =
       run_cli("preview " + scene + " -o " + dir.file("b.gif") + " --frames 1-4 --scale 2", dir);
   ASSERT_EQ(scaled.exit_code, 0) << scaled.err;
@@ -115,6 +128,80 @@ TEST(CliPreview, WithoutFfmpegAClearErrorAndNoFile) {
               "MORPHOX_FFMPEG=/no/such/ffmpeg");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("'/no/such/ffmpeg'"), std::string::npos) << r.err;
+}
+
+TEST(CliPreview, MovThroughFfmpeg) {
+  if (!have_ffmpeg()) GTEST_SKIP() << "ffmpeg is not installed (tools/setup.sh installs it)";
+  TempDir dir;
+  const std::string scene = write_scene(dir);
+  const std::string out = dir.file("a.mov");
+  const CommandResult r = run_cli("preview " + scene + " -o " + out + " --frames 2-9", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string probe = dir.file("probe.txt");
+  ASSERT_EQ(std::system(("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                         "stream=codec_name,width,height,r_frame_rate,nb_read_frames:format="
+                         "format_name -of default=nw=1 " +
+                         out + " > " + probe)
+                            .c_str()),
+            0);
+  const std::string info = slurp(probe);
+  EXPECT_NE(info.find("codec_name=h264"), std::string::npos) << info;
+  EXPECT_NE(info.find("width=72\nheight=64"), std::string::npos) << info;
+  EXPECT_NE(info.find("r_frame_rate=12/1"), std::string::npos) << info;
+  EXPECT_NE(info.find("nb_read_frames=8"), std::string::npos) << info;
+  EXPECT_NE(info.find("format_name=mov,mp4"), std::string::npos) << info;
+}
+
+// A 1280 × 720 source with a cage around most of it: preview frames take long enough that a
+// preview of many of them is still running when the signal arrives.
+std::string heavy_scene(const TempDir& dir) {
+  write_frame(dir.file("big.png"), pattern_image(1280, 720), {});
+  std::ofstream(dir.file("heavy.yaml"))
+      << "morphox: 1\nimage: big.png\n"
+         "cage: [[60, 60], [640, 40], [1220, 60], [1240, 360], [1220, 660], [640, 680],\n"
+         "       [60, 660], [40, 360]]\n"
+         "coordinates: {method: mean-value, exterior: deform}\n"
+         "timeline:\n  frames: 1-300\n  keys:\n    - {frame: 1, pose: rest}\n"
+         "    - {frame: 300, pose: {from: rest, rotate: {degrees: 40}}}\n"
+         "output: {path: out/h.####.png}\n";
+  return dir.file("heavy.yaml");
+}
+
+// Runs `morphox ARGS…`, sends `signal` once it reports its first frame, and returns its exit
+// code (-1 if it did not exit normally).
+int interrupted_after_first_frame(const std::vector<std::string>& args, int signal) {
+  int out_fd = -1;
+  const pid_t pid = spawn_cli(args, out_fd);
+  if (pid <= 0) return -1;
+  std::string out;
+  char buffer[4096];
+  while (out.find('\n') == std::string::npos) {
+    const ssize_t n = ::read(out_fd, buffer, sizeof buffer);
+    if (n <= 0) break;
+    out.append(buffer, std::size_t(n));
+  }
+  ::kill(pid, signal);
+  while (::read(out_fd, buffer, sizeof buffer) > 0) {
+  }
+  ::close(out_fd);
+  int status = 0;
+  if (::waitpid(pid, &status, 0) != pid || !WIFEXITED(status)) return -1;
+  return WEXITSTATUS(status);
+}
+
+TEST(CliPreview, InterruptedPreviewLeavesNoPartialFile) {
+  TempDir dir;
+  const std::string scene = heavy_scene(dir);
+  const std::vector<std::string> before = files_in(dir.path());
+  std::vector<std::pair<std::string, int>> cases = {{"a.gif", SIGTERM}, {"a.png", SIGINT}};
+  if (have_ffmpeg()) cases.push_back({"a.mov", SIGTERM});
+  for (const auto& [name, signal] : cases) {
+    const int code = interrupted_after_first_frame(
+        {"preview", scene, "-o", dir.file(name), "--progress", "lines", "--threads", "2"}, signal);
+    EXPECT_EQ(code, signal == SIGINT ? 130 : 143) << name;
+    // Neither the preview nor a temp file of it (nor ffmpeg's) is left.
+    EXPECT_EQ(files_in(dir.path()), before) << name;
+  }
 }
 
 TEST(CliPreview, BadRequestsExitTwo) {

@@ -127,11 +127,17 @@ int run_preview(const PreviewOptions& o) {
           &cancel);
       if (complete) write_frame(o.output, contact_sheet(tiles, *frames, columns), {});
     } else if (*kind == Kind::gif) {
+      const Rational fps = scene->timeline.fps;
+      if (fps.numerator > 50 * fps.denominator) {
+        std::cerr << "morphox: warning: a GIF frame lasts at least 2/100 s in viewers, so this "
+                  << fps.numerator << "/" << fps.denominator
+                  << " fps scene plays at 50 fps in the GIF (preview to .mp4 for its rate)\n";
+      }
       // OIIO asks for frames in order; render them a batch at a time as it does.
       std::vector<Image> batch;
       std::size_t batch_start = 0;
       const std::size_t batch_size = std::size_t(std::max(1, current_concurrency()));
-      write_animated_gif(o.output, width, height, total, scene->timeline.fps, [&](int i) {
+      write_animated_gif(o.output, width, height, total, fps, [&](int i) {
         if (cancel.load()) throw ImageIoError("cancelled");
         if (std::size_t(i) >= batch_start + batch.size()) {
           batch_start = std::size_t(i);
