@@ -32,6 +32,32 @@ const double kRootTwo = std::sqrt(2.0);
 // Edges shorter than this (px) lose a corner wherever that keeps the promises (docs/tracing.md).
 constexpr double kMinEdge = 1.0;
 
+// The vertex lattice, in cells (1, 2 or 4: 0.25, 0.5 or 1 px), for a tolerance in px. Every
+// vertex is a lattice point, so no edge is shorter than one lattice step. A coarser lattice
+// costs simplification distance (simplification_tolerance) and so vertices; from these
+// tolerances on it costs few (the star of examples/01: 22 vertices instead of 20 at 3 px, 20
+// instead of 18 at 6 px), and enough distance is left that a block next to a required block
+// is always whole (see block_outline).
+int lattice_cells(double tolerance) {
+  if (tolerance >= 6.0) return 4;
+  if (tolerance >= 3.0) return 2;
+  return 1;
+}
+
+// Of the promised closeness margin + tolerance + 1 px, the construction needs
+// margin + tolerance + 0.884 px; this much of the rest goes to the simplification.
+constexpr double kCloseSlack = 0.1;
+
+// How far (px) the simplification may move the outline, and the outline gap beyond the
+// required region (px): the gap exceeds the distance by k√2/4 px (containment), and the two
+// sum to the tolerance + 0.354 px + kCloseSlack (closeness; docs/tracing.md, "Bounds").
+double simplification_tolerance(double tolerance, int lattice) {
+  return std::max(0.0, (tolerance + kCloseSlack - (lattice - 1) * kRootTwo / kFine) / 2);
+}
+double outline_gap(double simplification, int lattice) {
+  return simplification + lattice * kRootTwo / kFine;
+}
+
 struct PixelMask {
   int width = 0;
   int height = 0;
@@ -86,9 +112,12 @@ Frame make_frame(const PixelMask& mask, int pad) {
 // The region the cage must contain (`required`: every point within the margin of a visible
 // pixel lies in one of its cells) and the wider region whose outline is simplified
 // (`outline`: required plus the slack the simplification may cut back).
+// `allowed` is the outline region before it is made of whole lattice blocks: every point of
+// it is close enough, so corner merges may cross any of it.
 struct Regions {
   CellGrid required;
   CellGrid outline;
+  CellGrid allowed;
   int shapes = 0;
   int bridges = 0;
 };
@@ -96,8 +125,41 @@ struct Regions {
 double required_radius(double margin) {
   return margin * kFine + kRootTwo;
 }
-double outline_radius(double margin, double tolerance) {
-  return required_radius(margin) + tolerance * kFine / 2 + kRootTwo;
+// `gap`: px beyond the required radius.
+double outline_radius(double margin, double gap) {
+  return required_radius(margin) + gap * kFine;
+}
+
+// Makes `outline` a union of whole lattice blocks (`lattice` × `lattice` cells, aligned to the
+// grid): a block stays when all its cells are in. Pinches between blocks are broken by clearing
+// a block holding no required cell (never needed for one: with the gaps of lattice_cells, a
+// block beside a block with a required cell lies within the outline radius, so it stays).
+// False if a pinch could only be broken at a required block.
+bool block_outline(CellGrid& outline, const CellGrid& required, int lattice) {
+  const int bw = outline.width / lattice, bh = outline.height / lattice;
+  CellGrid blocks(bw, bh), keep(bw, bh);
+  for (int by = 0; by < bh; ++by) {
+    for (int bx = 0; bx < bw; ++bx) {
+      bool all = true, any_required = false;
+      for (int j = 0; j < lattice; ++j) {
+        for (int i = 0; i < lattice; ++i) {
+          all = all && outline.in(bx * lattice + i, by * lattice + j);
+          any_required = any_required || required.in(bx * lattice + i, by * lattice + j);
+        }
+      }
+      blocks.set(bx, by, all);
+      keep.set(bx, by, any_required);
+      if (any_required && !all) return false;
+    }
+  }
+  trace::fill_holes(blocks);
+  if (!trace::remove_pinches(blocks, keep)) return false;
+  for (int y = 0; y < outline.height; ++y) {
+    for (int x = 0; x < outline.width; ++x) {
+      outline.set(x, y, blocks.in(x / lattice, y / lattice));
+    }
+  }
+  return true;
 }
 
 // Joins the shapes (components of `regions.required`) by a minimum spanning tree of straight
@@ -176,10 +238,13 @@ void add_bridges(const Frame& frame, const std::vector<int>& labels, int shapes,
   }
 }
 
-Regions grow(const Frame& frame, double margin, double tolerance, bool bridge) {
+// The regions for an outline `gap` px beyond the required one, on a `lattice`-cell lattice;
+// nothing if the lattice cannot keep the required region whole (block_outline).
+std::optional<Regions> grow(const Frame& frame, double margin, double gap, int lattice,
+                            bool bridge) {
   const std::vector<std::int64_t> d2 = trace::squared_distance_transform(frame.visible);
   const double r_req = required_radius(margin);
-  const double r_out = outline_radius(margin, tolerance);
+  const double r_out = outline_radius(margin, gap);
   Regions regions;
   regions.required = CellGrid(frame.visible.width, frame.visible.height);
   regions.outline = regions.required;
@@ -194,6 +259,10 @@ Regions grow(const Frame& frame, double margin, double tolerance, bool bridge) {
   trace::fill_holes(regions.required);
   for (std::size_t i = 0; i < d2.size(); ++i) regions.outline.cells[i] |= regions.required.cells[i];
   trace::fill_holes(regions.outline);
+  regions.allowed = regions.outline;
+  if (lattice > 1 && !block_outline(regions.outline, regions.required, lattice)) {
+    return std::nullopt;
+  }
   // Cells at a pinch are never required (they lie within one cell of an outside cell).
   if (!trace::remove_pinches(regions.outline, regions.required)) {
     throw std::logic_error("trace_cage: a required cell sits at a pinch of the outline");
@@ -207,14 +276,15 @@ Regions grow(const Frame& frame, double margin, double tolerance, bool bridge) {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
-// Simplifies the lattice outline so that no removed corner is farther than `tolerance` px
-// from its replacement edge; CGAL keeps the polygon simple while it removes corners.
+// Simplifies the lattice outline so that no removed corner is farther than `distance` px from
+// its replacement edge; CGAL keeps the polygon simple while it removes corners (and keeps the
+// others where they are, on the lattice).
 std::vector<Vec2> simplify(const std::vector<std::array<std::int64_t, 2>>& corners,
-                           double tolerance) {
+                           double distance) {
   CGAL::Polygon_2<Kernel> polygon;
   for (const auto& c : corners) polygon.push_back(Kernel::Point_2(double(c[0]), double(c[1])));
   namespace PS = CGAL::Polyline_simplification_2;
-  const double limit = tolerance * kFine / 2;
+  const double limit = distance * kFine;
   const CGAL::Polygon_2<Kernel> simplified = PS::simplify(
       polygon, PS::Squared_distance_cost(), PS::Stop_above_cost_threshold(limit * limit));
   std::vector<Vec2> result;
@@ -222,9 +292,9 @@ std::vector<Vec2> simplify(const std::vector<std::array<std::int64_t, 2>>& corne
   return result;
 }
 
-// Every required cell's centre must be inside the cage: an internal check of the bounds the
+// Whether every required cell's centre is inside the cage: a check of the bounds the
 // construction guarantees (docs/tracing.md), cheap next to the rest.
-void check_contains(const std::vector<Vec2>& cage, const CellGrid& required) {
+bool contains_required(const std::vector<Vec2>& cage, const CellGrid& required) {
   std::vector<double> crossings;
   const std::size_t n = cage.size();
   for (int y = 0; y < required.height; ++y) {
@@ -240,11 +310,10 @@ void check_contains(const std::vector<Vec2>& cage, const CellGrid& required) {
       if (!required.in(x, y)) continue;
       const double cx = x + 0.5;
       const auto below = std::lower_bound(crossings.begin(), crossings.end(), cx);
-      if ((below - crossings.begin()) % 2 == 0) {
-        throw std::logic_error("trace_cage: the cage misses a required cell");
-      }
+      if ((below - crossings.begin()) % 2 == 0) return false;
     }
   }
+  return true;
 }
 
 // Segments a-b and c-d share a point (lattice or half-lattice coordinates: exact).
@@ -265,7 +334,7 @@ bool segments_meet(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
 
 // Whether corner i of `cage` (in cells) can go while keeping every promise: the new edge
 // meets no other edge, the triangle given up holds no required cell (nor comes within a
-// half-diagonal of one), and the new edge runs through outline cells only (closeness).
+// half-diagonal of one), and the new edge runs through allowed cells only (closeness).
 bool can_remove(const std::vector<Vec2>& cage, std::size_t i, const Regions& regions) {
   const std::size_t n = cage.size();
   const Vec2 u = cage[(i + n - 1) % n], v = cage[i], w = cage[(i + 1) % n];
@@ -292,7 +361,7 @@ bool can_remove(const std::vector<Vec2>& cage, std::size_t i, const Regions& reg
     const Vec2 p = u + (double(s) / steps) * (w - u);
     const int cx = std::min(int(p.x), regions.outline.width - 1);
     const int cy = std::min(int(p.y), regions.outline.height - 1);
-    if (!regions.outline.in(cx, cy)) return false;
+    if (!regions.allowed.in(cx, cy)) return false;
   }
   return true;
 }
@@ -317,25 +386,36 @@ struct Attempt {
   std::vector<Vec2> vertices;  // pixel space
   int shapes = 0;
   int bridges = 0;
+  double lattice = 0.0;  // px
 };
 
+// The cage on the lattice lattice_cells(tolerance), or on a finer one where a coarser one cannot
+// keep every promise (a safeguard: docs/tracing.md).
 Attempt trace_once(const PixelMask& mask, const TraceOptions& options, double tolerance) {
   const int pad = int(std::ceil(options.margin + tolerance / 2)) + 3;
   const Frame frame = make_frame(mask, pad);
-  const Regions regions = grow(frame, options.margin, tolerance, true);
-  std::vector<Vec2> cage = simplify(trace::trace_boundary(regions.outline), tolerance);
-  merge_short_edges(cage, regions, kMinEdge * kFine);
-  check_contains(cage, regions.required);
-  for (Vec2& v : cage) {
-    v = {frame.origin_x + v.x / kFine, frame.origin_y + v.y / kFine};
+  for (int lattice = lattice_cells(tolerance);; lattice /= 2) {
+    const double simplification = simplification_tolerance(tolerance, lattice);
+    const std::optional<Regions> regions =
+        grow(frame, options.margin, outline_gap(simplification, lattice), lattice, true);
+    if (!regions) continue;
+    std::vector<Vec2> cage = simplify(trace::trace_boundary(regions->outline), simplification);
+    merge_short_edges(cage, *regions, kMinEdge * kFine);
+    if (!contains_required(cage, regions->required)) {
+      if (lattice > 1) continue;
+      throw std::logic_error("trace_cage: the cage misses a required cell");
+    }
+    for (Vec2& v : cage) {
+      v = {frame.origin_x + v.x / kFine, frame.origin_y + v.y / kFine};
+    }
+    return {std::move(cage), regions->shapes, regions->bridges, double(lattice) / kFine};
   }
-  return {std::move(cage), regions.shapes, regions.bridges};
 }
 
 // The visible pixels of the shape with the most of them (the first such in row order).
 PixelMask largest_shape(const PixelMask& mask, double margin, int& shapes) {
   const Frame frame = make_frame(mask, int(std::ceil(margin)) + 3);
-  const Regions regions = grow(frame, margin, 0.0, false);
+  const Regions regions = *grow(frame, margin, outline_gap(0.0, 1), 1, false);
   int count = 0;
   const std::vector<int> labels = trace::label_components(regions.required, count);
   shapes = count;
@@ -367,8 +447,9 @@ PixelMask largest_shape(const PixelMask& mask, double margin, int& shapes) {
 }
 
 // Splits the longest edge (the first of equals) at its midpoint until there are `n` vertices:
-// the polygon, and so every bound, is unchanged.
-void split_to(std::vector<Vec2>& cage, int n) {
+// the polygon, and so every bound, is unchanged. False (and as many as could be) if that
+// would leave an edge shorter than `min_edge` px.
+bool split_to(std::vector<Vec2>& cage, int n, double min_edge) {
   while (int(cage.size()) < n) {
     std::size_t longest = 0;
     double longest_length = -1.0;
@@ -376,9 +457,11 @@ void split_to(std::vector<Vec2>& cage, int n) {
       const double l = length(cage[(i + 1) % cage.size()] - cage[i]);
       if (l > longest_length) longest_length = l, longest = i;
     }
+    if (longest_length < 2 * min_edge) return false;
     const Vec2 a = cage[longest], b = cage[(longest + 1) % cage.size()];
     cage.insert(cage.begin() + std::ptrdiff_t(longest) + 1, {(a.x + b.x) / 2, (a.y + b.y) / 2});
   }
+  return true;
 }
 
 std::string number_text(double v) {
@@ -450,11 +533,16 @@ TracedCage trace_cage(const Image& image, const TraceOptions& options) {
       attempt = std::move(at_high);
       result.tolerance = high;
     }
-    split_to(attempt.vertices, n);
+    if (!split_to(attempt.vertices, n, attempt.lattice)) {
+      throw TraceError("vertices: " + std::to_string(n) + " are too many for this shape; " +
+                       "edges of at least " + number_text(attempt.lattice) + " px allow at most " +
+                       std::to_string(attempt.vertices.size()));
+    }
   }
   result.vertices = std::move(attempt.vertices);
   result.shapes = options.largest ? shapes_before : attempt.shapes;
   result.bridges = attempt.bridges;
+  result.lattice = attempt.lattice;
   result.shortest_edge = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < result.vertices.size(); ++i) {
     result.shortest_edge =

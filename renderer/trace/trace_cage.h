@@ -43,10 +43,13 @@ struct TraceOptions {
 struct TracedCage {
   std::vector<Vec2> vertices;  ///< clockwise on screen, first the topmost-leftmost corner
   double tolerance = 0.0;      ///< the tolerance the cage was simplified with, px
-  double shortest_edge = 0.0;  ///< px
-  int shapes = 0;              ///< separate shapes found (after growing by the margin)
-  int bridges = 0;             ///< bridges joining them (shapes − 1, or 0 with `largest`)
-  int visible_pixels = 0;      ///< pixels the cage was traced around
+  double shortest_edge = 0.0;  ///< px; never below `lattice`
+  /// The vertex lattice step, px: every vertex of the traced outline is a multiple of it
+  /// (split midpoints halve it), so no edge is shorter (docs/tracing.md, "Edge lengths").
+  double lattice = 0.0;
+  int shapes = 0;          ///< separate shapes found (after growing by the margin)
+  int bridges = 0;         ///< bridges joining them (shapes − 1, or 0 with `largest`)
+  int visible_pixels = 0;  ///< pixels the cage was traced around
 };
 
 /// Empty if `options` are valid, else a message naming the bad option.

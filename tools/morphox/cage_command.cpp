@@ -78,7 +78,8 @@ int run_cage(const CageOptions& o) {
   std::cerr << "morphox: traced " << cage.vertices.size() << " vertices around "
             << cage.visible_pixels << " visible pixels (" << cage.shapes << " shape(s), "
             << cage.bridges << " bridge(s)); tolerance " << number(cage.tolerance)
-            << " px, shortest edge " << number(cage.shortest_edge) << " px\n";
+            << " px, shortest edge " << number(cage.shortest_edge) << " px (none can be under "
+            << number(cage.lattice) << " px)\n";
   return kExitOk;
 }
 

@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "renderer/image/image_io.h"
 #include "tests/renderer/trace/trace_support.h"
 #include "tests/test_support.h"
@@ -39,6 +44,116 @@ TEST(TraceCage, LargerToleranceNeedsFewerVerticesAndEdgesAreNotSlivers) {
   EXPECT_LT(b.vertices.size(), a.vertices.size());
   EXPECT_GT(b.vertices.size(), 5u);
   EXPECT_GE(b.shortest_edge, 1.0);
+}
+
+// The stated minimum edge length (docs/tracing.md, "Edge lengths"): vertices on a lattice of
+// 0.25 px below a tolerance of 3 px, 0.5 px below 6 px and 1 px from 6 px on, so no edge is
+// shorter, while containment and closeness still hold (closeness is checked on one shape
+// only: it does not hold along bridges). Checked on the blob, two shapes and a ring, the star
+// of examples/01 and the creature of examples/07, by tolerance and by vertex count.
+double expected_lattice(double tolerance) {
+  return tolerance >= 6.0 ? 1.0 : tolerance >= 3.0 ? 0.5 : 0.25;
+}
+
+double shortest_edge(const std::vector<Vec2>& cage) {
+  double shortest = 1e300;
+  for (std::size_t i = 0; i < cage.size(); ++i) {
+    shortest = std::min(shortest, length(cage[(i + 1) % cage.size()] - cage[i]));
+  }
+  return shortest;
+}
+
+void expect_minimum_edge(const Image& image, const TraceOptions& options, bool check_bounds) {
+  const TracedCage cage = trace_cage(image, options);
+  EXPECT_EQ(cage.lattice, expected_lattice(cage.tolerance));
+  EXPECT_GE(shortest_edge(cage.vertices), cage.lattice);
+  EXPECT_EQ(cage.shortest_edge, shortest_edge(cage.vertices));
+  if (options.vertices) EXPECT_EQ(int(cage.vertices.size()), *options.vertices);
+  if (check_bounds) {
+    expect_cage_bounds(cage.vertices, image, options.alpha, options.margin,
+                       options.margin + cage.tolerance + 1.0);
+  }
+}
+
+std::vector<std::pair<std::string, Image>> edge_test_images() {
+  return {{"blob", alpha_image(96, 80, blob(46, 40, 24))},
+          {"two shapes", alpha_image(120, 60,
+                                     [](double x, double y) {
+                                       return std::max(blob(30, 30, 16)(x, y),
+                                                       blob(90, 30, 14)(x, y));
+                                     })},
+          {"ring", alpha_image(80, 80, [](double x, double y) {
+             const double r = std::hypot(x - 40, y - 40);
+             return std::min(28 - r, r - 14) / 1.5 + 0.5;
+           })}};
+}
+
+TEST(TraceCage, NoEdgeIsShorterThanTheLatticeOfItsTolerance) {
+  for (const auto& [name, image] : edge_test_images()) {
+    for (const double margin : {0.0, 4.0}) {
+      for (const double tolerance : {0.0, 1.0, 2.0, 3.0, 4.0, 6.0, 8.0}) {
+        SCOPED_TRACE(::testing::Message()
+                     << name << " margin " << margin << " tolerance " << tolerance);
+        TraceOptions options;
+        options.margin = margin;
+        options.tolerance = tolerance;
+        expect_minimum_edge(image, options, margin == 4.0 && name != "two shapes");
+      }
+    }
+  }
+}
+
+TEST(TraceCage, NoEdgeIsShorterThanTheLatticeOfAnExactCount) {
+  for (const auto& [name, image] : edge_test_images()) {
+    for (const int n : {8, 24}) {
+      SCOPED_TRACE(::testing::Message() << name << " vertices " << n);
+      TraceOptions options;
+      options.vertices = n;
+      expect_minimum_edge(image, options, name != "two shapes");
+    }
+  }
+}
+
+Image example_image(const std::string& name) {
+  return read_source_image(std::string(MORPHOX_SOURCE_DIR) + "/examples/" + name);
+}
+
+TEST(TraceCage, StarOfExampleOneKeepsTheMinimumEdge) {
+  const Image image = example_image("01_star_to_circle/star.png");  // 512², ≈ 0.5 s a trace
+  for (const double tolerance : {1.0, 3.0, 6.0}) {
+    SCOPED_TRACE(tolerance);
+    TraceOptions options;
+    options.tolerance = tolerance;
+    expect_minimum_edge(image, options, false);
+  }
+}
+
+TEST(TraceCage, CreatureOfExampleSevenKeepsTheMinimumEdge) {
+  const Image image = example_image("07_traced/creature.png");
+  for (const double tolerance : {0.5, 3.0, 6.0}) {
+    SCOPED_TRACE(tolerance);
+    TraceOptions options;
+    options.tolerance = tolerance;
+    expect_minimum_edge(image, options, false);
+  }
+  TraceOptions as_in_the_example;  // cage: {trace: {margin: 4, vertices: 24}}
+  as_in_the_example.vertices = 24;
+  expect_minimum_edge(image, as_in_the_example, true);
+}
+
+TEST(TraceCage, TooManyVerticesForTheMinimumEdgeIsAnError) {
+  // A 3 px dot: its cage is a few px around, far too short for 400 edges of 0.25 px or more.
+  const Image image = alpha_image(
+      16, 16, [](double x, double y) { return std::hypot(x - 8, y - 8) < 1.6 ? 1.0 : 0.0; });
+  TraceOptions options;
+  options.margin = 0.0;
+  options.vertices = 400;
+  try {
+    trace_cage(image, options);
+    FAIL() << "expected a TraceError";
+  } catch (const TraceError& e) {
+    EXPECT_NE(std::string(e.what()).find("too many for this shape"), std::string::npos) << e.what();
+  }
 }
 
 TEST(TraceCage, ExactVertexCount) {
