@@ -75,6 +75,7 @@ add_executable(morphox_tests
   tools/cli_image_module_test.cpp
   tools/cli_test.cpp
   tools/cli_trace_test.cpp
+  tools/cli_traced_example_test.cpp
   tools/cli_preview_test.cpp
   tools/cli_ocio_test.cpp
   tools/cli_verify_test.cpp
