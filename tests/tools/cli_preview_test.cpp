@@ -174,15 +174,9 @@ int interrupted_after_first_frame(const std::vector<std::string>& args, int sign
   const pid_t pid = spawn_cli(args, out_fd);
   if (pid <= 0) return -1;
   std::string out;
-  char buffer[4096];
-  while (out.find('\n') == std::string::npos) {
-    const ssize_t n = ::read(out_fd, buffer, sizeof buffer);
-    if (n <= 0) break;
-    out.append(buffer, std::size_t(n));
-  }
+  read_output(out_fd, out, true);
   ::kill(pid, signal);
-  while (::read(out_fd, buffer, sizeof buffer) > 0) {
-  }
+  read_output(out_fd, out, false);
   ::close(out_fd);
   int status = 0;
   if (::waitpid(pid, &status, 0) != pid || !WIFEXITED(status)) return -1;

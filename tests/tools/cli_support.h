@@ -76,6 +76,17 @@ inline pid_t spawn_cli(const std::vector<std::string>& args, int& out_fd) {
   return pid;
 }
 
+/// Appends what `fd` gives to `out`: until a whole line has arrived (`first_line`), or until
+/// it closes.
+inline void read_output(int fd, std::string& out, bool first_line) {
+  char buffer[4096];
+  while (!first_line || out.find('\n') == std::string::npos) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n <= 0) break;
+    out.append(buffer, std::size_t(n));
+  }
+}
+
 /// The names in folder `dir`, sorted (none if it does not exist).
 inline std::vector<std::string> files_in(const std::filesystem::path& dir) {
   std::vector<std::string> names;

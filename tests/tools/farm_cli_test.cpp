@@ -323,19 +323,10 @@ TEST(FarmCli, SigtermMidRenderLeavesOnlyCompleteFramesAndExits143) {
   ASSERT_GT(pid, 0);
   // Wait for the first finished frame, then send SIGTERM while the rest are in flight.
   std::string out;
-  char buffer[4096];
-  while (out.find('\n') == std::string::npos) {
-    const ssize_t n = ::read(out_fd, buffer, sizeof buffer);
-    if (n <= 0) break;
-    out.append(buffer, std::size_t(n));
-  }
+  testing::read_output(out_fd, out, true);
   ASSERT_NE(out.find("ALF_PROGRESS"), std::string::npos) << out;
   ::kill(pid, SIGTERM);
-  while (true) {
-    const ssize_t n = ::read(out_fd, buffer, sizeof buffer);
-    if (n <= 0) break;
-    out.append(buffer, std::size_t(n));
-  }
+  testing::read_output(out_fd, out, false);
   ::close(out_fd);
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
