@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 #include "core/parallel.h"
 #include "renderer/overlay/overlay.h"
 #include "renderer/preview/video_pipe.h"
@@ -37,6 +40,45 @@ TEST(Preview, FramesAreTheRenderScaledOverACheckerboard) {
   look.onion = 2;
   look.last_frame = 9;
   EXPECT_NE(preview_frame(prepared, 5, look).pixels, expected.pixels);
+}
+
+// The preview pixel nearest `p` (canvas px).
+const float* pixel_at(const Image& image, Vec2 p, double scale) {
+  return image.at(int(p.x * scale), int(p.y * scale));
+}
+
+TEST(Preview, CageOverlayFollowsTheFramesCageAndOnionSkinsStayInRange) {
+  const PreparedScene prepared = spinning_square();
+  PreviewLook look;
+  look.scale = 2.0;
+  look.overlay = PreviewOverlay::cage;
+  const Image frame = preview_frame(prepared, 5, look);
+  PreviewLook plain;
+  plain.scale = 2.0;
+  const Image bare = preview_frame(prepared, 5, plain);
+  const std::vector<Vec2> cage = prepared.timeline.pose_at(5);
+  const std::vector<Vec2> rest = prepared.timeline.pose_at(1);
+  for (std::size_t i = 0; i < cage.size(); ++i) {
+    // On the frame's (turned) cage: the overlay's yellow (0.9, 0.75, 0.05).
+    const float* on = pixel_at(frame, (cage[i] + cage[(i + 1) % cage.size()]) * 0.5, 2.0);
+    EXPECT_NEAR(on[0], 0.9f, 0.15f) << "edge " << i;
+    EXPECT_NEAR(on[2], 0.05f, 0.15f) << "edge " << i;
+    // The rest cage's corners are ≈ 6 px off the turned cage: the frame is untouched there.
+    for (int c = 0; c < 4; ++c) {
+      EXPECT_EQ(pixel_at(frame, rest[i], 2.0)[c], pixel_at(bare, rest[i], 2.0)[c])
+          << "rest corner " << i;
+    }
+  }
+  // Onion skins come only from the previewed range: none when it is frame 2 alone, frame 1's
+  // outline when it starts at 1.
+  PreviewLook onion;
+  onion.scale = 2.0;
+  onion.onion = 2;
+  onion.first_frame = 2;
+  onion.last_frame = 2;
+  EXPECT_EQ(preview_frame(prepared, 2, onion).pixels, preview_frame(prepared, 2, plain).pixels);
+  onion.first_frame = 1;
+  EXPECT_NE(preview_frame(prepared, 2, onion).pixels, preview_frame(prepared, 2, plain).pixels);
 }
 
 TEST(Preview, FramesArriveInOrderAndMatchForAnyThreadCount) {
