@@ -30,6 +30,7 @@ add_executable(morphox_tests
   renderer/image/image_header_test.cpp
   renderer/image/compression_io_test.cpp
   renderer/image/image_io_test.cpp
+  renderer/image/gif_timing_test.cpp
   renderer/image/transfer_function_test.cpp
   renderer/image/direct_io_test.cpp
   renderer/inspect/coordinate_fields_test.cpp
@@ -75,6 +76,7 @@ add_executable(morphox_tests
   tools/cli_image_module_test.cpp
   tools/cli_test.cpp
   tools/cli_trace_test.cpp
+  tools/cli_traced_example_test.cpp
   tools/cli_preview_test.cpp
   tools/cli_ocio_test.cpp
   tools/cli_verify_test.cpp
