@@ -10,6 +10,12 @@ endif()
 
 option(MORPHOX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MORPHOX_BUILD_BENCH "Build tools/bench (needs Google Benchmark)" ON)
+# Precompiled headers for the targets whose every file parses a heavy header (CLI11 in the
+# morphox program, GoogleTest in the suite). Off by default: ccache does not cache a compile
+# that uses a precompiled header unless told to (sloppiness=pch_defines,time_macros), so it
+# would slow the incremental builds of developers; tools/setup.sh turns it on under CI, which
+# builds from scratch without ccache.
+option(MORPHOX_PRECOMPILE_HEADERS "Precompile CLI11 and GoogleTest for the targets using them" OFF)
 # libFuzzer targets (tools/fuzz, run by tools/fuzz/run.sh): configure with
 # CC=clang-14 CXX=clang++-14; every target is then built with ASan and UBSan.
 option(MORPHOX_FUZZ "Build the libFuzzer targets of tools/fuzz (needs clang)" OFF)

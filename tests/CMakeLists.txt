@@ -89,6 +89,10 @@ target_compile_definitions(morphox_tests PRIVATE
   MORPHOX_BINARY="$<TARGET_FILE:morphox>"
   MORPHOX_MAKE_EXAMPLES="$<TARGET_FILE:morphox_make_examples>")
 add_dependencies(morphox_tests morphox morphox_make_examples)
+if(MORPHOX_PRECOMPILE_HEADERS)
+  target_precompile_headers(morphox_tests PRIVATE <gtest/gtest.h> <cmath> <filesystem> <functional>
+                            <optional> <span> <string> <vector>)
+endif()
 # The tests call image_io.h, which loads the OIIO module from beside the test executable.
 morphox_image_module_beside(morphox_tests)
 

@@ -16,6 +16,10 @@ morphox_add_layer(morphox PROGRAM
     morphox/verify_command.cpp
   PRIVATE_LIBS CLI11::CLI11)
 target_compile_definitions(morphox PRIVATE MORPHOX_VERSION="${PROJECT_VERSION}")
+if(MORPHOX_PRECOMPILE_HEADERS)
+  # CLI11 2.1 is header-only and defines its validators in every file that includes it.
+  target_precompile_headers(morphox PRIVATE <CLI/CLI.hpp>)
+endif()
 # OpenImageIO is loaded at run time from the module beside the executable (image_module.h).
 add_dependencies(morphox morphox_image_oiio)
 
