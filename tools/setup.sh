@@ -6,23 +6,39 @@
 # Under CI (CI=true, which CI services and .ci/run set) or with MORPHOX_SANITIZED_SUITE=1 it
 # also builds the test suite with AddressSanitizer and UndefinedBehaviorSanitizer into
 # build-asan/ and registers that build in build/ as the CTest entry `sanitized_suite`, so that
-# `ctest --test-dir build` runs the sanitized suite as well. It uses GCC, the compiler of the
-# Release build: Debian's clang-14 would compile the CGAL-heavy files in two thirds of the time,
-# but it rejects C++20 the tree uses (lambdas capturing structured bindings).
+# `ctest --test-dir build` runs the sanitized suite as well. The sanitized build uses Debian's
+# clang-14, which compiles the CGAL-, CLI11- and GoogleTest-heavy files faster than GCC.
+#
+# CI builds from scratch on a fresh machine (no ccache) and only runs the tests, so under
+# CI=true build/ leaves out tools/bench (no test runs it) and the packages only developers use
+# (Google Benchmark, OpenImageIO's command-line tools), and both builds precompile the heavy
+# headers (MORPHOX_PRECOMPILE_HEADERS).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-sanitized=0
-if [[ ${CI:-} == true || ${MORPHOX_SANITIZED_SUITE:-} == 1 ]]; then
+ci=0
+if [[ ${CI:-} == true ]]; then
+  ci=1
+fi
+sanitized=$ci
+if [[ ${MORPHOX_SANITIZED_SUITE:-} == 1 ]]; then
   sanitized=1
 fi
 
+# What the build and the tests need (ffmpeg: the preview video tests).
 packages=(
   build-essential cmake ninja-build pkg-config
-  libopenimageio-dev openimageio-tools libopenexr-dev libyaml-cpp-dev libtbb-dev
-  libeigen3-dev libcgal-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libopenimageio-dev libopenexr-dev libyaml-cpp-dev libtbb-dev
+  libeigen3-dev libcgal-dev libcli11-dev libgtest-dev libgmock-dev
   ffmpeg
 )
+if ((!ci)); then
+  # tools/bench, and oiiotool for looking at frames (docs/passes.md).
+  packages+=(libbenchmark-dev openimageio-tools)
+fi
+if ((sanitized)); then
+  packages+=(clang-14)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -35,19 +51,30 @@ if ((${#missing[@]})); then
   echo "setup: installing ${missing[*]}" >&2
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
-  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  dpkg_options=()
+  if ((ci)); then
+    # A throwaway machine: dpkg need not fsync every unpacked file.
+    dpkg_options=(-o Dpkg::Options::=--force-unsafe-io)
+  fi
+  apt-get install -y -qq --no-install-recommends "${dpkg_options[@]}" "${missing[@]}" >/dev/null
+fi
+
+ci_options=()
+if ((ci)); then
+  ci_options=(-DMORPHOX_BUILD_BENCH=OFF -DMORPHOX_PRECOMPILE_HEADERS=ON)
 fi
 
 if [[ ! -f build/CMakeCache.txt ]]; then
-  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${ci_options[@]}" >/dev/null
 fi
 if ((sanitized)); then
   if [[ ! -f build-asan/CMakeCache.txt ]]; then
     # -O1: the sanitized suite runs in about twice the Release time instead of five times
-    # at -O0; -g1 gives reports file:line stacks at little compile cost.
-    cmake -S . -B build-asan -G Ninja \
-      -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-      -DMORPHOX_SANITIZE=address,undefined -DMORPHOX_BUILD_BENCH=OFF >/dev/null
+    # at -O0; -gline-tables-only gives reports file:line stacks at little compile cost.
+    CC=clang-14 CXX=clang++-14 cmake -S . -B build-asan -G Ninja \
+      -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
+      -DMORPHOX_SANITIZE=address,undefined -DMORPHOX_BUILD_BENCH=OFF "${ci_options[@]}" >/dev/null
   fi
   cmake -S . -B build -DMORPHOX_SANITIZED_BUILD="$PWD/build-asan" >/dev/null
 fi
