@@ -17,8 +17,11 @@ morphox_add_layer(morphox PROGRAM
   PRIVATE_LIBS CLI11::CLI11)
 target_compile_definitions(morphox PRIVATE MORPHOX_VERSION="${PROJECT_VERSION}")
 if(MORPHOX_PRECOMPILE_HEADERS)
-  # CLI11 2.1 is header-only and defines its validators in every file that includes it.
+  # CLI11 2.1 is header-only and defines its validators in every file that includes it, so
+  # the files that do not use it must not get it from the precompiled header either.
   target_precompile_headers(morphox PRIVATE <CLI/CLI.hpp>)
+  set_source_files_properties(morphox/point_list.cpp morphox/progress.cpp morphox/signals.cpp
+                              PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endif()
 # OpenImageIO is loaded at run time from the module beside the executable (image_module.h).
 add_dependencies(morphox morphox_image_oiio)
