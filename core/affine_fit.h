@@ -1,6 +1,5 @@
 #pragma once
-/// The least-squares affine map, and similarity, of one point set onto another (about their
-/// centroids).
+/// The least-squares affine map of one point set onto another (about their centroids).
 
 #include <optional>
 #include <span>
@@ -54,32 +53,6 @@ inline std::optional<AffineFit> fit_affine(std::span<const Vec2> a, std::span<co
                    txx * ixy + txy * iyy,
                    tyx * ixx + tyy * ixy,
                    tyx * ixy + tyy * iyy};
-}
-
-/// The similarity (rotation, uniform scale, translation; no reflection) taking a[k] closest to
-/// b[k] in least squares, as an AffineFit. Unlike the affine fit it cannot collapse a direction,
-/// so points in a line fit too (the translation of the centroids when all of `a` coincide).
-inline AffineFit fit_similarity(std::span<const Vec2> a, std::span<const Vec2> b) {
-  const std::size_t m = a.size();
-  Vec2 ca{0.0, 0.0}, cb{0.0, 0.0};
-  for (std::size_t k = 0; k < m; ++k) {
-    ca += a[k];
-    cb += b[k];
-  }
-  if (m > 0) {
-    ca = (1.0 / double(m)) * ca;
-    cb = (1.0 / double(m)) * cb;
-  }
-  // As complex numbers, b − cb ≈ s·(a − ca) with s = Σ conj(da)·db / Σ |da|².
-  double re = 0.0, im = 0.0, norm = 0.0;
-  for (std::size_t k = 0; k < m; ++k) {
-    const Vec2 da = a[k] - ca, db = b[k] - cb;
-    re += da.x * db.x + da.y * db.y;
-    im += da.x * db.y - da.y * db.x;
-    norm += da.x * da.x + da.y * da.y;
-  }
-  const double c = norm > 0.0 ? re / norm : 1.0, s = norm > 0.0 ? im / norm : 0.0;
-  return AffineFit{ca, cb, c, -s, s, c};
 }
 
 }  // namespace morphox

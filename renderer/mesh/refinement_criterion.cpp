@@ -16,26 +16,26 @@ std::vector<double> local_displacements(std::span<const Vec2> cage,
                                         std::span<const std::vector<Vec2>> poses) {
   const std::size_t n = cage.size();
   std::vector<double> delta(n, 0.0);
-  const std::size_t reach = std::min<std::size_t>(2, (n - 1) / 2);
-  std::vector<Vec2> moved(n), a, b;
+  std::vector<Vec2> d(n);
   for (const std::vector<Vec2>& pose : poses) {
     if (pose.size() != n)
       throw std::invalid_argument("local_displacements: pose size != cage size");
-    // The pose's affine part over the whole cage first, so that affine poses give 0; then a
-    // similarity per neighbourhood, which — unlike an affine fit — cannot collapse the
-    // neighbourhood's normal: a zig-zag straightened onto a line is a bend, not an affine map,
-    // for the interior points next to it.
+    // The displacement beyond the pose's affine part over the whole cage (0 for affine poses),
+    // and how far it leaves the straight interpolation of its two neighbours' along the cage
+    // (by arc length): what the map must bend at i. A fit of a few neighbours would not do: an
+    // affine one matches a zig-zag straightened onto a line by collapsing its normal, though
+    // the interior next to it is bent by the whole amplitude.
     const std::optional<AffineFit> global = fit_affine(cage, pose);
-    for (std::size_t j = 0; j < n; ++j) moved[j] = global ? (*global)(cage[j]) : cage[j];
+    for (std::size_t j = 0; j < n; ++j) d[j] = pose[j] - (global ? (*global)(cage[j]) : cage[j]);
     for (std::size_t i = 0; i < n; ++i) {
-      a.clear();
-      b.clear();
-      for (std::size_t k = 0; k < 2 * reach + 1; ++k) {
-        const std::size_t j = (i + n + k - reach) % n;
-        a.push_back(moved[j]);
-        b.push_back(pose[j]);
-      }
-      delta[i] = std::max(delta[i], length(pose[i] - fit_similarity(a, b)(moved[i])));
+      const std::size_t before = (i + n - 1) % n, after = (i + 1) % n;
+      const double l_before = length(cage[i] - cage[before]);
+      const double l_after = length(cage[after] - cage[i]);
+      const double total = l_before + l_after;
+      const Vec2 straight = total > 0.0
+                                ? (l_after / total) * d[before] + (l_before / total) * d[after]
+                                : 0.5 * (d[before] + d[after]);
+      delta[i] = std::max(delta[i], length(d[i] - straight));
     }
   }
   return delta;

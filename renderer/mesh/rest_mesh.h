@@ -95,11 +95,11 @@ struct MeshTooLarge : std::runtime_error {
   std::size_t vertices;  ///< vertices when the build stopped (a lower bound of what it needs)
 };
 
-/// Per cage vertex i, the largest over the poses of |pose_i − S(G(cage_i))|, G the least-squares
-/// affine map of the whole cage onto the pose and S the least-squares similarity of the
-/// G-mapped vertices i−2 … i+2 onto their pose positions: how far the poses bend the cage at i
-/// beyond their affine part and a rigid, uniformly scaled motion of its neighbourhood (0 for
-/// affine poses). Sizes the mesh next to the vertex for the map criterion.
+/// Per cage vertex i, the largest over the poses of |d_i − (w d_{i−1} + (1 − w) d_{i+1})|, where
+/// d_j = pose_j − G(cage_j) is the displacement beyond the least-squares affine map G of the whole
+/// cage onto the pose and w the arc-length weight of i between its neighbours: how far the pose
+/// bends the cage at i (0 for affine poses and for displacements linear along the cage). Sizes
+/// the mesh next to the vertex for the map criterion.
 std::vector<double> local_displacements(std::span<const Vec2> cage,
                                         std::span<const std::vector<Vec2>> poses);
 

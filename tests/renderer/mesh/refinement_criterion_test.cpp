@@ -138,7 +138,7 @@ TEST(LocalDisplacements, AZigZagStraightenedOntoACircleIsABend) {
     const double angle = 2.0 * std::numbers::pi * i / 256;
     straightened.push_back({200 + 100 * std::cos(angle), 200 + 100 * std::sin(angle)});
   }
-  for (double d : local_displacements(cage, std::vector<Cage>{straightened})) EXPECT_GT(d, 1.0);
+  for (double d : local_displacements(cage, std::vector<Cage>{straightened})) EXPECT_GT(d, 4.0);
 }
 
 TEST(MapRefinement, BadPosesAreRefused) {
