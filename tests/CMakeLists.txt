@@ -33,6 +33,7 @@ add_executable(morphox_tests
   renderer/image/gif_timing_test.cpp
   renderer/image/transfer_function_test.cpp
   renderer/image/direct_io_test.cpp
+  renderer/image/exr_file_test.cpp
   renderer/inspect/coordinate_fields_test.cpp
   renderer/inspect/exact_map_test.cpp
   renderer/inspect/map_error_test.cpp

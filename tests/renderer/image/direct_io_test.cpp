@@ -9,9 +9,11 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -217,6 +219,33 @@ TEST(DirectIo, PalettesLowBitDepthsAndTransparencyReadAsOiio) {
   std::ofstream(dir.file("grey2.png"), std::ios::binary) << handmade_png(8, 2, 2, 0, grey, rows2);
   expect_same_pixels(dir.file("grey2.png"));
   expect_same_pixels(dir.file("grey2.png"), "sRGB");
+}
+
+TEST(DirectIo, InterlacedPngsReadAsTheirProgressiveTwins) {
+  TempDir dir;
+  // 13 × 11 (every Adam7 pass non-empty and ragged), 8-bit RGBA and 16-bit grey.
+  const int w = 13, h = 11;
+  for (const auto& [depth, colour_type, pixel_bytes] :
+       {std::array<int, 3>{8, 6, 4}, std::array<int, 3>{16, 0, 2}}) {
+    std::string pixels;
+    for (int i = 0; i < w * h * pixel_bytes; ++i) pixels += char((i * 37 + i / 7) & 0xff);
+    std::string progressive;
+    for (int y = 0; y < h; ++y) {
+      progressive += '\0';
+      progressive += pixels.substr(std::size_t(y) * w * pixel_bytes, std::size_t(w) * pixel_bytes);
+    }
+    const std::string name = std::to_string(depth) + ".png";
+    std::ofstream(dir.file("adam7-" + name), std::ios::binary) << handmade_png(
+        w, h, depth, colour_type, "", testing::adam7_rows(w, h, pixel_bytes, pixels), 1);
+    std::ofstream(dir.file("plain-" + name), std::ios::binary)
+        << handmade_png(w, h, depth, colour_type, "", progressive);
+    expect_same_pixels(dir.file("adam7-" + name));
+    const std::optional<Image> interlaced =
+        direct_io::read_source_image(dir.file("adam7-" + name), "");
+    const std::optional<Image> plain = direct_io::read_source_image(dir.file("plain-" + name), "");
+    ASSERT_TRUE(interlaced && plain) << name;
+    EXPECT_EQ(interlaced->pixels, plain->pixels) << name;
+  }
 }
 
 TEST(DirectIo, ExrValuesAreOiios) {

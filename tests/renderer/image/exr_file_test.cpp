@@ -1,0 +1,77 @@
+// The direct EXR writer's failures: a file system that refuses the last bytes — the ones
+// written while the file is closed (the stdio buffer's last flush and the offset table OpenEXR
+// writes from its destructor, which would swallow the error) — is reported naming the file,
+// like a failure in the middle of the pixels.
+
+#include "renderer/image/exr_file.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/resource.h>
+
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "renderer/image/image_io.h"
+#include "tests/test_support.h"
+
+namespace morphox {
+namespace {
+
+using testing::TempDir;
+
+// Writes `path` under a file-size limit of `limit` bytes in a child process (SIGXFSZ ignored,
+// so write() fails with EFBIG) and exits 3 with the error on stderr, 0 if nothing failed.
+void write_limited(const std::string& path, const ExrWriteHeader& header,
+                   const std::vector<ExrChannel>& channels, rlim_t limit) {
+  std::signal(SIGXFSZ, SIG_IGN);
+  const rlimit fsize{limit, limit};
+  setrlimit(RLIMIT_FSIZE, &fsize);
+  try {
+    write_exr(path, header, channels);
+  } catch (const ImageIoError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    std::_Exit(3);
+  }
+  std::_Exit(0);
+}
+
+TEST(ExrFileDeathTest, AFileSystemRefusingTheLastBytesIsReportedNamingTheFile) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  TempDir dir;
+  const int w = 61, h = 37;
+  std::vector<float> values(std::size_t(w) * h);
+  std::uint32_t state = 99;
+  for (float& v : values) {
+    state = state * 1664525u + 1013904223u;
+    v = float(state >> 8) / float(1u << 24);
+  }
+  ExrWriteHeader header;
+  header.width = w;
+  header.height = h;
+  header.compression.format = Compression::Format::exr;
+  header.compression.exr = ExrCompression::none;
+  header.software = "morphox test";
+  header.date_time = "2026:12:17 12:00:00";
+  const std::vector<ExrChannel> channels = {{"Y", false, values.data(), 1}};
+  const std::string whole = dir.file("whole.exr");
+  write_exr(whole, header, channels);
+  const auto size = rlim_t(std::filesystem::file_size(whole));
+  ASSERT_GT(size, rlim_t(w) * h * 4);
+  const std::string path = dir.file("limited.exr");
+  // One byte short: only the final flush fails. Half: the pixels themselves.
+  for (const rlim_t limit : {size - 1, size / 2}) {
+    EXPECT_EXIT(write_limited(path, header, channels, limit), ::testing::ExitedWithCode(3),
+                "cannot write '.*limited\\.exr': File too large")
+        << "limit " << limit << " of " << size;
+  }
+  // The full size is enough: the same writer then succeeds.
+  EXPECT_EXIT(write_limited(path, header, channels, size), ::testing::ExitedWithCode(0), "");
+}
+
+}  // namespace
+}  // namespace morphox
