@@ -1,13 +1,5 @@
 #include "core/ordered_sum.h"
-
-// x86-64: an AVX2 copy beside the baseline one, chosen at load time. Both do the same IEEE
-// operations in the same order (this file is built without FMA contraction), so their results
-// are identical.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define MORPHOX_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define MORPHOX_VECTOR_CLONES
-#endif
+#include "core/vector_clones.h"
 
 namespace morphox {
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/ordered_sum.h"
+#include "core/vector_clones.h"
 #include "renderer/coordinates/robust_length.h"
 
 namespace morphox {
@@ -22,15 +23,6 @@ constexpr double kEdgeSine = 8.0 * 0x1p-53;
 constexpr double kVertexRatio = 1e-250;
 
 using coordinates_detail::robust_length;
-
-// x86-64: an AVX2 copy of the blocked loops beside the baseline one, chosen at load time. Both
-// copies do the same IEEE operations in the same order (no FMA contraction: this file is built
-// with -ffp-contract=off), so their results are identical.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define MORPHOX_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define MORPHOX_VECTOR_CLONES
-#endif
 
 void check_sizes(std::span<const Vec2> cage, Vec2 x, std::span<double> out) {
   if (cage.size() < 3) throw std::invalid_argument("mean value coordinates: cage needs n >= 3");
