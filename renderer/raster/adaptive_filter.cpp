@@ -17,24 +17,28 @@ constexpr double kNegligibleBlend = 1e-6;
 // squashes a little stay at one interpolation.
 constexpr double kBlendStart = 0.25, kFirstBlendStart = 0.5, kBlendEnd = 0.75;
 
-// ewa.h's weight: a Gaussian (σ half the support) shifted to reach 0 at the rim q = 1.
-double rim_gaussian(double q) {
-  const double floor_value = std::exp(-2.0);
-  return (std::exp(-2.0 * q) - floor_value) / (1.0 - floor_value);
-}
-
 }  // namespace
 
 AdaptiveFootprint adaptive_footprint(double jxx, double jxy, double jyx, double jyy,
                                      int level_count) {
   AdaptiveFootprint f;
+  auto near = [](double value, double target) {
+    return std::abs(std::abs(value) - target) <= kLatticeJacobianTolerance;
+  };
+  f.snap = (near(jxx, 1) && near(jyy, 1) && near(jxy, 0) && near(jyx, 0)) ||
+           (near(jxy, 1) && near(jyx, 1) && near(jxx, 0) && near(jyy, 0));
   // J⁻¹J⁻ᵀ: its eigenvalues are σ₁², σ₂².
   const double m00 = jxx * jxx + jxy * jxy;
   const double m01 = jxx * jyx + jxy * jyy;
   const double m11 = jyx * jyx + jyy * jyy;
   if (!(std::isfinite(m00) && std::isfinite(m01) && std::isfinite(m11))) return f;
   const double half_trace = 0.5 * (m00 + m11);
-  const double spread = std::sqrt(0.25 * (m00 - m11) * (m00 - m11) + m01 * m01);
+  const double spread2 = 0.25 * (m00 - m11) * (m00 - m11) + m01 * m01;
+  // σ₁² = half_trace + sqrt(spread2) ≤ 2: level 0 alone, no probes, no blend (below). Most
+  // triangles of a pose, and triangles are small (~10 pixels at 1080p), so this is decided
+  // without a square root.
+  if (half_trace <= 2.0 && spread2 <= (2.0 - half_trace) * (2.0 - half_trace)) return f;
+  const double spread = std::sqrt(spread2);
   const double major2 = half_trace + spread;
   const double minor2 = std::max(0.0, half_trace - spread);
   const double major = std::sqrt(major2);
@@ -66,16 +70,25 @@ AdaptiveFootprint adaptive_footprint(double jxx, double jxy, double jyx, double 
   if (std::abs(major2 - m11) + std::abs(m01) > std::abs(ex) + std::abs(ey)) {
     ex = major2 - m11, ey = m01;
   }
-  const double norm = std::hypot(ex, ey);
+  double norm = std::sqrt(ex * ex + ey * ey);
+  if (!(norm > 1e-150 && norm < 1e150)) norm = std::hypot(ex, ey);  // squares out of range
   f.step_x = spacing * ex / norm;
   f.step_y = spacing * ey / norm;
   f.probes = std::min(kAdaptiveMaxProbes, int(std::ceil(reach / spacing)) - 1);
-  double total = 1.0;
-  f.weight[0] = 1.0f;
+  // The centre's Catmull-Rom share: 1 at σ₁ = √2·m (reach = spacing, the first probe's onset),
+  // 0 from σ₁ = 2m.
+  f.cubic = float(std::clamp((2.0 - major / extent) / (2.0 - std::sqrt(2.0)), 0.0, 1.0));
+  // Probe weights: ewa.h's w(q) = (e^{−2q} − e^{−2}) / (1 − e^{−2}) (a Gaussian shifted to reach 0
+  // at the rim) at q = (k·spacing / reach)² = c·k²; e^{−2c·k²} = a^{k²} with a = e^{−2c},
+  // by a^{k²} = a^{(k−1)²} · a^{2k−1}, one exponential per triangle instead of one per probe.
+  const double ratio = spacing / reach;
+  const double a = std::exp(-2.0 * ratio * ratio), floor_value = std::exp(-2.0);
+  double total = 1.0, power = 1.0, factor = a;
   double w[kAdaptiveMaxProbes + 1] = {1.0};
   for (int k = 1; k <= f.probes; ++k) {
-    const double x = k * spacing / reach;
-    w[k] = rim_gaussian(x * x);
+    power *= factor;  // a^{k²}
+    factor *= a * a;  // a^{2k+1}
+    w[k] = std::max(0.0, (power - floor_value) / (1.0 - floor_value));
     total += 2.0 * w[k];
   }
   for (int k = 0; k <= f.probes; ++k) f.weight[std::size_t(k)] = float(w[k] / total);

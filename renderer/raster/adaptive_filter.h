@@ -12,12 +12,17 @@
 ///   ℓ = sqrt(σ₁² − m²)                            the extent left along e₁ beyond it,
 /// and the sample is Σₖ wₖ · interp(p + k·m·e₁) over the probes |k·m| < ℓ (one texel of the
 /// level apart), with wₖ ∝ w((k·m / ℓ)²) (ewa.h's Gaussian, 0 at the rim) normalised to sum 1,
-/// and interp the clamped Catmull-Rom interpolation of the level (sampling.h's bicubic, with
-/// edge texels repeated beyond the image; the image's own half-texel fade is applied once, at p).
+/// and interp the clamped Catmull-Rom interpolation (sampling.h's bicubic) for the centre p on
+/// level 0 (crossfaded to bilinear as σ₁ grows from √2·m, where the side probes enter, to 2m)
+/// and bilinear interpolation for the side probes and on coarser levels (OpenImageIO's
+/// "smart bicubic"); beyond the image the Catmull-Rom repeats the edge texels and the bilinear
+/// mirrors the image (the same within a texel of the edge); the image's own half-texel fade is
+/// applied once, at p.
 ///
 /// So where σ₁ ≤ 1 (identity, translation, rotation, magnification) the sample is the
-/// interpolation of level 0 alone; it is exact on texel centres (fractions within
-/// kTexelCentreSnap of a centre are snapped onto it, weights exactly 1 and 0). Past one texel
+/// interpolation of level 0 alone; it is exact on texel centres (where the Jacobian is a
+/// signed permutation, fractions within kTexelCentreSnap of a centre are snapped onto it,
+/// weights exactly 1 and 0). Past one texel
 /// the probes along e₁ enter one by one with weight 0 (the first at σ₁ = √2·m) and the level
 /// blend grows from 0 (from σ₂ = √2), so the filter changes continuously with the Jacobian: a
 /// smooth change of squash shows no jump in sharpness, and neighbouring triangles differ only as
@@ -41,6 +46,8 @@ constexpr int kAdaptiveMaxProbes = int(kAdaptiveMaxAnisotropy);
 /// Fractions of a texel this close to 0 or 1 are snapped to the texel centre (exactness at rest:
 /// the mesh map is the identity only up to rounding, ~1e-10 texel).
 constexpr double kTexelCentreSnap = 1.0 / 65536.0;
+/// How far a Jacobian's entries may be from a signed permutation's 0 and ±1 for snapping.
+constexpr double kLatticeJacobianTolerance = 1e-6;
 
 /// Everything per-pixel filtering needs that depends only on the Jacobian (constant per mesh
 /// triangle, so computed once per triangle).
@@ -51,8 +58,19 @@ struct AdaptiveFootprint {
   double step_x = 0.0;  ///< probe spacing m·e₁, level-0 texels
   double step_y = 0.0;
   int probes = 0;  ///< probes on each side of the centre (0: the centre alone)
+  /// On level 0, the share of Catmull-Rom in the centre probe (the rest bilinear): 1 up to
+  /// σ₁ = √2·m, where the first side probes enter, falling to 0 at σ₁ = 2m.
+  float cubic = 1.0f;
+  /// Whether fractions within kTexelCentreSnap of a texel centre snap onto it: where the
+  /// Jacobian is (within kLatticeJacobianTolerance) a signed permutation, i.e. the map can take
+  /// pixel centres onto texel centres (rest, integer translations, quarter turns, mirrors).
+  /// Elsewhere a pixel landing that close to a centre is a coincidence the snap need not catch.
+  bool snap = true;
   /// weight[k] for the probes at ±k (weight[0] the centre); Σ over all probes is 1.
   std::array<float, kAdaptiveMaxProbes + 1> weight{1.0f};
+
+  /// Whether the sample is the interpolation of level 0 alone (no probes, no blend).
+  bool interpolates() const { return level == 0 && probes == 0 && blend == 0.0f; }
 };
 
 /// The footprint for canvas → source Jacobian [[jxx, jxy], [jyx, jyy]] (∂x/∂p_x = (jxx, jyx),
@@ -63,10 +81,14 @@ AdaptiveFootprint adaptive_footprint(double jxx, double jxy, double jyx, double 
 
 namespace adaptive_detail {
 
-// Texel-centre coordinate → (first of the 4 taps + 1, fraction), snapped onto centres.
-inline long split_snapped(double u, float& t) {
+// Texel-centre coordinate → (first of the 4 taps + 1, fraction), snapped onto centres if `snap`.
+inline long split_snapped(double u, bool snap, float& t) {
   const long i = sampling_detail::floor_small(u);
   const double f = u - double(i);
+  if (!snap) {
+    t = float(f);
+    return i;
+  }
   if (f < kTexelCentreSnap) {
     t = 0.0f;
     return i;
@@ -89,23 +111,24 @@ inline long clamp_index(long i, int size) {
 /// the edge texels repeated beyond it. On a texel centre (after snapping) the texel itself;
 /// elsewhere sampling.h's bicubic: each channel within the range of the 2 × 2 texels around the
 /// point, colour at most alpha.
-inline Rgba catmull_rom_edge_clamped(ImageView level, double u, double v) {
+/// Always inlined: it is most of the per-pixel work of the default filter, and a call per pixel
+/// (which GCC chooses for a function this size) costs ~15 % of a frame.
+[[gnu::always_inline]] inline Rgba catmull_rom_edge_clamped(ImageView level, double u, double v,
+                                                            bool snap) {
   using namespace sampling_detail;
   using adaptive_detail::clamp_index;
   // Far outside, the repeated edge is constant: bound the coordinates (also for the conversion).
   u = std::min(std::max(u, -4.0), double(level.width) + 3.0);
   v = std::min(std::max(v, -4.0), double(level.height) + 3.0);
   float tx, ty;
-  const long x0 = adaptive_detail::split_snapped(u, tx);
-  const long y0 = adaptive_detail::split_snapped(v, ty);
+  const long x0 = adaptive_detail::split_snapped(u, snap, tx);
+  const long y0 = adaptive_detail::split_snapped(v, snap, ty);
   const bool inside = x0 >= 1 && y0 >= 1 && x0 + 2 < level.width && y0 + 2 < level.height;
   if (tx == 0.0f && ty == 0.0f) {
     return load_rgba(
         level.at(int(clamp_index(x0, level.width)), int(clamp_index(y0, level.height))));
   }
-  float wx[4], wy[4];
-  catmull_rom_weights(tx, wx);
-  catmull_rom_weights(ty, wy);
+  const Rgba wx = catmull_rom_weights(tx), wy = catmull_rom_weights(ty);
   Rgba sum{}, lo, hi;
   if (inside) {
     sum = catmull_rom_inside(level, x0, y0, wx, wy, lo, hi);
@@ -130,17 +153,74 @@ inline Rgba catmull_rom_edge_clamped(ImageView level, double u, double v) {
 
 namespace adaptive_detail {
 
+// Index i of a mirrored extension of [0, size) (half-sample symmetric: … 1 0 | 0 1 … size − 1 |
+// size − 1 size − 2 …), for any i.
+inline long mirror_index(long i, long size) {
+  const long period = 2 * size;
+  i %= period;
+  if (i < 0) i += period;
+  return i < size ? i : period - 1 - i;
+}
+
+}  // namespace adaptive_detail
+
+/// Bilinear interpolation at texel-centre coordinates (u, v) of `level`, mirrored beyond its
+/// edges: what the side probes and the coarser levels read. Within a texel of the edge this
+/// equals the edge texels repeated (catmull_rom_edge_clamped's extension); farther out, a
+/// probe of a wide footprint reads the image near the edge, not the edge texels over and over,
+/// which would pull the border pixels of a squashed texture towards its outermost texels.
+inline Rgba bilinear_mirrored(ImageView level, double u, double v) {
+  using adaptive_detail::mirror_index;
+  // Bounded for the conversion; the mirror is periodic, so nothing is lost.
+  constexpr double kBound = double(1 << 30);
+  u = std::min(std::max(u, -kBound), kBound);
+  v = std::min(std::max(v, -kBound), kBound);
+  const long x0 = sampling_detail::floor_small(u), y0 = sampling_detail::floor_small(v);
+  const float tx = float(u - double(x0)), ty = float(v - double(y0));
+  if (x0 >= 0 && y0 >= 0 && x0 + 1 < level.width && y0 + 1 < level.height) {
+    const float* a = level.at(int(x0), int(y0));
+    const float* c = a + std::size_t(level.width) * 4;
+    const Rgba top = load_rgba(a) + tx * (load_rgba(a + 4) - load_rgba(a));
+    const Rgba bottom = load_rgba(c) + tx * (load_rgba(c + 4) - load_rgba(c));
+    return top + ty * (bottom - top);
+  }
+  const int xa = int(mirror_index(x0, level.width)), xb = int(mirror_index(x0 + 1, level.width));
+  const int ya = int(mirror_index(y0, level.height));
+  const int yb = int(mirror_index(y0 + 1, level.height));
+  const Rgba top = load_rgba(level.at(xa, ya)) +
+                   tx * (load_rgba(level.at(xb, ya)) - load_rgba(level.at(xa, ya)));
+  const Rgba bottom = load_rgba(level.at(xa, yb)) +
+                      tx * (load_rgba(level.at(xb, yb)) - load_rgba(level.at(xa, yb)));
+  return top + ty * (bottom - top);
+}
+
+namespace adaptive_detail {
+
 // The probes of `f` on one level: centre (x, y) and spacing (sx, sy) in that level's texels.
+// The side probes are bilinear; so is the centre on coarser levels, while on level 0
+// (`finest`) it is the clamped Catmull-Rom, crossfaded to bilinear (f.cubic) as the side
+// probes grow in. Each part enters with weight 0 (side probes, the coarser level's blend, the
+// bilinear share of the centre), so the filter stays continuous: OpenImageIO's "smart bicubic"
+// (bicubic where nothing is minified, bilinear where the footprint filters anyway) at a
+// quarter of the texel reads per probe. A Catmull-Rom centre among bilinear side probes would
+// alias more than either alone (docs/math.md §4.4), hence the crossfade.
 inline Rgba probe_level(ImageView level, const AdaptiveFootprint& f, double x, double y, double sx,
-                        double sy) {
+                        double sy, bool finest) {
   const double u = x - 0.5, v = y - 0.5;
-  Rgba sum = catmull_rom_edge_clamped(level, u, v);
+  const float cubic = finest ? f.cubic : 0.0f;
+  Rgba sum;
+  if (cubic == 0.0f) {
+    sum = bilinear_mirrored(level, u, v);
+  } else {
+    sum = catmull_rom_edge_clamped(level, u, v, f.snap);
+    if (cubic < 1.0f) sum += (1.0f - cubic) * (bilinear_mirrored(level, u, v) - sum);
+  }
   if (f.probes == 0) return sum;
   sum *= f.weight[0];
   for (int k = 1; k <= f.probes; ++k) {
     const double dx = k * sx, dy = k * sy;
-    sum += f.weight[std::size_t(k)] * (catmull_rom_edge_clamped(level, u + dx, v + dy) +
-                                       catmull_rom_edge_clamped(level, u - dx, v - dy));
+    sum += f.weight[std::size_t(k)] *
+           (bilinear_mirrored(level, u + dx, v + dy) + bilinear_mirrored(level, u - dx, v - dy));
   }
   return sum;
 }
@@ -154,16 +234,27 @@ inline Rgba adaptive_rgba(const Image& source, const MipPyramid& pyramid,
   if (!(p.x > -0.5 && p.y > -0.5 && p.x < source.width + 0.5 && p.y < source.height + 0.5)) {
     return Rgba{};
   }
+  Rgba result;
   const double s = f.scale;
-  Rgba result = adaptive_detail::probe_level(pyramid.level(source, f.level), f, p.x * s, p.y * s,
-                                             f.step_x * s, f.step_y * s);
+  if (f.interpolates()) {
+    // Most pixels of a pose: the Catmull-Rom of level 0 alone.
+    result = catmull_rom_edge_clamped(source, p.x - 0.5, p.y - 0.5, f.snap);
+  } else {
+    result = adaptive_detail::probe_level(pyramid.level(source, f.level), f, p.x * s, p.y * s,
+                                          f.step_x * s, f.step_y * s, f.level == 0);
+  }
   if (f.blend > 0.0f) {
     const double s1 = 0.5 * s;
-    const Rgba coarse = adaptive_detail::probe_level(
-        pyramid.level(source, f.level + 1), f, p.x * s1, p.y * s1, f.step_x * s1, f.step_y * s1);
+    const Rgba coarse =
+        adaptive_detail::probe_level(pyramid.level(source, f.level + 1), f, p.x * s1, p.y * s1,
+                                     f.step_x * s1, f.step_y * s1, false);
     result += f.blend * (coarse - result);
   }
-  // The image's edge: bilinear's fade of a unit texel box around p (1 on every texel centre).
+  // The image's edge: bilinear's fade of a unit texel box around p (exactly 1 on every texel
+  // centre and from half a texel inside, which is tested first).
+  if (p.x >= 0.5 && p.y >= 0.5 && p.x <= source.width - 0.5 && p.y <= source.height - 0.5) {
+    return result;
+  }
   const float fade = sampling_detail::inside_fraction(p.x, source.width) *
                      sampling_detail::inside_fraction(p.y, source.height);
   return fade < 1.0f ? fade * result : result;

@@ -123,13 +123,13 @@ inline void sample_bilinear(ImageView source, Vec2 p, float out[4]) {
 
 namespace sampling_detail {
 
-// Catmull-Rom weights for the four texels around a point at fraction t past the second.
-inline void catmull_rom_weights(float t, float w[4]) {
-  const float t2 = t * t, t3 = t2 * t;
-  w[0] = 0.5f * (-t3 + 2.0f * t2 - t);
-  w[1] = 0.5f * (3.0f * t3 - 5.0f * t2 + 2.0f);
-  w[2] = 0.5f * (-3.0f * t3 + 4.0f * t2 + t);
-  w[3] = 0.5f * (t3 - t2);
+// Catmull-Rom weights for the four texels around a point at fraction t past the second:
+//   w = ½ (−t³ + 2t² − t,  3t³ − 5t² + 2,  −3t³ + 4t² + t,  t³ − t²),
+// all four at once by Horner's rule (exact at t = 0: (0, 1, 0, 0)).
+inline Rgba catmull_rom_weights(float t) {
+  constexpr Rgba a = {-0.5f, 1.5f, -1.5f, 0.5f}, b = {1.0f, -2.5f, 2.0f, -0.5f};
+  constexpr Rgba c = {-0.5f, 0.0f, 0.5f, 0.0f}, d = {0.0f, 1.0f, 0.0f, 0.0f};
+  return ((a * t + b) * t + c) * t + d;
 }
 
 inline Rgba texel_or_clear(ImageView s, long x, long y) {
@@ -146,8 +146,8 @@ inline Rgba max_rgba(Rgba a, Rgba b) {
 
 // The Catmull-Rom sum over the 4 × 4 texels from (x0 − 1, y0 − 1), all inside the image, and
 // in lo, hi the range of the 2 × 2 texels from (x0, y0).
-inline Rgba catmull_rom_inside(ImageView s, long x0, long y0, const float wx[4], const float wy[4],
-                               Rgba& lo, Rgba& hi) {
+inline Rgba catmull_rom_inside(ImageView s, long x0, long y0, Rgba wx, Rgba wy, Rgba& lo,
+                               Rgba& hi) {
   Rgba sum{};
   for (int j = 0; j < 4; ++j) {
     const float* row = s.at(int(x0 - 1), int(y0 - 1 + j));
@@ -182,9 +182,8 @@ inline Rgba bicubic_rgba(ImageView source, Vec2 p) {
   const double u = p.x - 0.5, v = p.y - 0.5;
   if (!(u >= -1.0 && v >= -1.0 && u < source.width && v < source.height)) return Rgba{};
   const long x0 = floor_small(u), y0 = floor_small(v);
-  float wx[4], wy[4];
-  catmull_rom_weights(float(u - double(x0)), wx);
-  catmull_rom_weights(float(v - double(y0)), wy);
+  const Rgba wx = catmull_rom_weights(float(u - double(x0)));
+  const Rgba wy = catmull_rom_weights(float(v - double(y0)));
   Rgba sum{}, lo, hi;
   if (x0 >= 1 && y0 >= 1 && x0 + 2 < source.width && y0 + 2 < source.height) {
     sum = catmull_rom_inside(source, x0, y0, wx, wy, lo, hi);

@@ -102,6 +102,61 @@ TEST(AdaptiveFilter, UniformSquashUsesTheLevelOfItsExtent) {
   EXPECT_EQ(bad.probes, 0);
 }
 
+// The centre's Catmull-Rom share: 1 until the side probes enter (σ₁ = √2·m), 0 from σ₁ = 2m,
+// linear in σ₁ between; the side probes have weight wherever it is below 1.
+TEST(AdaptiveFilter, TheCentreCrossfadesToBilinearAsTheSideProbesEnter) {
+  EXPECT_EQ(footprint_of(1.4, 1.0, 0.3, 10).cubic, 1.0f);
+  EXPECT_EQ(footprint_of(1.4, 1.0, 0.3, 10).probes, 0);
+  EXPECT_NEAR(footprint_of(1.7, 1.0, 0.3, 10).cubic, (2.0 - 1.7) / (2.0 - std::sqrt(2.0)), 1e-6);
+  EXPECT_GT(footprint_of(1.7, 1.0, 0.3, 10).probes, 0);
+  EXPECT_EQ(footprint_of(2.0, 1.0, 0.3, 10).cubic, 0.0f);
+  EXPECT_EQ(footprint_of(5.0, 1.0, 0.3, 10).cubic, 0.0f);
+  // Relative to the level's extent m: σ₂ = 3 (level 1 blended), σ₁ = 5 < 2m.
+  EXPECT_GT(footprint_of(5.0, 3.0, 0.3, 10).cubic, 0.0f);
+  for (double s = 1.0; s < 3.0; s += 0.01) {
+    const AdaptiveFootprint f = footprint_of(s, 1.0, 0.3, 10);
+    if (f.probes == 0) EXPECT_EQ(f.cubic, 1.0f) << s;
+  }
+}
+
+// Snapping onto texel centres only where the map can take pixel centres onto them.
+TEST(AdaptiveFilter, SnapsOnlyForSignedPermutationJacobians) {
+  EXPECT_TRUE(adaptive_footprint(1, 0, 0, 1, 8).snap);
+  EXPECT_TRUE(adaptive_footprint(1 + 1e-9, 1e-10, -1e-10, 1 - 1e-9, 8).snap);  // rest, rounded
+  EXPECT_TRUE(adaptive_footprint(0, -1, 1, 0, 8).snap);                        // quarter turn
+  EXPECT_TRUE(adaptive_footprint(-1, 0, 0, 1, 8).snap);                        // mirror
+  EXPECT_FALSE(footprint_of(1.0, 1.0, 0.3, 8).snap);                           // rotation
+  EXPECT_FALSE(footprint_of(0.5, 0.5, 0.0, 8).snap);                           // magnification
+  EXPECT_FALSE(footprint_of(1.0 + 1e-4, 1.0, 0.0, 8).snap);
+}
+
+// The side probes' bilinear: mirrored beyond the edges (half-sample symmetric), which within a
+// texel of the edge is the edge texel repeated.
+TEST(AdaptiveFilter, BilinearProbesMirrorTheImageBeyondItsEdges) {
+  EXPECT_EQ(adaptive_detail::mirror_index(-1, 5), 0);
+  EXPECT_EQ(adaptive_detail::mirror_index(-3, 5), 2);
+  EXPECT_EQ(adaptive_detail::mirror_index(5, 5), 4);
+  EXPECT_EQ(adaptive_detail::mirror_index(7, 5), 2);
+  EXPECT_EQ(adaptive_detail::mirror_index(10, 5), 0);
+  EXPECT_EQ(adaptive_detail::mirror_index(-11, 5), 0);
+  EXPECT_EQ(adaptive_detail::mirror_index(3, 1), 0);
+  const Image image = noise_image(7, 5, 5);
+  auto texel = [&](int x, int y) { return load_rgba(image.at(x, y)); };
+  for (int c = 0; c < 4; ++c) {
+    // Inside: plain bilinear.
+    const Rgba mid = bilinear_mirrored(image, 2.25, 1.5);
+    const Rgba expect = 0.5f * (0.75f * texel(2, 1) + 0.25f * texel(3, 1)) +
+                        0.5f * (0.75f * texel(2, 2) + 0.25f * texel(3, 2));
+    EXPECT_NEAR(mid[c], expect[c], 1e-6);
+    // Within a texel outside: the edge texel.
+    EXPECT_EQ(bilinear_mirrored(image, -0.6, 3.0)[c], texel(0, 3)[c]);
+    EXPECT_EQ(bilinear_mirrored(image, 6.7, 0.0)[c], texel(6, 0)[c]);
+    // Farther out: the mirror image, u = −2.5 ↔ 1.5, v = 6 ↔ 3.
+    const Rgba far = bilinear_mirrored(image, -2.5, 6.0);
+    EXPECT_NEAR(far[c], 0.5f * (texel(1, 3)[c] + texel(2, 3)[c]), 1e-6);
+  }
+}
+
 // On texel centres (up to the rounding of a rest-pose mesh map) the filter returns the texel
 // bit for bit, including edge texels and partly transparent ones.
 TEST(AdaptiveFilter, ReturnsTheTexelExactlyOnTexelCentres) {
