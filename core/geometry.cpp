@@ -19,11 +19,25 @@ Box2 bounding_box(std::span<const Vec2> points) {
   return bounding_box(points, Box2{points[0], points[0]});
 }
 
-double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
+namespace {
+
+// The point of segment a–b nearest to p (a when a = b).
+Vec2 nearest_on_segment(Vec2 p, Vec2 a, Vec2 b) {
   const Vec2 d = b - a;
   const double dd = dot(d, d);
   const double t = dd > 0.0 ? std::clamp(dot(p - a, d) / dd, 0.0, 1.0) : 0.0;
-  return length(p - (a + t * d));
+  return a + t * d;
+}
+
+}  // namespace
+
+double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
+  return length(p - nearest_on_segment(p, a, b));
+}
+
+double squared_distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 e = p - nearest_on_segment(p, a, b);
+  return dot(e, e);
 }
 
 }  // namespace morphox

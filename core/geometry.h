@@ -26,4 +26,7 @@ Box2 bounding_box(std::span<const Vec2> points);
 /// Euclidean distance from p to the segment a–b (to a when a = b).
 double distance_to_segment(Vec2 p, Vec2 a, Vec2 b);
 
+/// Its square, without the square root (for nearest-segment searches).
+double squared_distance_to_segment(Vec2 p, Vec2 a, Vec2 b);
+
 }  // namespace morphox

@@ -43,18 +43,22 @@ double InterpolationErrors::error_at(std::span<const Vec2> positions, const int*
   Vec2 p{0.0, 0.0};
   for (int k = 0; k < count; ++k) p += l[k] * positions[v[k]];
   coordinates_function_(p, scratch);
-  double error = 0.0;
+  double error = 0.0;  // the sum of |differences|, or the largest squared position error
   for (std::size_t i = 0; i < n_; ++i) {
     double interpolated = 0.0;
     for (int k = 0; k < count; ++k) interpolated += l[k] * coordinates_[v[k] * n_ + i];
     if (!positions_) {
       error += std::abs(scratch[i] - interpolated);
     } else {
-      scratch[i] -= interpolated;  // (x, y) of pose i / 2: its length is taken below
-      if (i % 2 == 1) error = std::max(error, std::hypot(scratch[i - 1], scratch[i]));
+      scratch[i] -= interpolated;  // (x, y) of pose i / 2
+      // Squared lengths, one square root at the end: std::hypot was 7 % of a large mesh build,
+      // and position errors (validated scene coordinates, in pixels) cannot overflow a square.
+      if (i % 2 == 1) {
+        error = std::max(error, scratch[i - 1] * scratch[i - 1] + scratch[i] * scratch[i]);
+      }
     }
   }
-  return error;
+  return positions_ ? std::sqrt(error) : error;
 }
 
 std::vector<std::optional<FaceErrors>> InterpolationErrors::evaluate(

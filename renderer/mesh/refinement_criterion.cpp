@@ -48,9 +48,11 @@ namespace morphox::mesh_detail {
 double RefinementCriterion::error(std::span<const double> difference) const {
   double e = 0.0;
   if (positions) {
+    // Squared lengths, one square root (as InterpolationErrors::error_at).
     for (std::size_t k = 0; k + 1 < difference.size(); k += 2) {
-      e = std::max(e, std::hypot(difference[k], difference[k + 1]));
+      e = std::max(e, difference[k] * difference[k] + difference[k + 1] * difference[k + 1]);
     }
+    e = std::sqrt(e);
   } else {
     for (double d : difference) e += std::abs(d);
   }

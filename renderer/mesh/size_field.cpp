@@ -337,14 +337,17 @@ double EdgeDistance::at(Vec2 p) const {
     return range_;
   }
   const int c = cell_of(g, p);
-  double best = range_;
+  // Squared distances, one square root at the end (std::hypot per site was 4 % of a mesh build).
+  double best2 = range_ * range_;
   const std::size_t n = cage_.size();
   for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
     const int i = cell_items_[k];
-    best = std::min(best, vertices_ ? length(p - cage_[i])
-                                    : distance_to_segment(p, cage_[i], cage_[(i + 1) % n]));
+    const Vec2 d = p - cage_[i];
+    best2 =
+        std::min(best2, vertices_ ? dot(d, d)
+                                  : squared_distance_to_segment(p, cage_[i], cage_[(i + 1) % n]));
   }
-  return best;
+  return std::min(range_, std::sqrt(best2));
 }
 
 }  // namespace morphox::mesh_detail
