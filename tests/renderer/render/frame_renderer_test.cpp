@@ -141,6 +141,43 @@ TEST(FrameRenderer, OneAndTwoThreadsGiveIdenticalBytesEvenWithFolds) {
   }
 }
 
+// A large cage: a 192-vertex zig-zag ring half-way to its circle, with the default filter and
+// map refinement for the pose. Prepared (mesh, coordinates) and rendered with one and with two
+// threads: the same mesh and the same bytes.
+TEST(FrameRenderer, OneAndTwoThreadsGiveIdenticalBytesOnALargeCage) {
+  const int n = 192, size = 240;
+  std::vector<Vec2> ring;
+  Pose half_way;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * 3.14159265358979323846 * i / n, r = 0.4 * size;
+    const Vec2 dir{std::cos(a), std::sin(a)}, centre{size / 2.0, size / 2.0};
+    ring.push_back(centre + r * (i % 2 == 0 ? 1.05 : 0.95) * dir);
+    half_way.push_back(centre + r * (i % 2 == 0 ? 1.025 : 0.975) * dir);
+  }
+  Scene scene = make_scene(ring, Exterior::clear, Scene{}.sampling.filter);
+  Key rest, moved;
+  rest.frame = 1;
+  moved.frame = 2;
+  moved.pose.base = PoseSpec::Base::vertices;
+  moved.pose.vertices = half_way;
+  scene.timeline.keys = {rest, moved};
+  const Image source = pattern_image(size, size);
+  std::vector<Image> frames;
+  std::vector<std::size_t> vertices;
+  for (const int threads : {1, 2}) {
+    ThreadLimit limit(threads);
+    const PreparedScene prepared = prepare_scene(scene, source);
+    vertices.push_back(prepared.mesh.vertices.size());
+    frames.push_back(render_pose(prepared, half_way));
+  }
+  EXPECT_GT(vertices[0], std::size_t(5 * n));
+  EXPECT_EQ(vertices[0], vertices[1]);
+  ASSERT_EQ(frames[0].pixels.size(), frames[1].pixels.size());
+  EXPECT_EQ(std::memcmp(frames[0].pixels.data(), frames[1].pixels.data(),
+                        frames[0].pixels.size() * sizeof(float)),
+            0);
+}
+
 TEST(FrameRenderer, InverseMappingAgreesWithForwardForAffinePoses) {
   Scene forward = make_scene(arrow_cage(), Exterior::clear, Filter::bilinear);
   Scene inverse = forward;
