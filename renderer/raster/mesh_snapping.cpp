@@ -46,13 +46,19 @@ TriangleBands bin_triangles_by_band(std::span<const SnappedTriangle> snapped, in
                                     int band_rows) {
   const std::size_t bands = std::size_t(std::max((height + band_rows - 1) / band_rows, 0));
   const std::size_t blocks = block_count(snapped.size());
+  // Rows of drawn triangles are ≥ 0; for the usual power-of-two band height the band is a
+  // shift (two integer divisions per triangle and pass were a third of the binning).
+  const bool power_of_two = band_rows > 0 && (band_rows & (band_rows - 1)) == 0;
+  const int shift = power_of_two ? __builtin_ctz(unsigned(band_rows)) : 0;
+  auto band_of = [=](int row) { return power_of_two ? row >> shift : row / band_rows; };
   // visit(i, b) for every non-empty triangle i of `block` and every band b its rows reach.
   auto for_each_band_of_block = [&](std::size_t block, auto visit) {
     const std::size_t end = std::min(snapped.size(), (block + 1) * kBlock);
     for (std::size_t i = block * kBlock; i < end; ++i) {
       const SnappedTriangle& t = snapped[i];
       if (t.empty()) continue;
-      for (int b = t.row_begin / band_rows; b <= (t.row_end - 1) / band_rows; ++b) visit(i, b);
+      const int last = band_of(t.row_end - 1);
+      for (int b = band_of(t.row_begin); b <= last; ++b) visit(i, b);
     }
   };
   // Counting sort by band: count per (block, band), then each block writes its indices at
