@@ -1,0 +1,60 @@
+#pragma once
+/// Internal to renderer/trace: the cell regions a cage is traced between (docs/tracing.md,
+/// "How", steps 1-4). The visible pixels become cells (kFine per pixel side); `grow` marks the
+/// cells the cage must contain and the wider region whose lattice outline is simplified.
+
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "renderer/image/image.h"
+#include "renderer/trace/cell_grid.h"
+
+namespace morphox::trace {
+
+// Cells per pixel side. A cell's half-diagonal (√2/2 cells = 0.18 px) and the slack of the
+// tolerance sum to 0.884 px, inside the promised +1 px (docs/tracing.md, "Bounds").
+inline constexpr int kFine = 4;
+inline const double kRootTwo = std::sqrt(2.0);
+
+/// The pixels with alpha above the threshold, and their bounding box.
+struct PixelMask {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> visible;
+  int count = 0;
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  ///< bounding box of the visible pixels, [x0, x1) × [y0, y1)
+};
+
+PixelMask visible_pixels(const Image& image, double alpha);
+
+/// The cell grid over the visible pixels' bounding box grown by `pad` pixels.
+struct Frame {
+  int origin_x = 0;  ///< pixel position of cell (0, 0)'s top-left corner
+  int origin_y = 0;
+  CellGrid visible;
+};
+
+Frame make_frame(const PixelMask& mask, int pad);
+
+/// The region the cage must contain (`required`: every point within the margin of a visible
+/// pixel lies in one of its cells) and the wider region whose outline is simplified
+/// (`outline`: required plus the slack the simplification may cut back).
+/// `allowed` is the outline region before it is made of whole lattice blocks: every point of
+/// it is close enough, so corner merges may cross any of it.
+struct Regions {
+  CellGrid required;
+  CellGrid outline;
+  CellGrid allowed;
+  int shapes = 0;
+  int bridges = 0;
+};
+
+/// The regions for an outline `gap` px beyond the required one, on a `lattice`-cell lattice
+/// (1, 2 or 4), the shapes bridged into one when `bridge`; nothing if the lattice cannot keep
+/// the required region whole.
+std::optional<Regions> grow(const Frame& frame, double margin, double gap, int lattice,
+                            bool bridge);
+
+}  // namespace morphox::trace
