@@ -67,6 +67,7 @@ add_executable(morphox_tests
   tools/cli_faults_test.cpp
   renderer/overlay/overlay_test.cpp
   renderer/preview/preview_test.cpp
+  renderer/trace/cage_polish_test.cpp
   renderer/trace/cage_regions_test.cpp
   renderer/trace/cell_grid_test.cpp
   renderer/trace/trace_cage_test.cpp

@@ -1,10 +1,11 @@
 #pragma once
 /// Internal to renderer/trace: polishing the traced outline into the cage under the regions
-/// of cage_regions.h (docs/tracing.md, "How", steps 5-8). Polygons are in cells until the
-/// caller converts them, except split_to's (any unit).
+/// of cage_regions.h (docs/tracing.md, "How", steps 6-8): simplify and contains_required
+/// work in cells, the rest in pixels.
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/vec2.h"
@@ -22,10 +23,46 @@ std::vector<Vec2> simplify(const std::vector<std::array<std::int64_t, 2>>& corne
 /// construction guarantees (docs/tracing.md), cheap next to the rest.
 bool contains_required(const std::vector<Vec2>& cage, const CellGrid& required);
 
-/// Removes corners of edges shorter than `min_edge` cells where that keeps every promise,
-/// first corner first, until no more can go: the simplification keeps such slivers at sharp
-/// turns.
-void merge_short_edges(std::vector<Vec2>& cage, const Regions& regions, double min_edge);
+/// What polishing keeps, in pixels (docs/tracing.md, "Bounds"): every visible pixel's square
+/// and every bridge's centre line at least `margin` inside the cage, and every point of the
+/// cage within `reach` of one of them. Only rim pixels are looked at: a shape has one wherever
+/// a path from outside reaches it, and the nearest visible point of an outside point is on one.
+class CageBounds {
+ public:
+  CageBounds(const PixelMask& mask, std::vector<std::array<Vec2, 2>> bridge_lines, double margin,
+             double reach);
+  /// Segment a-b keeps the margin (and touches no visible pixel, also when the margin is 0).
+  bool clear(Vec2 a, Vec2 b) const;
+  /// Every point of a-b is within the reach: certified by steps along it (the distance to the
+  /// nearest obstacle is 1-Lipschitz); false also where certifying would take tiny steps.
+  bool close(Vec2 a, Vec2 b) const;
+  /// No rim pixel's centre is inside the closed `loop` (even-odd rule).
+  bool encloses_no_pixel(std::span<const Vec2> loop) const;
+
+ private:
+  double nearest(Vec2 p) const;  // distance to the nearest obstacle (more than reach: any)
+  template <typename Visit>
+  bool all_rim_in(double x0, double y0, double x1, double y1, Visit visit) const;
+
+  int width_ = 0;
+  int height_ = 0;
+  std::vector<std::uint8_t> rim_;
+  std::vector<std::array<int, 2>> rim_list_;
+  std::vector<std::array<Vec2, 2>> bridge_lines_;
+  double margin_ = 0.0;
+  double reach_ = 0.0;
+};
+
+/// Makes every edge of `cage` (pixels) at least `min_edge` long where the bounds allow, edge
+/// by edge in order until none changes: an end of a short edge is removed, or else both ends
+/// are replaced by one point of the `lattice` (px) near the edge's midpoint, nearest first.
+/// Each step checks every promise exactly (CageBounds, and no edge meets another), so the
+/// cage stays simple, contains what it contained and stays within the reach.
+void merge_short_edges(std::vector<Vec2>& cage, const CageBounds& bounds, double min_edge,
+                       double lattice);
+
+/// Rotates `cage` to start at its topmost-leftmost vertex.
+void start_at_top_left(std::vector<Vec2>& cage);
 
 /// Splits the longest edge (the first of equals) at its midpoint until there are `n` vertices:
 /// the polygon, and so every bound, is unchanged. False (and as many as could be) if that

@@ -115,6 +115,7 @@ void add_bridges(const Frame& frame, const std::vector<int>& labels, int shapes,
     const auto [len2, a, b] = candidate;
     const Vec2 pa{double(a % w) + 0.5, double(a / w) + 0.5};
     const Vec2 pb{double(b % w) + 0.5, double(b / w) + 0.5};
+    regions.bridge_lines.push_back({pa, pb});
     const int reach = int(std::ceil(r_out)) + 1;
     const int xa = std::max(0, int(std::min(pa.x, pb.x)) - reach);
     const int xb = std::min(w - 1, int(std::max(pa.x, pb.x)) + reach);
@@ -187,7 +188,6 @@ std::optional<Regions> grow(const Frame& frame, double margin, double gap, int l
   fill_holes(regions.required);
   for (std::size_t i = 0; i < d2.size(); ++i) regions.outline.cells[i] |= regions.required.cells[i];
   fill_holes(regions.outline);
-  regions.allowed = regions.outline;
   if (lattice > 1 && !block_outline(regions.outline, regions.required, lattice)) {
     return std::nullopt;
   }

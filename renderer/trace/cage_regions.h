@@ -3,11 +3,13 @@
 /// "How", steps 1-4). The visible pixels become cells (kFine per pixel side); `grow` marks the
 /// cells the cage must contain and the wider region whose lattice outline is simplified.
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <optional>
 #include <vector>
 
+#include "core/vec2.h"
 #include "renderer/image/image.h"
 #include "renderer/trace/cell_grid.h"
 
@@ -40,13 +42,12 @@ Frame make_frame(const PixelMask& mask, int pad);
 
 /// The region the cage must contain (`required`: every point within the margin of a visible
 /// pixel lies in one of its cells) and the wider region whose outline is simplified
-/// (`outline`: required plus the slack the simplification may cut back).
-/// `allowed` is the outline region before it is made of whole lattice blocks: every point of
-/// it is close enough, so corner merges may cross any of it.
+/// (`outline`: required plus the slack the simplification may cut back), and the centre line
+/// of each bridge between shapes (cell coordinates), which the polish keeps clear of too.
 struct Regions {
   CellGrid required;
   CellGrid outline;
-  CellGrid allowed;
+  std::vector<std::array<Vec2, 2>> bridge_lines;
   int shapes = 0;
   int bridges = 0;
 };

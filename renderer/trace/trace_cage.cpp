@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/geometry.h"
 #include "renderer/trace/cage_polish.h"
@@ -21,7 +22,8 @@ using trace::kRootTwo;
 using trace::PixelMask;
 using trace::Regions;
 
-// Edges shorter than this (px) lose a corner wherever that keeps the promises (docs/tracing.md).
+// No edge is shorter (px): short edges are merged under exact checks of every promise, and a
+// cage where that fails is an internal error (docs/tracing.md, "Edge lengths").
 constexpr double kMinEdge = 1.0;
 
 // The vertex lattice, in cells (1, 2 or 4: 0.25, 0.5 or 1 px), for a tolerance in px. Every
@@ -69,15 +71,29 @@ Attempt trace_once(const PixelMask& mask, const TraceOptions& options, double to
     if (!regions) continue;
     std::vector<Vec2> cage =
         trace::simplify(trace::trace_boundary(regions->outline), simplification);
-    trace::merge_short_edges(cage, *regions, kMinEdge * kFine);
     if (!trace::contains_required(cage, regions->required)) {
       if (lattice > 1) continue;
       throw std::logic_error("trace_cage: the cage misses a required cell");
     }
-    for (Vec2& v : cage) {
-      v = {frame.origin_x + v.x / kFine, frame.origin_y + v.y / kFine};
+    auto to_pixels = [&](Vec2 v) {
+      return Vec2{frame.origin_x + v.x / kFine, frame.origin_y + v.y / kFine};
+    };
+    for (Vec2& v : cage) v = to_pixels(v);
+    std::vector<std::array<Vec2, 2>> bridge_lines;
+    for (const auto& [a, b] : regions->bridge_lines) {
+      bridge_lines.push_back({to_pixels(a), to_pixels(b)});
     }
-    return {std::move(cage), regions->shapes, regions->bridges, double(lattice) / kFine};
+    const trace::CageBounds bounds(mask, std::move(bridge_lines), options.margin,
+                                   options.margin + tolerance + 1.0);
+    const double lattice_px = double(lattice) / kFine;
+    trace::merge_short_edges(cage, bounds, kMinEdge, lattice_px);
+    trace::start_at_top_left(cage);
+    for (std::size_t i = 0; i < cage.size(); ++i) {
+      if (length(cage[(i + 1) % cage.size()] - cage[i]) < kMinEdge) {
+        throw std::logic_error("trace_cage: an edge shorter than the minimum could not be merged");
+      }
+    }
+    return {std::move(cage), regions->shapes, regions->bridges, lattice_px};
   }
 }
 
@@ -184,9 +200,9 @@ TracedCage trace_cage(const Image& image, const TraceOptions& options) {
       attempt = std::move(at_high);
       result.tolerance = high;
     }
-    if (!trace::split_to(attempt.vertices, n, attempt.lattice)) {
+    if (!trace::split_to(attempt.vertices, n, kMinEdge)) {
       throw TraceError("vertices: " + std::to_string(n) + " are too many for this shape; " +
-                       "edges of at least " + number_text(attempt.lattice) + " px allow at most " +
+                       "edges of at least " + number_text(kMinEdge) + " px allow at most " +
                        std::to_string(attempt.vertices.size()));
     }
   }
@@ -194,6 +210,7 @@ TracedCage trace_cage(const Image& image, const TraceOptions& options) {
   result.shapes = options.largest ? shapes_before : attempt.shapes;
   result.bridges = attempt.bridges;
   result.lattice = attempt.lattice;
+  result.min_edge = kMinEdge;
   result.shortest_edge = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < result.vertices.size(); ++i) {
     result.shortest_edge =

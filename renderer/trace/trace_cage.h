@@ -3,8 +3,9 @@
 /// threshold), grown by a margin, holes filled, several shapes bridged into one, outlined and
 /// simplified into one simple polygon that
 /// - contains every visible pixel's square with at least `margin` px to spare (so a rest-pose
-///   render with `exterior: clear` shows every visible pixel unchanged), and
-/// - stays within margin + tolerance + 1 px of the visible pixels, except along bridges.
+///   render with `exterior: clear` shows every visible pixel unchanged),
+/// - stays within margin + tolerance + 1 px of the visible pixels, except along bridges, and
+/// - has no edge shorter than 1 px.
 /// Integer grid work and one serial simplification: the same cage on every machine.
 
 #include <optional>
@@ -43,9 +44,11 @@ struct TraceOptions {
 struct TracedCage {
   std::vector<Vec2> vertices;  ///< clockwise on screen, first the topmost-leftmost corner
   double tolerance = 0.0;      ///< the tolerance the cage was simplified with, px
-  double shortest_edge = 0.0;  ///< px; never below `lattice`
+  double shortest_edge = 0.0;  ///< px; never below `min_edge`
+  /// The guaranteed minimum edge length, px (docs/tracing.md, "Edge lengths").
+  double min_edge = 0.0;
   /// The vertex lattice step, px: every vertex of the traced outline is a multiple of it
-  /// (split midpoints halve it), so no edge is shorter (docs/tracing.md, "Edge lengths").
+  /// (split midpoints halve it).
   double lattice = 0.0;
   int shapes = 0;          ///< separate shapes found (after growing by the margin)
   int bridges = 0;         ///< bridges joining them (shapes − 1, or 0 with `largest`)

@@ -79,7 +79,7 @@ int run_cage(const CageOptions& o) {
             << cage.visible_pixels << " visible pixels (" << cage.shapes << " shape(s), "
             << cage.bridges << " bridge(s)); tolerance " << number(cage.tolerance)
             << " px, shortest edge " << number(cage.shortest_edge) << " px (none can be under "
-            << number(cage.lattice) << " px)\n";
+            << number(cage.min_edge) << " px)\n";
   return kExitOk;
 }
 
@@ -87,7 +87,8 @@ int run_cage(const CageOptions& o) {
 
 Command add_cage_command(CLI::App& app) {
   auto o = std::make_shared<CageOptions>();
-  CLI::App* sub = app.add_subcommand("cage", "Trace a cage from an image's alpha");
+  CLI::App* sub = app.add_subcommand(
+      "cage", "Trace a cage from an image's alpha (a simple polygon; no edge shorter than 1 px)");
   sub->add_option("image", o->image, "Image to trace (any format OpenImageIO reads)")->required();
   sub->add_option("--alpha", o->trace.alpha,
                   "Trace pixels with alpha above this (default: any pixel visible in 8 bits)");

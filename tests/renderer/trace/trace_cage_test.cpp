@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -46,11 +48,15 @@ TEST(TraceCage, LargerToleranceNeedsFewerVerticesAndEdgesAreNotSlivers) {
   EXPECT_GE(b.shortest_edge, 1.0);
 }
 
-// The stated minimum edge length (docs/tracing.md, "Edge lengths"): vertices on a lattice of
-// 0.25 px below a tolerance of 3 px, 0.5 px below 6 px and 1 px from 6 px on, so no edge is
-// shorter, while containment and closeness still hold (closeness is checked on one shape
-// only: it does not hold along bridges). Checked on the blob, two shapes and a ring, the star
-// of examples/01 and the creature of examples/07, by tolerance and by vertex count.
+// The stated minimum edge length (docs/tracing.md, "Edge lengths"): no edge shorter than
+// 1 px at any tolerance, while containment and closeness still hold (closeness is checked on
+// one shape only: it does not hold along bridges), and the vertices on a lattice of 0.25 px
+// below a tolerance of 3 px, 0.5 px below 6 px and 1 px from 6 px on. Checked on the blob, two
+// shapes and a ring, the star of examples/01 and the creature of examples/07, by tolerance
+// and by vertex count. (Before the merges under exact bounds, the star at 1 px had edges of
+// 0.75 px and every shape at 0 px edges of 0.25 px.)
+constexpr double kMinimumEdge = 1.0;
+
 double expected_lattice(double tolerance) {
   return tolerance >= 6.0 ? 1.0 : tolerance >= 3.0 ? 0.5 : 0.25;
 }
@@ -66,8 +72,13 @@ double shortest_edge(const std::vector<Vec2>& cage) {
 void expect_minimum_edge(const Image& image, const TraceOptions& options, bool check_bounds) {
   const TracedCage cage = trace_cage(image, options);
   EXPECT_EQ(cage.lattice, expected_lattice(cage.tolerance));
-  EXPECT_GE(shortest_edge(cage.vertices), cage.lattice);
+  EXPECT_EQ(cage.min_edge, kMinimumEdge);
+  EXPECT_GE(shortest_edge(cage.vertices), kMinimumEdge);
   EXPECT_EQ(cage.shortest_edge, shortest_edge(cage.vertices));
+  for (const Vec2& v : options.vertices ? std::vector<Vec2>{} : cage.vertices) {  // lattice points
+    EXPECT_EQ(v.x / cage.lattice, std::round(v.x / cage.lattice));
+    EXPECT_EQ(v.y / cage.lattice, std::round(v.y / cage.lattice));
+  }
   if (options.vertices) EXPECT_EQ(int(cage.vertices.size()), *options.vertices);
   if (check_bounds) {
     expect_cage_bounds(cage.vertices, image, options.alpha, options.margin,
@@ -88,10 +99,10 @@ std::vector<std::pair<std::string, Image>> edge_test_images() {
            })}};
 }
 
-TEST(TraceCage, NoEdgeIsShorterThanTheLatticeOfItsTolerance) {
+TEST(TraceCage, NoEdgeIsShorterThanOnePixelAtAnyTolerance) {
   for (const auto& [name, image] : edge_test_images()) {
     for (const double margin : {0.0, 4.0}) {
-      for (const double tolerance : {0.0, 1.0, 2.0, 3.0, 4.0, 6.0, 8.0}) {
+      for (const double tolerance : {0.0, 0.5, 1.0, 2.0, 3.0, 4.0, 6.0, 8.0}) {
         SCOPED_TRACE(::testing::Message()
                      << name << " margin " << margin << " tolerance " << tolerance);
         TraceOptions options;
@@ -103,7 +114,7 @@ TEST(TraceCage, NoEdgeIsShorterThanTheLatticeOfItsTolerance) {
   }
 }
 
-TEST(TraceCage, NoEdgeIsShorterThanTheLatticeOfAnExactCount) {
+TEST(TraceCage, NoEdgeIsShorterThanOnePixelWithAnExactCount) {
   for (const auto& [name, image] : edge_test_images()) {
     for (const int n : {8, 24}) {
       SCOPED_TRACE(::testing::Message() << name << " vertices " << n);
@@ -118,31 +129,101 @@ Image example_image(const std::string& name) {
   return read_source_image(std::string(MORPHOX_SOURCE_DIR) + "/examples/" + name);
 }
 
+Image crop(const Image& image, int x0, int y0, int width, int height) {
+  Image part(width, height);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      for (int c = 0; c < 4; ++c) part.at(x, y)[c] = image.at(x0 + x, y0 + y)[c];
+    }
+  }
+  return part;
+}
+
 TEST(TraceCage, StarOfExampleOneKeepsTheMinimumEdge) {
-  const Image image = example_image("01_star_to_circle/star.png");  // 512², ≈ 0.5 s a trace
-  for (const double tolerance : {1.0, 3.0, 6.0}) {
+  const Image image = example_image("01_star_to_circle/star.png");  // 512², ≈ 0.4 s a trace
+  for (const double tolerance : {0.0, 1.0, 3.0, 6.0}) {
     SCOPED_TRACE(tolerance);
     TraceOptions options;
     options.tolerance = tolerance;
     expect_minimum_edge(image, options, false);
   }
+  // Its sharp points, where the simplification left edges of 0.75 px, with the bounds checked.
+  const Image tip = crop(image, 224, 40, 64, 96);
+  for (const double margin : {0.0, 4.0}) {
+    for (const double tolerance : {0.0, 1.0}) {
+      SCOPED_TRACE(::testing::Message() << "tip, margin " << margin << " tolerance " << tolerance);
+      TraceOptions options;
+      options.margin = margin;
+      options.tolerance = tolerance;
+      expect_minimum_edge(tip, options, true);
+    }
+  }
 }
 
 TEST(TraceCage, CreatureOfExampleSevenKeepsTheMinimumEdge) {
   const Image image = example_image("07_traced/creature.png");
-  for (const double tolerance : {0.5, 3.0, 6.0}) {
+  for (const double tolerance : {0.0, 0.5, 1.0, 3.0, 6.0}) {
     SCOPED_TRACE(tolerance);
     TraceOptions options;
     options.tolerance = tolerance;
-    expect_minimum_edge(image, options, false);
+    expect_minimum_edge(image, options, tolerance == 1.0);
   }
   TraceOptions as_in_the_example;  // cage: {trace: {margin: 4, vertices: 24}}
   as_in_the_example.vertices = 24;
   expect_minimum_edge(image, as_in_the_example, true);
 }
 
+// Shapes that make slivers: thin slanted lines, speckle, spiky stars, thin crosses and
+// checkerboard discs (diagonal-only contacts), each with random parameters.
+Image sliver_prone_shape(int kind, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double a = u(rng), b = u(rng);
+  const std::uint32_t seed = rng();
+  return alpha_image(48, 40, [=](double x, double y) {
+    const double dx = x - 24, dy = y - 20, r = std::hypot(dx, dy);
+    switch (kind) {
+      case 0:
+        return std::abs(dy - dx * (a - 0.5) * 3) < 0.5 + b ? 1.0 : 0.0;
+      case 1: {
+        const std::uint32_t h =
+            (std::uint32_t(x) * 2654435761u) ^ (std::uint32_t(y) * 40503u) ^ seed;
+        return (h >> 7) % 7 == 0 && std::abs(dx) < 14 && std::abs(dy) < 12 ? 1.0 : 0.0;
+      }
+      case 2:
+        return r < 6 + 10 * std::pow(std::abs(std::cos(3.5 * std::atan2(dy, dx))), 8 + 20 * a)
+                   ? 1.0
+                   : 0.0;
+      case 3:
+        return (std::abs(dx) < 1 + 3 * a && std::abs(dy) < 12) ||
+                       (std::abs(dy) < 0.5 + b && std::abs(dx) < 15)
+                   ? 1.0
+                   : 0.0;
+      default:
+        return (long(x) + long(y)) % 2 == 0 && r < 5 + 8 * a ? 1.0 : 0.0;
+    }
+  });
+}
+
+TEST(TraceCage, NoEdgeIsShorterThanOnePixelOnSliverProneShapes) {
+  std::mt19937 rng(1);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Image image = sliver_prone_shape(trial % 5, rng);
+    for (const double margin : {0.0, 0.3, 4.0}) {
+      for (const double tolerance : {0.0, 0.5, 1.0, 2.0}) {
+        SCOPED_TRACE(::testing::Message()
+                     << "shape " << trial << " margin " << margin << " tolerance " << tolerance);
+        TraceOptions options;
+        options.margin = margin;
+        options.tolerance = tolerance;
+        const TracedCage cage = trace_cage(image, options);
+        expect_minimum_edge(image, options, cage.shapes == 1);
+      }
+    }
+  }
+}
+
 TEST(TraceCage, TooManyVerticesForTheMinimumEdgeIsAnError) {
-  // A 3 px dot: its cage is a few px around, far too short for 400 edges of 0.25 px or more.
+  // A 3 px dot: its cage is a few px around, far too short for 400 edges of 1 px or more.
   const Image image = alpha_image(
       16, 16, [](double x, double y) { return std::hypot(x - 8, y - 8) < 1.6 ? 1.0 : 0.0; });
   TraceOptions options;
@@ -152,7 +233,9 @@ TEST(TraceCage, TooManyVerticesForTheMinimumEdgeIsAnError) {
     trace_cage(image, options);
     FAIL() << "expected a TraceError";
   } catch (const TraceError& e) {
-    EXPECT_NE(std::string(e.what()).find("too many for this shape"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("too many for this shape; edges of at least 1 px allow"),
+              std::string::npos)
+        << e.what();
   }
 }
 
