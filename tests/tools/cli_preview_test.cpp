@@ -11,7 +11,14 @@
 #include <filesystem>
 #include <vector>
 
+#include "core/geometry.h"
+#include "core/polygon.h"
 #include "renderer/image/image_io.h"
+#include "renderer/overlay/overlay.h"
+#include "renderer/render/prepare.h"
+#include "renderer/render/render_pose.h"
+#include "renderer/trace/traced_scene.h"
+#include "scene/scene_io.h"
 #include "tests/renderer/trace/trace_support.h"
 #include "tests/tools/cli_support.h"
 
@@ -85,6 +92,76 @@ TEST(CliPreview, GifHasEveryFrameAtTheScenesRate) {
   ASSERT_EQ(scaled.exit_code, 0) << scaled.err;
   EXPECT_EQ(subimages(dir.file("b.gif"), w, h), 4);
   EXPECT_EQ(w, 144);
+}
+
+// The largest channel difference of pixel (x, y).
+double pixel_difference(const Image& a, const Image& b, int x, int y) {
+  double d = 0.0;
+  for (int c = 0; c < 4; ++c) d = std::max(d, double(std::abs(a.at(x, y)[c] - b.at(x, y)[c])));
+  return d;
+}
+
+// `--overlay mesh` draws the render mesh's edges: on a one-frame sheet at the rest pose,
+// against the same sheet without an overlay, the pixel at the middle of every mesh edge
+// changes and no pixel farther than 2 px from every edge (cage edges included) does.
+TEST(CliPreview, MeshOverlayDrawsTheMeshEdgesAndNothingElse) {
+  TempDir dir;
+  const std::string scene = write_scene(dir);
+  const std::string args = " --frames 1 --scale 2 --progress none";
+  for (const std::string overlay : {"none", "mesh"}) {
+    const CommandResult r = run_cli(
+        "preview " + scene + " -o " + dir.file(overlay + ".png") + args + " --overlay " + overlay,
+        dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const Image plain = read_source_image(dir.file("none.png"));
+  const Image meshed = read_source_image(dir.file("mesh.png"));
+  ASSERT_EQ(plain.width, 144 + 2 * 4);  // one 144 × 128 tile, 4 px gaps
+  ASSERT_EQ(meshed.width, plain.width);
+
+  SceneLoadResult loaded = load_scene_file(scene);
+  ASSERT_TRUE(loaded.ok());
+  ASSERT_TRUE(resolve_traced_cage(loaded.scene).empty());
+  const PreparedScene prepared = prepare_scene(loaded.scene);
+  const std::vector<Vec2> canvas = deformed_canvas_vertices(prepared, prepared.timeline.pose_at(1));
+  std::vector<std::array<Vec2, 2>> edges;  // in sheet pixels
+  const Vec2 tile{4, 4};
+  for (const auto& t : prepared.mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      edges.push_back({tile + 2.0 * canvas[t[k]], tile + 2.0 * canvas[t[(k + 1) % 3]]});
+    }
+  }
+  ASSERT_GT(edges.size(), 30u);
+  const std::array<int, 2> frame_label = label_size("1", 1);  // the sheet's frame number
+  auto under_label = [&](int x, int y) {
+    return x < tile.x + frame_label[0] && y < tile.y + frame_label[1];
+  };
+  int midpoints = 0;
+  for (const auto& [a, b] : edges) {
+    const Vec2 m = 0.5 * (a + b);
+    const bool in_tile = m.x > tile.x + 1 && m.y > tile.y + 1 && m.x < tile.x + 143 &&
+                         m.y < tile.y + 127;  // edges along the canvas border are clipped
+    if (length(b - a) < 2.0 || !in_tile || under_label(int(m.x), int(m.y))) continue;
+    ++midpoints;
+    EXPECT_GT(pixel_difference(plain, meshed, int(m.x), int(m.y)), 0.02)
+        << "edge " << a.x << "," << a.y << " - " << b.x << "," << b.y;
+  }
+  EXPECT_GT(midpoints, 30);
+  int far = 0, far_inside = 0;
+  for (int y = 0; y < plain.height; ++y) {
+    for (int x = 0; x < plain.width; ++x) {
+      const Vec2 centre{x + 0.5, y + 0.5};
+      double nearest = 1e300;
+      for (const auto& [a, b] : edges)
+        nearest = std::min(nearest, distance_to_segment(centre, a, b));
+      if (nearest <= 2.0) continue;
+      ++far;
+      far_inside += point_in_polygon(prepared.timeline.pose_at(1), 0.5 * (centre - tile));
+      ASSERT_LE(pixel_difference(plain, meshed, x, y), 1e-6) << x << "," << y;
+    }
+  }
+  EXPECT_GT(far, 1000);
+  EXPECT_GT(far_inside, 20);  // inside the cage too, between the mesh's edges
 }
 
 bool have_ffmpeg() {

@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <sstream>
 
 #include "renderer/image/image_io.h"
+#include "renderer/overlay/overlay.h"
+#include "renderer/trace/cell_grid.h"
 #include "tests/renderer/trace/trace_support.h"
 #include "tests/tools/cli_support.h"
 
@@ -43,6 +47,93 @@ TEST(CliCage, YamlLineAndPreview) {
   const ImageSize size = read_image_size(dir.file("p.png"));
   EXPECT_EQ(size.width, 72 * 10);  // enlarged ×⌊768 / 72⌋ so the labels read
   EXPECT_EQ(size.height, 64 * 10);
+}
+
+// The points of a `morphox cage -o` file.
+std::vector<Vec2> read_points(const std::string& path) {
+  std::vector<Vec2> points;
+  for (const std::string& line : lines_of(slurp(path))) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream in(line);
+    Vec2 p;
+    in >> p.x >> p.y;
+    points.push_back(p);
+  }
+  return points;
+}
+
+// `--preview` numbers every vertex: against the same drawing without labels (the enlarged
+// image over a checkerboard, the cage and its vertex dots), the pixels that differ are the
+// label boxes beside the vertices, one region per vertex, and each box is mostly changed.
+TEST(CliCage, PreviewLabelsEveryVertexBesideIt) {
+  TempDir dir;
+  write_blob(dir);
+  const CommandResult r = run_cli("cage " + dir.file("shape.png") + " --vertices 12 -o " +
+                                      dir.file("cage.txt") + " --preview " + dir.file("p.png"),
+                                  dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<Vec2> cage = read_points(dir.file("cage.txt"));
+  ASSERT_EQ(cage.size(), 12u);
+  for (std::size_t i = 0; i < cage.size(); ++i) {  // the minimum edge, end to end
+    EXPECT_GE(length(cage[(i + 1) % cage.size()] - cage[i]), 1.0) << i;
+  }
+  EXPECT_NE(r.err.find("none can be under 1 px"), std::string::npos) << r.err;
+
+  const double scale = 10;  // ⌊768 / 72⌋
+  Image unlabelled = resized(read_source_image(dir.file("shape.png")), scale);
+  put_over_checkerboard(unlabelled, 8);
+  for (std::size_t i = 0; i < cage.size(); ++i) {
+    draw_line(unlabelled, cage[i] * scale, cage[(i + 1) % cage.size()] * scale, 1.5,
+              {0.9f, 0.75f, 0.05f, 1.0f});
+  }
+  for (const Vec2& v : cage) draw_dot(unlabelled, v * scale, 3.0, {0.8f, 0.05f, 0.05f, 1.0f});
+  const Image preview = read_source_image(dir.file("p.png"));
+  ASSERT_EQ(preview.width, unlabelled.width);
+  ASSERT_EQ(preview.height, unlabelled.height);
+
+  struct Box {
+    int x0, y0, x1, y1;
+  };
+  std::vector<Box> boxes;
+  for (std::size_t k = 0; k < cage.size(); ++k) {
+    const Vec2 p = cage[k] * scale;
+    const std::array<int, 2> size = label_size(std::to_string(k), 2);
+    const int x0 = int(p.x) + 4, y0 = int(p.y) + 4;  // where cage_command draws it, clipped
+    boxes.push_back({std::max(0, x0), std::max(0, y0), std::min(preview.width, x0 + size[0]),
+                     std::min(preview.height, y0 + size[1])});
+    ASSERT_LT(boxes.back().x0, boxes.back().x1);
+    ASSERT_LT(boxes.back().y0, boxes.back().y1);
+  }
+  auto differs = [&](int x, int y) {
+    double d = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      d = std::max(d, double(std::abs(preview.at(x, y)[c] - unlabelled.at(x, y)[c])));
+    }
+    return d > 0.05;  // well above 8-bit rounding
+  };
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    const Box& b = boxes[k];
+    int changed = 0;
+    for (int y = b.y0; y < b.y1; ++y) {
+      for (int x = b.x0; x < b.x1; ++x) changed += differs(x, y);
+    }
+    EXPECT_GT(changed, (b.x1 - b.x0) * (b.y1 - b.y0) / 2) << "label " << k;
+  }
+  // Nothing else changed, and the changes form one region per vertex.
+  trace::CellGrid changed(preview.width, preview.height);
+  for (int y = 0; y < preview.height; ++y) {
+    for (int x = 0; x < preview.width; ++x) {
+      if (!differs(x, y)) continue;
+      changed.set(x, y, true);
+      const bool in_a_box = std::any_of(boxes.begin(), boxes.end(), [&](const Box& b) {
+        return x >= b.x0 && x < b.x1 && y >= b.y0 && y < b.y1;
+      });
+      ASSERT_TRUE(in_a_box) << x << "," << y;
+    }
+  }
+  int regions = 0;
+  trace::label_components(changed, regions);
+  EXPECT_EQ(regions, int(cage.size()));
 }
 
 TEST(CliCage, TransparentImageAndBadOptionsExitTwo) {
