@@ -21,6 +21,9 @@ namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
+// Closeness is not promised along bridges; merges may reach this much farther from one (px).
+constexpr double kBridgeSlack = 1.0;
+
 // Segments a-b and c-d share a point (lattice or half-lattice coordinates: exact).
 bool segments_meet(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   auto side = [](Vec2 p, Vec2 q, Vec2 r) {
@@ -205,7 +208,9 @@ bool CageBounds::clear(Vec2 a, Vec2 b) const {
 
 double CageBounds::nearest(Vec2 p) const {
   double best = std::numeric_limits<double>::infinity();
-  for (const auto& [c, d] : bridge_lines_) best = std::min(best, distance_to_segment(p, c, d));
+  for (const auto& [c, d] : bridge_lines_) {
+    best = std::min(best, distance_to_segment(p, c, d) - kBridgeSlack);
+  }
   const double r = std::min(best, reach_);
   all_rim_in(p.x - r, p.y - r, p.x + r, p.y + r, [&](int x, int y) {
     best = std::min(best, pixel_distance(p, x, y));

@@ -25,7 +25,8 @@ bool contains_required(const std::vector<Vec2>& cage, const CellGrid& required);
 
 /// What polishing keeps, in pixels (docs/tracing.md, "Bounds"): every visible pixel's square
 /// and every bridge's centre line at least `margin` inside the cage, and every point of the
-/// cage within `reach` of one of them. Only rim pixels are looked at: a shape has one wherever
+/// cage within `reach` of a visible pixel or `reach` + 1 px of a bridge's line (closeness is
+/// not promised along bridges). Only rim pixels are looked at: a shape has one wherever
 /// a path from outside reaches it, and the nearest visible point of an outside point is on one.
 class CageBounds {
  public:

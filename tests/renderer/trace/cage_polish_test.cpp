@@ -34,6 +34,10 @@ TEST(CageBounds, ClearanceReachAndEnclosure) {
                            3.0);
   EXPECT_FALSE(bridged.clear({1.5, 0}, {1.5, 8}));
   EXPECT_TRUE(bridged.close({1.5, 0}, {1.5, 8}));
+  // Closeness is not promised along bridges: 1 px more room there (3.5 px, not 4.5 px).
+  EXPECT_TRUE(bridged.close({5.5, 2}, {5.5, 6}));
+  EXPECT_FALSE(bridged.close({6.5, 2}, {6.5, 6}));
+  EXPECT_FALSE(bounds.close({5.5, 2}, {5.5, 6}));
 }
 
 TEST(CagePolish, ShortEdgesAreMergedWithinTheBounds) {
