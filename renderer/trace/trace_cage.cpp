@@ -1,5 +1,6 @@
 // The tracer (docs/tracing.md): pixels → cells → grown regions → lattice outline → simplified
-// cage. Distances are in cells (kFine cells per pixel side) until the very end.
+// cage → short edges merged. Distances are in cells (kFine cells per pixel side) until the
+// merges, which work in pixels against the visible pixels themselves.
 
 #include "renderer/trace/trace_cage.h"
 
@@ -60,7 +61,7 @@ struct Attempt {
 };
 
 // The cage on the lattice lattice_cells(tolerance), or on a finer one where a coarser one cannot
-// keep every promise (a safeguard: docs/tracing.md).
+// keep every promise (safeguards: docs/tracing.md).
 Attempt trace_once(const PixelMask& mask, const TraceOptions& options, double tolerance) {
   const int pad = int(std::ceil(options.margin + tolerance / 2)) + 3;
   const Frame frame = trace::make_frame(mask, pad);
@@ -88,10 +89,13 @@ Attempt trace_once(const PixelMask& mask, const TraceOptions& options, double to
     const double lattice_px = double(lattice) / kFine;
     trace::merge_short_edges(cage, bounds, kMinEdge, lattice_px);
     trace::start_at_top_left(cage);
+    bool short_edge = false;
     for (std::size_t i = 0; i < cage.size(); ++i) {
-      if (length(cage[(i + 1) % cage.size()] - cage[i]) < kMinEdge) {
-        throw std::logic_error("trace_cage: an edge shorter than the minimum could not be merged");
-      }
+      short_edge = short_edge || length(cage[(i + 1) % cage.size()] - cage[i]) < kMinEdge;
+    }
+    if (short_edge) {  // a safeguard like the one above: the tests never see it
+      if (lattice > 1) continue;
+      throw std::logic_error("trace_cage: an edge shorter than the minimum could not be merged");
     }
     return {std::move(cage), regions->shapes, regions->bridges, lattice_px};
   }
