@@ -243,10 +243,10 @@ bool CageBounds::encloses_no_pixel(std::span<const Vec2> loop) const {
   });
 }
 
-// The lattice points within about 1 px of m, nearest first (ties in row order): where a short
-// edge's two ends may become one.
-std::vector<Vec2> points_near(Vec2 m, double lattice) {
-  const int spread = int(std::ceil(1.0 / lattice));
+// The lattice points within max(1, min_edge / 2) px of m on each axis, nearest first (ties in
+// row order): where a short edge's two ends may become one.
+std::vector<Vec2> points_near(Vec2 m, double lattice, double min_edge) {
+  const int spread = int(std::ceil(std::max(1.0, min_edge / 2) / lattice));
   const Vec2 snapped{std::round(m.x / lattice), std::round(m.y / lattice)};
   std::vector<std::pair<double, Vec2>> near;
   for (int dy = -spread; dy <= spread; ++dy) {
@@ -274,7 +274,7 @@ void merge_short_edges(std::vector<Vec2>& cage, const CageBounds& bounds, double
         fixed = try_replace(cage, j, 1, std::nullopt, bounds) ||
                 try_replace(cage, i, 1, std::nullopt, bounds);
         if (!fixed) {
-          for (const Vec2& p : points_near(0.5 * (u + v), lattice)) {
+          for (const Vec2& p : points_near(0.5 * (u + v), lattice, min_edge)) {
             if ((fixed = try_replace(cage, i, 2, p, bounds))) break;
           }
         }

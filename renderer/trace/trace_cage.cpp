@@ -23,9 +23,12 @@ using trace::kRootTwo;
 using trace::PixelMask;
 using trace::Regions;
 
-// No edge is shorter (px): short edges are merged under exact checks of every promise, and a
-// cage where that fails is an internal error (docs/tracing.md, "Edge lengths").
-constexpr double kMinEdge = 1.0;
+// No edge is shorter (px) than this at a tolerance: 1 px, and from a tolerance of 2 px half of
+// it, up to 4 px (a wider tolerance leaves room for longer edges). Short edges are merged under
+// exact checks of every promise (docs/tracing.md, "Edge lengths").
+double min_edge_for(double tolerance) {
+  return std::clamp(tolerance / 2, 1.0, 4.0);
+}
 
 // The vertex lattice, in cells (1, 2 or 4: 0.25, 0.5 or 1 px), for a tolerance in px. Every
 // vertex is a lattice point, so no edge is shorter than one lattice step. A coarser lattice
@@ -87,11 +90,12 @@ Attempt trace_once(const PixelMask& mask, const TraceOptions& options, double to
     const trace::CageBounds bounds(mask, std::move(bridge_lines), options.margin,
                                    options.margin + tolerance + 1.0);
     const double lattice_px = double(lattice) / kFine;
-    trace::merge_short_edges(cage, bounds, kMinEdge, lattice_px);
+    trace::merge_short_edges(cage, bounds, min_edge_for(tolerance), lattice_px);
     trace::start_at_top_left(cage);
     bool short_edge = false;
     for (std::size_t i = 0; i < cage.size(); ++i) {
-      short_edge = short_edge || length(cage[(i + 1) % cage.size()] - cage[i]) < kMinEdge;
+      short_edge =
+          short_edge || length(cage[(i + 1) % cage.size()] - cage[i]) < min_edge_for(tolerance);
     }
     if (short_edge) {  // a safeguard like the one above: the tests never see it
       if (lattice > 1) continue;
@@ -204,17 +208,17 @@ TracedCage trace_cage(const Image& image, const TraceOptions& options) {
       attempt = std::move(at_high);
       result.tolerance = high;
     }
-    if (!trace::split_to(attempt.vertices, n, kMinEdge)) {
+    if (!trace::split_to(attempt.vertices, n, min_edge_for(result.tolerance))) {
       throw TraceError("vertices: " + std::to_string(n) + " are too many for this shape; " +
-                       "edges of at least " + number_text(kMinEdge) + " px allow at most " +
-                       std::to_string(attempt.vertices.size()));
+                       "edges of at least " + number_text(min_edge_for(result.tolerance)) +
+                       " px allow at most " + std::to_string(attempt.vertices.size()));
     }
   }
   result.vertices = std::move(attempt.vertices);
   result.shapes = options.largest ? shapes_before : attempt.shapes;
   result.bridges = attempt.bridges;
   result.lattice = attempt.lattice;
-  result.min_edge = kMinEdge;
+  result.min_edge = min_edge_for(result.tolerance);
   result.shortest_edge = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < result.vertices.size(); ++i) {
     result.shortest_edge =

@@ -5,7 +5,7 @@
 /// - contains every visible pixel's square with at least `margin` px to spare (so a rest-pose
 ///   render with `exterior: clear` shows every visible pixel unchanged),
 /// - stays within margin + tolerance + 1 px of the visible pixels, except along bridges, and
-/// - has no edge shorter than 1 px.
+/// - has no edge shorter than 1 px, or half the tolerance up to 4 px.
 /// Integer grid work and one serial simplification: the same cage on every machine.
 
 #include <optional>

@@ -77,7 +77,7 @@ TEST(CliCage, PreviewLabelsEveryVertexBesideIt) {
   for (std::size_t i = 0; i < cage.size(); ++i) {  // the minimum edge, end to end
     EXPECT_GE(length(cage[(i + 1) % cage.size()] - cage[i]), 1.0) << i;
   }
-  EXPECT_NE(r.err.find("none can be under 1 px"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("none can be under "), std::string::npos) << r.err;
 
   const double scale = 10;  // ⌊768 / 72⌋
   Image unlabelled = resized(read_source_image(dir.file("shape.png")), scale);

@@ -63,9 +63,10 @@ TEST(TracedExample, ReadmeCageAndCheck) {
   CommandResult r = run_cli(
       "cage " + kExample + "/creature.png --vertices 24 --preview " + dir.file("cage.png"), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  // A comment line, then "x y" per vertex; the summary names the lattice (at 7.3 px: 1 px).
+  // A comment line, then "x y" per vertex; the summary names the minimum edge (half the
+  // tolerance found, 7.3271484375 px).
   EXPECT_EQ(lines_of(r.out).size(), 25u) << r.out;
-  EXPECT_NE(r.err.find("none can be under 1 px"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("none can be under 3.66357421875 px"), std::string::npos) << r.err;
   EXPECT_GE(read_image_size(dir.file("cage.png")).width, 320);
   r = run_cli("check " + kExample + "/scene.yaml", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;

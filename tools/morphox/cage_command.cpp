@@ -88,7 +88,9 @@ int run_cage(const CageOptions& o) {
 Command add_cage_command(CLI::App& app) {
   auto o = std::make_shared<CageOptions>();
   CLI::App* sub = app.add_subcommand(
-      "cage", "Trace a cage from an image's alpha (a simple polygon; no edge shorter than 1 px)");
+      "cage",
+      "Trace a cage from an image's alpha (a simple polygon; no edge shorter than 1 px, or half "
+      "the tolerance up to 4 px)");
   sub->add_option("image", o->image, "Image to trace (any format OpenImageIO reads)")->required();
   sub->add_option("--alpha", o->trace.alpha,
                   "Trace pixels with alpha above this (default: any pixel visible in 8 bits)");

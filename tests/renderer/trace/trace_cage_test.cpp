@@ -49,13 +49,15 @@ TEST(TraceCage, LargerToleranceNeedsFewerVerticesAndEdgesAreNotSlivers) {
 }
 
 // The stated minimum edge length (docs/tracing.md, "Edge lengths"): no edge shorter than
-// 1 px at any tolerance, while containment and closeness still hold (closeness is checked on
-// one shape only: it does not hold along bridges), and the vertices on a lattice of 0.25 px
-// below a tolerance of 3 px, 0.5 px below 6 px and 1 px from 6 px on. Checked on the blob, two
+// 1 px, or half the tolerance up to 4 px, while containment and closeness still hold (closeness is
+// checked on one shape only: it does not hold along bridges), and the vertices on a lattice of 0.25
+// px below a tolerance of 3 px, 0.5 px below 6 px and 1 px from 6 px on. Checked on the blob, two
 // shapes and a ring, the star of examples/01 and the creature of examples/07, by tolerance
 // and by vertex count. (Before the merges under exact bounds, the star at 1 px had edges of
 // 0.75 px and every shape at 0 px edges of 0.25 px.)
-constexpr double kMinimumEdge = 1.0;
+double expected_min_edge(double tolerance) {
+  return tolerance >= 8.0 ? 4.0 : tolerance >= 2.0 ? tolerance / 2 : 1.0;
+}
 
 double expected_lattice(double tolerance) {
   return tolerance >= 6.0 ? 1.0 : tolerance >= 3.0 ? 0.5 : 0.25;
@@ -72,8 +74,8 @@ double shortest_edge(const std::vector<Vec2>& cage) {
 void expect_minimum_edge(const Image& image, const TraceOptions& options, bool check_bounds) {
   const TracedCage cage = trace_cage(image, options);
   EXPECT_EQ(cage.lattice, expected_lattice(cage.tolerance));
-  EXPECT_EQ(cage.min_edge, kMinimumEdge);
-  EXPECT_GE(shortest_edge(cage.vertices), kMinimumEdge);
+  EXPECT_EQ(cage.min_edge, expected_min_edge(cage.tolerance));
+  EXPECT_GE(shortest_edge(cage.vertices), cage.min_edge);
   EXPECT_EQ(cage.shortest_edge, shortest_edge(cage.vertices));
   for (const Vec2& v : options.vertices ? std::vector<Vec2>{} : cage.vertices) {  // lattice points
     EXPECT_EQ(v.x / cage.lattice, std::round(v.x / cage.lattice));
@@ -99,10 +101,10 @@ std::vector<std::pair<std::string, Image>> edge_test_images() {
            })}};
 }
 
-TEST(TraceCage, NoEdgeIsShorterThanOnePixelAtAnyTolerance) {
+TEST(TraceCage, NoEdgeIsShorterThanTheMinimumAtAnyTolerance) {
   for (const auto& [name, image] : edge_test_images()) {
     for (const double margin : {0.0, 4.0}) {
-      for (const double tolerance : {0.0, 0.5, 1.0, 2.0, 3.0, 4.0, 6.0, 8.0}) {
+      for (const double tolerance : {0.0, 0.5, 1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0}) {
         SCOPED_TRACE(::testing::Message()
                      << name << " margin " << margin << " tolerance " << tolerance);
         TraceOptions options;
@@ -114,7 +116,7 @@ TEST(TraceCage, NoEdgeIsShorterThanOnePixelAtAnyTolerance) {
   }
 }
 
-TEST(TraceCage, NoEdgeIsShorterThanOnePixelWithAnExactCount) {
+TEST(TraceCage, NoEdgeIsShorterThanTheMinimumWithAnExactCount) {
   for (const auto& [name, image] : edge_test_images()) {
     for (const int n : {8, 24}) {
       SCOPED_TRACE(::testing::Message() << name << " vertices " << n);
@@ -204,12 +206,12 @@ Image sliver_prone_shape(int kind, std::mt19937& rng) {
   });
 }
 
-TEST(TraceCage, NoEdgeIsShorterThanOnePixelOnSliverProneShapes) {
+TEST(TraceCage, NoEdgeIsShorterThanTheMinimumOnSliverProneShapes) {
   std::mt19937 rng(1);
   for (int trial = 0; trial < 10; ++trial) {
     const Image image = sliver_prone_shape(trial % 5, rng);
     for (const double margin : {0.0, 0.3, 4.0}) {
-      for (const double tolerance : {0.0, 0.5, 1.0, 2.0}) {
+      for (const double tolerance : {0.0, 1.0, 2.0, 5.0, 8.0}) {
         SCOPED_TRACE(::testing::Message()
                      << "shape " << trial << " margin " << margin << " tolerance " << tolerance);
         TraceOptions options;
