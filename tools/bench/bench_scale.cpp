@@ -10,10 +10,12 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "renderer/render/frame_renderer.h"
 #include "renderer/render/prepare.h"
+#include "scene/diagnostic.h"
 #include "tools/bench/bench_scenes.h"
 
 namespace morphox::bench {
@@ -75,7 +77,16 @@ void scale_case(benchmark::State& state, CoordinateMethod method, Exterior exter
   std::size_t vertices = 0, triangles = 0, table = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    const PreparedScene prepared = prepare_scene(scene, source);
+    std::optional<PreparedScene> maybe;
+    try {
+      maybe.emplace(prepare_scene(scene, source));
+    } catch (const SceneError& e) {  // e.g. over the memory budget: the sweep records why
+      state.SkipWithError(
+          (e.diagnostics.empty() ? std::string("refused") : format_diagnostic(e.diagnostics[0]))
+              .c_str());
+      break;
+    }
+    const PreparedScene& prepared = *maybe;
     const auto t1 = std::chrono::steady_clock::now();
     for (int frame = 1; frame <= 4; ++frame) {
       Image image = render_frame(prepared, frame);
