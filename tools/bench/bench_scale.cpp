@@ -2,7 +2,8 @@
 // of n vertices (radii 0.4·min(w, h)·(1 ± 0.05)) morphing to its circle, against n at 1080p
 // and against the plate size at n = 64, for each coordinate method (docs/performance.md,
 // *Scale*). Peak memory is the process's (getrusage), so run one case per process:
-//   morphox_bench --benchmark_filter='BM_Scale/mean_value_clear/512/1080$' --benchmark_format=json
+//   morphox_bench --benchmark_format=json \
+//     --benchmark_filter='scale_case/mean_value_clear/n:1024/plate:1080/'
 
 #include <sys/resource.h>
 
