@@ -75,10 +75,16 @@ for t in "${targets[@]}"; do
   end=$((SECONDS + seconds))
   failed=0
   while ((SECONDS < end)); do
-    if "$build/tools/fuzz/fuzz_$t" "$work/corpus/$t" \
-         -dict="$fuzz_dir/scene.dict" -max_total_time=$((end - SECONDS)) -timeout=1 \
-         -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$work/findings/$t/" \
-         >> "$log" 2>&1; then
+    # A watchdog: libFuzzer reports a timeout from its SIGALRM handler, which allocates; if the
+    # alarm lands inside the sanitizer's allocator the process deadlocks and never exits.
+    budget=$((end - SECONDS))
+    timeout -s KILL $((budget + 120)) "$build/tools/fuzz/fuzz_$t" "$work/corpus/$t" \
+      -dict="$fuzz_dir/scene.dict" -max_total_time=$budget -timeout=1 \
+      -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$work/findings/$t/" \
+      >> "$log" 2>&1 && break
+    if (($? == 137)); then
+      echo "   fuzz_$t hung (deadlocked reporting a timeout); killed by the watchdog" | tee -a "$log"
+      failed=1
       break
     fi
     spurious=()
