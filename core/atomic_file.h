@@ -5,13 +5,23 @@
 /// into one folder at the same time.
 
 #include <string>
+#include <vector>
 
 namespace morphox {
 
 /// A name in path's folder that no other thread, process or machine uses at the same time:
-/// `<stem>.tmp-<pid>-<64 random bits in hex><extension>`, the real extension last so that
-/// writers choosing a format by extension still recognise it.
+/// `<stem>.tmp-<host>~<pid namespace>-<pid>-<64 random bits in hex><extension>`, the real
+/// extension last so that writers choosing a format by extension still recognise it. Host,
+/// namespace and pid say who wrote it, so that orphaned_temp_files can tell a dead writer's
+/// file from a live one's.
 std::string temp_path_beside(const std::string& path);
+
+/// The temp files (temp_path_beside names) of the files in `paths` that a process on this
+/// machine left when it died (SIGKILL, out-of-memory killer) and that will never be renamed:
+/// their writer's pid no longer exists. Sorted. Never a live process's temp file, nor one
+/// written on another machine or in another pid namespace (its pid cannot be checked from
+/// here), nor one for a file not in `paths`.
+std::vector<std::string> orphaned_temp_files(const std::vector<std::string>& paths);
 
 /// Renames `temp` to `path`, replacing it. Returns "" on success; otherwise removes `temp` and
 /// returns the system's reason.

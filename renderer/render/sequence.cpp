@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/atomic_file.h"
 #include "core/parallel.h"
 #include "renderer/image/image_io.h"
 #include "renderer/render/frame_passes.h"
@@ -80,6 +81,10 @@ SequenceReport render_sequence(const PreparedScene& prepared, const SequenceOpti
                                "': " + ec.message());
     }
   }
+
+  // A killed render's temp files for these frames would otherwise stay forever beside them;
+  // only those whose writer is gone go (another render may be writing these frames now).
+  for (const std::string& orphan : orphaned_temp_files(paths)) remove_quietly(orphan);
 
   SequenceReport report;
   std::mutex mutex;

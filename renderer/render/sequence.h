@@ -73,7 +73,8 @@ void refuse_existing_outputs(const std::string& pattern, const std::vector<int>&
 /// Renders and writes the frames with `prepared.settings` (output depth and frame rate
 /// included). Under ExistingFiles::refuse, refuse_existing_outputs first. Throws ImageIoError /
 /// std::runtime_error on failure (the first failing frame in frame order); frames already
-/// renamed into place stay complete.
+/// renamed into place stay complete. First removes the frames' temp files that a killed
+/// process on this machine left (orphaned_temp_files), so reruns leave no debris.
 SequenceReport render_sequence(const PreparedScene& prepared, const SequenceOptions& options);
 
 }  // namespace morphox
