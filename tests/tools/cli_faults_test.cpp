@@ -9,11 +9,14 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
+#include "core/atomic_file.h"
 #include "renderer/image/image_io.h"
 #include "tests/tools/cli_support.h"
 
@@ -79,40 +82,84 @@ void render_reference(const TempDir& dir, const std::string& scene) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
 }
 
-TEST(CliFaults, SigkillMidRenderThenSkipExistingGivesIdenticalFrames) {
+std::vector<std::string> temp_names(const std::vector<std::string>& names) {
+  std::vector<std::string> temps;
+  std::copy_if(names.begin(), names.end(), std::back_inserter(temps), is_temp_name);
+  return temps;
+}
+
+// Renders `scene` to out/ in a child process and SIGKILLs it (no handler runs, nothing is
+// cleaned up) at a moment when at least `complete` frames are final and a frame's temp file is
+// being written: the child is stopped (SIGSTOP) whenever a temp file is seen, and killed only if
+// one is still there once it stands still, else continued. Returns out/'s names at the kill.
+std::vector<std::string> kill_while_a_frame_is_written(const TempDir& dir, const std::string& scene,
+                                                       std::size_t complete) {
+  int out_fd = -1;
+  const pid_t pid = testing::spawn_cli({"render", scene, "-q", "--threads", "2"}, out_fd);
+  EXPECT_GT(pid, 0);
+  if (pid <= 0) return {};
+  ::close(out_fd);
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  int status = 0;
+  while (std::chrono::steady_clock::now() < give_up) {
+    std::vector<std::string> names = files_in(dir.path() / "out");
+    const std::size_t temps = temp_names(names).size();
+    if (temps > 0 && names.size() - temps >= complete) {
+      ::kill(pid, SIGSTOP);
+      if (::waitpid(pid, &status, WUNTRACED) != pid || !WIFSTOPPED(status)) break;
+      names = files_in(dir.path() / "out");
+      if (!temp_names(names).empty()) {
+        ::kill(pid, SIGKILL);
+        EXPECT_EQ(::waitpid(pid, &status, 0), pid);
+        EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+        return names;
+      }
+      ::kill(pid, SIGCONT);  // the frame was renamed in between: wait for the next one
+    }
+    if (::waitpid(pid, &status, WNOHANG) == pid) break;
+    ::usleep(200);
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, &status, 0);
+  ADD_FAILURE() << "the render ended (or hung) before a frame was being written after " << complete
+                << " complete frames";
+  return {};
+}
+
+TEST(CliFaults, SigkillWhileAFrameIsWrittenThenSkipExistingGivesIdenticalFramesAndNoDebris) {
   TempDir dir;
   const std::string scene = fault_scene(dir);
   render_reference(dir, scene);
+  // Kill points early, midway and late in the sequence; each rerun resumes the killed one.
+  for (const std::size_t complete : {1u, 4u, 8u}) {
+    SCOPED_TRACE("killed after " + std::to_string(complete) + " complete frames");
+    fs::remove_all(dir.path() / "out");
+    const std::vector<std::string> at_kill = kill_while_a_frame_is_written(dir, scene, complete);
+    ASSERT_FALSE(temp_names(at_kill).empty());
+    ASSERT_LT(at_kill.size() - temp_names(at_kill).size(), 12u);
+    // Whatever has a final name is complete: the reference's bytes.
+    for (const std::string& n : at_kill) {
+      if (!is_temp_name(n)) {
+        EXPECT_EQ(slurp(dir.file("out/" + n)), slurp(dir.file("ref/" + n))) << n;
+      }
+    }
+    // A temp file of a live writer (this test process) for a frame the rerun renders: another
+    // render writing into the folder now, which the rerun must not disturb.
+    std::string live;
+    for (int f = 12; f >= 1 && live.empty(); --f) {
+      const std::string frame =
+          dir.file("out/f." + std::string(f < 10 ? "000" : "00") + std::to_string(f) + ".png");
+      if (!fs::exists(frame)) live = temp_path_beside(frame);
+    }
+    std::ofstream(live) << "\x89PNG\r\n";
 
-  int out_fd = -1;
-  const pid_t pid =
-      testing::spawn_cli({"render", scene, "--progress", "lines", "--threads", "2"}, out_fd);
-  ASSERT_GT(pid, 0);
-  // SIGKILL (no handler runs, no clean-up) once the first frame is written.
-  char buffer[256];
-  const ssize_t n = ::read(out_fd, buffer, sizeof buffer);
-  EXPECT_GT(n, 0);
-  ::kill(pid, SIGKILL);
-  ::close(out_fd);
-  int status = 0;
-  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  ASSERT_TRUE(WIFSIGNALED(status));
-  const std::vector<std::string> left = files_in(dir.path() / "out");
-  EXPECT_LT(left.size(), 12u);
-
-  // What a kill during an encode leaves: a partial temp file beside its frame (a kill at that
-  // instant cannot be timed, so one is planted), and a zero-byte one.
-  std::ofstream(dir.file("out/f.0007.tmp-999999-00000000deadbeef.png")) << "\x89PNG\r\n";
-  std::ofstream(dir.file("out/f.0008.tmp-999998-00000000deadbeef.png"));
-  const CommandResult resume = run("render " + scene + " -q --skip-existing", dir);
-  ASSERT_EQ(resume.exit_code, 0) << resume.err;
-  // All frames as an undisturbed render; the debris is left alone (another process could own
-  // it) and the rerun adds none.
-  for (const std::string& n : compare_frames(dir, "ref", "out")) {
-    EXPECT_TRUE(is_temp_name(n)) << n;
-    EXPECT_TRUE(std::find(left.begin(), left.end(), n) != left.end() ||
-                n.find("deadbeef") != std::string::npos)
-        << n;
+    const CommandResult resume = run("render " + scene + " -q --skip-existing", dir);
+    ASSERT_EQ(resume.exit_code, 0) << resume.err;
+    // Every frame as the undisturbed render; the killed render's temp files are gone, the live
+    // writer's is untouched, and the rerun left none of its own.
+    EXPECT_EQ(compare_frames(dir, "ref", "out"),
+              std::vector<std::string>{fs::path(live).filename()});
+    EXPECT_EQ(slurp(live), "\x89PNG\r\n");
   }
 }
 
