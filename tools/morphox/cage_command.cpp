@@ -22,19 +22,13 @@ struct CageOptions {
   std::string preview;  // --preview PNG
 };
 
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
-}
-
 std::string cage_text(const TracedCage& cage, const CageOptions& o) {
   std::ostringstream out;
   if (o.yaml) return "cage: " + cage_points_text(cage.vertices) + "\n";
   out << "# cage traced from " << o.image << ": " << cage.vertices.size() << " vertices, margin "
-      << number(o.trace.margin) << " px, tolerance " << number(cage.tolerance)
-      << " px, shortest edge " << number(cage.shortest_edge) << " px\n";
-  for (const Vec2& v : cage.vertices) out << number(v.x) << " " << number(v.y) << "\n";
+      << exact_number(o.trace.margin) << " px, tolerance " << exact_number(cage.tolerance)
+      << " px, shortest edge " << exact_number(cage.shortest_edge) << " px\n";
+  for (const Vec2& v : cage.vertices) out << exact_number(v.x) << " " << exact_number(v.y) << "\n";
   return out.str();
 }
 
@@ -77,9 +71,9 @@ int run_cage(const CageOptions& o) {
   }
   std::cerr << "morphox: traced " << cage.vertices.size() << " vertices around "
             << cage.visible_pixels << " visible pixels (" << cage.shapes << " shape(s), "
-            << cage.bridges << " bridge(s)); tolerance " << number(cage.tolerance)
-            << " px, shortest edge " << number(cage.shortest_edge) << " px (none can be under "
-            << number(cage.lattice) << " px)\n";
+            << cage.bridges << " bridge(s)); tolerance " << exact_number(cage.tolerance)
+            << " px, shortest edge " << exact_number(cage.shortest_edge)
+            << " px (none can be under " << exact_number(cage.lattice) << " px)\n";
   return kExitOk;
 }
 

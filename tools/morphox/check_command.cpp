@@ -48,13 +48,6 @@ std::string json_string(std::string_view s) {
   return out + "\"";
 }
 
-// Shortest text that reads back as the same double.
-std::string json_number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
-}
-
 template <typename T, typename F>
 std::string json_list(const std::vector<T>& items, F&& format) {
   std::string out = "[";
@@ -89,21 +82,22 @@ void print_json(const Scene& scene, ImageSize size, int cw, int ch) {
       << "  \"image\": {\"path\": " << json_string(scene.image) << ", \"width\": " << size.width
       << ", \"height\": " << size.height << "},\n"
       << "  \"canvas\": {\"width\": " << cw << ", \"height\": " << ch << ", \"offset\": ["
-      << json_number(scene.canvas.offset.x) << ", " << json_number(scene.canvas.offset.y)
-      << "], \"background\": [" << json_number(scene.canvas.background[0]) << ", "
-      << json_number(scene.canvas.background[1]) << ", " << json_number(scene.canvas.background[2])
-      << ", " << json_number(scene.canvas.background[3]) << "]},\n"
+      << exact_number(scene.canvas.offset.x) << ", " << exact_number(scene.canvas.offset.y)
+      << "], \"background\": [" << exact_number(scene.canvas.background[0]) << ", "
+      << exact_number(scene.canvas.background[1]) << ", "
+      << exact_number(scene.canvas.background[2]) << ", "
+      << exact_number(scene.canvas.background[3]) << "]},\n"
       << "  \"cage\": {\"vertices\": " << scene.cage.size() << ", \"points\": "
       << json_list(
              scene.cage,
-             [](const Vec2& v) { return "[" + json_number(v.x) + ", " + json_number(v.y) + "]"; })
+             [](const Vec2& v) { return "[" + exact_number(v.x) + ", " + exact_number(v.y) + "]"; })
       << "},\n"
       << "  \"coordinates\": {\"method\": " << json_string(enum_name(c.method))
       << ", \"mapping\": " << json_string(enum_name(c.mapping))
       << ", \"exterior\": " << json_string(enum_name(c.exterior))
-      << ", \"mesh\": {\"spacing\": " << json_number(c.mesh.spacing)
-      << ", \"tolerance\": " << json_number(c.mesh.tolerance)
-      << ", \"map_tolerance\": " << json_number(c.mesh.map_tolerance)
+      << ", \"mesh\": {\"spacing\": " << exact_number(c.mesh.spacing)
+      << ", \"tolerance\": " << exact_number(c.mesh.tolerance)
+      << ", \"map_tolerance\": " << exact_number(c.mesh.map_tolerance)
       << "}, \"open_edges\": " << json_list(c.green.open_edges, integer) << "},\n"
       << "  \"sampling\": {\"filter\": " << json_string(enum_name(scene.sampling.filter)) << "},\n"
       << "  \"timeline\": {\"fps\": [" << t.fps.numerator << ", " << t.fps.denominator

@@ -59,12 +59,16 @@ std::optional<std::vector<int>> frames_or_report(const Scene& scene, const std::
   return std::move(parsed.frames);
 }
 
+std::string exact_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
 std::string cage_points_text(const std::vector<Vec2>& cage) {
   std::string text = "[";
-  char number[64];
   for (std::size_t i = 0; i < cage.size(); ++i) {
-    std::snprintf(number, sizeof number, "%s[%.17g, %.17g]", i ? ", " : "", cage[i].x, cage[i].y);
-    text += number;
+    text += (i ? ", [" : "[") + exact_number(cage[i].x) + ", " + exact_number(cage[i].y) + "]";
   }
   return text + "]";
 }

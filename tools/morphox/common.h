@@ -42,6 +42,9 @@ CLI::Option* add_set_option(CLI::App& sub, std::vector<std::string>& overrides);
 /// timeline.frames. Prints the error and returns nullopt for an invalid spec.
 std::optional<std::vector<int>> frames_or_report(const Scene& scene, const std::string& spec);
 
+/// `v` as text that reads back as the same double (`%.17g`): cage files, scenes, JSON.
+std::string exact_number(double v);
+
 /// `[[x, y], [x, y], …]` with full precision: a cage as a scene writes it.
 std::string cage_points_text(const std::vector<Vec2>& cage);
 

@@ -27,14 +27,14 @@ struct InitOptions {
   bool force = false;
 };
 
-std::string number(double v) {
+std::string rounded_number(double v) {
   std::ostringstream out;
   out << std::round(v * 100) / 100;
   return out.str();
 }
 
 std::string point(Vec2 p) {
-  return "[" + number(p.x) + ", " + number(p.y) + "]";
+  return "[" + rounded_number(p.x) + ", " + rounded_number(p.y) + "]";
 }
 
 std::string starter_scene(const InitOptions& o, const std::string& image_path, const Image& source,
@@ -54,13 +54,14 @@ std::string starter_scene(const InitOptions& o, const std::string& image_path, c
     << "\n"
     << "# The rest cage is traced from the image's alpha whenever the scene is used, so it "
        "follows\n"
-    << "# the image when that changes: " << o.vertices << " vertices, at least " << number(o.margin)
-    << " px clear of every\n"
+    << "# the image when that changes: " << o.vertices << " vertices, at least "
+    << rounded_number(o.margin) << " px clear of every\n"
     << "# visible pixel. `morphox cage " << image_path << " --vertices " << o.vertices
     << " --preview cage.png`\n"
     << "# draws it with its vertex numbers (for `move:` and groups); `--yaml` prints it as a\n"
     << "# list to paste here instead, to keep it fixed.\n"
-    << "cage: {trace: {margin: " << number(o.margin) << ", vertices: " << o.vertices << "}}\n"
+    << "cage: {trace: {margin: " << rounded_number(o.margin) << ", vertices: " << o.vertices
+    << "}}\n"
     << "\n"
     << "coordinates:\n"
     << "  method: mean-value    # or harmonic, green\n"
