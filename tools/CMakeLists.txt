@@ -23,6 +23,15 @@ if(MORPHOX_PRECOMPILE_HEADERS)
   set_source_files_properties(morphox/point_list.cpp morphox/progress.cpp morphox/signals.cpp
                               PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endif()
+option(MORPHOX_UNITY_CLI "Compile the morphox program's command files in two unity batches" OFF)
+if(MORPHOX_UNITY_CLI)
+  # CLI11 is most of every command file's compile time; compiling the command files in two
+  # batches (one per core of a small CI machine) parses it twice instead of eleven times. The
+  # files without CLI11 stay separate.
+  set_target_properties(morphox PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+  set_source_files_properties(morphox/point_list.cpp morphox/progress.cpp morphox/signals.cpp
+                              PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
 # OpenImageIO is loaded at run time from the module beside the executable (image_module.h).
 add_dependencies(morphox morphox_image_oiio)
 

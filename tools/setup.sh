@@ -12,7 +12,8 @@
 # CI builds from scratch on a fresh machine (no ccache) and only runs the tests, so under
 # CI=true build/ leaves out tools/bench (no test runs it) and the packages only developers use
 # (Google Benchmark, OpenImageIO's command-line tools), and both builds precompile the heavy
-# headers (MORPHOX_PRECOMPILE_HEADERS).
+# headers (MORPHOX_PRECOMPILE_HEADERS) and compile the morphox program's command files in two
+# unity batches (MORPHOX_UNITY_CLI; a third of the CPU time of one file each).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -61,7 +62,7 @@ fi
 
 ci_options=()
 if ((ci)); then
-  ci_options=(-DMORPHOX_BUILD_BENCH=OFF -DMORPHOX_PRECOMPILE_HEADERS=ON)
+  ci_options=(-DMORPHOX_BUILD_BENCH=OFF -DMORPHOX_PRECOMPILE_HEADERS=ON -DMORPHOX_UNITY_CLI=ON)
 fi
 
 if [[ ! -f build/CMakeCache.txt ]]; then
