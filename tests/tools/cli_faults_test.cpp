@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -91,22 +92,27 @@ std::vector<std::string> temp_names(const std::vector<std::string>& names) {
 // Renders `scene` to out/ in a child process and SIGKILLs it (no handler runs, nothing is
 // cleaned up) at a moment when at least `complete` frames are final and a frame's temp file is
 // being written: the child is stopped (SIGSTOP) whenever a temp file is seen, and killed only if
-// one is still there once it stands still, else continued. Returns out/'s names at the kill.
-std::vector<std::string> kill_while_a_frame_is_written(const TempDir& dir, const std::string& scene,
-                                                       std::size_t complete) {
+// one is still there once it stands still, else continued. Returns out/'s names at the kill, or
+// nothing if the render finished first (this process was not scheduled in time; try again).
+std::optional<std::vector<std::string>> kill_while_a_frame_is_written(const TempDir& dir,
+                                                                      const std::string& scene,
+                                                                      std::size_t complete) {
   int out_fd = -1;
   const pid_t pid = testing::spawn_cli({"render", scene, "-q", "--threads", "2"}, out_fd);
   EXPECT_GT(pid, 0);
-  if (pid <= 0) return {};
+  if (pid <= 0) return std::nullopt;
   ::close(out_fd);
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  // Only a hung render meets this: it fails the test rather than stalling the suite.
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   int status = 0;
-  while (std::chrono::steady_clock::now() < give_up) {
+  bool reaped = false;  // never signal a pid after its process is gone (it may be reused)
+  while (!reaped && std::chrono::steady_clock::now() < give_up) {
     std::vector<std::string> names = files_in(dir.path() / "out");
     const std::size_t temps = temp_names(names).size();
     if (temps > 0 && names.size() - temps >= complete) {
       ::kill(pid, SIGSTOP);
-      if (::waitpid(pid, &status, WUNTRACED) != pid || !WIFSTOPPED(status)) break;
+      EXPECT_EQ(::waitpid(pid, &status, WUNTRACED), pid);
+      if (!WIFSTOPPED(status)) return std::nullopt;  // it ended just before the stop
       names = files_in(dir.path() / "out");
       if (!temp_names(names).empty()) {
         ::kill(pid, SIGKILL);
@@ -116,14 +122,15 @@ std::vector<std::string> kill_while_a_frame_is_written(const TempDir& dir, const
       }
       ::kill(pid, SIGCONT);  // the frame was renamed in between: wait for the next one
     }
-    if (::waitpid(pid, &status, WNOHANG) == pid) break;
+    reaped = ::waitpid(pid, &status, WNOHANG) == pid;
     ::usleep(200);
   }
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, &status, 0);
-  ADD_FAILURE() << "the render ended (or hung) before a frame was being written after " << complete
-                << " complete frames";
-  return {};
+  if (!reaped) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+    ADD_FAILURE() << "the render hung";
+  }
+  return std::nullopt;
 }
 
 TEST(CliFaults, SigkillWhileAFrameIsWrittenThenSkipExistingGivesIdenticalFramesAndNoDebris) {
@@ -133,8 +140,13 @@ TEST(CliFaults, SigkillWhileAFrameIsWrittenThenSkipExistingGivesIdenticalFramesA
   // Kill points early, midway and late in the sequence; each rerun resumes the killed one.
   for (const std::size_t complete : {1u, 4u, 8u}) {
     SCOPED_TRACE("killed after " + std::to_string(complete) + " complete frames");
-    fs::remove_all(dir.path() / "out");
-    const std::vector<std::string> at_kill = kill_while_a_frame_is_written(dir, scene, complete);
+    std::optional<std::vector<std::string>> killed;
+    for (int attempt = 0; attempt < 5 && !killed; ++attempt) {
+      fs::remove_all(dir.path() / "out");
+      killed = kill_while_a_frame_is_written(dir, scene, complete);
+    }
+    ASSERT_TRUE(killed) << "five renders finished before they could be killed";
+    const std::vector<std::string>& at_kill = *killed;
     ASSERT_FALSE(temp_names(at_kill).empty());
     ASSERT_LT(at_kill.size() - temp_names(at_kill).size(), 12u);
     // Whatever has a final name is complete: the reference's bytes.
