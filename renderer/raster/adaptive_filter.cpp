@@ -45,18 +45,21 @@ AdaptiveFootprint adaptive_footprint(double jxx, double jxy, double jyx, double 
   const double extent = std::max({1.0, std::sqrt(minor2), major / kAdaptiveMaxAnisotropy});
 
   const int top = level_count - 1;
-  double lod = std::min(std::log2(extent), double(top));
-  if (lod < kNegligibleBlend) lod = 0.0;
-  f.level = int(std::floor(lod));
-  // The two levels are blended over part of each octave only (kBlendStart … kBlendEnd).
-  const double start = f.level == 0 ? kFirstBlendStart : kBlendStart;
-  const double blend = std::clamp((lod - f.level - start) / (kBlendEnd - start), 0.0, 1.0);
-  if (blend >= 1.0 && f.level < top) {
-    f.level += 1;
-  } else if (f.level < top && blend >= kNegligibleBlend) {
-    f.blend = float(blend);
+  // Below lod ½ (extent < √2) level 0 alone and no blend, as below, without the logarithm.
+  if (extent * extent >= 2.0) {
+    double lod = std::min(std::log2(extent), double(top));
+    if (lod < kNegligibleBlend) lod = 0.0;
+    f.level = int(std::floor(lod));
+    // The two levels are blended over part of each octave only (kBlendStart … kBlendEnd).
+    const double start = f.level == 0 ? kFirstBlendStart : kBlendStart;
+    const double blend = std::clamp((lod - f.level - start) / (kBlendEnd - start), 0.0, 1.0);
+    if (blend >= 1.0 && f.level < top) {
+      f.level += 1;
+    } else if (f.level < top && blend >= kNegligibleBlend) {
+      f.blend = float(blend);
+    }
+    f.scale = std::ldexp(1.0, -f.level);
   }
-  f.scale = std::ldexp(1.0, -f.level);
 
   // Along the major axis, the extent beyond what the level filters.
   const double reach2 = major2 - extent * extent;
@@ -94,5 +97,23 @@ AdaptiveFootprint adaptive_footprint(double jxx, double jxy, double jyx, double 
   for (int k = 0; k <= f.probes; ++k) f.weight[std::size_t(k)] = float(w[k] / total);
   return f;
 }
+
+namespace adaptive_detail {
+
+Rgba filtered_sample(const Image& source, const MipPyramid& pyramid, const AdaptiveFootprint& f,
+                     Vec2 p) {
+  const double s = f.scale;
+  Rgba result = probe_level(pyramid.level(source, f.level), f, p.x * s, p.y * s, f.step_x * s,
+                            f.step_y * s, f.level == 0);
+  if (f.blend > 0.0f) {
+    const double s1 = 0.5 * s;
+    const Rgba coarse = probe_level(pyramid.level(source, f.level + 1), f, p.x * s1, p.y * s1,
+                                    f.step_x * s1, f.step_y * s1, false);
+    result += f.blend * (coarse - result);
+  }
+  return result;
+}
+
+}  // namespace adaptive_detail
 
 }  // namespace morphox

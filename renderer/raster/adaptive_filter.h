@@ -162,6 +162,18 @@ inline long mirror_index(long i, long size) {
   return i < size ? i : period - 1 - i;
 }
 
+// Bilinear interpolation at (u, v) with 0 ≤ u < width − 1 and 0 ≤ v < height − 1: the four
+// texels exist.
+inline Rgba bilinear_interior(ImageView level, double u, double v) {
+  const long x0 = sampling_detail::floor_small(u), y0 = sampling_detail::floor_small(v);
+  const float tx = float(u - double(x0)), ty = float(v - double(y0));
+  const float* a = level.at(int(x0), int(y0));
+  const float* c = a + std::size_t(level.width) * 4;
+  const Rgba top = load_rgba(a) + tx * (load_rgba(a + 4) - load_rgba(a));
+  const Rgba bottom = load_rgba(c) + tx * (load_rgba(c + 4) - load_rgba(c));
+  return top + ty * (bottom - top);
+}
+
 }  // namespace adaptive_detail
 
 /// Bilinear interpolation at texel-centre coordinates (u, v) of `level`, mirrored beyond its
@@ -176,14 +188,10 @@ inline Rgba bilinear_mirrored(ImageView level, double u, double v) {
   u = std::min(std::max(u, -kBound), kBound);
   v = std::min(std::max(v, -kBound), kBound);
   const long x0 = sampling_detail::floor_small(u), y0 = sampling_detail::floor_small(v);
-  const float tx = float(u - double(x0)), ty = float(v - double(y0));
   if (x0 >= 0 && y0 >= 0 && x0 + 1 < level.width && y0 + 1 < level.height) {
-    const float* a = level.at(int(x0), int(y0));
-    const float* c = a + std::size_t(level.width) * 4;
-    const Rgba top = load_rgba(a) + tx * (load_rgba(a + 4) - load_rgba(a));
-    const Rgba bottom = load_rgba(c) + tx * (load_rgba(c + 4) - load_rgba(c));
-    return top + ty * (bottom - top);
+    return adaptive_detail::bilinear_interior(level, u, v);
   }
+  const float tx = float(u - double(x0)), ty = float(v - double(y0));
   const int xa = int(mirror_index(x0, level.width)), xb = int(mirror_index(x0 + 1, level.width));
   const int ya = int(mirror_index(y0, level.height));
   const int yb = int(mirror_index(y0 + 1, level.height));
@@ -217,6 +225,18 @@ inline Rgba probe_level(ImageView level, const AdaptiveFootprint& f, double x, d
   }
   if (f.probes == 0) return sum;
   sum *= f.weight[0];
+  // Usually the whole row of probes lies inside the level: then no probe needs the mirror (the
+  // same values, fewer tests).
+  const double reach_x = f.probes * std::abs(sx), reach_y = f.probes * std::abs(sy);
+  if (u - reach_x >= 0.0 && v - reach_y >= 0.0 && u + reach_x < level.width - 1 &&
+      v + reach_y < level.height - 1) {
+    for (int k = 1; k <= f.probes; ++k) {
+      const double dx = k * sx, dy = k * sy;
+      sum += f.weight[std::size_t(k)] *
+             (bilinear_interior(level, u + dx, v + dy) + bilinear_interior(level, u - dx, v - dy));
+    }
+    return sum;
+  }
   for (int k = 1; k <= f.probes; ++k) {
     const double dx = k * sx, dy = k * sy;
     sum += f.weight[std::size_t(k)] *
@@ -227,29 +247,28 @@ inline Rgba probe_level(ImageView level, const AdaptiveFootprint& f, double x, d
 
 }  // namespace adaptive_detail
 
+namespace adaptive_detail {
+
+/// The sample of a footprint that filters (probes or a level blend), before the edge fade: out
+/// of line, so that the interpolation-only path below stays small enough to inline into the
+/// renderers' pixel loops.
+Rgba filtered_sample(const Image& source, const MipPyramid& pyramid, const AdaptiveFootprint& f,
+                     Vec2 p);
+
+}  // namespace adaptive_detail
+
 /// The adaptive filter's premultiplied RGBA at source position `p` (source pixel space).
-inline Rgba adaptive_rgba(const Image& source, const MipPyramid& pyramid,
-                          const AdaptiveFootprint& f, Vec2 p) {
+/// Always inlined: a call per pixel was ~10 % of a frame.
+[[gnu::always_inline]] inline Rgba adaptive_rgba(const Image& source, const MipPyramid& pyramid,
+                                                 const AdaptiveFootprint& f, Vec2 p) {
   // Beyond half a texel outside the image everything is transparent (also rejects NaN).
   if (!(p.x > -0.5 && p.y > -0.5 && p.x < source.width + 0.5 && p.y < source.height + 0.5)) {
     return Rgba{};
   }
-  Rgba result;
-  const double s = f.scale;
-  if (f.interpolates()) {
-    // Most pixels of a pose: the Catmull-Rom of level 0 alone.
-    result = catmull_rom_edge_clamped(source, p.x - 0.5, p.y - 0.5, f.snap);
-  } else {
-    result = adaptive_detail::probe_level(pyramid.level(source, f.level), f, p.x * s, p.y * s,
-                                          f.step_x * s, f.step_y * s, f.level == 0);
-  }
-  if (f.blend > 0.0f) {
-    const double s1 = 0.5 * s;
-    const Rgba coarse =
-        adaptive_detail::probe_level(pyramid.level(source, f.level + 1), f, p.x * s1, p.y * s1,
-                                     f.step_x * s1, f.step_y * s1, false);
-    result += f.blend * (coarse - result);
-  }
+  // Most pixels of a pose: the Catmull-Rom of level 0 alone.
+  const Rgba result = f.interpolates()
+                          ? catmull_rom_edge_clamped(source, p.x - 0.5, p.y - 0.5, f.snap)
+                          : adaptive_detail::filtered_sample(source, pyramid, f, p);
   // The image's edge: bilinear's fade of a unit texel box around p (exactly 1 on every texel
   // centre and from half a texel inside, which is tested first).
   if (p.x >= 0.5 && p.y >= 0.5 && p.x <= source.width - 0.5 && p.y <= source.height - 0.5) {
