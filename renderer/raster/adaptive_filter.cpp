@@ -100,6 +100,26 @@ AdaptiveFootprint adaptive_footprint(double jxx, double jxy, double jyx, double 
 
 namespace adaptive_detail {
 
+Rgba catmull_rom_at_edge(ImageView level, long x0, long y0, Rgba wx, Rgba wy, Rgba& lo, Rgba& hi) {
+  int xs[4], ys[4];
+  for (int k = 0; k < 4; ++k) {
+    xs[k] = int(clamp_index(x0 - 1 + k, level.width));
+    ys[k] = int(clamp_index(y0 - 1 + k, level.height));
+  }
+  Rgba sum{};
+  for (int j = 0; j < 4; ++j) {
+    Rgba line{};
+    for (int i = 0; i < 4; ++i) line += wx[i] * load_rgba(level.at(xs[i], ys[j]));
+    sum += wy[j] * line;
+  }
+  using sampling_detail::max_rgba, sampling_detail::min_rgba;
+  const Rgba t00 = load_rgba(level.at(xs[1], ys[1])), t10 = load_rgba(level.at(xs[2], ys[1]));
+  const Rgba t01 = load_rgba(level.at(xs[1], ys[2])), t11 = load_rgba(level.at(xs[2], ys[2]));
+  lo = min_rgba(min_rgba(t00, t10), min_rgba(t01, t11));
+  hi = max_rgba(max_rgba(t00, t10), max_rgba(t01, t11));
+  return sum;
+}
+
 Rgba filtered_sample(const Image& source, const MipPyramid& pyramid, const AdaptiveFootprint& f,
                      Vec2 p) {
   const double s = f.scale;

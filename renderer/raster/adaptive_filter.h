@@ -107,46 +107,38 @@ inline long clamp_index(long i, int size) {
 
 }  // namespace adaptive_detail
 
+namespace adaptive_detail {
+
+/// The Catmull-Rom sum and 2 × 2 range for taps from (x0 − 1, y0 − 1) that leave the level, with
+/// its edge texels repeated: out of line, as few pixels need it.
+Rgba catmull_rom_at_edge(ImageView level, long x0, long y0, Rgba wx, Rgba wy, Rgba& lo, Rgba& hi);
+
+}  // namespace adaptive_detail
+
 /// Clamped Catmull-Rom at texel-centre coordinates (u, v) (= position − 0.5) of `level`, with
-/// the edge texels repeated beyond it. On a texel centre (after snapping) the texel itself;
-/// elsewhere sampling.h's bicubic: each channel within the range of the 2 × 2 texels around the
-/// point, colour at most alpha.
+/// the edge texels repeated beyond it, for −1 ≤ u ≤ width and −1 ≤ v ≤ height (the centre of a
+/// sample within half a texel of the image, as adaptive_rgba checks). On a texel centre (after
+/// snapping) the texel itself; elsewhere sampling.h's bicubic: each channel within the range of
+/// the 2 × 2 texels around the point, colour at most alpha.
 /// Always inlined: it is most of the per-pixel work of the default filter, and a call per pixel
 /// (which GCC chooses for a function this size) costs ~15 % of a frame.
 [[gnu::always_inline]] inline Rgba catmull_rom_edge_clamped(ImageView level, double u, double v,
                                                             bool snap) {
   using namespace sampling_detail;
   using adaptive_detail::clamp_index;
-  // Far outside, the repeated edge is constant: bound the coordinates (also for the conversion).
-  u = std::min(std::max(u, -4.0), double(level.width) + 3.0);
-  v = std::min(std::max(v, -4.0), double(level.height) + 3.0);
   float tx, ty;
   const long x0 = adaptive_detail::split_snapped(u, snap, tx);
   const long y0 = adaptive_detail::split_snapped(v, snap, ty);
-  const bool inside = x0 >= 1 && y0 >= 1 && x0 + 2 < level.width && y0 + 2 < level.height;
   if (tx == 0.0f && ty == 0.0f) {
     return load_rgba(
         level.at(int(clamp_index(x0, level.width)), int(clamp_index(y0, level.height))));
   }
   const Rgba wx = catmull_rom_weights(tx), wy = catmull_rom_weights(ty);
-  Rgba sum{}, lo, hi;
-  if (inside) {
+  Rgba sum, lo, hi;
+  if (x0 >= 1 && y0 >= 1 && x0 + 2 < level.width && y0 + 2 < level.height) {
     sum = catmull_rom_inside(level, x0, y0, wx, wy, lo, hi);
   } else {
-    int xs[4], ys[4];
-    for (int k = 0; k < 4; ++k) {
-      xs[k] = int(clamp_index(x0 - 1 + k, level.width));
-      ys[k] = int(clamp_index(y0 - 1 + k, level.height));
-    }
-    for (int j = 0; j < 4; ++j) {
-      Rgba line{};
-      for (int i = 0; i < 4; ++i) line += wx[i] * load_rgba(level.at(xs[i], ys[j]));
-      sum += wy[j] * line;
-    }
-    const Rgba t00 = load_rgba(level.at(xs[1], ys[1])), t10 = load_rgba(level.at(xs[2], ys[1]));
-    const Rgba t01 = load_rgba(level.at(xs[1], ys[2])), t11 = load_rgba(level.at(xs[2], ys[2]));
-    lo = min_rgba(min_rgba(t00, t10), min_rgba(t01, t11));
-    hi = max_rgba(max_rgba(t00, t10), max_rgba(t01, t11));
+    sum = adaptive_detail::catmull_rom_at_edge(level, x0, y0, wx, wy, lo, hi);
   }
   return clamp_to_range(sum, lo, hi);
 }
