@@ -105,10 +105,6 @@ inline long clamp_index(long i, int size) {
   return i < 0 ? 0 : (i >= size ? size - 1 : i);
 }
 
-}  // namespace adaptive_detail
-
-namespace adaptive_detail {
-
 /// The Catmull-Rom sum and 2 × 2 range for taps from (x0 − 1, y0 − 1) that leave the level, with
 /// its edge texels repeated: out of line, as few pixels need it.
 Rgba catmull_rom_at_edge(ImageView level, long x0, long y0, Rgba wx, Rgba wy, Rgba& lo, Rgba& hi);
@@ -120,8 +116,8 @@ Rgba catmull_rom_at_edge(ImageView level, long x0, long y0, Rgba wx, Rgba wy, Rg
 /// sample within half a texel of the image, as adaptive_rgba checks). On a texel centre (after
 /// snapping) the texel itself; elsewhere sampling.h's bicubic: each channel within the range of
 /// the 2 × 2 texels around the point, colour at most alpha.
-/// Always inlined: it is most of the per-pixel work of the default filter, and a call per pixel
-/// (which GCC chooses for a function this size) costs ~15 % of a frame.
+/// Always inlined: it is most of the per-pixel work of the default filter, and GCC would
+/// otherwise call a function this size once per pixel.
 [[gnu::always_inline]] inline Rgba catmull_rom_edge_clamped(ImageView level, double u, double v,
                                                             bool snap) {
   using namespace sampling_detail;
@@ -217,29 +213,24 @@ inline Rgba probe_level(ImageView level, const AdaptiveFootprint& f, double x, d
   }
   if (f.probes == 0) return sum;
   sum *= f.weight[0];
-  // Usually the whole row of probes lies inside the level: then no probe needs the mirror (the
-  // same values, fewer tests).
-  const double reach_x = f.probes * std::abs(sx), reach_y = f.probes * std::abs(sy);
-  if (u - reach_x >= 0.0 && v - reach_y >= 0.0 && u + reach_x < level.width - 1 &&
-      v + reach_y < level.height - 1) {
+  // The side probes in pairs; usually the whole row lies inside the level, and then none needs
+  // the mirror (the same values, fewer tests).
+  auto add_side_probes = [&](auto bilinear) {  // a lambda each, so that both inline
     for (int k = 1; k <= f.probes; ++k) {
       const double dx = k * sx, dy = k * sy;
       sum += f.weight[std::size_t(k)] *
-             (bilinear_interior(level, u + dx, v + dy) + bilinear_interior(level, u - dx, v - dy));
+             (bilinear(level, u + dx, v + dy) + bilinear(level, u - dx, v - dy));
     }
-    return sum;
-  }
-  for (int k = 1; k <= f.probes; ++k) {
-    const double dx = k * sx, dy = k * sy;
-    sum += f.weight[std::size_t(k)] *
-           (bilinear_mirrored(level, u + dx, v + dy) + bilinear_mirrored(level, u - dx, v - dy));
+  };
+  const double reach_x = f.probes * std::abs(sx), reach_y = f.probes * std::abs(sy);
+  if (u - reach_x >= 0.0 && v - reach_y >= 0.0 && u + reach_x < level.width - 1 &&
+      v + reach_y < level.height - 1) {
+    add_side_probes([](ImageView l, double a, double b) { return bilinear_interior(l, a, b); });
+  } else {
+    add_side_probes([](ImageView l, double a, double b) { return bilinear_mirrored(l, a, b); });
   }
   return sum;
 }
-
-}  // namespace adaptive_detail
-
-namespace adaptive_detail {
 
 /// The sample of a footprint that filters (probes or a level blend), before the edge fade: out
 /// of line, so that the interpolation-only path below stays small enough to inline into the
@@ -250,7 +241,8 @@ Rgba filtered_sample(const Image& source, const MipPyramid& pyramid, const Adapt
 }  // namespace adaptive_detail
 
 /// The adaptive filter's premultiplied RGBA at source position `p` (source pixel space).
-/// Always inlined: a call per pixel was ~10 % of a frame.
+/// Always inlined, so that the renderers' pixel loops see the interpolation-only path (the
+/// filtered one is the out-of-line filtered_sample).
 [[gnu::always_inline]] inline Rgba adaptive_rgba(const Image& source, const MipPyramid& pyramid,
                                                  const AdaptiveFootprint& f, Vec2 p) {
   // Beyond half a texel outside the image everything is transparent (also rejects NaN).
