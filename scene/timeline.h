@@ -50,6 +50,11 @@ class TimelineEvaluator {
 
   const std::vector<Pose>& key_poses() const { return key_poses_; }
 
+  /// Whether every pose_at is an affine combination of the key poses (weights summing to 1,
+  /// the same for every vertex): step, linear, catmull-rom and tcb segments with any easing
+  /// are; an ARAP segment is not.
+  bool poses_are_key_combinations() const { return arap_ == nullptr; }
+
  private:
   struct Segment {
     Interpolation interpolation = Interpolation::linear;

@@ -1,6 +1,8 @@
 #include "renderer/cache/coordinate_cache.h"
 
 #include "core/atomic_file.h"
+#include "renderer/deform/green_map.h"
+#include "renderer/deform/pose_basis.h"
 #include "renderer/deform/refinement_poses.h"
 
 #include <cerrno>
@@ -20,8 +22,8 @@ namespace fs = std::filesystem;
 
 // Bump when the file layout or anything the key does not capture changes, such as the mesher
 // (2: the size-field mesher; 3: harmonic meshes without the mean value check at sharp vertices;
-// 5: meshes refined for the scene's poses, tables of 32-bit floats).
-constexpr std::uint32_t kFormatVersion = 5;
+// 5: meshes refined for the scene's poses, tables of 32-bit floats; 6: pose-basis tables).
+constexpr std::uint32_t kFormatVersion = 6;
 constexpr char kMagic[8] = {'M', 'O', 'R', 'P', 'H', 'O', 'X', 'C'};
 // Written natively; a file from a machine with the other byte order fails this check.
 constexpr std::uint32_t kByteOrderMark = 0x01020304;
@@ -116,9 +118,14 @@ std::string key_inputs(const Scene& scene, int source_width, int source_height) 
   w.put(c.mesh.tolerance);
   w.put(c.mesh.map_tolerance);
   // The mesh is refined for these poses (the timeline decides them).
-  const std::vector<Pose> poses = refinement_poses(scene, TimelineEvaluator(scene));
+  const TimelineEvaluator timeline(scene);
+  const std::vector<Pose> poses = refinement_poses(scene, timeline);
   w.put(std::uint64_t(poses.size()));
   for (const Pose& pose : poses) w.put_vector(pose);
+  // A pose-basis table holds the map of these directions (the key poses decide them).
+  const std::optional<PoseBasis> basis = table_pose_basis(c.method, scene.cage, timeline);
+  w.put(std::uint8_t(basis.has_value()));
+  if (basis) w.put_vector(basis->directions);
   std::vector<std::int32_t> open_edges(c.green.open_edges.begin(), c.green.open_edges.end());
   w.put_vector(open_edges);
   return std::move(w.bytes());
@@ -141,6 +148,14 @@ std::string payload(const RestMesh& mesh, const CoordinateTable& table) {
   w.put(std::uint64_t(table.cage_size));
   w.put_vector(table.phi);
   w.put_vector(table.psi);
+  std::vector<std::int32_t> branches(table.green_branches.begin(), table.green_branches.end());
+  w.put_vector(branches);
+  w.put(std::uint8_t(table.basis.has_value()));
+  if (table.basis) {
+    w.put(std::uint8_t(table.basis->remove_affine));
+    w.put_vector(table.basis->directions);
+    w.put_vector(table.basis_maps);
+  }
   return std::move(w.bytes());
 }
 
@@ -162,18 +177,40 @@ bool read_payload(std::string_view bytes, RestMesh& mesh, CoordinateTable& table
     if (!r.get(edge) || !r.get(c.t)) return false;
     c.edge = edge;
   }
+  std::vector<std::int32_t> branches;
+  std::uint8_t has_basis = 0;
   if (!r.get_vector(inside) || !r.get(method) || !r.get(points) || !r.get(cage_size) ||
-      !r.get_vector(t.phi) || !r.get_vector(t.psi) || !r.at_end()) {
+      !r.get_vector(t.phi) || !r.get_vector(t.psi) || !r.get_vector(branches) ||
+      !r.get(has_basis) || has_basis > 1) {
     return false;
   }
+  t.green_branches.assign(branches.begin(), branches.end());
+  if (has_basis) {
+    PoseBasis basis;
+    std::uint8_t remove_affine = 0;
+    if (!r.get(remove_affine) || remove_affine > 1 || !r.get_vector(basis.directions) ||
+        !r.get_vector(t.basis_maps)) {
+      return false;
+    }
+    basis.cage_size = cage_size;
+    basis.remove_affine = remove_affine == 1;
+    if (cage_size == 0 || basis.directions.size() % (2 * cage_size) != 0 ||
+        t.basis_maps.size() != points * 2 * basis.dimension()) {
+      return false;
+    }
+    t.basis = std::move(basis);
+  }
+  if (!r.at_end()) return false;
   t.method = CoordinateMethod(method);
   t.points = m.vertices;
   t.point_count = points;
   t.cage_size = cage_size;
   m.inside_cage.assign(inside.begin(), inside.end());
   // Shapes must agree, or the renderer would index out of bounds.
-  if (t.phi.size() != points * cage_size || (!t.psi.empty() && t.psi.size() != t.phi.size()) ||
-      points != m.vertices.size() || m.inside_cage.size() != m.triangles.size()) {
+  const std::size_t coordinates = t.basis ? 0 : points * cage_size;
+  if (t.phi.size() != coordinates || (!t.psi.empty() && t.psi.size() != t.phi.size()) ||
+      points != m.vertices.size() || m.inside_cage.size() != m.triangles.size() ||
+      (!t.green_branches.empty() && t.green_branches.size() != points)) {
     return false;
   }
   for (const auto& tri : m.triangles) {
@@ -207,10 +244,19 @@ bool fits_scene(const Scene& scene, const RestMesh& mesh, const CoordinateTable&
   for (const CageLocation& c : mesh.cage_location) {
     if (c.edge < -1 || c.edge >= int(n) || !std::isfinite(c.t)) return false;
   }
-  for (const std::vector<float>* values : {&table.phi, &table.psi}) {
+  for (const std::vector<float>* values : {&table.phi, &table.psi, &table.basis_maps}) {
     for (float v : *values) {
       if (!std::isfinite(v)) return false;
     }
+  }
+  if (table.basis) {
+    for (double v : table.basis->directions) {
+      if (!std::isfinite(v)) return false;
+    }
+  }
+  // Green: an entry of the branch table must be a branch (green_map.h).
+  for (int branch : table.green_branches) {
+    if (branch < kGreenNotDrawn || branch >= int(n)) return false;
   }
   return true;
 }

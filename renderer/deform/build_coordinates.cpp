@@ -22,17 +22,40 @@ CoordinateTable build_coordinates(std::span<const Vec2> rest_cage, RestMesh& mes
       table.point_count = mesh.vertices.size();
       table.cage_size = rest_cage.size();
       table.points = mesh.vertices;
-      table.phi = harmonic_coordinates_float(mesh, rest_cage.size());
+      if (!options.basis) {
+        table.phi = harmonic_coordinates_float(mesh, rest_cage.size());
+        return table;
+      }
+      // Boundary data: column 2j (2j + 1) is the x (y) of direction j at every cage vertex.
+      const PoseBasis& basis = *options.basis;
+      const std::size_t n = rest_cage.size(), columns = 2 * basis.dimension();
+      std::vector<double> values(n * columns);
+      for (std::size_t j = 0; j < basis.dimension(); ++j) {
+        const std::span<const double> q = basis.direction(j);
+        for (std::size_t i = 0; i < n; ++i) {
+          values[i * columns + 2 * j] = q[2 * i];
+          values[i * columns + 2 * j + 1] = q[2 * i + 1];
+        }
+      }
+      table.basis = basis;
+      if (columns > 0) table.basis_maps = HarmonicSolver(mesh, n).solve_float(values, columns);
       return table;
     }
     case CoordinateMethod::green: {
       // Branches of the partial-cage map get their own vertices where their values differ.
       const std::vector<int> branches =
           split_green_branches(mesh, rest_cage, options.green_open_edges);
+      if (options.basis) {
+        return build_basis_point_maps(CoordinateMethod::green, *options.basis, rest_cage,
+                                      mesh.vertices, mesh.cage_location, branches);
+      }
       return build_green_point_coordinates(rest_cage, mesh.vertices, mesh.cage_location, branches);
     }
     case CoordinateMethod::mean_value:
       break;
+  }
+  if (options.basis) {
+    return build_basis_point_maps(options.method, *options.basis, rest_cage, mesh.vertices);
   }
   return build_point_coordinates(options.method, rest_cage, mesh.vertices);
 }

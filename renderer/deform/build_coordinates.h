@@ -2,6 +2,7 @@
 /// The one place a render's coordinate table is built, for every coordinate method: the
 /// coordinates of the rest mesh's vertices against the rest cage.
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -16,6 +17,8 @@ struct CoordinateOptions {
   CoordinateMethod method = CoordinateMethod::mean_value;
   /// Green only: edges (j = v_j → v_{j+1}, user order) the map continues through.
   std::vector<int> green_open_edges;
+  /// When set, the table is built in its pose-basis form for this basis (table_pose_basis).
+  std::optional<PoseBasis> basis;
 };
 
 /// The options of a scene's coordinate settings (method and Green open edges).
@@ -29,6 +32,8 @@ CoordinateOptions coordinate_options(const CoordinateSettings& settings);
 ///   triangles of branches whose values differ are duplicated (split_green_branches), then each
 ///   vertex gets the coordinates of its branch at its cage location.
 /// The result has one row per vertex of the (possibly split) mesh; method = options.method.
+/// With options.basis it is the pose-basis table instead (the maps of the basis's directions;
+/// harmonic: 2·dimension right-hand sides instead of n), and no coordinate table is held.
 CoordinateTable build_coordinates(std::span<const Vec2> rest_cage, RestMesh& mesh,
                                   const CoordinateOptions& options);
 

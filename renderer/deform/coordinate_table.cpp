@@ -29,6 +29,7 @@ CoordinateTable build_green_point_coordinates(std::span<const Vec2> cage,
   const std::size_t n = cage.size();
   table.phi.assign(points.size() * n, 0.0f);
   table.psi.assign(points.size() * n, 0.0f);
+  table.green_branches.assign(branches.begin(), branches.end());
   parallel_for_blocks(0, points.size(), 512, [&](std::size_t begin, std::size_t end) {
     std::vector<double> phi(n), psi(n);
     for (std::size_t p = begin; p < end; ++p) {
@@ -69,24 +70,134 @@ CoordinateTable build_point_coordinates(CoordinateMethod method, std::span<const
 }
 
 std::size_t coordinate_table_bytes(CoordinateMethod method, std::size_t points,
-                                   std::size_t cage_size) {
+                                   std::size_t cage_size, const PoseBasis* basis) {
+  if (basis) return points * 2 * basis->dimension() * sizeof(float);
   const std::size_t arrays = method == CoordinateMethod::green ? 2 : 1;
   return arrays * points * cage_size * sizeof(float);
 }
 
 namespace {
 
-// The pose's least-squares affine fit to the rest cage; none for the rest pose itself (so that
-// it comes back bit for bit) or a degenerate fit.
-std::optional<AffineFit> pose_affine_fit(std::span<const Vec2> rest, std::span<const Vec2> pose) {
-  if (rest.size() < 3 || std::equal(rest.begin(), rest.end(), pose.begin(),
-                                    [](Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; })) {
-    return std::nullopt;
+// What deform_row needs of one pose: mean value and harmonic coordinates reproduce affine maps
+// (Σ c_i = 1, Σ c_i rest_i = X), so the pose's best affine fit A is applied to the points in
+// double and the float table only carries the rest, pose_i − A(rest_i): translations, rotations
+// and scales come out exact whatever the table's rounding. Green reproduces similarities only,
+// so it keeps A = identity and adds the displacements of its scaled edge normals.
+struct PoseMotion {
+  std::optional<AffineFit> affine;
+  std::vector<Vec2> moved, moved_normals;
+};
+
+PoseMotion pose_motion(CoordinateMethod method, std::span<const Vec2> rest,
+                       std::span<const Vec2> pose) {
+  const std::size_t n = rest.size();
+  const bool green = method == CoordinateMethod::green;
+  PoseMotion motion;
+  if (!green) motion.affine = pose_affine_fit(rest, pose);
+  motion.moved.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    motion.moved[i] = pose[i] - (motion.affine ? (*motion.affine)(rest[i]) : rest[i]);
   }
-  return fit_affine(rest, pose);
+  if (green) {
+    std::vector<Vec2> rest_normals(n);
+    motion.moved_normals.resize(n);
+    green_scaled_normals(rest, rest, rest_normals);
+    green_scaled_normals(rest, pose, motion.moved_normals);
+    for (std::size_t j = 0; j < n; ++j) motion.moved_normals[j] -= rest_normals[j];
+  }
+  return motion;
+}
+
+// One point of the coordinate form: fit(X) + Σ φ_i moved_i (+ Σ ψ_j moved_normals_j).
+Vec2 deform_row(const float* phi, const float* psi, const PoseMotion& motion, Vec2 point) {
+  const std::size_t n = motion.moved.size();
+  double x = 0.0, y = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    x += double(phi[i]) * motion.moved[i].x;
+    y += double(phi[i]) * motion.moved[i].y;
+  }
+  if (psi) {
+    for (std::size_t j = 0; j < n; ++j) {
+      x += double(psi[j]) * motion.moved_normals[j].x;
+      y += double(psi[j]) * motion.moved_normals[j].y;
+    }
+  }
+  return (motion.affine ? (*motion.affine)(point) : point) + Vec2{x, y};
+}
+
+// Green's scaled edge normals move linearly with the pose: their displacement for the pose
+// displacement `d` (2n values).
+std::vector<Vec2> green_normal_displacement(std::span<const Vec2> rest, std::span<const double> d) {
+  const std::size_t n = rest.size();
+  std::vector<Vec2> moved(n), rest_normals(n), normals(n);
+  for (std::size_t i = 0; i < n; ++i) moved[i] = rest[i] + Vec2{d[2 * i], d[2 * i + 1]};
+  green_scaled_normals(rest, rest, rest_normals);
+  green_scaled_normals(rest, moved, normals);
+  for (std::size_t j = 0; j < n; ++j) normals[j] -= rest_normals[j];
+  return normals;
 }
 
 }  // namespace
+
+CoordinateTable build_basis_point_maps(CoordinateMethod method, const PoseBasis& basis,
+                                       std::span<const Vec2> cage, std::span<const Vec2> points,
+                                       std::span<const CageLocation> locations,
+                                       std::span<const int> branches) {
+  const bool green = method == CoordinateMethod::green;
+  if (method == CoordinateMethod::harmonic || basis.cage_size != cage.size() ||
+      (green && (locations.size() != points.size() || branches.size() != points.size()))) {
+    throw std::invalid_argument("build_basis_point_maps: mean value or Green, one basis per cage");
+  }
+  const std::size_t n = cage.size(), d = basis.dimension();
+  CoordinateTable table;
+  table.method = method;
+  table.point_count = points.size();
+  table.cage_size = n;
+  table.points.assign(points.begin(), points.end());
+  if (green) table.green_branches.assign(branches.begin(), branches.end());
+  table.basis = basis;
+  table.basis_maps.assign(points.size() * 2 * d, 0.0f);
+  // Green's normal term per direction, once.
+  std::vector<std::vector<Vec2>> normal_moves;
+  if (green) {
+    for (std::size_t j = 0; j < d; ++j) {
+      normal_moves.push_back(green_normal_displacement(cage, basis.direction(j)));
+    }
+  }
+  parallel_for_blocks(0, points.size(), 512, [&](std::size_t begin, std::size_t end) {
+    std::vector<double> phi(n), psi(green ? n : 0);
+    for (std::size_t p = begin; p < end; ++p) {
+      if (green) {
+        green_branch_coordinates(cage, points[p], locations[p], branches[p], phi, psi);
+      } else {
+        mean_value_coordinates(cage, points[p], phi);
+      }
+      float* out = table.basis_maps.data() + p * 2 * d;
+      for (std::size_t j = 0; j < d; ++j) {
+        const std::span<const double> q = basis.direction(j);
+        double x = 0.0, y = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+          x += phi[i] * q[2 * i];
+          y += phi[i] * q[2 * i + 1];
+        }
+        if (green) {
+          for (std::size_t k = 0; k < n; ++k) {
+            x += psi[k] * normal_moves[j][k].x;
+            y += psi[k] * normal_moves[j][k].y;
+          }
+        }
+        out[2 * j] = float(x);
+        out[2 * j + 1] = float(y);
+      }
+    }
+  });
+  return table;
+}
+
+bool table_renders_pose(const CoordinateTable& table, std::span<const Vec2> rest,
+                        std::span<const Vec2> pose) {
+  return !table.basis || decompose_pose(*table.basis, rest, pose).has_value();
+}
 
 void deform_points(const CoordinateTable& table, std::span<const Vec2> rest,
                    std::span<const Vec2> pose, std::span<Vec2> out) {
@@ -95,38 +206,65 @@ void deform_points(const CoordinateTable& table, std::span<const Vec2> rest,
       table.points.size() != table.point_count) {
     throw std::invalid_argument("deform_points: sizes do not match the coordinate table");
   }
-  const bool green = table.method == CoordinateMethod::green;
-  // Mean value and harmonic coordinates reproduce affine maps (Σ c_i = 1, Σ c_i rest_i = X), so
-  // the pose's best affine fit A is applied to the points in double and the float table only
-  // carries the rest, pose_i − A(rest_i): translations, rotations and scales come out exact
-  // whatever the table's rounding. Green reproduces similarities only, so it keeps A = identity.
-  const std::optional<AffineFit> affine = green ? std::nullopt : pose_affine_fit(rest, pose);
-  auto fit = [&](Vec2 x) { return affine ? (*affine)(x) : x; };
-  // Displacements of the vertices (and, for Green, of the scaled edge normals).
-  std::vector<Vec2> moved(n), moved_normals(green ? n : 0);
-  for (std::size_t i = 0; i < n; ++i) moved[i] = pose[i] - fit(rest[i]);
-  if (green) {
-    std::vector<Vec2> rest_normals(n);
-    green_scaled_normals(rest, rest, rest_normals);
-    green_scaled_normals(rest, pose, moved_normals);
-    for (std::size_t j = 0; j < n; ++j) moved_normals[j] -= rest_normals[j];
+  if (table.basis) {
+    const std::optional<PoseDecomposition> pose_in_basis = decompose_pose(*table.basis, rest, pose);
+    if (!pose_in_basis) {
+      throw std::invalid_argument("deform_points: the pose is outside the table's pose basis");
+    }
+    const std::optional<AffineFit>& affine = pose_in_basis->affine;
+    const std::vector<double>& c = pose_in_basis->coefficients;
+    const std::size_t d = c.size();
+    parallel_for_blocks(0, table.point_count, 4096, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t p = begin; p < end; ++p) {
+        const float* m = table.basis_maps.data() + p * 2 * d;
+        double x = 0.0, y = 0.0;
+        for (std::size_t j = 0; j < d; ++j) {
+          x += c[j] * double(m[2 * j]);
+          y += c[j] * double(m[2 * j + 1]);
+        }
+        const Vec2 base = affine ? (*affine)(table.points[p]) : table.points[p];
+        out[p] = base + Vec2{x, y};
+      }
+    });
+    return;
   }
+  const PoseMotion motion = pose_motion(table.method, rest, pose);
   parallel_for_blocks(0, table.point_count, 4096, [&](std::size_t begin, std::size_t end) {
     for (std::size_t p = begin; p < end; ++p) {
-      const float* c = table.phi.data() + p * n;
-      double x = 0.0, y = 0.0;
-      for (std::size_t i = 0; i < n; ++i) {
-        x += double(c[i]) * moved[i].x;
-        y += double(c[i]) * moved[i].y;
-      }
+      out[p] = deform_row(table.phi.data() + p * n,
+                          table.psi.empty() ? nullptr : table.psi.data() + p * n, motion,
+                          table.points[p]);
+    }
+  });
+}
+
+void deform_points_directly(const CoordinateTable& table, std::span<const CageLocation> locations,
+                            std::span<const Vec2> rest, std::span<const Vec2> pose,
+                            std::span<Vec2> out) {
+  const std::size_t n = table.cage_size;
+  const bool green = table.method == CoordinateMethod::green;
+  if (table.method == CoordinateMethod::harmonic || rest.size() != n || pose.size() != n ||
+      out.size() != table.point_count || table.points.size() != table.point_count ||
+      (green && (locations.size() != table.point_count ||
+                 table.green_branches.size() != table.point_count))) {
+    throw std::invalid_argument("deform_points_directly: sizes do not match the table");
+  }
+  const PoseMotion motion = pose_motion(table.method, rest, pose);
+  parallel_for_blocks(0, table.point_count, 512, [&](std::size_t begin, std::size_t end) {
+    std::vector<double> phi(n), psi(green ? n : 0);
+    std::vector<float> phi_row(n), psi_row(green ? n : 0);
+    for (std::size_t p = begin; p < end; ++p) {
       if (green) {
-        const float* d = table.psi.data() + p * n;
-        for (std::size_t j = 0; j < n; ++j) {
-          x += double(d[j]) * moved_normals[j].x;
-          y += double(d[j]) * moved_normals[j].y;
-        }
+        green_branch_coordinates(rest, table.points[p], locations[p], table.green_branches[p], phi,
+                                 psi);
+      } else {
+        mean_value_coordinates(rest, table.points[p], phi);
       }
-      out[p] = fit(table.points[p]) + Vec2{x, y};
+      // Rounded as the table stores them, so the result is the coordinate table's, bit for bit.
+      std::copy(phi.begin(), phi.end(), phi_row.begin());
+      std::copy(psi.begin(), psi.end(), psi_row.begin());
+      out[p] =
+          deform_row(phi_row.data(), green ? psi_row.data() : nullptr, motion, table.points[p]);
     }
   });
 }

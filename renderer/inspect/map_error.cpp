@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/parallel.h"
+#include "renderer/deform/deform_mesh.h"
 #include "renderer/deform/green_map.h"
 #include "renderer/inspect/exact_map.h"
 
@@ -20,7 +21,7 @@ MapError measure_map_error(const PreparedScene& prepared, const Pose& pose) {
   const RestMesh& mesh = prepared.mesh;
   const ExactMap exact_map(settings);
   std::vector<Vec2> deformed(mesh.vertices.size());
-  deform_points(prepared.table, settings.rest_cage, pose, deformed);
+  deform_mesh_vertices(prepared.table, mesh, settings.rest_cage, pose, deformed);
 
   static constexpr double kBary[4][3] = {{1.0 / 3, 1.0 / 3, 1.0 / 3},
                                          {2.0 / 3, 1.0 / 6, 1.0 / 6},

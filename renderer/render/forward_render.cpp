@@ -1,5 +1,7 @@
 #include <vector>
 
+#include "renderer/deform/deform_mesh.h"
+
 #include "renderer/render/render_internal.h"
 #include "renderer/render/render_pose.h"
 
@@ -7,7 +9,7 @@ namespace morphox {
 
 std::vector<Vec2> deformed_canvas_vertices(const PreparedScene& prepared, const Pose& pose) {
   std::vector<Vec2> vertices(prepared.mesh.vertices.size());
-  deform_points(prepared.table, prepared.settings.rest_cage, pose, vertices);
+  deform_mesh_vertices(prepared.table, prepared.mesh, prepared.settings.rest_cage, pose, vertices);
   for (Vec2& v : vertices) v += prepared.settings.canvas_offset;
   return vertices;
 }

@@ -41,13 +41,14 @@ std::string MemoryEstimate::responsible_field(bool canvas_size_given) const {
 }
 
 std::uint64_t bytes_per_mesh_vertex(CoordinateMethod method, std::size_t cage_size,
-                                    std::size_t criterion_values) {
-  return kMeshBytesPerVertex + coordinate_table_bytes(method, 1, cage_size) + kBuildBytesPerVertex +
-         8 * criterion_values;
+                                    std::size_t criterion_values, const PoseBasis* basis) {
+  return kMeshBytesPerVertex + coordinate_table_bytes(method, 1, cage_size, basis) +
+         kBuildBytesPerVertex + 8 * criterion_values;
 }
 
 MemoryEstimate estimate_memory(const RenderSettings& settings, int source_width, int source_height,
-                               const std::vector<Pose>& poses, int threads) {
+                               const std::vector<Pose>& poses, int threads,
+                               const PoseBasis* basis) {
   MemoryEstimate e;
   const double w = source_width, h = source_height;
   e.source = std::uint64_t(w * h * 16.0 * (settings.filter == Filter::ewa ? 4.0 / 3.0 : 1.0));
@@ -84,11 +85,13 @@ MemoryEstimate estimate_memory(const RenderSettings& settings, int source_width,
   const std::size_t values = poses.empty() ? n : 2 * poses.size();
   e.mesh =
       std::uint64_t(vertices * double(kMeshBytesPerVertex + kBuildBytesPerVertex + 8 * values));
-  e.table = std::uint64_t(vertices * double(coordinate_table_bytes(settings.method, 1, n)));
-  if (settings.method == CoordinateMethod::harmonic) {
-    // Cholesky factor (~40 entries per row, value and index) and one block of 32 columns of
-    // doubles per thread.
-    e.table += std::uint64_t(vertices * (40.0 * 12.0 + double(std::max(threads, 1)) * 32.0 * 8.0));
+  e.table = std::uint64_t(vertices * double(coordinate_table_bytes(settings.method, 1, n, basis)));
+  const std::size_t columns = basis ? 2 * basis->dimension() : n;
+  if (settings.method == CoordinateMethod::harmonic && columns > 0) {
+    // Cholesky factor (~40 entries per row, value and index) and one block of up to 32 columns
+    // of doubles per thread (the result in double too).
+    const double block = double(std::min<std::size_t>(columns, 32));
+    e.table += std::uint64_t(vertices * (40.0 * 12.0 + double(std::max(threads, 1)) * block * 8.0));
   }
   e.spacing_share = lattice / std::max(lattice + edges + grading, 1.0);
   return e;

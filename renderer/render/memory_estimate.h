@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "renderer/deform/pose_basis.h"
 #include "renderer/render/render_settings.h"
 #include "scene/timeline.h"
 
@@ -30,15 +31,18 @@ struct MemoryEstimate {
 
 /// Bytes per mesh vertex of the finished mesh plus its table (Green: φ and ψ), for a cage of
 /// `cage_size` vertices; and what building it holds per vertex with `criterion_values` values
-/// evaluated per vertex (2 per refinement pose, or cage_size).
+/// evaluated per vertex (2 per refinement pose, or cage_size). With `basis`, the table is the
+/// pose-basis table of that basis (2 floats per direction).
 std::uint64_t bytes_per_mesh_vertex(CoordinateMethod method, std::size_t cage_size,
-                                    std::size_t criterion_values);
+                                    std::size_t criterion_values, const PoseBasis* basis = nullptr);
 
 /// The estimate for a forward render of `settings` with a source of the given size, refined
 /// for `poses` (refinement_poses.h; empty = the coordinate criterion), `threads` frames at
-/// once. O(n · poses): no coordinate is evaluated, so it answers in milliseconds.
+/// once, with the pose-basis table of `basis` when given (table_basis_for) and the coordinate
+/// table otherwise. O(n · poses): no coordinate is evaluated, so it answers in milliseconds.
 MemoryEstimate estimate_memory(const RenderSettings& settings, int source_width, int source_height,
-                               const std::vector<Pose>& poses, int threads);
+                               const std::vector<Pose>& poses, int threads,
+                               const PoseBasis* basis = nullptr);
 
 /// The default budget: kDefaultMemoryFraction of physical memory, or of the address-space
 /// limit (ulimit -v) when that is lower.

@@ -8,10 +8,11 @@
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/deform/build_coordinates.h"
 #include "renderer/deform/green_map.h"
+#include "renderer/deform/pose_basis.h"
 #include "renderer/deform/refinement_poses.h"
 #include "renderer/image/image_header.h"
-#include "renderer/image/image_limits.h"
 #include "renderer/image/image_io.h"
+#include "renderer/image/image_limits.h"
 #include "renderer/render/stopwatch.h"
 #include "scene/scene_io.h"
 
@@ -42,6 +43,19 @@ std::vector<Pose> refinement_poses_for(const Scene& scene, const RenderSettings&
     return {};
   }
   return refinement_poses(scene, timeline);
+}
+
+std::optional<PoseBasis> table_basis_for(const RenderSettings& settings,
+                                         const TimelineEvaluator& timeline) {
+  if (settings.mapping != Mapping::forward) return std::nullopt;
+  return table_pose_basis(settings.method, settings.rest_cage, timeline);
+}
+
+MemoryEstimate estimate_scene_memory(const Scene& scene, const RenderSettings& settings, int width,
+                                     int height, const TimelineEvaluator& timeline) {
+  const std::optional<PoseBasis> basis = table_basis_for(settings, timeline);
+  return estimate_memory(settings, width, height, refinement_poses_for(scene, settings, timeline),
+                         current_concurrency(), basis ? &*basis : nullptr);
 }
 
 MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, int source_height) {
@@ -131,11 +145,9 @@ PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache, PrepareT
                                    "cannot read image '" + scene.image + "': " + problem}}};
     }
     const RenderSettings settings = render_settings_for(scene, size->width, size->height);
-    const TimelineEvaluator timeline(scene);
     check_memory_budget(
         scene,
-        estimate_memory(settings, size->width, size->height,
-                        refinement_poses_for(scene, settings, timeline), current_concurrency()),
+        estimate_scene_memory(scene, settings, size->width, size->height, TimelineEvaluator(scene)),
         limit);
   }
   Image source;
@@ -168,8 +180,9 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
   const bool forward = settings.mapping == Mapping::forward;
   const std::vector<Pose> poses = refinement_poses_for(scene, settings, prepared.timeline);
   prepared.memory_limit = memory_limit > 0 ? memory_limit : default_memory_limit();
-  prepared.estimate =
-      estimate_memory(settings, source_width, source_height, poses, current_concurrency());
+  const std::optional<PoseBasis> basis = table_basis_for(settings, prepared.timeline);
+  prepared.estimate = estimate_memory(settings, source_width, source_height, poses,
+                                      current_concurrency(), basis ? &*basis : nullptr);
   check_memory_budget(scene, prepared.estimate, prepared.memory_limit);
   bool loaded = false;
   if (forward && cache) {
@@ -185,9 +198,9 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
     // mesh (and so its table): refining past it stops before the memory is spent.
     const MemoryEstimate& e = prepared.estimate;
     const std::uint64_t fixed = e.source + e.frames;
-    const std::uint64_t per_vertex =
-        bytes_per_mesh_vertex(settings.method, settings.rest_cage.size(),
-                              poses.empty() ? settings.rest_cage.size() : 2 * poses.size());
+    const std::uint64_t per_vertex = bytes_per_mesh_vertex(
+        settings.method, settings.rest_cage.size(),
+        poses.empty() ? settings.rest_cage.size() : 2 * poses.size(), basis ? &*basis : nullptr);
     options.max_vertices = std::max<std::uint64_t>(
         1, (prepared.memory_limit - std::min(fixed, prepared.memory_limit)) / per_vertex);
     try {
@@ -203,7 +216,7 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
     }
     spent.mesh += phase.lap();
     prepared.table = build_coordinates(settings.rest_cage, prepared.mesh,
-                                       {settings.method, settings.green_open_edges});
+                                       {settings.method, settings.green_open_edges, basis});
     spent.coordinates += phase.lap();
     if (cache) {
       store_cached_coordinates(*cache, scene, source_width, source_height, prepared.mesh,

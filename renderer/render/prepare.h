@@ -4,6 +4,7 @@
 /// timeline.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,9 +23,9 @@ namespace morphox {
 /// Built for its `settings`: frames rendered from it use those and nothing else.
 struct PreparedScene {
   RenderSettings settings;
-  Image source;                ///< linear, premultiplied RGBA
-  MipPyramid pyramid;          ///< levels 1… of `source`; built when the filter reads it (ewa, adaptive)
-  RestMesh mesh;               ///< empty for mapping: inverse
+  Image source;        ///< linear, premultiplied RGBA
+  MipPyramid pyramid;  ///< levels 1… of `source`; built when the filter reads it (ewa, adaptive)
+  RestMesh mesh;       ///< empty for mapping: inverse
   CoordinateTable table;       ///< coordinates of the mesh vertices against the rest cage
   TimelineEvaluator timeline;  ///< pose at any frame and the resolved key poses
   /// Per mesh triangle, whether it is drawn when that is not just inside_cage / exterior:
@@ -48,6 +49,18 @@ void check_memory_budget(const Scene& scene, const MemoryEstimate& estimate, std
 /// harmonic scenes (coordinate criterion) and inverse mapping (no rest mesh).
 std::vector<Pose> refinement_poses_for(const Scene& scene, const RenderSettings& settings,
                                        const TimelineEvaluator& timeline);
+
+/// The pose basis of the render's table (table_pose_basis of the timeline), or nullopt for a
+/// coordinate table (and for inverse mapping, which has no table).
+std::optional<PoseBasis> table_basis_for(const RenderSettings& settings,
+                                         const TimelineEvaluator& timeline);
+
+/// The memory estimate of a forward or inverse render of `scene` with `settings` (its render
+/// settings for a source of width × height), refined for its poses (refinement_poses_for),
+/// with the table table_basis_for chooses, one frame per thread: what prepare_scene checks
+/// against the budget before building anything.
+MemoryEstimate estimate_scene_memory(const Scene& scene, const RenderSettings& settings, int width,
+                                     int height, const TimelineEvaluator& timeline);
 
 /// Mesh options the settings ask for (domain, spacing, tolerance, refinement driver), with the
 /// pose-independent coordinate criterion (meshes of one pose, reference meshes).

@@ -64,6 +64,8 @@ RenderSceneReport render_scene(const Scene& scene, const RenderJob& job) {
   prepare.mesh_vertices = prepared.mesh.vertices.size();
   prepare.mesh_triangles = prepared.mesh.triangles.size();
   prepare.table_bytes = prepared.table.bytes();
+  prepare.pose_basis_table = prepared.table.basis.has_value();
+  prepare.basis_directions = prepared.table.basis ? prepared.table.basis->dimension() : 0;
   prepare.estimated_bytes = prepared.estimate.total();
   prepare.memory_limit = prepared.memory_limit;
   if (job.on_prepared) job.on_prepared(prepare);

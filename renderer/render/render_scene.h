@@ -28,6 +28,9 @@ struct PrepareReport {
   std::size_t mesh_vertices = 0;
   std::size_t mesh_triangles = 0;
   std::size_t table_bytes = 0;
+  /// Directions of the table's pose basis; 0 for a coordinate table (coordinate_table.h).
+  std::size_t basis_directions = 0;
+  bool pose_basis_table = false;
   std::uint64_t estimated_bytes = 0;
   std::uint64_t memory_limit = 0;
   /// `seconds` outside the timed phases (settings, timeline, mip pyramid, silhouette edges).

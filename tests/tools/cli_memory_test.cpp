@@ -44,9 +44,19 @@ TEST(CliMemory, VerbosePrintsTheMeshAndTable) {
       "render " + kStar + " -v --memory-limit 4G --frames 1 -o " + dir.file("s.####.png"), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::regex_search(
-      r.err, std::regex("morphox: mesh [0-9]+ vertices, [0-9]+ triangles; coordinate table "
-                        "[0-9]+ bytes; memory estimate [0-9.]+ MB of 4.00 GB allowed")))
+      r.err, std::regex("morphox: mesh [0-9]+ vertices, [0-9]+ triangles; pose-basis table "
+                        "\\(1 direction\\) [0-9]+ bytes; memory estimate [0-9.]+ MB of 4.00 GB "
+                        "allowed")))
       << r.err;
+  // The star morphs to one pose: one direction besides the affine part. ARAP in-betweens are
+  // no combinations of the keys, so there the table is the coordinates themselves.
+  const CommandResult arap =
+      testing::run_cli("render " + kStar + " -v --set timeline.interpolation=arap --frames 1 -o " +
+                           dir.file("a.####.png"),
+                       dir);
+  ASSERT_EQ(arap.exit_code, 0) << arap.err;
+  EXPECT_TRUE(std::regex_search(arap.err, std::regex("triangles; coordinate table [0-9]+ bytes")))
+      << arap.err;
 }
 
 TEST(CliMemory, CheckJsonHasTheEstimate) {
@@ -56,6 +66,7 @@ TEST(CliMemory, CheckJsonHasTheEstimate) {
   EXPECT_TRUE(std::regex_search(
       r.out, std::regex("\"memory\": \\{\"estimated\": true, \"mesh_vertices\": [1-9][0-9]*, "
                         "\"mesh_triangles\": [1-9][0-9]*, \"table_bytes\": [1-9][0-9]*, "
+                        "\"table_form\": \"pose-basis\", \"basis_directions\": 1, "
                         "\"total_bytes\": [1-9][0-9]*, \"limit_bytes\": [1-9][0-9]*\\}")))
       << r.out;
   EXPECT_NE(r.out.find("\"map_tolerance\": 0.07"), std::string::npos) << r.out;

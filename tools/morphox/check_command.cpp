@@ -62,11 +62,13 @@ std::string memory_json(const Scene& scene, ImageSize size) {
   const RenderSettings settings = render_settings_for(scene, size.width, size.height);
   const TimelineEvaluator timeline(scene);
   const MemoryEstimate e =
-      estimate_memory(settings, size.width, size.height,
-                      refinement_poses_for(scene, settings, timeline), current_concurrency());
+      estimate_scene_memory(scene, settings, size.width, size.height, timeline);
+  const std::optional<PoseBasis> basis = table_basis_for(settings, timeline);
   std::ostringstream out;
   out << "  \"memory\": {\"estimated\": true, \"mesh_vertices\": " << e.mesh_vertices
       << ", \"mesh_triangles\": " << e.mesh_triangles << ", \"table_bytes\": " << e.table
+      << ", \"table_form\": \"" << (basis ? "pose-basis" : "coordinates")
+      << "\", \"basis_directions\": " << (basis ? basis->dimension() : 0)
       << ", \"total_bytes\": " << e.total() << ", \"limit_bytes\": " << default_memory_limit()
       << "}";
   return out.str();

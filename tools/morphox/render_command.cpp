@@ -167,8 +167,15 @@ void print_prepared(const RenderOptions& o, const PrepareReport& prepare) {
     }
     std::cerr << ": " << prepare_parts(prepare) << "\n";
     std::cerr << "morphox: mesh " << prepare.mesh_vertices << " vertices, "
-              << prepare.mesh_triangles << " triangles; coordinate table " << prepare.table_bytes
-              << " bytes; memory estimate " << format_bytes(prepare.estimated_bytes) << " of "
+              << prepare.mesh_triangles << " triangles; ";
+    if (prepare.pose_basis_table) {
+      std::cerr << "pose-basis table (" << prepare.basis_directions << " direction"
+                << (prepare.basis_directions == 1 ? "" : "s") << ") ";
+    } else {
+      std::cerr << "coordinate table ";
+    }
+    std::cerr << prepare.table_bytes << " bytes; memory estimate "
+              << format_bytes(prepare.estimated_bytes) << " of "
               << format_bytes(prepare.memory_limit) << " allowed\n";
   }
 }

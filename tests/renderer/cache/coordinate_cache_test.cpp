@@ -58,8 +58,15 @@ void expect_same(const PreparedScene& a, const PreparedScene& b) {
   EXPECT_EQ(a.table.method, b.table.method);
   EXPECT_EQ(a.table.point_count, b.table.point_count);
   EXPECT_EQ(a.table.cage_size, b.table.cage_size);
-  EXPECT_EQ(a.table.phi, b.table.phi);  // bit-exact: the cache stores raw doubles
+  EXPECT_EQ(a.table.phi, b.table.phi);  // bit-exact: the cache stores raw values
   EXPECT_EQ(a.table.psi, b.table.psi);
+  EXPECT_EQ(a.table.green_branches, b.table.green_branches);
+  ASSERT_EQ(a.table.basis.has_value(), b.table.basis.has_value());
+  if (a.table.basis) {
+    EXPECT_EQ(a.table.basis->directions, b.table.basis->directions);
+    EXPECT_EQ(a.table.basis->remove_affine, b.table.basis->remove_affine);
+  }
+  EXPECT_EQ(a.table.basis_maps, b.table.basis_maps);
 }
 
 // The single entry in the cache folder.
@@ -210,11 +217,15 @@ TEST(CoordinateCache, CorruptEntriesAreIgnoredAndRebuilt) {
 // bytes), FNV-1a checksum of the body, body (u64 length + bytes). Replaces the body's last
 // double before its final u64 (for a mean value table: the last φ, before the empty ψ's count)
 // with `value` and recomputes the checksum, as a faulty writer or a hand edit would.
-std::string with_last_coordinate(std::string entry, double value) {
+// The entry with the table's last float (the last of basis_maps in a pose-basis table, the last
+// of a mean value table's phi, which the empty psi and branch lists and the form flag follow:
+// 8 + 8 + 1 bytes) replaced by `value`, and the checksum made to match.
+std::string with_last_coordinate(std::string entry, float value, bool basis) {
   std::uint64_t key_size = 0;
   std::memcpy(&key_size, entry.data() + 16, 8);
   const std::size_t checksum_at = 24 + key_size, body_at = checksum_at + 16;
-  std::memcpy(entry.data() + entry.size() - 16, &value, 8);
+  const std::size_t trailing = basis ? 0 : 17;
+  std::memcpy(entry.data() + entry.size() - trailing - sizeof value, &value, sizeof value);
   std::uint64_t hash = 1469598103934665603ull;
   for (std::size_t i = body_at; i < entry.size(); ++i) {
     hash ^= static_cast<unsigned char>(entry[i]);
@@ -226,27 +237,51 @@ std::string with_last_coordinate(std::string entry, double value) {
 
 // Checksums catch accidents, not a writer that computed a bad table: an entry must also fit
 // the scene (finite values, indices and shapes in bounds) before it is used.
-TEST(CoordinateCache, AnEntryWithAValidChecksumButANonFiniteCoordinateIsNotUsed) {
-  TempDir dir;
-  const Scene scene = cached_scene();
-  CoordinateCache cache;
-  cache.dir = dir.file("cache");
-  const PreparedScene built = prepare_scene(scene, testing::pattern_image(48, 40), &cache);
-  const std::filesystem::path entry = only_entry(dir);
-  const std::string good = read_bytes(entry);
-  // The edit itself is sound: the same value back gives a hit.
-  write_bytes(entry, with_last_coordinate(good, built.table.phi.back()));
-  CoordinateCache same;
-  same.dir = cache.dir;
-  prepare_scene(scene, testing::pattern_image(48, 40), &same);
-  EXPECT_EQ(same.lookup, CacheLookup::hit);
+// The cached scene animated by `poses` (keys at frames 2, 3, …).
+Scene keyed_cached_scene(const std::vector<Pose>& poses) {
+  Scene scene = cached_scene();
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    Key key;
+    key.frame = int(k) + 2;
+    key.pose.base = PoseSpec::Base::vertices;
+    key.pose.vertices = poses[k];
+    scene.timeline.keys.push_back(key);
+  }
+  return scene;
+}
 
-  write_bytes(entry, with_last_coordinate(good, std::numeric_limits<double>::quiet_NaN()));
-  CoordinateCache again;
-  again.dir = cache.dir;
-  const PreparedScene rebuilt = prepare_scene(scene, testing::pattern_image(48, 40), &again);
-  EXPECT_EQ(again.lookup, CacheLookup::corrupt);
-  expect_same(built, rebuilt);
+// Both table forms: one bent key (a pose-basis table of one direction) and three independent
+// ones (a coordinate table: 2 · 3 directions exceed the 5 cage vertices).
+TEST(CoordinateCache, AnEntryWithAValidChecksumButANonFiniteCoordinateIsNotUsed) {
+  const Pose bend = {{6, 5}, {40, 8}, {30, 32}, {20, 20}, {8, 34}};
+  const Pose lift = {{6, 5}, {40, 8}, {36, 30}, {20, 14}, {8, 34}};
+  const Pose push = {{9, 5}, {40, 8}, {36, 30}, {20, 20}, {8, 34}};
+  for (const Scene& scene : {keyed_cached_scene({bend}), keyed_cached_scene({bend, lift, push})}) {
+    TempDir dir;
+    CoordinateCache cache;
+    cache.dir = dir.file("cache");
+    const PreparedScene built = prepare_scene(scene, testing::pattern_image(48, 40), &cache);
+    const bool basis = built.table.basis.has_value();
+    EXPECT_EQ(basis, scene.timeline.keys.size() == 1);
+    const std::vector<float>& values = basis ? built.table.basis_maps : built.table.phi;
+    ASSERT_FALSE(values.empty());
+    const std::filesystem::path entry = only_entry(dir);
+    const std::string good = read_bytes(entry);
+    // The edit itself is sound: the same value back gives a hit.
+    write_bytes(entry, with_last_coordinate(good, values.back(), basis));
+    EXPECT_EQ(with_last_coordinate(good, values.back(), basis), good);
+    CoordinateCache same;
+    same.dir = cache.dir;
+    prepare_scene(scene, testing::pattern_image(48, 40), &same);
+    EXPECT_EQ(same.lookup, CacheLookup::hit);
+
+    write_bytes(entry, with_last_coordinate(good, std::numeric_limits<float>::quiet_NaN(), basis));
+    CoordinateCache again;
+    again.dir = cache.dir;
+    const PreparedScene rebuilt = prepare_scene(scene, testing::pattern_image(48, 40), &again);
+    EXPECT_EQ(again.lookup, CacheLookup::corrupt);
+    expect_same(built, rebuilt);
+  }
 }
 
 TEST(CoordinateCache, AnEntryForOtherInputsIsAMismatchNotTrusted) {

@@ -114,6 +114,45 @@ TEST(CoordinateTable, GreenFloatTableStaysInsideItsRoundingBudget) {
   }
 }
 
+// The pose-basis form rounds each direction's map to float once: a pose c rebuilt from it errs by
+// at most 2⁻²⁴ · Σ_j |c_j| · |M_j(X)| (coordinate_table.h), the affine part being exact.
+TEST(CoordinateTable, MeanValueBasisTableStaysInsideItsRoundingBudget) {
+  const std::vector<Vec2> cage = ring(256, 700), pose = big_pose(cage);
+  std::vector<Vec2> bend = cage;
+  for (std::size_t i = 0; i < bend.size(); i += 5) bend[i] += Vec2{30.0, -20.0};
+  const std::vector<Vec2> points = sample_points(cage);
+  const std::vector<std::vector<Vec2>> keys = {pose, bend};
+  const PoseBasis basis = pose_basis(cage, keys, true);
+  ASSERT_EQ(basis.dimension(), 2u);
+  const CoordinateTable table =
+      build_basis_point_maps(CoordinateMethod::mean_value, basis, cage, points);
+  EXPECT_EQ(table.bytes(), points.size() * 2 * 2 * sizeof(float));
+  EXPECT_EQ(table.bytes(), coordinate_table_bytes(CoordinateMethod::mean_value, points.size(),
+                                                  cage.size(), &basis));
+  std::vector<Vec2> blend(cage.size());
+  for (std::size_t i = 0; i < cage.size(); ++i) blend[i] = 0.6 * pose[i] + 0.4 * bend[i];
+  std::vector<double> c(cage.size());
+  for (const std::vector<Vec2>& target : {pose, bend, blend}) {
+    const std::optional<PoseDecomposition> d = decompose_pose(basis, cage, target);
+    ASSERT_TRUE(d.has_value());
+    std::vector<Vec2> deformed(points.size());
+    deform_points(table, cage, target, deformed);
+    for (std::size_t p = 0; p < points.size(); ++p) {
+      mean_value_coordinates(cage, points[p], c);
+      Vec2 exact{0.0, 0.0};
+      for (std::size_t i = 0; i < cage.size(); ++i) exact += c[i] * target[i];
+      double reach = 0.0;
+      for (std::size_t j = 0; j < 2; ++j) {
+        reach += std::abs(d->coefficients[j]) *
+                 length(Vec2{table.basis_maps[p * 4 + 2 * j], table.basis_maps[p * 4 + 2 * j + 1]});
+      }
+      const double budget = std::ldexp(1.0, -24) * reach + 1e-9 * 4000;
+      EXPECT_LE(budget, 1e-3);
+      EXPECT_LE(length(deformed[p] - exact), budget) << p;
+    }
+  }
+}
+
 TEST(CoordinateTable, SizeEstimateMatchesTheBuiltTable) {
   EXPECT_EQ(coordinate_table_bytes(CoordinateMethod::mean_value, 1000, 64), 1000u * 64 * 4);
   EXPECT_EQ(coordinate_table_bytes(CoordinateMethod::harmonic, 1000, 64), 1000u * 64 * 4);

@@ -32,11 +32,13 @@ TEST(VerifyFrame, ExampleIsWithinATenthOfAPixel) {
 TEST(VerifyFrame, AWrongTableGivesALargeError) {
   const Scene scene = load_example("01_star_to_circle");
   PreparedScene prepared = prepare_scene(scene, Image(512, 512));
-  // Each mesh vertex takes the coordinates of the next vertex's row: the deformed mesh no
-  // longer follows the exact map.
-  const std::size_t n = prepared.table.cage_size;
-  std::rotate(prepared.table.phi.begin(), prepared.table.phi.begin() + std::ptrdiff_t(n),
-              prepared.table.phi.end());
+  // Each mesh vertex takes the next vertex's row (its coordinates, or its maps of the pose
+  // basis): the deformed mesh no longer follows the exact map.
+  CoordinateTable& table = prepared.table;
+  std::vector<float>& rows = table.basis ? table.basis_maps : table.phi;
+  const std::size_t row = rows.size() / table.point_count;
+  ASSERT_GT(row, 0u);
+  std::rotate(rows.begin(), rows.begin() + std::ptrdiff_t(row), rows.end());
   const FrameVerification v = verify_frame(prepared, 24);
   EXPECT_GT(v.pixels, 1000u);
   EXPECT_GT(v.max_px, 10.0);

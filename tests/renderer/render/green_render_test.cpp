@@ -8,6 +8,7 @@
 
 #include "core/polygon.h"
 #include "renderer/coordinates/green.h"
+#include "renderer/deform/deform_mesh.h"
 #include "renderer/deform/green_map.h"
 #include "renderer/inspect/map_error.h"
 #include "renderer/raster/sampling.h"
@@ -195,11 +196,12 @@ TEST(GreenRender, VerticesOnTheCageGetTheInteriorLimitAndOpenEdgesStayShared) {
   const PreparedScene prepared = prepare_scene(scene, Image(96, 72));
   const RestMesh& mesh = prepared.mesh;
   const std::size_t n = scene.cage.size();
+  const CoordinateTable table = coordinate_form(prepared.table, mesh, scene.cage);
   std::size_t on_open_edge = 0;
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
     if (mesh.cage_location[v].edge < 0) continue;
     double sum = 0.0;
-    for (std::size_t i = 0; i < n; ++i) sum += prepared.table.phi[v * n + i];
+    for (std::size_t i = 0; i < n; ++i) sum += table.phi[v * n + i];
     // 1 for the interior branch and on the open edges; the exterior limit (0) plus a
     // partition-of-unity similarity (1) on closed edges seen from an open edge's region.
     EXPECT_NEAR(sum, 1.0, 1e-6) << v;  // float table: n roundings of 2⁻²⁴
@@ -263,7 +265,7 @@ TEST(GreenJacobian, MatchesTheRenderedMapPerTriangle) {
   const PreparedScene prepared = prepare_scene(scene, Image(96, 72));
   const Pose pose = wavy_pose();
   std::vector<Vec2> deformed(prepared.mesh.vertices.size());
-  deform_points(prepared.table, scene.cage, pose, deformed);
+  deform_mesh_vertices(prepared.table, prepared.mesh, scene.cage, pose, deformed);
   const std::vector<int> branches =
       green_triangle_branches(prepared.mesh, scene.cage, scene.coordinates.green.open_edges);
   double worst = 0.0;
