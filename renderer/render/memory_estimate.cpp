@@ -40,6 +40,11 @@ std::string MemoryEstimate::responsible_field(bool canvas_size_given) const {
   return spacing_share >= 0.5 ? "coordinates.mesh.spacing" : "cage";
 }
 
+std::size_t criterion_values(const RenderSettings& settings, const std::vector<Pose>& poses) {
+  if (settings.method == CoordinateMethod::harmonic) return 0;
+  return poses.empty() ? settings.rest_cage.size() : 2 * poses.size();
+}
+
 std::uint64_t bytes_per_mesh_vertex(CoordinateMethod method, std::size_t cage_size,
                                     std::size_t criterion_values, const PoseBasis* basis) {
   return kMeshBytesPerVertex + coordinate_table_bytes(method, 1, cage_size, basis) +
@@ -82,7 +87,7 @@ MemoryEstimate estimate_memory(const RenderSettings& settings, int source_width,
   const double vertices = kCheckFactor * (lattice + edges + grading);
   e.mesh_vertices = std::size_t(std::min(vertices, 1e18));
   e.mesh_triangles = 2 * e.mesh_vertices;
-  const std::size_t values = poses.empty() ? n : 2 * poses.size();
+  const std::size_t values = criterion_values(settings, poses);
   e.mesh =
       std::uint64_t(vertices * double(kMeshBytesPerVertex + kBuildBytesPerVertex + 8 * values));
   e.table = std::uint64_t(vertices * double(coordinate_table_bytes(settings.method, 1, n, basis)));

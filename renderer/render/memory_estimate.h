@@ -29,6 +29,11 @@ struct MemoryEstimate {
   std::string responsible_field(bool canvas_size_given) const;
 };
 
+/// Values per mesh vertex the refinement holds while building: 2 per refinement pose (the map
+/// criterion), the cage size for the coordinate criterion, none for harmonic meshes (a-priori
+/// sizes only, mesh_options_for).
+std::size_t criterion_values(const RenderSettings& settings, const std::vector<Pose>& poses);
+
 /// Bytes per mesh vertex of the finished mesh plus its table (Green: φ and ψ), for a cage of
 /// `cage_size` vertices; and what building it holds per vertex with `criterion_values` values
 /// evaluated per vertex (2 per refinement pose, or cage_size). With `basis`, the table is the

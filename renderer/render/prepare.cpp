@@ -198,9 +198,9 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
     // mesh (and so its table): refining past it stops before the memory is spent.
     const MemoryEstimate& e = prepared.estimate;
     const std::uint64_t fixed = e.source + e.frames;
-    const std::uint64_t per_vertex = bytes_per_mesh_vertex(
-        settings.method, settings.rest_cage.size(),
-        poses.empty() ? settings.rest_cage.size() : 2 * poses.size(), basis ? &*basis : nullptr);
+    const std::uint64_t per_vertex =
+        bytes_per_mesh_vertex(settings.method, settings.rest_cage.size(),
+                              criterion_values(settings, poses), basis ? &*basis : nullptr);
     options.max_vertices = std::max<std::uint64_t>(
         1, (prepared.memory_limit - std::min(fixed, prepared.memory_limit)) / per_vertex);
     try {

@@ -1,7 +1,8 @@
 // Scale: prepare time, per-frame time, mesh size, table bytes and peak memory of a zig-zag ring
 // of n vertices (radii 0.4·min(w, h)·(1 ± 0.05)) morphing to its circle, against n at 1080p
-// and against the plate size at n = 64, for each coordinate method (docs/performance.md,
-// *Scale*). Peak memory is the process's (getrusage), so run one case per process:
+// and against the plate size at n = 64, for each coordinate method, and the 4K / n = 1024 case
+// (docs/performance.md, *Scale*). Peak memory is the process's (getrusage), so run one case per
+// process:
 //   morphox_bench --benchmark_format=json \
 //     --benchmark_filter='scale_case/mean_value_clear/n:1024/plate:1080/'
 
@@ -111,6 +112,7 @@ void scale_case(benchmark::State& state, CoordinateMethod method, Exterior exter
 void sweep(benchmark::internal::Benchmark* b) {
   for (int n : {16, 64, 256, 1024, 4096}) b->Args({n, 1080});
   for (int plate : {512, 2160, 4320}) b->Args({64, plate});
+  b->Args({1024, 2160});  // the 4K target case
   b->ArgNames({"n", "plate"})->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 }
 
