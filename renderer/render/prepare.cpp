@@ -114,9 +114,9 @@ void check_memory_budget(const Scene& scene, const MemoryEstimate& estimate, std
              format_bytes(estimate.source) + " for the source";
   } else {
     detail = format_bytes(estimate.mesh + estimate.table) + " for a mesh of about " +
-             std::to_string(estimate.mesh_vertices) + " vertices and its coordinate table (" +
-             std::to_string(estimate.mesh_vertices) + " × " + std::to_string(scene.cage.size()) +
-             " cage vertices)";
+             std::to_string(estimate.mesh_vertices) + " vertices with its " +
+             format_bytes(estimate.table) + " table, for a cage of " +
+             std::to_string(scene.cage.size()) + " vertices";
   }
   const SourceLocation location = field == "image"  ? scene.image_location
                                   : field == "cage" ? scene.cage_location

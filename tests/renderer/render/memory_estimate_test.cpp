@@ -96,7 +96,7 @@ TEST(MemoryBudget, AHugeCageIsRefusedOnTheCage) {
   const std::string error = refusal(load(ring_scene(800, 800, 6000)), 800, 800, 150000000ull);
   EXPECT_EQ(error.rfind("scale.yaml:3:7: error: cage: the render would need about", 0), 0u)
       << error;
-  EXPECT_NE(error.find("× 6000 cage vertices"), std::string::npos) << error;
+  EXPECT_NE(error.find("for a cage of 6000 vertices"), std::string::npos) << error;
 }
 
 TEST(MemoryBudget, DefaultIsAFractionOfPhysicalMemory) {
