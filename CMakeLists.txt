@@ -43,6 +43,9 @@ find_package(TBB REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CGAL 5.5 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
+# SLEEF ships no CMake configuration: cmake/FindSleef.cmake.
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(Sleef REQUIRED)
 
 # Warnings for the project's own targets only.
 add_library(morphox_warnings INTERFACE)

@@ -20,9 +20,11 @@ add_executable(morphox_tests
   scene/scene_overrides_test.cpp
   scene/timeline_modes_test.cpp
   scene/timeline_test.cpp
+  renderer/coordinates/green_raw_test.cpp
   renderer/coordinates/green_test.cpp
   renderer/coordinates/harmonic_test.cpp
   renderer/coordinates/mean_value_test.cpp
+  renderer/coordinates/vector_math_test.cpp
   renderer/cache/coordinate_cache_test.cpp
   renderer/deform/build_coordinates_test.cpp
   renderer/deform/coordinate_table_test.cpp

@@ -30,7 +30,7 @@ fi
 packages=(
   build-essential cmake ninja-build pkg-config
   libopenimageio-dev libopenexr-dev libyaml-cpp-dev libtbb-dev
-  libeigen3-dev libcgal-dev libcli11-dev libgtest-dev libgmock-dev
+  libeigen3-dev libcgal-dev libcli11-dev libgtest-dev libgmock-dev libsleef-dev
   ffmpeg
 )
 if ((!ci)); then

@@ -2,20 +2,25 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
 #include "core/geometry.h"
+#include "core/vector_clones.h"
+#include "renderer/coordinates/green_raw.h"
 #include "renderer/coordinates/robust_length.h"
 
 namespace morphox {
 namespace {
 
+using coordinates_detail::fastest_vector_isa;
+using coordinates_detail::green_raw_blocked;
+using coordinates_detail::green_raw_edge_by_edge;
 using coordinates_detail::robust_length;
 
 constexpr double kInvTwoPi = 0.5 * std::numbers::inv_pi;
-constexpr double kInvFourPi = 0.25 * std::numbers::inv_pi;
 
 // A query exactly at a vertex (where ln|v − η| = −∞) is moved inward by this fraction of L.
 // GC are continuous up to the boundary from inside, so the shift changes values by O(1e-9).
@@ -30,9 +35,9 @@ std::size_t next_index(std::size_t i, std::size_t n) {
 }
 
 // Validates the cage and returns σ = +1 for signed area > 0 ("CCW" in the computing frame),
-// −1 otherwise. Vertices relative to v_0 keep the sum free of the cancellation that large pixel
-// offsets would cause.
-double orientation_of(std::span<const Vec2> cage) {
+// −1 otherwise, naming the first problem. Vertices relative to v_0 keep the sum free of the
+// cancellation that large pixel offsets would cause.
+double diagnosed_orientation(std::span<const Vec2> cage) {
   const std::size_t n = cage.size();
   if (n < 3) fail("cage needs n >= 3");
   double twice_area = 0.0;
@@ -46,6 +51,49 @@ double orientation_of(std::span<const Vec2> cage) {
   if (!std::isfinite(twice_area)) fail("cage coordinates overflow");
   if (twice_area == 0.0) fail("cage has zero signed area");
   return twice_area > 0.0 ? 1.0 : -1.0;
+}
+
+// The checks of diagnosed_orientation without a branch per vertex, so that the compiler
+// vectorises them (they run for every query point): true when every vertex is finite and no
+// edge has zero length. Four partial sums in a fixed order make the area sum vectorisable and
+// the same in every instruction-set copy.
+MORPHOX_VECTOR_CLONES
+bool plain_cage_twice_area(std::span<const Vec2> cage, double& twice_area) {
+  const std::size_t n = cage.size();
+  const Vec2* v = cage.data();
+  long bad = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    bad |= long(!(std::abs(v[j].x) <= std::numeric_limits<double>::max())) |
+           long(!(std::abs(v[j].y) <= std::numeric_limits<double>::max()));
+  }
+  if (bad) return false;  // before any arithmetic, as diagnosed_orientation
+  const Vec2 o = v[0];
+  double sum[4] = {0.0, 0.0, 0.0, 0.0};
+  std::size_t j = 0;
+  for (; j + 4 < n; j += 4) {
+    for (std::size_t l = 0; l < 4; ++l) {
+      const Vec2 p = v[j + l], q = v[j + l + 1];
+      bad |= long(p.x == q.x) & long(p.y == q.y);
+      sum[l] += (p.x - o.x) * (q.y - o.y) - (p.y - o.y) * (q.x - o.x);
+    }
+  }
+  for (; j < n; ++j) {
+    const Vec2 p = v[j], q = v[next_index(j, n)];
+    bad |= long(p.x == q.x) & long(p.y == q.y);
+    sum[0] += (p.x - o.x) * (q.y - o.y) - (p.y - o.y) * (q.x - o.x);
+  }
+  twice_area = (sum[0] + sum[1]) + (sum[2] + sum[3]);
+  return !bad;
+}
+
+// σ as diagnosed_orientation, which names the problem when the fast checks find one.
+double orientation_of(std::span<const Vec2> cage) {
+  double twice_area = 0.0;
+  if (cage.size() >= 3 && plain_cage_twice_area(cage, twice_area) && std::isfinite(twice_area) &&
+      twice_area != 0.0) {
+    return twice_area > 0.0 ? 1.0 : -1.0;
+  }
+  return diagnosed_orientation(cage);
 }
 
 void check_point(Vec2 eta) {
@@ -96,46 +144,6 @@ double edge_cross(Vec2 a, Vec2 b, Vec2 c, double log_b, double log_c) {
   return log_c < log_b ? cross(c, a) : cross(b, a);
 }
 
-// docs/math.md §3.3 for eta off the vertices. Each user edge is evaluated in its CCW-normalised
-// direction p → q (swapped endpoints when σ < 0), so the formulas see a positively oriented
-// cage without reversing any list: φ goes to the same vertices, ψ belongs to the same segment
-// (−∫G dσ does not depend on the direction), and the outward normal is geometric.
-void green_raw(std::span<const Vec2> cage, double sigma, Vec2 eta, std::span<double> phi,
-               std::span<double> psi) {
-  const std::size_t n = cage.size();
-  std::fill(phi.begin(), phi.end(), 0.0);
-  const bool forward = sigma > 0.0;
-  const double log_first = std::log(robust_length(cage[0] - eta));
-  double log_cur = log_first;
-  for (std::size_t j = 0; j < n; ++j) {
-    const std::size_t k = next_index(j, n);
-    const double log_next = k == 0 ? log_first : std::log(robust_length(cage[k] - eta));
-    const std::size_t ip = forward ? j : k;
-    const std::size_t iq = forward ? k : j;
-    const double log_p = forward ? log_cur : log_next;
-    const double log_q = forward ? log_next : log_cur;
-
-    const Vec2 a = cage[iq] - cage[ip];
-    const Vec2 b = cage[ip] - eta;
-    const Vec2 c = cage[iq] - eta;
-    const double q = dot(a, a);
-    const double r_over_q = 2.0 * dot(a, b) / q;
-    const double ba = edge_cross(a, b, c, log_p, log_q);  // > 0 on the interior side
-    // Signed subtended angle; SRT = 2|BA| and BA·A10 = α/2 remove every singular piece. An
-    // exact zero is taken as +0 so a point on the segment gets α = +π, the interior limit.
-    const double alpha = std::atan2(ba == 0.0 ? 0.0 : ba, dot(b, c));
-    const double l10 = log_ratio(a, b, c, log_p, log_q);
-    const double l1 = 2.0 * log_q;
-
-    psi[j] = -kInvFourPi * std::sqrt(q) * (2.0 * ba * alpha / q + 0.5 * r_over_q * l10 + l1 - 2.0);
-    const double ba_l10 = 0.5 * ba * l10 / q;
-    const double half_alpha_r = 0.5 * alpha * r_over_q;
-    phi[ip] += kInvTwoPi * (alpha + half_alpha_r - ba_l10);  // (α/2)(2 + R/Q) − BA·L10/(2Q)
-    phi[iq] += kInvTwoPi * (ba_l10 - half_alpha_r);          // BA·L10/(2Q) − (α/2)(R/Q)
-    log_cur = log_next;
-  }
-}
-
 // Λ_k = log(B_{k+1}/B_k) = ½L10 + i·α_k for every user edge k (B = vertex − η), fed to `visit`.
 // The principal branch is right because an edge subtends an angle in (−π, π) off the segment;
 // on it, the zero is signed so that α = ±π is the interior limit for either orientation.
@@ -171,7 +179,10 @@ void green_coordinates(std::span<const Vec2> cage, Vec2 eta, std::span<double> p
   check_size(phi.size(), cage.size(), "phi");
   check_size(psi.size(), cage.size(), "psi");
   check_point(eta);
-  green_raw(cage, sigma, off_vertex(cage, sigma, eta), phi, psi);
+  // The blocked form declines a point at a vertex (its distance squared is 0), so off_vertex's
+  // O(n) search runs only then, or when a length leaves the normal range.
+  if (green_raw_blocked(cage, sigma, eta, phi, psi, fastest_vector_isa())) return;
+  green_raw_edge_by_edge(cage, sigma, off_vertex(cage, sigma, eta), phi, psi);
 }
 
 void green_edge_normals(std::span<const Vec2> cage, std::span<Vec2> normals) {
