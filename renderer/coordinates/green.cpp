@@ -18,6 +18,7 @@ namespace {
 using coordinates_detail::fastest_vector_isa;
 using coordinates_detail::green_raw_blocked;
 using coordinates_detail::green_raw_edge_by_edge;
+using coordinates_detail::GreenCageConstants;
 using coordinates_detail::robust_length;
 
 constexpr double kInvTwoPi = 0.5 * std::numbers::inv_pi;
@@ -54,33 +55,37 @@ double diagnosed_orientation(std::span<const Vec2> cage) {
 }
 
 // The checks of diagnosed_orientation without a branch per vertex, so that the compiler
-// vectorises them (they run for every query point): true when every vertex is finite and no
-// edge has zero length. Four partial sums in a fixed order make the area sum vectorisable and
-// the same in every instruction-set copy.
+// vectorises them (they run for every query point): true when no edge has zero length; a vertex
+// that is not finite makes the area NaN or infinite. The area is summed in four interleaved
+// partial sums over blocks, a fixed order that vectorises and is the same in every
+// instruction-set copy.
+constexpr std::size_t kAreaBlock = 64;
+
 MORPHOX_VECTOR_CLONES
 bool plain_cage_twice_area(std::span<const Vec2> cage, double& twice_area) {
   const std::size_t n = cage.size();
   const Vec2* v = cage.data();
   long bad = 0;
-  for (std::size_t j = 0; j < n; ++j) {
-    bad |= long(!(std::abs(v[j].x) <= std::numeric_limits<double>::max())) |
-           long(!(std::abs(v[j].y) <= std::numeric_limits<double>::max()));
-  }
-  if (bad) return false;  // before any arithmetic, as diagnosed_orientation
   const Vec2 o = v[0];
+  double x[kAreaBlock + 1], y[kAreaBlock + 1], terms[kAreaBlock];
   double sum[4] = {0.0, 0.0, 0.0, 0.0};
-  std::size_t j = 0;
-  for (; j + 4 < n; j += 4) {
-    for (std::size_t l = 0; l < 4; ++l) {
-      const Vec2 p = v[j + l], q = v[j + l + 1];
-      bad |= long(p.x == q.x) & long(p.y == q.y);
-      sum[l] += (p.x - o.x) * (q.y - o.y) - (p.y - o.y) * (q.x - o.x);
+  for (std::size_t base = 0; base < n; base += kAreaBlock) {
+    const std::size_t m = std::min(kAreaBlock, n - base);
+    for (std::size_t k = 0; k < m; ++k) {
+      x[k] = v[base + k].x - o.x;
+      y[k] = v[base + k].y - o.y;
     }
-  }
-  for (; j < n; ++j) {
-    const Vec2 p = v[j], q = v[next_index(j, n)];
-    bad |= long(p.x == q.x) & long(p.y == q.y);
-    sum[0] += (p.x - o.x) * (q.y - o.y) - (p.y - o.y) * (q.x - o.x);
+    const Vec2 last = v[base + m == n ? 0 : base + m];
+    x[m] = last.x - o.x;
+    y[m] = last.y - o.y;
+    for (std::size_t k = 0; k < m; ++k) {
+      bad |= long(x[k] == x[k + 1]) & long(y[k] == y[k + 1]);
+      terms[k] = x[k] * y[k + 1] - y[k] * x[k + 1];
+    }
+    for (std::size_t k = m; k % 4 != 0; ++k) terms[k] = 0.0;
+    for (std::size_t k = 0; k < m; k += 4) {
+      for (std::size_t l = 0; l < 4; ++l) sum[l] += terms[k + l];
+    }
   }
   twice_area = (sum[0] + sum[1]) + (sum[2] + sum[3]);
   return !bad;
@@ -89,6 +94,7 @@ bool plain_cage_twice_area(std::span<const Vec2> cage, double& twice_area) {
 // σ as diagnosed_orientation, which names the problem when the fast checks find one.
 double orientation_of(std::span<const Vec2> cage) {
   double twice_area = 0.0;
+  // (Under FP traps the fast pass could trap on a vertex that is not finite; none are enabled.)
   if (cage.size() >= 3 && plain_cage_twice_area(cage, twice_area) && std::isfinite(twice_area) &&
       twice_area != 0.0) {
     return twice_area > 0.0 ? 1.0 : -1.0;
@@ -167,6 +173,18 @@ void for_each_edge_log(std::span<const Vec2> cage, double sigma, Vec2 eta, Visit
   }
 }
 
+// The constants of the last cage this thread evaluated. Renders call green_coordinates for every
+// mesh vertex with one cage: comparing its bits costs less than validating it and recomputing
+// its edge lengths for each point, and gives the same results.
+const GreenCageConstants& constants_of(std::span<const Vec2> cage) {
+  thread_local GreenCageConstants last;
+  if (!last.describes(cage)) {
+    const double sigma = orientation_of(cage);  // throws before the cache changes
+    last.assign(cage, sigma);
+  }
+  return last;
+}
+
 void check_size(std::size_t got, std::size_t n, const char* name) {
   if (got != n) fail(std::string(name) + ".size() != cage.size()");
 }
@@ -175,13 +193,14 @@ void check_size(std::size_t got, std::size_t n, const char* name) {
 
 void green_coordinates(std::span<const Vec2> cage, Vec2 eta, std::span<double> phi,
                        std::span<double> psi) {
-  const double sigma = orientation_of(cage);
+  const GreenCageConstants& constants = constants_of(cage);
+  const double sigma = constants.sigma;
   check_size(phi.size(), cage.size(), "phi");
   check_size(psi.size(), cage.size(), "psi");
   check_point(eta);
   // The blocked form declines a point at a vertex (its distance squared is 0), so off_vertex's
   // O(n) search runs only then, or when a length leaves the normal range.
-  if (green_raw_blocked(cage, sigma, eta, phi, psi, fastest_vector_isa())) return;
+  if (green_raw_blocked(constants, eta, phi, psi, fastest_vector_isa())) return;
   green_raw_edge_by_edge(cage, sigma, off_vertex(cage, sigma, eta), phi, psi);
 }
 

@@ -9,7 +9,9 @@
 /// the same (y-down) coordinates. A point exactly at a vertex is evaluated at that vertex
 /// moved inward by 1e-9·L (along the bisector of the interior angle); a point exactly on an
 /// edge gets the limit from inside. All functions throw std::invalid_argument on a size
-/// mismatch, n < 3, a zero-length edge or zero signed area. No heap allocation.
+/// mismatch, n < 3, a zero-length edge or zero signed area. No heap allocation, except that
+/// green_coordinates keeps, per thread, the per-edge constants of the last cage it evaluated
+/// (compared bit for bit on every call; reallocated only when a larger cage comes).
 
 #include <complex>
 #include <cstddef>

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <numbers>
 
 #include "core/vector_clones.h"
@@ -27,7 +28,6 @@ struct EdgeSetup {
   double dot_bc;  // α = atan2(ba, b·c), the signed subtended angle
   double ratio_arg;  // x with L10 = ln(1 + x) when near_one (else 0), see edge_terms
   double near_one;   // 1 or 0 (a double, so that the blocked passes stay in one type)
-  double q;          // |a|²
   double ab;         // a·b
 };
 
@@ -43,8 +43,8 @@ inline EdgeSetup edge_setup(double ax, double ay, double bx, double by, double c
   // of the per-vertex logs, which (unlike |b|²) cannot underflow next to a vertex.
   const double diff = ax * (bx + cx) + ay * (by + cy);
   const bool near_one = std::abs(diff) < 0.5 * qb;
-  return {ba == 0.0 ? 0.0 : ba, bx * cx + by * cy, near_one ? diff / qb : 0.0,
-          near_one ? 1.0 : 0.0, ax * ax + ay * ay, ax * bx + ay * by};
+  return {ba == 0.0 ? 0.0 : ba, bx * cx + by * cy, near_one ? diff / qb : 0.0, near_one ? 1.0 : 0.0,
+          ax * bx + ay * by};
 }
 
 // ln(1 + x) for |x| < 1/2 from ln u, u = 1 + x rounded (Goldberg, "What every computer scientist
@@ -63,17 +63,26 @@ struct EdgeTerms {
 // docs/math.md §3.3: SRT = 2|BA| and BA·A10 = α/2 remove every singular piece. log_u = ln(1 + x)
 // rounded (x = e.ratio_arg).
 inline EdgeTerms edge_terms(const EdgeSetup& e, double alpha, double log_u, double log_qb,
-                            double log_qc) {
+                            double log_qc, double root_q, double inv_q) {
   const double x = e.ratio_arg;
   const double l10 = e.near_one != 0.0 ? log1p_from_log(x, 1.0 + x, log_u) : log_qc - log_qb;
-  const double inv_q = 1.0 / e.q;
   const double r_over_q = 2.0 * e.ab * inv_q;
-  const double psi = -kInvFourPi * std::sqrt(e.q) *
-                     (2.0 * e.ba * alpha * inv_q + 0.5 * r_over_q * l10 + log_qc - 2.0);
+  const double psi =
+      -kInvFourPi * root_q * (2.0 * e.ba * alpha * inv_q + 0.5 * r_over_q * l10 + log_qc - 2.0);
   const double ba_l10 = 0.5 * e.ba * l10 * inv_q;
   const double half_alpha_r = 0.5 * alpha * r_over_q;
   return {psi, kInvTwoPi * (alpha + half_alpha_r - ba_l10),  // (α/2)(2 + R/Q) − BA·L10/(2Q)
           kInvTwoPi * (ba_l10 - half_alpha_r)};              // BA·L10/(2Q) − (α/2)(R/Q)
+}
+
+// |a|², √|a|² and 1/|a|² of edge a = q − p: per cage in the blocked form, per point edge by edge.
+struct EdgeLength {
+  double q, root_q, inv_q;
+};
+
+inline EdgeLength edge_length(double ax, double ay) {
+  const double q = ax * ax + ay * ay;
+  return {q, std::sqrt(q), 1.0 / q};
 }
 
 inline bool normal_square(double q) {
@@ -112,10 +121,13 @@ void green_raw_edge_by_edge(std::span<const Vec2> cage, double sigma, Vec2 eta,
     const Vec2 c = q - eta;
     const double log_qb = forward ? log_cur : log_next;
     const double log_qc = forward ? log_next : log_cur;
+    const double ax = q.x - p.x, ay = q.y - p.y;
+    const EdgeLength l = edge_length(ax, ay);
     const EdgeSetup e =
-        edge_setup(q.x - p.x, q.y - p.y, b.x, b.y, c.x, c.y, b.x * b.x + b.y * b.y, log_qb, log_qc);
-    const EdgeTerms t = edge_terms(e, deterministic_atan2(e.ba, e.dot_bc),
-                                   deterministic_log(1.0 + e.ratio_arg), log_qb, log_qc);
+        edge_setup(ax, ay, b.x, b.y, c.x, c.y, b.x * b.x + b.y * b.y, log_qb, log_qc);
+    const EdgeTerms t =
+        edge_terms(e, deterministic_atan2(e.ba, e.dot_bc), deterministic_log(1.0 + e.ratio_arg),
+                   log_qb, log_qc, l.root_q, l.inv_q);
     psi[j] = t.psi;
     const double own = forward ? t.phi_p : t.phi_q;
     if (j == 0) {
@@ -129,20 +141,46 @@ void green_raw_edge_by_edge(std::span<const Vec2> cage, double sigma, Vec2 eta,
   phi[0] = other_prev + own_first;
 }
 
+void GreenCageConstants::assign(std::span<const Vec2> cage, double cage_sigma) {
+  const std::size_t n = cage.size();
+  vertices.clear();  // describes nothing until complete, should an allocation throw
+  sigma = cage_sigma;
+  ax.resize(n);
+  ay.resize(n);
+  root_q.resize(n);
+  inv_q.resize(n);
+  const bool forward = sigma > 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const std::size_t k = j + 1 == n ? 0 : j + 1;
+    const Vec2 p = cage[forward ? j : k];
+    const Vec2 q = cage[forward ? k : j];
+    ax[j] = q.x - p.x;
+    ay[j] = q.y - p.y;
+    const EdgeLength l = edge_length(ax[j], ay[j]);
+    root_q[j] = l.root_q;
+    inv_q[j] = l.inv_q;
+  }
+  vertices.assign(cage.begin(), cage.end());
+}
+
+bool GreenCageConstants::describes(std::span<const Vec2> cage) const {
+  return cage.size() == vertices.size() &&
+         std::memcmp(cage.data(), vertices.data(), cage.size() * sizeof(Vec2)) == 0;
+}
+
 // The edge-by-edge operations in three passes per block of kBlock edges (setup, transcendental
 // functions, terms), each a loop over arrays that the compiler vectorises; the σ < 0 direction
 // is the same loop on arrays shifted by one vertex.
 MORPHOX_VECTOR_CLONES
-bool green_raw_blocked(std::span<const Vec2> cage, double sigma, Vec2 eta, std::span<double> phi,
+bool green_raw_blocked(const GreenCageConstants& cage, Vec2 eta, std::span<double> phi,
                        std::span<double> psi, VectorIsa isa) {
-  const std::size_t n = cage.size();
-  const Vec2* v = cage.data();
-  const bool forward = sigma > 0.0;
-  // Vertex arrays (base + k for k ≤ m): coordinates, minus η, squared length, its ln.
-  double vx[kBlock + 1], vy[kBlock + 1], sx[kBlock + 1], sy[kBlock + 1];
-  double sq[kBlock + 1], log_sq[kBlock + 1];
+  const std::size_t n = cage.vertices.size();
+  const Vec2* v = cage.vertices.data();
+  const bool forward = cage.sigma > 0.0;
+  // Vertex arrays (base + k for k ≤ m): minus η, squared length, its ln.
+  double sx[kBlock + 1], sy[kBlock + 1], sq[kBlock + 1], log_sq[kBlock + 1];
   // Edge arrays (edge base + k).
-  double ba[kBlock], dot_bc[kBlock], arg[kBlock], near_one[kBlock], q[kBlock], ab[kBlock];
+  double ba[kBlock], dot_bc[kBlock], arg[kBlock], near_one[kBlock], ab[kBlock];
   double alpha[kBlock], log_u[kBlock], own[kBlock];
   double other[kBlock + 1];  // other[k + 1]: edge base + k; other[0]: the edge before the block
   long special = 0;
@@ -151,15 +189,13 @@ bool green_raw_blocked(std::span<const Vec2> cage, double sigma, Vec2 eta, std::
   for (std::size_t base = 0; base < n; base += kBlock) {
     const std::size_t m = std::min(kBlock, n - base);
     for (std::size_t k = 0; k < m; ++k) {
-      vx[k] = v[base + k].x;
-      vy[k] = v[base + k].y;
+      sx[k] = v[base + k].x - eta.x;
+      sy[k] = v[base + k].y - eta.y;
     }
     const Vec2 last = v[base + m == n ? 0 : base + m];
-    vx[m] = last.x;
-    vy[m] = last.y;
+    sx[m] = last.x - eta.x;
+    sy[m] = last.y - eta.y;
     for (std::size_t k = 0; k <= m; ++k) {
-      sx[k] = vx[k] - eta.x;
-      sy[k] = vy[k] - eta.y;
       sq[k] = sx[k] * sx[k] + sy[k] * sy[k];
       special |= long(!normal_square(sq[k]));  // NaN fails too
     }
@@ -167,24 +203,27 @@ bool green_raw_blocked(std::span<const Vec2> cage, double sigma, Vec2 eta, std::
 
     const std::size_t ip = forward ? 0 : 1;  // p of edge base + k is vertex base + k + ip
     const std::size_t iq = 1 - ip;
+    const double* ax = cage.ax.data() + base;
+    const double* ay = cage.ay.data() + base;
     for (std::size_t k = 0; k < m; ++k) {
-      const EdgeSetup e =
-          edge_setup(vx[k + iq] - vx[k + ip], vy[k + iq] - vy[k + ip], sx[k + ip], sy[k + ip],
-                     sx[k + iq], sy[k + iq], sq[k + ip], log_sq[k + ip], log_sq[k + iq]);
+      const EdgeSetup e = edge_setup(ax[k], ay[k], sx[k + ip], sy[k + ip], sx[k + iq], sy[k + iq],
+                                     sq[k + ip], log_sq[k + ip], log_sq[k + iq]);
       ba[k] = e.ba;
       dot_bc[k] = e.dot_bc;
       arg[k] = e.ratio_arg;
       log_u[k] = 1.0 + e.ratio_arg;
       near_one[k] = e.near_one;
-      q[k] = e.q;
       ab[k] = e.ab;
     }
     atan2_array(ba, dot_bc, alpha, m, isa);
     log_array(log_u, log_u, m, isa);
 
+    const double* root_q = cage.root_q.data() + base;
+    const double* inv_q = cage.inv_q.data() + base;
     for (std::size_t k = 0; k < m; ++k) {
-      const EdgeSetup e{ba[k], dot_bc[k], arg[k], near_one[k], q[k], ab[k]};
-      const EdgeTerms t = edge_terms(e, alpha[k], log_u[k], log_sq[k + ip], log_sq[k + iq]);
+      const EdgeSetup e{ba[k], dot_bc[k], arg[k], near_one[k], ab[k]};
+      const EdgeTerms t =
+          edge_terms(e, alpha[k], log_u[k], log_sq[k + ip], log_sq[k + iq], root_q[k], inv_q[k]);
       psi[base + k] = t.psi;
       own[k] = forward ? t.phi_p : t.phi_q;
       other[k + 1] = forward ? t.phi_q : t.phi_p;

@@ -78,6 +78,41 @@ bool squares_are_normal(const Cage& cage, Vec2 eta) {
   });
 }
 
+TEST(GreenCageConstants, DescribeExactlyTheVerticesTheyWereBuiltFrom) {
+  Cage cage = render_cage();
+  coordinates_detail::GreenCageConstants constants;
+  constants.assign(cage, signed_area_sign(cage));
+  EXPECT_TRUE(constants.describes(cage));
+  cage[9].x = std::nextafter(cage[9].x, 0.0);
+  EXPECT_FALSE(constants.describes(cage));
+  cage.pop_back();
+  EXPECT_FALSE(constants.describes(cage));
+}
+
+// Through green_coordinates' per-thread cache: a cage that changes between calls (one vertex
+// moved by an ulp, the same list reversed) gives the results of a first call on it.
+TEST(GreenCoordinates, FollowCagesThatChangeBetweenCalls) {
+  const Cage first = render_cage();
+  Cage moved = first;
+  moved[3].y = std::nextafter(moved[3].y, 1e9);
+  const Vec2 eta{960.0, 540.0};
+  std::vector<double> phi(first.size()), psi(first.size());
+  std::vector<double> phi_moved(first.size()), psi_moved(first.size());
+  green_coordinates(moved, eta, phi_moved, psi_moved);
+  std::vector<double> phi_reversed(first.size()), psi_reversed(first.size());
+  green_coordinates(reversed(first), eta, phi_reversed, psi_reversed);
+  green_coordinates(first, eta, phi, psi);
+  std::vector<double> again_phi(first.size()), again_psi(first.size());
+  green_coordinates(moved, eta, again_phi, again_psi);
+  EXPECT_EQ(again_phi, phi_moved);
+  EXPECT_EQ(again_psi, psi_moved);
+  EXPECT_NE(phi, phi_moved);
+  green_coordinates(reversed(first), eta, again_phi, again_psi);
+  EXPECT_EQ(again_phi, phi_reversed);
+  EXPECT_EQ(again_psi, psi_reversed);
+  EXPECT_LE(max_abs_diff(reversed(phi), phi_reversed), 1e-14);
+}
+
 struct Raw {
   std::vector<double> phi, psi;
   explicit Raw(std::size_t n) : phi(n), psi(n) {}
@@ -89,13 +124,16 @@ TEST(GreenBlockedForm, GivesTheEdgeByEdgeBitsOnEveryInstructionSet) {
   int blocked_points = 0, declined_points = 0;
   for (const Cage& cage : test_cages()) {
     const double sigma = signed_area_sign(cage);
+    coordinates_detail::GreenCageConstants constants;
+    constants.assign(cage, sigma);
+    ASSERT_TRUE(constants.describes(cage));
     for (const Vec2 eta : test_points(cage)) {
       Raw reference(cage.size());
       coordinates_detail::green_raw_edge_by_edge(cage, sigma, eta, reference.phi, reference.psi);
       for (const VectorIsa isa : isas) {
         Raw blocked(cage.size());
         const bool done =
-            coordinates_detail::green_raw_blocked(cage, sigma, eta, blocked.phi, blocked.psi, isa);
+            coordinates_detail::green_raw_blocked(constants, eta, blocked.phi, blocked.psi, isa);
         ASSERT_EQ(done, squares_are_normal(cage, eta)) << eta.x << ", " << eta.y;
         if (!done) {
           ++declined_points;
@@ -114,9 +152,11 @@ TEST(GreenBlockedForm, GivesTheEdgeByEdgeBitsOnEveryInstructionSet) {
 
 TEST(GreenBlockedForm, DeclinesAtAVertexAndWhereSquaresLeaveTheNormalRange) {
   const Cage cage = render_cage();
+  coordinates_detail::GreenCageConstants constants;
+  constants.assign(cage, signed_area_sign(cage));
   Raw raw(cage.size());
   for (const Vec2 eta : {cage[5], cage[5] + Vec2{1e-150, 0.0}, Vec2{1e200, 0.0}}) {
-    EXPECT_FALSE(coordinates_detail::green_raw_blocked(cage, 1.0, eta, raw.phi, raw.psi,
+    EXPECT_FALSE(coordinates_detail::green_raw_blocked(constants, eta, raw.phi, raw.psi,
                                                        coordinates_detail::fastest_vector_isa()));
   }
 }
