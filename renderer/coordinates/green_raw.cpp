@@ -95,7 +95,7 @@ double log_square_length(Vec2 s) {
   return 2.0 * std::log(std::hypot(s.x, s.y));
 }
 
-constexpr std::size_t kBlock = 64;
+constexpr std::size_t kBlock = 128;
 
 }  // namespace
 

@@ -1,9 +1,18 @@
 // Green coordinates: precompute (mesh + φ/ψ table) and per-frame render time at 1080p with a
 // 64-vertex cage, against mean value on the same cage, pose and mesh domain (exterior: clear)
-// in the same run; and a partial cage with two open edges.
+// in the same run; and a partial cage with two open edges. Then the coordinates of single points
+// for a 1024-vertex cage at 4K (time per point and edge), Green against mean value and against
+// Green's edge-by-edge form.
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "renderer/coordinates/green.h"
+#include "renderer/coordinates/green_raw.h"
+#include "renderer/coordinates/mean_value.h"
 #include "renderer/inspect/map_error.h"
 #include "renderer/render/frame_renderer.h"
 #include "renderer/render/prepare.h"
@@ -51,6 +60,43 @@ void BM_GreenFrame1080p(benchmark::State& state) {
   state.counters["map_err_max_px"] = e.max_px;
 }
 BENCHMARK(BM_GreenFrame1080p)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// range(0): 0 = mean value, 1 = green (blocked), 2 = green edge by edge (its scalar reference).
+const char* point_variant_name(std::int64_t variant) {
+  return variant == 0 ? "mean_value" : variant == 1 ? "green" : "green_edge_by_edge";
+}
+
+// 1024 vertices of alternating radius around the centre of a 4K frame, and a 63 × 63 grid of
+// points 20 px apart inside it (the render cages of the scale scenes).
+void BM_CoordinatesPerPoint1024(benchmark::State& state) {
+  const int n = 1024;
+  std::vector<Vec2> cage;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / n, r = 864.0 * (i % 2 ? 0.95 : 1.05);
+    cage.push_back({1920.0 + r * std::cos(a), 1080.0 + r * std::sin(a)});
+  }
+  std::vector<double> phi(n), psi(n);
+  const std::int64_t variant = state.range(0);
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    const Vec2 eta{1920.0 + double(k % 63 - 31) * 20.0, 1080.0 + double(k / 63 % 63 - 31) * 20.0};
+    ++k;
+    if (variant == 0) {
+      mean_value_coordinates(cage, eta, phi);
+    } else if (variant == 1) {
+      green_coordinates(cage, eta, phi, psi);
+    } else {
+      coordinates_detail::green_raw_edge_by_edge(cage, 1.0, eta, phi, psi);
+    }
+    benchmark::DoNotOptimize(phi.data());
+    benchmark::DoNotOptimize(psi.data());
+  }
+  state.SetLabel(point_variant_name(variant));
+  state.counters["ns_per_point_edge"] =
+      benchmark::Counter(double(state.iterations()) * n * 1e-9,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_CoordinatesPerPoint1024)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace morphox::bench

@@ -46,7 +46,7 @@ std::vector<Cage> test_cages() {
                              render_cage(),
                              star(50, {500, 400}, 380, 300, 0.1),
                              ring_cage(1024),
-                             ring_cage(67)};
+                             ring_cage(301)};
   const std::size_t count = cages.size();
   for (std::size_t i = 0; i < count; ++i) cages.push_back(reversed(cages[i]));
   return cages;
