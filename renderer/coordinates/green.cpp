@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -11,6 +10,7 @@
 #include "core/vector_clones.h"
 #include "renderer/coordinates/green_raw.h"
 #include "renderer/coordinates/robust_length.h"
+#include "renderer/coordinates/vertex_block.h"
 
 namespace morphox {
 namespace {
@@ -71,13 +71,7 @@ bool plain_cage_twice_area(std::span<const Vec2> cage, double& twice_area) {
   double sum[4] = {0.0, 0.0, 0.0, 0.0};
   for (std::size_t base = 0; base < n; base += kAreaBlock) {
     const std::size_t m = std::min(kAreaBlock, n - base);
-    for (std::size_t k = 0; k < m; ++k) {
-      x[k] = v[base + k].x - o.x;
-      y[k] = v[base + k].y - o.y;
-    }
-    const Vec2 last = v[base + m == n ? 0 : base + m];
-    x[m] = last.x - o.x;
-    y[m] = last.y - o.y;
+    coordinates_detail::vertex_block_minus(v, n, base, m, o, x, y);
     for (std::size_t k = 0; k < m; ++k) {
       bad |= long(x[k] == x[k + 1]) & long(y[k] == y[k + 1]);
       terms[k] = x[k] * y[k + 1] - y[k] * x[k + 1];

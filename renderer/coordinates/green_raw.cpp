@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/vector_clones.h"
+#include "renderer/coordinates/vertex_block.h"
 
 namespace morphox::coordinates_detail {
 namespace {
@@ -188,13 +189,7 @@ bool green_raw_blocked(const GreenCageConstants& cage, Vec2 eta, std::span<doubl
   other[0] = 0.0;
   for (std::size_t base = 0; base < n; base += kBlock) {
     const std::size_t m = std::min(kBlock, n - base);
-    for (std::size_t k = 0; k < m; ++k) {
-      sx[k] = v[base + k].x - eta.x;
-      sy[k] = v[base + k].y - eta.y;
-    }
-    const Vec2 last = v[base + m == n ? 0 : base + m];
-    sx[m] = last.x - eta.x;
-    sy[m] = last.y - eta.y;
+    vertex_block_minus(v, n, base, m, eta, sx, sy);
     for (std::size_t k = 0; k <= m; ++k) {
       sq[k] = sx[k] * sx[k] + sy[k] * sy[k];
       special |= long(!normal_square(sq[k]));  // NaN fails too
