@@ -22,6 +22,7 @@ add_executable(morphox_tests
   scene/timeline_test.cpp
   renderer/coordinates/green_test.cpp
   renderer/coordinates/harmonic_test.cpp
+  renderer/coordinates/mean_value_maps_test.cpp
   renderer/coordinates/mean_value_test.cpp
   renderer/cache/coordinate_cache_test.cpp
   renderer/deform/build_coordinates_test.cpp
