@@ -70,29 +70,34 @@ RefinementCriterion refinement_criterion(std::span<const Vec2> cage, const MeshO
     c.vertex_tolerance.assign(cage.size(), options.tolerance);
     return c;
   }
-  // The map of every pose, from the coordinates: Σ_i c_i(x) pose_i, as two dot products per
-  // pose over its x and its y column (pose-major, so each is one contiguous vectorised loop).
   const std::size_t poses = options.poses.size();
-  auto columns = std::make_shared<std::vector<double>>(2 * std::size_t(n) * poses);
-  for (std::size_t p = 0; p < poses; ++p) {
-    for (int i = 0; i < n; ++i) {
-      (*columns)[(2 * p) * n + i] = options.poses[p][i].x;
-      (*columns)[(2 * p + 1) * n + i] = options.poses[p][i].y;
+  if (options.pose_maps) {
+    c.values = options.pose_maps;  // all maps at once (MeanValueMaps)
+  } else {
+    // The map of every pose, from the coordinates: Σ_i c_i(x) pose_i, as two dot products per
+    // pose over its x and its y column (pose-major, so each is one contiguous vectorised loop).
+    auto columns = std::make_shared<std::vector<double>>(2 * std::size_t(n) * poses);
+    for (std::size_t p = 0; p < poses; ++p) {
+      for (int i = 0; i < n; ++i) {
+        (*columns)[(2 * p) * n + i] = options.poses[p][i].x;
+        (*columns)[(2 * p + 1) * n + i] = options.poses[p][i].y;
+      }
     }
+    const CoordinateFunction coordinates = options.coordinates;
+    c.values = [coordinates, columns, n](Vec2 x, std::span<double> out) {
+      thread_local std::vector<double> scratch;
+      scratch.resize(std::size_t(n));
+      coordinates(x, scratch);
+      const std::span<const double> all(*columns);
+      for (std::size_t k = 0; k < out.size(); ++k) {
+        out[k] = ordered_dot(scratch, all.subspan(k * std::size_t(n), std::size_t(n)));
+      }
+    };
   }
-  const CoordinateFunction coordinates = options.coordinates;
-  c.values = [coordinates, columns, n](Vec2 x, std::span<double> out) {
-    thread_local std::vector<double> scratch;
-    scratch.resize(std::size_t(n));
-    coordinates(x, scratch);
-    const std::span<const double> all(*columns);
-    for (std::size_t k = 0; k < out.size(); ++k) {
-      out[k] = ordered_dot(scratch, all.subspan(k * std::size_t(n), std::size_t(n)));
-    }
-  };
   c.count = int(2 * poses);
   c.positions = true;
-  c.tolerance = options.map_tolerance;
+  // The values at a vertex and at a checked point may each be off by pose_map_error.
+  c.tolerance = options.map_tolerance - (options.pose_maps ? 2.0 * options.pose_map_error : 0.0);
   const std::vector<double> delta = local_displacements(cage, options.poses);
   c.vertex_tolerance.resize(cage.size());
   for (std::size_t i = 0; i < cage.size(); ++i) {

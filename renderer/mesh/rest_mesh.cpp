@@ -62,6 +62,10 @@ void validate(std::span<const Vec2> cage, const MeshOptions& options) {
       !(std::isfinite(options.map_tolerance) && options.map_tolerance > 0.0)) {
     fail("map_tolerance must be finite and > 0");
   }
+  if (!options.poses.empty() && options.pose_maps &&
+      !(options.pose_map_error >= 0.0 && options.pose_map_error < 0.5 * options.map_tolerance)) {
+    fail("pose_map_error must be >= 0 and below map_tolerance / 2");
+  }
   for (const std::vector<Vec2>& pose : options.poses) {
     if (pose.size() != cage.size()) fail("every pose needs one position per cage vertex");
     for (Vec2 v : pose) {

@@ -70,6 +70,14 @@ struct MeshOptions {
   std::vector<std::vector<Vec2>> poses;
   /// Bound on the map error at the checked points, output pixels (with `poses`).
   double map_tolerance = 0.07;
+  /// Optional, with `poses`: evaluates the maps of all poses at a point at once, out[2p] and
+  /// out[2p + 1] = (x, y) of F_p = Σ_i c_i pose_p,i, in place of the n coordinates and the dot
+  /// products (MeanValueMaps: a far-field expansion, several times faster on large cages).
+  /// It may differ from the exact maps by at most pose_map_error pixels; the check then
+  /// holds the measured error to map_tolerance − 2·pose_map_error, so that the exact map's
+  /// error stays within map_tolerance.
+  CoordinateFunction pose_maps;
+  double pose_map_error = 0.0;
   /// Most vertices the mesh may get (0 = no limit): the build throws MeshTooLarge as soon as
   /// its seeds or a refinement round would exceed it, before the memory is spent.
   std::size_t max_vertices = 0;

@@ -6,11 +6,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <random>
+#include <span>
 #include <vector>
 
+#include "core/geometry.h"
+#include "core/polygon.h"
 #include "renderer/coordinates/mean_value.h"
+#include "renderer/coordinates/mean_value_maps.h"
 #include "renderer/mesh/refinement_criterion.h"
 #include "renderer/mesh/rest_mesh.h"
 
@@ -139,6 +144,53 @@ TEST(LocalDisplacements, AZigZagStraightenedOntoACircleIsABend) {
     straightened.push_back({200 + 100 * std::cos(angle), 200 + 100 * std::sin(angle)});
   }
   for (double d : local_displacements(cage, std::vector<Cage>{straightened})) EXPECT_GT(d, 4.0);
+}
+
+// The largest |F − I_h F| with the exact map at the edge midpoints, where the check holds it
+// to map_tolerance.
+double largest_midpoint_error(const RestMesh& mesh, const Cage& cage, const Cage& pose) {
+  std::vector<Vec2> mapped(mesh.vertices.size());
+  for (std::size_t v = 0; v < mapped.size(); ++v)
+    mapped[v] = exact_map(cage, pose, mesh.vertices[v]);
+  double worst = 0.0;
+  for (const auto& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      const Vec2 x = 0.5 * (mesh.vertices[a] + mesh.vertices[b]);
+      worst = std::max(worst, length(exact_map(cage, pose, x) - 0.5 * (mapped[a] + mapped[b])));
+    }
+  }
+  return worst;
+}
+
+// The maps evaluated with the far-field expansion (MeanValueMaps, n ≥ 64): with the exact map,
+// the mesh still meets map_tolerance where it is checked, and it has about the size the exact
+// criterion gives.
+TEST(MapRefinement, FarFieldPoseMapsMeetTheToleranceWithTheExactMap) {
+  const Cage cage = zigzag(64, 80, 16);
+  const Cage pose = circle_pose(cage, 80);
+  MeshOptions exact = map_options(cage, {pose}, 0.2);
+  MeshOptions fast = exact;
+  const Box2 box = bounding_box(cage);
+  const auto maps = std::make_shared<MeanValueMaps>(cage, std::vector<Cage>{pose}, box.lo, box.hi);
+  fast.pose_maps = [maps](Vec2 p, std::span<double> out) { maps->evaluate(p, out); };
+  fast.pose_map_error = maps->error_bound();
+  ASSERT_GT(fast.pose_map_error, 0.0);  // the far field is in use
+  const RestMesh reference = build_rest_mesh(cage, exact);
+  const RestMesh mesh = build_rest_mesh(cage, fast);
+  EXPECT_LE(largest_midpoint_error(mesh, cage, pose), fast.map_tolerance);
+  const double ratio = double(mesh.vertices.size()) / double(reference.vertices.size());
+  EXPECT_NEAR(ratio, 1.0, 0.01);
+}
+
+TEST(MapRefinement, PoseMapErrorMustLeaveRoomInTheTolerance) {
+  const Cage cage = zigzag(8, 100, 8);
+  MeshOptions options = map_options(cage, {circle_pose(cage, 100)}, 0.05);
+  options.pose_maps = [](Vec2 p, std::span<double> out) { out[0] = p.x, out[1] = p.y; };
+  options.pose_map_error = 0.025;
+  EXPECT_THROW(build_rest_mesh(cage, options), std::invalid_argument);
+  options.pose_map_error = -1.0;
+  EXPECT_THROW(build_rest_mesh(cage, options), std::invalid_argument);
 }
 
 TEST(MapRefinement, BadPosesAreRefused) {
