@@ -43,7 +43,8 @@ class ElementKeyMap {
   }
 
   /// The value of `key` (≠ 0), value-initialised if it was missing, and whether it was
-  /// inserted now. The pointer is valid until the next insertion.
+  /// inserted now. The pointer is valid until an insertion grows the table (none does within
+  /// the room a reserve made).
   std::pair<Value*, bool> try_emplace(std::uint64_t key) {
     if (2 * (count_ + 1) > keys_.size()) rehash(std::max(kMinSlots, 2 * keys_.size()));
     std::size_t i = slot_of(key);

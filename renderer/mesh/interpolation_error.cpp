@@ -65,9 +65,16 @@ std::vector<std::optional<FaceErrors>> InterpolationErrors::evaluate(
     std::span<const Vec2> positions, std::span<const std::array<int, 3>> faces,
     std::span<const char> checked) {
   evaluate_vertices(positions);
+  // Room for every edge and triangle of this call at once: the tables do not grow (rehash)
+  // while the evaluations are queued, so the queued entries stay where they are found and the
+  // results go straight to them (a second look-up of every edge cost a quarter of the serial
+  // time of a round on a 1.2M-vertex mesh).
+  edge_errors_.reserve(edge_errors_.size() + 3 * faces.size());
+  face_errors_.reserve(face_errors_.size() + faces.size());
 
   // What is known, and the evaluations still to do (each edge and triangle once).
   std::vector<std::pair<int, int>> edge_jobs;
+  std::vector<EdgeError*> edge_entries;    // per edge job, its entry
   std::vector<std::size_t> centroid_jobs;  // face indices
   struct Pending {
     std::array<PendingError, 3> edge_midpoint;
@@ -83,6 +90,7 @@ std::vector<std::optional<FaceErrors>> InterpolationErrors::evaluate(
       if (inserted) {
         entry->queued = std::uint32_t(edge_jobs.size());
         edge_jobs.push_back({a, b});
+        edge_entries.push_back(entry);
       }
       pending[k].edge_midpoint[i] = {entry->error, entry->queued};
     }
@@ -115,11 +123,7 @@ std::vector<std::optional<FaceErrors>> InterpolationErrors::evaluate(
         }
       });
 
-  for (std::size_t w = 0; w < edges; ++w) {
-    EdgeError* entry =
-        edge_errors_.try_emplace(edge_key(edge_jobs[w].first, edge_jobs[w].second)).first;
-    *entry = {edge_results[w], std::nullopt};
-  }
+  for (std::size_t w = 0; w < edges; ++w) *edge_entries[w] = {edge_results[w], std::nullopt};
   for (std::size_t w = 0; w < centroid_jobs.size(); ++w) {
     const auto& t = faces[centroid_jobs[w]];
     const std::uint64_t key = face_key(t[0], t[1], t[2]);
