@@ -36,7 +36,7 @@ class InterpolationErrors {
   /// Room for the coordinates of `count` vertices (address space: pages are touched as they
   /// fill).
   void reserve_vertices(std::size_t count);
-  /// Room for the errors of about `count` triangles.
+  /// Room for the errors of a refinement that starts from `count` triangles.
   void reserve_faces(std::size_t count);
 
   /// Evaluates the coordinates at positions[evaluated(), positions.size()) (in parallel).
