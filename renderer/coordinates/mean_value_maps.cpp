@@ -1,6 +1,7 @@
 #include "renderer/coordinates/mean_value_maps.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -212,12 +213,16 @@ const MeanValueMaps::Cell& MeanValueMaps::cell(int index) const {
     c.far.assign(std::size_t(p * p) * (1 + m), 0.0);
     const Vec2 centre = 0.5 * (lo + hi);
     const double half = 0.5 * cell_size_;
+    std::vector<double> node_sums(1 + m);
     for (int jy = 0; jy < p; ++jy) {
       for (int jx = 0; jx < p; ++jx) {
         const Vec2 node = centre + half * Vec2{kChebyshev.point[jx], kChebyshev.point[jy]};
         // Far edges are ≥ a cell size from every node: never a boundary case.
-        add_edge_terms(node, far_edges,
-                       std::span<double>(c.far).subspan(std::size_t(jy * p + jx) * (1 + m), 1 + m));
+        std::fill(node_sums.begin(), node_sums.end(), 0.0);
+        add_edge_terms(node, far_edges, node_sums);
+        // Value-major: each value's p² node values are contiguous (one dot product per value).
+        for (std::size_t k = 0; k <= m; ++k)
+          c.far[k * p * p + std::size_t(jy * p + jx)] = node_sums[k];
       }
     }
   });
@@ -243,20 +248,23 @@ void MeanValueMaps::evaluate(Vec2 x, std::span<double> out) const {
   const int column = std::min(int(gx), columns_ - 1), row = std::min(int(gy), rows_ - 1);
   const Cell& c = cell(row * columns_ + column);
   const std::size_t m = 2 * poses_;
-  thread_local std::vector<double> sums;
-  sums.assign(1 + m, 0.0);
+  // W and N_p: on the stack for up to 48 poses.
+  std::array<double, 97> small{};
+  thread_local std::vector<double> large;
+  if (1 + m > small.size()) large.assign(1 + m, 0.0);
+  const std::span<double> sums =
+      1 + m > small.size() ? std::span<double>(large) : std::span<double>(small).first(1 + m);
   if (!add_edge_terms(x, c.near, sums)) return evaluate_exact(x, out);
   constexpr int p = kNodes;
-  double bx[p], by[p];
+  double bx[p], by[p], b[p * p];
   basis(std::clamp(2.0 * (gx - column) - 1.0, -1.0, 1.0), bx);
   basis(std::clamp(2.0 * (gy - row) - 1.0, -1.0, 1.0), by);
-  const double* f = c.far.data();
   for (int jy = 0; jy < p; ++jy) {
-    for (int jx = 0; jx < p; ++jx, f += 1 + m) {
-      const double b = bx[jx] * by[jy];
-      for (std::size_t k = 0; k <= m; ++k) sums[k] += b * f[k];
-    }
+    for (int jx = 0; jx < p; ++jx) b[jy * p + jx] = bx[jx] * by[jy];
   }
+  const std::span<const double> weights(b, p * p), far(c.far);
+  for (std::size_t k = 0; k <= m; ++k)
+    sums[k] += ordered_dot(weights, far.subspan(k * p * p, p * p));
   // W = 0 only where mean value coordinates are undefined (outside some non-convex cages):
   // the exact path decides there as it does everywhere else.
   if (!(std::abs(sums[0]) > 0.0) || !std::isfinite(sums[0])) return evaluate_exact(x, out);
