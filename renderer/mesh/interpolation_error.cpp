@@ -126,7 +126,10 @@ std::vector<std::optional<FaceErrors>> InterpolationErrors::evaluate(
         }
       });
 
-  for (std::size_t w = 0; w < edges; ++w) *edge_entries[w] = {edge_results[w], std::nullopt};
+  // Distinct entries, and the table does not move (reserved): in parallel blocks.
+  parallel_for_blocks(0, edges, 8192, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t w = begin; w < end; ++w) *edge_entries[w] = {edge_results[w], std::nullopt};
+  });
   for (std::size_t w = 0; w < centroid_jobs.size(); ++w) {
     const auto& t = faces[centroid_jobs[w]];
     const std::uint64_t key = face_key(t[0], t[1], t[2]);
@@ -134,13 +137,15 @@ std::vector<std::optional<FaceErrors>> InterpolationErrors::evaluate(
   }
 
   std::vector<std::optional<FaceErrors>> errors(faces.size());
-  for (std::size_t k = 0; k < faces.size(); ++k) {
-    if (!checked[k]) continue;
-    FaceErrors& e = errors[k].emplace();
-    for (int i = 0; i < 3; ++i)
-      e.edge_midpoint[i] = pending[k].edge_midpoint[i].resolve(edge_results);
-    e.centroid = pending[k].centroid.resolve(centroid_results);
-  }
+  parallel_for_blocks(0, faces.size(), 4096, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      if (!checked[k]) continue;
+      FaceErrors& e = errors[k].emplace();
+      for (int i = 0; i < 3; ++i)
+        e.edge_midpoint[i] = pending[k].edge_midpoint[i].resolve(edge_results);
+      e.centroid = pending[k].centroid.resolve(centroid_results);
+    }
+  });
   return errors;
 }
 

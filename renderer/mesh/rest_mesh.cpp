@@ -327,19 +327,22 @@ std::vector<std::optional<FaceErrors>> MeshBuilder::evaluate(
   if (!checks_coordinates()) return {};
   if (round_ == 1) errors_.reserve_faces(faces.size());
   // Not near the vertices where the criterion is not applied (SizeField::kSmoothReach).
+  // Per face, independent of the others: in parallel blocks.
   std::vector<char> checked(faces.size());
-  for (std::size_t k = 0; k < faces.size(); ++k) {
-    const auto& t = faces[k];
-    const Vec2 centre = (1.0 / 3.0) * (position_[t[0]] + position_[t[1]] + position_[t[2]]);
-    if (!size_->coordinate_check_at(centre)) {
-      checked[k] = InterpolationErrors::kNone;
-    } else if (!vertex_distance_ ||
-               vertex_distance_->at(centre) < kCentroidReach * longest_edge(t)) {
-      checked[k] = InterpolationErrors::kEdgeMidpointsAndCentroid;
-    } else {
-      checked[k] = InterpolationErrors::kEdgeMidpoints;
+  parallel_for_blocks(0, faces.size(), 4096, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const auto& t = faces[k];
+      const Vec2 centre = (1.0 / 3.0) * (position_[t[0]] + position_[t[1]] + position_[t[2]]);
+      if (!size_->coordinate_check_at(centre)) {
+        checked[k] = InterpolationErrors::kNone;
+      } else if (!vertex_distance_ ||
+                 vertex_distance_->at(centre) < kCentroidReach * longest_edge(t)) {
+        checked[k] = InterpolationErrors::kEdgeMidpointsAndCentroid;
+      } else {
+        checked[k] = InterpolationErrors::kEdgeMidpoints;
+      }
     }
-  }
+  });
   return errors_.evaluate(position_, faces, checked);
 }
 
