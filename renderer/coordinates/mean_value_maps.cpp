@@ -26,6 +26,10 @@ constexpr double kCellsAcross = 48.0;
 // An edge is near a cell when it comes within kNearReach cell sizes of it: the far sum's
 // singularities then lie at least that far outside the cell.
 constexpr double kNearReach = 1.5;
+// Cells with more near edges than this are split into kSplit × kSplit (once: near lists of
+// the children are about kSplit times shorter).
+constexpr std::size_t kMostNear = 24;
+constexpr int kSplit = 3;
 
 // Chebyshev points of the second kind on [−1, 1] and their barycentric weights.
 struct Chebyshev {
@@ -85,7 +89,10 @@ struct MeanValueMaps::Run {
 struct MeanValueMaps::Cell {
   std::once_flag once;
   std::vector<Run> near;    // edges summed exactly
-  std::vector<double> far;  // per node (row-major, kNodes²): W, then N_p (x, y) per pose
+  std::vector<double> far;  // value-major (W, then N_p x, y per pose), kNodes² nodes each
+  // A top-level cell with more than kMostNear near edges is split into kSplit × kSplit
+  // children instead (near and far then empty): next to the cage, where the queries are.
+  std::unique_ptr<Cell[]> children;
 };
 
 MeanValueMaps::MeanValueMaps(std::span<const Vec2> cage, std::span<const std::vector<Vec2>> poses,
@@ -191,42 +198,64 @@ bool MeanValueMaps::add_edge_terms(Vec2 x, std::span<const Run> runs,
   return true;
 }
 
-const MeanValueMaps::Cell& MeanValueMaps::cell(int index) const {
-  Cell& c = cells_[std::size_t(index)];
-  std::call_once(c.once, [&] {
-    const int column = index % columns_, row = index / columns_;
-    const Vec2 lo{origin_.x + cell_size_ * column, origin_.y + cell_size_ * row};
-    const Vec2 hi = lo + Vec2{cell_size_, cell_size_};
-    const Vec2 reach{kNearReach * cell_size_, kNearReach * cell_size_};
-    const std::size_t n = edges(), m = 2 * poses_;
-    std::vector<Run> far_edges;
-    for (std::size_t i = 0; i < n; ++i) {
-      const bool near = segment_meets_box(cage_[i], cage_[i + 1], lo - reach, hi + reach);
-      std::vector<Run>& runs = near ? c.near : far_edges;
-      if (!runs.empty() && runs.back().first + runs.back().count == i) {
-        ++runs.back().count;
-      } else {
-        runs.push_back({i, 1});
-      }
+void MeanValueMaps::fill(Cell& c, Vec2 lo, double size, bool may_split) const {
+  const Vec2 hi = lo + Vec2{size, size};
+  const Vec2 reach{kNearReach * size, kNearReach * size};
+  const std::size_t n = edges(), m = 2 * poses_;
+  std::vector<Run> far_edges;
+  std::size_t near_count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool near = segment_meets_box(cage_[i], cage_[i + 1], lo - reach, hi + reach);
+    near_count += near ? 1 : 0;
+    std::vector<Run>& runs = near ? c.near : far_edges;
+    if (!runs.empty() && runs.back().first + runs.back().count == i) {
+      ++runs.back().count;
+    } else {
+      runs.push_back({i, 1});
     }
-    constexpr int p = kNodes;
-    c.far.assign(std::size_t(p * p) * (1 + m), 0.0);
-    const Vec2 centre = 0.5 * (lo + hi);
-    const double half = 0.5 * cell_size_;
-    std::vector<double> node_sums(1 + m);
-    for (int jy = 0; jy < p; ++jy) {
-      for (int jx = 0; jx < p; ++jx) {
-        const Vec2 node = centre + half * Vec2{kChebyshev.point[jx], kChebyshev.point[jy]};
-        // Far edges are ≥ a cell size from every node: never a boundary case.
-        std::fill(node_sums.begin(), node_sums.end(), 0.0);
-        add_edge_terms(node, far_edges, node_sums);
-        // Value-major: each value's p² node values are contiguous (one dot product per value).
-        for (std::size_t k = 0; k <= m; ++k)
-          c.far[k * p * p + std::size_t(jy * p + jx)] = node_sums[k];
-      }
+  }
+  if (may_split && near_count > kMostNear) {
+    c.near.clear();
+    c.children = std::make_unique<Cell[]>(kSplit * kSplit);
+    return;
+  }
+  constexpr int p = kNodes;
+  c.far.assign(std::size_t(p * p) * (1 + m), 0.0);
+  const Vec2 centre = 0.5 * (lo + hi);
+  const double half = 0.5 * size;
+  std::vector<double> node_sums(1 + m);
+  for (int jy = 0; jy < p; ++jy) {
+    for (int jx = 0; jx < p; ++jx) {
+      const Vec2 node = centre + half * Vec2{kChebyshev.point[jx], kChebyshev.point[jy]};
+      // Far edges are ≥ kNearReach cell sizes from every node: never a boundary case.
+      std::fill(node_sums.begin(), node_sums.end(), 0.0);
+      add_edge_terms(node, far_edges, node_sums);
+      // Value-major: each value's p² node values are contiguous (one dot product per value).
+      for (std::size_t k = 0; k <= m; ++k)
+        c.far[k * p * p + std::size_t(jy * p + jx)] = node_sums[k];
     }
-  });
-  return c;
+  }
+}
+
+const MeanValueMaps::Cell& MeanValueMaps::leaf(double gx, double gy, double& u, double& v) const {
+  const int column = std::min(int(gx), columns_ - 1), row = std::min(int(gy), rows_ - 1);
+  Cell& top = cells_[std::size_t(row) * std::size_t(columns_) + std::size_t(column)];
+  const Vec2 lo{origin_.x + cell_size_ * column, origin_.y + cell_size_ * row};
+  std::call_once(top.once, [&] { fill(top, lo, cell_size_, true); });
+  double fx = gx - column, fy = gy - row;  // in [0, 1] within the cell
+  if (!top.children) {
+    u = fx;
+    v = fy;
+    return top;
+  }
+  const int sx = std::min(int(fx * kSplit), kSplit - 1),
+            sy = std::min(int(fy * kSplit), kSplit - 1);
+  Cell& child = top.children[std::size_t(sy * kSplit + sx)];
+  const double size = cell_size_ / kSplit;
+  std::call_once(child.once, [&] { fill(child, lo + Vec2{size * sx, size * sy}, size, false); });
+  u = fx * kSplit - sx;
+  v = fy * kSplit - sy;
+  return child;
 }
 
 void MeanValueMaps::evaluate_exact(Vec2 x, std::span<double> out) const {
@@ -245,8 +274,8 @@ void MeanValueMaps::evaluate(Vec2 x, std::span<double> out) const {
   if (out.size() != values()) throw std::invalid_argument("MeanValueMaps: out.size() != values()");
   const double gx = (x.x - origin_.x) / cell_size_, gy = (x.y - origin_.y) / cell_size_;
   if (!(gx >= 0.0 && gy >= 0.0 && gx <= columns_ && gy <= rows_)) return evaluate_exact(x, out);
-  const int column = std::min(int(gx), columns_ - 1), row = std::min(int(gy), rows_ - 1);
-  const Cell& c = cell(row * columns_ + column);
+  double u = 0.0, v = 0.0;
+  const Cell& c = leaf(gx, gy, u, v);
   const std::size_t m = 2 * poses_;
   // W and N_p: on the stack for up to 48 poses.
   std::array<double, 97> small{};
@@ -257,8 +286,8 @@ void MeanValueMaps::evaluate(Vec2 x, std::span<double> out) const {
   if (!add_edge_terms(x, c.near, sums)) return evaluate_exact(x, out);
   constexpr int p = kNodes;
   double bx[p], by[p], b[p * p];
-  basis(std::clamp(2.0 * (gx - column) - 1.0, -1.0, 1.0), bx);
-  basis(std::clamp(2.0 * (gy - row) - 1.0, -1.0, 1.0), by);
+  basis(std::clamp(2.0 * u - 1.0, -1.0, 1.0), bx);
+  basis(std::clamp(2.0 * v - 1.0, -1.0, 1.0), by);
   for (int jy = 0; jy < p; ++jy) {
     for (int jx = 0; jx < p; ++jx) b[jy * p + jx] = bx[jx] * by[jy];
   }

@@ -4,14 +4,16 @@
 /// coordinates: the rest mesh's map criterion needs them at millions of points
 /// (docs/math.md §4.2).
 ///
-/// How (docs/math.md §1.3): with the weights written edge by edge, W = Σ_i w_i and
+/// How (docs/math.md §1.7): with the weights written edge by edge, W = Σ_i w_i and
 /// N_p = Σ_i w_i (pose_p,i − v_i) are sums of one term per cage edge, and F_p = x + N_p / W. A
 /// uniform grid covers the domain; per cell, the edges within one cell size of it are "near" and
 /// summed exactly at every query, and the sum of all the other ("far") terms — smooth over the
 /// cell, its singularities lying on edges at least a cell size away — is interpolated from its
-/// values at an 8 × 8 Chebyshev grid of the cell. The far sums of a cell are computed the
-/// first time a query falls in it. Queries outside the grid, on the boundary or next to a
-/// vertex, and cages under kFarFieldFrom vertices use the exact sum over all edges.
+/// values at an 8 × 8 Chebyshev grid of the cell. A cell with more than 24 near edges (next
+/// to the cage) is split once into 3 × 3 children with their own near edges and far sums. A
+/// cell's far sums are computed the first time a query falls in it. Queries outside the grid, on
+/// the boundary or next to a vertex, and cages under kFarFieldFrom vertices use the exact sum over
+/// all edges.
 
 #include <cstddef>
 #include <memory>
@@ -55,7 +57,11 @@ class MeanValueMaps {
  private:
   struct Run;
   struct Cell;
-  const Cell& cell(int index) const;
+  // Fills a cell of lower corner lo and side `size` (near edges, far values, or children).
+  void fill(Cell& c, Vec2 lo, double size, bool may_split) const;
+  // The cell (child where split) holding grid position (gx, gy), built on first use, and the
+  // position in it, (u, v) ∈ [0, 1]².
+  const Cell& leaf(double gx, double gy, double& u, double& v) const;
   std::size_t edges() const { return cage_.size() - 1; }
   // Adds the terms of the edges of `runs` at x into sums (W, then N_p per value); false where
   // x is on the boundary or at a vertex (sums unspecified).
