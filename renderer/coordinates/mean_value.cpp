@@ -8,20 +8,14 @@
 
 #include "core/ordered_sum.h"
 #include "core/vector_clones.h"
+#include "renderer/coordinates/mean_value_block.h"
 #include "renderer/coordinates/robust_length.h"
 
 namespace morphox {
 namespace {
 
-// x is on edge i when D_i < 0 and |A_i| ≤ ε_e·r_i·r_{i+1}, i.e. |sin α_i| ≤ ε_e (docs/math.md
-// §1.2). Relative, hence scale invariant; with the branch form this snap only avoids ÷0 and moves
-// results by < 1e-15.
-constexpr double kEdgeSine = 8.0 * 0x1p-53;
-
-// x is at vertex i when r_i ≤ ε_v·r_{i±1}. Any ε_v below u changes λ by less than rounding;
-// 1e-250 keeps 1/r_i (and so the weights, t_i ≤ 2/ε_e) far from overflow.
-constexpr double kVertexRatio = 1e-250;
-
+using coordinates_detail::kEdgeSine;
+using coordinates_detail::kVertexRatio;
 using coordinates_detail::robust_length;
 
 void check_sizes(std::span<const Vec2> cage, Vec2 x, std::span<double> out) {
@@ -138,24 +132,7 @@ bool weights_blocked(std::span<const Vec2> cage, Vec2 x, std::span<double> out, 
     const Vec2 last = c[base + m == n ? 0 : base + m];
     sx[m] = last.x - x.x;
     sy[m] = last.y - x.y;
-    for (std::size_t k = 0; k <= m; ++k) {
-      const double q = sx[k] * sx[k] + sy[k] * sy[k];
-      // robust_length's normal range (NaN fails both tests too).
-      special |= long(!(q > 1e-290)) | long(!(q < 1e290));
-      r[k] = std::sqrt(q);
-    }
-    for (std::size_t k = 0; k < m; ++k) {
-      const double a = sx[k] * sy[k + 1] - sy[k] * sx[k + 1];
-      const double d = sx[k] * sx[k + 1] + sy[k] * sy[k + 1];
-      const double rr = r[k] * r[k + 1];
-      // At a vertex (r ≤ ε_v·r') or on the edge (D < 0 and |A| ≤ ε_e·r r').
-      const double vertex = std::min(r[k], r[k + 1]) - kVertexRatio * std::max(r[k], r[k + 1]);
-      const double edge = std::max(d, std::abs(a) - kEdgeSine * rr);
-      special |= long(vertex <= 0.0) | long(edge <= 0.0);
-      const double numerator = d < 0.0 ? rr - d : a;
-      const double denominator = d < 0.0 ? a : rr + d;
-      t[k + 1] = numerator / denominator;
-    }
+    special |= coordinates_detail::edge_tangents(sx, sy, m, r, t + 1);
     if (base == 0) {
       t_first = t[1];
       r_first = r[0];

@@ -9,17 +9,13 @@
 #include "core/ordered_sum.h"
 #include "core/vector_clones.h"
 #include "renderer/coordinates/mean_value.h"
+#include "renderer/coordinates/mean_value_block.h"
 #include "renderer/coordinates/robust_length.h"
 
 namespace morphox {
 namespace {
 
 using coordinates_detail::robust_length;
-
-// The boundary tests of mean_value.cpp (docs/math.md §1.2): queries they catch take the exact
-// path, which applies the boundary rule.
-constexpr double kEdgeSine = 8.0 * 0x1p-53;
-constexpr double kVertexRatio = 1e-250;
 
 // Cells per side of the domain's longer extent.
 constexpr double kCellsAcross = 48.0;
@@ -147,7 +143,7 @@ constexpr std::size_t kBlock = 64;
 MORPHOX_VECTOR_CLONES
 bool add_run(const Vec2* c, const double* displacement, std::size_t stride, std::size_t m, Vec2 x,
              std::size_t first, std::size_t count, double* sums) {
-  double sx[kBlock + 1], sy[kBlock + 1], r[kBlock + 1], to_i[kBlock], to_j[kBlock];
+  double sx[kBlock + 1], sy[kBlock + 1], r[kBlock + 1], t[kBlock], to_i[kBlock], to_j[kBlock];
   long special = 0;
   for (std::size_t base = first; base < first + count; base += kBlock) {
     const std::size_t b = std::min(kBlock, first + count - base);
@@ -156,22 +152,11 @@ bool add_run(const Vec2* c, const double* displacement, std::size_t stride, std:
       sx[k] = c[base + k].x - x.x;
       sy[k] = c[base + k].y - x.y;
     }
-    for (std::size_t k = 0; k <= b; ++k) {
-      const double q = sx[k] * sx[k] + sy[k] * sy[k];
-      special |= long(!(q > 1e-290)) | long(!(q < 1e290));
-      r[k] = std::sqrt(q);
-    }
+    special |= coordinates_detail::edge_tangents(sx, sy, b, r, t);
     for (std::size_t k = 0; k < b; ++k) {
-      const double a = sx[k] * sy[k + 1] - sy[k] * sx[k + 1];
-      const double d = sx[k] * sx[k + 1] + sy[k] * sy[k + 1];
-      const double rr = r[k] * r[k + 1];
-      const double vertex = std::min(r[k], r[k + 1]) - kVertexRatio * std::max(r[k], r[k + 1]);
-      const double edge = std::max(d, std::abs(a) - kEdgeSine * rr);
-      special |= long(vertex <= 0.0) | long(edge <= 0.0);
-      const double t = (d < 0.0 ? rr - d : a) / (d < 0.0 ? a : rr + d);
       // Edge base + k's share of w_i = (t_{i−1} + t_i)/r_i at both its ends.
-      to_i[k] = t / r[k];
-      to_j[k] = t / r[k + 1];
+      to_i[k] = t[k] / r[k];
+      to_j[k] = t[k] / r[k + 1];
     }
     for (std::size_t k = 0; k < b; ++k) sums[0] += to_i[k] + to_j[k];
     for (std::size_t v = 0; v < m; ++v) {
