@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/parallel.h"
 #include "core/polygon.h"
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/coordinates/mean_value_maps.h"
@@ -164,8 +165,8 @@ double largest_midpoint_error(const RestMesh& mesh, const Cage& cage, const Cage
 }
 
 // The maps evaluated with the far-field expansion (MeanValueMaps, n ≥ 64): with the exact map,
-// the mesh still meets map_tolerance where it is checked, and it has about the size the exact
-// criterion gives.
+// the mesh still meets map_tolerance where it is checked, it has about the size the exact
+// criterion gives, and it is the same for one and two threads.
 TEST(MapRefinement, FarFieldPoseMapsMeetTheToleranceWithTheExactMap) {
   const Cage cage = zigzag(64, 80, 16);
   const Cage pose = circle_pose(cage, 80);
@@ -177,7 +178,18 @@ TEST(MapRefinement, FarFieldPoseMapsMeetTheToleranceWithTheExactMap) {
   fast.pose_map_error = maps->error_bound();
   ASSERT_GT(fast.pose_map_error, 0.0);  // the far field is in use
   const RestMesh reference = build_rest_mesh(cage, exact);
-  const RestMesh mesh = build_rest_mesh(cage, fast);
+  RestMesh mesh, serial;
+  {
+    const ThreadLimit two(2);
+    mesh = build_rest_mesh(cage, fast);
+  }
+  {
+    const ThreadLimit one(1);
+    serial = build_rest_mesh(cage, fast);
+  }
+  // Deterministic: the far values a cell gets do not depend on which thread built it.
+  EXPECT_EQ(serial.vertices, mesh.vertices);
+  EXPECT_EQ(serial.triangles, mesh.triangles);
   EXPECT_LE(largest_midpoint_error(mesh, cage, pose), fast.map_tolerance);
   const double ratio = double(mesh.vertices.size()) / double(reference.vertices.size());
   EXPECT_NEAR(ratio, 1.0, 0.01);
