@@ -25,7 +25,7 @@ constexpr double kNearReach = 1.5;
 // Cells with more near edges than this are split into kSplit × kSplit (once: near lists of
 // the children are about kSplit times shorter).
 constexpr std::size_t kMostNear = 24;
-constexpr int kSplit = 3;
+constexpr int kSplit = 2;
 
 // Chebyshev points of the second kind on [−1, 1] and their barycentric weights.
 struct Chebyshev {

@@ -10,7 +10,7 @@
 /// summed exactly at every query, and the sum of all the other ("far") terms — smooth over the
 /// cell, its singularities lying on edges at least a cell size away — is interpolated from its
 /// values at an 8 × 8 Chebyshev grid of the cell. A cell with more than 24 near edges (next
-/// to the cage) is split once into 3 × 3 children with their own near edges and far sums. A
+/// to the cage) is split once into 2 × 2 children with their own near edges and far sums. A
 /// cell's far sums are computed the first time a query falls in it. Queries outside the grid, on
 /// the boundary or next to a vertex, and cages under kFarFieldFrom vertices use the exact sum over
 /// all edges.
