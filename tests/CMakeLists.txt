@@ -23,6 +23,7 @@ add_executable(morphox_tests
   renderer/coordinates/green_raw_test.cpp
   renderer/coordinates/green_test.cpp
   renderer/coordinates/harmonic_test.cpp
+  renderer/coordinates/mean_value_maps_test.cpp
   renderer/coordinates/mean_value_test.cpp
   renderer/coordinates/vector_math_test.cpp
   renderer/cache/coordinate_cache_test.cpp

@@ -19,9 +19,12 @@ void InterpolationErrors::reserve_vertices(std::size_t count) {
 }
 
 void InterpolationErrors::reserve_faces(std::size_t count) {
-  // Each face adds about 1.5 edges and one centroid; later rounds add few.
-  edge_errors_.reserve(count * 2);
-  face_errors_.reserve(count + count / 4);
+  // Each face of the first round adds about 1.5 edges and a centroid, and the later rounds
+  // add several times that when refinement grows the mesh (the 4K zig-zag ring of
+  // docs/performance.md: 10 edges and 2 centroids per first-round face in all). Reserved once:
+  // each doubling rehashed the table into fresh pages, 1–2 s of serial time on that mesh.
+  edge_errors_.reserve(count * 8);
+  face_errors_.reserve(count * 2);
 }
 
 void InterpolationErrors::evaluate_vertices(std::span<const Vec2> positions) {
@@ -65,9 +68,16 @@ std::vector<std::optional<FaceErrors>> InterpolationErrors::evaluate(
     std::span<const Vec2> positions, std::span<const std::array<int, 3>> faces,
     std::span<const char> checked) {
   evaluate_vertices(positions);
+  // Room for every edge and triangle of this call at once: the tables do not grow (rehash)
+  // while the evaluations are queued, so the queued entries stay where they are found and the
+  // results go straight to them (a second look-up of every edge cost a quarter of the serial
+  // time of a round on a 1.2M-vertex mesh).
+  edge_errors_.reserve(edge_errors_.size() + 3 * faces.size());
+  face_errors_.reserve(face_errors_.size() + faces.size());
 
   // What is known, and the evaluations still to do (each edge and triangle once).
   std::vector<std::pair<int, int>> edge_jobs;
+  std::vector<EdgeError*> edge_entries;    // per edge job, its entry
   std::vector<std::size_t> centroid_jobs;  // face indices
   struct Pending {
     std::array<PendingError, 3> edge_midpoint;
@@ -83,6 +93,7 @@ std::vector<std::optional<FaceErrors>> InterpolationErrors::evaluate(
       if (inserted) {
         entry->queued = std::uint32_t(edge_jobs.size());
         edge_jobs.push_back({a, b});
+        edge_entries.push_back(entry);
       }
       pending[k].edge_midpoint[i] = {entry->error, entry->queued};
     }
@@ -115,11 +126,10 @@ std::vector<std::optional<FaceErrors>> InterpolationErrors::evaluate(
         }
       });
 
-  for (std::size_t w = 0; w < edges; ++w) {
-    EdgeError* entry =
-        edge_errors_.try_emplace(edge_key(edge_jobs[w].first, edge_jobs[w].second)).first;
-    *entry = {edge_results[w], std::nullopt};
-  }
+  // Distinct entries, and the table does not move (reserved): in parallel blocks.
+  parallel_for_blocks(0, edges, 8192, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t w = begin; w < end; ++w) *edge_entries[w] = {edge_results[w], std::nullopt};
+  });
   for (std::size_t w = 0; w < centroid_jobs.size(); ++w) {
     const auto& t = faces[centroid_jobs[w]];
     const std::uint64_t key = face_key(t[0], t[1], t[2]);
@@ -127,13 +137,15 @@ std::vector<std::optional<FaceErrors>> InterpolationErrors::evaluate(
   }
 
   std::vector<std::optional<FaceErrors>> errors(faces.size());
-  for (std::size_t k = 0; k < faces.size(); ++k) {
-    if (!checked[k]) continue;
-    FaceErrors& e = errors[k].emplace();
-    for (int i = 0; i < 3; ++i)
-      e.edge_midpoint[i] = pending[k].edge_midpoint[i].resolve(edge_results);
-    e.centroid = pending[k].centroid.resolve(centroid_results);
-  }
+  parallel_for_blocks(0, faces.size(), 4096, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      if (!checked[k]) continue;
+      FaceErrors& e = errors[k].emplace();
+      for (int i = 0; i < 3; ++i)
+        e.edge_midpoint[i] = pending[k].edge_midpoint[i].resolve(edge_results);
+      e.centroid = pending[k].centroid.resolve(centroid_results);
+    }
+  });
   return errors;
 }
 

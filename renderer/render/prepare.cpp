@@ -6,6 +6,7 @@
 #include "core/parallel.h"
 #include "renderer/cache/coordinate_cache.h"
 #include "renderer/coordinates/mean_value.h"
+#include "renderer/coordinates/mean_value_maps.h"
 #include "renderer/deform/build_coordinates.h"
 #include "renderer/deform/green_map.h"
 #include "renderer/deform/pose_basis.h"
@@ -93,6 +94,16 @@ MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, i
   if (settings.method == CoordinateMethod::harmonic) return options;
   options.poses = std::move(poses);
   options.map_tolerance = settings.mesh.map_tolerance;
+  // The map criterion evaluates the poses' mean value maps at every checked point: all poses at
+  // once, far edges through MeanValueMaps' expansion (several times faster on large cages).
+  if (!options.poses.empty()) {
+    const Box2 box = options.include_exterior ? Box2{options.domain_min, options.domain_max}
+                                              : bounding_box(settings.rest_cage);
+    const auto maps =
+        std::make_shared<const MeanValueMaps>(settings.rest_cage, options.poses, box.lo, box.hi);
+    options.pose_maps = [maps](Vec2 p, std::span<double> out) { maps->evaluate(p, out); };
+    options.pose_map_error = maps->error_bound();
+  }
   return options;
 }
 
