@@ -94,6 +94,11 @@ MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, i
   if (settings.method == CoordinateMethod::harmonic) return options;
   options.poses = std::move(poses);
   options.map_tolerance = settings.mesh.map_tolerance;
+  // Next to a reflex vertex of interior angle θ the map's interpolation error falls only as
+  // h^(π/θ) (h^0.51 at the 354° valleys of a zig-zag ring), so the check may need edges far
+  // below the coordinate criterion's floor to meet the tolerance: at 0.05 px the 1080p/512 ring
+  // kept 0.13 px errors there (docs/math.md §4.2).
+  if (!options.poses.empty()) options.min_spacing = kMapMinSpacing;
   // The map criterion evaluates the poses' mean value maps at every checked point: all poses at
   // once, far edges through MeanValueMaps' expansion (several times faster on large cages).
   if (!options.poses.empty()) {

@@ -66,6 +66,10 @@ MemoryEstimate estimate_scene_memory(const Scene& scene, const RenderSettings& s
 /// pose-independent coordinate criterion (meshes of one pose, reference meshes).
 MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, int source_height);
 
+/// Smallest edge the map criterion may create, pixels (the coordinate criterion stops at
+/// MeshOptions' default, 0.05).
+inline constexpr double kMapMinSpacing = 0.01;
+
 /// Same, refined for the map of `poses` to settings.mesh.map_tolerance output pixels
 /// (refinement_poses_for): the forward render's mesh. Harmonic scenes ignore the poses.
 MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, int source_height,
