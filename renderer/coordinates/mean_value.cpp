@@ -10,6 +10,7 @@
 #include "core/vector_clones.h"
 #include "renderer/coordinates/mean_value_block.h"
 #include "renderer/coordinates/robust_length.h"
+#include "renderer/coordinates/vertex_block.h"
 
 namespace morphox {
 namespace {
@@ -125,13 +126,7 @@ bool weights_blocked(std::span<const Vec2> cage, Vec2 x, std::span<double> out, 
   t[0] = 0.0;
   for (std::size_t base = 0; base < n; base += kBlock) {
     const std::size_t m = std::min(kBlock, n - base);
-    for (std::size_t k = 0; k < m; ++k) {
-      sx[k] = c[base + k].x - x.x;
-      sy[k] = c[base + k].y - x.y;
-    }
-    const Vec2 last = c[base + m == n ? 0 : base + m];
-    sx[m] = last.x - x.x;
-    sy[m] = last.y - x.y;
+    coordinates_detail::vertex_block_minus(c, n, base, m, x, sx, sy);
     special |= coordinates_detail::edge_tangents(sx, sy, m, r, t + 1);
     if (base == 0) {
       t_first = t[1];

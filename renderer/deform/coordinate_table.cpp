@@ -1,15 +1,18 @@
 #include "renderer/deform/coordinate_table.h"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/affine_fit.h"
+#include "core/geometry.h"
 #include "core/parallel.h"
 #include "renderer/coordinates/green.h"
 #include "renderer/coordinates/mean_value.h"
+#include "renderer/coordinates/mean_value_maps.h"
 #include "renderer/deform/green_map.h"
 
 namespace morphox {
@@ -137,6 +140,38 @@ std::vector<Vec2> green_normal_displacement(std::span<const Vec2> rest, std::spa
   return normals;
 }
 
+// The mean value maps of the basis's directions through MeanValueMaps (exact near the cage,
+// the far field interpolated: docs/math.md §1.7), one direction per "pose" rest + s_j q_j with
+// s_j scaling its largest vertex move to 1 px, so the expansion's bound (kRelativeError × the
+// largest displacement) is 10⁻⁶ of the direction's own scale.
+void fill_mean_value_basis_maps(const PoseBasis& basis, std::span<const Vec2> cage,
+                                std::span<const Vec2> points, std::vector<float>& maps) {
+  const std::size_t n = cage.size(), d = basis.dimension();
+  std::vector<std::vector<Vec2>> poses(d, std::vector<Vec2>(cage.begin(), cage.end()));
+  std::vector<double> scale(d, 1.0);
+  for (std::size_t j = 0; j < d; ++j) {
+    const std::span<const double> q = basis.direction(j);
+    double largest = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+      largest = std::max(largest, std::hypot(q[2 * i], q[2 * i + 1]));
+    scale[j] = largest > 0.0 ? 1.0 / largest : 1.0;
+    for (std::size_t i = 0; i < n; ++i) poses[j][i] += scale[j] * Vec2{q[2 * i], q[2 * i + 1]};
+  }
+  const Box2 box = bounding_box(points);
+  const MeanValueMaps field(cage, poses, box.lo, box.hi);
+  parallel_for_blocks(0, points.size(), 512, [&](std::size_t begin, std::size_t end) {
+    std::vector<double> values(2 * d);
+    for (std::size_t p = begin; p < end; ++p) {
+      field.evaluate(points[p], values);
+      float* out = maps.data() + p * 2 * d;
+      for (std::size_t j = 0; j < d; ++j) {
+        out[2 * j] = float((values[2 * j] - points[p].x) / scale[j]);
+        out[2 * j + 1] = float((values[2 * j + 1] - points[p].y) / scale[j]);
+      }
+    }
+  });
+}
+
 }  // namespace
 
 CoordinateTable build_basis_point_maps(CoordinateMethod method, const PoseBasis& basis,
@@ -157,6 +192,10 @@ CoordinateTable build_basis_point_maps(CoordinateMethod method, const PoseBasis&
   if (green) table.green_branches.assign(branches.begin(), branches.end());
   table.basis = basis;
   table.basis_maps.assign(points.size() * 2 * d, 0.0f);
+  if (!green && d > 0 && !points.empty()) {
+    fill_mean_value_basis_maps(basis, cage, points, table.basis_maps);
+    return table;
+  }
   // Green's normal term per direction, once.
   std::vector<std::vector<Vec2>> normal_moves;
   if (green) {

@@ -22,7 +22,8 @@ namespace morphox {
 /// of each direction of a PoseBasis at each point, and renders the poses of its span: Y =
 /// fit(X) + Σ_j c_j M_j(X), 2·dimension floats per point instead of the cage size; each M_j
 /// rounded to float once, so the error is at most 2⁻²⁴ · Σ_j |c_j| · |M_j(X)| plus the dropped
-/// remainder of the pose (kPoseSpanTolerance times Σ|c_i|).
+/// remainder of the pose (kPoseSpanTolerance times Σ|c_i|) and, for mean value maps of cages
+/// of 64 vertices or more (MeanValueMaps' far field), 10⁻⁶ · Σ_j |c_j| · max_i |q_j,i|.
 struct CoordinateTable {
   CoordinateMethod method = CoordinateMethod::mean_value;
   std::size_t point_count = 0;
@@ -70,8 +71,9 @@ CoordinateTable build_green_point_coordinates(std::span<const Vec2> cage,
                                               std::span<const int> branches);
 
 /// The pose-basis table of mean value (or Green, with `locations` and `branches` as for
-/// build_green_point_coordinates) coordinates at `points`, evaluating each point's coordinates
-/// once without storing them, in parallel.
+/// build_green_point_coordinates) coordinates at `points`, in parallel: Green evaluates each
+/// point's coordinates once without storing them; mean value evaluates the directions' maps
+/// through MeanValueMaps (exact near the cage, the far field interpolated within the bound above).
 CoordinateTable build_basis_point_maps(CoordinateMethod method, const PoseBasis& basis,
                                        std::span<const Vec2> cage, std::span<const Vec2> points,
                                        std::span<const CageLocation> locations = {},

@@ -13,6 +13,7 @@
 #include "core/polygon.h"
 #include "renderer/coordinates/green.h"
 #include "renderer/coordinates/mean_value.h"
+#include "renderer/coordinates/mean_value_maps.h"
 #include "renderer/deform/green_map.h"
 
 namespace morphox {
@@ -115,7 +116,8 @@ TEST(CoordinateTable, GreenFloatTableStaysInsideItsRoundingBudget) {
 }
 
 // The pose-basis form rounds each direction's map to float once: a pose c rebuilt from it errs by
-// at most 2⁻²⁴ · Σ_j |c_j| · |M_j(X)| (coordinate_table.h), the affine part being exact.
+// at most 2⁻²⁴ · Σ_j |c_j| · |M_j(X)| plus the far-field bound (coordinate_table.h), the affine
+// part being exact.
 TEST(CoordinateTable, MeanValueBasisTableStaysInsideItsRoundingBudget) {
   const std::vector<Vec2> cage = ring(256, 700), pose = big_pose(cage);
   std::vector<Vec2> bend = cage;
@@ -141,12 +143,20 @@ TEST(CoordinateTable, MeanValueBasisTableStaysInsideItsRoundingBudget) {
       mean_value_coordinates(cage, points[p], c);
       Vec2 exact{0.0, 0.0};
       for (std::size_t i = 0; i < cage.size(); ++i) exact += c[i] * target[i];
-      double reach = 0.0;
+      // Rounding of each map, plus the far-field expansion's bound (MeanValueMaps) of 10⁻⁶ of
+      // each direction's largest vertex move.
+      double reach = 0.0, far_field = 0.0;
       for (std::size_t j = 0; j < 2; ++j) {
         reach += std::abs(d->coefficients[j]) *
                  length(Vec2{table.basis_maps[p * 4 + 2 * j], table.basis_maps[p * 4 + 2 * j + 1]});
+        double largest = 0.0;
+        for (std::size_t i = 0; i < cage.size(); ++i) {
+          largest = std::max(largest,
+                             std::hypot(basis.direction(j)[2 * i], basis.direction(j)[2 * i + 1]));
+        }
+        far_field += std::abs(d->coefficients[j]) * MeanValueMaps::kRelativeError * largest;
       }
-      const double budget = std::ldexp(1.0, -24) * reach + 1e-9 * 4000;
+      const double budget = std::ldexp(1.0, -24) * reach + far_field + 1e-9 * 4000;
       EXPECT_LE(budget, 1e-3);
       EXPECT_LE(length(deformed[p] - exact), budget) << p;
     }
