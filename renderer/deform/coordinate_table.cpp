@@ -81,6 +81,16 @@ std::size_t coordinate_table_bytes(CoordinateMethod method, std::size_t points,
 
 namespace {
 
+// s_j n'_j − n_j for every edge: how Green's scaled edge normals move from `rest` to `pose`.
+std::vector<Vec2> green_normal_change(std::span<const Vec2> rest, std::span<const Vec2> pose) {
+  const std::size_t n = rest.size();
+  std::vector<Vec2> rest_normals(n), normals(n);
+  green_scaled_normals(rest, rest, rest_normals);
+  green_scaled_normals(rest, pose, normals);
+  for (std::size_t j = 0; j < n; ++j) normals[j] -= rest_normals[j];
+  return normals;
+}
+
 // What deform_row needs of one pose: mean value and harmonic coordinates reproduce affine maps
 // (Σ c_i = 1, Σ c_i rest_i = X), so the pose's best affine fit A is applied to the points in
 // double and the float table only carries the rest, pose_i − A(rest_i): translations, rotations
@@ -101,13 +111,7 @@ PoseMotion pose_motion(CoordinateMethod method, std::span<const Vec2> rest,
   for (std::size_t i = 0; i < n; ++i) {
     motion.moved[i] = pose[i] - (motion.affine ? (*motion.affine)(rest[i]) : rest[i]);
   }
-  if (green) {
-    std::vector<Vec2> rest_normals(n);
-    motion.moved_normals.resize(n);
-    green_scaled_normals(rest, rest, rest_normals);
-    green_scaled_normals(rest, pose, motion.moved_normals);
-    for (std::size_t j = 0; j < n; ++j) motion.moved_normals[j] -= rest_normals[j];
-  }
+  if (green) motion.moved_normals = green_normal_change(rest, pose);
   return motion;
 }
 
@@ -131,13 +135,9 @@ Vec2 deform_row(const float* phi, const float* psi, const PoseMotion& motion, Ve
 // Green's scaled edge normals move linearly with the pose: their displacement for the pose
 // displacement `d` (2n values).
 std::vector<Vec2> green_normal_displacement(std::span<const Vec2> rest, std::span<const double> d) {
-  const std::size_t n = rest.size();
-  std::vector<Vec2> moved(n), rest_normals(n), normals(n);
-  for (std::size_t i = 0; i < n; ++i) moved[i] = rest[i] + Vec2{d[2 * i], d[2 * i + 1]};
-  green_scaled_normals(rest, rest, rest_normals);
-  green_scaled_normals(rest, moved, normals);
-  for (std::size_t j = 0; j < n; ++j) normals[j] -= rest_normals[j];
-  return normals;
+  std::vector<Vec2> moved(rest.begin(), rest.end());
+  for (std::size_t i = 0; i < moved.size(); ++i) moved[i] += Vec2{d[2 * i], d[2 * i + 1]};
+  return green_normal_change(rest, moved);
 }
 
 // The mean value maps of the basis's directions through MeanValueMaps (exact near the cage,
@@ -192,25 +192,21 @@ CoordinateTable build_basis_point_maps(CoordinateMethod method, const PoseBasis&
   if (green) table.green_branches.assign(branches.begin(), branches.end());
   table.basis = basis;
   table.basis_maps.assign(points.size() * 2 * d, 0.0f);
-  if (!green && d > 0 && !points.empty()) {
+  // A rest-only (or affine-only) timeline has no direction: nothing to evaluate.
+  if (d == 0 || points.empty()) return table;
+  if (!green) {
     fill_mean_value_basis_maps(basis, cage, points, table.basis_maps);
     return table;
   }
   // Green's normal term per direction, once.
   std::vector<std::vector<Vec2>> normal_moves;
-  if (green) {
-    for (std::size_t j = 0; j < d; ++j) {
-      normal_moves.push_back(green_normal_displacement(cage, basis.direction(j)));
-    }
+  for (std::size_t j = 0; j < d; ++j) {
+    normal_moves.push_back(green_normal_displacement(cage, basis.direction(j)));
   }
   parallel_for_blocks(0, points.size(), 512, [&](std::size_t begin, std::size_t end) {
-    std::vector<double> phi(n), psi(green ? n : 0);
+    std::vector<double> phi(n), psi(n);
     for (std::size_t p = begin; p < end; ++p) {
-      if (green) {
-        green_branch_coordinates(cage, points[p], locations[p], branches[p], phi, psi);
-      } else {
-        mean_value_coordinates(cage, points[p], phi);
-      }
+      green_branch_coordinates(cage, points[p], locations[p], branches[p], phi, psi);
       float* out = table.basis_maps.data() + p * 2 * d;
       for (std::size_t j = 0; j < d; ++j) {
         const std::span<const double> q = basis.direction(j);
@@ -219,11 +215,9 @@ CoordinateTable build_basis_point_maps(CoordinateMethod method, const PoseBasis&
           x += phi[i] * q[2 * i];
           y += phi[i] * q[2 * i + 1];
         }
-        if (green) {
-          for (std::size_t k = 0; k < n; ++k) {
-            x += psi[k] * normal_moves[j][k].x;
-            y += psi[k] * normal_moves[j][k].y;
-          }
+        for (std::size_t k = 0; k < n; ++k) {
+          x += psi[k] * normal_moves[j][k].x;
+          y += psi[k] * normal_moves[j][k].y;
         }
         out[2 * j] = float(x);
         out[2 * j + 1] = float(y);
@@ -238,8 +232,8 @@ bool table_renders_pose(const CoordinateTable& table, std::span<const Vec2> rest
   return !table.basis || decompose_pose(*table.basis, rest, pose).has_value();
 }
 
-void deform_points(const CoordinateTable& table, std::span<const Vec2> rest,
-                   std::span<const Vec2> pose, std::span<Vec2> out) {
+bool try_deform_points(const CoordinateTable& table, std::span<const Vec2> rest,
+                       std::span<const Vec2> pose, std::span<Vec2> out) {
   const std::size_t n = table.cage_size;
   if (rest.size() != n || pose.size() != n || out.size() != table.point_count ||
       table.points.size() != table.point_count) {
@@ -247,9 +241,7 @@ void deform_points(const CoordinateTable& table, std::span<const Vec2> rest,
   }
   if (table.basis) {
     const std::optional<PoseDecomposition> pose_in_basis = decompose_pose(*table.basis, rest, pose);
-    if (!pose_in_basis) {
-      throw std::invalid_argument("deform_points: the pose is outside the table's pose basis");
-    }
+    if (!pose_in_basis) return false;
     const std::optional<AffineFit>& affine = pose_in_basis->affine;
     const std::vector<double>& c = pose_in_basis->coefficients;
     const std::size_t d = c.size();
@@ -265,7 +257,7 @@ void deform_points(const CoordinateTable& table, std::span<const Vec2> rest,
         out[p] = base + Vec2{x, y};
       }
     });
-    return;
+    return true;
   }
   const PoseMotion motion = pose_motion(table.method, rest, pose);
   parallel_for_blocks(0, table.point_count, 4096, [&](std::size_t begin, std::size_t end) {
@@ -275,6 +267,14 @@ void deform_points(const CoordinateTable& table, std::span<const Vec2> rest,
                           table.points[p]);
     }
   });
+  return true;
+}
+
+void deform_points(const CoordinateTable& table, std::span<const Vec2> rest,
+                   std::span<const Vec2> pose, std::span<Vec2> out) {
+  if (!try_deform_points(table, rest, pose, out)) {
+    throw std::invalid_argument("deform_points: the pose is outside the table's pose basis");
+  }
 }
 
 void deform_points_directly(const CoordinateTable& table, std::span<const CageLocation> locations,

@@ -94,6 +94,11 @@ bool table_renders_pose(const CoordinateTable& table, std::span<const Vec2> rest
 void deform_points(const CoordinateTable& table, std::span<const Vec2> rest,
                    std::span<const Vec2> pose, std::span<Vec2> out);
 
+/// Same, returning false (out untouched) instead of throwing for a pose outside a pose-basis
+/// table's span: one decomposition of the pose, for callers with a fallback.
+bool try_deform_points(const CoordinateTable& table, std::span<const Vec2> rest,
+                       std::span<const Vec2> pose, std::span<Vec2> out);
+
 /// Mean value or Green: what deform_points of the coordinate-form table would give, bit for bit,
 /// evaluating each point's coordinates on the fly (rounded to float as the table stores them)
 /// instead of reading them: how a pose-basis table renders a pose outside its span. `locations`

@@ -10,10 +10,7 @@ namespace morphox {
 void deform_mesh_vertices(const CoordinateTable& table, const RestMesh& mesh,
                           std::span<const Vec2> rest, std::span<const Vec2> pose,
                           std::span<Vec2> out) {
-  if (table_renders_pose(table, rest, pose)) {
-    deform_points(table, rest, pose, out);
-    return;
-  }
+  if (try_deform_points(table, rest, pose, out)) return;
   if (mesh.vertices.size() != table.point_count || out.size() != table.point_count ||
       pose.size() != rest.size()) {
     throw std::invalid_argument("deform_mesh_vertices: the table is not the mesh's");

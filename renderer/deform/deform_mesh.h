@@ -9,7 +9,7 @@
 namespace morphox {
 
 /// The deformed vertices of `mesh` (the mesh `table` was built for) for `pose`: deform_points
-/// when the table renders the pose (table_renders_pose), else — a pose-basis table and a pose
+/// when the table renders the pose (try_deform_points), else — a pose-basis table and a pose
 /// outside its span, e.g. a pose no key of the timeline spans — the map evaluated directly:
 /// mean value and Green coordinates on the fly (deform_points_directly, the coordinate table's
 /// bits), harmonic by a solve of the pose's two boundary components on the mesh.

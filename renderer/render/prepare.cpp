@@ -98,10 +98,10 @@ MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, i
   // h^(π/θ) (h^0.51 at the 354° valleys of a zig-zag ring), so the check may need edges far
   // below the coordinate criterion's floor to meet the tolerance: at 0.05 px the 1080p/512 ring
   // kept 0.13 px errors there (docs/math.md §4.2).
-  if (!options.poses.empty()) options.min_spacing = kMapMinSpacing;
   // The map criterion evaluates the poses' mean value maps at every checked point: all poses at
   // once, far edges through MeanValueMaps' expansion (several times faster on large cages).
   if (!options.poses.empty()) {
+    options.min_spacing = kMapMinSpacing;
     const Box2 box = options.include_exterior ? Box2{options.domain_min, options.domain_max}
                                               : bounding_box(settings.rest_cage);
     const auto maps =

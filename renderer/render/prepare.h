@@ -26,7 +26,7 @@ struct PreparedScene {
   Image source;        ///< linear, premultiplied RGBA
   MipPyramid pyramid;  ///< levels 1… of `source`; built when the filter reads it (ewa, adaptive)
   RestMesh mesh;       ///< empty for mapping: inverse
-  CoordinateTable table;       ///< coordinates of the mesh vertices against the rest cage
+  CoordinateTable table;       ///< the mesh vertices' coordinates, or their pose-basis maps
   TimelineEvaluator timeline;  ///< pose at any frame and the resolved key poses
   /// Per mesh triangle, whether it is drawn when that is not just inside_cage / exterior:
   /// Green partial cages (the cage interior and the regions beyond the open edges). Empty
