@@ -23,8 +23,8 @@ namespace fs = std::filesystem;
 // Bump when the file layout or anything the key does not capture changes, such as the mesher
 // (2: the size-field mesher; 3: harmonic meshes without the mean value check at sharp vertices;
 // 5: meshes refined for the scene's poses, tables of 32-bit floats; 6: pose-basis tables, meshes
-// checked through far-field pose maps).
-constexpr std::uint32_t kFormatVersion = 6;
+// checked through far-field pose maps; 7: lattice seeds within √2 of the size field).
+constexpr std::uint32_t kFormatVersion = 7;
 constexpr char kMagic[8] = {'M', 'O', 'R', 'P', 'H', 'O', 'X', 'C'};
 // Written natively; a file from a machine with the other byte order fails this check.
 constexpr std::uint32_t kByteOrderMark = 0x01020304;

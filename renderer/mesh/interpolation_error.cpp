@@ -66,7 +66,7 @@ double InterpolationErrors::error_at(std::span<const Vec2> positions, const int*
 
 std::vector<std::optional<FaceErrors>> InterpolationErrors::evaluate(
     std::span<const Vec2> positions, std::span<const std::array<int, 3>> faces,
-    std::span<const char> checked) {
+    std::span<const char> checked, std::span<const char> on_cage) {
   evaluate_vertices(positions);
   // Room for every edge and triangle of this call at once: the tables do not grow (rehash)
   // while the evaluations are queued, so the queued entries stay where they are found and the
@@ -114,11 +114,18 @@ std::vector<std::optional<FaceErrors>> InterpolationErrors::evaluate(
       0, edges + centroid_jobs.size(), 256, [&](std::size_t begin, std::size_t end) {
         std::vector<double> scratch(n_);
         static constexpr double kHalf[2] = {0.5, 0.5};
+        static constexpr double kQuarter[2] = {0.25, 0.75};
+        static constexpr double kThreeQuarters[2] = {0.75, 0.25};
         static constexpr double kThird[3] = {1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0};
         for (std::size_t w = begin; w < end; ++w) {
           if (w < edges) {
             const int v[2] = {edge_jobs[w].first, edge_jobs[w].second};
-            edge_results[w] = error_at(positions, v, kHalf, 2, scratch);
+            double e = error_at(positions, v, kHalf, 2, scratch);
+            if (!on_cage.empty() && (on_cage[std::size_t(v[0])] || on_cage[std::size_t(v[1])])) {
+              e = std::max({e, error_at(positions, v, kQuarter, 2, scratch),
+                            error_at(positions, v, kThreeQuarters, 2, scratch)});
+            }
+            edge_results[w] = e;
           } else {
             const auto& t = faces[centroid_jobs[w - edges]];
             centroid_results[w - edges] = error_at(positions, t.data(), kThird, 3, scratch);

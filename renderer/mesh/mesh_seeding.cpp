@@ -18,6 +18,13 @@ namespace {
 constexpr double kClearance = 0.6;
 // Off the pixel grid, parameters of boundary points are multiples of 2⁻³⁰.
 constexpr double kDyadic = 1073741824.0;
+// Where the a-posteriori check follows, a lattice cell is split only while its edge exceeds
+// √2 × the field's smallest size in it, away from the cage: lattice edges then fall within a
+// factor √2 of the field (rounding the level in log scale) instead of in (h/2, h] — which meshed
+// about 1.6× the triangles the bound needs, at a quarter to half of the tolerance
+// (docs/performance.md). The cells the check then finds too coarse it splits. Without the
+// check (harmonic meshes, sized a priori) cells keep to the field's size.
+constexpr double kSeedRounding = 1.41421356237309505;
 
 // Arc-length positions in (0, length) of points along a segment, spaced by the size field
 // and shrunk evenly so that the last interval is a full one.
@@ -100,7 +107,8 @@ Seeds make_seeds(std::span<const Vec2> cage, const MeshOptions& options, Vec2 lo
   }
   seeds.edge_start[n] = int(seeds.points.size());
 
-  const EdgeDistance edge_distance(cage, kClearance * size.spacing());
+  const double edge_distance_range = kClearance * size.spacing();
+  const EdgeDistance edge_distance(cage, edge_distance_range);
   auto clear_of_cage = [&](Vec2 p, double h) { return edge_distance.at(p) >= kClearance * h; };
 
   if (options.include_exterior) {
@@ -127,7 +135,10 @@ Seeds make_seeds(std::span<const Vec2> cage, const MeshOptions& options, Vec2 lo
   }
 
   // Nested equilateral lattices: level l has edge s0 / 2^l and contains level l − 1. A cell
-  // is split into four while its edge exceeds the smallest size the field may take inside it.
+  // is split into four while its edge exceeds the smallest size the field may take inside it
+  // (times kSeedRounding where the a-posteriori check follows).
+  const double split_above =
+      options.coordinates && options.refine_a_posteriori ? kSeedRounding : 1.0;
   const double s0 = 0.95 * size.spacing();
   int levels = 0;
   // The finest lattice edge stays ≥ the smallest size (min_spacing).
@@ -176,6 +187,11 @@ Seeds make_seeds(std::span<const Vec2> cage, const MeshOptions& options, Vec2 lo
       const Vec2 centre = (1.0 / 3.0) * (a + b + c);
       const double edge = s0 / double(std::int64_t(1) << cell.level);
       const double radius = edge / std::sqrt(3.0);
+      // Next to the cage the check's few points per triangle are the likeliest to miss a
+      // peak (thin spikes, the vertices' singularities): there the lattice keeps to the
+      // field's size (a 4K zig-zag ring's worst pixel 0.088 px without this, 0.081 with).
+      const bool near_cage = edge_distance.at(centre) < edge_distance_range;
+      const double split_size = near_cage ? edge : edge / split_above;
       // Entirely outside the domain?
       if (centre.x < lo.x - radius || centre.x > hi.x + radius || centre.y < lo.y - radius ||
           centre.y > hi.y + radius) {
@@ -186,9 +202,9 @@ Seeds make_seeds(std::span<const Vec2> cage, const MeshOptions& options, Vec2 lo
       }
       // The field is smooth (Lipschitz kGrade): its value at the corners and the centre is
       // within kGrade·radius of its minimum over the cell.
-      // (The minimum is below `edge` iff one of the four is: stop at the first.)
-      if (cell.level < levels &&
-          (size.at(a) < edge || size.at(b) < edge || size.at(c) < edge || size.at(centre) < edge)) {
+      // (The minimum is below the split size iff one of the four is: stop at the first.)
+      if (cell.level < levels && (size.at(a) < split_size || size.at(b) < split_size ||
+                                  size.at(c) < split_size || size.at(centre) < split_size)) {
         const std::int64_t mi[3] = {(cell.i[1] + cell.i[2]) / 2, (cell.i[2] + cell.i[0]) / 2,
                                     (cell.i[0] + cell.i[1]) / 2};
         const std::int64_t mj[3] = {(cell.j[1] + cell.j[2]) / 2, (cell.j[2] + cell.j[0]) / 2,

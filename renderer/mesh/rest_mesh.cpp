@@ -343,7 +343,10 @@ std::vector<std::optional<FaceErrors>> MeshBuilder::evaluate(
       }
     }
   });
-  return errors_.evaluate(position_, faces, checked);
+  // Edges at the cage are checked at their quarter points too (interpolation_error.h).
+  std::vector<char> on_cage(location_.size());
+  for (std::size_t id = 0; id < on_cage.size(); ++id) on_cage[id] = location_[id].edge >= 0;
+  return errors_.evaluate(position_, faces, checked, on_cage);
 }
 
 void MeshBuilder::insert_splits(std::span<const EdgeSplit> splits) {

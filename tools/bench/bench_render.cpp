@@ -48,18 +48,20 @@ BENCHMARK(BM_ForwardFrame1080p)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
 
-// Frame time against mesh density: the mesh tolerance scaled by Arg/4 (4 = the default), to
-// separate the per-triangle from the per-pixel cost.
+// Frame time against mesh density: the map tolerance (what refines a keyed scene's mesh) scaled
+// by Arg/4 (4 = the default), to separate the per-triangle from the per-pixel cost.
 void BM_ForwardFrame1080pDensity(benchmark::State& state) {
   Scene scene = full_hd_scene(32);
-  scene.coordinates.mesh.tolerance *= double(state.range(0)) / 4.0;
+  scene.coordinates.mesh.map_tolerance *= double(state.range(0)) / 4.0;
   time_forward_frames(state, scene);
 }
 BENCHMARK(BM_ForwardFrame1080pDensity)
     ->Arg(1)
+    ->Arg(2)
     ->Arg(4)
+    ->Arg(5)
+    ->Arg(8)
     ->Arg(16)
-    ->Arg(64)
     ->Arg(100000)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()

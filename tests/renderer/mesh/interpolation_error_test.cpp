@@ -54,6 +54,33 @@ TEST_F(InterpolationErrorsTest, MeasuresTheErrorOfLinearInterpolation) {
   EXPECT_EQ(calls, 5 + 5 + 2);
 }
 
+// An edge at the cage is measured at its quarter points too, where an error that is no
+// parabola along it can peak: √x on the edge 0–1 (x from 0 to 4) leaves √x − x/2, 0.5 at the
+// quarter point x = 1 (its peak) against √2 − 1 at the midpoint. Edges away from the cage keep
+// the midpoint alone.
+TEST(InterpolationErrors, EdgesAtTheCageAreCheckedAtTheirQuarterPoints) {
+  std::atomic<int> calls{0};
+  const CoordinateFunction root = [&calls](Vec2 p, std::span<double> out) {
+    ++calls;
+    out[0] = std::sqrt(p.x);
+  };
+  const std::vector<char> checked = {InterpolationErrors::kEdgeMidpoints};
+  const std::vector<std::array<int, 3>> face = {{0, 1, 2}};  // edges 1–2, 2–0, 0–1
+  InterpolationErrors plain(root, 1);
+  const auto away = plain.evaluate(kPositions, face, checked);
+  ASSERT_TRUE(away[0]);
+  EXPECT_NEAR(away[0]->edge_midpoint[2], std::sqrt(2.0) - 1.0, 1e-12);
+  EXPECT_EQ(calls.exchange(0), 5 + 3);
+  InterpolationErrors at_cage(root, 1);
+  const std::vector<char> on_cage = {1, 0, 0, 0, 0};  // vertex 0 on the cage
+  const auto near = at_cage.evaluate(kPositions, face, checked, on_cage);
+  ASSERT_TRUE(near[0]);
+  EXPECT_NEAR(near[0]->edge_midpoint[2], 0.5, 1e-12);  // 0–1
+  EXPECT_NEAR(near[0]->edge_midpoint[1], 0.5, 1e-12);  // 2–0: the same x along it
+  EXPECT_NEAR(near[0]->edge_midpoint[0], 0.0, 1e-12);  // 1–2: x = 4 throughout, exact
+  EXPECT_EQ(calls.exchange(0), 5 + 3 + 2 * 2);         // two edges at vertex 0
+}
+
 TEST_F(InterpolationErrorsTest, SkipsUncheckedFacesAndReusesKnownValues) {
   const std::vector<char> first_only = {kAll, kNone};
   const auto first = evaluator.evaluate(kPositions, kFaces, first_only);

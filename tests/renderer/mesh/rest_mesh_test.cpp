@@ -482,7 +482,8 @@ TEST(RestMeshCoordinates, HarmonicMeshSkipsTheCheckOnlyAtSharpConvexVertices) {
 
 // Without the a-posteriori pass (harmonic scenes) the coordinates are evaluated for the
 // a-priori sizes only — not at the mesh vertices, edge midpoints and centroids — and the mesh
-// is valid and no larger.
+// is valid. (Its size is not comparable: the checked mesh starts from coarser seeds, within √2
+// of the size field, and refines them.)
 TEST(RestMeshCoordinates, APrioriOnlyMeshSkipsTheCheck) {
   const Cage cage = l_cage();
   std::atomic<long> evaluations = 0;
@@ -498,7 +499,6 @@ TEST(RestMeshCoordinates, APrioriOnlyMeshSkipsTheCheck) {
   const long full_evaluations = evaluations.exchange(0);
   const RestMesh mesh = build_rest_mesh(cage, a_priori);
   expect_valid_mesh(mesh, cage, a_priori);
-  EXPECT_LE(mesh.vertices.size(), full.vertices.size());
   EXPECT_LE(evaluations + long(full.vertices.size() + full.triangles.size()), full_evaluations);
 }
 
