@@ -187,19 +187,17 @@ Seeds make_seeds(std::span<const Vec2> cage, const MeshOptions& options, Vec2 lo
       const Vec2 centre = (1.0 / 3.0) * (a + b + c);
       const double edge = s0 / double(std::int64_t(1) << cell.level);
       const double radius = edge / std::sqrt(3.0);
-      // Next to the cage the check's few points per triangle are the likeliest to miss a
-      // peak (thin spikes, the vertices' singularities): there the lattice keeps to the
-      // field's size (a 4K zig-zag ring's worst pixel 0.088 px without this, 0.081 with).
-      const bool near_cage = edge_distance.at(centre) < edge_distance_range;
-      const double split_size = near_cage ? edge : edge / split_above;
       // Entirely outside the domain?
       if (centre.x < lo.x - radius || centre.x > hi.x + radius || centre.y < lo.y - radius ||
           centre.y > hi.y + radius) {
         continue;
       }
-      if (!exterior && edge_distance.at(centre) > radius && !point_in_polygon(cage, centre)) {
-        continue;
-      }
+      const double to_cage = edge_distance.at(centre);  // at most edge_distance_range
+      if (!exterior && to_cage > radius && !point_in_polygon(cage, centre)) continue;
+      // Next to the cage the check's few points per triangle are the likeliest to miss a
+      // peak (thin spikes, the vertices' singularities): there the lattice keeps to the
+      // field's size (a 4K zig-zag ring's worst pixel 0.088 px without this, 0.081 with).
+      const double split_size = to_cage < edge_distance_range ? edge : edge / split_above;
       // The field is smooth (Lipschitz kGrade): its value at the corners and the centre is
       // within kGrade·radius of its minimum over the cell.
       // (The minimum is below the split size iff one of the four is: stop at the first.)
