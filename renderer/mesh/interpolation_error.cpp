@@ -66,7 +66,7 @@ double InterpolationErrors::error_at(std::span<const Vec2> positions, const int*
 
 std::vector<std::optional<FaceErrors>> InterpolationErrors::evaluate(
     std::span<const Vec2> positions, std::span<const std::array<int, 3>> faces,
-    std::span<const char> checked, std::span<const char> on_cage) {
+    std::span<const char> checked, std::span<const CageLocation> locations) {
   evaluate_vertices(positions);
   // Room for every edge and triangle of this call at once: the tables do not grow (rehash)
   // while the evaluations are queued, so the queued entries stay where they are found and the
@@ -121,7 +121,8 @@ std::vector<std::optional<FaceErrors>> InterpolationErrors::evaluate(
           if (w < edges) {
             const int v[2] = {edge_jobs[w].first, edge_jobs[w].second};
             double e = error_at(positions, v, kHalf, 2, scratch);
-            if (!on_cage.empty() && (on_cage[std::size_t(v[0])] || on_cage[std::size_t(v[1])])) {
+            if (!locations.empty() && (locations[std::size_t(v[0])].edge >= 0 ||
+                                       locations[std::size_t(v[1])].edge >= 0)) {
               e = std::max({e, error_at(positions, v, kQuarter, 2, scratch),
                             error_at(positions, v, kThreeQuarters, 2, scratch)});
             }

@@ -49,14 +49,15 @@ class InterpolationErrors {
   /// the edge midpoints are checked). Each edge midpoint is evaluated
   /// between its vertices in the order of its first appearance (face order, edge order); a
   /// value known from an earlier call is reused. Evaluates the coordinates at new vertices first.
-  /// An edge with an end where on_cage[v] is set (empty: none) is evaluated at its quarter
-  /// points too, and its error is the largest of the three: next to the cage the coordinates'
-  /// third derivatives are large, the error along such an edge is no parabola, and its peak can
-  /// sit near a quarter point at over 1.5× the midpoint's error (docs/math.md §4.2).
+  /// An edge with an end on the cage (locations[v].edge ≥ 0; empty `locations`: none) is
+  /// evaluated at its quarter points too, and its error is the largest of the three: next to the
+  /// cage the coordinates' third derivatives are large, the error along such an edge is no
+  /// parabola, and its peak can sit near a quarter point at over 1.5× the midpoint's error
+  /// (docs/math.md §4.2).
   std::vector<std::optional<FaceErrors>> evaluate(std::span<const Vec2> positions,
                                                   std::span<const std::array<int, 3>> faces,
                                                   std::span<const char> checked,
-                                                  std::span<const char> on_cage = {});
+                                                  std::span<const CageLocation> locations = {});
 
  private:
   // An error by edge: known once evaluated; while an evaluation is queued, its index.

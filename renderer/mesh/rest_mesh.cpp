@@ -344,9 +344,7 @@ std::vector<std::optional<FaceErrors>> MeshBuilder::evaluate(
     }
   });
   // Edges at the cage are checked at their quarter points too (interpolation_error.h).
-  std::vector<char> on_cage(location_.size());
-  for (std::size_t id = 0; id < on_cage.size(); ++id) on_cage[id] = location_[id].edge >= 0;
-  return errors_.evaluate(position_, faces, checked, on_cage);
+  return errors_.evaluate(position_, faces, checked, location_);
 }
 
 void MeshBuilder::insert_splits(std::span<const EdgeSplit> splits) {

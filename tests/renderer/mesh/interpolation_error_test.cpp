@@ -72,8 +72,9 @@ TEST(InterpolationErrors, EdgesAtTheCageAreCheckedAtTheirQuarterPoints) {
   EXPECT_NEAR(away[0]->edge_midpoint[2], std::sqrt(2.0) - 1.0, 1e-12);
   EXPECT_EQ(calls.exchange(0), 5 + 3);
   InterpolationErrors at_cage(root, 1);
-  const std::vector<char> on_cage = {1, 0, 0, 0, 0};  // vertex 0 on the cage
-  const auto near = at_cage.evaluate(kPositions, face, checked, on_cage);
+  // Vertex 0 on the cage (a cage vertex: edge 0 at t = 0), the others off it.
+  const std::vector<CageLocation> locations = {{0, 0.0}, {}, {}, {}, {}};
+  const auto near = at_cage.evaluate(kPositions, face, checked, locations);
   ASSERT_TRUE(near[0]);
   EXPECT_NEAR(near[0]->edge_midpoint[2], 0.5, 1e-12);  // 0–1
   EXPECT_NEAR(near[0]->edge_midpoint[1], 0.5, 1e-12);  // 2–0: the same x along it
