@@ -111,6 +111,33 @@ Rgba catmull_rom_at_edge(ImageView level, long x0, long y0, Rgba wx, Rgba wy, Rg
 
 }  // namespace adaptive_detail
 
+namespace adaptive_detail {
+
+// catmull_rom_edge_clamped below; `all_inside` (a constant where inlined) says that the caller
+// knows every tap to lie inside the level, which saves the test.
+[[gnu::always_inline]] inline Rgba catmull_rom_clamped(ImageView level, double u, double v,
+                                                       bool snap, bool all_inside) {
+  using namespace sampling_detail;
+  float tx, ty;
+  const long x0 = split_snapped(u, snap, tx);
+  const long y0 = split_snapped(v, snap, ty);
+  if (tx == 0.0f && ty == 0.0f) {
+    if (all_inside) return load_rgba(level.at(int(x0), int(y0)));
+    return load_rgba(
+        level.at(int(clamp_index(x0, level.width)), int(clamp_index(y0, level.height))));
+  }
+  const Rgba wx = catmull_rom_weights(tx), wy = catmull_rom_weights(ty);
+  Rgba sum, lo, hi;
+  if (all_inside || (x0 >= 1 && y0 >= 1 && x0 + 2 < level.width && y0 + 2 < level.height)) {
+    sum = catmull_rom_inside(level, x0, y0, wx, wy, lo, hi);
+  } else {
+    sum = catmull_rom_at_edge(level, x0, y0, wx, wy, lo, hi);
+  }
+  return clamp_to_range(sum, lo, hi);
+}
+
+}  // namespace adaptive_detail
+
 /// Clamped Catmull-Rom at texel-centre coordinates (u, v) (= position − 0.5) of `level`, with
 /// the edge texels repeated beyond it, for −1 ≤ u ≤ width and −1 ≤ v ≤ height (the centre of a
 /// sample within half a texel of the image, as adaptive_rgba checks). On a texel centre (after
@@ -120,23 +147,7 @@ Rgba catmull_rom_at_edge(ImageView level, long x0, long y0, Rgba wx, Rgba wy, Rg
 /// otherwise call a function this size once per pixel.
 [[gnu::always_inline]] inline Rgba catmull_rom_edge_clamped(ImageView level, double u, double v,
                                                             bool snap) {
-  using namespace sampling_detail;
-  using adaptive_detail::clamp_index;
-  float tx, ty;
-  const long x0 = adaptive_detail::split_snapped(u, snap, tx);
-  const long y0 = adaptive_detail::split_snapped(v, snap, ty);
-  if (tx == 0.0f && ty == 0.0f) {
-    return load_rgba(
-        level.at(int(clamp_index(x0, level.width)), int(clamp_index(y0, level.height))));
-  }
-  const Rgba wx = catmull_rom_weights(tx), wy = catmull_rom_weights(ty);
-  Rgba sum, lo, hi;
-  if (x0 >= 1 && y0 >= 1 && x0 + 2 < level.width && y0 + 2 < level.height) {
-    sum = catmull_rom_inside(level, x0, y0, wx, wy, lo, hi);
-  } else {
-    sum = adaptive_detail::catmull_rom_at_edge(level, x0, y0, wx, wy, lo, hi);
-  }
-  return clamp_to_range(sum, lo, hi);
+  return adaptive_detail::catmull_rom_clamped(level, u, v, snap, false);
 }
 
 namespace adaptive_detail {
@@ -240,27 +251,63 @@ Rgba filtered_sample(const Image& source, const MipPyramid& pyramid, const Adapt
 
 }  // namespace adaptive_detail
 
+/// The adaptive filter for one footprint, as the renderers' pixel loops call it: the source's
+/// size and pixels held by value, so that they stay in registers across the loops' stores
+/// (through a reference to the Image they would be re-read after every store of an int).
+/// Always inlined, so that the loops see the interpolation-only path (the filtered one is the
+/// out-of-line filtered_sample). It has the fast path of source_box.h for triangles inside.
+class AdaptiveSampler {
+ public:
+  AdaptiveSampler(const Image& source, const MipPyramid& pyramid, const AdaptiveFootprint& f)
+      : source_(&source), pyramid_(&pyramid), level0_(source), footprint_(f) {}
+
+  /// The premultiplied RGBA at source position `p` (source pixel space).
+  [[gnu::always_inline]] Rgba operator()(Vec2 p) const {
+    const double width = level0_.width, height = level0_.height;
+    // Beyond half a texel outside the image everything is transparent (also rejects NaN).
+    if (!(p.x > -0.5 && p.y > -0.5 && p.x < width + 0.5 && p.y < height + 0.5)) return Rgba{};
+    const Rgba result = sample(p, false);
+    // The image's edge: bilinear's fade of a unit texel box around p (exactly 1 on every texel
+    // centre and from half a texel inside, which is tested first).
+    if (p.x >= 0.5 && p.y >= 0.5 && p.x <= width - 0.5 && p.y <= height - 0.5) return result;
+    const float fade = sampling_detail::inside_fraction(p.x, level0_.width) *
+                       sampling_detail::inside_fraction(p.y, level0_.height);
+    return fade < 1.0f ? fade * result : result;
+  }
+
+  /// Whether every position in `box` lies where neither the fade nor (for an interpolating
+  /// footprint) the Catmull-Rom's edge rule applies: inside(p) is then operator()(p).
+  bool interior(const SourceBox& box) const {
+    const double width = level0_.width, height = level0_.height;
+    // Catmull-Rom taps ⌊u⌋ − 1 … ⌊u⌋ + 2 at u = p − 0.5, one further for a fraction snapped up
+    // onto the next centre.
+    if (footprint_.interpolates()) return box.within(1.5, 1.5, width - 2.5, height - 2.5);
+    return box.within(0.5, 0.5, width - 0.5, height - 0.5);
+  }
+
+  /// operator()(p) for a position in an interior() box, without its tests.
+  [[gnu::always_inline]] Rgba inside(Vec2 p) const { return sample(p, true); }
+
+ private:
+  [[gnu::always_inline]] Rgba sample(Vec2 p, bool all_inside) const {
+    // Most pixels of a pose: the Catmull-Rom of level 0 alone.
+    if (footprint_.interpolates()) {
+      return adaptive_detail::catmull_rom_clamped(level0_, p.x - 0.5, p.y - 0.5, footprint_.snap,
+                                                  all_inside);
+    }
+    return adaptive_detail::filtered_sample(*source_, *pyramid_, footprint_, p);
+  }
+
+  const Image* source_;
+  const MipPyramid* pyramid_;
+  ImageView level0_;
+  AdaptiveFootprint footprint_;
+};
+
 /// The adaptive filter's premultiplied RGBA at source position `p` (source pixel space).
-/// Always inlined, so that the renderers' pixel loops see the interpolation-only path (the
-/// filtered one is the out-of-line filtered_sample).
 [[gnu::always_inline]] inline Rgba adaptive_rgba(const Image& source, const MipPyramid& pyramid,
                                                  const AdaptiveFootprint& f, Vec2 p) {
-  // Beyond half a texel outside the image everything is transparent (also rejects NaN).
-  if (!(p.x > -0.5 && p.y > -0.5 && p.x < source.width + 0.5 && p.y < source.height + 0.5)) {
-    return Rgba{};
-  }
-  // Most pixels of a pose: the Catmull-Rom of level 0 alone.
-  const Rgba result = f.interpolates()
-                          ? catmull_rom_edge_clamped(source, p.x - 0.5, p.y - 0.5, f.snap)
-                          : adaptive_detail::filtered_sample(source, pyramid, f, p);
-  // The image's edge: bilinear's fade of a unit texel box around p (exactly 1 on every texel
-  // centre and from half a texel inside, which is tested first).
-  if (p.x >= 0.5 && p.y >= 0.5 && p.x <= source.width - 0.5 && p.y <= source.height - 0.5) {
-    return result;
-  }
-  const float fade = sampling_detail::inside_fraction(p.x, source.width) *
-                     sampling_detail::inside_fraction(p.y, source.height);
-  return fade < 1.0f ? fade * result : result;
+  return AdaptiveSampler(source, pyramid, f)(p);
 }
 
 }  // namespace morphox

@@ -4,7 +4,10 @@
 /// exact affine inverse. Using the same pieces is what makes the passes match the RGBA pixel
 /// for pixel (same owner triangle, same source position).
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -12,6 +15,7 @@
 #include "renderer/image/default_init_allocator.h"
 #include "renderer/mesh/rest_mesh.h"
 #include "renderer/raster/rasterizer.h"
+#include "renderer/raster/source_box.h"
 
 namespace morphox {
 
@@ -39,6 +43,31 @@ inline Affine source_from_canvas(Vec2 y0, Vec2 y1, Vec2 y2, Vec2 x0, Vec2 x1, Ve
   m.c = x0.x - (m.a * y0.x + m.b * y0.y);
   m.f = x0.y - (m.d * y0.x + m.e * y0.y);
   return m;
+}
+
+/// The box of the source positions `m` gives the pixel centres of `t`'s rows and columns
+/// (t.row_begin … t.row_end, t.col_begin … t.col_end): it holds those of every pixel `t`
+/// claims, up to rounding (SourceBox::within's margin). Where it lies inside the image, a
+/// renderer may sample the whole triangle without per-pixel edge tests. NaN (in no image) where
+/// the terms exceed 2^30, so that rounding stays far below the margin: positions summed in
+/// another order then differ by under 1e-6 px.
+inline SourceBox source_box(const Affine& m, const SnappedTriangle& t) {
+  const double x0 = t.col_begin + 0.5, x1 = t.col_end - 0.5;
+  const double y0 = t.row_begin + 0.5, y1 = t.row_end - 0.5;
+  const double ux0 = m.a * x0, ux1 = m.a * x1, uy0 = m.b * y0, uy1 = m.b * y1;
+  const double vx0 = m.d * x0, vx1 = m.d * x1, vy0 = m.e * y0, vy1 = m.e * y1;
+  constexpr double kLargest = double(1 << 30);
+  const double largest =
+      std::max({std::abs(ux0), std::abs(ux1), std::abs(uy0), std::abs(uy1), std::abs(vx0),
+                std::abs(vx1), std::abs(vy0), std::abs(vy1), std::abs(m.c), std::abs(m.f)});
+  if (!(largest <= kLargest)) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {{nan, nan}, {nan, nan}};
+  }
+  return {{std::min(ux0, ux1) + std::min(uy0, uy1) + m.c,
+           std::min(vx0, vx1) + std::min(vy0, vy1) + m.f},
+          {std::max(ux0, ux1) + std::max(uy0, uy1) + m.c,
+           std::max(vx0, vx1) + std::max(vy0, vy1) + m.f}};
 }
 
 /// The triangles of `mesh` snapped for a width × height canvas: slot t holds triangle t, or

@@ -9,6 +9,7 @@
 #include "core/vec2.h"
 #include "renderer/image/image.h"
 #include "renderer/raster/rgba.h"
+#include "renderer/raster/source_box.h"
 #include "scene/scene.h"
 
 namespace morphox {
@@ -83,18 +84,37 @@ class BilinearSampler {
     const int x0 = cell[0] - 1, y0 = cell[1] - 1;
     // Interior fast path: all four texels exist.
     if (unsigned(x0) < x_limit_ && unsigned(y0) < y_limit_) {
-      const Float2 t =
-          __builtin_convertvector(shifted - __builtin_convertvector(cell, Double2), Float2);
-      const float* a = source_.at(x0, y0);
-      const float* c = a + std::size_t(source_.width) * 4;
-      const Rgba top = load_rgba(a) + t[0] * (load_rgba(a + 4) - load_rgba(a));
-      const Rgba bottom = load_rgba(c) + t[0] * (load_rgba(c + 4) - load_rgba(c));
-      return top + t[1] * (bottom - top);
+      return interpolate(
+          x0, y0,
+          __builtin_convertvector(shifted - __builtin_convertvector(cell, Double2), Float2));
     }
     return at_border(p.x - 0.5, p.y - 0.5);
   }
 
+  /// Whether every position in `box` takes the interior fast path.
+  bool interior(const SourceBox& box) const {
+    return box.within(0.5, 0.5, double(x_limit_) + 0.5, double(y_limit_) + 0.5);
+  }
+
+  /// operator()(p) for a position in an interior() box, without its tests.
+  Rgba inside(Vec2 p) const {
+    using namespace sampling_detail;
+    const Double2 shifted = Double2{p.x, p.y} + 0.5;
+    const Int2 cell = __builtin_convertvector(shifted, Int2);
+    return interpolate(
+        cell[0] - 1, cell[1] - 1,
+        __builtin_convertvector(shifted - __builtin_convertvector(cell, Double2), Float2));
+  }
+
  private:
+  Rgba interpolate(int x0, int y0, sampling_detail::Float2 t) const {
+    const float* a = source_.at(x0, y0);
+    const float* c = a + std::size_t(source_.width) * 4;
+    const Rgba top = load_rgba(a) + t[0] * (load_rgba(a + 4) - load_rgba(a));
+    const Rgba bottom = load_rgba(c) + t[0] * (load_rgba(c + 4) - load_rgba(c));
+    return top + t[1] * (bottom - top);
+  }
+
   // Positions whose 2 × 2 texels are not all inside: missing texels are transparent black.
   Rgba at_border(double u, double v) const {
     // Also rejects NaN: every comparison with it is false.
@@ -149,14 +169,15 @@ inline Rgba max_rgba(Rgba a, Rgba b) {
 inline Rgba catmull_rom_inside(ImageView s, long x0, long y0, Rgba wx, Rgba wy, Rgba& lo,
                                Rgba& hi) {
   Rgba sum{};
-  for (int j = 0; j < 4; ++j) {
-    const float* row = s.at(int(x0 - 1), int(y0 - 1 + j));
+  const std::size_t stride = std::size_t(s.width) * 4;
+  const float* row = s.at(int(x0 - 1), int(y0 - 1));
+  for (int j = 0; j < 4; ++j, row += stride) {
     const Rgba line = wx[0] * load_rgba(row) + wx[1] * load_rgba(row + 4) +
                       wx[2] * load_rgba(row + 8) + wx[3] * load_rgba(row + 12);
     sum += wy[j] * line;
   }
   const float* a = s.at(int(x0), int(y0));
-  const float* c = a + std::size_t(s.width) * 4;
+  const float* c = a + stride;
   lo = min_rgba(min_rgba(load_rgba(a), load_rgba(a + 4)), min_rgba(load_rgba(c), load_rgba(c + 4)));
   hi = max_rgba(max_rgba(load_rgba(a), load_rgba(a + 4)), max_rgba(load_rgba(c), load_rgba(c + 4)));
   return sum;

@@ -76,21 +76,32 @@ Image draw_mesh(const PreparedScene& prepared, const RestMesh& mesh, bool draw_e
         const std::int32_t key = triangle.key;
         const Affine m = affine_of(key);
         const auto sampler = sampler_for(m);
-        for_each_claimed_span(triangle, row0, row1, [=](int row, int first, int last) {
-          std::int32_t* const owner = band_owners + std::size_t(row - row0) * width;
-          float* const pixel = frame + std::size_t(row) * width * 4;
-          // m.apply(col + 0.5, row + 0.5) with the terms that do not change along the row
-          // summed once (differs from m.apply by rounding only).
-          const double y = row + 0.5, u0 = m.b * y + m.c, v0 = m.e * y + m.f;
-          double x = first + 0.5;  // exact: integer + 0.5 steps of 1
-          for (int col = first; col < last; ++col, x += 1.0) {
-            if (key >= owner[col]) continue;
-            owner[col] = key;
-            const Rgba sample = sampler(Vec2{m.a * x + u0, m.d * x + v0});
-            store_rgba(over_background ? sample + (1.0f - sample[3]) * under : sample,
-                       pixel + 4 * col);
+        auto draw = [&](auto sample_at) {
+          for_each_claimed_span(triangle, row0, row1, [=](int row, int first, int last) {
+            std::int32_t* const owner = band_owners + std::size_t(row - row0) * width;
+            float* const pixel = frame + std::size_t(row) * width * 4;
+            // m.apply(col + 0.5, row + 0.5) with the terms that do not change along the row
+            // summed once (differs from m.apply by rounding only).
+            const double y = row + 0.5, u0 = m.b * y + m.c, v0 = m.e * y + m.f;
+            double x = first + 0.5;  // exact: integer + 0.5 steps of 1
+            for (int col = first; col < last; ++col, x += 1.0) {
+              if (key >= owner[col]) continue;
+              owner[col] = key;
+              const Rgba sample = sample_at(Vec2{m.a * x + u0, m.d * x + v0});
+              store_rgba(over_background ? sample + (1.0f - sample[3]) * under : sample,
+                         pixel + 4 * col);
+            }
+          });
+        };
+        // Triangles whose source positions all lie well inside the image skip the filter's
+        // per-pixel edge tests (the same samples, fewer instructions).
+        if constexpr (requires { sampler.inside(Vec2{}); }) {
+          if (sampler.interior(source_box(m, triangle))) {
+            draw([&sampler](Vec2 p) { return sampler.inside(p); });
+            continue;
           }
-        });
+        }
+        draw(sampler);
       }
     };
     // One instantiation per filter, and one without compositing for the usual transparent

@@ -53,8 +53,8 @@ void with_filter(const Image& source, Filter filter, const MipPyramid& pyramid, 
       return;
     case Filter::adaptive:
       body([&source, &pyramid](const Affine& m) {
-        const AdaptiveFootprint f = adaptive_footprint(m.a, m.b, m.d, m.e, pyramid.level_count());
-        return [&source, &pyramid, f](Vec2 p) { return adaptive_rgba(source, pyramid, f, p); };
+        return AdaptiveSampler(source, pyramid,
+                               adaptive_footprint(m.a, m.b, m.d, m.e, pyramid.level_count()));
       });
       return;
   }

@@ -243,5 +243,46 @@ TEST(AdaptiveFilter, TheSampleIsContinuousInTheJacobian) {
   }
 }
 
+// inside() is the sampler itself wherever interior() accepts a box, for an interpolating
+// footprint (whose Catmull-Rom taps reach 2 texels out), a snapping one and a filtering one; and
+// interior() refuses boxes whose taps or fade would reach the image's edge.
+TEST(AdaptiveFilter, InsideMatchesTheSamplerOnInteriorBoxes) {
+  const Image image = noise_image(12, 10, 11);
+  const MipPyramid pyramid = build_mip_pyramid(image);
+  const AdaptiveFootprint footprints[] = {footprint_of(0.9, 0.8, 0.3, pyramid.level_count()),
+                                          footprint_of(1.0, 1.0, 0.0, pyramid.level_count()),
+                                          footprint_of(3.0, 1.0, 0.4, pyramid.level_count())};
+  for (const AdaptiveFootprint& f : footprints) {
+    const AdaptiveSampler sampler(image, pyramid, f);
+    // The fast path's region: [1.5, size − 2.5) where the Catmull-Rom's taps stay inside,
+    // [0.5, size − 0.5) (no fade) for a filtering footprint.
+    const double low = f.interpolates() ? 1.5 : 0.5, high = f.interpolates() ? 2.5 : 0.5;
+    int accepted = 0;
+    for (double x0 = -1.0; x0 <= 12.0; x0 += 0.37) {
+      for (double y0 = -1.0; y0 <= 10.0; y0 += 0.41) {
+        const SourceBox box{{x0, y0}, {x0 + 1.1, y0 + 0.7}};
+        if (!sampler.interior(box)) continue;
+        ++accepted;
+        ASSERT_TRUE(box.low.x > low && box.low.y > low && box.high.x < 12 - high &&
+                    box.high.y < 10 - high)
+            << x0 << "," << y0;
+        for (double u = box.low.x; u <= box.high.x; u += 0.09) {
+          for (double v = box.low.y; v <= box.high.y; v += 0.07) {
+            const Rgba a = sampler({u, v}), b = sampler.inside({u, v});
+            for (int c = 0; c < 4; ++c) ASSERT_EQ(a[c], b[c]) << u << "," << v;
+          }
+        }
+        // Texel centres too, where the snapped path reads one texel.
+        const Vec2 centre{std::floor(box.low.x) + 1.5, std::floor(box.low.y) + 1.5};
+        if (centre.x <= box.high.x && centre.y <= box.high.y) {
+          const Rgba a = sampler(centre), b = sampler.inside(centre);
+          for (int c = 0; c < 4; ++c) ASSERT_EQ(a[c], b[c]);
+        }
+      }
+    }
+    EXPECT_GT(accepted, 10) << "footprint levels " << f.level << " probes " << f.probes;
+  }
+}
+
 }  // namespace
 }  // namespace morphox

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <tuple>
 
@@ -114,6 +115,55 @@ TEST(MeshSnapping, AnEmptyListGivesEmptyBands) {
   const TriangleBands bands = bin_triangles_by_band({}, 70, 32);
   ASSERT_EQ(bands.count(), 3u);
   for (std::size_t b = 0; b < 3; ++b) EXPECT_TRUE(bands.band(b).empty());
+}
+
+// Every pixel a triangle claims maps (as the renderer computes it, row terms first) into the
+// triangle's source box, also for thin and steep triangles whose affine map magnifies a lot.
+TEST(MeshSnapping, SourceBoxHoldsEveryClaimedPixelsSourcePosition) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> coordinate(-5.0, 45.0), jitter(-0.7, 0.7);
+  int pixels = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    Vec2 canvas[3], source[3];
+    for (int k = 0; k < 3; ++k) {
+      canvas[k] = {coordinate(rng), coordinate(rng)};
+      source[k] = trial % 3 ? Vec2{canvas[k].x + jitter(rng), canvas[k].y + jitter(rng)}
+                            : Vec2{coordinate(rng), coordinate(rng)};  // any affine map
+    }
+    SnappedTriangle t;
+    if (!snap_triangle(canvas[0], canvas[1], canvas[2], trial, 40, 40, t)) continue;
+    const Affine m =
+        source_from_canvas(canvas[0], canvas[1], canvas[2], source[0], source[1], source[2]);
+    const SourceBox box = source_box(m, t);
+    for_each_claimed_span(t, 0, 40, [&](int row, int first, int last) {
+      const double y = row + 0.5, u0 = m.b * y + m.c, v0 = m.e * y + m.f;
+      for (int col = first; col < last; ++col) {
+        const double x = col + 0.5, u = m.a * x + u0, v = m.d * x + v0;
+        ++pixels;
+        ASSERT_TRUE(u >= box.low.x - 1e-9 && u <= box.high.x + 1e-9 && v >= box.low.y - 1e-9 &&
+                    v <= box.high.y + 1e-9)
+            << "trial " << trial << " pixel " << col << "," << row;
+      }
+    });
+  }
+  EXPECT_GT(pixels, 10000);
+  // A map with terms beyond 2^30 (a nearly degenerate triangle) gets a box in no image.
+  SnappedTriangle t;
+  ASSERT_TRUE(snap_triangle({1, 1}, {9, 1}, {1, 9}, 0, 40, 40, t));
+  Affine wild;
+  wild.a = 1e9;
+  EXPECT_FALSE(source_box(wild, t).within(-1e300, -1e300, 1e300, 1e300));
+  EXPECT_TRUE(source_box(Affine{}, t).within(-1e300, -1e300, 1e300, 1e300));
+}
+
+TEST(SourceBox, WithinKeepsAMarginAndRejectsNaN) {
+  const SourceBox box{{1.0, 2.0}, {5.0, 6.0}};
+  EXPECT_TRUE(box.within(0.99, 1.99, 5.01, 6.01));
+  EXPECT_FALSE(box.within(1.0, 1.99, 5.01, 6.01));  // no margin left of it
+  EXPECT_FALSE(box.within(0.99, 1.99, 5.0, 6.01));
+  const double nan = std::nan("");
+  EXPECT_FALSE((SourceBox{{nan, 2.0}, {5.0, 6.0}}.within(0.0, 0.0, 10.0, 10.0)));
+  EXPECT_FALSE((SourceBox{{1.0, 2.0}, {5.0, nan}}.within(0.0, 0.0, 10.0, 10.0)));
 }
 
 }  // namespace

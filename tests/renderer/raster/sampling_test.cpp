@@ -86,5 +86,36 @@ TEST(Sampling, BilinearFastPathAgreesWithTheBorderFormula) {
   }
 }
 
+// Every position of a box that interior() accepts gives the same bits through inside() as
+// through the full sampler; boxes that reach the fade or the image's edge are refused.
+TEST(Sampling, BilinearInsideMatchesTheSamplerOnInteriorBoxes) {
+  const Image image = testing::pattern_image(9, 7);
+  const BilinearSampler sampler(image);
+  int accepted = 0, refused = 0;
+  for (double x0 = -1.0; x0 <= 9.5; x0 += 0.37) {
+    for (double y0 = -1.0; y0 <= 7.5; y0 += 0.41) {
+      const SourceBox box{{x0, y0}, {x0 + 1.3, y0 + 0.9}};
+      const bool inside =
+          box.low.x > 0.5 && box.low.y > 0.5 && box.high.x < 8.5 && box.high.y < 6.5;
+      if (!sampler.interior(box)) {
+        ++refused;
+        continue;
+      }
+      ++accepted;
+      ASSERT_TRUE(inside) << x0 << "," << y0;  // never a box the fast path cannot take
+      for (double u = box.low.x; u <= box.high.x; u += 0.13) {
+        for (double v = box.low.y; v <= box.high.y; v += 0.11) {
+          const Rgba a = sampler({u, v}), b = sampler.inside({u, v});
+          for (int c = 0; c < 4; ++c) ASSERT_EQ(a[c], b[c]) << u << "," << v;
+        }
+      }
+    }
+  }
+  EXPECT_GT(accepted, 20);
+  EXPECT_GT(refused, 20);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(sampler.interior(SourceBox{{nan, 2.0}, {3.0, 3.0}}));
+}
+
 }  // namespace
 }  // namespace morphox
