@@ -6,6 +6,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <new>
 #include <optional>
 
 namespace morphox {
@@ -21,6 +22,18 @@ ThreadLimit::ThreadLimit(int threads) : impl_(std::make_unique<Impl>()) {
 }
 
 ThreadLimit::~ThreadLimit() = default;
+
+struct WorkerThreadsJoin::Impl {
+  tbb::task_scheduler_handle handle{tbb::attach{}};
+};
+
+WorkerThreadsJoin::WorkerThreadsJoin() : impl_(std::make_unique<Impl>()) {}
+
+WorkerThreadsJoin::~WorkerThreadsJoin() {
+  // Returns false (no throw) if a worker cannot be joined, e.g. while another thread still runs
+  // parallel work; the process then exits as it would without the join.
+  tbb::finalize(impl_->handle, std::nothrow);
+}
 
 void parallel_for(std::size_t begin, std::size_t end,
                   const std::function<void(std::size_t)>& body) {

@@ -21,6 +21,21 @@ class ThreadLimit {
   std::unique_ptr<Impl> impl_;
 };
 
+/// Joins the worker threads when it goes out of scope: main holds one while a command runs, so
+/// that by the time the process exits no worker is still winding down while exit handlers run
+/// (such as LeakSanitizer's leak check, which stops every thread of the process to scan it).
+class WorkerThreadsJoin {
+ public:
+  WorkerThreadsJoin();
+  ~WorkerThreadsJoin();
+  WorkerThreadsJoin(const WorkerThreadsJoin&) = delete;
+  WorkerThreadsJoin& operator=(const WorkerThreadsJoin&) = delete;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 /// Calls body(i) for every i in [begin, end), possibly concurrently, one task per index.
 void parallel_for(std::size_t begin, std::size_t end, const std::function<void(std::size_t)>& body);
 

@@ -3,6 +3,7 @@ add_executable(morphox_tests
   core/geometry_test.cpp
   core/memory_policy_test.cpp
   core/ordered_sum_test.cpp
+  core/parallel_test.cpp
   core/polygon_test.cpp
   scene/arap_interpolation_test.cpp
   scene/compression_test.cpp

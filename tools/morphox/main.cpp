@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "core/memory_policy.h"
+#include "core/parallel.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
 
@@ -36,7 +37,9 @@ int main(int argc, char** argv) {
     return kExitUsage;
   }
   for (auto& [sub, run] : commands) {
-    if (sub->parsed()) return run();
+    if (!sub->parsed()) continue;
+    const morphox::WorkerThreadsJoin join_workers_before_exit;  // after the command, not --help
+    return run();
   }
   return kExitUsage;
 }
