@@ -62,21 +62,19 @@ inline SnappedPoint snap_point(Vec2 p) {
 
 namespace raster_detail {
 
+// kSubpixel as a shift: an arithmetic right shift is floor division, for negative values too.
+constexpr int kSubpixelBits = 8;
+static_assert(kSubpixel == std::int64_t(1) << kSubpixelBits);
+
 // Smallest pixel index whose centre (i + 0.5) · kSubpixel is ≥ v (fixed point).
 inline int first_centre_at_or_after(std::int64_t v) {
-  // centre(i) = i·S + S/2 ≥ v  ⇔  i ≥ (v − S/2) / S
-  const std::int64_t num = v - kSubpixel / 2;
-  std::int64_t q = num / kSubpixel;
-  if (q * kSubpixel < num) ++q;  // ceil for positive remainders
-  return int(q);
+  // centre(i) = i·S + S/2 ≥ v  ⇔  i ≥ (v − S/2) / S: the ceiling, ⌊(v − S/2 + S − 1) / S⌋
+  return int((v + kSubpixel / 2 - 1) >> kSubpixelBits);
 }
 
-// One past the largest pixel index whose centre is ≤ v.
+// One past the largest pixel index whose centre is ≤ v: ⌊(v − S/2) / S⌋ + 1.
 inline int last_centre_before_or_at(std::int64_t v) {
-  const std::int64_t num = v - kSubpixel / 2;
-  std::int64_t q = num / kSubpixel;
-  if (q * kSubpixel > num) --q;  // floor for negative values
-  return int(q) + 1;
+  return int((v - kSubpixel / 2) >> kSubpixelBits) + 1;
 }
 
 }  // namespace raster_detail

@@ -169,6 +169,23 @@ TEST(Rasterizer, SpansAreExactlyTheClaimedCentres) {
   EXPECT_GT(spans, 1000);
 }
 
+// The pixel centres around a fixed-point coordinate, from which snapped triangles take their
+// rows and columns: by their definition, on both sides of 0, on centres and far out.
+TEST(Rasterizer, CentreBoundsFollowTheirDefinition) {
+  using raster_detail::first_centre_at_or_after, raster_detail::last_centre_before_or_at;
+  auto centre = [](std::int64_t i) { return i * kSubpixel + kSubpixel / 2; };
+  std::vector<std::int64_t> values;
+  for (std::int64_t v = -3000; v <= 3000; ++v) values.push_back(v);
+  for (std::int64_t v : {std::int64_t(1) << 29, -(std::int64_t(1) << 29)}) {
+    for (int d = -300; d <= 300; ++d) values.push_back(v + d);
+  }
+  for (std::int64_t v : values) {
+    const std::int64_t first = first_centre_at_or_after(v), last = last_centre_before_or_at(v);
+    ASSERT_TRUE(centre(first) >= v && centre(first - 1) < v) << v;
+    ASSERT_TRUE(centre(last - 1) <= v && centre(last) > v) << v;
+  }
+}
+
 TEST(Rasterizer, CullsDegenerateAndFarAwayTriangles) {
   SnappedTriangle s;
   EXPECT_FALSE(snap_triangle({0, 0}, {10, 10}, {20, 20}, 0, 32, 32, s));          // collinear
