@@ -81,12 +81,9 @@ class BilinearSampler {
     Double2 bounded = shifted >= low ? shifted : low;
     bounded = bounded <= high ? bounded : high;
     const Int2 cell = __builtin_convertvector(bounded, Int2);
-    const int x0 = cell[0] - 1, y0 = cell[1] - 1;
     // Interior fast path: all four texels exist.
-    if (unsigned(x0) < x_limit_ && unsigned(y0) < y_limit_) {
-      return interpolate(
-          x0, y0,
-          __builtin_convertvector(shifted - __builtin_convertvector(cell, Double2), Float2));
+    if (unsigned(cell[0] - 1) < x_limit_ && unsigned(cell[1] - 1) < y_limit_) {
+      return interpolate(shifted, cell);
     }
     return at_border(p.x - 0.5, p.y - 0.5);
   }
@@ -100,15 +97,16 @@ class BilinearSampler {
   Rgba inside(Vec2 p) const {
     using namespace sampling_detail;
     const Double2 shifted = Double2{p.x, p.y} + 0.5;
-    const Int2 cell = __builtin_convertvector(shifted, Int2);
-    return interpolate(
-        cell[0] - 1, cell[1] - 1,
-        __builtin_convertvector(shifted - __builtin_convertvector(cell, Double2), Float2));
+    return interpolate(shifted, __builtin_convertvector(shifted, Int2));
   }
 
  private:
-  Rgba interpolate(int x0, int y0, sampling_detail::Float2 t) const {
-    const float* a = source_.at(x0, y0);
+  // The fast path at `shifted` (position + 0.5) in `cell` (its truncation, the texel + 1).
+  Rgba interpolate(sampling_detail::Double2 shifted, sampling_detail::Int2 cell) const {
+    using namespace sampling_detail;
+    const Float2 t =
+        __builtin_convertvector(shifted - __builtin_convertvector(cell, Double2), Float2);
+    const float* a = source_.at(cell[0] - 1, cell[1] - 1);
     const float* c = a + std::size_t(source_.width) * 4;
     const Rgba top = load_rgba(a) + t[0] * (load_rgba(a + 4) - load_rgba(a));
     const Rgba bottom = load_rgba(c) + t[0] * (load_rgba(c + 4) - load_rgba(c));
