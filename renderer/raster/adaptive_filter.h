@@ -119,8 +119,18 @@ namespace adaptive_detail {
                                                        bool snap, bool all_inside) {
   using namespace sampling_detail;
   float tx, ty;
-  const long x0 = split_snapped(u, snap, tx);
-  const long y0 = split_snapped(v, snap, ty);
+  long x0, y0;
+  if (all_inside && !snap) {
+    // Here u, v ≥ 1, where truncation is floor: split_snapped's split for both axes in one
+    // conversion each (the same integers and fractions).
+    const Double2 uv = {u, v};
+    const Int2 cell = __builtin_convertvector(uv, Int2);
+    const Float2 t = __builtin_convertvector(uv - __builtin_convertvector(cell, Double2), Float2);
+    x0 = cell[0], y0 = cell[1], tx = t[0], ty = t[1];
+  } else {
+    x0 = split_snapped(u, snap, tx);
+    y0 = split_snapped(v, snap, ty);
+  }
   if (tx == 0.0f && ty == 0.0f) {
     if (all_inside) return load_rgba(level.at(int(x0), int(y0)));
     return load_rgba(
@@ -251,6 +261,59 @@ Rgba filtered_sample(const Image& source, const MipPyramid& pyramid, const Adapt
 
 }  // namespace adaptive_detail
 
+namespace adaptive_detail {
+
+// Whether `p` lies where the adaptive filter reads anything: beyond half a texel outside the
+// image everything is transparent (also false for NaN).
+inline bool within_reach(ImageView level0, Vec2 p) {
+  return p.x > -0.5 && p.y > -0.5 && p.x < level0.width + 0.5 && p.y < level0.height + 0.5;
+}
+
+// `sample` faded at the image's edge: bilinear's fade of a unit texel box around p (exactly 1
+// on every texel centre and from half a texel inside, which is tested first).
+inline Rgba faded_at_edge(ImageView level0, Vec2 p, Rgba sample) {
+  const double width = level0.width, height = level0.height;
+  if (p.x >= 0.5 && p.y >= 0.5 && p.x <= width - 0.5 && p.y <= height - 0.5) return sample;
+  const float fade = sampling_detail::inside_fraction(p.x, level0.width) *
+                     sampling_detail::inside_fraction(p.y, level0.height);
+  return fade < 1.0f ? fade * sample : sample;
+}
+
+}  // namespace adaptive_detail
+
+/// The adaptive filter for a footprint that interpolates (AdaptiveFootprint::interpolates()):
+/// the clamped Catmull-Rom of level 0 alone, what most pixels of a pose take. Calls nothing out
+/// of line on its fast path, so that the pixel loops that use it keep their values in registers.
+class CatmullRomSampler {
+ public:
+  CatmullRomSampler(ImageView level0, bool snap) : level0_(level0), snap_(snap) {}
+
+  /// The premultiplied RGBA at source position `p` (source pixel space).
+  [[gnu::always_inline]] Rgba operator()(Vec2 p) const {
+    if (!adaptive_detail::within_reach(level0_, p)) return Rgba{};
+    return adaptive_detail::faded_at_edge(
+        level0_, p,
+        adaptive_detail::catmull_rom_clamped(level0_, p.x - 0.5, p.y - 0.5, snap_, false));
+  }
+
+  /// Whether every position in `box` lies where neither the fade nor the Catmull-Rom's edge
+  /// rule applies: inside(p) is then operator()(p).
+  bool interior(const SourceBox& box) const {
+    // Taps ⌊u⌋ − 1 … ⌊u⌋ + 2 at u = p − 0.5, one further for a fraction snapped up onto the
+    // next centre.
+    return box.within(1.5, 1.5, level0_.width - 2.5, level0_.height - 2.5);
+  }
+
+  /// operator()(p) for a position in an interior() box, without its tests.
+  [[gnu::always_inline]] Rgba inside(Vec2 p) const {
+    return adaptive_detail::catmull_rom_clamped(level0_, p.x - 0.5, p.y - 0.5, snap_, true);
+  }
+
+ private:
+  ImageView level0_;
+  bool snap_;
+};
+
 /// The adaptive filter for one footprint, as the renderers' pixel loops call it: the source's
 /// size and pixels held by value, so that they stay in registers across the loops' stores
 /// (through a reference to the Image they would be re-read after every store of an int).
@@ -263,32 +326,35 @@ class AdaptiveSampler {
 
   /// The premultiplied RGBA at source position `p` (source pixel space).
   [[gnu::always_inline]] Rgba operator()(Vec2 p) const {
-    const double width = level0_.width, height = level0_.height;
-    // Beyond half a texel outside the image everything is transparent (also rejects NaN).
-    if (!(p.x > -0.5 && p.y > -0.5 && p.x < width + 0.5 && p.y < height + 0.5)) return Rgba{};
-    const Rgba result = sample(p, false);
-    // The image's edge: bilinear's fade of a unit texel box around p (exactly 1 on every texel
-    // centre and from half a texel inside, which is tested first).
-    if (p.x >= 0.5 && p.y >= 0.5 && p.x <= width - 0.5 && p.y <= height - 0.5) return result;
-    const float fade = sampling_detail::inside_fraction(p.x, level0_.width) *
-                       sampling_detail::inside_fraction(p.y, level0_.height);
-    return fade < 1.0f ? fade * result : result;
+    if (!adaptive_detail::within_reach(level0_, p)) return Rgba{};
+    return adaptive_detail::faded_at_edge(level0_, p, sample(p, false));
   }
 
   /// Whether every position in `box` lies where neither the fade nor (for an interpolating
   /// footprint) the Catmull-Rom's edge rule applies: inside(p) is then operator()(p).
   bool interior(const SourceBox& box) const {
-    const double width = level0_.width, height = level0_.height;
-    // Catmull-Rom taps ⌊u⌋ − 1 … ⌊u⌋ + 2 at u = p − 0.5, one further for a fraction snapped up
-    // onto the next centre.
-    if (footprint_.interpolates()) return box.within(1.5, 1.5, width - 2.5, height - 2.5);
-    return box.within(0.5, 0.5, width - 0.5, height - 0.5);
+    if (footprint_.interpolates()) return interpolating().interior(box);
+    return box.within(0.5, 0.5, level0_.width - 0.5, level0_.height - 0.5);
   }
 
   /// operator()(p) for a position in an interior() box, without its tests.
   [[gnu::always_inline]] Rgba inside(Vec2 p) const { return sample(p, true); }
 
+  /// Calls use(sampler) with a sampler that gives the same samples as this one: for an
+  /// interpolating footprint the CatmullRomSampler, which keeps the footprint test and the
+  /// out-of-line filtered path out of the caller's pixel loop; otherwise this sampler.
+  template <typename Use>
+  void specialise(Use use) const {
+    if (footprint_.interpolates()) {
+      use(interpolating());
+    } else {
+      use(*this);
+    }
+  }
+
  private:
+  CatmullRomSampler interpolating() const { return {level0_, footprint_.snap}; }
+
   [[gnu::always_inline]] Rgba sample(Vec2 p, bool all_inside) const {
     // Most pixels of a pose: the Catmull-Rom of level 0 alone.
     if (footprint_.interpolates()) {

@@ -93,15 +93,24 @@ Image draw_mesh(const PreparedScene& prepared, const RestMesh& mesh, bool draw_e
             }
           });
         };
-        // Triangles whose source positions all lie well inside the image skip the filter's
-        // per-pixel edge tests (the same samples, fewer instructions).
-        if constexpr (requires { sampler.inside(Vec2{}); }) {
-          if (sampler.interior(source_box(m, triangle))) {
-            draw([&sampler](Vec2 p) { return sampler.inside(p); });
-            continue;
+        auto draw_with = [&](const auto& chosen) {
+          // Triangles whose source positions all lie well inside the image skip the filter's
+          // per-pixel edge tests (the same samples, fewer instructions).
+          if constexpr (requires { chosen.inside(Vec2{}); }) {
+            if (chosen.interior(source_box(m, triangle))) {
+              draw([&chosen](Vec2 p) { return chosen.inside(p); });
+              return;
+            }
           }
+          draw(chosen);
+        };
+        // A filter may hand over a simpler sampler for this triangle's footprint (a pixel loop
+        // without its out-of-line paths keeps its values in registers).
+        if constexpr (requires { sampler.specialise(draw_with); }) {
+          sampler.specialise(draw_with);
+        } else {
+          draw_with(sampler);
         }
-        draw(sampler);
       }
     };
     // One instantiation per filter, and one without compositing for the usual transparent

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <type_traits>
 
 #include "tests/test_support.h"
 
@@ -115,7 +116,9 @@ TEST(AdaptiveFilter, TheCentreCrossfadesToBilinearAsTheSideProbesEnter) {
   EXPECT_GT(footprint_of(5.0, 3.0, 0.3, 10).cubic, 0.0f);
   for (double s = 1.0; s < 3.0; s += 0.01) {
     const AdaptiveFootprint f = footprint_of(s, 1.0, 0.3, 10);
-    if (f.probes == 0) EXPECT_EQ(f.cubic, 1.0f) << s;
+    if (f.probes == 0) {
+      EXPECT_EQ(f.cubic, 1.0f) << s;
+    }
   }
 }
 
@@ -281,6 +284,47 @@ TEST(AdaptiveFilter, InsideMatchesTheSamplerOnInteriorBoxes) {
       }
     }
     EXPECT_GT(accepted, 10) << "footprint levels " << f.level << " probes " << f.probes;
+  }
+}
+
+// specialise() hands over a sampler with the same samples and the same interior boxes: the
+// CatmullRomSampler for an interpolating footprint (snapping or not), the sampler itself else.
+TEST(AdaptiveFilter, SpecialisedSamplerGivesTheSameSamples) {
+  const Image image = noise_image(12, 10, 12);
+  const MipPyramid pyramid = build_mip_pyramid(image);
+  const AdaptiveFootprint footprints[] = {footprint_of(0.9, 0.8, 0.3, pyramid.level_count()),
+                                          footprint_of(1.0, 1.0, 0.0, pyramid.level_count()),
+                                          footprint_of(3.0, 1.0, 0.4, pyramid.level_count())};
+  for (const AdaptiveFootprint& f : footprints) {
+    const AdaptiveSampler sampler(image, pyramid, f);
+    int calls = 0;
+    sampler.specialise([&](const auto& chosen) {
+      ++calls;
+      using Chosen = std::decay_t<decltype(chosen)>;
+      const bool catmull_rom = std::is_same_v<Chosen, CatmullRomSampler>;
+      EXPECT_EQ(catmull_rom, f.interpolates());
+      // Positions on, near (where snapping applies) and off texel centres, beyond the image
+      // and at its edges.
+      for (double u = -1.0; u <= 13.0; u += 0.25) {
+        for (double v = -1.0; v <= 11.0; v += 0.125) {
+          for (const double near : {0.0, 1e-7, -1e-7}) {
+            const Vec2 p{u + near, v - near};
+            const Rgba a = sampler(p), b = chosen(p);
+            for (int c = 0; c < 4; ++c) ASSERT_EQ(a[c], b[c]) << p.x << "," << p.y;
+          }
+        }
+      }
+      for (double x0 = -1.0; x0 <= 12.0; x0 += 0.37) {
+        const SourceBox box{{x0, 2.0}, {x0 + 1.1, 5.0}};
+        ASSERT_EQ(sampler.interior(box), chosen.interior(box)) << x0;
+        if (!chosen.interior(box)) continue;
+        for (double u = box.low.x; u <= box.high.x; u += 0.09) {
+          const Rgba a = sampler({u, 3.0}), b = chosen.inside({u, 3.0});
+          for (int c = 0; c < 4; ++c) ASSERT_EQ(a[c], b[c]) << u;
+        }
+      }
+    });
+    EXPECT_EQ(calls, 1);
   }
 }
 
