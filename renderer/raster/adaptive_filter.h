@@ -30,6 +30,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "core/vec2.h"
 #include "renderer/image/image.h"
@@ -173,7 +174,7 @@ inline long mirror_index(long i, long size) {
 
 // Bilinear interpolation at (u, v) with 0 ≤ u < width − 1 and 0 ≤ v < height − 1: the four
 // texels exist.
-inline Rgba bilinear_interior(ImageView level, double u, double v) {
+[[gnu::always_inline]] inline Rgba bilinear_interior(ImageView level, double u, double v) {
   const long x0 = sampling_detail::floor_small(u), y0 = sampling_detail::floor_small(v);
   const float tx = float(u - double(x0)), ty = float(v - double(y0));
   const float* a = level.at(int(x0), int(y0));
@@ -221,16 +222,27 @@ namespace adaptive_detail {
 // (bicubic where nothing is minified, bilinear where the footprint filters anyway) at a
 // quarter of the texel reads per probe. A Catmull-Rom centre among bilinear side probes would
 // alias more than either alone (docs/math.md §4.4), hence the crossfade.
-inline Rgba probe_level(ImageView level, const AdaptiveFootprint& f, double x, double y, double sx,
-                        double sy, bool finest) {
+// kInside: the caller knows every read to lie inside the level (MajorAxisSampler's interior
+// boxes), which saves the mirror and the Catmull-Rom's edge rule: the same values.
+template <bool kInside>
+[[gnu::always_inline]] inline Rgba probe_level_at(ImageView level, const AdaptiveFootprint& f,
+                                                  double x, double y, double sx, double sy,
+                                                  bool finest) {
   const double u = x - 0.5, v = y - 0.5;
   const float cubic = finest ? f.cubic : 0.0f;
+  auto bilinear = [](ImageView l, double a, double b) {
+    if constexpr (kInside) {
+      return bilinear_interior(l, a, b);
+    } else {
+      return bilinear_mirrored(l, a, b);
+    }
+  };
   Rgba sum;
   if (cubic == 0.0f) {
-    sum = bilinear_mirrored(level, u, v);
+    sum = bilinear(level, u, v);
   } else {
-    sum = catmull_rom_edge_clamped(level, u, v, f.snap);
-    if (cubic < 1.0f) sum += (1.0f - cubic) * (bilinear_mirrored(level, u, v) - sum);
+    sum = catmull_rom_clamped(level, u, v, f.snap, kInside);
+    if (cubic < 1.0f) sum += (1.0f - cubic) * (bilinear(level, u, v) - sum);
   }
   if (f.probes == 0) return sum;
   sum *= f.weight[0];
@@ -244,13 +256,18 @@ inline Rgba probe_level(ImageView level, const AdaptiveFootprint& f, double x, d
     }
   };
   const double reach_x = f.probes * std::abs(sx), reach_y = f.probes * std::abs(sy);
-  if (u - reach_x >= 0.0 && v - reach_y >= 0.0 && u + reach_x < level.width - 1 &&
-      v + reach_y < level.height - 1) {
+  if (kInside || (u - reach_x >= 0.0 && v - reach_y >= 0.0 && u + reach_x < level.width - 1 &&
+                  v + reach_y < level.height - 1)) {
     add_side_probes([](ImageView l, double a, double b) { return bilinear_interior(l, a, b); });
   } else {
     add_side_probes([](ImageView l, double a, double b) { return bilinear_mirrored(l, a, b); });
   }
   return sum;
+}
+
+inline Rgba probe_level(ImageView level, const AdaptiveFootprint& f, double x, double y, double sx,
+                        double sy, bool finest) {
+  return probe_level_at<false>(level, f, x, y, sx, sy, finest);
 }
 
 /// The sample of a footprint that filters (probes or a level blend), before the edge fade: out
@@ -277,6 +294,13 @@ inline Rgba faded_at_edge(ImageView level0, Vec2 p, Rgba sample) {
   const float fade = sampling_detail::inside_fraction(p.x, level0.width) *
                      sampling_detail::inside_fraction(p.y, level0.height);
   return fade < 1.0f ? fade * sample : sample;
+}
+
+// The sample of a footprint that filters, faded at the image's edge.
+inline Rgba filtered_rgba(const Image& source, const MipPyramid& pyramid, ImageView level0,
+                          const AdaptiveFootprint& f, Vec2 p) {
+  if (!within_reach(level0, p)) return Rgba{};
+  return faded_at_edge(level0, p, filtered_sample(source, pyramid, f, p));
 }
 
 }  // namespace adaptive_detail
@@ -314,11 +338,47 @@ class CatmullRomSampler {
   bool snap_;
 };
 
+/// The adaptive filter for a footprint that filters on level 0 alone (side probes along the
+/// major axis, no level blend; what the squashed pixels of a pose mostly take). Its fast path
+/// for triangles well inside the image inlines the probes into the caller's pixel loop.
+class MajorAxisSampler {
+ public:
+  MajorAxisSampler(const Image& source, const MipPyramid& pyramid, const AdaptiveFootprint& f)
+      : source_(&source), pyramid_(&pyramid), level0_(source), footprint_(f) {}
+
+  /// The premultiplied RGBA at source position `p` (source pixel space).
+  Rgba operator()(Vec2 p) const {
+    return adaptive_detail::filtered_rgba(*source_, *pyramid_, level0_, footprint_, p);
+  }
+
+  /// Whether every position in `box` lies where the fade does not apply and every read (the
+  /// Catmull-Rom's taps as in CatmullRomSampler::interior, each probe's bilinear taps) lies
+  /// inside the image: inside(p) is then operator()(p).
+  bool interior(const SourceBox& box) const {
+    const double reach_x = footprint_.probes * std::abs(footprint_.step_x);
+    const double reach_y = footprint_.probes * std::abs(footprint_.step_y);
+    return box.within(1.5 + reach_x, 1.5 + reach_y, level0_.width - 2.5 - reach_x,
+                      level0_.height - 2.5 - reach_y);
+  }
+
+  /// operator()(p) for a position in an interior() box, without its tests.
+  [[gnu::always_inline]] Rgba inside(Vec2 p) const {
+    return adaptive_detail::probe_level_at<true>(level0_, footprint_, p.x, p.y, footprint_.step_x,
+                                                 footprint_.step_y, true);
+  }
+
+ private:
+  const Image* source_;
+  const MipPyramid* pyramid_;
+  ImageView level0_;
+  AdaptiveFootprint footprint_;
+};
+
 /// The adaptive filter for one footprint, as the renderers' pixel loops call it: the source's
 /// size and pixels held by value, so that they stay in registers across the loops' stores
 /// (through a reference to the Image they would be re-read after every store of an int).
 /// Always inlined, so that the loops see the interpolation-only path (the filtered one is the
-/// out-of-line filtered_sample). It has the fast path of source_box.h for triangles inside.
+/// out-of-line filtered_sample). draw_mesh asks it to specialise() per triangle.
 class AdaptiveSampler {
  public:
   AdaptiveSampler(const Image& source, const MipPyramid& pyramid, const AdaptiveFootprint& f)
@@ -326,44 +386,27 @@ class AdaptiveSampler {
 
   /// The premultiplied RGBA at source position `p` (source pixel space).
   [[gnu::always_inline]] Rgba operator()(Vec2 p) const {
-    if (!adaptive_detail::within_reach(level0_, p)) return Rgba{};
-    return adaptive_detail::faded_at_edge(level0_, p, sample(p, false));
+    if (footprint_.interpolates()) return CatmullRomSampler(level0_, footprint_.snap)(p);
+    return adaptive_detail::filtered_rgba(*source_, *pyramid_, level0_, footprint_, p);
   }
 
-  /// Whether every position in `box` lies where neither the fade nor (for an interpolating
-  /// footprint) the Catmull-Rom's edge rule applies: inside(p) is then operator()(p).
-  bool interior(const SourceBox& box) const {
-    if (footprint_.interpolates()) return interpolating().interior(box);
-    return box.within(0.5, 0.5, level0_.width - 0.5, level0_.height - 0.5);
-  }
-
-  /// operator()(p) for a position in an interior() box, without its tests.
-  [[gnu::always_inline]] Rgba inside(Vec2 p) const { return sample(p, true); }
-
-  /// Calls use(sampler) with a sampler that gives the same samples as this one: for an
-  /// interpolating footprint the CatmullRomSampler, which keeps the footprint test and the
-  /// out-of-line filtered path out of the caller's pixel loop; otherwise this sampler.
+  /// Calls use(sampler) with a sampler that gives the same samples as this one and has the
+  /// fast path of source_box.h: the CatmullRomSampler for an interpolating footprint, the
+  /// MajorAxisSampler for one that filters on level 0 alone, this sampler (without a fast
+  /// path) for the rest. Each keeps the footprint's tests out of the caller's pixel loop, and
+  /// the first two the out-of-line filtered path too.
   template <typename Use>
-  void specialise(Use use) const {
+  [[gnu::always_inline]] void specialise(Use use) const {
     if (footprint_.interpolates()) {
-      use(interpolating());
+      use(CatmullRomSampler(level0_, footprint_.snap));
+    } else if (footprint_.level == 0 && footprint_.blend == 0.0f) {
+      use(MajorAxisSampler(*source_, *pyramid_, footprint_));
     } else {
       use(*this);
     }
   }
 
  private:
-  CatmullRomSampler interpolating() const { return {level0_, footprint_.snap}; }
-
-  [[gnu::always_inline]] Rgba sample(Vec2 p, bool all_inside) const {
-    // Most pixels of a pose: the Catmull-Rom of level 0 alone.
-    if (footprint_.interpolates()) {
-      return adaptive_detail::catmull_rom_clamped(level0_, p.x - 0.5, p.y - 0.5, footprint_.snap,
-                                                  all_inside);
-    }
-    return adaptive_detail::filtered_sample(*source_, *pyramid_, footprint_, p);
-  }
-
   const Image* source_;
   const MipPyramid* pyramid_;
   ImageView level0_;

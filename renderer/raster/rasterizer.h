@@ -120,9 +120,9 @@ struct Edge {
 
 /// Edge u→v of a triangle whose third vertex is w, in a canonical direction so that the two
 /// triangles sharing an edge evaluate exactly opposite functions (top-left rule applied).
-/// Inline: set up three times per triangle and band of rows.
-inline Edge make_edge(std::int64_t ux, std::int64_t uy, std::int64_t vx, std::int64_t vy,
-                      std::int64_t wx, std::int64_t wy) {
+/// Always inlined: set up three times per triangle and band of rows.
+[[gnu::always_inline]] inline Edge make_edge(std::int64_t ux, std::int64_t uy, std::int64_t vx,
+                                             std::int64_t vy, std::int64_t wx, std::int64_t wy) {
   // Canonical order: by y, then x.
   if (vy < uy || (vy == uy && vx < ux)) {
     std::swap(ux, vx);
@@ -149,10 +149,11 @@ inline Edge make_edge(std::int64_t ux, std::int64_t uy, std::int64_t vx, std::in
 
 /// Calls visit(row, col_begin, col_end) for every row of [row_begin, row_end) in which `t`
 /// claims pixel centres under the top-left rule; they are the columns [col_begin, col_end) (a
-/// triangle meets a row in one interval). Defined here so that per-pixel work inlines into the
-/// caller's loop over the span.
+/// triangle meets a row in one interval). Always inlined, so that the caller's per-pixel work
+/// inlines into its loop over the span.
 template <typename Visit>
-void for_each_claimed_span(const SnappedTriangle& t, int row_begin, int row_end, Visit visit) {
+[[gnu::always_inline]] inline void for_each_claimed_span(const SnappedTriangle& t, int row_begin,
+                                                         int row_end, Visit visit) {
   using raster_detail::make_edge;
   const int r0 = row_begin > t.row_begin ? row_begin : t.row_begin;
   const int r1 = row_end < t.row_end ? row_end : t.row_end;

@@ -163,9 +163,10 @@ inline Rgba max_rgba(Rgba a, Rgba b) {
 }
 
 // The Catmull-Rom sum over the 4 × 4 texels from (x0 − 1, y0 − 1), all inside the image, and
-// in lo, hi the range of the 2 × 2 texels from (x0, y0).
-inline Rgba catmull_rom_inside(ImageView s, long x0, long y0, Rgba wx, Rgba wy, Rgba& lo,
-                               Rgba& hi) {
+// in lo, hi the range of the 2 × 2 texels from (x0, y0). Always inlined: most of the default
+// filter's per-pixel work.
+[[gnu::always_inline]] inline Rgba catmull_rom_inside(ImageView s, long x0, long y0, Rgba wx,
+                                                      Rgba wy, Rgba& lo, Rgba& hi) {
   Rgba sum{};
   const std::size_t stride = std::size_t(s.width) * 4;
   const float* row = s.at(int(x0 - 1), int(y0 - 1));

@@ -4,6 +4,7 @@
 
 #include "core/parallel.h"
 #include "renderer/raster/mesh_snapping.h"
+#include "renderer/render/band_drawing.h"
 #include "renderer/render/render_internal.h"
 
 namespace morphox::render_detail {
@@ -52,76 +53,26 @@ Image draw_mesh(const PreparedScene& prepared, const RestMesh& mesh, bool draw_e
       boundary_segments(mesh.triangles, boundary, canvas_vertices);
   const std::vector<std::vector<std::uint32_t>> band_segments =
       bin_segments(segments, height, kBandRows, feather);
-  // Each band draws its triangles straight into the frame: a pixel is shaded whenever a
-  // triangle with a lower key claims it, so the lowest key's sample is what remains, in any
-  // drawing order. With an injective map every pixel is shaded exactly once.
+  // Each band draws its triangles straight into the frame (band_drawing.h), then the pixels
+  // no triangle claimed and the antialiased boundary.
   const Rgba under = load_rgba(background.data());
   const bool transparent = background == std::array<float, 4>{0.0f, 0.0f, 0.0f, 0.0f};
   parallel_for(0, std::size_t(bands), [&](std::size_t band) {
     const int row0 = int(band) * kBandRows, row1 = std::min(height, row0 + kBandRows);
     std::vector<std::int32_t> owners(std::size_t(row1 - row0) * width, kNoOwner);
-    auto affine_of = [&](std::int32_t key) {
-      const auto& tri = mesh.triangles[key & ~kBackFacingBit];
-      return source_from_canvas(canvas_vertices[tri[0]], canvas_vertices[tri[1]],
-                                canvas_vertices[tri[2]], source_vertices[tri[0]],
-                                source_vertices[tri[1]], source_vertices[tri[2]]);
-    };
-    // The span loop works on local copies of everything it reads, so the compiler keeps them
-    // in registers across stores.
-    std::int32_t* const band_owners = owners.data();
-    float* const frame = out.pixels.data();
-    auto draw_triangles = [&](auto sampler_for, auto over_background) {
-      for (std::uint32_t i : band_triangles.band(band)) {
-        const SnappedTriangle& triangle = snapped[i];
-        const std::int32_t key = triangle.key;
-        const Affine m = affine_of(key);
-        const auto sampler = sampler_for(m);
-        auto draw = [&](auto sample_at) {
-          for_each_claimed_span(triangle, row0, row1, [=](int row, int first, int last) {
-            std::int32_t* const owner = band_owners + std::size_t(row - row0) * width;
-            float* const pixel = frame + std::size_t(row) * width * 4;
-            // m.apply(col + 0.5, row + 0.5) with the terms that do not change along the row
-            // summed once (differs from m.apply by rounding only).
-            const double y = row + 0.5, u0 = m.b * y + m.c, v0 = m.e * y + m.f;
-            double x = first + 0.5;  // exact: integer + 0.5 steps of 1
-            for (int col = first; col < last; ++col, x += 1.0) {
-              if (key >= owner[col]) continue;
-              owner[col] = key;
-              const Rgba sample = sample_at(Vec2{m.a * x + u0, m.d * x + v0});
-              store_rgba(over_background ? sample + (1.0f - sample[3]) * under : sample,
-                         pixel + 4 * col);
-            }
-          });
-        };
-        auto draw_with = [&](const auto& chosen) {
-          // Triangles whose source positions all lie well inside the image skip the filter's
-          // per-pixel edge tests (the same samples, fewer instructions).
-          if constexpr (requires { chosen.inside(Vec2{}); }) {
-            if (chosen.interior(source_box(m, triangle))) {
-              draw([&chosen](Vec2 p) { return chosen.inside(p); });
-              return;
-            }
-          }
-          draw(chosen);
-        };
-        // A filter may hand over a simpler sampler for this triangle's footprint (a pixel loop
-        // without its out-of-line paths keeps its values in registers).
-        if constexpr (requires { sampler.specialise(draw_with); }) {
-          sampler.specialise(draw_with);
-        } else {
-          draw_with(sampler);
-        }
-      }
-    };
-    // One instantiation per filter, and one without compositing for the usual transparent
-    // background.
-    with_filter(prepared.source, settings.filter, pyramid, [&](auto sampler_for) {
-      if (transparent) {
-        draw_triangles(sampler_for, std::false_type{});
-      } else {
-        draw_triangles(sampler_for, std::true_type{});
-      }
-    });
+    const MeshBand mesh_band{.mesh = mesh,
+                             .canvas_vertices = canvas_vertices,
+                             .source_vertices = source_vertices,
+                             .snapped = snapped,
+                             .triangles = band_triangles.band(band),
+                             .row0 = row0,
+                             .row1 = row1,
+                             .width = width,
+                             .owners = owners.data(),
+                             .frame = out.pixels.data(),
+                             .under = under,
+                             .transparent = transparent};
+    draw_band_triangles(mesh_band, prepared);
     fill_unowned(owners, under, out, row0);
     // Boundary pixels: the sample (at the centre, through the owner's map or, for a centre
     // outside, the boundary triangle's) weighted by the pixel's coverage.
@@ -134,7 +85,7 @@ Image draw_mesh(const PreparedScene& prepared, const RestMesh& mesh, bool draw_e
           },
           [&](int col, int row, std::int32_t key, float weight) {
             const std::int32_t owner = owners[std::size_t(row - row0) * width + col];
-            const Affine m = affine_of(owner != kNoOwner ? owner : key);
+            const Affine m = mesh_band.affine_of(owner != kNoOwner ? owner : key);
             const Rgba sample = weight * sampler_for(m)(m.apply(col + 0.5, row + 0.5));
             store_rgba(sample + (1.0f - sample[3]) * under, out.at(col, row));
           });

@@ -22,41 +22,53 @@ namespace morphox::render_detail {
 // Rows per band: frames are drawn band by band in parallel.
 constexpr int kBandRows = 32;
 
-// Calls body(sampler_for) where sampler_for(m) gives the sampler (source position → premultiplied
-// RGBA) of `filter` for pixels whose canvas → source map is the affine m (its linear part is the
-// Jacobian the ewa footprint comes from). One instantiation per filter, so that the sampler
-// inlines into the caller's pixel loop.
+// The sampler factory of kFilter: sampler_for(m) gives the sampler (source position →
+// premultiplied RGBA) for pixels whose canvas → source map is the affine m (its linear part is
+// the Jacobian the ewa and adaptive footprints come from).
+template <Filter kFilter>
+auto sampler_factory(const Image& source, const MipPyramid& pyramid) {
+  const ImageView view = source;  // by value: the samplers keep it in registers
+  if constexpr (kFilter == Filter::nearest) {
+    return [view](const Affine&) {
+      return [view](Vec2 p) {
+        float o[4];
+        sample_nearest(view, p, o);
+        return load_rgba(o);
+      };
+    };
+  } else if constexpr (kFilter == Filter::bilinear) {
+    return [sampler = BilinearSampler(view)](const Affine&) { return sampler; };
+  } else if constexpr (kFilter == Filter::bicubic) {
+    return [view](const Affine&) { return [view](Vec2 p) { return bicubic_rgba(view, p); }; };
+  } else if constexpr (kFilter == Filter::ewa) {
+    return [&source, &pyramid](const Affine& m) {
+      const EwaFootprint f = ewa_footprint(m.a, m.b, m.d, m.e, pyramid.level_count());
+      return [&source, &pyramid, f](Vec2 p) { return ewa_rgba(source, pyramid, f, p); };
+    };
+  } else {
+    static_assert(kFilter == Filter::adaptive);
+    return [&source, &pyramid](const Affine& m) {
+      return AdaptiveSampler(source, pyramid,
+                             adaptive_footprint(m.a, m.b, m.d, m.e, pyramid.level_count()));
+    };
+  }
+}
+
+// Calls body(sampler_factory<filter>(source, pyramid)): one instantiation of body per filter,
+// so that the sampler inlines into the caller's pixel loop.
 template <typename Body>
 void with_filter(const Image& source, Filter filter, const MipPyramid& pyramid, Body body) {
-  const ImageView view = source;  // by value: the samplers keep it in registers
   switch (filter) {
     case Filter::nearest:
-      body([view](const Affine&) {
-        return [view](Vec2 p) {
-          float o[4];
-          sample_nearest(view, p, o);
-          return load_rgba(o);
-        };
-      });
-      return;
+      return body(sampler_factory<Filter::nearest>(source, pyramid));
     case Filter::bilinear:
-      body([sampler = BilinearSampler(view)](const Affine&) { return sampler; });
-      return;
+      return body(sampler_factory<Filter::bilinear>(source, pyramid));
     case Filter::bicubic:
-      body([view](const Affine&) { return [view](Vec2 p) { return bicubic_rgba(view, p); }; });
-      return;
+      return body(sampler_factory<Filter::bicubic>(source, pyramid));
     case Filter::ewa:
-      body([&source, &pyramid](const Affine& m) {
-        const EwaFootprint f = ewa_footprint(m.a, m.b, m.d, m.e, pyramid.level_count());
-        return [&source, &pyramid, f](Vec2 p) { return ewa_rgba(source, pyramid, f, p); };
-      });
-      return;
+      return body(sampler_factory<Filter::ewa>(source, pyramid));
     case Filter::adaptive:
-      body([&source, &pyramid](const Affine& m) {
-        return AdaptiveSampler(source, pyramid,
-                               adaptive_footprint(m.a, m.b, m.d, m.e, pyramid.level_count()));
-      });
-      return;
+      return body(sampler_factory<Filter::adaptive>(source, pyramid));
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 #include <type_traits>
+#include <vector>
 
 #include "tests/test_support.h"
 
@@ -246,67 +247,37 @@ TEST(AdaptiveFilter, TheSampleIsContinuousInTheJacobian) {
   }
 }
 
-// inside() is the sampler itself wherever interior() accepts a box, for an interpolating
-// footprint (whose Catmull-Rom taps reach 2 texels out), a snapping one and a filtering one; and
-// interior() refuses boxes whose taps or fade would reach the image's edge.
-TEST(AdaptiveFilter, InsideMatchesTheSamplerOnInteriorBoxes) {
-  const Image image = noise_image(12, 10, 11);
-  const MipPyramid pyramid = build_mip_pyramid(image);
-  const AdaptiveFootprint footprints[] = {footprint_of(0.9, 0.8, 0.3, pyramid.level_count()),
-                                          footprint_of(1.0, 1.0, 0.0, pyramid.level_count()),
-                                          footprint_of(3.0, 1.0, 0.4, pyramid.level_count())};
-  for (const AdaptiveFootprint& f : footprints) {
-    const AdaptiveSampler sampler(image, pyramid, f);
-    // The fast path's region: [1.5, size − 2.5) where the Catmull-Rom's taps stay inside,
-    // [0.5, size − 0.5) (no fade) for a filtering footprint.
-    const double low = f.interpolates() ? 1.5 : 0.5, high = f.interpolates() ? 2.5 : 0.5;
-    int accepted = 0;
-    for (double x0 = -1.0; x0 <= 12.0; x0 += 0.37) {
-      for (double y0 = -1.0; y0 <= 10.0; y0 += 0.41) {
-        const SourceBox box{{x0, y0}, {x0 + 1.1, y0 + 0.7}};
-        if (!sampler.interior(box)) continue;
-        ++accepted;
-        ASSERT_TRUE(box.low.x > low && box.low.y > low && box.high.x < 12 - high &&
-                    box.high.y < 10 - high)
-            << x0 << "," << y0;
-        for (double u = box.low.x; u <= box.high.x; u += 0.09) {
-          for (double v = box.low.y; v <= box.high.y; v += 0.07) {
-            const Rgba a = sampler({u, v}), b = sampler.inside({u, v});
-            for (int c = 0; c < 4; ++c) ASSERT_EQ(a[c], b[c]) << u << "," << v;
-          }
-        }
-        // Texel centres too, where the snapped path reads one texel.
-        const Vec2 centre{std::floor(box.low.x) + 1.5, std::floor(box.low.y) + 1.5};
-        if (centre.x <= box.high.x && centre.y <= box.high.y) {
-          const Rgba a = sampler(centre), b = sampler.inside(centre);
-          for (int c = 0; c < 4; ++c) ASSERT_EQ(a[c], b[c]);
-        }
-      }
-    }
-    EXPECT_GT(accepted, 10) << "footprint levels " << f.level << " probes " << f.probes;
-  }
+// Footprints of every kind specialise() tells apart: interpolating (off and on the lattice, where
+// it snaps), filtering on level 0 with the Catmull-Rom crossfade and without, and blending levels.
+std::vector<AdaptiveFootprint> footprints_of_every_kind(int levels) {
+  return {footprint_of(0.9, 0.8, 0.3, levels), footprint_of(1.0, 1.0, 0.0, levels),
+          footprint_of(1.7, 1.0, 0.3, levels), footprint_of(3.0, 1.0, 0.4, levels),
+          footprint_of(3.0, 2.5, 0.2, levels)};
 }
 
-// specialise() hands over a sampler with the same samples and the same interior boxes: the
-// CatmullRomSampler for an interpolating footprint (snapping or not), the sampler itself else.
+// specialise() hands over a sampler with the same samples: the CatmullRomSampler for an
+// interpolating footprint, the MajorAxisSampler for one filtering on level 0 alone, the
+// sampler itself else.
 TEST(AdaptiveFilter, SpecialisedSamplerGivesTheSameSamples) {
-  const Image image = noise_image(12, 10, 12);
+  const Image image = noise_image(24, 20, 12);
   const MipPyramid pyramid = build_mip_pyramid(image);
-  const AdaptiveFootprint footprints[] = {footprint_of(0.9, 0.8, 0.3, pyramid.level_count()),
-                                          footprint_of(1.0, 1.0, 0.0, pyramid.level_count()),
-                                          footprint_of(3.0, 1.0, 0.4, pyramid.level_count())};
+  const std::vector<AdaptiveFootprint> footprints = footprints_of_every_kind(pyramid.level_count());
+  ASSERT_GT(footprints[2].cubic, 0.0f);  // the kinds are what they say
+  ASSERT_LT(footprints[2].cubic, 1.0f);
+  ASSERT_EQ(footprints[3].cubic, 0.0f);
+  ASSERT_GT(footprints[4].blend, 0.0f);
+  std::vector<int> kinds;
   for (const AdaptiveFootprint& f : footprints) {
     const AdaptiveSampler sampler(image, pyramid, f);
-    int calls = 0;
     sampler.specialise([&](const auto& chosen) {
-      ++calls;
       using Chosen = std::decay_t<decltype(chosen)>;
-      const bool catmull_rom = std::is_same_v<Chosen, CatmullRomSampler>;
-      EXPECT_EQ(catmull_rom, f.interpolates());
+      kinds.push_back(std::is_same_v<Chosen, CatmullRomSampler>  ? 0
+                      : std::is_same_v<Chosen, MajorAxisSampler> ? 1
+                                                                 : 2);
       // Positions on, near (where snapping applies) and off texel centres, beyond the image
       // and at its edges.
-      for (double u = -1.0; u <= 13.0; u += 0.25) {
-        for (double v = -1.0; v <= 11.0; v += 0.125) {
+      for (double u = -1.0; u <= 25.0; u += 0.25) {
+        for (double v = -1.0; v <= 21.0; v += 0.375) {
           for (const double near : {0.0, 1e-7, -1e-7}) {
             const Vec2 p{u + near, v - near};
             const Rgba a = sampler(p), b = chosen(p);
@@ -314,17 +285,49 @@ TEST(AdaptiveFilter, SpecialisedSamplerGivesTheSameSamples) {
           }
         }
       }
-      for (double x0 = -1.0; x0 <= 12.0; x0 += 0.37) {
-        const SourceBox box{{x0, 2.0}, {x0 + 1.1, 5.0}};
-        ASSERT_EQ(sampler.interior(box), chosen.interior(box)) << x0;
-        if (!chosen.interior(box)) continue;
-        for (double u = box.low.x; u <= box.high.x; u += 0.09) {
-          const Rgba a = sampler({u, 3.0}), b = chosen.inside({u, 3.0});
-          for (int c = 0; c < 4; ++c) ASSERT_EQ(a[c], b[c]) << u;
+    });
+  }
+  EXPECT_EQ(kinds, (std::vector<int>{0, 0, 1, 1, 2}));
+}
+
+// inside() of every specialised sampler is the sampler itself wherever interior() accepts a
+// box, texel centres included; interior() refuses boxes whose reads (the Catmull-Rom's taps 2
+// texels out, the probes' farther) or fade would reach the image's edge.
+TEST(AdaptiveFilter, InsideMatchesTheSamplerOnInteriorBoxes) {
+  const Image image = noise_image(24, 20, 11);
+  const MipPyramid pyramid = build_mip_pyramid(image);
+  for (const AdaptiveFootprint& f : footprints_of_every_kind(pyramid.level_count())) {
+    const AdaptiveSampler sampler(image, pyramid, f);
+    sampler.specialise([&](const auto& chosen) {
+      if constexpr (requires { chosen.inside(Vec2{}); }) {
+        const double reach_x = f.probes * std::abs(f.step_x);
+        const double reach_y = f.probes * std::abs(f.step_y);
+        int accepted = 0;
+        for (double x0 = -1.0; x0 <= 24.0; x0 += 0.37) {
+          for (double y0 = -1.0; y0 <= 20.0; y0 += 0.41) {
+            const SourceBox box{{x0, y0}, {x0 + 1.1, y0 + 0.7}};
+            if (!chosen.interior(box)) continue;
+            ++accepted;
+            ASSERT_TRUE(box.low.x > 1.5 + reach_x && box.low.y > 1.5 + reach_y &&
+                        box.high.x < 24 - 2.5 - reach_x && box.high.y < 20 - 2.5 - reach_y)
+                << x0 << "," << y0;
+            for (double u = box.low.x; u <= box.high.x; u += 0.09) {
+              for (double v = box.low.y; v <= box.high.y; v += 0.07) {
+                const Rgba a = sampler({u, v}), b = chosen.inside({u, v});
+                for (int c = 0; c < 4; ++c) ASSERT_EQ(a[c], b[c]) << u << "," << v;
+              }
+            }
+            // Texel centres too, where the snapped path reads one texel.
+            const Vec2 centre{std::floor(box.low.x) + 1.5, std::floor(box.low.y) + 1.5};
+            if (centre.x <= box.high.x && centre.y <= box.high.y) {
+              const Rgba a = sampler(centre), b = chosen.inside(centre);
+              for (int c = 0; c < 4; ++c) ASSERT_EQ(a[c], b[c]);
+            }
+          }
         }
+        EXPECT_GT(accepted, 10) << "footprint probes " << f.probes << " cubic " << f.cubic;
       }
     });
-    EXPECT_EQ(calls, 1);
   }
 }
 
