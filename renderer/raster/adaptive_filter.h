@@ -132,7 +132,10 @@ namespace adaptive_detail {
     x0 = split_snapped(u, snap, tx);
     y0 = split_snapped(v, snap, ty);
   }
-  if (tx == 0.0f && ty == 0.0f) {
+  // On a texel centre of a lattice map (snap) the texel itself, whatever its values; elsewhere
+  // a fraction of exactly 0 is a coincidence, and the weights (0, 1, 0, 0) give the texel anyway
+  // (for valid premultiplied values).
+  if (snap && tx == 0.0f && ty == 0.0f) {
     if (all_inside) return load_rgba(level.at(int(x0), int(y0)));
     return load_rgba(
         level.at(int(clamp_index(x0, level.width)), int(clamp_index(y0, level.height))));
@@ -151,9 +154,10 @@ namespace adaptive_detail {
 
 /// Clamped Catmull-Rom at texel-centre coordinates (u, v) (= position − 0.5) of `level`, with
 /// the edge texels repeated beyond it, for −1 ≤ u ≤ width and −1 ≤ v ≤ height (the centre of a
-/// sample within half a texel of the image, as adaptive_rgba checks). On a texel centre (after
-/// snapping) the texel itself; elsewhere sampling.h's bicubic: each channel within the range of
-/// the 2 × 2 texels around the point, colour at most alpha.
+/// sample within half a texel of the image, as adaptive_rgba checks). With `snap`, on a texel
+/// centre (after snapping) the texel itself; elsewhere sampling.h's bicubic: each channel within
+/// the range of the 2 × 2 texels around the point, colour at most alpha (on an exact centre the
+/// texel too, for a valid premultiplied one).
 /// Always inlined: it is most of the per-pixel work of the default filter, and GCC would
 /// otherwise call a function this size once per pixel.
 [[gnu::always_inline]] inline Rgba catmull_rom_edge_clamped(ImageView level, double u, double v,
@@ -175,9 +179,13 @@ inline long mirror_index(long i, long size) {
 // Bilinear interpolation at (u, v) with 0 ≤ u < width − 1 and 0 ≤ v < height − 1: the four
 // texels exist.
 [[gnu::always_inline]] inline Rgba bilinear_interior(ImageView level, double u, double v) {
-  const long x0 = sampling_detail::floor_small(u), y0 = sampling_detail::floor_small(v);
-  const float tx = float(u - double(x0)), ty = float(v - double(y0));
-  const float* a = level.at(int(x0), int(y0));
+  using namespace sampling_detail;
+  // Truncation is floor here (u, v ≥ 0): both axes in one conversion each.
+  const Double2 uv = {u, v};
+  const Int2 cell = __builtin_convertvector(uv, Int2);
+  const Float2 t = __builtin_convertvector(uv - __builtin_convertvector(cell, Double2), Float2);
+  const float tx = t[0], ty = t[1];
+  const float* a = level.at(cell[0], cell[1]);
   const float* c = a + std::size_t(level.width) * 4;
   const Rgba top = load_rgba(a) + tx * (load_rgba(a + 4) - load_rgba(a));
   const Rgba bottom = load_rgba(c) + tx * (load_rgba(c + 4) - load_rgba(c));

@@ -167,14 +167,16 @@ inline Rgba max_rgba(Rgba a, Rgba b) {
 // filter's per-pixel work.
 [[gnu::always_inline]] inline Rgba catmull_rom_inside(ImageView s, long x0, long y0, Rgba wx,
                                                       Rgba wy, Rgba& lo, Rgba& hi) {
-  Rgba sum{};
   const std::size_t stride = std::size_t(s.width) * 4;
   const float* row = s.at(int(x0 - 1), int(y0 - 1));
-  for (int j = 0; j < 4; ++j, row += stride) {
+  auto next_line = [&] {
     const Rgba line = wx[0] * load_rgba(row) + wx[1] * load_rgba(row + 4) +
                       wx[2] * load_rgba(row + 8) + wx[3] * load_rgba(row + 12);
-    sum += wy[j] * line;
-  }
+    row += stride;
+    return line;
+  };
+  Rgba sum = wy[0] * next_line();  // not 0 + …: one addition fewer
+  for (int j = 1; j < 4; ++j) sum += wy[j] * next_line();
   const float* a = s.at(int(x0), int(y0));
   const float* c = a + stride;
   lo = min_rgba(min_rgba(load_rgba(a), load_rgba(a + 4)), min_rgba(load_rgba(c), load_rgba(c + 4)));

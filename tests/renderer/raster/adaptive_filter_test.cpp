@@ -173,6 +173,12 @@ TEST(AdaptiveFilter, ReturnsTheTexelExactlyOnTexelCentres) {
         const Rgba s = adaptive_rgba(image, pyramid, f, {x + 0.5 + e, y + 0.5 - e});
         for (int c = 0; c < 4; ++c) ASSERT_EQ(s[c], image.at(x, y)[c]) << x << "," << y;
       }
+      // Off the lattice (no snapping), exactly on a centre: the Catmull-Rom's weights are 1 and
+      // 0, so a valid premultiplied texel comes back too.
+      const AdaptiveFootprint magnified = footprint_of(0.7, 0.6, 0.3, pyramid.level_count());
+      ASSERT_FALSE(magnified.snap);
+      const Rgba s = adaptive_rgba(image, pyramid, magnified, {x + 0.5, y + 0.5});
+      for (int c = 0; c < 4; ++c) ASSERT_EQ(s[c], image.at(x, y)[c]) << x << "," << y;
     }
   }
 }
