@@ -385,8 +385,8 @@ class MajorAxisSampler {
 /// The adaptive filter for one footprint, as the renderers' pixel loops call it: the source's
 /// size and pixels held by value, so that they stay in registers across the loops' stores
 /// (through a reference to the Image they would be re-read after every store of an int).
-/// Always inlined, so that the loops see the interpolation-only path (the filtered one is the
-/// out-of-line filtered_sample). draw_mesh asks it to specialise() per triangle.
+/// The forward renderer's band loop asks it to specialise() per triangle; the silhouette's
+/// pixels and the inverse renderer call it directly.
 class AdaptiveSampler {
  public:
   AdaptiveSampler(const Image& source, const MipPyramid& pyramid, const AdaptiveFootprint& f)
