@@ -56,6 +56,7 @@ add_executable(morphox_tests
   renderer/raster/rasterizer_test.cpp
   renderer/raster/sampling_test.cpp
   renderer/render/antialias_test.cpp
+  renderer/render/band_drawing_test.cpp
   renderer/render/frame_passes_test.cpp
   renderer/render/filter_render_test.cpp
   renderer/render/frame_renderer_test.cpp

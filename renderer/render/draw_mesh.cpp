@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <array>
-#include <type_traits>
 
 #include "core/parallel.h"
 #include "renderer/raster/mesh_snapping.h"
