@@ -122,12 +122,9 @@ namespace adaptive_detail {
   float tx, ty;
   long x0, y0;
   if (all_inside && !snap) {
-    // Here u, v ≥ 1, where truncation is floor: split_snapped's split for both axes in one
-    // conversion each (the same integers and fractions).
-    const Double2 uv = {u, v};
-    const Int2 cell = __builtin_convertvector(uv, Int2);
-    const Float2 t = __builtin_convertvector(uv - __builtin_convertvector(cell, Double2), Float2);
-    x0 = cell[0], y0 = cell[1], tx = t[0], ty = t[1];
+    // Here u, v ≥ 1: split_snapped's split without the snap (the same integers and fractions).
+    const CellSplit split = split_nonnegative(Double2{u, v});
+    x0 = split.cell[0], y0 = split.cell[1], tx = split.fraction[0], ty = split.fraction[1];
   } else {
     x0 = split_snapped(u, snap, tx);
     y0 = split_snapped(v, snap, ty);
@@ -179,13 +176,10 @@ inline long mirror_index(long i, long size) {
 // Bilinear interpolation at (u, v) with 0 ≤ u < width − 1 and 0 ≤ v < height − 1: the four
 // texels exist.
 [[gnu::always_inline]] inline Rgba bilinear_interior(ImageView level, double u, double v) {
-  using namespace sampling_detail;
-  // Truncation is floor here (u, v ≥ 0): both axes in one conversion each.
-  const Double2 uv = {u, v};
-  const Int2 cell = __builtin_convertvector(uv, Int2);
-  const Float2 t = __builtin_convertvector(uv - __builtin_convertvector(cell, Double2), Float2);
-  const float tx = t[0], ty = t[1];
-  const float* a = level.at(cell[0], cell[1]);
+  const sampling_detail::CellSplit split =
+      sampling_detail::split_nonnegative(sampling_detail::Double2{u, v});
+  const float tx = split.fraction[0], ty = split.fraction[1];
+  const float* a = level.at(split.cell[0], split.cell[1]);
   const float* c = a + std::size_t(level.width) * 4;
   const Rgba top = load_rgba(a) + tx * (load_rgba(a + 4) - load_rgba(a));
   const Rgba bottom = load_rgba(c) + tx * (load_rgba(c + 4) - load_rgba(c));

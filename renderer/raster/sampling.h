@@ -59,6 +59,23 @@ namespace sampling_detail {
 using Double2 = double __attribute__((vector_size(16)));
 using Int2 = int __attribute__((vector_size(8)));
 using Float2 = float __attribute__((vector_size(8)));
+
+// The fraction of `uv` past `cell` (its truncation), as floats.
+inline Float2 fraction_in(Double2 uv, Int2 cell) {
+  return __builtin_convertvector(uv - __builtin_convertvector(cell, Double2), Float2);
+}
+
+// A position's cell and fraction along both axes, one conversion each.
+struct CellSplit {
+  Int2 cell;
+  Float2 fraction;
+};
+
+// The split of coordinates ≥ 0, where truncation is floor.
+inline CellSplit split_nonnegative(Double2 uv) {
+  const Int2 cell = __builtin_convertvector(uv, Int2);
+  return {cell, fraction_in(uv, cell)};
+}
 }  // namespace sampling_detail
 
 /// Bilinear interpolation between the four texel centres around a position. A small value
@@ -103,9 +120,7 @@ class BilinearSampler {
  private:
   // The fast path at `shifted` (position + 0.5) in `cell` (its truncation, the texel + 1).
   Rgba interpolate(sampling_detail::Double2 shifted, sampling_detail::Int2 cell) const {
-    using namespace sampling_detail;
-    const Float2 t =
-        __builtin_convertvector(shifted - __builtin_convertvector(cell, Double2), Float2);
+    const sampling_detail::Float2 t = sampling_detail::fraction_in(shifted, cell);
     const float* a = source_.at(cell[0] - 1, cell[1] - 1);
     const float* c = a + std::size_t(source_.width) * 4;
     const Rgba top = load_rgba(a) + t[0] * (load_rgba(a + 4) - load_rgba(a));
