@@ -66,6 +66,8 @@ if(MORPHOX_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
+add_subdirectory(include)
 add_subdirectory(core)
 add_subdirectory(scene)
 add_subdirectory(renderer)

@@ -72,7 +72,7 @@ function(morphox_add_layer target)
     add_library(${target} ${arg_SOURCES})
     set(scope PUBLIC)
   endif()
-  target_include_directories(${target} ${scope} ${PROJECT_SOURCE_DIR})
+  target_include_directories(${target} ${scope} ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
   target_link_libraries(${target} ${scope} ${deps} ${arg_PUBLIC_LIBS}
                         PRIVATE ${arg_PRIVATE_LIBS} morphox_warnings)
 endfunction()

@@ -5,17 +5,20 @@
 #
 #   morphox_layer(<target> <folder> [<lower layer targets it builds on>...])
 
-morphox_layer(morphox_core         core)
+# The public headers (include/morphox): the types every layer speaks in and the API's
+# declarations, implemented by morphox_api. They include nothing but each other.
+morphox_layer(morphox_public       include/morphox)
+morphox_layer(morphox_core         core                 morphox_public)
 morphox_layer(morphox_scene        scene                morphox_core)
 morphox_layer(morphox_mesh         renderer/mesh        morphox_core)
 morphox_layer(morphox_coordinates  renderer/coordinates morphox_mesh)
-morphox_layer(morphox_deform       renderer/deform      morphox_coordinates morphox_scene)
-morphox_layer(morphox_image        renderer/image       morphox_scene)
-morphox_layer(morphox_trace        renderer/trace       morphox_image)
+morphox_layer(morphox_deform       renderer/deform      morphox_coordinates)
+morphox_layer(morphox_image        renderer/image       morphox_core)
+morphox_layer(morphox_trace        renderer/trace       morphox_image morphox_scene)
 morphox_layer(morphox_overlay      renderer/overlay     morphox_image)
 morphox_layer(morphox_raster       renderer/raster      morphox_image morphox_mesh)
 morphox_layer(morphox_cache        renderer/cache       morphox_deform)
-morphox_layer(morphox_render       renderer/render      morphox_raster morphox_cache)
+morphox_layer(morphox_render       renderer/render      morphox_raster morphox_cache morphox_scene)
 morphox_layer(morphox_inspect      renderer/inspect     morphox_render)
 morphox_layer(morphox_preview      renderer/preview     morphox_render morphox_overlay)
 # The programs sit on top; they are checked like the layers.

@@ -5,7 +5,7 @@
 #include <optional>
 #include <span>
 
-#include "core/vec2.h"
+#include "morphox/vec2.h"
 
 namespace morphox {
 

@@ -1,4 +1,4 @@
-#include "scene/diagnostic.h"
+#include "morphox/diagnostic.h"
 
 namespace morphox {
 
@@ -13,5 +13,16 @@ std::string format_diagnostic(const Diagnostic& d) {
   out.append(": error: ").append(d.message);
   return out;
 }
+
+namespace {
+
+std::string first_message(const std::vector<Diagnostic>& diagnostics) {
+  return diagnostics.empty() ? std::string("invalid scene") : format_diagnostic(diagnostics[0]);
+}
+
+}  // namespace
+
+SceneError::SceneError(std::vector<Diagnostic> diagnostics)
+    : std::runtime_error(first_message(diagnostics)), diagnostics_(std::move(diagnostics)) {}
 
 }  // namespace morphox

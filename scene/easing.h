@@ -4,7 +4,7 @@
 #include <optional>
 #include <string_view>
 
-#include "scene/scene.h"
+#include "morphox/scene.h"
 
 namespace morphox {
 

@@ -10,7 +10,7 @@
 #include <span>
 #include <vector>
 
-#include "scene/scene.h"
+#include "morphox/scene.h"
 
 namespace morphox {
 

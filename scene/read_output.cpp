@@ -1,5 +1,6 @@
 // The output section: frame path, depth, compression, passes and motion blur.
 
+#include "core/output_format.h"
 #include "scene/read_sections.h"
 
 #include <algorithm>

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "scene/scene.h"
+#include "morphox/scene.h"
 #include "scene/yaml_reader.h"
 
 namespace morphox::yaml_io {

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/diagnostic.h"
+#include "morphox/diagnostic.h"
 
 namespace YAML {
 class Node;

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "scene/diagnostic.h"
-#include "scene/scene.h"
+#include "morphox/diagnostic.h"
+#include "morphox/scene.h"
 
 namespace morphox {
 

@@ -4,11 +4,9 @@
 #include <memory>
 #include <vector>
 
-#include "scene/scene.h"
+#include "morphox/scene.h"
 
 namespace morphox {
-
-using Pose = std::vector<Vec2>;  ///< one position per cage vertex, user order
 
 class ArapInterpolation;
 

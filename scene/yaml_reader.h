@@ -15,9 +15,9 @@
 #include <string_view>
 #include <vector>
 
-#include "scene/diagnostic.h"
+#include "morphox/diagnostic.h"
 #include "scene/enum_names.h"
-#include "scene/scene.h"
+#include "morphox/scene.h"
 #include "scene/scene_validate.h"
 
 namespace morphox::yaml_io {

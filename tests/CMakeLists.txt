@@ -32,7 +32,7 @@ add_executable(morphox_tests
   renderer/deform/coordinate_table_test.cpp
   renderer/deform/deform_mesh_test.cpp
   renderer/deform/pose_basis_test.cpp
-  renderer/deform/refinement_poses_test.cpp
+  renderer/render/refinement_poses_test.cpp
   renderer/image/image_header_test.cpp
   renderer/image/compression_io_test.cpp
   renderer/image/image_io_test.cpp

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "renderer/image/image.h"
-#include "scene/scene.h"
+#include "morphox/image.h"
+#include "morphox/scene.h"
 
 namespace morphox::testing {
 
@@ -65,8 +65,8 @@ class TempDir {
 
 inline double max_abs_difference(const Image& a, const Image& b) {
   double m = 0.0;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
-    m = std::max(m, double(std::abs(a.pixels[i] - b.pixels[i])));
+  for (std::size_t i = 0; i < a.pixels().size(); ++i) {
+    m = std::max(m, double(std::abs(a.pixels()[i] - b.pixels()[i])));
   }
   return m;
 }

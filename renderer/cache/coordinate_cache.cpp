@@ -3,7 +3,6 @@
 #include "core/atomic_file.h"
 #include "renderer/deform/green_map.h"
 #include "renderer/deform/pose_basis.h"
-#include "renderer/deform/refinement_poses.h"
 
 #include <cerrno>
 #include <cmath>
@@ -100,34 +99,30 @@ class Reader {
 };
 
 // Everything that determines the mesh and the table, in a canonical byte form.
-std::string key_inputs(const Scene& scene, int source_width, int source_height) {
+std::string key_inputs(const CoordinateCacheKey& key) {
   Writer w;
   w.put_string("morphox " MORPHOX_VERSION);
   w.put(kFormatVersion);
-  w.put(std::int32_t(source_width));
-  w.put(std::int32_t(source_height));
-  w.put(std::uint64_t(scene.cage.size()));
-  for (const Vec2& v : scene.cage) {
+  w.put(std::int32_t(key.source_width));
+  w.put(std::int32_t(key.source_height));
+  w.put(std::uint64_t(key.rest_cage.size()));
+  for (const Vec2& v : key.rest_cage) {
     w.put(v.x);
     w.put(v.y);
   }
-  const CoordinateSettings& c = scene.coordinates;
+  const CoordinateOptions& c = *key.coordinates;
   w.put(std::int32_t(c.method));
-  w.put(std::int32_t(c.mapping));
-  w.put(std::int32_t(c.exterior));
-  w.put(c.mesh.spacing);
-  w.put(c.mesh.tolerance);
-  w.put(c.mesh.map_tolerance);
-  // The mesh is refined for these poses (the timeline decides them).
-  const TimelineEvaluator timeline(scene);
-  const std::vector<Pose> poses = refinement_poses(scene, timeline);
-  w.put(std::uint64_t(poses.size()));
-  for (const Pose& pose : poses) w.put_vector(pose);
-  // A pose-basis table holds the map of these directions (the key poses decide them).
-  const std::optional<PoseBasis> basis = table_pose_basis(c.method, scene.cage, timeline);
-  w.put(std::uint8_t(basis.has_value()));
-  if (basis) w.put_vector(basis->directions);
-  std::vector<std::int32_t> open_edges(c.green.open_edges.begin(), c.green.open_edges.end());
+  w.put(std::int32_t(key.mapping));
+  w.put(std::int32_t(key.exterior));
+  w.put(key.mesh.spacing);
+  w.put(key.mesh.tolerance);
+  w.put(key.mesh.map_tolerance);
+  w.put(std::uint64_t(key.refinement_poses.size()));
+  for (const Pose& pose : key.refinement_poses) w.put_vector(pose);
+  // A pose-basis table holds the map of these directions.
+  w.put(std::uint8_t(c.basis.has_value()));
+  if (c.basis) w.put_vector(c.basis->directions);
+  std::vector<std::int32_t> open_edges(c.green_open_edges.begin(), c.green_open_edges.end());
   w.put_vector(open_edges);
   return std::move(w.bytes());
 }
@@ -225,17 +220,18 @@ bool read_payload(std::string_view bytes, RestMesh& mesh, CoordinateTable& table
 }
 
 // What an entry must satisfy beyond its checksum before the renderer may use it: the table
-// belongs to this scene's method and cage, every vertex and coordinate is finite, and every
+// belongs to the key's method and cage, every vertex and coordinate is finite, and every
 // index stays in bounds. An entry failing this is corrupt (written by a faulty program, or
 // altered with its checksum recomputed).
-bool fits_scene(const Scene& scene, const RestMesh& mesh, const CoordinateTable& table) {
-  const std::size_t n = scene.cage.size();
-  if (table.method != scene.coordinates.method || table.cage_size != n ||
+bool fits_key(const CoordinateCacheKey& key, const RestMesh& mesh, const CoordinateTable& table) {
+  const std::span<const Vec2> cage = key.rest_cage;
+  const std::size_t n = cage.size();
+  if (table.method != key.coordinates->method || table.cage_size != n ||
       mesh.vertices.size() < n || mesh.cage_location.size() != mesh.vertices.size()) {
     return false;
   }
   for (std::size_t i = 0; i < n; ++i) {
-    if (mesh.vertices[i].x != scene.cage[i].x || mesh.vertices[i].y != scene.cage[i].y) {
+    if (mesh.vertices[i].x != cage[i].x || mesh.vertices[i].y != cage[i].y) {
       return false;  // the first vertices are the rest cage, exactly (rest_mesh.h)
     }
   }
@@ -284,14 +280,13 @@ const char* cache_lookup_name(CacheLookup lookup) {
   return "?";
 }
 
-std::string coordinate_cache_file_name(const Scene& scene, int source_width, int source_height) {
-  return "coords-" + hex(fnv1a(key_inputs(scene, source_width, source_height))) + ".mxc";
+std::string coordinate_cache_file_name(const CoordinateCacheKey& key) {
+  return "coords-" + hex(fnv1a(key_inputs(key))) + ".mxc";
 }
 
-bool load_cached_coordinates(CoordinateCache& cache, const Scene& scene, int source_width,
-                             int source_height, RestMesh& mesh, CoordinateTable& table) {
-  const fs::path file =
-      fs::path(cache.dir) / coordinate_cache_file_name(scene, source_width, source_height);
+bool load_cached_coordinates(CoordinateCache& cache, const CoordinateCacheKey& key_of_scene,
+                             RestMesh& mesh, CoordinateTable& table) {
+  const fs::path file = fs::path(cache.dir) / coordinate_cache_file_name(key_of_scene);
   std::error_code ec;
   const fs::file_status status = fs::status(file, ec);
   if (!fs::exists(status)) {
@@ -339,7 +334,7 @@ bool load_cached_coordinates(CoordinateCache& cache, const Scene& scene, int sou
     cache.lookup = CacheLookup::corrupt;
     return false;
   }
-  if (key != key_inputs(scene, source_width, source_height)) {
+  if (key != key_inputs(key_of_scene)) {
     cache.lookup = CacheLookup::mismatch;  // a hash collision, or a hand-copied file
     return false;
   }
@@ -347,7 +342,7 @@ bool load_cached_coordinates(CoordinateCache& cache, const Scene& scene, int sou
   CoordinateTable loaded_table;
   if (!r.get(checksum) || !r.get_bytes(body) || !r.at_end() || fnv1a(body) != checksum ||
       !read_payload(body, loaded_mesh, loaded_table) ||
-      !fits_scene(scene, loaded_mesh, loaded_table)) {
+      !fits_key(key_of_scene, loaded_mesh, loaded_table)) {
     cache.lookup = CacheLookup::corrupt;
     return false;
   }
@@ -359,8 +354,8 @@ bool load_cached_coordinates(CoordinateCache& cache, const Scene& scene, int sou
 
 namespace {
 
-void store_entry(CoordinateCache& cache, const Scene& scene, int source_width, int source_height,
-                 const RestMesh& mesh, const CoordinateTable& table) {
+void store_entry(CoordinateCache& cache, const CoordinateCacheKey& key, const RestMesh& mesh,
+                 const CoordinateTable& table) {
   std::error_code ec;
   fs::create_directories(cache.dir, ec);
   if (ec) {
@@ -371,12 +366,12 @@ void store_entry(CoordinateCache& cache, const Scene& scene, int source_width, i
   for (char c : kMagic) w.put(c);
   w.put(kFormatVersion);
   w.put(kByteOrderMark);
-  w.put_string(key_inputs(scene, source_width, source_height));
+  w.put_string(key_inputs(key));
   const std::string body = payload(mesh, table);
   w.put(fnv1a(body));
   w.put_string(body);
 
-  const std::string name = coordinate_cache_file_name(scene, source_width, source_height);
+  const std::string name = coordinate_cache_file_name(key);
   const fs::path final_path = fs::path(cache.dir) / name;
   const std::string temp = temp_path_beside(final_path.string());
   {
@@ -401,12 +396,11 @@ void store_entry(CoordinateCache& cache, const Scene& scene, int source_width, i
 
 }  // namespace
 
-void store_cached_coordinates(CoordinateCache& cache, const Scene& scene, int source_width,
-                              int source_height, const RestMesh& mesh,
-                              const CoordinateTable& table) {
+void store_cached_coordinates(CoordinateCache& cache, const CoordinateCacheKey& key,
+                              const RestMesh& mesh, const CoordinateTable& table) {
   cache.stored = false;
   try {
-    store_entry(cache, scene, source_width, source_height, mesh, table);
+    store_entry(cache, key, mesh, table);
   } catch (const std::exception& e) {  // e.g. no memory for the entry's bytes: skip the store
     cache.store_error = "cannot store an entry in '" + cache.dir + "': " + e.what();
   }

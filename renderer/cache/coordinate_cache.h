@@ -12,9 +12,14 @@
 #include <cstdint>
 #include <string>
 
+#include <span>
+#include <vector>
+
+#include "morphox/settings.h"
+#include "morphox/vec2.h"
+#include "renderer/deform/build_coordinates.h"
 #include "renderer/deform/coordinate_table.h"
 #include "renderer/mesh/rest_mesh.h"
-#include "scene/scene.h"
 
 namespace morphox {
 
@@ -37,18 +42,32 @@ struct CoordinateCache {
   std::string store_error;                    ///< why storing failed (a cache is best effort)
 };
 
-/// The entry's file name for this scene and source size: `coords-<16 hex digits>.mxc`.
-std::string coordinate_cache_file_name(const Scene& scene, int source_width, int source_height);
+/// Everything that determines a forward render's mesh and table, as prepare_scene hands it to
+/// build_rest_mesh and build_coordinates (the views must outlive the call they are passed to).
+struct CoordinateCacheKey {
+  int source_width = 0;
+  int source_height = 0;
+  std::span<const Vec2> rest_cage;  ///< user order
+  Mapping mapping = Mapping::forward;
+  Exterior exterior = Exterior::deform;
+  MeshSettings mesh;
+  /// The poses the mesh is refined for (refinement_poses_for).
+  std::span<const Pose> refinement_poses;
+  /// Method, Green open edges and the table's pose basis.
+  const CoordinateOptions* coordinates = nullptr;
+};
+
+/// The entry's file name for this key: `coords-<16 hex digits>.mxc`.
+std::string coordinate_cache_file_name(const CoordinateCacheKey& key);
 
 /// Loads mesh and table if `cache.dir` holds a valid entry; sets cache.lookup. Never throws
 /// for a bad entry (it is reported as mismatch or corrupt and the caller rebuilds).
-bool load_cached_coordinates(CoordinateCache& cache, const Scene& scene, int source_width,
-                             int source_height, RestMesh& mesh, CoordinateTable& table);
+bool load_cached_coordinates(CoordinateCache& cache, const CoordinateCacheKey& key, RestMesh& mesh,
+                             CoordinateTable& table);
 
 /// Writes the entry atomically (temp file + rename). Failures are recorded in
 /// cache.store_error, not thrown: a render never fails because its cache could not be written.
-void store_cached_coordinates(CoordinateCache& cache, const Scene& scene, int source_width,
-                              int source_height, const RestMesh& mesh,
-                              const CoordinateTable& table);
+void store_cached_coordinates(CoordinateCache& cache, const CoordinateCacheKey& key,
+                              const RestMesh& mesh, const CoordinateTable& table);
 
 }  // namespace morphox

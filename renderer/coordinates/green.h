@@ -17,7 +17,7 @@
 #include <cstddef>
 #include <span>
 
-#include "core/vec2.h"
+#include "morphox/vec2.h"
 
 namespace morphox {
 

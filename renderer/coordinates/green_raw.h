@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-#include "core/vec2.h"
+#include "morphox/vec2.h"
 #include "renderer/coordinates/vector_math.h"
 
 namespace morphox::coordinates_detail {

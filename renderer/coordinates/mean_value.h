@@ -4,7 +4,7 @@
 
 #include <span>
 
-#include "core/vec2.h"
+#include "morphox/vec2.h"
 
 namespace morphox {
 

@@ -21,7 +21,7 @@
 #include <span>
 #include <vector>
 
-#include "core/vec2.h"
+#include "morphox/vec2.h"
 
 namespace morphox {
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/vec2.h"
+#include "morphox/vec2.h"
 
 namespace morphox::coordinates_detail {
 

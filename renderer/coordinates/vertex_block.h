@@ -3,7 +3,7 @@
 
 #include <cstddef>
 
-#include "core/vec2.h"
+#include "morphox/vec2.h"
 
 namespace morphox::coordinates_detail {
 

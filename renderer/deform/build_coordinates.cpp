@@ -5,13 +5,6 @@
 
 namespace morphox {
 
-CoordinateOptions coordinate_options(const CoordinateSettings& settings) {
-  CoordinateOptions options;
-  options.method = settings.method;
-  options.green_open_edges = settings.green.open_edges;
-  return options;
-}
-
 CoordinateTable build_coordinates(std::span<const Vec2> rest_cage, RestMesh& mesh,
                                   const CoordinateOptions& options) {
   switch (options.method) {

@@ -8,7 +8,7 @@
 
 #include "renderer/deform/coordinate_table.h"
 #include "renderer/mesh/rest_mesh.h"
-#include "scene/scene.h"
+#include "morphox/settings.h"
 
 namespace morphox {
 
@@ -20,9 +20,6 @@ struct CoordinateOptions {
   /// When set, the table is built in its pose-basis form for this basis (table_pose_basis).
   std::optional<PoseBasis> basis;
 };
-
-/// The options of a scene's coordinate settings (method and Green open edges).
-CoordinateOptions coordinate_options(const CoordinateSettings& settings);
 
 /// Coordinates of every vertex of `mesh` against `rest_cage` (user order), in parallel.
 /// - mean_value: the closed form per vertex (build_point_coordinates).

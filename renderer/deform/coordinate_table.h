@@ -9,7 +9,7 @@
 
 #include "renderer/deform/pose_basis.h"
 #include "renderer/mesh/rest_mesh.h"
-#include "scene/scene.h"
+#include "morphox/settings.h"
 
 namespace morphox {
 

@@ -85,10 +85,9 @@ std::optional<PoseDecomposition> decompose_pose(const PoseBasis& basis, std::spa
 }
 
 std::optional<PoseBasis> table_pose_basis(CoordinateMethod method, std::span<const Vec2> rest,
-                                          const TimelineEvaluator& timeline) {
-  if (!timeline.poses_are_key_combinations()) return std::nullopt;
+                                          std::span<const Pose> key_poses) {
   const bool green = method == CoordinateMethod::green;
-  PoseBasis basis = pose_basis(rest, timeline.key_poses(), !green);
+  PoseBasis basis = pose_basis(rest, key_poses, !green);
   const std::size_t coordinate_values = green ? 2 * rest.size() : rest.size();
   if (2 * basis.dimension() >= coordinate_values) return std::nullopt;
   return basis;

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "core/affine_fit.h"
-#include "core/vec2.h"
-#include "scene/scene.h"
-#include "scene/timeline.h"
+#include "morphox/vec2.h"
+#include "morphox/settings.h"
+#include "morphox/vec2.h"
 
 namespace morphox {
 
@@ -61,11 +61,12 @@ struct PoseDecomposition {
 std::optional<PoseDecomposition> decompose_pose(const PoseBasis& basis, std::span<const Vec2> rest,
                                                 std::span<const Vec2> pose);
 
-/// The basis a render's table uses, or nullopt when the coordinates themselves are smaller or
-/// the frames are not combinations of the keys (an ARAP segment): the basis of the timeline's
-/// key poses when its 2·dimension values per point are fewer than the coordinate table's
-/// (cage size, twice that for Green).
+/// The basis a render's table uses when every frame is a combination of the `key_poses`, or
+/// nullopt when the coordinates themselves are smaller: the basis of the key poses when its
+/// 2·dimension values per point are fewer than the coordinate table's (cage size, twice that
+/// for Green). The caller decides whether the frames are such combinations (not with an ARAP
+/// segment).
 std::optional<PoseBasis> table_pose_basis(CoordinateMethod method, std::span<const Vec2> rest,
-                                          const TimelineEvaluator& timeline);
+                                          std::span<const Pose> key_poses);
 
 }  // namespace morphox

@@ -18,8 +18,8 @@ target_compile_definitions(morphox_image
 # executable (build/tools/) so that the build tree runs as it is. It links its own copy of the
 # few core/scene functions it uses, so those static libraries are built position-independent.
 add_library(morphox_image_oiio MODULE image_io.cpp ${MORPHOX_IMAGE_SHARED_SOURCES})
-target_include_directories(morphox_image_oiio PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(morphox_image_oiio PRIVATE morphox_scene morphox_core
+target_include_directories(morphox_image_oiio PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(morphox_image_oiio PRIVATE morphox_core
                       OpenImageIO::OpenImageIO OpenEXR::OpenEXR morphox_warnings)
 target_compile_definitions(morphox_image_oiio PRIVATE MORPHOX_VERSION="${PROJECT_VERSION}")
 set_target_properties(morphox_image_oiio PROPERTIES
@@ -27,7 +27,7 @@ set_target_properties(morphox_image_oiio PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 # Export only the table, not the core/scene functions linked in.
 target_link_options(morphox_image_oiio PRIVATE -Wl,--exclude-libs,ALL)
-set_target_properties(morphox_core morphox_scene PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(morphox_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Makes `target` (an executable outside build/tools, e.g. the tests) find the module beside
 # itself: a copy refreshed whenever the module is rebuilt.

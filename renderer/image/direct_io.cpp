@@ -13,7 +13,7 @@
 #include "renderer/image/frame_file.h"
 #include "renderer/image/png_file.h"
 #include "renderer/image/transfer_function.h"
-#include "scene/scene_defaults.h"
+#include "core/output_format.h"
 
 // Each step mirrors image_io.cpp's OIIO calls (read as float with unassociated alpha kept,
 // expand to RGBA, colorconvert the colour channels, premultiply), so that the two paths agree
@@ -70,7 +70,7 @@ std::optional<Image> read_png_source(const std::string& path, const std::string&
   const std::size_t pixels = std::size_t(png.width) * std::size_t(png.height);
   for (std::size_t i = 0; i < pixels; ++i) {
     const float* s = png.samples.data() + i * std::size_t(n);
-    float* d = image.pixels.data() + 4 * i;
+    float* d = image.pixels().data() + 4 * i;
     d[0] = s[0];
     d[1] = s[grey ? 0 : 1];
     d[2] = s[grey ? 0 : 2];
@@ -117,26 +117,26 @@ bool write_atomically(const std::string& path, const std::atomic<bool>* cancel, 
 
 void write_png_frame(const std::string& temp, const Image& image, const FrameWriteSettings& s,
                      const Compression& compression) {
-  if (image.pixels.size() != std::size_t(image.width) * std::size_t(image.height) * 4) {
+  if (image.pixels().size() != std::size_t(image.width()) * std::size_t(image.height()) * 4) {
     throw ImageIoError(temp + ": the RGBA frame does not match its size");
   }
   if (s.depth == OutputDepth::uint16) {
     const std::vector<std::uint16_t> pixels = to_display_srgb16(image);
     // The OIIO module's colour conversion tags the image before its own attributes are set.
-    write_png(temp, image.width, image.height, 16, pixels.data(), compression, kDateTime,
+    write_png(temp, image.width(), image.height(), 16, pixels.data(), compression, kDateTime,
               {{"oiio:ColorSpace", "sRGB"}, {"Software", kSoftware}});
   } else {
     const std::vector<std::uint8_t> pixels = to_display_srgb8(image);
-    write_png(temp, image.width, image.height, 8, pixels.data(), compression, kDateTime,
+    write_png(temp, image.width(), image.height(), 8, pixels.data(), compression, kDateTime,
               {{"Software", kSoftware}, {"oiio:ColorSpace", "sRGB"}});
   }
 }
 
 void write_exr_frame(const std::string& temp, const Image& image, const FrameWriteSettings& s,
                      const Compression& compression, std::span<const DataLayer> layers) {
-  const std::size_t pixels = std::size_t(image.width) * std::size_t(image.height);
-  const bool rgba = !image.pixels.empty();
-  if (rgba && image.pixels.size() != pixels * 4) {
+  const std::size_t pixels = std::size_t(image.width()) * std::size_t(image.height());
+  const bool rgba = !image.pixels().empty();
+  if (rgba && image.pixels().size() != pixels * 4) {
     throw ImageIoError(temp + ": the RGBA frame does not match its size");
   }
   std::vector<ExrChannel> channels;
@@ -144,7 +144,7 @@ void write_exr_frame(const std::string& temp, const Image& image, const FrameWri
     // RGBA at the requested depth (half unless float).
     const bool half = s.depth != OutputDepth::float32;
     const char* names[] = {"R", "G", "B", "A"};
-    for (int c = 0; c < 4; ++c) channels.push_back({names[c], half, image.pixels.data() + c, 4});
+    for (int c = 0; c < 4; ++c) channels.push_back({names[c], half, image.pixels().data() + c, 4});
   }
   for (const DataLayer& layer : layers) {
     if (layer.values.size() != pixels * layer.channels.size()) {
@@ -159,8 +159,8 @@ void write_exr_frame(const std::string& temp, const Image& image, const FrameWri
   }
   if (channels.empty()) throw ImageIoError(temp + ": nothing to write");
   ExrWriteHeader header;
-  header.width = image.width;
-  header.height = image.height;
+  header.width = image.width();
+  header.height = image.height();
   header.compression = compression;
   header.fps = s.fps;
   header.software = kSoftware;

@@ -37,16 +37,16 @@ std::vector<std::uint8_t> to_display_srgb8(const Image& image) {
   // store would reload their data pointers (15.2 → 13.2 ms for a 1080p frame, which is ~9 % of
   // a PNG sequence's CPU time).
   const std::uint8_t* const table = srgb8_table().data();
-  std::vector<std::uint8_t> out(image.pixels.size());
+  std::vector<std::uint8_t> out(image.pixels().size());
   std::uint8_t* const o = out.data();
-  const float* const pixels = image.pixels.data();
+  const float* const pixels = image.pixels().data();
   auto code = [table](float v) {
     // Also maps NaN to 0: the comparison is false. The index goes through int (the same value,
     // c · 65535 + ½ ∈ [½, 65535.5]): float → 64-bit unsigned is an instruction sequence.
     const float c = v > 0.0f ? std::min(v, 1.0f) : 0.0f;
     return table[int(c * 65535.0f + 0.5f)];
   };
-  const std::size_t count = image.pixels.size();
+  const std::size_t count = image.pixels().size();
   for (std::size_t i = 0; i < count; i += 4) {
     const float* p = pixels + i;
     const float a = p[3] > 0.0f ? std::min(p[3], 1.0f) : 0.0f;
@@ -64,9 +64,9 @@ std::vector<std::uint8_t> to_display_srgb8(const Image& image) {
 }
 
 std::vector<std::uint16_t> to_display_srgb16(const Image& image) {
-  std::vector<std::uint16_t> out(image.pixels.size());
-  for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
-    const float* p = image.pixels.data() + i;
+  std::vector<std::uint16_t> out(image.pixels().size());
+  for (std::size_t i = 0; i < image.pixels().size(); i += 4) {
+    const float* p = image.pixels().data() + i;
     const float a = p[3];
     for (int c = 0; c < 3; ++c) {
       const float straight = (a == 0.0f || a == 1.0f) ? p[c] : p[c] / a;

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "renderer/image/image.h"
+#include "morphox/image.h"
 
 namespace morphox {
 

@@ -26,7 +26,7 @@
 
 #include "renderer/image/image_header.h"
 #include "renderer/image/image_limits.h"
-#include "scene/enum_names.h"
+#include "core/output_format.h"
 
 namespace morphox {
 namespace {
@@ -182,7 +182,7 @@ std::optional<Image> read_exr(const std::string& path) {
     const Imath::Box2i window = header.dataWindow();
     const int width = window.max.x - window.min.x + 1, height = window.max.y - window.min.y + 1;
     Image image = Image::uninitialised(width, height);
-    float* base = image.pixels.data();
+    float* base = image.pixels().data();
     const std::size_t xs = 4 * sizeof(float), ys = xs * std::size_t(width);
     Imf::FrameBuffer frame;
     auto slice = [&](int offset, double fill = 0.0) {
@@ -200,8 +200,8 @@ std::optional<Image> read_exr(const std::string& path) {
     in.setFrameBuffer(frame);
     in.readPixels(window.min.y, window.max.y);
     if (grey) {
-      for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
-        image.pixels[i + 1] = image.pixels[i + 2] = image.pixels[i];
+      for (std::size_t i = 0; i < image.pixels().size(); i += 4) {
+        image.pixels()[i + 1] = image.pixels()[i + 2] = image.pixels()[i];
       }
     }
     return image;

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "renderer/image/image_io.h"
-#include "scene/scene.h"
+#include "morphox/settings.h"
 
 namespace morphox {
 

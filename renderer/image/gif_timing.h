@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/scene.h"
+#include "morphox/settings.h"
 
 namespace morphox {
 

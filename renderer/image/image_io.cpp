@@ -21,8 +21,7 @@
 #include "renderer/image/frame_file.h"
 #include "renderer/image/gif_timing.h"
 #include "renderer/image/image_module.h"
-#include "scene/enum_names.h"
-#include "scene/scene_defaults.h"
+#include "core/output_format.h"
 
 // The OpenImageIO side of image_io.h, built as the module libmorphox_image_oiio.so that
 // image_module.cpp loads on first use: these are the functions of its table (image_module.h).
@@ -77,10 +76,10 @@ void to_display_srgb(OIIO::ImageBuf& buf, const std::string& path) {
 // then wraps; the returned vector owns the memory.
 std::vector<float> interleave_layers(const std::string& path, const Image& image,
                                      std::span<const DataLayer> layers, OIIO::ImageBuf& buf) {
-  const int width = image.width, height = image.height;
+  const int width = image.width(), height = image.height();
   const std::size_t pixels = std::size_t(width) * std::size_t(height);
-  const bool rgba = !image.pixels.empty();
-  if (rgba && image.pixels.size() != pixels * 4) {
+  const bool rgba = !image.pixels().empty();
+  if (rgba && image.pixels().size() != pixels * 4) {
     throw ImageIoError(path + ": the RGBA frame does not match its size");
   }
   std::vector<std::string> names;
@@ -97,7 +96,7 @@ std::vector<float> interleave_layers(const std::string& path, const Image& image
   std::size_t first = 0;
   if (rgba) {
     for (std::size_t i = 0; i < pixels; ++i) {
-      std::copy_n(image.pixels.data() + 4 * i, 4, data.data() + i * channels);
+      std::copy_n(image.pixels().data() + 4 * i, 4, data.data() + i * channels);
     }
     first = 4;
   }
@@ -205,7 +204,7 @@ Image read_source_image(const std::string& path, const std::string& requested_co
 
   Image image(spec.width, spec.height);
   OIIO::ROI roi(spec.x, spec.x + spec.width, spec.y, spec.y + spec.height, 0, 1, 0, 4);
-  if (!rgba.get_pixels(roi, OIIO::TypeDesc::FLOAT, image.pixels.data())) {
+  if (!rgba.get_pixels(roi, OIIO::TypeDesc::FLOAT, image.pixels().data())) {
     throw ImageIoError(path + ": " + rgba.geterror());
   }
   return image;
@@ -232,12 +231,12 @@ bool write_frame(const std::string& path, const Image& image, const FrameWriteSe
     // The common case (PNG sequences) goes straight from linear float to 8-bit sRGB through a
     // table, so the encoder gets bytes and no float copy of the frame is made.
     display8 = to_display_srgb8(image);
-    OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
+    OIIO::ImageSpec spec(image.width(), image.height(), 4, OIIO::TypeDesc::UINT8);
     buf.reset(spec, display8.data());
   } else {
-    OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::FLOAT);
+    OIIO::ImageSpec spec(image.width(), image.height(), 4, OIIO::TypeDesc::FLOAT);
     // Wrap the frame's own memory: it is only read from here on (EXR) or copied (16-bit).
-    buf.reset(spec, const_cast<float*>(image.pixels.data()));
+    buf.reset(spec, const_cast<float*>(image.pixels().data()));
     if (!exr) {
       OIIO::ImageBuf copy;
       copy.copy(buf);
@@ -266,7 +265,7 @@ bool write_frame(const std::string& path, const Image& image, const FrameWriteSe
       // RGBA at the requested depth, data always float: half would move a normalised st
       // coordinate by up to 2^-11 of the image (about 1 px at 2K).
       std::vector<OIIO::TypeDesc> formats(std::size_t(out.nchannels), OIIO::TypeDesc::FLOAT);
-      if (!image.pixels.empty()) std::fill(formats.begin(), formats.begin() + 4, colour);
+      if (!image.pixels().empty()) std::fill(formats.begin(), formats.begin() + 4, colour);
       buf.set_write_format(formats);
     }
   } else {
@@ -323,7 +322,7 @@ void write_animated_gif(const std::string& path, int width, int height, int coun
       remove_quietly(temp);
       throw;
     }
-    if (frame.width != width || frame.height != height) fail("frames differ in size");
+    if (frame.width() != width || frame.height() != height) fail("frames differ in size");
     const std::vector<std::uint8_t> display8 = to_display_srgb8(frame);
     const bool opened =
         i == 0 ? out->open(temp, spec) : out->open(temp, spec, OIIO::ImageOutput::AppendSubimage);

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "renderer/image/image.h"
-#include "scene/scene.h"
+#include "morphox/image.h"
+#include "morphox/settings.h"
 
 namespace morphox {
 

@@ -14,7 +14,7 @@
 #include "renderer/image/direct_io.h"
 #include "renderer/image/image_header.h"
 #include "renderer/image/image_limits.h"
-#include "scene/scene_defaults.h"
+#include "core/output_format.h"
 
 namespace morphox {
 namespace image_module {

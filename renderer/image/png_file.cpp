@@ -12,7 +12,7 @@
 #include "renderer/image/image_header.h"
 #include "renderer/image/image_io.h"
 #include "renderer/image/image_limits.h"
-#include "scene/scene.h"
+#include "morphox/settings.h"
 
 // libpng reports errors by longjmp to the setjmp of the function calling it. Each function
 // that calls libpng below therefore holds only trivially destructible locals between its

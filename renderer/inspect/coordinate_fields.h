@@ -6,9 +6,9 @@
 #include <span>
 #include <vector>
 
-#include "renderer/image/image.h"
+#include "morphox/image.h"
 #include "renderer/inspect/exact_map.h"
-#include "scene/scene.h"
+#include "morphox/scene.h"
 
 namespace morphox {
 

@@ -4,7 +4,7 @@
 #include <cstddef>
 
 #include "renderer/render/prepare.h"
-#include "scene/scene.h"
+#include "morphox/scene.h"
 #include "scene/timeline.h"
 
 namespace morphox {

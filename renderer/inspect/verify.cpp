@@ -18,7 +18,7 @@ FrameVerification verify_frame(const PreparedScene& prepared, double frame) {
   const Vec2 offset = prepared.settings.canvas_offset;
   const ExactMap exact(prepared.settings);
   const int width = passes.width, height = passes.height;
-  const double source_w = prepared.source.width, source_h = prepared.source.height;
+  const double source_w = prepared.source.width(), source_h = prepared.source.height();
   // Per row, then concatenated in row order: the same list for any thread count.
   std::vector<std::vector<double>> rows(static_cast<std::size_t>(height));
   parallel_for(0, std::size_t(height), [&](std::size_t row) {

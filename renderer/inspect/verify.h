@@ -7,7 +7,7 @@
 #include <cstddef>
 
 #include "renderer/render/prepare.h"
-#include "scene/scene.h"
+#include "morphox/scene.h"
 
 namespace morphox {
 

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/vec2.h"
+#include "morphox/vec2.h"
 #include "renderer/mesh/element_key_map.h"
 #include "renderer/mesh/rest_mesh.h"
 

@@ -10,7 +10,7 @@
 #include <span>
 #include <vector>
 
-#include "core/vec2.h"
+#include "morphox/vec2.h"
 #include "renderer/mesh/rest_mesh.h"
 #include "renderer/mesh/size_field.h"
 

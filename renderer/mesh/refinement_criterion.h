@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "core/vec2.h"
+#include "morphox/vec2.h"
 #include "renderer/mesh/rest_mesh.h"
 
 namespace morphox::mesh_detail {

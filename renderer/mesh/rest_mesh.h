@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "core/vec2.h"
+#include "morphox/vec2.h"
 
 namespace morphox {
 

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/vec2.h"
+#include "morphox/vec2.h"
 #include "renderer/mesh/interpolation_error.h"
 
 namespace morphox::mesh_detail {

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/vec2.h"
+#include "morphox/vec2.h"
 #include "renderer/mesh/rest_mesh.h"
 
 namespace morphox {

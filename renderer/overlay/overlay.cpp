@@ -18,8 +18,8 @@ void blend_over(float* pixel, Colour colour, float coverage) {
 // Draws `coverage(p)` (p a pixel centre) of `colour` over the pixels of the box [lo, hi].
 template <typename Coverage>
 void shade(Image& image, Vec2 lo, Vec2 hi, Colour colour, Coverage coverage) {
-  const int x0 = std::max(0, int(std::floor(lo.x))), x1 = std::min(image.width - 1, int(hi.x));
-  const int y0 = std::max(0, int(std::floor(lo.y))), y1 = std::min(image.height - 1, int(hi.y));
+  const int x0 = std::max(0, int(std::floor(lo.x))), x1 = std::min(image.width() - 1, int(hi.x));
+  const int y0 = std::max(0, int(std::floor(lo.y))), y1 = std::min(image.height() - 1, int(hi.y));
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
       const double c = std::clamp(coverage(Vec2{x + 0.5, y + 0.5}), 0.0, 1.0);
@@ -51,8 +51,8 @@ const Glyph* glyph_for(char c) {
 
 void put_over_checkerboard(Image& image, int square) {
   const float light = 0.8f, dark = 0.55f;  // linear greys
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
       float* p = image.at(x, y);
       const float grey = ((x / square + y / square) % 2 == 0) ? light : dark;
       const float under = 1.0f - p[3];
@@ -63,19 +63,19 @@ void put_over_checkerboard(Image& image, int square) {
 }
 
 Image resized(const Image& image, double scale) {
-  const int w = std::max(1, int(std::lround(image.width * scale)));
-  const int h = std::max(1, int(std::lround(image.height * scale)));
+  const int w = std::max(1, int(std::lround(image.width() * scale)));
+  const int h = std::max(1, int(std::lround(image.height() * scale)));
   Image out(w, h);
-  const double sx = double(image.width) / w, sy = double(image.height) / h;
+  const double sx = double(image.width()) / w, sy = double(image.height()) / h;
   for (int oy = 0; oy < h; ++oy) {
     const double y0 = oy * sy, y1 = (oy + 1) * sy;
     for (int ox = 0; ox < w; ++ox) {
       const double x0 = ox * sx, x1 = (ox + 1) * sx;
       double sum[4] = {0, 0, 0, 0}, total = 0.0;
-      for (int y = int(y0); y < std::min(image.height, int(std::ceil(y1))); ++y) {
+      for (int y = int(y0); y < std::min(image.height(), int(std::ceil(y1))); ++y) {
         const double wy = std::min(y1, y + 1.0) - std::max(y0, double(y));
         if (wy <= 0) continue;
-        for (int x = int(x0); x < std::min(image.width, int(std::ceil(x1))); ++x) {
+        for (int x = int(x0); x < std::min(image.width(), int(std::ceil(x1))); ++x) {
           const double wxy = wy * (std::min(x1, x + 1.0) - std::max(x0, double(x)));
           if (wxy <= 0) continue;
           const float* p = image.at(x, y);
@@ -91,8 +91,8 @@ Image resized(const Image& image, double scale) {
 }
 
 void paste(Image& image, const Image& top, int x, int y) {
-  for (int j = std::max(0, -y); j < top.height && y + j < image.height; ++j) {
-    for (int i = std::max(0, -x); i < top.width && x + i < image.width; ++i) {
+  for (int j = std::max(0, -y); j < top.height() && y + j < image.height(); ++j) {
+    for (int i = std::max(0, -x); i < top.width() && x + i < image.width(); ++i) {
       const float* p = top.at(i, j);
       blend_over(image.at(x + i, y + j), {p[0], p[1], p[2], p[3]}, 1.0f);
     }
@@ -120,8 +120,8 @@ void draw_label(Image& image, int x, int y, const std::string& text, int size, C
                 Colour background) {
   const auto [w, h] = label_size(text, size);
   auto fill = [&](int x0, int y0, int x1, int y1, Colour c) {
-    for (int j = std::max(0, y0); j < std::min(image.height, y1); ++j) {
-      for (int i = std::max(0, x0); i < std::min(image.width, x1); ++i) {
+    for (int j = std::max(0, y0); j < std::min(image.height(), y1); ++j) {
+      for (int i = std::max(0, x0); i < std::min(image.width(), x1); ++i) {
         blend_over(image.at(i, j), c, 1.0f);
       }
     }

@@ -6,8 +6,8 @@
 #include <array>
 #include <string>
 
-#include "core/vec2.h"
-#include "renderer/image/image.h"
+#include "morphox/vec2.h"
+#include "morphox/image.h"
 
 namespace morphox {
 

@@ -104,11 +104,11 @@ Image contact_sheet(const std::vector<Image>& tiles, const std::vector<int>& fra
   if (n == 0) return Image();
   columns = std::clamp(columns, 1, n);
   const int rows = (n + columns - 1) / columns;
-  const int tw = tiles[0].width, th = tiles[0].height;
+  const int tw = tiles[0].width(), th = tiles[0].height();
   Image sheet(columns * tw + (columns + 1) * kGap, rows * th + (rows + 1) * kGap);
-  for (std::size_t i = 0; i < sheet.pixels.size(); i += 4) {
-    sheet.pixels[i] = sheet.pixels[i + 1] = sheet.pixels[i + 2] = 0.02f;
-    sheet.pixels[i + 3] = 1.0f;
+  for (std::size_t i = 0; i < sheet.pixels().size(); i += 4) {
+    sheet.pixels()[i] = sheet.pixels()[i + 1] = sheet.pixels()[i + 2] = 0.02f;
+    sheet.pixels()[i + 3] = 1.0f;
   }
   const int label = std::max(1, std::min(tw, th) / 80);
   for (int i = 0; i < n; ++i) {

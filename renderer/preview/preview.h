@@ -9,7 +9,7 @@
 #include <functional>
 #include <vector>
 
-#include "renderer/image/image.h"
+#include "morphox/image.h"
 #include "renderer/render/prepare.h"
 
 namespace morphox {

@@ -70,9 +70,9 @@ std::string find_ffmpeg() {
 }
 
 std::string to_srgb8_rgb(const Image& image) {
-  std::string bytes(std::size_t(image.width) * image.height * 3, '\0');
-  for (std::size_t i = 0, n = std::size_t(image.width) * image.height; i < n; ++i) {
-    for (int c = 0; c < 3; ++c) bytes[i * 3 + c] = char(srgb8(image.pixels[i * 4 + c]));
+  std::string bytes(std::size_t(image.width()) * image.height() * 3, '\0');
+  for (std::size_t i = 0, n = std::size_t(image.width()) * image.height(); i < n; ++i) {
+    for (int c = 0; c < 3; ++c) bytes[i * 3 + c] = char(srgb8(image.pixels()[i * 4 + c]));
   }
   return bytes;
 }
@@ -132,7 +132,7 @@ VideoPipe::~VideoPipe() {
 }
 
 void VideoPipe::write(const Image& frame) {
-  if (frame.width != width_ || frame.height != height_) {
+  if (frame.width() != width_ || frame.height() != height_) {
     throw VideoError("video frames must all be " + std::to_string(width_) + "x" +
                      std::to_string(height_));
   }

@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "renderer/image/image.h"
-#include "scene/scene.h"
+#include "morphox/image.h"
+#include "morphox/scene.h"
 
 namespace morphox {
 

@@ -1,3 +1,4 @@
+#include "renderer/image/image_view.h"
 #include "renderer/raster/adaptive_filter.h"
 
 #include <cmath>

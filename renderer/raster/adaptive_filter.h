@@ -32,8 +32,9 @@
 #include <array>
 #include <cmath>
 
-#include "core/vec2.h"
-#include "renderer/image/image.h"
+#include "renderer/image/image_view.h"
+#include "morphox/vec2.h"
+#include "morphox/image.h"
 #include "renderer/raster/mip_pyramid.h"
 #include "renderer/raster/rgba.h"
 #include "renderer/raster/sampling.h"

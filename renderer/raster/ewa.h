@@ -24,8 +24,8 @@
 #include <array>
 #include <cmath>
 
-#include "core/vec2.h"
-#include "renderer/image/image.h"
+#include "morphox/vec2.h"
+#include "morphox/image.h"
 #include "renderer/raster/mip_pyramid.h"
 #include "renderer/raster/rgba.h"
 #include "renderer/raster/sampling.h"
@@ -84,7 +84,7 @@ inline Rgba filter_level(const Image& level, const EwaEllipse& e, double px, dou
   float wsum = 0.0f;
   const double cy = py - 0.5, cx = px - 0.5;  // the point in texel-centre coordinates
   const long j0 = std::max(0L, ceil_small(cy - e.half_height));
-  const long j1 = std::min(long(level.height) - 1, floor_small(cy + e.half_height));
+  const long j1 = std::min(long(level.height()) - 1, floor_small(cy + e.half_height));
   auto accumulate_row = [&](long i0, long i1, float dv, float bdv, const float* texel) {
     float du = float(double(i0) - cx);
     // q along the row, updated incrementally: q(du + 1) = q(du) + a(2du + 1) + b dv.
@@ -102,7 +102,7 @@ inline Rgba filter_level(const Image& level, const EwaEllipse& e, double px, dou
   };
   if (e.scan_box) {
     const long i0 = std::max(0L, ceil_small(cx - e.half_width));
-    const long i1 = std::min(long(level.width) - 1, floor_small(cx + e.half_width));
+    const long i1 = std::min(long(level.width()) - 1, floor_small(cx + e.half_width));
     for (long j = j0; j <= j1; ++j) {
       const float dv = float(double(j) - cy);
       accumulate_row(i0, i1, dv, e.b * dv, level.at(0, int(j)) + 4 * i0);
@@ -120,7 +120,7 @@ inline Rgba filter_level(const Image& level, const EwaEllipse& e, double px, dou
     const float root = std::sqrt(disc);
     const long i0 = std::max(0L, ceil_small(cx + double((-bdv - root) * inv2a)));
     const long i1 =
-        std::min(long(level.width) - 1, floor_small(cx + double((-bdv + root) * inv2a)));
+        std::min(long(level.width()) - 1, floor_small(cx + double((-bdv + root) * inv2a)));
     accumulate_row(i0, i1, dv, bdv, level.at(0, int(j)) + 4 * i0);
   }
   weight_sum += wsum;
@@ -133,7 +133,7 @@ inline Rgba filter_level(const Image& level, const EwaEllipse& e, double px, dou
 inline Rgba ewa_rgba(const Image& source, const MipPyramid& pyramid, const EwaFootprint& f,
                      Vec2 p) {
   // Beyond half a texel outside the image everything is transparent (also rejects NaN).
-  if (!(p.x > -0.5 && p.y > -0.5 && p.x < source.width + 0.5 && p.y < source.height + 0.5)) {
+  if (!(p.x > -0.5 && p.y > -0.5 && p.x < source.width() + 0.5 && p.y < source.height() + 0.5)) {
     return Rgba{};
   }
   const float* weights = ewa_detail::weight_table().data();
@@ -150,8 +150,8 @@ inline Rgba ewa_rgba(const Image& source, const MipPyramid& pyramid, const EwaFo
     const Rgba coarse = wsum1 > 0.0f ? sum1 / wsum1 : Rgba{};
     result += f.blend * (coarse - result);
   }
-  const float fade = sampling_detail::inside_fraction(p.x, source.width) *
-                     sampling_detail::inside_fraction(p.y, source.height);
+  const float fade = sampling_detail::inside_fraction(p.x, source.width()) *
+                     sampling_detail::inside_fraction(p.y, source.height());
   return fade < 1.0f ? fade * result : result;
 }
 

@@ -22,7 +22,7 @@ SnappedTriangles snap_drawn_triangles(const RestMesh& mesh, bool draw_exterior,
                                       const std::vector<Vec2>& canvas_vertices, int width,
                                       int height, const std::vector<bool>& drawn) {
   // Each vertex is snapped once, not once per triangle (about six share it).
-  std::vector<SnappedPoint, DefaultInitAllocator<SnappedPoint>> points(canvas_vertices.size());
+  std::vector<SnappedPoint, detail::DefaultInitAllocator<SnappedPoint>> points(canvas_vertices.size());
   parallel_for_blocks(0, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
     for (std::size_t v = begin; v < end; ++v) points[v] = snap_point(canvas_vertices[v]);
   });

@@ -11,8 +11,8 @@
 #include <span>
 #include <vector>
 
-#include "core/vec2.h"
-#include "renderer/image/default_init_allocator.h"
+#include "morphox/vec2.h"
+#include "morphox/detail/default_init_allocator.h"
 #include "renderer/mesh/rest_mesh.h"
 #include "renderer/raster/rasterizer.h"
 #include "renderer/raster/source_box.h"
@@ -74,7 +74,7 @@ inline SourceBox source_box(const Affine& m, const SnappedTriangle& t) {
 /// an empty slot (SnappedTriangle::empty) where it is not drawn or culled (the same for any
 /// thread count). Triangles outside the rest cage are drawn only with `draw_exterior`, or
 /// where a non-empty `drawn` mask (Green partial cages, PreparedScene::drawn_triangles) says so.
-using SnappedTriangles = std::vector<SnappedTriangle, DefaultInitAllocator<SnappedTriangle>>;
+using SnappedTriangles = std::vector<SnappedTriangle, detail::DefaultInitAllocator<SnappedTriangle>>;
 SnappedTriangles snap_drawn_triangles(const RestMesh& mesh, bool draw_exterior,
                                       const std::vector<Vec2>& canvas_vertices, int width,
                                       int height, const std::vector<bool>& drawn = {});

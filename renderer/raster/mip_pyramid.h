@@ -8,8 +8,8 @@
 
 #include <vector>
 
-#include "renderer/image/image.h"
-#include "scene/scene.h"
+#include "morphox/image.h"
+#include "morphox/settings.h"
 
 namespace morphox {
 

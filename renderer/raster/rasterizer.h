@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/vec2.h"
+#include "morphox/vec2.h"
 
 namespace morphox {
 

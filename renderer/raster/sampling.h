@@ -6,11 +6,12 @@
 #include <algorithm>
 #include <cstddef>
 
-#include "core/vec2.h"
-#include "renderer/image/image.h"
+#include "renderer/image/image_view.h"
+#include "morphox/vec2.h"
+#include "morphox/image.h"
 #include "renderer/raster/rgba.h"
 #include "renderer/raster/source_box.h"
-#include "scene/scene.h"
+#include "morphox/settings.h"
 
 namespace morphox {
 

@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "core/vec2.h"
+#include "morphox/vec2.h"
 #include "renderer/raster/coverage_cells.h"
 
 namespace morphox {

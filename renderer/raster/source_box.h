@@ -4,7 +4,7 @@
 /// box may take it, and inside(p), the sample at such a position without the per-sample edge
 /// tests. A renderer asks once per triangle (mesh_snapping.h's source_box).
 
-#include "core/vec2.h"
+#include "morphox/vec2.h"
 
 namespace morphox {
 

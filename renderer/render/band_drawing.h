@@ -10,8 +10,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "core/vec2.h"
-#include "renderer/image/image.h"
+#include "morphox/vec2.h"
+#include "morphox/image.h"
 #include "renderer/mesh/rest_mesh.h"
 #include "renderer/raster/mesh_snapping.h"
 #include "renderer/raster/rasterizer.h"

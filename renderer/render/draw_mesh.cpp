@@ -14,7 +14,7 @@ namespace {
 // most bands are fully covered.
 void fill_unowned(const std::vector<std::int32_t>& owners, Rgba under, Image& out, int row0) {
   const std::size_t count = owners.size();
-  const std::size_t first_pixel = std::size_t(row0) * out.width;
+  const std::size_t first_pixel = std::size_t(row0) * out.width();
   constexpr std::size_t kChunk = 16;
   for (std::size_t begin = 0; begin < count; begin += kChunk) {
     const std::size_t end = std::min(count, begin + kChunk);
@@ -26,7 +26,7 @@ void fill_unowned(const std::vector<std::int32_t>& owners, Rgba under, Image& ou
     }
     if (!any) continue;
     for (std::size_t i = begin; i < end; ++i) {
-      if (owners[i] == kNoOwner) store_rgba(under, out.pixels.data() + (first_pixel + i) * 4);
+      if (owners[i] == kNoOwner) store_rgba(under, out.pixels().data() + (first_pixel + i) * 4);
     }
   }
 }
@@ -68,7 +68,7 @@ Image draw_mesh(const PreparedScene& prepared, const RestMesh& mesh, bool draw_e
                              .row1 = row1,
                              .width = width,
                              .owners = owners.data(),
-                             .frame = out.pixels.data(),
+                             .frame = out.pixels().data(),
                              .under = under,
                              .transparent = transparent};
     draw_band_triangles(mesh_band, prepared);

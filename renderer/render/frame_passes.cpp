@@ -37,7 +37,7 @@ void render_mesh_passes(const PreparedScene& prepared, double frame, bool want_s
   const std::size_t pixels = std::size_t(width) * height;
   if (want_st) out.st.assign(2 * pixels, 0.0f);
   if (want_motion) out.motion.assign(2 * pixels, 0.0f);
-  const double inv_w = 1.0 / prepared.source.width, inv_h = 1.0 / prepared.source.height;
+  const double inv_w = 1.0 / prepared.source.width(), inv_h = 1.0 / prepared.source.height();
 
   parallel_for(0, band_triangles.count(), [&](std::size_t band) {
     const int row0 = int(band) * kBandRows, row1 = std::min(height, row0 + kBandRows);
@@ -95,8 +95,7 @@ RenderedFrame render_frame_with_passes(const PreparedScene& prepared, double fra
   if (wants(passes, Pass::rgba)) {
     result.rgba = render_frame(prepared, frame);
   } else {
-    result.rgba.width = settings.canvas_width;
-    result.rgba.height = settings.canvas_height;
+    result.rgba = Image::size_only(settings.canvas_width, settings.canvas_height);
   }
   if (!has_data_passes(passes)) return result;
   if (settings.mapping != Mapping::forward) {

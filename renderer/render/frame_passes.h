@@ -6,11 +6,11 @@
 
 #include <vector>
 
-#include "renderer/image/image.h"
+#include "morphox/image.h"
 #include "renderer/image/image_io.h"
 #include "renderer/render/prepare.h"
 #include "renderer/render/render_settings.h"
-#include "scene/scene.h"
+#include "morphox/scene.h"
 
 namespace morphox {
 

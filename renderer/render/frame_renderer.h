@@ -2,7 +2,7 @@
 /// Rendering one frame of the timeline: the top of the per-frame renderers (render_pose.h for
 /// one pose, coverage.h for the coverage pass).
 
-#include "renderer/image/image.h"
+#include "morphox/image.h"
 #include "renderer/render/coverage.h"
 #include "renderer/render/prepare.h"
 #include "renderer/render/render_pose.h"

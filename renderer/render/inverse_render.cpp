@@ -12,8 +12,8 @@ namespace morphox::render_detail {
 namespace {
 
 void fill_background(Image& image, const std::array<float, 4>& background) {
-  for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
-    for (int c = 0; c < 4; ++c) image.pixels[i + c] = background[c];
+  for (std::size_t i = 0; i < image.pixels().size(); i += 4) {
+    for (int c = 0; c < 4; ++c) image.pixels()[i + c] = background[c];
   }
 }
 
@@ -25,7 +25,7 @@ void fill_background(Image& image, const std::array<float, 4>& background) {
 // barycentrically, which is what rasterizing the pose mesh does.
 Image render_inverse_harmonic(const PreparedScene& prepared, const Pose& pose) {
   const RenderSettings& settings = prepared.settings;
-  MeshOptions options = mesh_options_for(settings, prepared.source.width, prepared.source.height);
+  MeshOptions options = mesh_options_for(settings, prepared.source.width(), prepared.source.height());
   options.include_exterior = false;
   options.coordinates = [&pose](Vec2 p, std::span<double> out) {
     mean_value_coordinates(pose, p, out);

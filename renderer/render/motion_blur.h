@@ -6,9 +6,9 @@
 
 #include <vector>
 
-#include "renderer/image/image.h"
+#include "morphox/image.h"
 #include "renderer/render/prepare.h"
-#include "scene/scene.h"
+#include "morphox/scene.h"
 
 namespace morphox {
 

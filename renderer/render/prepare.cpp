@@ -10,7 +10,7 @@
 #include "renderer/deform/build_coordinates.h"
 #include "renderer/deform/green_map.h"
 #include "renderer/deform/pose_basis.h"
-#include "renderer/deform/refinement_poses.h"
+#include "renderer/render/refinement_poses.h"
 #include "renderer/image/image_header.h"
 #include "renderer/image/image_io.h"
 #include "renderer/image/image_limits.h"
@@ -48,8 +48,39 @@ std::vector<Pose> refinement_poses_for(const Scene& scene, const RenderSettings&
 
 std::optional<PoseBasis> table_basis_for(const RenderSettings& settings,
                                          const TimelineEvaluator& timeline) {
-  if (settings.mapping != Mapping::forward) return std::nullopt;
-  return table_pose_basis(settings.method, settings.rest_cage, timeline);
+  // An ARAP segment's frames are no combinations of the keys.
+  if (settings.mapping != Mapping::forward || !timeline.poses_are_key_combinations()) {
+    return std::nullopt;
+  }
+  return table_pose_basis(settings.method, settings.rest_cage, timeline.key_poses());
+}
+
+namespace {
+
+// What a forward render's mesh and table are built from, decided once per prepare: the poses
+// the mesh is refined for and the table's options; with the settings, the cache key.
+struct TablePlan {
+  std::vector<Pose> refinement_poses;
+  CoordinateOptions coordinates;
+
+  CoordinateCacheKey cache_key(const RenderSettings& settings, int width, int height) const {
+    return {width,         height,           settings.rest_cage, settings.mapping,
+            settings.exterior, settings.mesh, refinement_poses,   &coordinates};
+  }
+};
+
+TablePlan table_plan(const Scene& scene, const RenderSettings& settings,
+                     const TimelineEvaluator& timeline) {
+  return {refinement_poses_for(scene, settings, timeline),
+          {settings.method, settings.green_open_edges, table_basis_for(settings, timeline)}};
+}
+
+}  // namespace
+
+std::string cache_file_name_for(const Scene& scene, int source_width, int source_height) {
+  const RenderSettings settings = render_settings_for(scene, source_width, source_height);
+  const TablePlan plan = table_plan(scene, settings, TimelineEvaluator(scene));
+  return coordinate_cache_file_name(plan.cache_key(settings, source_width, source_height));
 }
 
 MemoryEstimate estimate_scene_memory(const Scene& scene, const RenderSettings& settings, int width,
@@ -121,8 +152,9 @@ PreparedScene prepare_scene(const Scene& scene) {
   return prepare_scene(scene, nullptr);
 }
 
-void check_memory_budget(const Scene& scene, const MemoryEstimate& estimate, std::uint64_t limit) {
-  if (estimate.total() <= limit) return;
+std::optional<Diagnostic> memory_budget_problem(const Scene& scene, const MemoryEstimate& estimate,
+                                                std::uint64_t limit) {
+  if (estimate.total() <= limit) return std::nullopt;
   const std::string field = estimate.responsible_field(scene.canvas.size.has_value());
   std::string detail;
   if (field == "canvas.size" || field == "image") {
@@ -137,18 +169,24 @@ void check_memory_budget(const Scene& scene, const MemoryEstimate& estimate, std
   const SourceLocation location = field == "image"  ? scene.image_location
                                   : field == "cage" ? scene.cage_location
                                                     : location_of(scene, field);
-  throw SceneError{{Diagnostic{
-      scene.file, location,
-      field + ": the render would need about " + format_bytes(estimate.total()) + " (" + detail +
-          "), more than the memory limit of " + format_bytes(limit) + " (--memory-limit)"}}};
+  return Diagnostic{scene.file, location,
+                    field + ": the render would need about " + format_bytes(estimate.total()) +
+                        " (" + detail + "), more than the memory limit of " + format_bytes(limit) +
+                        " (--memory-limit)"};
+}
+
+void check_memory_budget(const Scene& scene, const MemoryEstimate& estimate, std::uint64_t limit) {
+  if (std::optional<Diagnostic> problem = memory_budget_problem(scene, estimate, limit)) {
+    throw SceneError({std::move(*problem)});
+  }
 }
 
 PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache, PrepareTimes* times,
                             std::uint64_t memory_limit) {
   if (!scene.image_colorspace.empty()) {
     if (std::string problem = colour_space_error(scene.image_colorspace); !problem.empty()) {
-      throw SceneError{{Diagnostic{scene.file, location_of(scene, "image_colorspace"),
-                                   "image_colorspace: " + problem}}};
+      throw SceneError({Diagnostic{scene.file, location_of(scene, "image_colorspace"),
+                                   "image_colorspace: " + problem}});
     }
   }
   // Refused before the source is even read when its header gives the size.
@@ -157,8 +195,8 @@ PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache, PrepareT
     // A header beyond what morphox reads at all is named as such, not as a memory estimate.
     if (const std::string problem = source_size_error(size->width, size->height);
         !problem.empty()) {
-      throw SceneError{{Diagnostic{scene.file, scene.image_location,
-                                   "cannot read image '" + scene.image + "': " + problem}}};
+      throw SceneError({Diagnostic{scene.file, scene.image_location,
+                                   "cannot read image '" + scene.image + "': " + problem}});
     }
     const RenderSettings settings = render_settings_for(scene, size->width, size->height);
     check_memory_budget(
@@ -171,8 +209,8 @@ PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache, PrepareT
   try {
     source = read_source_image(scene.image, scene.image_colorspace);
   } catch (const ImageIoError& e) {
-    throw SceneError{{Diagnostic{scene.file, scene.image_location,
-                                 "cannot read image '" + scene.image + "': " + e.what()}}};
+    throw SceneError({Diagnostic{scene.file, scene.image_location,
+                                 "cannot read image '" + scene.image + "': " + e.what()}});
   }
   if (times) times->read += reading.seconds();
   return prepare_scene(scene, std::move(source), cache, times, limit);
@@ -188,23 +226,24 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
   PrepareTimes& spent = times ? *times : local;
   PreparedScene prepared;
   prepared.source = std::move(source);
-  const int source_width = prepared.source.width, source_height = prepared.source.height;
+  const int source_width = prepared.source.width(), source_height = prepared.source.height();
   prepared.settings = render_settings_for(scene, source_width, source_height);
   const RenderSettings& settings = prepared.settings;
   if (filter_uses_pyramid(settings.filter)) prepared.pyramid = build_mip_pyramid(prepared.source);
   prepared.timeline = TimelineEvaluator(scene);
   const bool forward = settings.mapping == Mapping::forward;
-  const std::vector<Pose> poses = refinement_poses_for(scene, settings, prepared.timeline);
+  const TablePlan plan = table_plan(scene, settings, prepared.timeline);
+  const std::vector<Pose>& poses = plan.refinement_poses;
+  const std::optional<PoseBasis>& basis = plan.coordinates.basis;
   prepared.memory_limit = memory_limit > 0 ? memory_limit : default_memory_limit();
-  const std::optional<PoseBasis> basis = table_basis_for(settings, prepared.timeline);
   prepared.estimate = estimate_memory(settings, source_width, source_height, poses,
                                       current_concurrency(), basis ? &*basis : nullptr);
   check_memory_budget(scene, prepared.estimate, prepared.memory_limit);
+  const CoordinateCacheKey cache_key = plan.cache_key(settings, source_width, source_height);
   bool loaded = false;
   if (forward && cache) {
     Stopwatch load;
-    loaded = load_cached_coordinates(*cache, scene, source_width, source_height, prepared.mesh,
-                                     prepared.table);
+    loaded = load_cached_coordinates(*cache, cache_key, prepared.mesh, prepared.table);
     spent.cache_load += load.seconds();
   }
   if (forward && !loaded) {
@@ -227,16 +266,16 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
       grown.mesh = std::uint64_t(too_large.vertices) * per_vertex;
       grown.table = 0;
       grown.spacing_share = e.spacing_share;
-      check_memory_budget(scene, grown, prepared.memory_limit);
-      throw;  // not reached: the grown estimate exceeds the limit
+      std::optional<Diagnostic> problem =
+          memory_budget_problem(scene, grown, prepared.memory_limit);
+      if (!problem) throw;  // the limit was met after all: report the mesher's own message
+      throw SceneError({std::move(*problem)});
     }
     spent.mesh += phase.lap();
-    prepared.table = build_coordinates(settings.rest_cage, prepared.mesh,
-                                       {settings.method, settings.green_open_edges, basis});
+    prepared.table = build_coordinates(settings.rest_cage, prepared.mesh, plan.coordinates);
     spent.coordinates += phase.lap();
     if (cache) {
-      store_cached_coordinates(*cache, scene, source_width, source_height, prepared.mesh,
-                               prepared.table);
+      store_cached_coordinates(*cache, cache_key, prepared.mesh, prepared.table);
       spent.cache_store += phase.lap();
     }
   }

@@ -9,13 +9,13 @@
 #include <vector>
 
 #include "renderer/deform/coordinate_table.h"
-#include "renderer/image/image.h"
+#include "morphox/image.h"
 #include "renderer/mesh/rest_mesh.h"
 #include "renderer/raster/mip_pyramid.h"
 #include "renderer/raster/silhouette.h"
 #include "renderer/render/memory_estimate.h"
 #include "renderer/render/render_settings.h"
-#include "scene/scene.h"
+#include "morphox/scene.h"
 #include "scene/timeline.h"
 
 namespace morphox {
@@ -41,6 +41,11 @@ struct PreparedScene {
   std::uint64_t memory_limit = 0;
 };
 
+/// Why a render of `scene` whose memory `estimate` exceeds `limit` is refused, located at the
+/// responsible field (MemoryEstimate::responsible_field); nothing when it fits.
+std::optional<Diagnostic> memory_budget_problem(const Scene& scene, const MemoryEstimate& estimate,
+                                                std::uint64_t limit);
+
 /// The budget check of prepare_scene: throws SceneError on the responsible field
 /// (MemoryEstimate::responsible_field) when `estimate` exceeds `limit`, saying what it needs.
 void check_memory_budget(const Scene& scene, const MemoryEstimate& estimate, std::uint64_t limit);
@@ -61,6 +66,10 @@ std::optional<PoseBasis> table_basis_for(const RenderSettings& settings,
 /// against the budget before building anything.
 MemoryEstimate estimate_scene_memory(const Scene& scene, const RenderSettings& settings, int width,
                                      int height, const TimelineEvaluator& timeline);
+
+/// The coordinate cache entry's file name (coordinate_cache.h) that prepare_scene looks up for
+/// `scene` with a source of source_width × source_height.
+std::string cache_file_name_for(const Scene& scene, int source_width, int source_height);
 
 /// Mesh options the settings ask for (domain, spacing, tolerance, refinement driver), with the
 /// pose-independent coordinate criterion (meshes of one pose, reference meshes).

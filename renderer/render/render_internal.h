@@ -7,7 +7,8 @@
 #include <span>
 #include <vector>
 
-#include "renderer/image/image.h"
+#include "renderer/image/image_view.h"
+#include "morphox/image.h"
 #include "renderer/raster/adaptive_filter.h"
 #include "renderer/raster/coverage_cells.h"
 #include "renderer/raster/ewa.h"

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "renderer/image/image.h"
+#include "morphox/image.h"
 #include "renderer/render/prepare.h"
 #include "scene/timeline.h"
 

@@ -1,3 +1,4 @@
+#include "core/output_format.h"
 #include "renderer/render/render_scene.h"
 
 #include <algorithm>

@@ -11,7 +11,7 @@
 
 #include "renderer/cache/coordinate_cache.h"
 #include "renderer/render/sequence.h"
-#include "scene/scene.h"
+#include "morphox/scene.h"
 
 namespace morphox {
 

@@ -8,8 +8,8 @@
 #include <optional>
 #include <vector>
 
-#include "core/vec2.h"
-#include "scene/scene.h"
+#include "morphox/vec2.h"
+#include "morphox/scene.h"
 
 namespace morphox {
 

@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "core/vec2.h"
+#include "morphox/vec2.h"
 #include "renderer/trace/cage_regions.h"
 
 namespace morphox::trace {

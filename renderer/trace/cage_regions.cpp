@@ -135,14 +135,14 @@ void add_bridges(const Frame& frame, const std::vector<int>& labels, int shapes,
 
 PixelMask visible_pixels(const Image& image, double alpha) {
   PixelMask mask;
-  mask.width = image.width;
-  mask.height = image.height;
-  mask.visible.assign(std::size_t(image.width) * image.height, 0);
-  mask.x0 = image.width, mask.y0 = image.height;
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
+  mask.width = image.width();
+  mask.height = image.height();
+  mask.visible.assign(std::size_t(image.width()) * image.height(), 0);
+  mask.x0 = image.width(), mask.y0 = image.height();
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
       if (!(double(image.at(x, y)[3]) > alpha)) continue;
-      mask.visible[std::size_t(y) * image.width + x] = 1;
+      mask.visible[std::size_t(y) * image.width() + x] = 1;
       ++mask.count;
       mask.x0 = std::min(mask.x0, x), mask.y0 = std::min(mask.y0, y);
       mask.x1 = std::max(mask.x1, x + 1), mask.y1 = std::max(mask.y1, y + 1);

@@ -9,8 +9,8 @@
 #include <optional>
 #include <vector>
 
-#include "core/vec2.h"
-#include "renderer/image/image.h"
+#include "morphox/vec2.h"
+#include "morphox/image.h"
 #include "renderer/trace/cell_grid.h"
 
 namespace morphox::trace {

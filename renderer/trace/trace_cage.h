@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "core/vec2.h"
-#include "renderer/image/image.h"
+#include "morphox/vec2.h"
+#include "morphox/image.h"
 
 namespace morphox {
 

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "renderer/trace/trace_cage.h"
-#include "scene/diagnostic.h"
-#include "scene/scene.h"
+#include "morphox/diagnostic.h"
+#include "morphox/scene.h"
 
 namespace morphox {
 

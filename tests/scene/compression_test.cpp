@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/output_format.h"
 #include "scene/enum_names.h"
 #include "scene/scene_defaults.h"
 #include "scene/scene_io.h"

@@ -1,6 +1,7 @@
 // Defaults that depend on other fields (scene/scene_defaults.h), and that the loader fills
 // loaded scenes with exactly these.
 
+#include "core/output_format.h"
 #include "scene/scene_defaults.h"
 
 #include <gtest/gtest.h>

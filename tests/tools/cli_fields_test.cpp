@@ -130,8 +130,8 @@ TEST(CliFields, MeanValueWritesOneImagePerVertexBrightAtItsVertex) {
     expected_out.push_back(path);
     ASSERT_TRUE(std::filesystem::exists(path)) << path;
     fields.push_back(read_source_image(path));
-    EXPECT_EQ(fields.back().width, 128);
-    EXPECT_EQ(fields.back().height, 128);
+    EXPECT_EQ(fields.back().width(), 128);
+    EXPECT_EQ(fields.back().height(), 128);
   }
   EXPECT_EQ(lines_of(r.out), expected_out);
   EXPECT_FALSE(std::filesystem::exists(dir.file("f/mv.04.png")));
@@ -149,8 +149,8 @@ TEST(CliFields, HarmonicSheetHasOneTilePerVertexAndIsClearOutsideTheCage) {
   EXPECT_EQ(lines_of(r.out), std::vector<std::string>{dir.file("sheet.png")});
   const Image sheet = read_source_image(dir.file("sheet.png"));
   // 2 × 2 tiles of 128 px with 2 px gaps.
-  ASSERT_EQ(sheet.width, 258);
-  ASSERT_EQ(sheet.height, 258);
+  ASSERT_EQ(sheet.width(), 258);
+  ASSERT_EQ(sheet.height(), 258);
   const std::vector<Image> tiles(4, sheet);
   expect_vertex_fields(tiles, {0, 130, 0, 130}, {0, 0, 130, 130}, "harmonic", scene, dir);
   for (int i = 0; i < 4; ++i) {
@@ -182,8 +182,8 @@ TEST(CliFields, GreenWritesPhiPerVertexThenPsiPerEdgeInADivergingMap) {
         dir.file("g." + std::string(k < 10 ? "0" : "") + std::to_string(k) + ".png");
     ASSERT_TRUE(std::filesystem::exists(path)) << path;
     fields.push_back(read_source_image(path));
-    EXPECT_EQ(fields.back().width, 128);
-    EXPECT_EQ(fields.back().height, 128);
+    EXPECT_EQ(fields.back().width(), 128);
+    EXPECT_EQ(fields.back().height(), 128);
   }
   const double range = reported_psi_range(r.err);
   ASSERT_GT(range, 1.0);
@@ -218,8 +218,8 @@ TEST(CliFields, GreenPsiRangeAndSheetLayout) {
   EXPECT_DOUBLE_EQ(reported_psi_range(r.err), 50.0);
   const Image sheet = read_source_image(dir.file("s.png"));
   // ⌈√6⌉ = 3 columns; φ in rows 0–1, ψ in rows 2–3: 3 × 128 + 2 × 2 by 4 × 128 + 3 × 2.
-  ASSERT_EQ(sheet.width, 388);
-  ASSERT_EQ(sheet.height, 518);
+  ASSERT_EQ(sheet.width(), 388);
+  ASSERT_EQ(sheet.height(), 518);
   const Vec2 probe = source_of(55, 65, 0.5);
   const std::vector<std::vector<double>> c = coords_at("green", kGreen, {probe}, dir);
   ASSERT_EQ(c.size(), 1u);

@@ -42,9 +42,9 @@ colorspaces:
 std::string grey_scene(const TempDir& dir, const std::string& colour_space) {
   const ImageSize size = read_image_size(kExample + "/star.png");
   Image grey(size.width, size.height);
-  for (std::size_t i = 0; i < grey.pixels.size(); i += 4) {
-    grey.pixels[i] = grey.pixels[i + 1] = grey.pixels[i + 2] = 0.2f;
-    grey.pixels[i + 3] = 1.0f;
+  for (std::size_t i = 0; i < grey.pixels().size(); i += 4) {
+    grey.pixels()[i] = grey.pixels()[i + 1] = grey.pixels()[i + 2] = 0.2f;
+    grey.pixels()[i + 3] = 1.0f;
   }
   write_frame(dir.file("grey.png"), grey, FrameWriteSettings{});
   std::string text = slurp(kExample + "/scene.yaml");

@@ -116,8 +116,8 @@ TEST(CliPreview, MeshOverlayDrawsTheMeshEdgesAndNothingElse) {
   }
   const Image plain = read_source_image(dir.file("none.png"));
   const Image meshed = read_source_image(dir.file("mesh.png"));
-  ASSERT_EQ(plain.width, 144 + 2 * 4);  // one 144 × 128 tile, 4 px gaps
-  ASSERT_EQ(meshed.width, plain.width);
+  ASSERT_EQ(plain.width(), 144 + 2 * 4);  // one 144 × 128 tile, 4 px gaps
+  ASSERT_EQ(meshed.width(), plain.width());
 
   SceneLoadResult loaded = load_scene_file(scene);
   ASSERT_TRUE(loaded.ok());
@@ -148,8 +148,8 @@ TEST(CliPreview, MeshOverlayDrawsTheMeshEdgesAndNothingElse) {
   }
   EXPECT_GT(midpoints, 30);
   int far = 0, far_inside = 0;
-  for (int y = 0; y < plain.height; ++y) {
-    for (int x = 0; x < plain.width; ++x) {
+  for (int y = 0; y < plain.height(); ++y) {
+    for (int x = 0; x < plain.width(); ++x) {
       const Vec2 centre{x + 0.5, y + 0.5};
       double nearest = 1e300;
       for (const auto& [a, b] : edges)

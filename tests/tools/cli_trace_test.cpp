@@ -88,8 +88,8 @@ TEST(CliCage, PreviewLabelsEveryVertexBesideIt) {
   }
   for (const Vec2& v : cage) draw_dot(unlabelled, v * scale, 3.0, {0.8f, 0.05f, 0.05f, 1.0f});
   const Image preview = read_source_image(dir.file("p.png"));
-  ASSERT_EQ(preview.width, unlabelled.width);
-  ASSERT_EQ(preview.height, unlabelled.height);
+  ASSERT_EQ(preview.width(), unlabelled.width());
+  ASSERT_EQ(preview.height(), unlabelled.height());
 
   struct Box {
     int x0, y0, x1, y1;
@@ -99,8 +99,8 @@ TEST(CliCage, PreviewLabelsEveryVertexBesideIt) {
     const Vec2 p = cage[k] * scale;
     const std::array<int, 2> size = label_size(std::to_string(k), 2);
     const int x0 = int(p.x) + 4, y0 = int(p.y) + 4;  // where cage_command draws it, clipped
-    boxes.push_back({std::max(0, x0), std::max(0, y0), std::min(preview.width, x0 + size[0]),
-                     std::min(preview.height, y0 + size[1])});
+    boxes.push_back({std::max(0, x0), std::max(0, y0), std::min(preview.width(), x0 + size[0]),
+                     std::min(preview.height(), y0 + size[1])});
     ASSERT_LT(boxes.back().x0, boxes.back().x1);
     ASSERT_LT(boxes.back().y0, boxes.back().y1);
   }
@@ -120,9 +120,9 @@ TEST(CliCage, PreviewLabelsEveryVertexBesideIt) {
     EXPECT_GT(changed, (b.x1 - b.x0) * (b.y1 - b.y0) / 2) << "label " << k;
   }
   // Nothing else changed, and the changes form one region per vertex.
-  trace::CellGrid changed(preview.width, preview.height);
-  for (int y = 0; y < preview.height; ++y) {
-    for (int x = 0; x < preview.width; ++x) {
+  trace::CellGrid changed(preview.width(), preview.height());
+  for (int y = 0; y < preview.height(); ++y) {
+    for (int x = 0; x < preview.width(); ++x) {
       if (!differs(x, y)) continue;
       changed.set(x, y, true);
       const bool in_a_box = std::any_of(boxes.begin(), boxes.end(), [&](const Box& b) {

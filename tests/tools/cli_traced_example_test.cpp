@@ -49,8 +49,8 @@ TEST(TracedExample, SceneTracesItsVerticesAndRestPosesShowTheImage) {
   const Image source = read_source_image(kExample + "/creature.png");
   for (const double rest_frame : {1.0, 24.0, 48.0}) {  // the scene's rest keys
     const Image frame = render_frame(prepared, rest_frame);
-    ASSERT_EQ(frame.width, source.width);
-    ASSERT_EQ(frame.height, source.height);
+    ASSERT_EQ(frame.width(), source.width());
+    ASSERT_EQ(frame.height(), source.height());
     EXPECT_LE(max_abs_difference(frame, source), 1e-6) << "frame " << rest_frame;
   }
   // The squash of frame 10 moves the drawing: it is no longer the source.

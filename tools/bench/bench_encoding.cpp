@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/output_format.h"
 #include "renderer/image/image_io.h"
 #include "renderer/render/frame_renderer.h"
 #include "renderer/render/prepare.h"
@@ -113,7 +114,7 @@ void encode(benchmark::State& state, const std::string& extension, const FrameWr
   state.counters["bytes"] = double(std::filesystem::file_size(path));
   state.counters["ratio_raw"] =
       double(std::filesystem::file_size(path)) /
-      (double(image.width) * image.height * 4 * (extension == ".png" ? 1 : 2));
+      (double(image.width()) * image.height() * 4 * (extension == ".png" ? 1 : 2));
   state.SetLabel(std::string(plate_name(int(state.range(0)))) + " " +
                  compression_name(*s.compression));
 }

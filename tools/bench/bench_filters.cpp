@@ -27,7 +27,7 @@ void BM_FilterFrame1080p(benchmark::State& state) {
   const Pose pose = non_affine_pose(scene.cage);
   for (auto _ : state) {
     Image frame = render_pose(prepared, pose);
-    benchmark::DoNotOptimize(frame.pixels.data());
+    benchmark::DoNotOptimize(frame.pixels().data());
   }
   state.SetLabel(filter_label(scene.sampling.filter));
 }
@@ -54,7 +54,7 @@ void BM_FilterFrameMinified1080p(benchmark::State& state) {
   const PreparedScene prepared = prepare_scene(scene, gradient_image(3840, int(1080 * sy)));
   for (auto _ : state) {
     Image frame = render_pose(prepared, pose);
-    benchmark::DoNotOptimize(frame.pixels.data());
+    benchmark::DoNotOptimize(frame.pixels().data());
   }
   state.SetLabel(filter_label(scene.sampling.filter) + (sy == 1.0 ? " 2x1" : " 2x2"));
 }

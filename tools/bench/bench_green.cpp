@@ -53,7 +53,7 @@ void BM_GreenFrame1080p(benchmark::State& state) {
   const Pose pose = non_affine_pose(scene.cage);
   for (auto _ : state) {
     Image frame = render_pose(prepared, pose);
-    benchmark::DoNotOptimize(frame.pixels.data());
+    benchmark::DoNotOptimize(frame.pixels().data());
   }
   state.SetLabel(variant_name(state.range(0)));
   const MapError e = measure_map_error(prepared, pose);

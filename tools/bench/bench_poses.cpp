@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "scene/scene.h"
+#include "morphox/scene.h"
 #include "scene/timeline.h"
 
 namespace morphox {

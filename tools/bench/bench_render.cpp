@@ -32,7 +32,7 @@ void time_forward_frames(benchmark::State& state, const Scene& scene) {
   const Pose pose = non_affine_pose(scene.cage);
   for (auto _ : state) {
     Image frame = render_pose(prepared, pose);
-    benchmark::DoNotOptimize(frame.pixels.data());
+    benchmark::DoNotOptimize(frame.pixels().data());
   }
   const MapError e = measure_map_error(prepared, pose);
   state.counters["map_err_max_px"] = e.max_px;
@@ -74,7 +74,7 @@ void BM_InverseFrame1080p(benchmark::State& state) {
   const Pose pose = non_affine_pose(scene.cage);
   for (auto _ : state) {
     Image frame = render_pose(prepared, pose);
-    benchmark::DoNotOptimize(frame.pixels.data());
+    benchmark::DoNotOptimize(frame.pixels().data());
   }
 }
 BENCHMARK(BM_InverseFrame1080p)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -17,7 +17,7 @@
 
 #include "renderer/render/frame_renderer.h"
 #include "renderer/render/prepare.h"
-#include "scene/diagnostic.h"
+#include "morphox/diagnostic.h"
 #include "tools/bench/bench_scenes.h"
 
 namespace morphox::bench {
@@ -84,7 +84,7 @@ void scale_case(benchmark::State& state, CoordinateMethod method, Exterior exter
       maybe.emplace(prepare_scene(scene, source));
     } catch (const SceneError& e) {  // e.g. over the memory budget: the sweep records why
       state.SkipWithError(
-          (e.diagnostics.empty() ? std::string("refused") : format_diagnostic(e.diagnostics[0]))
+          (e.diagnostics().empty() ? std::string("refused") : format_diagnostic(e.diagnostics()[0]))
               .c_str());
       break;
     }
@@ -92,7 +92,7 @@ void scale_case(benchmark::State& state, CoordinateMethod method, Exterior exter
     const auto t1 = std::chrono::steady_clock::now();
     for (int frame = 1; frame <= 4; ++frame) {
       Image image = render_frame(prepared, frame);
-      benchmark::DoNotOptimize(image.pixels.data());
+      benchmark::DoNotOptimize(image.pixels().data());
     }
     const auto t2 = std::chrono::steady_clock::now();
     prepare_s = std::chrono::duration<double>(t1 - t0).count();

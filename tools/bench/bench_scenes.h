@@ -4,8 +4,8 @@
 #include <cmath>
 #include <vector>
 
-#include "renderer/image/image.h"
-#include "scene/scene.h"
+#include "morphox/image.h"
+#include "morphox/scene.h"
 #include "scene/scene_defaults.h"
 #include "scene/timeline.h"
 

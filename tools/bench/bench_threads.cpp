@@ -59,7 +59,7 @@ void BM_OiioEncodeExr4kHalf(benchmark::State& state) {
   OIIO::ImageSpec spec(kWidth, kHeight, 4, OIIO::TypeDesc::FLOAT);
   spec.channelnames = {"R", "G", "B", "A"};
   spec.alpha_channel = 3;
-  OIIO::ImageBuf buf(spec, const_cast<float*>(frame_4k().pixels.data()));
+  OIIO::ImageBuf buf(spec, const_cast<float*>(frame_4k().pixels().data()));
   buf.specmod().attribute("compression", compression);
   buf.set_write_format(OIIO::TypeDesc::HALF);
   const std::string path = scratch_file(std::string("oiio_") + compression + ".exr");

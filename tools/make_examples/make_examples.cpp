@@ -121,9 +121,9 @@ int main(int argc, char** argv) {
     const Image head = draw(320, 320, polar(Vec2{146, 96}, 56, 1.0, [](double t) {
                               return 1 + 0.06 * std::sin(4 * t);
                             }), creature_texture);
-    for (std::size_t i = 0; i < c.pixels.size(); i += 4) {
-      const float a = head.pixels[i + 3];
-      for (int k = 0; k < 4; ++k) c.pixels[i + k] = head.pixels[i + k] + (1 - a) * c.pixels[i + k];
+    for (std::size_t i = 0; i < c.pixels().size(); i += 4) {
+      const float a = head.pixels()[i + 3];
+      for (int k = 0; k < 4; ++k) c.pixels()[i + k] = head.pixels()[i + k] + (1 - a) * c.pixels()[i + k];
     }
     morphox::write_frame(dir + "/07_traced/creature.png", c, {});
   } catch (const std::exception& e) {

@@ -35,7 +35,7 @@ std::string cage_text(const TracedCage& cage, const CageOptions& o) {
 // The source enlarged so labels are legible, over a checkerboard, with the cage in yellow and
 // every vertex's index beside it.
 Image cage_preview(const Image& source, const std::vector<Vec2>& cage) {
-  const double scale = std::max(1.0, std::floor(768.0 / std::max(source.width, source.height)));
+  const double scale = std::max(1.0, std::floor(768.0 / std::max(source.width(), source.height())));
   Image image = resized(source, scale);
   put_over_checkerboard(image, 8);
   for (std::size_t i = 0; i < cage.size(); ++i) {

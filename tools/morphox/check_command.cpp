@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/output_format.h"
 #include "core/parallel.h"
 #include "renderer/image/image_io.h"
 #include "renderer/render/memory_estimate.h"

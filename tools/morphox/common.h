@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "renderer/image/image.h"
+#include "morphox/image.h"
 #include "renderer/trace/trace_cage.h"
-#include "scene/diagnostic.h"
-#include "scene/scene.h"
+#include "morphox/diagnostic.h"
+#include "morphox/scene.h"
 
 namespace CLI {
 class App;

@@ -44,8 +44,8 @@ std::string starter_scene(const InitOptions& o, const std::string& image_path, c
   const Vec2 base{(box.lo.x + box.hi.x) / 2, box.hi.y};
   const std::string stem = fs::path(o.image).stem().string();
   std::ostringstream s;
-  s << "# A starter scene for " << fs::path(o.image).filename().string() << " (" << source.width
-    << "x" << source.height << "), written by `morphox init`.\n"
+  s << "# A starter scene for " << fs::path(o.image).filename().string() << " (" << source.width()
+    << "x" << source.height() << "), written by `morphox init`.\n"
     << "# Render it:   morphox render " << o.output << "\n"
     << "# Review it:   morphox preview " << o.output << " -o preview.gif --overlay cage\n"
     << "# The format is described in docs/scene-format.md.\n"

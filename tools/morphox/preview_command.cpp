@@ -169,7 +169,7 @@ int run_preview(const PreviewOptions& o) {
     return kExitOk;
   } catch (const SceneError& e) {
     progress.finish();
-    print_diagnostics(e.diagnostics);
+    print_diagnostics(e.diagnostics());
     return kExitUsage;
   } catch (const std::exception& e) {
     progress.finish();

@@ -248,7 +248,7 @@ int run_render(const RenderOptions& o) {
                 " frames); pass --overwrite to replace or --skip-existing to resume");
     return kExitUsage;
   } catch (const SceneError& e) {
-    print_diagnostics(e.diagnostics);
+    print_diagnostics(e.diagnostics());
     return kExitUsage;
   } catch (const std::exception& e) {
     progress.finish();

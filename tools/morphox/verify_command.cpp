@@ -36,7 +36,7 @@ int run_verify(const VerifyOptions& o) {
     const PreparedScene prepared = prepare_scene(*scene);
     result = verify_frame(prepared, o.frame);
   } catch (const SceneError& e) {
-    print_diagnostics(e.diagnostics);
+    print_diagnostics(e.diagnostics());
     return kExitUsage;
   } catch (const std::exception& e) {
     print_failure("verifying frame " + std::to_string(o.frame) + " of '" + scene->file + "'", e);

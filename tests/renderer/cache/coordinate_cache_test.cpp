@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -90,7 +92,7 @@ TEST(CoordinateCache, MissStoresAndTheNextPrepareHitsWithIdenticalData) {
   EXPECT_EQ(first.lookup, CacheLookup::missing);
   EXPECT_TRUE(first.stored) << first.store_error;
   expect_same(built, stored);
-  EXPECT_EQ(only_entry(dir).filename().string(), coordinate_cache_file_name(scene, 48, 40));
+  EXPECT_EQ(only_entry(dir).filename().string(), cache_file_name_for(scene, 48, 40));
 
   CoordinateCache second;
   second.dir = dir.file("cache");
@@ -102,9 +104,9 @@ TEST(CoordinateCache, MissStoresAndTheNextPrepareHitsWithIdenticalData) {
 
 TEST(CoordinateCache, KeyCoversEverythingThatShapesTheMeshAndTable) {
   const Scene scene = cached_scene();
-  const std::string base = coordinate_cache_file_name(scene, 48, 40);
-  EXPECT_EQ(coordinate_cache_file_name(scene, 48, 40), base);  // deterministic
-  EXPECT_NE(coordinate_cache_file_name(scene, 49, 40), base);
+  const std::string base = cache_file_name_for(scene, 48, 40);
+  EXPECT_EQ(cache_file_name_for(scene, 48, 40), base);  // deterministic
+  EXPECT_NE(cache_file_name_for(scene, 49, 40), base);
   std::vector<Scene> variants(6, scene);
   variants[0].cage[2].x += 1e-9;
   variants[1].coordinates.method = CoordinateMethod::green;
@@ -112,13 +114,13 @@ TEST(CoordinateCache, KeyCoversEverythingThatShapesTheMeshAndTable) {
   variants[3].coordinates.mesh.spacing = 5.0;
   variants[4].coordinates.mesh.tolerance = 1e-3;
   variants[5].coordinates.green.open_edges = {1};
-  for (const Scene& v : variants) EXPECT_NE(coordinate_cache_file_name(v, 48, 40), base);
+  for (const Scene& v : variants) EXPECT_NE(cache_file_name_for(v, 48, 40), base);
   // What only affects frames (timeline, sampling, output) leaves the key alone.
   Scene frames_only = scene;
   frames_only.sampling.filter = Filter::nearest;
   frames_only.timeline.frames = {1, 2, 3};
   frames_only.output.path = "elsewhere.####.exr";
-  EXPECT_EQ(coordinate_cache_file_name(frames_only, 48, 40), base);
+  EXPECT_EQ(cache_file_name_for(frames_only, 48, 40), base);
 }
 
 TEST(CoordinateCache, GreenPartialCageFromTheCacheRendersIdenticalFrames) {
@@ -149,9 +151,9 @@ TEST(CoordinateCache, GreenPartialCageFromTheCacheRendersIdenticalFrames) {
   pose[4] += Vec2{-2, 1};
   const Image reference = render_pose(built, pose);
   const Image cached = render_pose(loaded, pose);
-  ASSERT_EQ(cached.width, reference.width);
-  ASSERT_EQ(cached.height, reference.height);
-  EXPECT_TRUE(cached.pixels == reference.pixels);  // bit for bit
+  ASSERT_EQ(cached.width(), reference.width());
+  ASSERT_EQ(cached.height(), reference.height());
+  EXPECT_TRUE(std::ranges::equal(cached.pixels(), reference.pixels()));  // bit for bit
   // The region beyond the open edge is drawn (the render is not trivially empty there).
   EXPECT_GT(reference.at(44, 18)[3], 0.0f);
 }
@@ -162,8 +164,8 @@ TEST(CoordinateCache, KeySeparatesGreenFromMeanValueAndEachSetOfOpenEdges) {
                                      green_cached_scene({1, 2})};
   for (std::size_t a = 0; a < scenes.size(); ++a) {
     for (std::size_t b = a + 1; b < scenes.size(); ++b) {
-      EXPECT_NE(coordinate_cache_file_name(scenes[a], 48, 40),
-                coordinate_cache_file_name(scenes[b], 48, 40))
+      EXPECT_NE(cache_file_name_for(scenes[a], 48, 40),
+                cache_file_name_for(scenes[b], 48, 40))
           << a << " vs " << b;
     }
   }
@@ -176,7 +178,7 @@ TEST(CoordinateCache, KeySeparatesGreenFromMeanValueAndEachSetOfOpenEdges) {
     prepare_scene(scenes[2], testing::pattern_image(48, 40), &store);
     ASSERT_TRUE(store.stored) << store.store_error;
     std::filesystem::rename(
-        only_entry(dir), dir.path() / "cache" / coordinate_cache_file_name(scenes[other], 48, 40));
+        only_entry(dir), dir.path() / "cache" / cache_file_name_for(scenes[other], 48, 40));
     CoordinateCache lookup;
     lookup.dir = dir.file("cache");
     const PreparedScene prepared =
@@ -295,7 +297,7 @@ TEST(CoordinateCache, AnEntryForOtherInputsIsAMismatchNotTrusted) {
   // Put the other scene's entry under this scene's name (as a hash collision would).
   const std::filesystem::path other_entry = only_entry(dir);
   std::filesystem::rename(other_entry,
-                          dir.path() / "cache" / coordinate_cache_file_name(scene, 48, 40));
+                          dir.path() / "cache" / cache_file_name_for(scene, 48, 40));
   CoordinateCache lookup;
   lookup.dir = dir.file("cache");
   const PreparedScene prepared = prepare_scene(scene, testing::pattern_image(48, 40), &lookup);

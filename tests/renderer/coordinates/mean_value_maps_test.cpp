@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/vec2.h"
+#include "morphox/vec2.h"
 
 namespace morphox {
 namespace {

@@ -14,7 +14,7 @@
 
 #include "core/geometry.h"
 #include "core/polygon.h"
-#include "core/vec2.h"
+#include "morphox/vec2.h"
 
 namespace morphox::coordinate_test {
 

@@ -14,6 +14,10 @@
 namespace morphox {
 namespace {
 
+CoordinateOptions options_of(const Scene& scene) {
+  return {scene.coordinates.method, scene.coordinates.green.open_edges, std::nullopt};
+}
+
 using testing::make_scene;
 
 std::vector<Vec2> arrow_cage() {
@@ -46,7 +50,7 @@ double rest_pose_error(const CoordinateTable& table, std::span<const Vec2> cage,
 
 TEST(BuildCoordinates, OptionsComeFromTheSceneSettings) {
   const Scene scene = scene_for(CoordinateMethod::green, {1, 3});
-  const CoordinateOptions options = coordinate_options(scene.coordinates);
+  const CoordinateOptions options = options_of(scene);
   EXPECT_EQ(options.method, CoordinateMethod::green);
   EXPECT_EQ(options.green_open_edges, (std::vector<int>{1, 3}));
 }
@@ -56,7 +60,7 @@ TEST(BuildCoordinates, MeanValueIsTheClosedFormPerVertex) {
   RestMesh mesh = build_rest_mesh(scene.cage, mesh_options_for(scene, 96, 72));
   const std::size_t vertices = mesh.vertices.size();
   const CoordinateTable table =
-      build_coordinates(scene.cage, mesh, coordinate_options(scene.coordinates));
+      build_coordinates(scene.cage, mesh, options_of(scene));
   EXPECT_EQ(mesh.vertices.size(), vertices);
   const CoordinateTable direct =
       build_point_coordinates(CoordinateMethod::mean_value, scene.cage, mesh.vertices);
@@ -70,7 +74,7 @@ TEST(BuildCoordinates, HarmonicSolvesOnTheMeshItself) {
   const Scene scene = scene_for(CoordinateMethod::harmonic);
   RestMesh mesh = build_rest_mesh(scene.cage, mesh_options_for(scene, 96, 72));
   const CoordinateTable table =
-      build_coordinates(scene.cage, mesh, coordinate_options(scene.coordinates));
+      build_coordinates(scene.cage, mesh, options_of(scene));
   const std::size_t n = scene.cage.size();
   EXPECT_EQ(table.method, CoordinateMethod::harmonic);
   ASSERT_EQ(table.point_count, mesh.vertices.size());
@@ -92,7 +96,7 @@ TEST(BuildCoordinates, GreenSplitsTheMeshPerBranch) {
   const std::vector<int> branches =
       split_green_branches(expected_mesh, scene.cage, scene.coordinates.green.open_edges);
   const CoordinateTable table =
-      build_coordinates(scene.cage, mesh, coordinate_options(scene.coordinates));
+      build_coordinates(scene.cage, mesh, options_of(scene));
   // The mesh passed in is the split one, and the table has a row per split vertex.
   EXPECT_EQ(mesh.vertices.size(), expected_mesh.vertices.size());
   EXPECT_EQ(mesh.triangles, expected_mesh.triangles);

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <vector>
 
+#include "scene/timeline.h"
 #include "tests/test_support.h"
 
 namespace morphox {
@@ -138,7 +139,7 @@ TEST(PoseBasis, EveryInBetweenOfTheTimelineIsInTheSpan) {
     const TimelineEvaluator timeline(scene);
     ASSERT_TRUE(timeline.poses_are_key_combinations());
     const std::optional<PoseBasis> basis =
-        table_pose_basis(CoordinateMethod::mean_value, kRest, timeline);
+        table_pose_basis(CoordinateMethod::mean_value, kRest, timeline.key_poses());
     ASSERT_TRUE(basis.has_value());
     EXPECT_EQ(basis->dimension(), 1u);  // the bend; the squash and the turn are affine
     for (double frame = -3.0; frame <= 45.0; frame += 0.37) {
@@ -150,13 +151,12 @@ TEST(PoseBasis, EveryInBetweenOfTheTimelineIsInTheSpan) {
   }
 }
 
-TEST(PoseBasis, TheTableUsesItOnlyWhenSmallerAndNeverForArap) {
+TEST(PoseBasis, TheTableUsesItOnlyWhenSmaller) {
   const TimelineEvaluator arap(keyed_scene(Interpolation::arap));
   EXPECT_FALSE(arap.poses_are_key_combinations());
-  EXPECT_FALSE(table_pose_basis(CoordinateMethod::mean_value, kRest, arap).has_value());
   const TimelineEvaluator linear(keyed_scene(Interpolation::linear));
   // Green keeps squash, bend and turn: 2 · 3 values per point against 2 · 12.
-  const std::optional<PoseBasis> green = table_pose_basis(CoordinateMethod::green, kRest, linear);
+  const std::optional<PoseBasis> green = table_pose_basis(CoordinateMethod::green, kRest, linear.key_poses());
   ASSERT_TRUE(green.has_value());
   EXPECT_EQ(green->dimension(), 3u);
   // A pentagon with three independent bent keys: 2 · 3 values exceed its 5 coordinates.
@@ -171,10 +171,10 @@ TEST(PoseBasis, TheTableUsesItOnlyWhenSmallerAndNeverForArap) {
     key.pose.vertices[std::size_t(k)] += pushes[k];
     scene.timeline.keys.push_back(key);
   }
-  EXPECT_FALSE(table_pose_basis(CoordinateMethod::mean_value, pentagon, TimelineEvaluator(scene))
+  EXPECT_FALSE(table_pose_basis(CoordinateMethod::mean_value, pentagon, TimelineEvaluator(scene).key_poses())
                    .has_value());
   scene.timeline.keys.resize(2);
-  EXPECT_TRUE(table_pose_basis(CoordinateMethod::mean_value, pentagon, TimelineEvaluator(scene))
+  EXPECT_TRUE(table_pose_basis(CoordinateMethod::mean_value, pentagon, TimelineEvaluator(scene).key_poses())
                   .has_value());
 }
 

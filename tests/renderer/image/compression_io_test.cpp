@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/output_format.h"
 #include "core/parallel.h"
 #include "renderer/image/image_io.h"
 #include "renderer/render/prepare.h"
@@ -31,12 +32,12 @@ using testing::TempDir;
 // 40 × 24, smooth colour plus a hard edge and some transparency (premultiplied, in [0, 1]).
 Image test_frame() {
   Image image(40, 24);
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
       float* p = image.at(x, y);
       const float a = x < 30 ? 1.0f : 0.5f;
-      p[0] = a * float(x) / image.width;
-      p[1] = a * float(y) / image.height;
+      p[0] = a * float(x) / image.width();
+      p[1] = a * float(y) / image.height();
       p[2] = a * ((x / 8 + y / 8) % 2 ? 0.9f : 0.1f);
       p[3] = a;
     }

@@ -3,9 +3,12 @@
 // layer, the same values read for every PNG layout and tag, byte-identical across encoder
 // thread counts; other formats still go through the module.
 
+#include "core/output_format.h"
 #include "renderer/image/direct_io.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include <OpenImageIO/imageio.h>
 
@@ -40,8 +43,8 @@ const image_module::Table& oiio() {
 // between, colour above 1 and below 0 (filters ring), colour under zero alpha.
 Image test_frame() {
   Image image(67, 43);
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
       float* p = image.at(x, y);
       const float a = x < 5 ? 0.0f : x > 60 ? 1.0f : float(x % 17) / 16.0f;
       p[0] = a * float(x) / 66.0f;
@@ -63,7 +66,7 @@ FrameWriteSettings with_depth(OutputDepth depth) {
 }
 
 std::vector<float> layer_values(const Image& image, int channels) {
-  std::vector<float> v(std::size_t(image.width) * image.height * channels);
+  std::vector<float> v(std::size_t(image.width()) * image.height() * channels);
   for (std::size_t i = 0; i < v.size(); ++i) v[i] = float(i % 1013) / 977.0f - 0.2f;
   return v;
 }
@@ -120,16 +123,14 @@ TEST(DirectIo, ExrBytesAreOiiosForEveryDepthCompressionAndLayer) {
     }
   }
   // Layers alone (no RGBA pass).
-  Image empty;
-  empty.width = image.width;
-  empty.height = image.height;
+  const Image empty = Image::size_only(image.width(), image.height());
   expect_same_bytes("layers.exr", empty, with_depth(OutputDepth::half), layers);
 }
 
 TEST(DirectIo, BytesDoNotDependOnEncoderThreads) {
   TempDir dir;
   Image image(640, 300);
-  for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = float(i % 701) / 700.0f;
+  for (std::size_t i = 0; i < image.pixels().size(); ++i) image.pixels()[i] = float(i % 701) / 700.0f;
   for (const char* name : {"a.exr", "a.png"}) {
     std::string first;
     for (int threads : {1, 2, 4, 1}) {
@@ -175,11 +176,11 @@ void expect_same_pixels(const std::string& path, const std::string& colour_space
   const Image by_oiio = oiio().read_source_image(path, colour_space);
   const std::optional<Image> direct = direct_io::read_source_image(path, colour_space);
   ASSERT_TRUE(direct) << path << " left to OIIO";
-  ASSERT_EQ(direct->width, by_oiio.width);
-  ASSERT_EQ(direct->height, by_oiio.height);
+  ASSERT_EQ(direct->width(), by_oiio.width());
+  ASSERT_EQ(direct->height(), by_oiio.height());
   int differ = 0;
-  for (std::size_t i = 0; i < by_oiio.pixels.size(); ++i) {
-    differ += std::memcmp(&by_oiio.pixels[i], &direct->pixels[i], sizeof(float)) != 0;
+  for (std::size_t i = 0; i < by_oiio.pixels().size(); ++i) {
+    differ += std::memcmp(&by_oiio.pixels()[i], &direct->pixels()[i], sizeof(float)) != 0;
   }
   EXPECT_EQ(differ, 0) << path << " '" << colour_space << "': values differing from OIIO's";
 }
@@ -244,7 +245,7 @@ TEST(DirectIo, InterlacedPngsReadAsTheirProgressiveTwins) {
         direct_io::read_source_image(dir.file("adam7-" + name), "");
     const std::optional<Image> plain = direct_io::read_source_image(dir.file("plain-" + name), "");
     ASSERT_TRUE(interlaced && plain) << name;
-    EXPECT_EQ(interlaced->pixels, plain->pixels) << name;
+    EXPECT_TRUE(std::ranges::equal(interlaced->pixels(), plain->pixels())) << name;
   }
 }
 
@@ -285,7 +286,7 @@ TEST(DirectIo, LeavesOtherFormatsAndColourSpacesToOiio) {
   EXPECT_TRUE(image_module::loaded());
   EXPECT_FALSE(direct_io::read_source_image(dir.file("a.tif"), ""));
   const Image tif = read_source_image(dir.file("a.tif"));  // through the module
-  EXPECT_EQ(tif.width, image.width);
+  EXPECT_EQ(tif.width(), image.width());
   const std::string png = write_test_png(dir, "a.png", 3, 8, "");
   EXPECT_FALSE(direct_io::read_source_image(png, "ACEScg"));  // an OpenColorIO name
   EXPECT_FALSE(direct_io::knows_colour_space("ACEScg"));
@@ -299,7 +300,7 @@ TEST(DirectIo, ReadsByContentWhateverTheExtension) {
   std::filesystem::copy_file(png, misnamed);
   const std::optional<Image> image = direct_io::read_source_image(misnamed, "");
   ASSERT_TRUE(image);
-  EXPECT_EQ(image->width, 23);
+  EXPECT_EQ(image->width(), 23);
   expect_same_pixels(misnamed);
 }
 

@@ -73,9 +73,9 @@ std::vector<int> delays_read_back(const std::string& path, int& width) {
 
 Image grey_frame(int width, int height, float v) {
   Image image(width, height);
-  for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
-    image.pixels[i] = image.pixels[i + 1] = image.pixels[i + 2] = v;
-    image.pixels[i + 3] = 1.0f;
+  for (std::size_t i = 0; i < image.pixels().size(); i += 4) {
+    image.pixels()[i] = image.pixels()[i + 1] = image.pixels()[i + 2] = v;
+    image.pixels()[i + 3] = 1.0f;
   }
   return image;
 }

@@ -71,8 +71,8 @@ TEST(SourceColour, DeclaredSpaceDecidesTheLinearValue) {
        {Case{"Linear", k128}, Case{"linear", k128}, Case{"sRGB", OIIO::sRGB_to_linear(k128)},
         Case{"Rec709", rec709_to_linear(k128)}, Case{"Gamma2.2", std::pow(k128, 2.2f)}}) {
     const Image image = read_source_image(path, c.space);
-    for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(image.pixels[ch], c.expected, 2e-4) << c.space;
-    EXPECT_EQ(image.pixels[3], 1.0f) << c.space;
+    for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(image.pixels()[ch], c.expected, 2e-4) << c.space;
+    EXPECT_EQ(image.pixels()[3], 1.0f) << c.space;
   }
   // The sRGB and linear readings differ a lot: the declared space is really used.
   EXPECT_GT(k128 - OIIO::sRGB_to_linear(k128), 0.25f);
@@ -83,12 +83,12 @@ TEST(SourceColour, FileTagIsUsedWithoutADeclaration) {
   write_png_pixel(dir.file("untagged.png"), {128, 128, 128, 255}, "");
   write_png_pixel(dir.file("linear.png"), {128, 128, 128, 255}, "Linear");
   write_png_pixel(dir.file("gamma.png"), {128, 128, 128, 255}, "Gamma2.2");
-  EXPECT_NEAR(read_source_image(dir.file("untagged.png")).pixels[0], OIIO::sRGB_to_linear(k128),
+  EXPECT_NEAR(read_source_image(dir.file("untagged.png")).pixels()[0], OIIO::sRGB_to_linear(k128),
               2e-4);
-  EXPECT_NEAR(read_source_image(dir.file("linear.png")).pixels[0], k128, 2e-4);
-  EXPECT_NEAR(read_source_image(dir.file("gamma.png")).pixels[0], std::pow(k128, 2.2f), 2e-4);
+  EXPECT_NEAR(read_source_image(dir.file("linear.png")).pixels()[0], k128, 2e-4);
+  EXPECT_NEAR(read_source_image(dir.file("gamma.png")).pixels()[0], std::pow(k128, 2.2f), 2e-4);
   // A declaration overrides the tag.
-  EXPECT_NEAR(read_source_image(dir.file("linear.png"), "sRGB").pixels[0],
+  EXPECT_NEAR(read_source_image(dir.file("linear.png"), "sRGB").pixels()[0],
               OIIO::sRGB_to_linear(k128), 2e-4);
 }
 
@@ -98,10 +98,10 @@ TEST(SourceColour, LinearisesStraightColourThenPremultiplies) {
   write_png_pixel(path, {188, 188, 188, 128}, "sRGB");
   const Image image = read_source_image(path);
   const float alpha = k128;
-  EXPECT_NEAR(image.pixels[3], alpha, 1e-6);
+  EXPECT_NEAR(image.pixels()[3], alpha, 1e-6);
   // sRGB 188 is linear ≈ 0.5029 before premultiplication; linearising the premultiplied value
   // instead would give ≈ 0.115 here.
-  EXPECT_NEAR(image.pixels[0], OIIO::sRGB_to_linear(188.0f / 255.0f) * alpha, 2e-4);
+  EXPECT_NEAR(image.pixels()[0], OIIO::sRGB_to_linear(188.0f / 255.0f) * alpha, 2e-4);
 }
 
 TEST(SourceColour, UnknownNamesAreRefusedWithTheValidOnes) {
@@ -132,15 +132,15 @@ TEST(FrameColour, PngUnpremultipliesBeforeTheTransferFunction) {
   EXPECT_EQ(int(stored[3]), 128);
   // Round trip through the reader: back to linear premultiplied within 8-bit quantisation.
   const Image back = read_source_image(path);
-  EXPECT_NEAR(back.pixels[0], 0.25f, 3e-3);
-  EXPECT_NEAR(back.pixels[3], 0.5f, 3e-3);
-  EXPECT_EQ(back.pixels[7], 0.0f);
+  EXPECT_NEAR(back.pixels()[0], 0.25f, 3e-3);
+  EXPECT_NEAR(back.pixels()[3], 0.5f, 3e-3);
+  EXPECT_EQ(back.pixels()[7], 0.0f);
 }
 
 // Writes the one-pixel frame `rgba` (linear, premultiplied) at `depth` to `path`.
 void write_one_pixel(const std::string& path, const std::array<float, 4>& rgba, OutputDepth depth) {
   Image frame(1, 1);
-  std::copy(rgba.begin(), rgba.end(), frame.pixels.begin());
+  std::copy(rgba.begin(), rgba.end(), frame.pixels().begin());
   FrameWriteSettings settings;
   settings.depth = depth;
   ASSERT_TRUE(write_frame(path, frame, settings));

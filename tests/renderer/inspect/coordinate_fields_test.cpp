@@ -71,8 +71,8 @@ TEST(CoordinateFields, GreenGridImagesAndSheet) {
   EXPECT_THROW(coordinate_field_image(grid, scene.cage, 8), std::invalid_argument);
   // Sheet: 2 columns; φ in rows 0–1, ψ in rows 2–3.
   const Image sheet = coordinate_field_sheet(grid, scene.cage, 2);
-  ASSERT_EQ(sheet.width, 2 * 48 + 2);
-  ASSERT_EQ(sheet.height, 4 * 40 + 3 * 2);
+  ASSERT_EQ(sheet.width(), 2 * 48 + 2);
+  ASSERT_EQ(sheet.height(), 4 * 40 + 3 * 2);
   for (int k = 0; k < 4; ++k) {
     EXPECT_EQ(sheet.at(20, 2 * 42 + 20)[k], psi0.at(20, 20)[k]);  // ψ_0: row 2, column 0
     EXPECT_EQ(sheet.at(20, 42 + 20)[k], phi2.at(20, 20)[k]);      // φ_2: row 1, column 0

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <vector>
 
@@ -35,11 +37,11 @@ TEST(Preview, FramesAreTheRenderScaledOverACheckerboard) {
   const Image frame = preview_frame(prepared, 5, look);
   Image expected = resized(render_frame(prepared, 5), 2.0);
   put_over_checkerboard(expected, 8);
-  EXPECT_EQ(frame.pixels, expected.pixels);
+  EXPECT_TRUE(std::ranges::equal(frame.pixels(), expected.pixels()));
   look.overlay = PreviewOverlay::cage;
   look.onion = 2;
   look.last_frame = 9;
-  EXPECT_NE(preview_frame(prepared, 5, look).pixels, expected.pixels);
+  EXPECT_FALSE(std::ranges::equal(preview_frame(prepared, 5, look).pixels(), expected.pixels()));
 }
 
 // The preview pixel nearest `p` (canvas px).
@@ -76,9 +78,9 @@ TEST(Preview, CageOverlayFollowsTheFramesCageAndOnionSkinsStayInRange) {
   onion.onion = 2;
   onion.first_frame = 2;
   onion.last_frame = 2;
-  EXPECT_EQ(preview_frame(prepared, 2, onion).pixels, preview_frame(prepared, 2, plain).pixels);
+  EXPECT_TRUE(std::ranges::equal(preview_frame(prepared, 2, onion).pixels(), preview_frame(prepared, 2, plain).pixels()));
   onion.first_frame = 1;
-  EXPECT_NE(preview_frame(prepared, 2, onion).pixels, preview_frame(prepared, 2, plain).pixels);
+  EXPECT_FALSE(std::ranges::equal(preview_frame(prepared, 2, onion).pixels(), preview_frame(prepared, 2, plain).pixels()));
 }
 
 TEST(Preview, FramesArriveInOrderAndMatchForAnyThreadCount) {
@@ -91,12 +93,12 @@ TEST(Preview, FramesArriveInOrderAndMatchForAnyThreadCount) {
     ThreadLimit one(1);
     render_preview_frames(prepared, frames, look, [&](std::size_t i, Image&& image) {
       EXPECT_EQ(i, serial.size());
-      serial.push_back({image.pixels.begin(), image.pixels.end()});
+      serial.push_back({image.pixels().begin(), image.pixels().end()});
     });
   }
   render_preview_frames(prepared, frames, look, [&](std::size_t i, Image&& image) {
     EXPECT_EQ(i, parallel.size());
-    parallel.push_back({image.pixels.begin(), image.pixels.end()});
+    parallel.push_back({image.pixels().begin(), image.pixels().end()});
   });
   EXPECT_EQ(serial, parallel);
 }
@@ -115,8 +117,8 @@ TEST(Preview, EvenlySpacedKeepsTheEnds) {
 TEST(Preview, ContactSheetLaysTilesInRows) {
   std::vector<Image> tiles(5, Image(10, 8));
   const Image sheet = contact_sheet(tiles, {1, 2, 3, 4, 5}, 2);
-  EXPECT_EQ(sheet.width, 2 * 10 + 3 * 4);
-  EXPECT_EQ(sheet.height, 3 * 8 + 4 * 4);
+  EXPECT_EQ(sheet.width(), 2 * 10 + 3 * 4);
+  EXPECT_EQ(sheet.height(), 3 * 8 + 4 * 4);
 }
 
 TEST(Preview, VideoPathsAndSrgbBytes) {

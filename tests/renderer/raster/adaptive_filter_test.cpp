@@ -167,8 +167,8 @@ TEST(AdaptiveFilter, ReturnsTheTexelExactlyOnTexelCentres) {
   const Image image = testing::pattern_image(13, 9);
   const MipPyramid pyramid = build_mip_pyramid(image);
   const AdaptiveFootprint f = footprint_of(1.0, 1.0, 0.0, pyramid.level_count());
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
       for (const double e : {0.0, 1e-9, -1e-9}) {
         const Rgba s = adaptive_rgba(image, pyramid, f, {x + 0.5 + e, y + 0.5 - e});
         for (int c = 0; c < 4; ++c) ASSERT_EQ(s[c], image.at(x, y)[c]) << x << "," << y;
@@ -201,9 +201,9 @@ TEST(AdaptiveFilter, MagnificationIsTheClampedBicubicAwayFromTheEdges) {
 // transparent at the edge as bilinear does.
 TEST(AdaptiveFilter, ReproducesAConstantImageForAnyFootprint) {
   Image image(40, 30);
-  for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
-    image.pixels[i] = 0.2f, image.pixels[i + 1] = 0.4f, image.pixels[i + 2] = 0.6f;
-    image.pixels[i + 3] = 0.8f;
+  for (std::size_t i = 0; i < image.pixels().size(); i += 4) {
+    image.pixels()[i] = 0.2f, image.pixels()[i + 1] = 0.4f, image.pixels()[i + 2] = 0.6f;
+    image.pixels()[i + 3] = 0.8f;
   }
   const MipPyramid pyramid = build_mip_pyramid(image);
   for (const double sx : {0.5, 1.0, 1.7, 4.0, 9.0}) {

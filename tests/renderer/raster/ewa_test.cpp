@@ -33,10 +33,10 @@ TEST(MipPyramid, LevelsHalveWithRoundingUpAndAverageExistingParents) {
   const Image source = testing::pattern_image(13, 6);
   const MipPyramid pyramid = build_mip_pyramid(source);
   ASSERT_EQ(pyramid.level_count(), 5);  // 13×6, 7×3, 4×2, 2×1, 1×1
-  EXPECT_EQ(pyramid.level(source, 1).width, 7);
-  EXPECT_EQ(pyramid.level(source, 1).height, 3);
-  EXPECT_EQ(pyramid.level(source, 4).width, 1);
-  EXPECT_EQ(pyramid.level(source, 4).height, 1);
+  EXPECT_EQ(pyramid.level(source, 1).width(), 7);
+  EXPECT_EQ(pyramid.level(source, 1).height(), 3);
+  EXPECT_EQ(pyramid.level(source, 4).width(), 1);
+  EXPECT_EQ(pyramid.level(source, 4).height(), 1);
   const Image& one = pyramid.level(source, 1);
   for (int c = 0; c < 4; ++c) {
     const float mean =

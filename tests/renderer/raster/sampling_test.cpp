@@ -38,7 +38,7 @@ TEST(Sampling, BilinearIsExactAtTexelCentresAndAveragesBetween) {
 
 TEST(Sampling, BilinearReproducesAConstantImageAndFadesToTransparentOutside) {
   Image image(5, 4);
-  for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = 0.5f;
+  for (std::size_t i = 0; i < image.pixels().size(); ++i) image.pixels()[i] = 0.5f;
   float out[4];
   for (double x = 0.5; x <= 4.5; x += 0.37) {
     for (double y = 0.5; y <= 3.5; y += 0.29) {
@@ -65,7 +65,7 @@ TEST(Sampling, BilinearFastPathAgreesWithTheBorderFormula) {
     for (int dy = 0; dy < 2; ++dy) {
       for (int dx = 0; dx < 2; ++dx) {
         const int x = x0 + dx, y = y0 + dy;
-        if (x < 0 || y < 0 || x >= image.width || y >= image.height) continue;
+        if (x < 0 || y < 0 || x >= image.width() || y >= image.height()) continue;
         sum += (dx ? tx : 1 - tx) * (dy ? ty : 1 - ty) * image.at(x, y)[c];
       }
     }

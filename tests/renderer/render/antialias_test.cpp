@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "core/parallel.h"
@@ -19,7 +21,7 @@ using testing::make_scene;
 
 Image opaque_white(int width, int height) {
   Image image(width, height);
-  for (float& v : image.pixels) v = 1.0f;
+  for (float& v : image.pixels()) v = 1.0f;
   return image;
 }
 
@@ -152,7 +154,7 @@ TEST(Antialias, GreenPartialCageHasASoftSilhouetteAndIsThreadIndependent) {
     ThreadLimit limit(2);
     two = render_pose(prepared, pose);
   }
-  EXPECT_EQ(one.pixels, two.pixels);
+  EXPECT_TRUE(std::ranges::equal(one.pixels(), two.pixels()));
 }
 
 // Feather f: alpha = coverage × smoothstep(0, f, d) with d the centre's distance to the edge.

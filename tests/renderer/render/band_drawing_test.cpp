@@ -63,7 +63,7 @@ TEST(BandDrawing, EveryFilterShadesTheLowestKeysSampleAtEachClaimedCentre) {
       }
       std::vector<std::int32_t> owners(kWidth * kHeight, kNoOwner);
       Image frame(kWidth, kHeight);
-      for (float& v : frame.pixels) v = -1.0f;  // untouched pixels keep it
+      for (float& v : frame.pixels()) v = -1.0f;  // untouched pixels keep it
       const bool transparent = background == std::array<float, 4>{0, 0, 0, 0};
       const MeshBand band{.mesh = mesh,
                           .canvas_vertices = canvas,
@@ -74,7 +74,7 @@ TEST(BandDrawing, EveryFilterShadesTheLowestKeysSampleAtEachClaimedCentre) {
                           .row1 = kHeight,
                           .width = kWidth,
                           .owners = owners.data(),
-                          .frame = frame.pixels.data(),
+                          .frame = frame.pixels().data(),
                           .under = load_rgba(background.data()),
                           .transparent = transparent};
       draw_band_triangles(band, prepared);

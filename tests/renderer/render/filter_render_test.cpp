@@ -77,8 +77,8 @@ Pose squashed(const std::vector<Vec2>& cage, int squash) {
 double aliasing_rms(const Image& frame, const Image& source, int squash) {
   double sum = 0.0;
   std::size_t count = 0;
-  for (int y = 0; y < frame.height; ++y) {
-    for (int x = 0; x < frame.width; ++x) {
+  for (int y = 0; y < frame.height(); ++y) {
+    for (int x = 0; x < frame.width(); ++x) {
       for (int c = 0; c < 3; ++c) {
         double box = 0.0;
         for (int j = 0; j < squash; ++j) {
@@ -171,13 +171,13 @@ TEST(FilterRender, SquashedFineCheckerboardIsLinearMidGreyInThePng) {
     write_frame(path, out, FrameWriteSettings{});
     const Image back = read_source_image(path);
     double sum = 0.0, sum2 = 0.0;
-    for (int y = 0; y < back.height; ++y) {
-      for (int x = 0; x < back.width; ++x) {
+    for (int y = 0; y < back.height(); ++y) {
+      for (int x = 0; x < back.width(); ++x) {
         const double v = srgb_from_linear(back.at(x, y)[0]);
         sum += v, sum2 += v * v;
       }
     }
-    const double n = double(back.width) * back.height, mean = sum / n;
+    const double n = double(back.width()) * back.height(), mean = sum / n;
     const double sd = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
     RecordProperty("mean_" + std::to_string(q.sx) + "x" + std::to_string(q.sy),
                    std::to_string(mean * 255));
@@ -316,8 +316,8 @@ TEST(FilterRender, IntegerTranslationAndQuarterTurnAreExactWithTheDefaultFilter)
 // Sum of squared forward differences (channels 0–2) over the pixels [b, size − b)².
 double gradient_energy(const Image& image, int border) {
   double sum = 0.0;
-  for (int y = border; y < image.height - border; ++y) {
-    for (int x = border; x < image.width - border; ++x) {
+  for (int y = border; y < image.height() - border; ++y) {
+    for (int x = border; x < image.width() - border; ++x) {
       for (int c = 0; c < 3; ++c) {
         const double dx = image.at(x + 1, y)[c] - image.at(x, y)[c];
         const double dy = image.at(x, y + 1)[c] - image.at(x, y)[c];
@@ -352,9 +352,9 @@ TEST(FilterRender, TwiceMagnifiedIsAsSharpAsBicubicWithoutRinging) {
     const Image out = render_pose(prepared, pose);
     energy[k] = gradient_energy(out, 4);
     float lo = 1.0f, hi = 0.0f;
-    for (float v : source.pixels) lo = std::min(lo, v), hi = std::max(hi, v);
-    for (int y = 0; y < out.height; ++y) {
-      for (int x = 0; x < out.width; ++x) {
+    for (float v : source.pixels()) lo = std::min(lo, v), hi = std::max(hi, v);
+    for (int y = 0; y < out.height(); ++y) {
+      for (int x = 0; x < out.width(); ++x) {
         const float* p = out.at(x, y);
         for (int c = 0; c < 4; ++c) {
           ASSERT_GE(p[c], lo) << x << "," << y;
@@ -397,7 +397,7 @@ TEST(FilterRender, ZonePlateSquashedAlongOneAxisAliasesNoMoreThanEwa) {
     double sum = 0.0;
     long count = 0;
     for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < out.width - 1; ++x) {
+      for (int x = 0; x < out.width() - 1; ++x) {
         const double fx = (squash * (x + 0.5)) / 1024.0;
         if (fx <= 1.25 * 0.125) continue;
         const double d = out.at(x, y)[0] - 0.5;

@@ -135,8 +135,8 @@ TEST(FrameRenderer, OneAndTwoThreadsGiveIdenticalBytesEvenWithFolds) {
       ThreadLimit limit(2);
       two = render_pose(prepared, pose);
     }
-    ASSERT_EQ(one.pixels.size(), two.pixels.size());
-    EXPECT_EQ(std::memcmp(one.pixels.data(), two.pixels.data(), one.pixels.size() * sizeof(float)),
+    ASSERT_EQ(one.pixels().size(), two.pixels().size());
+    EXPECT_EQ(std::memcmp(one.pixels().data(), two.pixels().data(), one.pixels().size() * sizeof(float)),
               0);
   }
 }
@@ -172,9 +172,9 @@ TEST(FrameRenderer, OneAndTwoThreadsGiveIdenticalBytesOnALargeCage) {
   }
   EXPECT_GT(vertices[0], std::size_t(5 * n));
   EXPECT_EQ(vertices[0], vertices[1]);
-  ASSERT_EQ(frames[0].pixels.size(), frames[1].pixels.size());
-  EXPECT_EQ(std::memcmp(frames[0].pixels.data(), frames[1].pixels.data(),
-                        frames[0].pixels.size() * sizeof(float)),
+  ASSERT_EQ(frames[0].pixels().size(), frames[1].pixels().size());
+  EXPECT_EQ(std::memcmp(frames[0].pixels().data(), frames[1].pixels().data(),
+                        frames[0].pixels().size() * sizeof(float)),
             0);
 }
 
@@ -213,8 +213,8 @@ TEST(FrameRenderer, CanvasOffsetAndBackgroundAreApplied) {
   scene.canvas.background = {0.0f, 0.0f, 0.25f, 1.0f};
   const PreparedScene prepared = prepare_scene(scene, pattern_image(64, 48));
   const Image out = render_pose(prepared, scene.cage);
-  ASSERT_EQ(out.width, 80);
-  ASSERT_EQ(out.height, 60);
+  ASSERT_EQ(out.width(), 80);
+  ASSERT_EQ(out.height(), 60);
   EXPECT_EQ(out.at(0, 0)[2], 0.25f);
   EXPECT_EQ(out.at(0, 0)[3], 1.0f);
   // Source pixel (30, 20) lies inside the cage and lands at canvas (40, 25), over the background.

@@ -49,7 +49,7 @@ std::string refusal(const Scene& scene, int w, int h, std::uint64_t limit) {
   try {
     prepare_scene(scene, testing::pattern_image(w, h), nullptr, nullptr, limit);
   } catch (const SceneError& e) {
-    return format_diagnostic(e.diagnostics.front());
+    return format_diagnostic(e.diagnostics().front());
   }
   return "";
 }

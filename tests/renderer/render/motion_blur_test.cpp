@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "core/parallel.h"
@@ -43,11 +45,13 @@ TEST(MotionBlur, OneSampleEqualsTheUnblurredFrame) {
   const PreparedScene prepared = prepare_scene(scene, testing::pattern_image(64, 48));
   const Image sharp = render_pose(prepared, prepared.timeline.pose_at(4.0));
   scene.output.motion_blur = {0.5, 1};
-  EXPECT_EQ(render_frame(prepare_scene(scene, testing::pattern_image(64, 48)), 4.0).pixels,
-            sharp.pixels);
+  EXPECT_TRUE(std::ranges::equal(
+      render_frame(prepare_scene(scene, testing::pattern_image(64, 48)), 4.0).pixels(),
+      sharp.pixels()));
   scene.output.motion_blur = {0.0, 8};  // closed shutter
-  EXPECT_EQ(render_frame(prepare_scene(scene, testing::pattern_image(64, 48)), 4.0).pixels,
-            sharp.pixels);
+  EXPECT_TRUE(std::ranges::equal(
+      render_frame(prepare_scene(scene, testing::pattern_image(64, 48)), 4.0).pixels(),
+      sharp.pixels()));
 }
 
 TEST(MotionBlur, AveragesTheSubFrameRendersInLinearLight) {
@@ -55,14 +59,14 @@ TEST(MotionBlur, AveragesTheSubFrameRendersInLinearLight) {
   scene.output.motion_blur = {0.8, 4};
   const PreparedScene prepared = prepare_scene(scene, testing::pattern_image(64, 48));
   const Image blurred = render_frame(prepared, 5.0);
-  std::vector<double> sum(blurred.pixels.size(), 0.0);
+  std::vector<double> sum(blurred.pixels().size(), 0.0);
   for (double t : motion_blur_sample_times(scene.output.motion_blur, 5.0)) {
     const Image sub = render_pose(prepared, prepared.timeline.pose_at(t));
-    for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += sub.pixels[i];
+    for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += sub.pixels()[i];
   }
   double worst = 0.0;
   for (std::size_t i = 0; i < sum.size(); ++i) {
-    worst = std::max(worst, std::abs(sum[i] / 4.0 - blurred.pixels[i]));
+    worst = std::max(worst, std::abs(sum[i] / 4.0 - blurred.pixels()[i]));
   }
   EXPECT_LT(worst, 1e-6);
   // It differs from the sharp frame (the square moves during the shutter).
@@ -76,7 +80,7 @@ TEST(MotionBlur, AStillSceneIsUnchanged) {
   scene.output.motion_blur = {0.5, 4};
   const PreparedScene prepared = prepare_scene(scene, testing::pattern_image(64, 48));
   const Image sharp = render_pose(prepared, scene.cage);
-  EXPECT_EQ(render_frame(prepared, 3.0).pixels, sharp.pixels);
+  EXPECT_TRUE(std::ranges::equal(render_frame(prepared, 3.0).pixels(), sharp.pixels()));
 }
 
 TEST(MotionBlur, AFrameDoesNotDependOnFramesRenderedBeforeItOrThreads) {
@@ -87,8 +91,8 @@ TEST(MotionBlur, AFrameDoesNotDependOnFramesRenderedBeforeItOrThreads) {
   for (int f : scene.timeline.frames) in_order.push_back(render_frame(prepared, f));
   const PreparedScene fresh = prepare_scene(scene, testing::pattern_image(64, 48));
   ThreadLimit serial(1);
-  EXPECT_EQ(render_frame(fresh, 6).pixels, in_order[5].pixels);
-  EXPECT_EQ(render_frame(fresh, 2).pixels, in_order[1].pixels);
+  EXPECT_TRUE(std::ranges::equal(render_frame(fresh, 6).pixels(), in_order[5].pixels()));
+  EXPECT_TRUE(std::ranges::equal(render_frame(fresh, 2).pixels(), in_order[1].pixels()));
 }
 
 }  // namespace

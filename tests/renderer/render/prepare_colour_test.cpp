@@ -34,10 +34,10 @@ TEST(PrepareColour, SceneDeclarationReachesTheSource) {
   SceneLoadResult declared = grey_scene(dir, "image_colorspace: Linear\n");
   ASSERT_TRUE(declared.ok());
   EXPECT_EQ(declared.scene.image_colorspace, "Linear");
-  EXPECT_NEAR(prepare_scene(declared.scene).source.pixels[0], 128.0f / 255.0f, 2e-4);
+  EXPECT_NEAR(prepare_scene(declared.scene).source.pixels()[0], 128.0f / 255.0f, 2e-4);
   SceneLoadResult untagged = grey_scene(dir, "");
   ASSERT_TRUE(untagged.ok());
-  EXPECT_NEAR(prepare_scene(untagged.scene).source.pixels[0], OIIO::sRGB_to_linear(128.0f / 255.0f),
+  EXPECT_NEAR(prepare_scene(untagged.scene).source.pixels()[0], OIIO::sRGB_to_linear(128.0f / 255.0f),
               2e-4);
 }
 
@@ -49,8 +49,8 @@ TEST(PrepareColour, UnknownNameIsASceneErrorAtTheKey) {
     prepare_scene(r.scene);
     FAIL() << "an unknown colour space was accepted";
   } catch (const SceneError& e) {
-    ASSERT_EQ(e.diagnostics.size(), 1u);
-    const Diagnostic& d = e.diagnostics[0];
+    ASSERT_EQ(e.diagnostics().size(), 1u);
+    const Diagnostic& d = e.diagnostics()[0];
     EXPECT_EQ(d.location.line, 4);
     EXPECT_EQ(d.location.column, 19);
     EXPECT_NE(d.message.find("unknown colour space 'Lineer'"), std::string::npos) << d.message;

@@ -10,7 +10,7 @@
 
 #include "core/geometry.h"
 #include "core/polygon.h"
-#include "renderer/image/image.h"
+#include "morphox/image.h"
 
 namespace morphox::testing {
 
@@ -52,11 +52,11 @@ struct VisiblePixels {
 inline VisiblePixels visible_pixels(const Image& image, double threshold) {
   VisiblePixels v;
   auto visible = [&](int x, int y) {
-    return x >= 0 && y >= 0 && x < image.width &&
-           y<image.height&& double(image.at(x, y)[3])> threshold;
+    return x >= 0 && y >= 0 && x < image.width() &&
+           y<image.height()&& double(image.at(x, y)[3])> threshold;
   };
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
       if (!visible(x, y)) continue;
       v.all.push_back({x, y});
       if (!visible(x - 1, y) || !visible(x + 1, y) || !visible(x, y - 1) || !visible(x, y + 1)) {

@@ -119,7 +119,7 @@ TEST(TracedScene, RestPoseRenderReproducesTheSourceExactly) {
     ASSERT_TRUE(resolve_traced_cage(scene).empty());
     const PreparedScene prepared = prepare_scene(scene);
     const Image frame = render_frame(prepared, 1.0);
-    ASSERT_EQ(frame.width, prepared.source.width);
+    ASSERT_EQ(frame.width(), prepared.source.width());
     EXPECT_LE(testing::max_abs_difference(frame, prepared.source), 1e-6);
   }
 }

@@ -1,4 +1,4 @@
-#include "renderer/deform/refinement_poses.h"
+#include "renderer/render/refinement_poses.h"
 
 #include <algorithm>
 

@@ -6,7 +6,7 @@
 #include <memory>
 #include <utility>
 
-namespace morphox {
+namespace morphox::detail {
 
 template <typename T>
 struct DefaultInitAllocator : std::allocator<T> {
@@ -25,4 +25,4 @@ struct DefaultInitAllocator : std::allocator<T> {
   }
 };
 
-}  // namespace morphox
+}  // namespace morphox::detail

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "scene/scene.h"
+#include "morphox/scene.h"
 #include "scene/timeline.h"
 
 namespace morphox {

@@ -1,7 +1,7 @@
 // Which poses the mesh is refined for: keys for linear timelines, samples inside segments
 // that can leave the keys' hull (splines, overshooting easing).
 
-#include "renderer/deform/refinement_poses.h"
+#include "renderer/render/refinement_poses.h"
 
 #include <gtest/gtest.h>
 
