@@ -9,7 +9,7 @@ namespace morphox {
 
 /// Keeps large freed blocks (a 1080p float frame is 33 MB) in the heap for reuse. glibc
 /// otherwise maps and unmaps every block above its mmap threshold, so each frame would pay for
-/// thousands of fresh page faults on its output buffers (docs/performance.md).
+/// thousands of fresh page faults on its output buffers.
 /// Call once at program start, before threads are started.
 void keep_large_allocations_for_reuse();
 

@@ -13,7 +13,8 @@ constexpr OutputDepth float_depths[] = {OutputDepth::half, OutputDepth::float32}
 constexpr OutputDepth tiff_depths[] = {OutputDepth::uint8, OutputDepth::uint16,
                                        OutputDepth::float32};
 
-// Why these two: docs/performance.md, "Encoding".
+// Why these two: docs/scene-format.md, `output.compression` (PNG: 0.16–0.47× the time of zlib
+// level 6 at 0.92–1.07× its size; EXR: OIIO's default).
 constexpr Compression png_default{Compression::Format::png, ExrCompression::zips, 1,
                                   PngFilter::paeth, ZlibStrategy::rle};
 constexpr Compression exr_default{Compression::Format::exr, ExrCompression::zip};

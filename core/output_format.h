@@ -78,7 +78,7 @@ struct OutputFormat {
   std::string_view extension;           ///< lower case, with the dot: ".png"
   OutputDepth default_depth;            ///< the depth without `output.depth`
   std::span<const OutputDepth> depths;  ///< the depths `output.depth` may name, in enum order
-  /// Without `output.compression` (chosen by the encoding table of docs/performance.md);
+  /// Without `output.compression` (the choice: docs/scene-format.md, `output.compression`);
   /// nothing for formats without the setting (OIIO's own choice is used).
   std::optional<Compression> default_compression;
 };

@@ -3,7 +3,7 @@
 /// YAML nodes, with every problem recorded as a diagnostic and every field's position recorded
 /// in Scene::locations.
 ///
-/// yaml-cpp 0.7 pitfalls handled here (PIPELINE.md §6): marks are 0-based; nodes are only ever
+/// yaml-cpp 0.7 pitfalls handled here: marks are 0-based; nodes are only ever
 /// looked at through const references (a non-const operator[] inserts missing keys); duplicate
 /// keys are accepted silently by yaml-cpp, so maps are iterated and checked by hand.
 

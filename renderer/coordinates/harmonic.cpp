@@ -14,9 +14,9 @@ namespace morphox {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-// Most right-hand sides solved together (see solve()): wide enough that each entry of L is
-// reused across many columns while a block's rows stay in cache (the width is chosen in
-// docs/performance.md, "Sharp convex vertices … blocked solves").
+// Most right-hand sides solved together (see solve(), docs/math.md §2.3 step 4): wide enough
+// that each entry of L is reused across many columns while a block's rows stay in cache (widths
+// 8 and 64 measured slower than 32).
 constexpr std::size_t kMaxBlockWidth = 32;
 
 struct HarmonicSolver::Impl {
@@ -30,8 +30,8 @@ struct HarmonicSolver::Impl {
   std::vector<CageLocation> boundary_location;
   std::vector<int> interior_nodes;
   SparseMatrix k_ib;  // interior × boundary block of the stiffness matrix
-  // LDLᵀ with AMD ordering. Measured against SimplicialLLT on the benchmark meshes (see
-  // docs/performance.md): the same to within noise; LDLᵀ avoids square roots.
+  // LDLᵀ with AMD ordering (docs/math.md §2.3 step 4). Measured against SimplicialLLT on the
+  // benchmark meshes: the same to within noise; LDLᵀ avoids square roots.
   Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> cholesky;
 };
 

@@ -2,7 +2,7 @@
 /// PNG and OpenEXR without OpenImageIO: libpng (png_file.h) and OpenEXR (exr_file.h) called
 /// directly, producing the bytes and pixel values the OIIO module produces, so that a render
 /// of PNG or EXR frames from a PNG or EXR source never loads the module and its ~260 shared
-/// libraries (docs/performance.md, Start-up). image_module.cpp calls these first and the
+/// libraries (0.2–0.3 s of dynamic linking). image_module.cpp calls these first and the
 /// module for everything they leave (other formats, OpenColorIO names, unusual EXR layouts).
 
 #include <atomic>

@@ -46,8 +46,8 @@ const OIIO::ColorConfig& colour_config() {
   return config;
 }
 
-// The colour space of a file without a tag: integer files are display-referred sRGB
-// (DESIGN.md "Colour"), float files scene-linear.
+// The colour space of a file without a tag: integer files are display-referred sRGB, float
+// files scene-linear (docs/scene-format.md, "Source colour").
 std::string default_colour_space(const OIIO::ImageSpec& spec) {
   const OIIO::TypeDesc::BASETYPE base = OIIO::TypeDesc::BASETYPE(spec.format.basetype);
   const bool floating = base == OIIO::TypeDesc::HALF || base == OIIO::TypeDesc::FLOAT ||

@@ -21,7 +21,7 @@ void InterpolationErrors::reserve_vertices(std::size_t count) {
 void InterpolationErrors::reserve_faces(std::size_t count) {
   // Each face of the first round adds about 1.5 edges and a centroid, and the later rounds
   // add several times that when refinement grows the mesh (the 4K zig-zag ring of
-  // docs/performance.md: 10 edges and 2 centroids per first-round face in all). Reserved once:
+  // tools/bench/bench_scale.cpp: 10 edges and 2 centroids per first-round face). Reserved once:
   // each doubling rehashed the table into fresh pages, 1–2 s of serial time on that mesh.
   edge_errors_.reserve(count * 8);
   face_errors_.reserve(count * 2);

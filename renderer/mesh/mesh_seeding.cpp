@@ -22,7 +22,7 @@ constexpr double kDyadic = 1073741824.0;
 // √2 × the field's smallest size in it, away from the cage: lattice edges then fall within a
 // factor √2 of the field (rounding the level in log scale) instead of in (h/2, h] — which meshed
 // about 1.6× the triangles the bound needs, at a quarter to half of the tolerance
-// (docs/performance.md). The cells the check then finds too coarse it splits. Without the
+// (docs/math.md §4.2). The cells the check then finds too coarse it splits. Without the
 // check (harmonic meshes, sized a priori) cells keep to the field's size.
 constexpr double kSeedRounding = 1.41421356237309505;
 

@@ -36,9 +36,10 @@ class SizeField {
   /// has a c·r^λ term, λ = π/θ < 2, c ∝ ℓ^−λ (ℓ: the shorter edge at the vertex), which P1
   /// interpolates with error ∝ h²·c·λ|1 − λ|·r^(λ−2). Equidistributing it to the tolerance τ:
   /// h = kSingularScale·sqrt(τ / max(λ|1 − λ|, kStraightFloor))·ℓ·(r/ℓ)^(1 − λ/2) (scale
-  /// invariant, like the mean value vertex term). Calibrated together with kSmoothReach
-  /// (docs/performance.md): coarser scales miss the map-error target next to reflex
-  /// vertices, finer ones add many nodes for little gain.
+  /// invariant, like the mean value vertex term; docs/math.md §4.2, the size field). Calibrated
+  /// together with kSmoothReach on the 2009 study's workload and the 1080p 64-vertex star:
+  /// coarser scales miss the error targets next to reflex vertices, finer ones add many nodes
+  /// for little gain.
   static constexpr double kSingularScale = 1.2;
   /// Near θ = π the factor λ|1 − λ| vanishes but the singularity does not: the hat functions
   /// kink there, and at θ = π itself that gives an r·log r term (second derivatives ∝ 1/(ℓ·r),
@@ -51,7 +52,7 @@ class SizeField {
   /// value coordinates' second derivatives still grow like 1/(ℓ·d) there. Within
   /// kSmoothReach·ℓ of such a vertex the criterion is not applied (neither its a-priori sizes
   /// nor the a-posteriori check): the plain grading decides, which saves the nodes the mean
-  /// value criterion would spend there; smaller reaches save fewer (docs/performance.md).
+  /// value criterion would spend there; smaller reaches save fewer (docs/math.md §4.2).
   /// (Not at right angles: the r² term there is smooth too, but without the check rectangles
   /// keep clearly larger errors.)
   static constexpr double kSmoothAngle = 3.14159265358979323846 / 3.0;

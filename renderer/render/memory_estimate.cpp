@@ -16,10 +16,10 @@
 namespace morphox {
 namespace {
 
-// Calibrated against built meshes (docs/performance.md, *Scale*): the vertex grading adds
-// about kGradingNodes · θ · δ / τ_px vertices at a cage vertex of angle θ (radians, the
-// meshed side) bent δ px by the poses (the integral of the vertex size field), and the
-// a-posteriori check about kCheckFactor on top of the a-priori count.
+// Calibrated against built meshes (the zig-zag rings of tools/bench/bench_scale.cpp): the
+// vertex grading adds about kGradingNodes · θ · δ / τ_px vertices at a cage vertex of angle θ
+// (radians, the meshed side) bent δ px by the poses (the integral of the vertex size field,
+// docs/math.md §4.2), and the a-posteriori check about kCheckFactor on top of the a-priori count.
 constexpr double kGradingNodes = 1.0 / (8.0 * 1.7320508075688772);
 constexpr double kCheckFactor = 3.5;
 // Per mesh vertex: the CGAL triangulation while building (vertex, two faces, handles and the

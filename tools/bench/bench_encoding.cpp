@@ -1,7 +1,7 @@
 // Frame encoding alone: write_frame of one finished 1920 × 1080 frame per PNG zlib level and
 // row filter, and per EXR compression method (half RGBA), on three plates. Each write is one
 // frame on one thread (as render_sequence writes them); the file's size is the `bytes` counter.
-// The table and the defaults chosen from it are in docs/performance.md, "Encoding".
+// The defaults chosen from its table are explained in docs/scene-format.md, `output.compression`.
 
 #include <benchmark/benchmark.h>
 

@@ -1,5 +1,5 @@
 // Harmonic coordinates (issue 3): our FEM solve against
-//   1. the seed's own method (§3 of seed/MorphoxX-2009.txt): a pixel mask and Jacobi sweeps
+//   1. the 2009 study's own method (docs/math.md §2.2): a pixel mask and Jacobi sweeps
 //      on a 300 × 457 image with a 29-vertex cage, 100 … 25,000 sweeps, timed and compared
 //      with our converged solution;
 //   2. CGAL 5.5's Harmonic_coordinates_2 + Delaunay_domain_2 on a 1920 × 1080 frame with a
@@ -120,7 +120,7 @@ std::vector<Vec2> interior_samples(const std::vector<Vec2>& cage, int count, std
 // Reference solutions: plain meshes with the spacing given and 1/16 of the default
 // tolerance, so the graded sizes at reflex vertices are 4× finer too (a plain mesh with the
 // default tolerance is no finer there than the mesh under test). Validated against
-// independent, more strongly graded 1.5–2.7M-node solves (docs/performance.md). Expensive:
+// independent, more strongly graded 1.5–2.7M-node solves (to 0.013 px at 1080p). Expensive:
 // computed once per (cage, spacing) and kept.
 const Field& reference_field(const std::string& name, const std::vector<Vec2>& cage,
                              double spacing) {

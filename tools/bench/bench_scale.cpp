@@ -1,7 +1,7 @@
 // Scale: prepare time, per-frame time, mesh size, table bytes and peak memory of a zig-zag ring
 // of n vertices (radii 0.4·min(w, h)·(1 ± 0.05)) morphing to its circle, against n at 1080p
 // and against the plate size at n = 64, for each coordinate method, and the 4K / n = 1024 case
-// (docs/performance.md, *Scale*). Peak memory is the process's (getrusage), so run one case per
+// (docs/performance.md, scale rows). Peak memory is the process's (getrusage), so run one case per
 // process:
 //   morphox_bench --benchmark_format=json \
 //     --benchmark_filter='scale_case/mean_value_clear/n:1024/plate:1080/'

@@ -1,5 +1,5 @@
 // cgal_harmonic_points: CGAL 5.5's Harmonic_coordinates_2 as a whole process, the reference
-// that `morphox coords --method harmonic` is timed against (docs/performance.md, "Start-up"):
+// that `morphox coords --method harmonic` is timed against (tools/bench/process_figures.py):
 //   cgal_harmonic_points CAGE_FILE POINTS_FILE MAX_EDGE [SEED_X SEED_Y]
 // Files as for `morphox coords`: one "x y" per line. Meshes the cage with
 // Delaunay_domain_2::create(MAX_EDGE, seed) (seed: a point inside, default the vertex average),

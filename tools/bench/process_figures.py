@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Whole-process figures for docs/performance.md ("Start-up"): wall time and peak RSS of
+"""Whole-process figures for docs/performance.md (its start-up rows): wall time and peak RSS of
 morphox commands that touch no image against a bare C++ program (and one linked only against
 OpenImageIO, the old start-up), render's fixed cost, and `morphox coords --method harmonic`
 against CGAL's Harmonic_coordinates_2 (tools/bench/cgal_harmonic_points) on the same 2,000

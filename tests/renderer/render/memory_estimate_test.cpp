@@ -54,7 +54,7 @@ std::string refusal(const Scene& scene, int w, int h, std::uint64_t limit) {
   return "";
 }
 
-// The stated factor (docs/performance.md, *Scale*): the estimate is within kFactor of the
+// The stated factor (docs/math.md §6.4): the estimate is within kFactor of the
 // vertices and table bytes of the mesh actually built.
 constexpr double kFactor = 5.0;
 
