@@ -11,24 +11,12 @@ namespace morphox {
 namespace {
 
 using testing::all_errors;
+using testing::expect_one_error;
+using testing::load_test_scene;
 const std::string& head = testing::square_scene_head;
 
-SceneLoadResult load(const std::string& text) {
-  return load_scene_string(text, "s.yaml", "/shots/a");
-}
-
-// Expects exactly one error, at line:column, whose message contains `fragment`.
-void expect_error(const std::string& text, int line, int column, const std::string& fragment) {
-  SceneLoadResult r = load(text);
-  ASSERT_EQ(r.errors.size(), 1u) << all_errors(r);
-  EXPECT_EQ(r.errors[0].location.line, line) << all_errors(r);
-  EXPECT_EQ(r.errors[0].location.column, column) << all_errors(r);
-  EXPECT_NE(r.errors[0].message.find(fragment), std::string::npos) << all_errors(r);
-  EXPECT_EQ(r.errors[0].file, "s.yaml");
-}
-
 TEST(SceneLoad, MinimalSceneAndDefaults) {
-  SceneLoadResult r = load(head);
+  SceneLoadResult r = load_test_scene(head);
   ASSERT_TRUE(r.ok()) << all_errors(r);
   const Scene& s = r.scene;
   EXPECT_EQ(s.file, "s.yaml");
@@ -52,7 +40,7 @@ TEST(SceneLoad, MinimalSceneAndDefaults) {
 }
 
 TEST(SceneLoad, FullDesignExample) {
-  SceneLoadResult r = load(R"(morphox: 1
+  SceneLoadResult r = load_test_scene(R"(morphox: 1
 image: star.png
 canvas:
   size: [512, 256]
@@ -160,7 +148,7 @@ TEST(SceneLoad, FileLoadingUsesTheFilesFolder) {
 
 TEST(SceneLoad, FpsForms) {
   auto fps = [](const std::string& value) {
-    SceneLoadResult r = load(head + "timeline: {fps: " + value + "}\n");
+    SceneLoadResult r = load_test_scene(head + "timeline: {fps: " + value + "}\n");
     EXPECT_TRUE(r.ok()) << value << "\n" << all_errors(r);
     return std::pair(r.scene.timeline.fps.numerator, r.scene.timeline.fps.denominator);
   };
@@ -169,42 +157,42 @@ TEST(SceneLoad, FpsForms) {
   EXPECT_EQ(fps("29.97"), std::pair(30000, 1001));
   EXPECT_EQ(fps("23.976"), std::pair(24000, 1001));
   EXPECT_EQ(fps("\"48/2\""), std::pair(24, 1));
-  expect_error(head + "timeline: {fps: 0}\n", 4, 17, "greater than 0");
-  expect_error(head + "timeline: {fps: -24}\n", 4, 17, "greater than 0");
-  expect_error(head + "timeline: {fps: 24/0}\n", 4, 17, "greater than 0");
-  expect_error(head + "timeline: {fps: fast}\n", 4, 17, "frame rate");
+  expect_one_error(head + "timeline: {fps: 0}\n", 4, 17, "greater than 0");
+  expect_one_error(head + "timeline: {fps: -24}\n", 4, 17, "greater than 0");
+  expect_one_error(head + "timeline: {fps: 24/0}\n", 4, 17, "greater than 0");
+  expect_one_error(head + "timeline: {fps: fast}\n", 4, 17, "frame rate");
 }
 
 TEST(SceneLoad, DefaultFramesSpanTheKeys) {
-  SceneLoadResult r = load(head +
-                           "timeline:\n  keys:\n    - {frame: 3, pose: rest}\n"
-                           "    - {frame: 6, pose: rest}\n");
+  SceneLoadResult r = load_test_scene(head +
+                                      "timeline:\n  keys:\n    - {frame: 3, pose: rest}\n"
+                                      "    - {frame: 6, pose: rest}\n");
   ASSERT_TRUE(r.ok()) << all_errors(r);
   EXPECT_EQ(r.scene.timeline.frames, (std::vector<int>{3, 4, 5, 6}));
 }
 
 TEST(SceneLoad, ExteriorDefaultsDependOnMethod) {
   for (const char* method : {"harmonic", "green"}) {
-    SceneLoadResult r = load(head + "coordinates: {method: " + method + "}\n");
+    SceneLoadResult r = load_test_scene(head + "coordinates: {method: " + method + "}\n");
     EXPECT_EQ(r.scene.coordinates.exterior, Exterior::clear) << method;
   }
-  SceneLoadResult r = load(head + "coordinates: {method: harmonic, exterior: deform}\n");
+  SceneLoadResult r = load_test_scene(head + "coordinates: {method: harmonic, exterior: deform}\n");
   EXPECT_EQ(r.scene.coordinates.exterior, Exterior::deform);
 }
 
 TEST(SceneLoad, OutputDepthDefaultsPerFormat) {
-  SceneLoadResult r = load(head + "output: {path: a.####.exr}\n");
+  SceneLoadResult r = load_test_scene(head + "output: {path: a.####.exr}\n");
   ASSERT_TRUE(r.ok()) << all_errors(r);
   EXPECT_EQ(r.scene.output.depth, OutputDepth::half);
-  r = load(head + "output: {path: a.####.PNG, depth: 16}\n");
+  r = load_test_scene(head + "output: {path: a.####.PNG, depth: 16}\n");
   ASSERT_TRUE(r.ok()) << all_errors(r);
   EXPECT_EQ(r.scene.output.depth, OutputDepth::uint16);
-  r = load(head + "output: {path: a.####.tif, depth: float}\n");
+  r = load_test_scene(head + "output: {path: a.####.tif, depth: float}\n");
   ASSERT_TRUE(r.ok()) << all_errors(r);
 }
 
 TEST(SceneLoad, PoseOperationDetails) {
-  SceneLoadResult r = load(head + R"(timeline:
+  SceneLoadResult r = load_test_scene(head + R"(timeline:
   keys:
     - frame: 1
       pose:
@@ -229,141 +217,146 @@ TEST(SceneLoad, PoseOperationDetails) {
 // ---- errors, one kind per test, each at its exact line and column ----
 
 TEST(SceneErrors, InvalidYaml) {
-  expect_error(head + "timeline: {fps: [24}\n", 4, 20, "invalid YAML");
+  expect_one_error(head + "timeline: {fps: [24}\n", 4, 20, "invalid YAML");
 }
 
 TEST(SceneErrors, EmptyScene) {
-  expect_error("", 1, 1, "empty");
+  expect_one_error("", 1, 1, "empty");
 }
 
 TEST(SceneErrors, UnknownKeys) {
-  expect_error(head + "colour: red\n", 4, 1, "unknown key 'colour'");
-  expect_error(head + "coordinates:\n  mesh: {spacing: 4, size: 3}\n", 5, 22,
-               "unknown key 'size' in coordinates.mesh");
-  expect_error(
+  expect_one_error(head + "colour: red\n", 4, 1, "unknown key 'colour'");
+  expect_one_error(head + "coordinates:\n  mesh: {spacing: 4, size: 3}\n", 5, 22,
+                   "unknown key 'size' in coordinates.mesh");
+  expect_one_error(
       head + "timeline:\n  keys:\n    - {frame: 1, pose: {rotate: {degrees: 3, pivt: [0, 0]}}}\n",
       6, 46, "unknown key 'pivt'");
 }
 
 TEST(SceneErrors, DuplicateKeys) {
-  expect_error(head + "image: other.png\n", 4, 1, "duplicate key 'image'");
-  expect_error(head + "canvas: {size: [1, 1], size: [2, 2]}\n", 4, 24,
-               "duplicate key 'size' in canvas (first given at line 4)");
+  expect_one_error(head + "image: other.png\n", 4, 1, "duplicate key 'image'");
+  expect_one_error(head + "canvas: {size: [1, 1], size: [2, 2]}\n", 4, 24,
+                   "duplicate key 'size' in canvas (first given at line 4)");
 }
 
 TEST(SceneErrors, WrongTypes) {
-  expect_error(head + "canvas: {offset: [1, x]}\n", 4, 22, "canvas.offset[1]: expected a number");
-  expect_error(head + "canvas: {offset: [1, '2']}\n", 4, 22, "expected a number, got '2'");
-  expect_error(head + "coordinates: fast\n", 4, 14, "coordinates: expected a map");
-  expect_error(head + "timeline:\n  keys:\n    - {frame: 1.5, pose: rest}\n", 6, 15,
-               "expected a whole number, got '1.5'");
-  expect_error(head + "timeline: {keys: {frame: 1}}\n", 4, 18, "timeline.keys: expected a list");
-  expect_error(head + "coordinates: {method: mvc}\n", 4, 23,
-               "expected mean-value, harmonic or green, got 'mvc'");
+  expect_one_error(head + "canvas: {offset: [1, x]}\n", 4, 22,
+                   "canvas.offset[1]: expected a number");
+  expect_one_error(head + "canvas: {offset: [1, '2']}\n", 4, 22, "expected a number, got '2'");
+  expect_one_error(head + "coordinates: fast\n", 4, 14, "coordinates: expected a map");
+  expect_one_error(head + "timeline:\n  keys:\n    - {frame: 1.5, pose: rest}\n", 6, 15,
+                   "expected a whole number, got '1.5'");
+  expect_one_error(head + "timeline: {keys: {frame: 1}}\n", 4, 18,
+                   "timeline.keys: expected a list");
+  expect_one_error(head + "coordinates: {method: mvc}\n", 4, 23,
+                   "expected mean-value, harmonic or green, got 'mvc'");
 }
 
 TEST(SceneErrors, Version) {
-  expect_error("morphox: 2\nimage: a.png\ncage: [[0, 0], [1, 0], [0, 1]]\n", 1, 10,
-               "version 2 is not supported");
-  expect_error("image: a.png\ncage: [[0, 0], [1, 0], [0, 1]]\n", 1, 1,
-               "missing required key 'morphox'");
+  expect_one_error("morphox: 2\nimage: a.png\ncage: [[0, 0], [1, 0], [0, 1]]\n", 1, 10,
+                   "version 2 is not supported");
+  expect_one_error("image: a.png\ncage: [[0, 0], [1, 0], [0, 1]]\n", 1, 1,
+                   "missing required key 'morphox'");
 }
 
 TEST(SceneErrors, MissingRequiredKeysAtTheParentMap) {
-  expect_error("morphox: 1\ncage: [[0, 0], [1, 0], [0, 1]]\n", 1, 1,
-               "missing required key 'image'");
-  expect_error(head + "timeline:\n  keys:\n    - pose: rest\n", 6, 7,
-               "missing required key 'frame' in timeline.keys[0]");
-  expect_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {rotate: {pivot: [0, 0]}}}\n", 6,
-               33, "missing required key 'degrees' in timeline.keys[0].pose.rotate");
+  expect_one_error("morphox: 1\ncage: [[0, 0], [1, 0], [0, 1]]\n", 1, 1,
+                   "missing required key 'image'");
+  expect_one_error(head + "timeline:\n  keys:\n    - pose: rest\n", 6, 7,
+                   "missing required key 'frame' in timeline.keys[0]");
+  expect_one_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {rotate: {pivot: [0, 0]}}}\n",
+                   6, 33, "missing required key 'degrees' in timeline.keys[0].pose.rotate");
 }
 
 TEST(SceneErrors, EmptyValueReportedAtItsKey) {
-  expect_error(head + "image2:\n", 4, 1, "unknown key 'image2'");
-  expect_error(head + "sampling:\n  filter:\n", 5, 3, "sampling.filter: expected");
+  expect_one_error(head + "image2:\n", 4, 1, "unknown key 'image2'");
+  expect_one_error(head + "sampling:\n  filter:\n", 5, 3, "sampling.filter: expected");
 }
 
 TEST(SceneErrors, CageProblems) {
-  expect_error("morphox: 1\nimage: a.png\ncage: [[0, 0], [1, 0]]\n", 3, 7,
-               "needs at least 3 vertices, got 2");
-  expect_error("morphox: 1\nimage: a.png\ncage: [[0, 0], [10, 10], [10, 0], [0, 10]]\n", 3, 7,
-               "edges 0 (vertex 0 → 1) and 2 (vertex 2 → 3)");
-  expect_error("morphox: 1\nimage: a.png\ncage: [[0, 0], [10, 0], [0, 10], [10, 0]]\n", 3, 7,
-               "vertices 1 and 3 are both at (10, 0)");
-  expect_error("morphox: 1\nimage: a.png\ncage: [[0, 0], [5, 5], [10, 10]]\n", 3, 7,
-               "not a simple polygon");
+  expect_one_error("morphox: 1\nimage: a.png\ncage: [[0, 0], [1, 0]]\n", 3, 7,
+                   "needs at least 3 vertices, got 2");
+  expect_one_error("morphox: 1\nimage: a.png\ncage: [[0, 0], [10, 10], [10, 0], [0, 10]]\n", 3, 7,
+                   "edges 0 (vertex 0 → 1) and 2 (vertex 2 → 3)");
+  expect_one_error("morphox: 1\nimage: a.png\ncage: [[0, 0], [10, 0], [0, 10], [10, 0]]\n", 3, 7,
+                   "vertices 1 and 3 are both at (10, 0)");
+  expect_one_error("morphox: 1\nimage: a.png\ncage: [[0, 0], [5, 5], [10, 10]]\n", 3, 7,
+                   "not a simple polygon");
   // A malformed cage is reported once, not again as "too few vertices".
-  expect_error("morphox: 1\nimage: a.png\ncage: [[0, 0], [1], [0, 1]]\n", 3, 16,
-               "cage[1]: expected a point [x, y], got a list of 1 values");
-  expect_error("morphox: 1\nimage: a.png\ncage: 5\n", 3, 7, "cage: expected a list of points");
+  expect_one_error("morphox: 1\nimage: a.png\ncage: [[0, 0], [1], [0, 1]]\n", 3, 16,
+                   "cage[1]: expected a point [x, y], got a list of 1 values");
+  expect_one_error("morphox: 1\nimage: a.png\ncage: 5\n", 3, 7, "cage: expected a list of points");
 }
 
 TEST(SceneErrors, PoseVertexCountDiffersFromCage) {
-  expect_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: [[0, 0], [1, 0], [0, 1]]}\n", 6,
-               24, "has 3 vertices, but the cage has 4");
+  expect_one_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: [[0, 0], [1, 0], [0, 1]]}\n",
+                   6, 24, "has 3 vertices, but the cage has 4");
 }
 
 TEST(SceneErrors, KeyFramesMustIncreaseStrictly) {
-  expect_error(head +
-                   "timeline:\n  keys:\n    - {frame: 5, pose: rest}\n"
-                   "    - {frame: 5, pose: rest}\n",
-               7, 15, "frame 5 follows frame 5");
-  expect_error(head +
-                   "timeline:\n  keys:\n    - {frame: 5, pose: rest}\n"
-                   "    - {frame: 2, pose: rest}\n",
-               7, 15, "must increase strictly");
+  expect_one_error(head +
+                       "timeline:\n  keys:\n    - {frame: 5, pose: rest}\n"
+                       "    - {frame: 5, pose: rest}\n",
+                   7, 15, "frame 5 follows frame 5");
+  expect_one_error(head +
+                       "timeline:\n  keys:\n    - {frame: 5, pose: rest}\n"
+                       "    - {frame: 2, pose: rest}\n",
+                   7, 15, "must increase strictly");
 }
 
 TEST(SceneErrors, FramesSpec) {
-  expect_error(head + "timeline: {frames: 1-10foo}\n", 4, 20, "'1-10foo'");
-  expect_error(head + "timeline: {frames: \"1,,2\"}\n", 4, 20, "empty item");
+  expect_one_error(head + "timeline: {frames: 1-10foo}\n", 4, 20, "'1-10foo'");
+  expect_one_error(head + "timeline: {frames: \"1,,2\"}\n", 4, 20, "empty item");
 }
 
 TEST(SceneErrors, CanvasChecks) {
-  expect_error(head + "canvas: {size: [0, 10]}\n", 4, 17, "must be greater than 0");
-  expect_error(head + "canvas: {size: [10, 1.5]}\n", 4, 21, "expected a whole number");
-  expect_error(head + "canvas: {background: [0, 0, 0]}\n", 4, 22,
-               "expected 4 numbers [r, g, b, a], got 3 values");
+  expect_one_error(head + "canvas: {size: [0, 10]}\n", 4, 17, "must be greater than 0");
+  expect_one_error(head + "canvas: {size: [10, 1.5]}\n", 4, 21, "expected a whole number");
+  expect_one_error(head + "canvas: {background: [0, 0, 0]}\n", 4, 22,
+                   "expected 4 numbers [r, g, b, a], got 3 values");
 }
 
 TEST(SceneErrors, OutputChecks) {
-  expect_error(head + "output: {path: out.gif}\n", 4, 16, "unsupported image format '.gif'");
-  expect_error(head + "output: {path: a.png, depth: half}\n", 4, 30,
-               "half is not valid for .png (expected 8 or 16)");
-  expect_error(head + "output: {path: a.exr, depth: 8}\n", 4, 30, "expected half or float");
-  expect_error(head + "output: {path: a.exr, depth: 12}\n", 4, 30, "expected 8, 16, half or float");
-  expect_error(head + "output: {path: a.png, passes: [rgba, st]}\n", 4, 38, "needs an .exr output");
-  expect_error(head + "output: {path: a.exr, passes: [rgba, rgba]}\n", 4, 38, "listed twice");
+  expect_one_error(head + "output: {path: out.gif}\n", 4, 16, "unsupported image format '.gif'");
+  expect_one_error(head + "output: {path: a.png, depth: half}\n", 4, 30,
+                   "half is not valid for .png (expected 8 or 16)");
+  expect_one_error(head + "output: {path: a.exr, depth: 8}\n", 4, 30, "expected half or float");
+  expect_one_error(head + "output: {path: a.exr, depth: 12}\n", 4, 30,
+                   "expected 8, 16, half or float");
+  expect_one_error(head + "output: {path: a.png, passes: [rgba, st]}\n", 4, 38,
+                   "needs an .exr output");
+  expect_one_error(head + "output: {path: a.exr, passes: [rgba, rgba]}\n", 4, 38, "listed twice");
 }
 
 TEST(SceneErrors, PoseReferences) {
-  expect_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {move: {4: [1, 1]}}}\n", 6, 32,
-               "vertex 4 does not exist (the cage has 4 vertices, 0 to 3)");
-  expect_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {move: {x: [1, 1]}}}\n", 6, 32,
-               "keys must be vertex indices");
-  expect_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: previous}\n", 6, 24,
-               "'previous' on the first key");
-  expect_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {from: previous}}\n", 6, 31,
-               "'previous' on the first key");
-  expect_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {from: somewhere}}\n", 6, 31,
-               "expected rest, previous or 'key N'");
+  expect_one_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {move: {4: [1, 1]}}}\n", 6,
+                   32, "vertex 4 does not exist (the cage has 4 vertices, 0 to 3)");
+  expect_one_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {move: {x: [1, 1]}}}\n", 6,
+                   32, "keys must be vertex indices");
+  expect_one_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: previous}\n", 6, 24,
+                   "'previous' on the first key");
+  expect_one_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {from: previous}}\n", 6, 31,
+                   "'previous' on the first key");
+  expect_one_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {from: somewhere}}\n", 6, 31,
+                   "expected rest, previous or 'key N'");
 }
 
 TEST(SceneErrors, NumericRanges) {
-  expect_error(head + "coordinates: {mesh: {spacing: 0}}\n", 4, 31, "must be greater than 0");
-  expect_error(head + "coordinates: {mesh: {spacing: -2}}\n", 4, 31, "must be greater than 0");
-  expect_error(head +
-                   "timeline:\n  keys:\n    - {frame: 1, pose: {circle: {center: [0, 0], "
-                   "radius: 0}}}\n",
-               6, 58, "must be greater than 0");
-  expect_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: rest, ease: [1.5, 0, 0.5, 1]}\n",
-               6, 37, "x1 must lie in [0, 1]");
-  expect_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: rest, ease: wobble}\n", 6, 36,
-               "expected linear, ease, ease-in");
+  expect_one_error(head + "coordinates: {mesh: {spacing: 0}}\n", 4, 31, "must be greater than 0");
+  expect_one_error(head + "coordinates: {mesh: {spacing: -2}}\n", 4, 31, "must be greater than 0");
+  expect_one_error(head +
+                       "timeline:\n  keys:\n    - {frame: 1, pose: {circle: {center: [0, 0], "
+                       "radius: 0}}}\n",
+                   6, 58, "must be greater than 0");
+  expect_one_error(
+      head + "timeline:\n  keys:\n    - {frame: 1, pose: rest, ease: [1.5, 0, 0.5, 1]}\n", 6, 37,
+      "x1 must lie in [0, 1]");
+  expect_one_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: rest, ease: wobble}\n", 6, 36,
+                   "expected linear, ease, ease-in");
 }
 
 TEST(SceneErrors, GreenOpenEdgesOutOfRange) {
-  SceneLoadResult r = load(head + "coordinates:\n  green: {open_edges: [1, 4]}\n");
+  SceneLoadResult r = load_test_scene(head + "coordinates:\n  green: {open_edges: [1, 4]}\n");
   ASSERT_EQ(r.errors.size(), 1u) << all_errors(r);
   EXPECT_EQ(r.errors[0].location.line, 5);
   EXPECT_EQ(r.errors[0].location.column, 27);
@@ -371,21 +364,23 @@ TEST(SceneErrors, GreenOpenEdgesOutOfRange) {
 }
 
 TEST(SceneErrors, GreenRefusesExteriorDeformAndInverseMapping) {
-  SceneLoadResult ok = load(head + "coordinates: {method: green, green: {open_edges: [1]}}\n");
+  SceneLoadResult ok =
+      load_test_scene(head + "coordinates: {method: green, green: {open_edges: [1]}}\n");
   EXPECT_TRUE(ok.ok()) << all_errors(ok);
   EXPECT_EQ(ok.scene.coordinates.exterior, Exterior::clear);
   SceneLoadResult r =
-      load(head + "coordinates: {method: green, exterior: deform, mapping: inverse}\n");
+      load_test_scene(head + "coordinates: {method: green, exterior: deform, mapping: inverse}\n");
   ASSERT_EQ(r.errors.size(), 2u) << all_errors(r);
   EXPECT_NE(all_errors(r).find("'deform' is not available for green"), std::string::npos);
   EXPECT_NE(all_errors(r).find("'inverse' is not available for green"), std::string::npos);
 }
 
 TEST(SceneErrors, GroupsOutOfRangeAndUnknownGroupNames) {
-  SceneLoadResult r = load(head +
-                           "groups: {arm: [0, 9]}\n"
-                           "timeline:\n  keys:\n"
-                           "    - {frame: 1, pose: {translate: {by: [1, 0], group: leg}}}\n");
+  SceneLoadResult r =
+      load_test_scene(head +
+                      "groups: {arm: [0, 9]}\n"
+                      "timeline:\n  keys:\n"
+                      "    - {frame: 1, pose: {translate: {by: [1, 0], group: leg}}}\n");
   std::string text = all_errors(r);
   EXPECT_EQ(r.errors.size(), 2u) << text;
   EXPECT_NE(text.find("s.yaml:4:19: error: groups.arm: vertex 9 does not exist"), std::string::npos)
@@ -397,17 +392,18 @@ TEST(SceneErrors, GroupsOutOfRangeAndUnknownGroupNames) {
 }
 
 TEST(SceneErrors, MoveInAGroupOnlyNamesMembers) {
-  SceneLoadResult r = load(head +
-                           "groups: {arm: [1, 2]}\n"
-                           "timeline:\n  keys:\n"
-                           "    - {frame: 1, pose: {move: {group: arm, 1: [1, 0], 0: [2, 0]}}}\n");
+  SceneLoadResult r =
+      load_test_scene(head +
+                      "groups: {arm: [1, 2]}\n"
+                      "timeline:\n  keys:\n"
+                      "    - {frame: 1, pose: {move: {group: arm, 1: [1, 0], 0: [2, 0]}}}\n");
   ASSERT_EQ(r.errors.size(), 1u) << all_errors(r);
   EXPECT_NE(all_errors(r).find("vertex 0 is not in group 'arm'"), std::string::npos)
       << all_errors(r);
 }
 
 TEST(SceneErrors, EveryProblemIsReportedAtOnceInFileOrder) {
-  SceneLoadResult r = load(R"(morphox: 1
+  SceneLoadResult r = load_test_scene(R"(morphox: 1
 image: [a]
 cage: [[0, 0], [1, 0]]
 sampling: {filter: bilinear, filter: nearest}
@@ -436,39 +432,42 @@ output: {path: out.bmp}
 }
 
 TEST(SceneKeys, FromKeyIsParsed) {
-  SceneLoadResult r = load(head +
-                           "timeline:\n  keys:\n    - {frame: 1, pose: rest}\n"
-                           "    - {frame: 5, pose: {from: key 1, translate: [1, 0]}}\n");
+  SceneLoadResult r = load_test_scene(head +
+                                      "timeline:\n  keys:\n    - {frame: 1, pose: rest}\n"
+                                      "    - {frame: 5, pose: {from: key 1, translate: [1, 0]}}\n");
   ASSERT_TRUE(r.ok()) << all_errors(r);
   EXPECT_EQ(r.scene.timeline.keys[1].pose.base, PoseSpec::Base::key);
   EXPECT_EQ(r.scene.timeline.keys[1].pose.base_key_frame, 1);
 }
 
 TEST(SceneKeys, FromKeyMustNameAnEarlierKey) {
-  SceneLoadResult r = load(head + "timeline:\n  keys:\n    - {frame: 1, pose: {from: key 3}}\n");
+  SceneLoadResult r =
+      load_test_scene(head + "timeline:\n  keys:\n    - {frame: 1, pose: {from: key 3}}\n");
   ASSERT_EQ(r.errors.size(), 1u) << all_errors(r);
   EXPECT_NE(all_errors(r).find("names no earlier key"), std::string::npos);
 }
 
 TEST(SceneKeys, EasingParsedFully) {
-  SceneLoadResult r = load(head +
-                           "timeline:\n  keys:\n    - {frame: 1, pose: rest, ease: ease-in-out}\n"
-                           "    - {frame: 2, pose: rest, ease: [0.1, -0.5, 0.9, 1.5]}\n");
+  SceneLoadResult r =
+      load_test_scene(head +
+                      "timeline:\n  keys:\n    - {frame: 1, pose: rest, ease: ease-in-out}\n"
+                      "    - {frame: 2, pose: rest, ease: [0.1, -0.5, 0.9, 1.5]}\n");
   EXPECT_TRUE(r.ok()) << all_errors(r);
   EXPECT_EQ(r.scene.timeline.keys[0].ease.bezier, (std::array<double, 4>{0.42, 0, 0.58, 1}));
   EXPECT_EQ(r.scene.timeline.keys[1].ease.bezier, (std::array<double, 4>{0.1, -0.5, 0.9, 1.5}));
 }
 
 TEST(SceneLoad, EveryChoiceIsAccepted) {
-  SceneLoadResult r = load(head +
-                           "coordinates: {mapping: inverse}\nsampling: {filter: bicubic}\n"
-                           "timeline:\n  interpolation: step\n  keys:\n"
-                           "    - {frame: 1, pose: rest, interpolation: linear, ease: linear}\n");
+  SceneLoadResult r =
+      load_test_scene(head +
+                      "coordinates: {mapping: inverse}\nsampling: {filter: bicubic}\n"
+                      "timeline:\n  interpolation: step\n  keys:\n"
+                      "    - {frame: 1, pose: rest, interpolation: linear, ease: linear}\n");
   EXPECT_TRUE(r.ok()) << all_errors(r);
 }
 
 TEST(SceneLocations, LocationOfFallsBackToParents) {
-  SceneLoadResult r = load(head + "timeline:\n  keys:\n    - {frame: 1, pose: rest}\n");
+  SceneLoadResult r = load_test_scene(head + "timeline:\n  keys:\n    - {frame: 1, pose: rest}\n");
   ASSERT_TRUE(r.ok());
   SourceLocation frame = location_of(r.scene, "timeline.keys[0].frame");
   EXPECT_EQ(frame.line, 6);
