@@ -19,6 +19,7 @@ add_executable(morphox_tests
   scene/scene_harmonic_test.cpp
   scene/scene_io_test.cpp
   scene/scene_overrides_test.cpp
+  scene/scene_validate_test.cpp
   scene/timeline_modes_test.cpp
   scene/timeline_test.cpp
   renderer/coordinates/green_raw_test.cpp

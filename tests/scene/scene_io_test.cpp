@@ -274,34 +274,7 @@ TEST(SceneErrors, EmptyValueReportedAtItsKey) {
 }
 
 TEST(SceneErrors, CageProblems) {
-  expect_one_error("morphox: 1\nimage: a.png\ncage: [[0, 0], [1, 0]]\n", 3, 7,
-                   "needs at least 3 vertices, got 2");
-  expect_one_error("morphox: 1\nimage: a.png\ncage: [[0, 0], [10, 10], [10, 0], [0, 10]]\n", 3, 7,
-                   "edges 0 (vertex 0 → 1) and 2 (vertex 2 → 3)");
-  expect_one_error("morphox: 1\nimage: a.png\ncage: [[0, 0], [10, 0], [0, 10], [10, 0]]\n", 3, 7,
-                   "vertices 1 and 3 are both at (10, 0)");
-  expect_one_error("morphox: 1\nimage: a.png\ncage: [[0, 0], [5, 5], [10, 10]]\n", 3, 7,
-                   "not a simple polygon");
-  // A malformed cage is reported once, not again as "too few vertices".
-  expect_one_error("morphox: 1\nimage: a.png\ncage: [[0, 0], [1], [0, 1]]\n", 3, 16,
-                   "cage[1]: expected a point [x, y], got a list of 1 values");
   expect_one_error("morphox: 1\nimage: a.png\ncage: 5\n", 3, 7, "cage: expected a list of points");
-}
-
-TEST(SceneErrors, PoseVertexCountDiffersFromCage) {
-  expect_one_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: [[0, 0], [1, 0], [0, 1]]}\n",
-                   6, 24, "has 3 vertices, but the cage has 4");
-}
-
-TEST(SceneErrors, KeyFramesMustIncreaseStrictly) {
-  expect_one_error(head +
-                       "timeline:\n  keys:\n    - {frame: 5, pose: rest}\n"
-                       "    - {frame: 5, pose: rest}\n",
-                   7, 15, "frame 5 follows frame 5");
-  expect_one_error(head +
-                       "timeline:\n  keys:\n    - {frame: 5, pose: rest}\n"
-                       "    - {frame: 2, pose: rest}\n",
-                   7, 15, "must increase strictly");
 }
 
 TEST(SceneErrors, FramesSpec) {
@@ -329,14 +302,8 @@ TEST(SceneErrors, OutputChecks) {
 }
 
 TEST(SceneErrors, PoseReferences) {
-  expect_one_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {move: {4: [1, 1]}}}\n", 6,
-                   32, "vertex 4 does not exist (the cage has 4 vertices, 0 to 3)");
   expect_one_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {move: {x: [1, 1]}}}\n", 6,
                    32, "keys must be vertex indices");
-  expect_one_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: previous}\n", 6, 24,
-                   "'previous' on the first key");
-  expect_one_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {from: previous}}\n", 6, 31,
-                   "'previous' on the first key");
   expect_one_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {from: somewhere}}\n", 6, 31,
                    "expected rest, previous or 'key N'");
 }
@@ -353,53 +320,6 @@ TEST(SceneErrors, NumericRanges) {
       "x1 must lie in [0, 1]");
   expect_one_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: rest, ease: wobble}\n", 6, 36,
                    "expected linear, ease, ease-in");
-}
-
-TEST(SceneErrors, GreenOpenEdgesOutOfRange) {
-  SceneLoadResult r = load_test_scene(head + "coordinates:\n  green: {open_edges: [1, 4]}\n");
-  ASSERT_EQ(r.errors.size(), 1u) << all_errors(r);
-  EXPECT_EQ(r.errors[0].location.line, 5);
-  EXPECT_EQ(r.errors[0].location.column, 27);
-  EXPECT_NE(r.errors[0].message.find("edge 4 does not exist"), std::string::npos);
-}
-
-TEST(SceneErrors, GreenRefusesExteriorDeformAndInverseMapping) {
-  SceneLoadResult ok =
-      load_test_scene(head + "coordinates: {method: green, green: {open_edges: [1]}}\n");
-  EXPECT_TRUE(ok.ok()) << all_errors(ok);
-  EXPECT_EQ(ok.scene.coordinates.exterior, Exterior::clear);
-  SceneLoadResult r =
-      load_test_scene(head + "coordinates: {method: green, exterior: deform, mapping: inverse}\n");
-  ASSERT_EQ(r.errors.size(), 2u) << all_errors(r);
-  EXPECT_NE(all_errors(r).find("'deform' is not available for green"), std::string::npos);
-  EXPECT_NE(all_errors(r).find("'inverse' is not available for green"), std::string::npos);
-}
-
-TEST(SceneErrors, GroupsOutOfRangeAndUnknownGroupNames) {
-  SceneLoadResult r =
-      load_test_scene(head +
-                      "groups: {arm: [0, 9]}\n"
-                      "timeline:\n  keys:\n"
-                      "    - {frame: 1, pose: {translate: {by: [1, 0], group: leg}}}\n");
-  std::string text = all_errors(r);
-  EXPECT_EQ(r.errors.size(), 2u) << text;
-  EXPECT_NE(text.find("s.yaml:4:19: error: groups.arm: vertex 9 does not exist"), std::string::npos)
-      << text;
-  EXPECT_NE(text.find("s.yaml:7:56: error: timeline.keys[0].pose.translate: group 'leg' is not "
-                      "defined"),
-            std::string::npos)
-      << text;
-}
-
-TEST(SceneErrors, MoveInAGroupOnlyNamesMembers) {
-  SceneLoadResult r =
-      load_test_scene(head +
-                      "groups: {arm: [1, 2]}\n"
-                      "timeline:\n  keys:\n"
-                      "    - {frame: 1, pose: {move: {group: arm, 1: [1, 0], 0: [2, 0]}}}\n");
-  ASSERT_EQ(r.errors.size(), 1u) << all_errors(r);
-  EXPECT_NE(all_errors(r).find("vertex 0 is not in group 'arm'"), std::string::npos)
-      << all_errors(r);
 }
 
 TEST(SceneErrors, EveryProblemIsReportedAtOnceInFileOrder) {
@@ -440,13 +360,6 @@ TEST(SceneKeys, FromKeyIsParsed) {
   EXPECT_EQ(r.scene.timeline.keys[1].pose.base_key_frame, 1);
 }
 
-TEST(SceneKeys, FromKeyMustNameAnEarlierKey) {
-  SceneLoadResult r =
-      load_test_scene(head + "timeline:\n  keys:\n    - {frame: 1, pose: {from: key 3}}\n");
-  ASSERT_EQ(r.errors.size(), 1u) << all_errors(r);
-  EXPECT_NE(all_errors(r).find("names no earlier key"), std::string::npos);
-}
-
 TEST(SceneKeys, EasingParsedFully) {
   SceneLoadResult r =
       load_test_scene(head +
@@ -476,18 +389,6 @@ TEST(SceneLocations, LocationOfFallsBackToParents) {
   EXPECT_EQ(unknown.line, 6);
   EXPECT_EQ(unknown.column, 7);
   EXPECT_EQ(location_of(Scene{}, "cage").line, 0);
-}
-
-TEST(SceneValidate, WorksOnScenesBuiltInCode) {
-  Scene scene;
-  scene.cage = {{0, 0}, {1, 0}};
-  auto errors = validate_scene(scene);
-  ASSERT_EQ(errors.size(), 1u);
-  EXPECT_EQ(errors[0].location.line, 0);
-  scene.cage.push_back({0, 1});
-  EXPECT_TRUE(validate_scene(scene).empty());
-  scene.sampling.filter = Filter::bicubic;  // every filter is accepted
-  EXPECT_TRUE(validate_scene(scene).empty());
 }
 
 }  // namespace
