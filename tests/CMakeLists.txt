@@ -22,6 +22,7 @@ add_executable(morphox_tests
   scene/scene_validate_test.cpp
   scene/timeline_modes_test.cpp
   scene/timeline_test.cpp
+  scene/yaml_reader_test.cpp
   renderer/coordinates/green_raw_test.cpp
   renderer/coordinates/green_test.cpp
   renderer/coordinates/harmonic_test.cpp

@@ -224,53 +224,11 @@ TEST(SceneErrors, EmptyScene) {
   expect_one_error("", 1, 1, "empty");
 }
 
-TEST(SceneErrors, UnknownKeys) {
-  expect_one_error(head + "colour: red\n", 4, 1, "unknown key 'colour'");
-  expect_one_error(head + "coordinates:\n  mesh: {spacing: 4, size: 3}\n", 5, 22,
-                   "unknown key 'size' in coordinates.mesh");
-  expect_one_error(
-      head + "timeline:\n  keys:\n    - {frame: 1, pose: {rotate: {degrees: 3, pivt: [0, 0]}}}\n",
-      6, 46, "unknown key 'pivt'");
-}
-
-TEST(SceneErrors, DuplicateKeys) {
-  expect_one_error(head + "image: other.png\n", 4, 1, "duplicate key 'image'");
-  expect_one_error(head + "canvas: {size: [1, 1], size: [2, 2]}\n", 4, 24,
-                   "duplicate key 'size' in canvas (first given at line 4)");
-}
-
-TEST(SceneErrors, WrongTypes) {
-  expect_one_error(head + "canvas: {offset: [1, x]}\n", 4, 22,
-                   "canvas.offset[1]: expected a number");
-  expect_one_error(head + "canvas: {offset: [1, '2']}\n", 4, 22, "expected a number, got '2'");
-  expect_one_error(head + "coordinates: fast\n", 4, 14, "coordinates: expected a map");
-  expect_one_error(head + "timeline:\n  keys:\n    - {frame: 1.5, pose: rest}\n", 6, 15,
-                   "expected a whole number, got '1.5'");
-  expect_one_error(head + "timeline: {keys: {frame: 1}}\n", 4, 18,
-                   "timeline.keys: expected a list");
-  expect_one_error(head + "coordinates: {method: mvc}\n", 4, 23,
-                   "expected mean-value, harmonic or green, got 'mvc'");
-}
-
 TEST(SceneErrors, Version) {
   expect_one_error("morphox: 2\nimage: a.png\ncage: [[0, 0], [1, 0], [0, 1]]\n", 1, 10,
                    "version 2 is not supported");
   expect_one_error("image: a.png\ncage: [[0, 0], [1, 0], [0, 1]]\n", 1, 1,
                    "missing required key 'morphox'");
-}
-
-TEST(SceneErrors, MissingRequiredKeysAtTheParentMap) {
-  expect_one_error("morphox: 1\ncage: [[0, 0], [1, 0], [0, 1]]\n", 1, 1,
-                   "missing required key 'image'");
-  expect_one_error(head + "timeline:\n  keys:\n    - pose: rest\n", 6, 7,
-                   "missing required key 'frame' in timeline.keys[0]");
-  expect_one_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {rotate: {pivot: [0, 0]}}}\n",
-                   6, 33, "missing required key 'degrees' in timeline.keys[0].pose.rotate");
-}
-
-TEST(SceneErrors, EmptyValueReportedAtItsKey) {
-  expect_one_error(head + "image2:\n", 4, 1, "unknown key 'image2'");
-  expect_one_error(head + "sampling:\n  filter:\n", 5, 3, "sampling.filter: expected");
 }
 
 TEST(SceneErrors, CageProblems) {
