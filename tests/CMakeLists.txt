@@ -15,6 +15,11 @@ add_executable(morphox_tests
   scene/fuzz_regression_test.cpp
   scene/hermite_test.cpp
   scene/pose_ops_test.cpp
+  scene/read_cage_test.cpp
+  scene/read_output_test.cpp
+  scene/read_pose_test.cpp
+  scene/read_settings_test.cpp
+  scene/read_timeline_test.cpp
   scene/scene_defaults_test.cpp
   scene/scene_harmonic_test.cpp
   scene/scene_io_test.cpp

@@ -1,3 +1,7 @@
+// The loader as a whole: a scene file or string in, a Scene with its defaults and every problem
+// out, in file order. Each section's reading, the YAML helpers and the cross-field checks have
+// their own tests (read_*_test.cpp, yaml_reader_test.cpp, scene_validate_test.cpp).
+
 #include "scene/scene_io.h"
 
 #include <gtest/gtest.h>
@@ -146,23 +150,6 @@ TEST(SceneLoad, FileLoadingUsesTheFilesFolder) {
   EXPECT_NE(missing.errors[0].message.find("cannot read"), std::string::npos);
 }
 
-TEST(SceneLoad, FpsForms) {
-  auto fps = [](const std::string& value) {
-    SceneLoadResult r = load_test_scene(head + "timeline: {fps: " + value + "}\n");
-    EXPECT_TRUE(r.ok()) << value << "\n" << all_errors(r);
-    return std::pair(r.scene.timeline.fps.numerator, r.scene.timeline.fps.denominator);
-  };
-  EXPECT_EQ(fps("30"), std::pair(30, 1));
-  EXPECT_EQ(fps("12.5"), std::pair(25, 2));
-  EXPECT_EQ(fps("29.97"), std::pair(30000, 1001));
-  EXPECT_EQ(fps("23.976"), std::pair(24000, 1001));
-  EXPECT_EQ(fps("\"48/2\""), std::pair(24, 1));
-  expect_one_error(head + "timeline: {fps: 0}\n", 4, 17, "greater than 0");
-  expect_one_error(head + "timeline: {fps: -24}\n", 4, 17, "greater than 0");
-  expect_one_error(head + "timeline: {fps: 24/0}\n", 4, 17, "greater than 0");
-  expect_one_error(head + "timeline: {fps: fast}\n", 4, 17, "frame rate");
-}
-
 TEST(SceneLoad, DefaultFramesSpanTheKeys) {
   SceneLoadResult r = load_test_scene(head +
                                       "timeline:\n  keys:\n    - {frame: 3, pose: rest}\n"
@@ -171,50 +158,14 @@ TEST(SceneLoad, DefaultFramesSpanTheKeys) {
   EXPECT_EQ(r.scene.timeline.frames, (std::vector<int>{3, 4, 5, 6}));
 }
 
-TEST(SceneLoad, ExteriorDefaultsDependOnMethod) {
-  for (const char* method : {"harmonic", "green"}) {
-    SceneLoadResult r = load_test_scene(head + "coordinates: {method: " + method + "}\n");
-    EXPECT_EQ(r.scene.coordinates.exterior, Exterior::clear) << method;
-  }
-  SceneLoadResult r = load_test_scene(head + "coordinates: {method: harmonic, exterior: deform}\n");
-  EXPECT_EQ(r.scene.coordinates.exterior, Exterior::deform);
+TEST(SceneLoad, EveryChoiceIsAccepted) {
+  SceneLoadResult r =
+      load_test_scene(head +
+                      "coordinates: {mapping: inverse}\nsampling: {filter: bicubic}\n"
+                      "timeline:\n  interpolation: step\n  keys:\n"
+                      "    - {frame: 1, pose: rest, interpolation: linear, ease: linear}\n");
+  EXPECT_TRUE(r.ok()) << all_errors(r);
 }
-
-TEST(SceneLoad, OutputDepthDefaultsPerFormat) {
-  SceneLoadResult r = load_test_scene(head + "output: {path: a.####.exr}\n");
-  ASSERT_TRUE(r.ok()) << all_errors(r);
-  EXPECT_EQ(r.scene.output.depth, OutputDepth::half);
-  r = load_test_scene(head + "output: {path: a.####.PNG, depth: 16}\n");
-  ASSERT_TRUE(r.ok()) << all_errors(r);
-  EXPECT_EQ(r.scene.output.depth, OutputDepth::uint16);
-  r = load_test_scene(head + "output: {path: a.####.tif, depth: float}\n");
-  ASSERT_TRUE(r.ok()) << all_errors(r);
-}
-
-TEST(SceneLoad, PoseOperationDetails) {
-  SceneLoadResult r = load_test_scene(head + R"(timeline:
-  keys:
-    - frame: 1
-      pose:
-        scale: {by: 2}
-        translate: {by: [1, 2]}
-        circle: {center: [50, 50], radius: 10}
-    - {frame: 2, pose: {from: previous}}
-    - {frame: 3, pose: previous, ease: linear}
-)");
-  ASSERT_TRUE(r.ok()) << all_errors(r);
-  const auto& ops = r.scene.timeline.keys[0].pose.operations;
-  ASSERT_EQ(ops.size(), 3u);
-  EXPECT_EQ(ops[0].factor, (Vec2{2, 2}));
-  EXPECT_FALSE(ops[0].pivot);
-  EXPECT_EQ(ops[1].offset, (Vec2{1, 2}));
-  EXPECT_EQ(ops[2].radius, 10);
-  EXPECT_EQ(ops[2].location.line, 10);
-  EXPECT_EQ(r.scene.timeline.keys[1].pose.base, PoseSpec::Base::previous);
-  EXPECT_EQ(r.scene.timeline.keys[2].pose.base, PoseSpec::Base::previous);
-}
-
-// ---- errors, one kind per test, each at its exact line and column ----
 
 TEST(SceneErrors, InvalidYaml) {
   expect_one_error(head + "timeline: {fps: [24}\n", 4, 20, "invalid YAML");
@@ -229,55 +180,6 @@ TEST(SceneErrors, Version) {
                    "version 2 is not supported");
   expect_one_error("image: a.png\ncage: [[0, 0], [1, 0], [0, 1]]\n", 1, 1,
                    "missing required key 'morphox'");
-}
-
-TEST(SceneErrors, CageProblems) {
-  expect_one_error("morphox: 1\nimage: a.png\ncage: 5\n", 3, 7, "cage: expected a list of points");
-}
-
-TEST(SceneErrors, FramesSpec) {
-  expect_one_error(head + "timeline: {frames: 1-10foo}\n", 4, 20, "'1-10foo'");
-  expect_one_error(head + "timeline: {frames: \"1,,2\"}\n", 4, 20, "empty item");
-}
-
-TEST(SceneErrors, CanvasChecks) {
-  expect_one_error(head + "canvas: {size: [0, 10]}\n", 4, 17, "must be greater than 0");
-  expect_one_error(head + "canvas: {size: [10, 1.5]}\n", 4, 21, "expected a whole number");
-  expect_one_error(head + "canvas: {background: [0, 0, 0]}\n", 4, 22,
-                   "expected 4 numbers [r, g, b, a], got 3 values");
-}
-
-TEST(SceneErrors, OutputChecks) {
-  expect_one_error(head + "output: {path: out.gif}\n", 4, 16, "unsupported image format '.gif'");
-  expect_one_error(head + "output: {path: a.png, depth: half}\n", 4, 30,
-                   "half is not valid for .png (expected 8 or 16)");
-  expect_one_error(head + "output: {path: a.exr, depth: 8}\n", 4, 30, "expected half or float");
-  expect_one_error(head + "output: {path: a.exr, depth: 12}\n", 4, 30,
-                   "expected 8, 16, half or float");
-  expect_one_error(head + "output: {path: a.png, passes: [rgba, st]}\n", 4, 38,
-                   "needs an .exr output");
-  expect_one_error(head + "output: {path: a.exr, passes: [rgba, rgba]}\n", 4, 38, "listed twice");
-}
-
-TEST(SceneErrors, PoseReferences) {
-  expect_one_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {move: {x: [1, 1]}}}\n", 6,
-                   32, "keys must be vertex indices");
-  expect_one_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: {from: somewhere}}\n", 6, 31,
-                   "expected rest, previous or 'key N'");
-}
-
-TEST(SceneErrors, NumericRanges) {
-  expect_one_error(head + "coordinates: {mesh: {spacing: 0}}\n", 4, 31, "must be greater than 0");
-  expect_one_error(head + "coordinates: {mesh: {spacing: -2}}\n", 4, 31, "must be greater than 0");
-  expect_one_error(head +
-                       "timeline:\n  keys:\n    - {frame: 1, pose: {circle: {center: [0, 0], "
-                       "radius: 0}}}\n",
-                   6, 58, "must be greater than 0");
-  expect_one_error(
-      head + "timeline:\n  keys:\n    - {frame: 1, pose: rest, ease: [1.5, 0, 0.5, 1]}\n", 6, 37,
-      "x1 must lie in [0, 1]");
-  expect_one_error(head + "timeline:\n  keys:\n    - {frame: 1, pose: rest, ease: wobble}\n", 6, 36,
-                   "expected linear, ease, ease-in");
 }
 
 TEST(SceneErrors, EveryProblemIsReportedAtOnceInFileOrder) {
@@ -307,34 +209,6 @@ output: {path: out.bmp}
     EXPECT_EQ(format_diagnostic(r.errors[i]).substr(0, expected[i].size()), expected[i])
         << all_errors(r);
   }
-}
-
-TEST(SceneKeys, FromKeyIsParsed) {
-  SceneLoadResult r = load_test_scene(head +
-                                      "timeline:\n  keys:\n    - {frame: 1, pose: rest}\n"
-                                      "    - {frame: 5, pose: {from: key 1, translate: [1, 0]}}\n");
-  ASSERT_TRUE(r.ok()) << all_errors(r);
-  EXPECT_EQ(r.scene.timeline.keys[1].pose.base, PoseSpec::Base::key);
-  EXPECT_EQ(r.scene.timeline.keys[1].pose.base_key_frame, 1);
-}
-
-TEST(SceneKeys, EasingParsedFully) {
-  SceneLoadResult r =
-      load_test_scene(head +
-                      "timeline:\n  keys:\n    - {frame: 1, pose: rest, ease: ease-in-out}\n"
-                      "    - {frame: 2, pose: rest, ease: [0.1, -0.5, 0.9, 1.5]}\n");
-  EXPECT_TRUE(r.ok()) << all_errors(r);
-  EXPECT_EQ(r.scene.timeline.keys[0].ease.bezier, (std::array<double, 4>{0.42, 0, 0.58, 1}));
-  EXPECT_EQ(r.scene.timeline.keys[1].ease.bezier, (std::array<double, 4>{0.1, -0.5, 0.9, 1.5}));
-}
-
-TEST(SceneLoad, EveryChoiceIsAccepted) {
-  SceneLoadResult r =
-      load_test_scene(head +
-                      "coordinates: {mapping: inverse}\nsampling: {filter: bicubic}\n"
-                      "timeline:\n  interpolation: step\n  keys:\n"
-                      "    - {frame: 1, pose: rest, interpolation: linear, ease: linear}\n");
-  EXPECT_TRUE(r.ok()) << all_errors(r);
 }
 
 TEST(SceneLocations, LocationOfFallsBackToParents) {
