@@ -11,10 +11,13 @@
 
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <iterator>
+#include <sstream>
 #include <string>
 
 #include "core/parallel.h"
+#include "core/polygon.h"
 #include "renderer/render/frame_renderer.h"
 #include "renderer/render/sequence.h"
 #include "scene/scene_io.h"
@@ -41,16 +44,17 @@ Image smooth_image(int width, int height) {
   return image;
 }
 
-// A scene over a 96 × 80 source: a 4-vertex cage, frame 1 at rest, frame 2 `pose2` (YAML).
+// A scene over a 96 × 80 source: a 4-vertex cage (or `cage`, YAML), frame 1 at rest, frame 2
+// `pose2` (YAML).
 Scene passes_scene(const std::string& pose2, const std::string& extra = "",
-                   const std::string& output = "out.####.exr") {
-  const std::string text =
-      "morphox: 1\nimage: src.png\n"
-      "cage: [[16, 14], [78, 18], [82, 66], [12, 62]]\n"
-      "coordinates: {exterior: clear, mesh: {spacing: 6}}\n"
-      "timeline:\n  keys:\n    - {frame: 1, pose: rest}\n    - {frame: 2, pose: " +
-      pose2 + "}\n" + extra + "output: {path: " + output +
-      ", passes: [rgba, st, coverage, motion]}\n";
+                   const std::string& output = "out.####.exr",
+                   const std::string& cage = "[[16, 14], [78, 18], [82, 66], [12, 62]]") {
+  const std::string text = "morphox: 1\nimage: src.png\ncage: " + cage +
+                           "\ncoordinates: {exterior: clear, mesh: {spacing: 6}}\n"
+                           "timeline:\n  keys:\n    - {frame: 1, pose: rest}\n"
+                           "    - {frame: 2, pose: " +
+                           pose2 + "}\n" + extra + "output: {path: " + output +
+                           ", passes: [rgba, st, coverage, motion]}\n";
   SceneLoadResult r = load_scene_string(text, "s.yaml", ".");
   EXPECT_TRUE(r.ok()) << (r.errors.empty() ? "" : format_diagnostic(r.errors[0]));
   return r.scene;
@@ -145,11 +149,82 @@ TEST(FramePasses, MotionOfAPureTranslationIsTheTranslation) {
   for (float v : last.passes.motion) ASSERT_EQ(v, 0.0f);
 }
 
-TEST(FramePasses, CoverageIsTheRenderersCoverage) {
-  const Scene scene = passes_scene("{from: rest, rotate: {degrees: 20}}");
+// The area of `polygon` inside pixel (x, y) ([x, x + 1] × [y, y + 1]): the polygon clipped to
+// each side of the pixel in turn (Sutherland–Hodgman, which leaves the right area for any
+// simple polygon against a convex window), then the shoelace formula.
+double area_in_pixel(std::vector<Vec2> polygon, int x, int y) {
+  // Keeps the part of `polygon` where dot(n, p) ≤ c.
+  auto keep = [&polygon](Vec2 n, double c) {
+    std::vector<Vec2> kept;
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+      const Vec2 a = polygon[i], b = polygon[(i + 1) % polygon.size()];
+      const double da = dot(n, a) - c, db = dot(n, b) - c;
+      if (da <= 0.0) kept.push_back(a);
+      if ((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0))
+        kept.push_back(a + (da / (da - db)) * (b - a));
+    }
+    polygon = std::move(kept);
+  };
+  keep({-1, 0}, -x);
+  keep({1, 0}, x + 1.0);
+  keep({0, -1}, -y);
+  keep({0, 1}, y + 1.0);
+  return polygon.size() < 3 ? 0.0 : std::abs(signed_area(polygon));
+}
+
+// The coverage pass against an independent count: the exact area of the warped region in every
+// pixel. For an affine pose, mean value coordinates reproduce the map exactly (linear
+// precision, docs/math.md §4.2), so the warped region is the affine image of the cage, a polygon
+// the test computes itself. The cage is not convex, so reflex corners are included.
+//
+// Tolerance. Pixels the region's boundary does not reach lie wholly inside or outside it, and
+// the pass gives them 1 or 0 from their centre, exactly (snapping moves vertices by at most
+// 1/512 px, far less than the 0.5 px between a centre and the pixel's sides). Boundary pixels get
+// the exact area inside the deformed boundary (math.md §4.6), computed in double and stored as
+// float (≤ 3·10⁻⁸), so what remains is where that boundary lies. The float coordinate table
+// moves deformed vertices by at most 2⁻²⁴·Σ|c|·max motion (math.md §4.2, "The table in 32-bit
+// floats"): 8·10⁻⁷ px for this pose's 14 px (Σ|c| = 1 inside this cage, whose mean value
+// coordinates are positive there); the pose-basis table (§4.8) applies an affine pose in double,
+// exactly. A boundary moved by δ changes a pixel's area by at most √2·δ: 1.2·10⁻⁶, so 10⁻⁵.
+// (Pixel-centre coverage alone is off by up to 0.5 on the boundary.)
+TEST(FramePasses, CoverageIsTheExactAreaOfTheWarpedRegionInEachPixel) {
+  const std::vector<Vec2> cage = {{14, 12}, {80, 16}, {84, 64}, {50, 40}, {12, 62}};
+  // A(p) = M·p + t, orientation kept (det M = 1.04 > 0), image inside the 96 × 80 canvas.
+  auto affine = [](Vec2 p) {
+    return Vec2{0.9 * p.x + 0.25 * p.y - 6.3, -0.2 * p.x + 1.1 * p.y + 5.45};
+  };
+  std::vector<Vec2> region;
+  std::ostringstream cage_text, pose_text;
+  cage_text << std::setprecision(17) << "[";
+  pose_text << std::setprecision(17) << "[";
+  for (const Vec2 p : cage) {
+    region.push_back(affine(p));
+    cage_text << (region.size() > 1 ? ", " : "") << "[" << p.x << ", " << p.y << "]";
+    pose_text << (region.size() > 1 ? ", " : "") << "[" << region.back().x << ", "
+              << region.back().y << "]";
+  }
+  cage_text << "]";
+  pose_text << "]";
+  const Scene scene = passes_scene(pose_text.str(), "", "out.####.exr", cage_text.str());
   const PreparedScene prepared = prepare_scene(scene, smooth_image(96, 80));
   const RenderedFrame frame = render_frame_with_passes(prepared, 2.0);
-  EXPECT_EQ(frame.passes.coverage, render_coverage(prepared, prepared.timeline.pose_at(2.0)));
+  const std::vector<float>& coverage = frame.passes.coverage;
+  ASSERT_EQ(coverage.size(), std::size_t(96) * 80);
+
+  double worst = 0.0, covered = 0.0;
+  int partial = 0;
+  for (int y = 0; y < 80; ++y) {
+    for (int x = 0; x < 96; ++x) {
+      const double exact = area_in_pixel(region, x, y);
+      const float c = coverage[std::size_t(y) * 96 + x];
+      worst = std::max(worst, std::abs(c - exact));
+      partial += exact > 0.0 && exact < 1.0;
+      covered += c;
+    }
+  }
+  EXPECT_GT(partial, 200);  // the boundary (~260 px long) crosses that many pixels
+  EXPECT_NEAR(covered, std::abs(signed_area(region)), 0.01);
+  EXPECT_LE(worst, 1e-5);
 }
 
 TEST(FramePasses, OnlyTheRequestedPassesAreRendered) {
