@@ -14,8 +14,22 @@
 # (Google Benchmark, OpenImageIO's command-line tools), and both builds precompile the heavy
 # headers (MORPHOX_PRECOMPILE_HEADERS) and compile the morphox program's command files in two
 # unity batches (MORPHOX_UNITY_CLI; a third of the CPU time of one file each).
+#
+#   tools/setup.sh                   install, configure, build
+#   tools/setup.sh --print-packages  print the Debian packages of this mode, one a line, and
+#                                    exit (the CTest entry `package_closure` reads them)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+print_packages=0
+case ${1:-} in
+  --print-packages) print_packages=1 ;;
+  '') ;;
+  *)
+    echo "usage: tools/setup.sh [--print-packages]" >&2
+    exit 2
+    ;;
+esac
 
 ci=0
 if [[ ${CI:-} == true ]]; then
@@ -26,10 +40,12 @@ if [[ ${MORPHOX_SANITIZED_SUITE:-} == 1 ]]; then
   sanitized=1
 fi
 
-# What the build and the tests need (ffmpeg: the preview video tests).
+# What the build and the tests need (ffmpeg: the preview video tests). Every library, header
+# and CMake package the build finds must come from these packages or their dependencies (the
+# CTest entry `package_closure` checks it).
 packages=(
   build-essential cmake ninja-build pkg-config
-  libopenimageio-dev libopenexr-dev libyaml-cpp-dev libtbb-dev
+  libopenimageio-dev libopenexr-dev libyaml-cpp-dev libtbb-dev libpng-dev
   libeigen3-dev libcgal-dev libcli11-dev libgtest-dev libgmock-dev libsleef-dev
   ffmpeg
 )
@@ -39,6 +55,10 @@ if ((!ci)); then
 fi
 if ((sanitized)); then
   packages+=(clang-14)
+fi
+if ((print_packages)); then
+  printf '%s\n' "${packages[@]}"
+  exit 0
 fi
 missing=()
 for p in "${packages[@]}"; do
@@ -65,11 +85,19 @@ if ((ci)); then
   ci_options=(-DMORPHOX_BUILD_BENCH=OFF -DMORPHOX_PRECOMPILE_HEADERS=ON -DMORPHOX_UNITY_CLI=ON)
 fi
 
-if [[ ! -f build/CMakeCache.txt ]]; then
+# Whether build folder $1 needs configuring: no cache, no generated build (a first configure
+# that failed leaves a cache but no build.ninja), or a cache newer than build.ninja (the last
+# configure failed after changing the cache: CMake rewrites the cache only when it changes,
+# and build.ninja on every configure that succeeds).
+needs_configure() {
+  [[ ! -f $1/CMakeCache.txt || ! -f $1/build.ninja || $1/CMakeCache.txt -nt $1/build.ninja ]]
+}
+
+if needs_configure build; then
   cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${ci_options[@]}" >/dev/null
 fi
 if ((sanitized)); then
-  if [[ ! -f build-asan/CMakeCache.txt ]]; then
+  if needs_configure build-asan; then
     # -O1: the sanitized suite runs in about twice the Release time instead of five times
     # at -O0; -gline-tables-only gives reports file:line stacks at little compile cost.
     CC=clang-14 CXX=clang++-14 cmake -S . -B build-asan -G Ninja \
