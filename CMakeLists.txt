@@ -46,6 +46,9 @@ find_package(CLI11 2.1 REQUIRED)
 # SLEEF ships no CMake configuration: cmake/FindSleef.cmake.
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(Sleef REQUIRED)
+# What the configure found, written to build/found_paths.txt for the CTest entry
+# `package_closure` (every path is in a Debian package that tools/setup.sh installs).
+include(cmake/found_paths.cmake)
 
 # Warnings for the project's own targets only.
 add_library(morphox_warnings INTERFACE)
