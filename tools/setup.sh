@@ -54,7 +54,8 @@ if ((!ci)); then
   packages+=(libbenchmark-dev openimageio-tools)
 fi
 if ((sanitized)); then
-  packages+=(clang-14)
+  # The sanitizers' runtime (libclang_rt.asan, ubsan), which clang-14 only recommends.
+  packages+=(clang-14 libclang-rt-14-dev)
 fi
 if ((print_packages)); then
   printf '%s\n' "${packages[@]}"
