@@ -166,3 +166,37 @@ if(MORPHOX_SANITIZED_BUILD)
                    "*-${_slow_under_sanitizers}")
   set_tests_properties(sanitized_suite PROPERTIES LABELS sanitize TIMEOUT 1500)
 endif()
+
+# Every library, header, CMake package and program the configure found on this machine, and
+# every header and library the build used, is in a Debian package tools/setup.sh installs or
+# one those depend on (tests/tools/package_closure.sh), so a package missing from setup.sh's
+# list fails here and not only on a fresh machine. The list is the one setup.sh installs for a
+# build like this one: with tools/bench (a developer's) or without (CI's), with the sanitized
+# build (whose paths are checked too) or without.
+set(_package_closure_builds --build ${PROJECT_BINARY_DIR})
+if(MORPHOX_BUILD_BENCH)
+  set(_package_closure_mode CI=unset:)
+else()
+  set(_package_closure_mode CI=set:true)
+endif()
+if(MORPHOX_SANITIZED_BUILD)
+  list(APPEND _package_closure_builds --build ${MORPHOX_SANITIZED_BUILD})
+  list(APPEND _package_closure_mode MORPHOX_SANITIZED_SUITE=set:1)
+else()
+  list(APPEND _package_closure_mode MORPHOX_SANITIZED_SUITE=unset:)
+endif()
+add_test(NAME package_closure
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/package_closure.sh
+                 --setup ${PROJECT_SOURCE_DIR}/tools/setup.sh --ignore ${PROJECT_SOURCE_DIR}
+                 ${_package_closure_builds})
+set_tests_properties(package_closure PROPERTIES LABELS unit TIMEOUT 60
+                     ENVIRONMENT_MODIFICATION "${_package_closure_mode}")
+# ... and the check does fail on a fixture that finds a header outside its package list's
+# closure and a file in no package (tests/data/package_check/CMakeCache.txt says what passes).
+set(_package_check ${PROJECT_SOURCE_DIR}/tests/data/package_check)
+add_test(NAME package_closure_detects_outside_package
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/package_closure.sh
+                 --packages ${_package_check}/packages --cache ${_package_check}/CMakeCache.txt
+                 --paths ${_package_check}/found_paths.txt)
+set_tests_properties(package_closure_detects_outside_package PROPERTIES LABELS unit TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "/usr/include/eigen3 \\(EIGEN3_INCLUDE_DIR in [^)]*\\): in libeigen3-dev, outside [^\n]*\n[^\n]*/var/lib/dpkg/status \\(HAND_INSTALLED_LIBRARY in [^)]*\\): in no Debian package[^\n]*\n[^\n]*/usr/include/eigen3/Eigen/Core \\(Fixture::fixture INTERFACE_INCLUDE_DIRECTORIES in [^)]*\\): in libeigen3-dev, outside [^\n]*\npackage_closure: FAILED: 3 of 6 paths checked \\(1 absent here\\)")
