@@ -50,6 +50,12 @@ find_package(Sleef REQUIRED)
 # `package_closure` (every path is in a Debian package that tools/setup.sh installs).
 include(cmake/found_paths.cmake)
 
+# libmorphox exports only what include/morphox/ marks MORPHOX_API, and every layer is linked
+# into it, so all code is position-independent with hidden symbols.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+
 # Warnings for the project's own targets only.
 add_library(morphox_warnings INTERFACE)
 target_compile_options(morphox_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-sign-compare)
@@ -74,6 +80,7 @@ add_subdirectory(include)
 add_subdirectory(core)
 add_subdirectory(scene)
 add_subdirectory(renderer)
+add_subdirectory(api)
 add_subdirectory(tools)
 if(MORPHOX_FUZZ)
   add_subdirectory(tools/fuzz)
@@ -83,6 +90,9 @@ endif()
 # on first use, <dir>/lib/morphox/libmorphox_image_oiio.so (found relative to the executable).
 install(TARGETS morphox RUNTIME DESTINATION bin)
 install(TARGETS morphox_image_oiio LIBRARY DESTINATION ${MORPHOX_IMAGE_MODULE_INSTALL_DIR})
+# The library: <dir>/include/morphox/*.h, <dir>/lib/libmorphox.so.0, its CMake package
+# (find_package(morphox CONFIG), target morphox::morphox) and pkg-config file (docs/api.md).
+include(cmake/install_library.cmake)
 
 if(MORPHOX_BUILD_TESTS)
   enable_testing()

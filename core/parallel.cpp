@@ -6,6 +6,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <new>
 #include <optional>
 
@@ -35,6 +36,20 @@ WorkerThreadsJoin::~WorkerThreadsJoin() {
   tbb::finalize(impl_->handle, std::nothrow);
 }
 
+struct TaskArena::Impl {
+  mutable tbb::task_arena arena;
+};
+
+TaskArena::TaskArena(int threads)
+    : impl_(std::make_unique<Impl>(
+          Impl{threads > 0 ? tbb::task_arena(threads) : tbb::task_arena()})) {}
+
+TaskArena::~TaskArena() = default;
+
+void TaskArena::run(const std::function<void()>& work) const {
+  impl_->arena.execute(work);
+}
+
 void parallel_for(std::size_t begin, std::size_t end,
                   const std::function<void(std::size_t)>& body) {
   if (begin >= end) return;
@@ -51,8 +66,15 @@ void parallel_for_blocks(std::size_t begin, std::size_t end, std::size_t grain,
                     [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
 }
 
+int worker_threads() {
+  return current_concurrency();
+}
+
 int current_concurrency() {
-  return int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+  // The process-wide limit (ThreadLimit) and the arena the caller runs in (TaskArena).
+  const int global =
+      int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+  return std::min(global, tbb::this_task_arena::max_concurrency());
 }
 
 }  // namespace morphox

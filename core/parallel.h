@@ -6,30 +6,20 @@
 #include <functional>
 #include <memory>
 
+#include "morphox/threads.h"
+
 namespace morphox {
 
-/// Limits parallelism for its lifetime: 0 = all cores, 1 = serial (for debugging).
-class ThreadLimit {
+/// A pool of at most `threads` threads (0 = all cores) of its own: work run through it, and
+/// every parallel loop inside that work, uses no more. run may be called from several threads
+/// at once.
+class TaskArena {
  public:
-  explicit ThreadLimit(int threads);
-  ~ThreadLimit();
-  ThreadLimit(const ThreadLimit&) = delete;
-  ThreadLimit& operator=(const ThreadLimit&) = delete;
-
- private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
-};
-
-/// Joins the worker threads when it goes out of scope: main holds one while a command runs, so
-/// that by the time the process exits no worker is still winding down while exit handlers run
-/// (such as LeakSanitizer's leak check, which stops every thread of the process to scan it).
-class WorkerThreadsJoin {
- public:
-  WorkerThreadsJoin();
-  ~WorkerThreadsJoin();
-  WorkerThreadsJoin(const WorkerThreadsJoin&) = delete;
-  WorkerThreadsJoin& operator=(const WorkerThreadsJoin&) = delete;
+  explicit TaskArena(int threads);
+  ~TaskArena();
+  TaskArena(const TaskArena&) = delete;
+  TaskArena& operator=(const TaskArena&) = delete;
+  void run(const std::function<void()>& work) const;
 
  private:
   struct Impl;

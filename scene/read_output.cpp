@@ -179,7 +179,12 @@ void read_output(Reader& r, const Entry& e) {
   OutputSettings& out = scene.output;
   scene.output_location = f->location;
   std::string extension;
+  // An output.path given by an override (`render -o`, LoadOptions::output_pattern) may pick
+  // another format than the file's: the file's own depth and compression for its format then
+  // give way to the new format's defaults, while overridden ones must fit it.
+  bool path_overridden = false;
   if (const Entry* path = f->find("path")) {
+    path_overridden = !r.from_file(*path);
     std::string value;
     if (r.text(*path, "output.path", value)) {
       extension = output_extension(value);
@@ -201,7 +206,10 @@ void read_output(Reader& r, const Entry& e) {
   if (const Entry* depth = f->find("depth")) {
     OutputDepth value = OutputDepth::uint8;
     if (r.choice(*depth, "output.depth", value)) {
-      if (!extension.empty() && !depth_allowed(extension, value)) {
+      if (!extension.empty() && !depth_allowed(extension, value) && path_overridden &&
+          r.from_file(*depth)) {
+        // keeps the new format's default depth
+      } else if (!extension.empty() && !depth_allowed(extension, value)) {
         r.error(depth->where(), "output.depth: " + depth->value.Scalar() + " is not valid for " +
                                     extension + " (expected " + allowed_depths(extension) + ")");
         r.fail("output.depth");
@@ -211,7 +219,20 @@ void read_output(Reader& r, const Entry& e) {
     }
   }
   if (const Entry* compression = f->find("compression")) {
-    read_compression(r, *compression, extension, out);
+    if (path_overridden && r.from_file(*compression) && !extension.empty()) {
+      // Read for the file's own format, kept only if it is also the new one's.
+      OutputSettings own;
+      std::vector<Diagnostic> ignored;
+      UnparsedPaths unparsed;
+      Reader quiet(r.scene(), ignored, unparsed);
+      read_compression(quiet, *compression, "", own);
+      const std::optional<Compression> fallback = default_compression(extension);
+      if (own.compression && fallback && own.compression->format == fallback->format) {
+        read_compression(r, *compression, extension, out);
+      }
+    } else {
+      read_compression(r, *compression, extension, out);
+    }
   }
   if (const Entry* passes = f->find("passes")) {
     const std::string path = "output.passes";

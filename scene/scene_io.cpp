@@ -127,6 +127,7 @@ SceneLoadResult load_scene_string(const std::string& text,
       apply_overrides(root, overrides, line_count(text) + 2, result.errors);
   if (!result.errors.empty()) return result;
   Reader reader(scene, result.errors, unparsed);
+  reader.set_file_lines(line_count(text));
   read_scene(reader, root);
   for (Diagnostic& d : validate_scene(scene, unparsed)) result.errors.push_back(std::move(d));
   std::stable_sort(result.errors.begin(), result.errors.end(),

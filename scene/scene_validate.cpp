@@ -25,7 +25,7 @@ class Checker {
   bool parsed(const std::string& path) const { return !unparsed_.contains(path); }
 
   void error(const std::string& path, std::string message) {
-    errors_.push_back({scene_.file, location_of(scene_, path), std::move(message)});
+    errors_.push_back({scene_.file, location_of(scene_, path), std::move(message), path});
   }
 
   /// Nothing reported and nothing unparsed: the scene is complete and consistent so far.
@@ -234,7 +234,8 @@ void check_traced_pose_counts(const Scene& scene, Checker& c) {
     if (!n) {
       c.error(path, path + ": lists " + count +
                         " vertices, but the traced cage's count is not fixed; set "
-                        "cage.trace.vertices: " + count);
+                        "cage.trace.vertices: " +
+                        count);
     } else if (int(pose.vertices.size()) != *n) {
       c.error(path, path + ": lists " + count + " vertices, but cage.trace.vertices is " +
                         std::to_string(*n));

@@ -75,7 +75,15 @@ std::string resolve_path(const std::string& base_dir, const std::string& path) {
 }
 
 void Reader::error(SourceLocation at, std::string message) {
-  errors_.push_back({scene_.file, at, std::move(message)});
+  // Every reader message starts with the field's path ("timeline.fps: …").
+  const std::size_t colon = message.find(": ");
+  std::string field = colon == std::string::npos ? std::string() : message.substr(0, colon);
+  if (field.find(' ') != std::string::npos) field.clear();
+  errors_.push_back({scene_.file, at, std::move(message), std::move(field)});
+}
+
+bool Reader::from_file(const Entry& e) const {
+  return file_lines_ == 0 || e.where().line <= file_lines_;
 }
 
 void Reader::record(const std::string& path, SourceLocation at) {

@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "morphox/diagnostic.h"
-#include "scene/enum_names.h"
 #include "morphox/scene.h"
+#include "scene/enum_names.h"
 #include "scene/scene_validate.h"
 
 namespace morphox::yaml_io {
@@ -68,6 +68,12 @@ class Reader {
       : scene_(scene), errors_(errors), unparsed_(unparsed) {}
 
   Scene& scene() { return scene_; }
+
+  /// The file's own lines: nodes past them were parsed from `--set` overrides
+  /// (scene_overrides.h). 0 = unknown (every node counts as the file's).
+  void set_file_lines(int lines) { file_lines_ = lines; }
+  /// Whether `e` was written in the file rather than given by an override.
+  bool from_file(const Entry& e) const;
 
   void error(SourceLocation at, std::string message);
   void record(const std::string& path, SourceLocation at);
@@ -124,6 +130,7 @@ class Reader {
   Scene& scene_;
   std::vector<Diagnostic>& errors_;
   UnparsedPaths& unparsed_;
+  int file_lines_ = 0;
 };
 
 }  // namespace morphox::yaml_io

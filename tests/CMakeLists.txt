@@ -1,4 +1,6 @@
 add_executable(morphox_tests
+  api/load_test.cpp
+  api/shot_test.cpp
   core/atomic_file_test.cpp
   core/geometry_test.cpp
   core/memory_policy_test.cpp
@@ -102,7 +104,7 @@ add_executable(morphox_tests
 target_include_directories(morphox_tests PRIVATE ${PROJECT_SOURCE_DIR})
 # Tests read and write images with OpenImageIO directly, to check the renderer's files
 # independently of its own image_io (which stays the only product code using OIIO).
-target_link_libraries(morphox_tests PRIVATE morphox_inspect morphox_trace morphox_preview GTest::gtest_main
+target_link_libraries(morphox_tests PRIVATE morphox_api morphox_preview GTest::gtest_main
                       OpenImageIO::OpenImageIO morphox_warnings)
 target_compile_definitions(morphox_tests PRIVATE
   MORPHOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -151,7 +153,15 @@ add_test(NAME install_layout
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_MORPHOX=$<TARGET_FILE:morphox>
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_layout
                  -P ${PROJECT_SOURCE_DIR}/tests/tools/install_test.cmake)
-set_tests_properties(install_layout PROPERTIES LABELS install TIMEOUT 120)
+set_tests_properties(install_layout PROPERTIES LABELS install TIMEOUT 120
+                     FIXTURES_SETUP installed_prefix)
+add_test(NAME api_example
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install_layout/prefix
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/api_example -DCXX=${CMAKE_CXX_COMPILER}
+                 -P ${PROJECT_SOURCE_DIR}/tests/tools/api_example_test.cmake)
+set_tests_properties(api_example PROPERTIES LABELS install TIMEOUT 300
+                     FIXTURES_REQUIRED installed_prefix)
 
 # The suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer in the build
 # folder MORPHOX_SANITIZED_BUILD names (tools/setup.sh makes build-asan/ under CI). Tests that

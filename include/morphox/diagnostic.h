@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "morphox/export.h"
+
 namespace morphox {
 
 /// A 1-based position in a scene file; line 0 means "no position known".
@@ -20,16 +22,16 @@ struct Diagnostic {
   std::string message;  ///< starts with the field path when there is one: "timeline.fps: …"
   /// The field the problem is about, as a path into the scene ("timeline.keys[1].frame",
   /// "--set" overrides by their key); empty when it concerns no one field.
-  std::string field;
+  std::string field = {};
 };
 
 /// `path:line:col: error: message` (or `path: error: message` without a position).
-std::string format_diagnostic(const Diagnostic& diagnostic);
+MORPHOX_API std::string format_diagnostic(const Diagnostic& diagnostic);
 
 /// A scene that cannot be used as it is: thrown by load_scene (every problem of the file at
 /// once) and by prepare (problems found only then, such as an unreadable image or a render
 /// over the memory limit). what() is the first diagnostic, formatted.
-class SceneError : public std::runtime_error {
+class MORPHOX_API SceneError : public std::runtime_error {
  public:
   explicit SceneError(std::vector<Diagnostic> diagnostics);
   /// Every problem, in file order; never empty.

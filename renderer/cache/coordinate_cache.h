@@ -15,6 +15,7 @@
 #include <span>
 #include <vector>
 
+#include "morphox/report.h"
 #include "morphox/settings.h"
 #include "morphox/vec2.h"
 #include "renderer/deform/build_coordinates.h"
@@ -22,14 +23,6 @@
 #include "renderer/mesh/rest_mesh.h"
 
 namespace morphox {
-
-/// What a lookup found.
-enum class CacheLookup {
-  hit,       ///< a valid entry; mesh and table were loaded from it
-  missing,   ///< no entry for this key
-  mismatch,  ///< an entry with this name whose format or key inputs differ
-  corrupt,   ///< an entry that is truncated or fails its checksum
-};
 
 /// "hit", "missing", "mismatch" or "corrupt".
 const char* cache_lookup_name(CacheLookup lookup);

@@ -13,20 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "morphox/errors.h"
 #include "morphox/image.h"
+#include "morphox/image_file.h"
 #include "morphox/settings.h"
 
 namespace morphox {
-
-struct ImageIoError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-/// The image module (OpenImageIO, image_module.h) could not be loaded: an installation
-/// problem rather than a bad file, so not an ImageIoError (render exits 1, not 2).
-struct ImageModuleError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 /// Loads the image module if needed, which applies the process-wide OIIO settings for running
 /// inside the TBB pool (OIIO's own pools off). Idempotent; every function here that needs OIIO
@@ -57,16 +49,6 @@ struct ImageSize {
 /// formats through the module. Throws ImageIoError if it cannot be opened or claims more pixels
 /// than image_limits.h allows.
 ImageSize read_image_size(const std::string& path);
-
-struct FrameWriteSettings {
-  OutputDepth depth = OutputDepth::uint8;
-  Rational fps;
-  /// Unset, or for another format than the path's: that format's default
-  /// (compression_for_output, scene_defaults.h). Ignored by formats without the setting.
-  std::optional<Compression> compression;
-  /// Threads the encoder may use (OIIO's and OpenEXR's; PNG encodes on one); bytes unchanged.
-  int encoder_threads = 1;
-};
 
 /// A data layer written after RGBA into the same (single-part) EXR, as float channels named
 /// `layer.channel` (docs/passes.md): e.g. layer "st", channels {"s", "t"} → st.s, st.t.

@@ -5,16 +5,18 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
+
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "core/output_format.h"
 #include "renderer/image/direct_io.h"
 #include "renderer/image/image_header.h"
 #include "renderer/image/image_limits.h"
-#include "core/output_format.h"
 
 namespace morphox {
 namespace image_module {
@@ -31,6 +33,18 @@ std::string executable_dir() {
   std::error_code error;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
   return error ? std::string() : exe.parent_path().string();
+}
+
+// The folder of the file this code was linked into: libmorphox.so for programs built on the
+// library (and Python), else the executable itself.
+std::string library_dir() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<const void*>(&library_dir), &info) == 0 || !info.dli_fname) {
+    return "";
+  }
+  std::error_code error;
+  const std::filesystem::path file = std::filesystem::canonical(info.dli_fname, error);
+  return error ? std::string() : file.parent_path().string();
 }
 
 // dlopen one candidate: the table, or the reason it is not usable.
@@ -86,9 +100,20 @@ const LoadResult& load_once() {
 
 std::vector<std::string> search_paths() {
   if (const char* path = std::getenv("MORPHOX_IMAGE_MODULE"); path && *path) return {path};
-  const std::string dir = executable_dir();
-  if (dir.empty()) return {};
-  return {dir + "/" + kFileName, dir + "/../" MORPHOX_IMAGE_MODULE_INSTALL_DIR "/" + kFileName};
+  // Beside the library (the build tree), in its morphox/ folder (an installed lib/), and the
+  // install layout relative to the program (bin/../lib/morphox).
+  std::vector<std::string> paths;
+  for (const std::string& dir : {library_dir(), executable_dir()}) {
+    if (dir.empty()) continue;
+    for (const std::string& candidate :
+         {dir + "/" + kFileName, dir + "/morphox/" + kFileName,
+          dir + "/../" MORPHOX_IMAGE_MODULE_INSTALL_DIR "/" + kFileName}) {
+      if (std::find(paths.begin(), paths.end(), candidate) == paths.end()) {
+        paths.push_back(candidate);
+      }
+    }
+  }
+  return paths;
 }
 
 const Table& table(const std::string& doing) {

@@ -6,17 +6,11 @@
 
 #include <cstddef>
 
-#include "renderer/render/prepare.h"
 #include "morphox/scene.h"
+#include "morphox/verify.h"
+#include "renderer/render/prepare.h"
 
 namespace morphox {
-
-/// |F(x) − pixel centre| over the checked pixels, in canvas pixels.
-struct FrameVerification {
-  std::size_t pixels = 0;  ///< claimed pixels where F is defined (the errors measured)
-  double max_px = 0.0;     ///< 0 when pixels = 0
-  double median_px = 0.0;  ///< the upper median (element pixels / 2 in sorted order)
-};
 
 /// Renders the st pass of `frame` (only that pass, whatever scene.output.passes says) and
 /// compares every claimed pixel (coverage_counts > 0) where F is defined: harmonic inside the

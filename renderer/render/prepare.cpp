@@ -1,6 +1,8 @@
 #include "renderer/render/prepare.h"
 
 #include <algorithm>
+#include <new>
+#include <stdexcept>
 
 #include "core/geometry.h"
 #include "core/parallel.h"
@@ -10,10 +12,10 @@
 #include "renderer/deform/build_coordinates.h"
 #include "renderer/deform/green_map.h"
 #include "renderer/deform/pose_basis.h"
-#include "renderer/render/refinement_poses.h"
 #include "renderer/image/image_header.h"
 #include "renderer/image/image_io.h"
 #include "renderer/image/image_limits.h"
+#include "renderer/render/refinement_poses.h"
 #include "renderer/render/stopwatch.h"
 #include "scene/scene_io.h"
 
@@ -64,8 +66,9 @@ struct TablePlan {
   CoordinateOptions coordinates;
 
   CoordinateCacheKey cache_key(const RenderSettings& settings, int width, int height) const {
-    return {width,         height,           settings.rest_cage, settings.mapping,
-            settings.exterior, settings.mesh, refinement_poses,   &coordinates};
+    return {
+        width,         height,           settings.rest_cage, settings.mapping, settings.exterior,
+        settings.mesh, refinement_poses, &coordinates};
   }
 };
 
@@ -181,8 +184,22 @@ void check_memory_budget(const Scene& scene, const MemoryEstimate& estimate, std
   }
 }
 
+namespace {
+
+void enter(const PrepareControl& control, PreparePhase phase) {
+  if (control.cancel && control.cancel->load()) throw Cancelled();
+  if (control.on_phase) control.on_phase(phase);
+}
+
+}  // namespace
+
 PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache, PrepareTimes* times,
                             std::uint64_t memory_limit) {
+  return prepare_scene(scene, PrepareControl{cache, times, memory_limit, {}, nullptr});
+}
+
+PreparedScene prepare_scene(const Scene& scene, const PrepareControl& control) {
+  const std::uint64_t memory_limit = control.memory_limit;
   if (!scene.image_colorspace.empty()) {
     if (std::string problem = colour_space_error(scene.image_colorspace); !problem.empty()) {
       throw SceneError({Diagnostic{scene.file, location_of(scene, "image_colorspace"),
@@ -204,6 +221,7 @@ PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache, PrepareT
         estimate_scene_memory(scene, settings, size->width, size->height, TimelineEvaluator(scene)),
         limit);
   }
+  enter(control, PreparePhase::reading_image);
   Image source;
   const Stopwatch reading;
   try {
@@ -212,8 +230,10 @@ PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache, PrepareT
     throw SceneError({Diagnostic{scene.file, scene.image_location,
                                  "cannot read image '" + scene.image + "': " + e.what()}});
   }
-  if (times) times->read += reading.seconds();
-  return prepare_scene(scene, std::move(source), cache, times, limit);
+  if (control.times) control.times->read += reading.seconds();
+  PrepareControl rest = control;
+  rest.memory_limit = limit;
+  return prepare_scene(scene, std::move(source), rest);
 }
 
 PreparedScene prepare_scene(const Scene& scene, Image source) {
@@ -222,8 +242,15 @@ PreparedScene prepare_scene(const Scene& scene, Image source) {
 
 PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* cache,
                             PrepareTimes* times, std::uint64_t memory_limit) {
+  return prepare_scene(scene, std::move(source),
+                       PrepareControl{cache, times, memory_limit, {}, nullptr});
+}
+
+PreparedScene prepare_scene(const Scene& scene, Image source, const PrepareControl& control) {
+  CoordinateCache* const cache = control.cache;
+  const std::uint64_t memory_limit = control.memory_limit;
   PrepareTimes local;
-  PrepareTimes& spent = times ? *times : local;
+  PrepareTimes& spent = control.times ? *control.times : local;
   PreparedScene prepared;
   prepared.source = std::move(source);
   const int source_width = prepared.source.width(), source_height = prepared.source.height();
@@ -247,6 +274,7 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
     spent.cache_load += load.seconds();
   }
   if (forward && !loaded) {
+    enter(control, PreparePhase::building_mesh);
     Stopwatch phase;
     MeshOptions options = mesh_options_for(settings, source_width, source_height, poses);
     // What is left of the budget once the source and the frames are counted bounds the
@@ -272,6 +300,8 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
       throw SceneError({std::move(*problem)});
     }
     spent.mesh += phase.lap();
+    enter(control, PreparePhase::computing_coordinates);
+    phase.lap();
     prepared.table = build_coordinates(settings.rest_cage, prepared.mesh, plan.coordinates);
     spent.coordinates += phase.lap();
     if (cache) {
@@ -291,7 +321,47 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
   if (forward) {
     prepared.boundary_edges = drawn_boundary_edges(prepared);
   }
+  enter(control, PreparePhase::done);
   return prepared;
+}
+
+}  // namespace morphox
+
+namespace morphox {
+
+PreparedScene prepare_scene_explained(const Scene& scene, const PrepareControl& control) {
+  const std::string doing = "preparing '" + scene.file + "' (image '" + scene.image + "', " +
+                            std::to_string(scene.cage.size()) + "-vertex cage)";
+  try {
+    return prepare_scene(scene, control);
+  } catch (const SceneError&) {
+    throw;  // already located in the scene file
+  } catch (const Cancelled&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw std::runtime_error(doing + ": out of memory");
+  } catch (const std::exception& e) {
+    throw std::runtime_error(doing + ": " + e.what());
+  }
+}
+
+PrepareReport prepare_report(const PreparedScene& prepared, const CoordinateCache& cache,
+                             bool cache_used, double seconds, const PrepareTimes& times) {
+  PrepareReport report;
+  report.seconds = seconds;
+  report.times = times;
+  report.cache_used = cache_used;
+  report.cache_lookup = cache.lookup;
+  report.cache_stored = cache.stored;
+  report.cache_store_error = cache.store_error;
+  report.mesh_vertices = prepared.mesh.vertices.size();
+  report.mesh_triangles = prepared.mesh.triangles.size();
+  report.table_bytes = prepared.table.bytes();
+  report.pose_basis_table = prepared.table.basis.has_value();
+  report.basis_directions = prepared.table.basis ? prepared.table.basis->dimension() : 0;
+  report.estimated_bytes = prepared.estimate.total();
+  report.memory_limit = prepared.memory_limit;
+  return report;
 }
 
 }  // namespace morphox

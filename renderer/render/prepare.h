@@ -3,19 +3,23 @@
 /// settings, the linearised source, the rest-domain mesh, the coordinate table and the
 /// timeline.
 
+#include <atomic>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "renderer/deform/coordinate_table.h"
 #include "morphox/image.h"
+#include "morphox/report.h"
+#include "morphox/scene.h"
+#include "morphox/shot.h"
+#include "renderer/deform/coordinate_table.h"
 #include "renderer/mesh/rest_mesh.h"
 #include "renderer/raster/mip_pyramid.h"
 #include "renderer/raster/silhouette.h"
 #include "renderer/render/memory_estimate.h"
 #include "renderer/render/render_settings.h"
-#include "morphox/scene.h"
 #include "scene/timeline.h"
 
 namespace morphox {
@@ -96,15 +100,36 @@ PreparedScene prepare_scene(const Scene& scene, Image source);
 
 struct CoordinateCache;
 
-/// Wall seconds of the phases of prepare_scene that it ran (0 for those it did not).
-struct PrepareTimes {
-  double read = 0.0;         ///< reading and linearising the source image
-  double mesh = 0.0;         ///< build_rest_mesh
-  double coordinates = 0.0;  ///< build_coordinates
-  double cache_load = 0.0;   ///< looking up and reading the coordinate cache entry
-  double cache_store = 0.0;  ///< writing the coordinate cache entry
-  double total() const { return read + mesh + coordinates + cache_load + cache_store; }
+struct CoordinateCache;
+
+/// How prepare_scene runs, for the callers that need more than the scene.
+struct PrepareControl {
+  /// The mesh and table come from this cache when it holds a valid entry, and are stored
+  /// there otherwise; nullptr = no cache.
+  CoordinateCache* cache = nullptr;
+  /// When given, the phases' wall times are added to it.
+  PrepareTimes* times = nullptr;
+  /// Bytes the render may use (0 = default_memory_limit()).
+  std::uint64_t memory_limit = 0;
+  /// Called as each phase starts.
+  std::function<void(PreparePhase)> on_phase;
+  /// Checked between the phases: set, prepare_scene throws Cancelled.
+  const std::atomic<bool>* cancel = nullptr;
 };
+
+/// prepare_scene, with every failure but a SceneError or Cancelled rethrown as a
+/// std::runtime_error naming the scene ("preparing 'a.yaml' (image 'a.png', 12-vertex cage):
+/// …"): the libraries below (CGAL, Eigen, the coordinate routines) say only what went wrong.
+PreparedScene prepare_scene_explained(const Scene& scene, const PrepareControl& control);
+
+/// The report of a preparation that took `seconds` with the phase `times`: what `prepared`
+/// holds and what happened to `cache` (used when `cache_used`).
+PrepareReport prepare_report(const PreparedScene& prepared, const CoordinateCache& cache,
+                             bool cache_used, double seconds, const PrepareTimes& times);
+
+/// prepare_scene as `control` says (the overloads below are shorthands for it).
+PreparedScene prepare_scene(const Scene& scene, const PrepareControl& control);
+PreparedScene prepare_scene(const Scene& scene, Image source, const PrepareControl& control);
 
 /// Same, taking the mesh and table from `cache` (coordinate_cache.h) when it holds a valid
 /// entry and storing them there otherwise; cache = nullptr builds them as above. When `times`

@@ -9,33 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "morphox/scene.h"
 #include "renderer/cache/coordinate_cache.h"
 #include "renderer/render/sequence.h"
-#include "morphox/scene.h"
 
 namespace morphox {
-
-/// What preparing the scene did.
-struct PrepareReport {
-  double seconds = 0.0;  ///< wall time of the whole preparation
-  /// Its phases (image read, mesh, coordinates, cache); the rest of `seconds` is other_seconds.
-  PrepareTimes times;
-  bool cache_used = false;  ///< RenderJob::cache_dir was given
-  CacheLookup cache_lookup = CacheLookup::missing;
-  bool cache_stored = false;
-  std::string cache_store_error;  ///< why the entry was not written (best effort)
-  /// The mesh and table built or loaded, and the memory estimate checked before (bytes).
-  std::size_t mesh_vertices = 0;
-  std::size_t mesh_triangles = 0;
-  std::size_t table_bytes = 0;
-  /// Directions of the table's pose basis; 0 for a coordinate table (coordinate_table.h).
-  std::size_t basis_directions = 0;
-  bool pose_basis_table = false;
-  std::uint64_t estimated_bytes = 0;
-  std::uint64_t memory_limit = 0;
-  /// `seconds` outside the timed phases (settings, timeline, mip pyramid, silhouette edges).
-  double other_seconds() const;
-};
 
 struct RenderJob {
   std::vector<int> frames;     ///< frames to render, in order

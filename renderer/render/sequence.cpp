@@ -1,5 +1,7 @@
 #include "renderer/render/sequence.h"
 
+#include "core/output_format.h"
+
 #include <algorithm>
 #include <exception>
 #include <filesystem>
@@ -38,12 +40,18 @@ ExistingOutputsError::ExistingOutputsError(std::vector<std::string> existing_pat
       existing(std::move(existing_paths)),
       frame_count(frames) {}
 
-void refuse_existing_outputs(const std::string& pattern, const std::vector<int>& frames) {
+std::vector<std::string> existing_outputs(const std::string& pattern,
+                                          const std::vector<int>& frames) {
   std::vector<std::string> found;
   for (const std::string& p : frame_paths(pattern, frames)) {
     std::error_code ec;
     if (std::filesystem::exists(p, ec)) found.push_back(p);
   }
+  return found;
+}
+
+void refuse_existing_outputs(const std::string& pattern, const std::vector<int>& frames) {
+  std::vector<std::string> found = existing_outputs(pattern, frames);
   if (!found.empty()) throw ExistingOutputsError(std::move(found), frames.size());
 }
 
@@ -65,7 +73,7 @@ namespace {
 
 }  // namespace
 
-SequenceReport render_sequence(const PreparedScene& prepared, const SequenceOptions& options) {
+SequenceReport render_sequence(const PreparedScene& prepared, const SequenceJob& options) {
   const Stopwatch elapsed;
   const std::vector<std::string> paths = frame_paths(options.output_pattern, options.frames);
   if (options.existing == ExistingFiles::refuse) {
@@ -96,7 +104,11 @@ SequenceReport render_sequence(const PreparedScene& prepared, const SequenceOpti
   // Frames whose task has begun / ended, for the encoder's share of idle threads.
   std::atomic<int> started{0}, finished{0};
   const RenderSettings& settings = prepared.settings;
-  const FrameWriteSettings write_settings{settings.depth, settings.fps, settings.compression};
+  // The scene's depth and compression, or the defaults of the pattern's format when they are
+  // for another (render_scene_test: a PNG scene written to EXR).
+  const FrameWriteSettings write_settings{
+      depth_for_output(options.output_pattern, settings.depth), settings.fps,
+      compression_for_output(options.output_pattern, settings.compression)};
   auto stopped = [&] { return failed.load() || (options.cancel && options.cancel->load()); };
 
   parallel_for(0, paths.size(), [&](std::size_t i) {

@@ -178,10 +178,12 @@ TEST(ImageModule, FoundInTheInstalledLayoutAndThroughTheVariable) {
 TEST(ImageModule, SearchPathsFollowTheEnvironment) {
   ::unsetenv("MORPHOX_IMAGE_MODULE");
   const std::vector<std::string> paths = image_module::search_paths();
-  ASSERT_EQ(paths.size(), 2u);
+  // Linked statically, the library's folder is the executable's.
+  ASSERT_EQ(paths.size(), 3u);
   const std::string here = fs::read_symlink("/proc/self/exe").parent_path().string();
   EXPECT_EQ(paths[0], here + "/libmorphox_image_oiio.so");
-  EXPECT_EQ(paths[1], here + "/../lib/morphox/libmorphox_image_oiio.so");
+  EXPECT_EQ(paths[1], here + "/morphox/libmorphox_image_oiio.so");
+  EXPECT_EQ(paths[2], here + "/../lib/morphox/libmorphox_image_oiio.so");
   ::setenv("MORPHOX_IMAGE_MODULE", "/x/y.so", 1);
   EXPECT_EQ(image_module::search_paths(), std::vector<std::string>{"/x/y.so"});
   ::unsetenv("MORPHOX_IMAGE_MODULE");

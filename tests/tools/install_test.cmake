@@ -45,5 +45,6 @@ foreach(frame 0001 0024 0048)
     message(FATAL_ERROR "frame ${frame} differs between the build tree and the installed morphox")
   endif()
 endforeach()
-file(REMOVE_RECURSE "${WORK_DIR}")
+# The prefix stays for api_example (which builds a program against it); the frames go.
+file(REMOVE_RECURSE "${WORK_DIR}/build" "${WORK_DIR}/installed")
 message(STATUS "installed morphox renders the same frames as the build tree's")

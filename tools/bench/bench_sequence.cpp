@@ -42,7 +42,7 @@ void BM_Sequence48FramesPng(benchmark::State& state) {
   const Scene scene = full_hd_scene(32);
   const PreparedScene prepared = prepare_scene(scene, gradient_image(1920, 1080));
   const auto dir = scratch_dir();
-  SequenceOptions options;
+  SequenceJob options;
   options.frames = scene.timeline.frames;
   options.output_pattern = (dir / "seq.####.png").string();
   options.existing = ExistingFiles::overwrite;

@@ -7,10 +7,11 @@
 #include <memory>
 #include <string>
 
-#include "core/parallel.h"
+#include "morphox/morphox.h"
+#include "renderer/cache/coordinate_cache.h"
 #include "renderer/image/image_io.h"
 #include "renderer/render/memory_estimate.h"
-#include "renderer/render/render_scene.h"
+#include "renderer/render/sequence.h"
 #include "scene/frame_spec.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
@@ -182,27 +183,44 @@ void print_prepared(const RenderOptions& o, const PrepareReport& prepare) {
 
 // The summary: frames, seconds, frames per second (of the frames actually rendered), then
 // where the time went (docs/farm.md spells out the fields).
-void print_summary(const RenderSceneReport& report) {
-  const SequenceReport& frames = report.frames;
-  const double prepare_seconds = report.prepare.seconds;
+void print_summary(const std::string& pattern, const PrepareReport& prepare,
+                   const SequenceReport& frames) {
+  const double prepare_seconds = prepare.seconds;
   std::cerr << "morphox: " << frames.rendered << " frame(s) written";
   if (frames.skipped) std::cerr << ", " << frames.skipped << " skipped (existing)";
   std::cerr << " in " << (prepare_seconds + frames.seconds) << " s (prepare " << prepare_seconds
             << " s, frames " << frames.seconds << " s, "
             << (frames.seconds > 0 ? frames.rendered / frames.seconds : 0.0) << " frames/s) to "
-            << report.output_pattern << "; " << frames_split(frames) << "; prepare "
-            << seconds_text(prepare_seconds) << " = " << prepare_parts(report.prepare) << "\n";
+            << pattern << "; " << frames_split(frames) << "; prepare "
+            << seconds_text(prepare_seconds) << " = " << prepare_parts(prepare) << "\n";
+}
+
+void print_existing(const std::vector<std::string>& existing, std::size_t frame_count) {
+  print_error("'" + existing.front() + "' exists (" + std::to_string(existing.size()) + " of " +
+              std::to_string(frame_count) +
+              " frames); pass --overwrite to replace or --skip-existing to resume");
 }
 
 int run_render(const RenderOptions& o) {
   const std::atomic<bool>& cancel = install_cancel_handlers();
-  const std::optional<Scene> scene = load_scene_or_report(o.scene, o.overrides);
-  if (!scene) return kExitUsage;
+  // -o is checked as the flag it is before the scene is read, then applied with the --set
+  // overrides before validation (the output format decides which depths and passes are valid).
+  if (!o.output.empty() && !is_writable_image_path(o.output)) {
+    print_error("--output '" + o.output + "' is not a .png, .exr, .tif or .jpg path");
+    return kExitUsage;
+  }
+  Scene scene;
+  try {
+    scene = load_scene(o.scene, LoadOptions{o.overrides, o.output});
+  } catch (const SceneError& e) {
+    print_diagnostics(e.diagnostics());
+    return kExitUsage;
+  }
   ChosenFrames chosen;
-  if (!choose_frames(o, *scene, chosen)) return kExitUsage;
+  if (!choose_frames(o, scene, chosen)) return kExitUsage;
   const std::vector<int>& frames = chosen.frames;
-  const std::string pattern = output_pattern_for(*scene, o.output);
-  if (!check_output_pattern(*scene, {pattern, !o.output.empty()}, chosen)) return kExitUsage;
+  const std::string pattern = o.output.empty() ? scene.output.path : o.output;
+  if (!check_output_pattern(scene, {pattern, !o.output.empty()}, chosen)) return kExitUsage;
   if (o.dry_run) {
     print_dry_run(o, pattern, chosen);
     return kExitOk;
@@ -211,41 +229,51 @@ int run_render(const RenderOptions& o) {
     if (!o.quiet) std::cerr << "morphox: " << chosen.chunk_text << " is empty; nothing to render\n";
     return kExitOk;
   }
+  SequenceOptions sequence;
+  sequence.existing = o.overwrite       ? ExistingFiles::overwrite
+                      : o.skip_existing ? ExistingFiles::skip
+                                        : ExistingFiles::refuse;
+  // Refused before preparing: nothing is computed or cached for a render that cannot run.
+  if (sequence.existing == ExistingFiles::refuse) {
+    if (const std::vector<std::string> existing = existing_outputs(pattern, frames);
+        !existing.empty()) {
+      print_existing(existing, frames.size());
+      return kExitUsage;
+    }
+  }
 
   ThreadLimit limit(resolve_threads(o.threads));
   const ProgressStyle style = o.quiet ? ProgressStyle::none : resolve_progress_style(o.progress);
   ProgressReporter progress(style, o.verbose && !o.quiet,
                             resolve_progress_format(o.progress_format));
-  RenderJob job;
-  job.frames = frames;
-  job.output_pattern = pattern;
-  job.existing = o.overwrite       ? ExistingFiles::overwrite
-                 : o.skip_existing ? ExistingFiles::skip
-                                   : ExistingFiles::refuse;
-  job.cache_dir = o.cache;
-  job.memory_limit = o.memory_limit;
-  job.cancel = &cancel;
-  job.on_preparing = [&] {
-    if (!o.verbose || o.quiet) return;
+  if (o.verbose && !o.quiet) {
     std::cerr << "morphox: " << frames.size() << " frame(s) " << frames.front() << ".."
               << frames.back() << (chosen.chunk ? " (" + chosen.chunk_text + ")" : "") << ", "
-              << current_concurrency() << " thread(s)\n";
-  };
-  job.on_prepared = [&](const PrepareReport& prepare) {
-    print_prepared(o, prepare);
-    progress.start();
-  };
-  job.on_frame_done = [&](const FrameDone& frame) { progress.frame_done(frame); };
-
+              << worker_threads() << " thread(s)\n";
+  }
+  PrepareOptions preparing;
+  preparing.memory_limit = o.memory_limit;
+  preparing.cache_dir = o.cache;
+  preparing.cancel = &cancel;
+  bool frames_started = false;
   try {
-    const RenderSceneReport report = render_scene(*scene, job);
-    if (report.frames_started) progress.finish();
+    const Shot shot = prepare(scene, preparing);
+    print_prepared(o, shot.report());
+    if (cancel.load()) return exit_code_for_signal();
+    progress.start();
+    frames_started = true;
+    sequence.cancel = &cancel;
+    sequence.on_frame_done = [&](const FrameDone& frame) { progress.frame_done(frame); };
+    // Refuse is checked again there: a file that appeared while preparing is not overwritten.
+    const SequenceReport report = render_sequence(shot, frames, pattern, sequence);
+    progress.finish();
     if (report.cancelled) return exit_code_for_signal();
-    if (!o.quiet) print_summary(report);
+    if (!o.quiet) print_summary(pattern, shot.report(), report);
+  } catch (const Cancelled&) {
+    return exit_code_for_signal();
   } catch (const ExistingOutputsError& e) {
-    print_error("'" + e.existing.front() + "' exists (" + std::to_string(e.existing.size()) +
-                " of " + std::to_string(e.frame_count) +
-                " frames); pass --overwrite to replace or --skip-existing to resume");
+    if (frames_started) progress.finish();
+    print_existing(e.existing, e.frame_count);
     return kExitUsage;
   } catch (const SceneError& e) {
     print_diagnostics(e.diagnostics());
@@ -253,7 +281,7 @@ int run_render(const RenderOptions& o) {
   } catch (const std::exception& e) {
     progress.finish();
     if (cancel.load()) return exit_code_for_signal();
-    print_failure("rendering '" + scene->file + "'", e);
+    print_failure("rendering '" + scene.file + "'", e);
     return kExitFailure;
   }
   return kExitOk;

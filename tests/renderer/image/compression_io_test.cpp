@@ -178,7 +178,7 @@ TEST(CompressionIo, SameBytesWithOneAndTwoThreads) {
     scene.output.compression = parsed.scene.output.compression;
     const PreparedScene prepared = prepare_scene(scene, test_frame());
     ASSERT_EQ(prepared.settings.compression, scene.output.compression);
-    SequenceOptions options;
+    SequenceJob options;
     options.frames = scene.timeline.frames;
     options.existing = ExistingFiles::overwrite;
     const std::string ext = exr ? ".exr" : ".png";

@@ -249,7 +249,7 @@ TEST(FramePasses, ExrHoldsNamedFloatLayersInOnePart) {
   Scene scene = passes_scene("{from: rest, translate: [4, 2]}");
   scene.output.path = dir.file("out.####.exr");
   const PreparedScene prepared = prepare_scene(scene, smooth_image(96, 80));
-  SequenceOptions options;
+  SequenceJob options;
   options.frames = {1};
   options.output_pattern = scene.output.path;
   render_sequence(prepared, options);

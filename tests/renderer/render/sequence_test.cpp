@@ -45,7 +45,7 @@ TEST(Sequence, WritesEveryFrameAndNoTempFiles) {
   TempDir dir;
   const Scene scene = moving_scene();
   const PreparedScene prepared = prepare_scene(scene, testing::pattern_image(32, 32));
-  SequenceOptions options;
+  SequenceJob options;
   options.frames = scene.timeline.frames;
   options.output_pattern = dir.file("sub/f.####.png");
   const SequenceReport report = render_sequence(prepared, options);
@@ -59,7 +59,7 @@ TEST(Sequence, OutputBytesDoNotDependOnThreadsOrFrameOrder) {
   const Scene scene = moving_scene();
   const PreparedScene prepared = prepare_scene(scene, testing::pattern_image(32, 32));
   for (const char* ext : {"png", "exr"}) {
-    SequenceOptions a, b;
+    SequenceJob a, b;
     a.frames = {1, 2, 3, 4};
     a.output_pattern = dir.file(std::string("a.#.") + ext);
     b.frames = {4, 2, 3, 1};
@@ -85,7 +85,7 @@ TEST(Sequence, RefusesToOverwriteUnlessAsked) {
   TempDir dir;
   const Scene scene = moving_scene();
   const PreparedScene prepared = prepare_scene(scene, testing::pattern_image(32, 32));
-  SequenceOptions options;
+  SequenceJob options;
   options.frames = {1, 2};
   options.output_pattern = dir.file("f.####.png");
   render_sequence(prepared, options);
@@ -99,7 +99,7 @@ TEST(Sequence, SkipExistingRendersOnlyMissingFrames) {
   TempDir dir;
   const Scene scene = moving_scene();
   const PreparedScene prepared = prepare_scene(scene, testing::pattern_image(32, 32));
-  SequenceOptions options;
+  SequenceJob options;
   options.frames = {2};
   options.output_pattern = dir.file("f.####.png");
   render_sequence(prepared, options);
@@ -115,7 +115,7 @@ TEST(Sequence, CancelledRenderLeavesNoFiles) {
   const Scene scene = moving_scene();
   const PreparedScene prepared = prepare_scene(scene, testing::pattern_image(32, 32));
   std::atomic<bool> cancel{true};
-  SequenceOptions options;
+  SequenceJob options;
   options.frames = {1, 2, 3, 4};
   options.output_pattern = dir.file("f.####.png");
   options.cancel = &cancel;
@@ -170,7 +170,7 @@ TEST(Sequence, SingleFrameAndChunkTailGetIdleThreadsAndTheSameBytes) {
   auto render = [&](int threads, std::vector<int> frames, const std::string& name) {
     ThreadLimit limit(threads);
     std::vector<int> encoder_threads;
-    SequenceOptions options;
+    SequenceJob options;
     options.frames = std::move(frames);
     options.output_pattern = dir.file(name + ".#.exr");
     options.on_frame_done = [&](const FrameDone& f) {
@@ -201,7 +201,7 @@ TEST(Sequence, ReportSplitsFrameTimeIntoRenderAndEncode) {
   const Scene scene = moving_scene();
   const PreparedScene prepared = prepare_scene(scene, testing::pattern_image(32, 32));
   ThreadLimit limit(1);  // serial: the frames' summed time fits in the elapsed time
-  SequenceOptions options;
+  SequenceJob options;
   options.frames = {2};
   options.output_pattern = dir.file("f.####.png");
   render_sequence(prepared, options);

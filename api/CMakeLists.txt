@@ -1,0 +1,17 @@
+# The public API (include/morphox/*.h) over the layers: a static library for the programs and
+# tests built in this tree, and libmorphox.so, the installed shared library that exports it
+# (only what include/morphox/ declares MORPHOX_API; everything else is hidden).
+morphox_add_layer(morphox_api
+  SOURCES coordinates.cpp image_file.cpp load.cpp shot.cpp verify.cpp)
+
+add_library(morphox_shared SHARED version.cpp)
+target_compile_definitions(morphox_shared PRIVATE MORPHOX_VERSION="${PROJECT_VERSION}")
+target_link_libraries(morphox_shared
+  PUBLIC morphox_public
+  PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,morphox_api>")
+set_target_properties(morphox_shared PROPERTIES
+  OUTPUT_NAME morphox EXPORT_NAME morphox
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  # Beside the image module in the build tree, which it finds beside itself.
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tools)
+add_dependencies(morphox_shared morphox_image_oiio)

@@ -1,0 +1,16 @@
+#include "morphox/image_file.h"
+
+#include "renderer/image/image_io.h"
+
+namespace morphox {
+
+Image read_image(const std::filesystem::path& path, const std::string& colour_space) {
+  return read_source_image(path.string(), colour_space);
+}
+
+void write_frame(const Image& image, const std::filesystem::path& path,
+                 const FrameWriteSettings& settings) {
+  write_frame(path.string(), image, settings);
+}
+
+}  // namespace morphox

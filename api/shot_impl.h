@@ -1,0 +1,28 @@
+#pragma once
+// What a Shot holds (shot.h), for the API's units.
+
+#include <memory>
+#include <optional>
+
+#include "core/parallel.h"
+#include "morphox/shot.h"
+#include "renderer/render/prepare.h"
+
+namespace morphox {
+
+struct Shot::Impl {
+  Scene scene;
+  PreparedScene prepared;
+  PrepareReport report;
+  std::unique_ptr<TaskArena> arena;  ///< PrepareOptions::threads
+
+  /// `work()` in the shot's arena: at most PrepareOptions::threads threads.
+  template <typename Work>
+  auto run(Work&& work) const {
+    std::optional<decltype(work())> result;
+    arena->run([&] { result.emplace(work()); });
+    return std::move(*result);
+  }
+};
+
+}  // namespace morphox

@@ -1,0 +1,42 @@
+#pragma once
+/// Reading images and writing frames.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "morphox/export.h"
+#include "morphox/image.h"
+#include "morphox/settings.h"
+
+namespace morphox {
+
+/// How a frame is encoded.
+struct FrameWriteSettings {
+  OutputDepth depth = OutputDepth::uint8;
+  Rational fps;
+  /// Unset, or for another format than the path's: that format's default
+  /// (docs/scene-format.md, `output.compression`). Ignored by formats without the setting.
+  std::optional<Compression> compression;
+  /// Threads the encoder may use (OIIO's and OpenEXR's; PNG encodes on one); bytes unchanged.
+  int encoder_threads = 1;
+};
+
+/// Reads any image OpenImageIO reads (PNG and EXR without it), converted from its colour space
+/// to linear light and premultiplied RGBA (grey expanded, missing alpha = 1). colour_space: the
+/// space of the file's values (an OIIO built-in name such as sRGB, linear, Rec709, Gamma2.2, or
+/// with $OCIO set a name of that config); empty = the file's own tag, else sRGB for integer
+/// files and linear for float ones. Throws ImageIoError.
+MORPHOX_API Image read_image(const std::filesystem::path& path,
+                             const std::string& colour_space = "");
+
+/// Writes `image` (linear, premultiplied) to `path`, whose extension picks the format: .png,
+/// .tif and .jpg sRGB with straight alpha at settings.depth (8 or 16 bits; .jpg 8), .exr linear
+/// premultiplied half or float RGBA with the `framesPerSecond` attribute.
+/// Bytes are the same for the same image and settings. Written to a temp name in the same folder
+/// and renamed into place: on failure nothing is left and ImageIoError is thrown (naming the
+/// file); ImageModuleError when a format other than PNG and EXR needs the missing module.
+MORPHOX_API void write_frame(const Image& image, const std::filesystem::path& path,
+                             const FrameWriteSettings& settings = {});
+
+}  // namespace morphox

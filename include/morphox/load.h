@@ -1,0 +1,39 @@
+#pragma once
+/// Loading scenes (docs/scene-format.md).
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "morphox/diagnostic.h"
+#include "morphox/export.h"
+#include "morphox/scene.h"
+
+namespace morphox {
+
+/// What load_scene applies to the file before it checks it.
+struct LoadOptions {
+  /// `KEY=VALUE` overrides, in order (a later one wins): KEY a dotted path into the scene
+  /// (`coordinates.method`, `timeline.keys[1].frame`, `cage[0]`), VALUE YAML text (`green`,
+  /// `[512, 512]`, `{spacing: 4}`), checked exactly like the file's own values. A problem with
+  /// one is reported at `--set KEY=VALUE` (Diagnostic::file), its field KEY.
+  std::vector<std::string> overrides;
+  /// When not empty, replaces `output.path` (relative to the current folder, unlike the file's
+  /// own output.path, which is relative to the scene's folder), before validation: the output
+  /// format's rules (depth, passes, compression) are checked against it.
+  std::string output_pattern;
+};
+
+/// Loads, overrides, validates and completes the scene at `path` ("-" reads standard input):
+/// defaults filled, relative paths resolved against the scene's folder, and a traced cage
+/// (`cage: {trace: …}`) traced from the image's alpha. Throws SceneError listing every problem
+/// (file, line, column, field, message).
+MORPHOX_API Scene load_scene(const std::filesystem::path& path, const LoadOptions& options = {});
+
+/// Same, for scene text. `origin` names the text in diagnostics; relative paths in it resolve
+/// against origin's folder (the current folder when origin has none).
+MORPHOX_API Scene load_scene_string(std::string_view text, std::string_view origin = "<string>",
+                                    const LoadOptions& options = {});
+
+}  // namespace morphox

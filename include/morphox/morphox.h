@@ -1,0 +1,30 @@
+#pragma once
+/// The morphox library: animate an image with a keyframed polygon cage (docs/api.md).
+///
+///   morphox::Scene scene = morphox::load_scene("shot.yaml", {.overrides =
+///   {"sampling.filter=ewa"}}); morphox::Shot shot = morphox::prepare(scene); morphox::Image frame
+///   = shot.render(12);   // linear premultiplied float RGBA morphox::write_frame(frame,
+///   "out/f.0012.exr", {.depth = morphox::OutputDepth::float32});
+
+#include "morphox/coordinates.h"
+#include "morphox/diagnostic.h"
+#include "morphox/errors.h"
+#include "morphox/image.h"
+#include "morphox/image_file.h"
+#include "morphox/load.h"
+#include "morphox/report.h"
+#include "morphox/scene.h"
+#include "morphox/sequence.h"
+#include "morphox/settings.h"
+#include "morphox/shot.h"
+#include "morphox/threads.h"
+#include "morphox/trace.h"
+#include "morphox/vec2.h"
+#include "morphox/verify.h"
+
+namespace morphox {
+
+/// The library's version, "MAJOR.MINOR.PATCH".
+MORPHOX_API const char* version();
+
+}  // namespace morphox
