@@ -7,8 +7,7 @@ void rasterize_triangle(const SnappedTriangle& t, int width, int row_begin, int 
   const std::int32_t key = t.key;
   std::int32_t* owners = band_owners.data();
   for_each_claimed_pixel(t, row_begin, row_end, [=](int col, int row) {
-    std::int32_t& owner = owners[std::size_t(row - row_begin) * width + col];
-    if (key < owner) owner = key;
+    claim_pixel(owners[std::size_t(row - row_begin) * width + col], key);
   });
 }
 

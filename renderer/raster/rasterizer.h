@@ -22,6 +22,15 @@ namespace morphox {
 constexpr std::int32_t kNoOwner = INT32_MAX;
 constexpr std::int32_t kBackFacingBit = 1 << 30;
 
+/// The ownership rule: a triangle claiming a pixel centre takes it when its key is lower than
+/// the pixel's `owner` so far, so the lowest key wins whatever the drawing order. Returns
+/// whether it took it (owner is then `key`).
+[[gnu::always_inline]] inline bool claim_pixel(std::int32_t& owner, std::int32_t key) {
+  if (key >= owner) return false;
+  owner = key;
+  return true;
+}
+
 /// Fixed-point scale of snapped coordinates (units per pixel).
 constexpr std::int64_t kSubpixel = 256;
 
@@ -188,7 +197,8 @@ void for_each_claimed_pixel(const SnappedTriangle& t, int row_begin, int row_end
 }
 
 /// Draws `triangle` into a band of rows [row_begin, row_end): `band_owners` holds
-/// (row_end − row_begin) × width keys, row row_begin first; the minimum key per pixel is kept.
+/// (row_end − row_begin) × width keys, row row_begin first; each pixel keeps the lowest key
+/// (claim_pixel).
 void rasterize_triangle(const SnappedTriangle& triangle, int width, int row_begin, int row_end,
                         std::span<std::int32_t> band_owners);
 
