@@ -11,8 +11,6 @@
 namespace morphox {
 namespace {
 
-using render_detail::kBandRows;
-
 // coverage_counts for the mesh deformed to `canvas_vertices`.
 std::vector<std::int32_t> count_coverage(const PreparedScene& prepared,
                                          const std::vector<Vec2>& canvas_vertices) {

@@ -1,18 +1,7 @@
-#include <vector>
-
-#include "renderer/deform/deform_mesh.h"
-
 #include "renderer/render/render_internal.h"
 #include "renderer/render/render_pose.h"
 
 namespace morphox {
-
-std::vector<Vec2> deformed_canvas_vertices(const PreparedScene& prepared, const Pose& pose) {
-  std::vector<Vec2> vertices(prepared.mesh.vertices.size());
-  deform_mesh_vertices(prepared.table, prepared.mesh, prepared.settings.rest_cage, pose, vertices);
-  for (Vec2& v : vertices) v += prepared.settings.canvas_offset;
-  return vertices;
-}
 
 namespace render_detail {
 

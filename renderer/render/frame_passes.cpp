@@ -12,8 +12,6 @@
 namespace morphox {
 namespace {
 
-using render_detail::kBandRows;
-
 bool wants(const std::vector<Pass>& passes, Pass pass) {
   return std::find(passes.begin(), passes.end(), pass) != passes.end();
 }

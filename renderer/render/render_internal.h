@@ -16,12 +16,10 @@
 #include "renderer/raster/rasterizer.h"
 #include "renderer/raster/sampling.h"
 #include "renderer/raster/silhouette.h"
+#include "renderer/render/deformed_mesh.h"
 #include "renderer/render/prepare.h"
 
 namespace morphox::render_detail {
-
-// Rows per band: frames are drawn band by band in parallel.
-constexpr int kBandRows = 32;
 
 // The sampler factory of kFilter: sampler_for(m) gives the sampler (source position →
 // premultiplied RGBA) for pixels whose canvas → source map is the affine m (its linear part is

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "morphox/image.h"
+#include "renderer/render/deformed_mesh.h"
 #include "renderer/render/prepare.h"
 #include "scene/timeline.h"
 
@@ -14,8 +15,5 @@ namespace morphox {
 /// The canvas for the cage `pose` (source pixel space, user vertex order), drawn with
 /// `prepared.settings`.
 Image render_pose(const PreparedScene& prepared, const Pose& pose);
-
-/// Deformed mesh vertices for `pose` in canvas pixel space (forward mapping only).
-std::vector<Vec2> deformed_canvas_vertices(const PreparedScene& prepared, const Pose& pose);
 
 }  // namespace morphox
