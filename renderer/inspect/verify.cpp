@@ -6,15 +6,15 @@
 
 #include "core/parallel.h"
 #include "renderer/inspect/exact_map.h"
-#include "renderer/render/coverage.h"
+#include "renderer/render/deformed_mesh.h"
 #include "renderer/render/frame_passes.h"
 
 namespace morphox {
 
 FrameVerification verify_frame(const PreparedScene& prepared, double frame) {
-  const FramePasses passes = render_frame_with_passes(prepared, frame, {Pass::st}).passes;
   const Pose pose = prepared.timeline.pose_at(frame);
-  const std::vector<std::int32_t> claimed = coverage_counts(prepared, pose);
+  DeformedMesh deformed = deformed_mesh(prepared, pose);
+  const FramePasses passes = render_data_passes(prepared, deformed, frame, {Pass::st});
   const Vec2 offset = prepared.settings.canvas_offset;
   const ExactMap exact(prepared.settings);
   const int width = passes.width, height = passes.height;
@@ -25,7 +25,7 @@ FrameVerification verify_frame(const PreparedScene& prepared, double frame) {
     std::vector<double> scratch;
     for (int col = 0; col < width; ++col) {
       const std::size_t i = row * std::size_t(width) + std::size_t(col);
-      if (claimed[i] <= 0) continue;
+      if (deformed.owners[i] == kNoOwner) continue;  // no drawn triangle claims the centre
       // Back from the STMap convention to source pixel space (y down).
       const Vec2 x{double(passes.st[2 * i]) * source_w,
                    (1.0 - double(passes.st[2 * i + 1])) * source_h};

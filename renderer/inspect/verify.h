@@ -13,10 +13,10 @@
 namespace morphox {
 
 /// Renders the st pass of `frame` (only that pass, whatever scene.output.passes says) and
-/// compares every claimed pixel (coverage_counts > 0) where F is defined: harmonic inside the
-/// rest cage, green inside it or beyond an open edge, mean value everywhere. F includes the
-/// canvas offset. Forward mapping only (`prepared` from prepare_scene of the same scene).
-/// Deterministic for any thread count.
+/// compares every claimed pixel (a drawn triangle owns its centre) where F is defined:
+/// harmonic inside the rest cage, green inside it or beyond an open edge, mean value
+/// everywhere. F includes the canvas offset. Forward mapping only (`prepared` from
+/// prepare_scene of the same scene). Deterministic for any thread count.
 FrameVerification verify_frame(const PreparedScene& prepared, double frame);
 
 }  // namespace morphox

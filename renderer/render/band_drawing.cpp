@@ -3,18 +3,8 @@
 namespace morphox::render_detail {
 
 void draw_band_triangles(const MeshBand& band, const PreparedScene& prepared) {
-  switch (prepared.settings.filter) {
-    case Filter::nearest:
-      return draw_band_nearest(band, prepared);
-    case Filter::bilinear:
-      return draw_band_bilinear(band, prepared);
-    case Filter::bicubic:
-      return draw_band_bicubic(band, prepared);
-    case Filter::ewa:
-      return draw_band_ewa(band, prepared);
-    case Filter::adaptive:
-      return draw_band_adaptive(band, prepared);
-  }
+  dispatch_filter(prepared.settings.filter,
+                  [&](auto kind) { draw_band<decltype(kind)::value>(band, prepared); });
 }
 
 }  // namespace morphox::render_detail

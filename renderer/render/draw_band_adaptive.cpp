@@ -1,11 +1,7 @@
 #include "renderer/render/band_drawing.h"
-#include "renderer/render/render_internal.h"
 
 namespace morphox::render_detail {
 
-void draw_band_adaptive(const MeshBand& band, const PreparedScene& prepared) {
-  band_drawing_detail::draw_triangles(
-      band, sampler_factory<Filter::adaptive>(prepared.source, prepared.pyramid));
-}
+template void draw_band<Filter::adaptive>(const MeshBand& band, const PreparedScene& prepared);
 
 }  // namespace morphox::render_detail

@@ -1,6 +1,6 @@
 #pragma once
 /// Rendering one frame of the timeline: the top of the per-frame renderers (render_pose.h for
-/// one pose, coverage.h for the coverage pass).
+/// one pose, coverage.h for the coverage pass, frame_passes.h for the data passes).
 
 #include "morphox/image.h"
 #include "renderer/render/coverage.h"
@@ -9,8 +9,10 @@
 
 namespace morphox {
 
-/// The canvas at `frame`: render_pose of the timeline's pose there, or with
-/// settings.motion_blur the average of the sub-frame renders (render_motion_blurred).
+/// The canvas at `frame`: render_pose of the timeline's pose there or, with
+/// settings.motion_blur, the premultiplied RGBA average of render_pose at every sample time
+/// (motion_blur_sample_times; summed in sample order, so the result does not depend on the
+/// thread count).
 Image render_frame(const PreparedScene& prepared, double frame);
 
 }  // namespace morphox

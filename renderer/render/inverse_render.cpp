@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "core/parallel.h"
@@ -44,8 +45,10 @@ Image render_inverse_harmonic(const PreparedScene& prepared, const Pose& pose) {
     source_vertices[v] = {source_xy[2 * v], source_xy[2 * v + 1]};
     canvas_vertices[v] = pose_mesh.vertices[v] + settings.canvas_offset;
   }
-  return draw_mesh(prepared, pose_mesh, false, canvas_vertices, source_vertices,
-                   mesh_boundary_edges(pose_mesh.triangles, {}));
+  DeformedMesh placed =
+      place_mesh(pose_mesh, std::move(canvas_vertices), settings.canvas_width,
+                 settings.canvas_height, false, {}, mesh_boundary_edges(pose_mesh.triangles, {}));
+  return draw_mesh(prepared, placed, source_vertices);
 }
 
 // Mean value inverse mapping: the source position of every output pixel centre is the mean
@@ -103,12 +106,11 @@ Image render_inverse_mean_value(const PreparedScene& prepared, const Pose& pose)
   const double feather = settings.feather;
   const std::vector<std::vector<std::uint32_t>> band_segments =
       bin_segments(segments, height, kBandRows, feather);
-  parallel_for(0, band_segments.size(), [&](std::size_t band) {
-    const int row0 = int(band) * kBandRows, row1 = std::min(height, row0 + kBandRows);
+  for_each_band(height, [&](std::size_t band, BandRows rows) {
     std::vector<float> distance;
     with_filter(prepared.source, settings.filter, pyramid, [&](auto sampler_for) {
       soften_edges(
-          segments, band_segments[band], width, row0, row1, feather, distance,
+          segments, band_segments[band], width, rows.row0, rows.row1, feather, distance,
           [&](int col, int row) {
             return point_in_polygon(pose, Vec2{col + 0.5, row + 0.5} - offset);
           },

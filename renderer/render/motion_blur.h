@@ -1,14 +1,12 @@
 #pragma once
 /// Motion blur (output.motion_blur): a frame is the average, in linear light, of renders of
-/// the cage at sub-frame times inside the shutter interval. Every sub-frame render reuses the
-/// prepared mesh and coordinate table; only the pose changes, so the cost grows linearly with
-/// the sample count.
+/// the cage at sub-frame times inside the shutter interval (render_frame, frame_renderer.h).
+/// Every sub-frame render reuses the prepared mesh and coordinate table; only the pose changes,
+/// so the cost grows linearly with the sample count.
 
 #include <vector>
 
-#include "morphox/image.h"
-#include "renderer/render/prepare.h"
-#include "morphox/scene.h"
+#include "scene/scene.h"
 
 namespace morphox {
 
@@ -16,10 +14,5 @@ namespace morphox {
 /// equal slices of the interval [frame − shutter/2, frame + shutter/2]. Deterministic (no
 /// jitter); one sample (or a closed shutter) gives exactly `frame`.
 std::vector<double> motion_blur_sample_times(const MotionBlurSettings& blur, double frame);
-
-/// The canvas at `frame` with settings.motion_blur applied: the premultiplied RGBA average
-/// of render_pose at every sample time (summed in sample order, so the result does not depend
-/// on the thread count). Without motion blur, exactly render_pose of the pose at `frame`.
-Image render_motion_blurred(const PreparedScene& prepared, double frame);
 
 }  // namespace morphox

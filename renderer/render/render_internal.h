@@ -1,10 +1,10 @@
 #pragma once
 // Internal to renderer/render: the pieces the forward, inverse and coverage renderers share
-// and the data passes (the band height, the filter dispatch, the antialiased silhouette and the
-// mesh drawer).
+// and the data passes (the filter dispatch, the antialiased silhouette and the mesh drawer).
 
 #include <cstdint>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include "renderer/image/image_view.h"
@@ -17,9 +17,28 @@
 #include "renderer/raster/sampling.h"
 #include "renderer/raster/silhouette.h"
 #include "renderer/render/deformed_mesh.h"
+#include "renderer/render/mesh_passes.h"
 #include "renderer/render/prepare.h"
 
 namespace morphox::render_detail {
+
+// The one switch over the filters: calls body(std::integral_constant<Filter, filter>{}), so
+// that body is instantiated once per filter with the filter known at compile time.
+template <typename Body>
+void dispatch_filter(Filter filter, Body body) {
+  switch (filter) {
+    case Filter::nearest:
+      return body(std::integral_constant<Filter, Filter::nearest>{});
+    case Filter::bilinear:
+      return body(std::integral_constant<Filter, Filter::bilinear>{});
+    case Filter::bicubic:
+      return body(std::integral_constant<Filter, Filter::bicubic>{});
+    case Filter::ewa:
+      return body(std::integral_constant<Filter, Filter::ewa>{});
+    case Filter::adaptive:
+      return body(std::integral_constant<Filter, Filter::adaptive>{});
+  }
+}
 
 // The sampler factory of kFilter: sampler_for(m) gives the sampler (source position →
 // premultiplied RGBA) for pixels whose canvas → source map is the affine m (its linear part is
@@ -57,18 +76,8 @@ auto sampler_factory(const Image& source, const MipPyramid& pyramid) {
 // so that the sampler inlines into the caller's pixel loop.
 template <typename Body>
 void with_filter(const Image& source, Filter filter, const MipPyramid& pyramid, Body body) {
-  switch (filter) {
-    case Filter::nearest:
-      return body(sampler_factory<Filter::nearest>(source, pyramid));
-    case Filter::bilinear:
-      return body(sampler_factory<Filter::bilinear>(source, pyramid));
-    case Filter::bicubic:
-      return body(sampler_factory<Filter::bicubic>(source, pyramid));
-    case Filter::ewa:
-      return body(sampler_factory<Filter::ewa>(source, pyramid));
-    case Filter::adaptive:
-      return body(sampler_factory<Filter::adaptive>(source, pyramid));
-  }
+  dispatch_filter(
+      filter, [&](auto kind) { body(sampler_factory<decltype(kind)::value>(source, pyramid)); });
 }
 
 // Antialiased silhouette and feather for canvas rows [row0, row1): calls
@@ -109,16 +118,13 @@ void soften_edges(std::span<const BoundarySegment> segments,
   }
 }
 
-// Draws `mesh` with its vertices at `canvas_vertices` (canvas pixel space), sampling the
-// source at the linear interpolation of `source_vertices` (source pixel space) in each triangle.
-// `boundary` lists the edges of the drawn region (antialiased with exact coverage); `drawn`
-// (empty = all) masks triangles, and draw_exterior = false skips those outside the cage.
-Image draw_mesh(const PreparedScene& prepared, const RestMesh& mesh, bool draw_exterior,
-                const std::vector<Vec2>& canvas_vertices, std::span<const Vec2> source_vertices,
-                std::span<const MeshBoundaryEdge> boundary, const std::vector<bool>& drawn = {});
-
-// The canvas for `pose`, forward mapping (forward_render.cpp).
-Image render_forward(const PreparedScene& prepared, const Pose& pose);
+// Draws `deformed` (a mesh placed on the canvas, place_mesh), sampling the source at the
+// linear interpolation of `source_vertices` (source pixel space, one per mesh vertex) in each
+// triangle, and finds its owners on the way: every pixel centre shows its owner's sample, the
+// pixels along deformed.boundary are antialiased with exact coverage (and feathered), the others
+// show the background. With `passes`, writes the st and motion passes of every pixel too.
+Image draw_mesh(const PreparedScene& prepared, DeformedMesh& deformed,
+                std::span<const Vec2> source_vertices, const MeshPassTargets* passes = nullptr);
 
 // The canvas for `pose`, inverse mapping (inverse_render.cpp).
 Image render_inverse(const PreparedScene& prepared, const Pose& pose);

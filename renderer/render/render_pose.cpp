@@ -10,9 +10,11 @@ Image render_pose(const PreparedScene& prepared, const Pose& pose) {
   if (pose.size() != prepared.settings.rest_cage.size()) {
     throw std::invalid_argument("render_pose: the pose must have one vertex per cage vertex");
   }
-  return prepared.settings.mapping == Mapping::forward
-             ? render_detail::render_forward(prepared, pose)
-             : render_detail::render_inverse(prepared, pose);
+  if (prepared.settings.mapping != Mapping::forward) {
+    return render_detail::render_inverse(prepared, pose);
+  }
+  DeformedMesh deformed = deformed_mesh(prepared, pose);
+  return render_detail::draw_mesh(prepared, deformed, prepared.mesh.vertices);
 }
 
 }  // namespace morphox

@@ -53,35 +53,29 @@ TEST(BandDrawing, EveryFilterShadesTheLowestKeysSampleAtEachClaimedCentre) {
          {std::array<float, 4>{0, 0, 0, 0}, std::array<float, 4>{0.2f, 0.3f, 0.4f, 1.0f}}) {
       SCOPED_TRACE(int(filter));
       const PreparedScene prepared = prepared_with(filter, background);
-      std::vector<SnappedTriangle> snapped(mesh.triangles.size());
-      std::vector<std::uint32_t> indices;
-      for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-        const auto& t = mesh.triangles[i];
-        ASSERT_TRUE(snap_triangle(canvas[t[0]], canvas[t[1]], canvas[t[2]], std::int32_t(i), kWidth,
-                                  kHeight, snapped[i]));
-        indices.push_back(std::uint32_t(i));
-      }
-      std::vector<std::int32_t> owners(kWidth * kHeight, kNoOwner);
+      DeformedMesh deformed = place_mesh(mesh, canvas, kWidth, kHeight, true, {}, {});
+      ASSERT_EQ(deformed.bands.count(), 1u);
+      deformed.start_claiming();
       Image frame(kWidth, kHeight);
-      for (float& v : frame.pixels()) v = -1.0f;  // untouched pixels keep it
+      for (float& v : frame.pixels) v = -1.0f;  // untouched pixels keep it
       const bool transparent = background == std::array<float, 4>{0, 0, 0, 0};
-      const MeshBand band{.mesh = mesh,
-                          .canvas_vertices = canvas,
+      const MeshBand band{.deformed = deformed,
                           .source_vertices = source,
-                          .snapped = snapped,
-                          .triangles = indices,
-                          .row0 = 0,
-                          .row1 = kHeight,
-                          .width = kWidth,
-                          .owners = owners.data(),
-                          .frame = frame.pixels().data(),
+                          .triangles = deformed.bands.band(0),
+                          .rows = {0, kHeight},
+                          .owners = deformed.unclaim_rows({0, kHeight}),
+                          .frame = frame.pixels.data(),
                           .under = load_rgba(background.data()),
                           .transparent = transparent};
       draw_band_triangles(band, prepared);
 
       // The reference: per pixel the lowest claiming key, its sampler at the centre.
       std::vector<std::int32_t> expected(kWidth * kHeight, kNoOwner);
-      for (const SnappedTriangle& t : snapped) {
+      for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+        const auto& tri = mesh.triangles[i];
+        SnappedTriangle t;
+        ASSERT_TRUE(snap_triangle(canvas[tri[0]], canvas[tri[1]], canvas[tri[2]], std::int32_t(i),
+                                  kWidth, kHeight, t));
         for_each_claimed_pixel(t, 0, kHeight, [&](int col, int row) {
           std::int32_t& owner = expected[row * kWidth + col];
           owner = std::min(owner, t.key);
@@ -92,7 +86,7 @@ TEST(BandDrawing, EveryFilterShadesTheLowestKeysSampleAtEachClaimedCentre) {
         for (int row = 0; row < kHeight; ++row) {
           for (int col = 0; col < kWidth; ++col) {
             const std::int32_t key = expected[row * kWidth + col];
-            ASSERT_EQ(owners[row * kWidth + col], key) << col << "," << row;
+            ASSERT_EQ(deformed.owner_row(row)[col], key) << col << "," << row;
             const float* got = frame.at(col, row);
             if (key == kNoOwner) {
               for (int c = 0; c < 4; ++c) ASSERT_EQ(got[c], -1.0f);
