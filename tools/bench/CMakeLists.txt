@@ -8,6 +8,7 @@ morphox_add_layer(morphox_bench PROGRAM
     bench_encoding.cpp
     bench_green.cpp
     bench_main.cpp
+    bench_passes.cpp
     bench_poses.cpp
     bench_render.cpp
     bench_scale.cpp
