@@ -66,14 +66,19 @@ add_executable(morphox_tests
   renderer/raster/sampling_test.cpp
   renderer/render/antialias_test.cpp
   renderer/render/band_drawing_test.cpp
+  renderer/render/deformed_mesh_test.cpp
+  renderer/render/draw_mesh_test.cpp
   renderer/render/frame_passes_test.cpp
   renderer/render/filter_render_test.cpp
   renderer/render/frame_renderer_test.cpp
   renderer/render/green_render_test.cpp
   renderer/render/harmonic_render_test.cpp
+  renderer/render/inverse_render_test.cpp
   renderer/render/memory_estimate_test.cpp
+  renderer/render/mesh_passes_test.cpp
   renderer/render/motion_blur_test.cpp
   renderer/render/prepare_colour_test.cpp
+  renderer/render/render_pose_test.cpp
   renderer/render/render_scene_test.cpp
   renderer/render/render_settings_test.cpp
   renderer/render/sequence_test.cpp
