@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "core/parallel.h"
-#include "core/vec2.h"
-#include "renderer/image/default_init_allocator.h"
+#include "morphox/detail/default_init_allocator.h"
+#include "morphox/vec2.h"
 #include "renderer/mesh/rest_mesh.h"
 #include "renderer/raster/coverage_cells.h"
 #include "renderer/raster/mesh_snapping.h"
@@ -56,7 +56,7 @@ void for_each_band(int height, Body body) {
 /// A mesh placed on a width × height canvas (place_mesh), and the owner of every pixel centre
 /// once a drawing has found them.
 struct DeformedMesh {
-  using Owners = std::vector<std::int32_t, DefaultInitAllocator<std::int32_t>>;
+  using Owners = std::vector<std::int32_t, detail::DefaultInitAllocator<std::int32_t>>;
 
   const RestMesh* mesh = nullptr;  ///< the triangles (not owned)
   int width = 0;

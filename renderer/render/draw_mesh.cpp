@@ -27,7 +27,7 @@ Image draw_mesh(const PreparedScene& prepared, DeformedMesh& deformed,
                              .triangles = deformed.bands.band(band),
                              .rows = rows,
                              .owners = owners,
-                             .frame = out.pixels.data(),
+                             .frame = out.pixels().data(),
                              .under = under,
                              .transparent = transparent,
                              .passes = passes};
@@ -35,7 +35,7 @@ Image draw_mesh(const PreparedScene& prepared, DeformedMesh& deformed,
     // The background (and no passes) where no triangle owns the pixel.
     const std::size_t first = std::size_t(rows.row0) * width;
     for_each_unowned(deformed, rows, [&](std::size_t i) {
-      store_rgba(under, out.pixels.data() + 4 * (first + i));
+      store_rgba(under, out.pixels().data() + 4 * (first + i));
       if (passes) passes->clear(first + i);
     });
     if (passes) write_band_coverage(*passes, deformed, band, rows);

@@ -37,8 +37,8 @@ FramePasses render_data_passes(const PreparedScene& prepared, DeformedMesh& defo
   if (wants(passes, Pass::st)) {
     planes.st.resize(2 * pixels);
     targets.st = planes.st.data();
-    targets.inv_width = 1.0 / prepared.source.width;
-    targets.inv_height = 1.0 / prepared.source.height;
+    targets.inv_width = 1.0 / prepared.source.width();
+    targets.inv_height = 1.0 / prepared.source.height();
   }
   if (wants(passes, Pass::motion)) {
     planes.motion.resize(2 * pixels);
@@ -69,8 +69,7 @@ RenderedFrame render_frame_with_passes(const PreparedScene& prepared, double fra
   RenderedFrame result;
   const bool want_rgba = wants(passes, Pass::rgba);
   if (!want_rgba) {
-    result.rgba.width = settings.canvas_width;
-    result.rgba.height = settings.canvas_height;
+    result.rgba = Image::size_only(settings.canvas_width, settings.canvas_height);
   }
   if (!has_data_passes(passes)) {
     if (want_rgba) result.rgba = render_frame(prepared, frame);

@@ -6,13 +6,13 @@
 
 #include <vector>
 
-#include "renderer/image/default_init_allocator.h"
-#include "renderer/image/image.h"
+#include "morphox/detail/default_init_allocator.h"
+#include "morphox/image.h"
+#include "morphox/scene.h"
 #include "renderer/image/image_io.h"
 #include "renderer/render/deformed_mesh.h"
 #include "renderer/render/prepare.h"
 #include "renderer/render/render_settings.h"
-#include "scene/scene.h"
 
 namespace morphox {
 
@@ -20,7 +20,7 @@ namespace morphox {
 /// pass was not requested.
 struct FramePasses {
   /// A plane's storage (not cleared when sized: the renderer writes every value).
-  using Plane = std::vector<float, DefaultInitAllocator<float>>;
+  using Plane = std::vector<float, detail::DefaultInitAllocator<float>>;
 
   int width = 0;
   int height = 0;

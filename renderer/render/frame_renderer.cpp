@@ -12,14 +12,14 @@ Image render_frame(const PreparedScene& prepared, double frame) {
   Image sum;
   for (double t : times) {
     Image image = render_pose(prepared, prepared.timeline.pose_at(t));
-    if (sum.pixels.empty()) {
+    if (sum.pixels().empty()) {
       sum = std::move(image);
       continue;
     }
-    for (std::size_t i = 0; i < sum.pixels.size(); ++i) sum.pixels[i] += image.pixels[i];
+    for (std::size_t i = 0; i < sum.pixels().size(); ++i) sum.pixels()[i] += image.pixels()[i];
   }
   const float scale = 1.0f / float(times.size());
-  for (float& v : sum.pixels) v *= scale;
+  for (float& v : sum.pixels()) v *= scale;
   return sum;
 }
 

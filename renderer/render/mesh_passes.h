@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "core/vec2.h"
+#include "morphox/vec2.h"
 #include "renderer/raster/coverage_cells.h"
 #include "renderer/raster/mesh_snapping.h"
 #include "renderer/render/deformed_mesh.h"

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "scene/scene.h"
+#include "morphox/scene.h"
 
 namespace morphox {
 

@@ -24,7 +24,7 @@ void BM_PassesFrame1080p(benchmark::State& state) {
   const PreparedScene prepared = prepare_scene(scene, gradient_image(1920, 1080));
   for (auto _ : state) {
     RenderedFrame frame = render_frame_with_passes(prepared, 24.0);
-    benchmark::DoNotOptimize(frame.rgba.pixels.data());
+    benchmark::DoNotOptimize(frame.rgba.pixels().data());
     benchmark::DoNotOptimize(frame.passes.st.data());
   }
   state.SetLabel(all ? "rgba st coverage motion" : "rgba");

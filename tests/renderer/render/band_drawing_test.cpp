@@ -57,14 +57,14 @@ TEST(BandDrawing, EveryFilterShadesTheLowestKeysSampleAtEachClaimedCentre) {
       ASSERT_EQ(deformed.bands.count(), 1u);
       deformed.start_claiming();
       Image frame(kWidth, kHeight);
-      for (float& v : frame.pixels) v = -1.0f;  // untouched pixels keep it
+      for (float& v : frame.pixels()) v = -1.0f;  // untouched pixels keep it
       const bool transparent = background == std::array<float, 4>{0, 0, 0, 0};
       const MeshBand band{.deformed = deformed,
                           .source_vertices = source,
                           .triangles = deformed.bands.band(0),
                           .rows = {0, kHeight},
                           .owners = deformed.unclaim_rows({0, kHeight}),
-                          .frame = frame.pixels.data(),
+                          .frame = frame.pixels().data(),
                           .under = load_rgba(background.data()),
                           .transparent = transparent};
       draw_band_triangles(band, prepared);

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <array>
 #include <map>
 #include <utility>
@@ -79,8 +81,8 @@ TEST(DrawMesh, OwnedCentresShowTheirSampleTheRestTheBackgroundTheBoundaryItsCove
     const PreparedScene prepared = prepared_with(background);
     DeformedMesh deformed = place_mesh(q.mesh, q.canvas, kWidth, kHeight, false, {}, q.boundary);
     const Image out = draw_mesh(prepared, deformed, q.mesh.vertices);
-    ASSERT_EQ(out.width, kWidth);
-    ASSERT_EQ(out.height, kHeight);
+    ASSERT_EQ(out.width(), kWidth);
+    ASSERT_EQ(out.height(), kHeight);
     // The drawing found the owners, the same as claim_owners.
     ASSERT_TRUE(deformed.claimed());
     DeformedMesh reference = place_mesh(q.mesh, q.canvas, kWidth, kHeight, false, {}, q.boundary);
@@ -173,7 +175,8 @@ TEST(DrawMesh, WritesTheDataPassesOfEveryPixelInTheSameDrawing) {
   EXPECT_GT(owned, 600);
   // The RGBA is the one drawn without passes.
   DeformedMesh plain = place_mesh(q.mesh, q.canvas, kWidth, kHeight, false, {}, q.boundary);
-  EXPECT_EQ(draw_mesh(prepared, plain, q.mesh.vertices).pixels, out.pixels);
+  EXPECT_TRUE(
+      std::ranges::equal(draw_mesh(prepared, plain, q.mesh.vertices).pixels(), out.pixels()));
 }
 
 }  // namespace

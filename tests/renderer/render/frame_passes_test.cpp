@@ -82,11 +82,11 @@ TEST(FramePasses, StWarpOfTheSourceReproducesTheRenderedFrame) {
   const Image source = smooth_image(96, 80);
   const PreparedScene prepared = prepare_scene(scene, source);
   const RenderedFrame frame = render_frame_with_passes(prepared, 2.0);
-  const int w = frame.rgba.width, h = frame.rgba.height;
+  const int w = frame.rgba.width(), h = frame.rgba.height();
   ASSERT_EQ(frame.passes.st.size(), std::size_t(w) * h * 2);
 
-  OIIO::ImageBuf src(OIIO::ImageSpec(source.width, source.height, 4, OIIO::TypeDesc::FLOAT),
-                     const_cast<float*>(source.pixels.data()));
+  OIIO::ImageBuf src(OIIO::ImageSpec(source.width(), source.height(), 4, OIIO::TypeDesc::FLOAT),
+                     const_cast<float*>(source.pixels().data()));
   OIIO::ImageBuf st(OIIO::ImageSpec(w, h, 2, OIIO::TypeDesc::FLOAT),
                     const_cast<float*>(frame.passes.st.data()));
   OIIO::ImageBuf warped;
@@ -232,8 +232,8 @@ TEST(FramePasses, OnlyTheRequestedPassesAreRendered) {
   scene.output.passes = {Pass::st};
   const PreparedScene prepared = prepare_scene(scene, smooth_image(96, 80));
   const RenderedFrame frame = render_frame_with_passes(prepared, 1.0);
-  EXPECT_TRUE(frame.rgba.pixels.empty());
-  EXPECT_EQ(frame.rgba.width, 96);
+  EXPECT_TRUE(frame.rgba.pixels().empty());
+  EXPECT_EQ(frame.rgba.width(), 96);
   EXPECT_FALSE(frame.passes.st.empty());
   EXPECT_TRUE(frame.passes.coverage.empty());
   EXPECT_TRUE(frame.passes.motion.empty());
@@ -249,7 +249,7 @@ TEST(FramePasses, ExrHoldsNamedFloatLayersInOnePart) {
   Scene scene = passes_scene("{from: rest, translate: [4, 2]}");
   scene.output.path = dir.file("out.####.exr");
   const PreparedScene prepared = prepare_scene(scene, smooth_image(96, 80));
-  SequenceOptions options;
+  SequenceJob options;
   options.frames = {1};
   options.output_pattern = scene.output.path;
   render_sequence(prepared, options);

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <array>
 
 #include "core/polygon.h"
@@ -25,7 +27,7 @@ std::vector<Vec2> arrow_cage() {
 // An opaque copy of the test pattern: a boundary pixel's alpha is then its coverage alone.
 Image opaque_pattern() {
   Image image = testing::pattern_image(64, 48);
-  for (std::size_t i = 3; i < image.pixels.size(); i += 4) image.pixels[i] = 1.0f;
+  for (std::size_t i = 3; i < image.pixels().size(); i += 4) image.pixels()[i] = 1.0f;
   return image;
 }
 
@@ -41,9 +43,9 @@ PreparedScene prepared_inverse(CoordinateMethod method, Exterior exterior,
 TEST(InverseRender, MeanValueAtRestWithExteriorDeformIsTheSourceEverywhere) {
   const PreparedScene prepared = prepared_inverse(CoordinateMethod::mean_value, Exterior::deform);
   const Image out = render_inverse(prepared, arrow_cage());
-  ASSERT_EQ(out.width, 64);
-  ASSERT_EQ(out.height, 48);
-  EXPECT_EQ(out.pixels, prepared.source.pixels);
+  ASSERT_EQ(out.width(), 64);
+  ASSERT_EQ(out.height(), 48);
+  EXPECT_TRUE(std::ranges::equal(out.pixels(), prepared.source.pixels()));
 }
 
 TEST(InverseRender, MeanValueWithExteriorClearDrawsThePolygonAntialiasedOverTheBackground) {

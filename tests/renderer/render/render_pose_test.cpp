@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <stdexcept>
 #include <string>
 
@@ -49,8 +51,9 @@ TEST(RenderPose, ForwardDrawsThePreparedMeshDeformedToThePose) {
   Pose pose = arrow_cage();
   pose[2] += Vec2{3.0, 5.0};
   DeformedMesh deformed = deformed_mesh(prepared, pose);
-  EXPECT_EQ(render_pose(prepared, pose).pixels,
-            render_detail::draw_mesh(prepared, deformed, prepared.mesh.vertices).pixels);
+  EXPECT_TRUE(std::ranges::equal(
+      render_pose(prepared, pose).pixels(),
+      render_detail::draw_mesh(prepared, deformed, prepared.mesh.vertices).pixels()));
 }
 
 TEST(RenderPose, InverseMappingIsRenderInverse) {
@@ -59,8 +62,8 @@ TEST(RenderPose, InverseMappingIsRenderInverse) {
   const PreparedScene prepared = prepare_scene(scene, pattern_image(64, 48));
   Pose pose = arrow_cage();
   pose[5] += Vec2{-2.0, 3.0};
-  EXPECT_EQ(render_pose(prepared, pose).pixels,
-            render_detail::render_inverse(prepared, pose).pixels);
+  EXPECT_TRUE(std::ranges::equal(render_pose(prepared, pose).pixels(),
+                                 render_detail::render_inverse(prepared, pose).pixels()));
 }
 
 TEST(RenderPose, RefusesAPoseWithAnotherVertexCount) {
