@@ -110,7 +110,7 @@ target_include_directories(morphox_tests PRIVATE ${PROJECT_SOURCE_DIR})
 # Tests read and write images with OpenImageIO directly, to check the renderer's files
 # independently of its own image_io (which stays the only product code using OIIO).
 target_link_libraries(morphox_tests PRIVATE morphox_api morphox_preview GTest::gtest_main
-                      OpenImageIO::OpenImageIO morphox_warnings)
+                      OpenImageIO::OpenImageIO OpenEXR::OpenEXR morphox_warnings)
 target_compile_definitions(morphox_tests PRIVATE
   MORPHOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MORPHOX_BINARY="$<TARGET_FILE:morphox>"

@@ -32,7 +32,8 @@ MORPHOX_API Image read_image(const std::filesystem::path& path,
 
 /// Writes `image` (linear, premultiplied) to `path`, whose extension picks the format: .png,
 /// .tif and .jpg sRGB with straight alpha at settings.depth (8 or 16 bits; .jpg 8), .exr linear
-/// premultiplied half or float RGBA with the `framesPerSecond` attribute.
+/// premultiplied half or float RGBA with the `framesPerSecond` attribute and `chromaticities`
+/// (Rec. 709 / sRGB primaries, D65 white: the linear space frames are rendered in).
 /// Bytes are the same for the same image and settings. Written to a temp name in the same folder
 /// and renamed into place: on failure nothing is left and ImageIoError is thrown (naming the
 /// file); ImageModuleError when a format other than PNG and EXR needs the missing module.

@@ -24,9 +24,9 @@
 #include <mutex>
 #include <vector>
 
+#include "core/output_format.h"
 #include "renderer/image/image_header.h"
 #include "renderer/image/image_limits.h"
-#include "core/output_format.h"
 
 namespace morphox {
 namespace {
@@ -111,6 +111,10 @@ void write_exr(const std::string& path, const ExrWriteHeader& h,
   header.insert("capDate", Imf::StringAttribute(h.date_time));
   header.insert("framesPerSecond", Imf::RationalAttribute(Imf::Rational(
                                        h.fps.numerator, unsigned(h.fps.denominator))));
+  // Frames are linear in the sRGB / Rec. 709 primaries with a D65 white (the source is
+  // linearised into them), which OpenEXR's default chromaticities are; saying so lets
+  // colour-managed readers (Nuke, Resolve, OCIO's file rules) interpret them without a guess.
+  Imf::addChromaticities(header, Imf::Chromaticities());
   Imf::FrameBuffer frame;
   const std::size_t row = std::size_t(h.width), pixels = row * std::size_t(h.height);
   // OpenEXR converts types when reading only: half channels are converted here (Imath's

@@ -17,11 +17,11 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "core/output_format.h"
 #include "renderer/image/display_encoding.h"
 #include "renderer/image/frame_file.h"
 #include "renderer/image/gif_timing.h"
 #include "renderer/image/image_module.h"
-#include "core/output_format.h"
 
 // The OpenImageIO side of image_io.h, built as the module libmorphox_image_oiio.so that
 // image_module.cpp loads on first use: these are the functions of its table (image_module.h).
@@ -256,6 +256,9 @@ bool write_frame(const std::string& path, const Image& image, const FrameWriteSe
   if (exr) {
     int fps[2] = {settings.fps.numerator, settings.fps.denominator};
     out.attribute("framesPerSecond", OIIO::TypeRational, fps);
+    // Rec. 709 / sRGB primaries, D65 white: as the direct writer (exr_file.cpp) writes them.
+    const float chromaticities[8] = {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};
+    out.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), chromaticities);
     if (compression) out.attribute("compression", compression_name(*compression));
     const OIIO::TypeDesc colour =
         settings.depth == OutputDepth::float32 ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF;

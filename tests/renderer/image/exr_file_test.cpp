@@ -16,6 +16,11 @@
 #include <string>
 #include <vector>
 
+#include <ImfChromaticities.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+#include <ImfStandardAttributes.h>
+
 #include "renderer/image/image_io.h"
 #include "tests/test_support.h"
 
@@ -38,6 +43,29 @@ void write_limited(const std::string& path, const ExrWriteHeader& header,
     std::_Exit(3);
   }
   std::_Exit(0);
+}
+
+TEST(ExrFile, FramesSayTheirPrimariesAndWhitePoint) {
+  TempDir dir;
+  const Image image = testing::pattern_image(8, 6);
+  for (const OutputDepth depth : {OutputDepth::half, OutputDepth::float32}) {
+    const std::string path = dir.file("frame.exr");
+    FrameWriteSettings settings;
+    settings.depth = depth;
+    write_frame(path, image, settings);
+    Imf::InputFile file(path.c_str());
+    ASSERT_TRUE(Imf::hasChromaticities(file.header()));
+    const Imf::Chromaticities c = Imf::chromaticities(file.header());
+    // Rec. 709 / sRGB, D65 (ITU-R BT.709-6 table 1).
+    EXPECT_FLOAT_EQ(c.red.x, 0.64f);
+    EXPECT_FLOAT_EQ(c.red.y, 0.33f);
+    EXPECT_FLOAT_EQ(c.green.x, 0.30f);
+    EXPECT_FLOAT_EQ(c.green.y, 0.60f);
+    EXPECT_FLOAT_EQ(c.blue.x, 0.15f);
+    EXPECT_FLOAT_EQ(c.blue.y, 0.06f);
+    EXPECT_FLOAT_EQ(c.white.x, 0.3127f);
+    EXPECT_FLOAT_EQ(c.white.y, 0.3290f);
+  }
 }
 
 TEST(ExrFileDeathTest, AFileSystemRefusingTheLastBytesIsReportedNamingTheFile) {
