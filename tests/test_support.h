@@ -31,6 +31,11 @@ inline Image pattern_image(int width, int height) {
 }
 
 /// A scene on a `width` × `height` source with the given rest cage; forward, mean value.
+/// A non-convex 8-vertex cage inside a 64 × 48 source (pattern_image(64, 48)).
+inline std::vector<Vec2> arrow_cage() {
+  return {{6, 8}, {30, 4}, {58, 10}, {50, 24}, {59, 42}, {32, 36}, {20, 44}, {10, 30}};
+}
+
 inline Scene make_scene(std::vector<Vec2> cage, Exterior exterior = Exterior::deform,
                         Filter filter = Filter::bilinear) {
   Scene scene;

@@ -13,15 +13,12 @@
 namespace morphox {
 namespace {
 
+using testing::arrow_cage;
 using testing::make_scene;
 using testing::max_abs_difference;
 using testing::pattern_image;
 
 // A non-convex 8-vertex cage inside a 64 × 48 image.
-std::vector<Vec2> arrow_cage() {
-  return {{6, 8}, {30, 4}, {58, 10}, {50, 24}, {59, 42}, {32, 36}, {20, 44}, {10, 30}};
-}
-
 struct Affine2 {
   double a, b, c, d, e, f;  // (a x + b y + c, d x + e y + f)
   Vec2 operator()(Vec2 p) const { return {a * p.x + b * p.y + c, d * p.x + e * p.y + f}; }

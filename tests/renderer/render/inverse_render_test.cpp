@@ -17,13 +17,10 @@
 namespace morphox::render_detail {
 namespace {
 
+using testing::arrow_cage;
 using testing::make_scene;
 
 // A non-convex 8-vertex cage inside a 64 × 48 image.
-std::vector<Vec2> arrow_cage() {
-  return {{6, 8}, {30, 4}, {58, 10}, {50, 24}, {59, 42}, {32, 36}, {20, 44}, {10, 30}};
-}
-
 // An opaque copy of the test pattern: a boundary pixel's alpha is then its coverage alone.
 Image opaque_pattern() {
   Image image = testing::pattern_image(64, 48);

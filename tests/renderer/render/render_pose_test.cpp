@@ -17,12 +17,9 @@
 namespace morphox {
 namespace {
 
+using testing::arrow_cage;
 using testing::make_scene;
 using testing::pattern_image;
-
-std::vector<Vec2> arrow_cage() {
-  return {{6, 8}, {30, 4}, {58, 10}, {50, 24}, {59, 42}, {32, 36}, {20, 44}, {10, 30}};
-}
 
 TEST(RenderPose, ForwardATranslatedPoseShowsTheSourceTranslated) {
   // The exterior deforms with the cage: a translation moves the whole mesh.
