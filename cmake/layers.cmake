@@ -28,3 +28,30 @@ morphox_layer(morphox              tools/morphox        morphox_api morphox_prev
 morphox_layer(morphox_make_examples tools/make_examples morphox_image)
 morphox_layer(morphox_bench        tools/bench          morphox_inspect)
 morphox_layer(morphox_fuzz         tools/fuzz           morphox)
+
+# The tests mirror the layers: the tests of a folder build on the layer they test (and the
+# support header tests/test_support.h), so a test needs nothing above what it tests. A test
+# that exercises several layers lives with the highest of them. tests/CMakeLists.txt builds
+# one object library per folder, linked to exactly these.
+morphox_layer(morphox_test_support     tests                      morphox_public)
+morphox_layer(morphox_tests_core       tests/core                 morphox_core morphox_test_support)
+morphox_layer(morphox_tests_scene      tests/scene                morphox_scene morphox_test_support)
+# The mesh is checked against the coordinates it is built to interpolate.
+morphox_layer(morphox_tests_mesh       tests/renderer/mesh        morphox_mesh morphox_coordinates morphox_test_support)
+morphox_layer(morphox_tests_coordinates tests/renderer/coordinates morphox_coordinates morphox_test_support)
+# Deformation, the coordinate cache and traced scenes are checked on scenes prepared as the
+# renderer prepares them.
+morphox_layer(morphox_tests_deform     tests/renderer/deform      morphox_deform morphox_render morphox_test_support)
+morphox_layer(morphox_tests_image      tests/renderer/image       morphox_image morphox_test_support)
+morphox_layer(morphox_tests_trace      tests/renderer/trace       morphox_trace morphox_render morphox_test_support)
+morphox_layer(morphox_tests_overlay    tests/renderer/overlay     morphox_overlay morphox_test_support)
+morphox_layer(morphox_tests_raster     tests/renderer/raster      morphox_raster morphox_test_support)
+morphox_layer(morphox_tests_cache      tests/renderer/cache       morphox_cache morphox_render morphox_test_support)
+morphox_layer(morphox_tests_render     tests/renderer/render      morphox_render morphox_tests_scene morphox_tests_coordinates)
+morphox_layer(morphox_tests_inspect    tests/renderer/inspect     morphox_inspect morphox_tests_render)
+morphox_layer(morphox_tests_preview    tests/renderer/preview     morphox_preview morphox_tests_render)
+# The API's tests see only the public headers (they link morphox_api).
+morphox_layer(morphox_tests_api        tests/api                  morphox_public morphox_test_support)
+# The program's tests run it and read what it wrote.
+morphox_layer(morphox_tests_tools      tests/tools                morphox_api morphox_preview morphox_tests_trace morphox_tests_scene)
+morphox_layer(morphox_tests_faults     tests/faults               morphox_tests_tools morphox_tests_image)

@@ -1,125 +1,171 @@
-add_executable(morphox_tests
-  api/load_test.cpp
-  api/shot_test.cpp
-  core/atomic_file_test.cpp
-  core/geometry_test.cpp
-  core/memory_policy_test.cpp
-  core/ordered_sum_test.cpp
-  core/parallel_test.cpp
-  core/polygon_test.cpp
-  scene/arap_interpolation_test.cpp
-  scene/compression_test.cpp
-  scene/coordinate_range_test.cpp
-  scene/easing_test.cpp
-  scene/enum_names_test.cpp
-  scene/frame_chunk_test.cpp
-  scene/frame_spec_test.cpp
-  scene/fuzz_regression_test.cpp
-  scene/hermite_test.cpp
-  scene/pose_ops_test.cpp
-  scene/read_cage_test.cpp
-  scene/read_output_test.cpp
-  scene/read_pose_test.cpp
-  scene/read_settings_test.cpp
-  scene/read_timeline_test.cpp
-  scene/scene_defaults_test.cpp
-  scene/scene_harmonic_test.cpp
-  scene/scene_io_test.cpp
-  scene/scene_overrides_test.cpp
-  scene/scene_validate_test.cpp
-  scene/timeline_modes_test.cpp
-  scene/timeline_test.cpp
-  scene/yaml_reader_test.cpp
-  renderer/coordinates/green_raw_test.cpp
-  renderer/coordinates/green_test.cpp
-  renderer/coordinates/harmonic_test.cpp
-  renderer/coordinates/mean_value_maps_test.cpp
-  renderer/coordinates/mean_value_test.cpp
-  renderer/coordinates/vector_math_test.cpp
-  renderer/cache/coordinate_cache_test.cpp
-  renderer/deform/build_coordinates_test.cpp
-  renderer/deform/coordinate_table_test.cpp
-  renderer/deform/deform_mesh_test.cpp
-  renderer/deform/pose_basis_test.cpp
-  renderer/render/refinement_poses_test.cpp
-  renderer/image/image_header_test.cpp
-  renderer/image/compression_io_test.cpp
-  renderer/image/image_io_test.cpp
-  renderer/image/gif_timing_test.cpp
-  renderer/image/transfer_function_test.cpp
-  renderer/image/direct_io_test.cpp
-  renderer/image/exr_file_test.cpp
-  renderer/inspect/coordinate_fields_test.cpp
-  renderer/inspect/exact_map_test.cpp
-  renderer/inspect/map_error_test.cpp
-  renderer/inspect/verify_test.cpp
-  renderer/mesh/element_key_map_test.cpp
-  renderer/mesh/interpolation_error_test.cpp
-  renderer/mesh/refinement_criterion_test.cpp
-  renderer/mesh/rest_mesh_test.cpp
-  renderer/mesh/spatial_order_test.cpp
-  renderer/mesh/split_choice_test.cpp
-  renderer/raster/adaptive_filter_test.cpp
-  renderer/raster/ewa_test.cpp
-  renderer/raster/mesh_snapping_test.cpp
-  renderer/raster/rasterizer_test.cpp
-  renderer/raster/sampling_test.cpp
-  renderer/render/antialias_test.cpp
-  renderer/render/band_drawing_test.cpp
-  renderer/render/deformed_mesh_test.cpp
-  renderer/render/draw_mesh_test.cpp
-  renderer/render/frame_passes_test.cpp
-  renderer/render/filter_render_test.cpp
-  renderer/render/frame_renderer_test.cpp
-  renderer/render/green_render_test.cpp
-  renderer/render/harmonic_render_test.cpp
-  renderer/render/inverse_render_test.cpp
-  renderer/render/memory_estimate_test.cpp
-  renderer/render/mesh_passes_test.cpp
-  renderer/render/motion_blur_test.cpp
-  renderer/render/prepare_colour_test.cpp
-  renderer/render/render_pose_test.cpp
-  renderer/render/render_scene_test.cpp
-  renderer/render/render_settings_test.cpp
-  renderer/render/sequence_test.cpp
-  faults/disk_full_test.cpp
-  faults/image_faults_test.cpp
-  tools/cli_errors_test.cpp
-  tools/cli_faults_test.cpp
-  renderer/overlay/overlay_test.cpp
-  renderer/preview/preview_test.cpp
-  renderer/trace/cage_polish_test.cpp
-  renderer/trace/cage_regions_test.cpp
-  renderer/trace/cell_grid_test.cpp
-  renderer/trace/trace_cage_test.cpp
-  renderer/trace/traced_scene_test.cpp
-  tools/cli_fields_test.cpp
-  tools/cli_keys_test.cpp
-  tools/cli_memory_test.cpp
-  tools/cli_green_test.cpp
-  tools/cli_image_module_test.cpp
-  tools/cli_test.cpp
-  tools/cli_trace_test.cpp
-  tools/cli_traced_example_test.cpp
-  tools/cli_preview_test.cpp
-  tools/cli_ocio_test.cpp
-  tools/cli_verify_test.cpp
-  tools/farm_cli_test.cpp
-)
-target_include_directories(morphox_tests PRIVATE ${PROJECT_SOURCE_DIR})
-# Tests read and write images with OpenImageIO directly, to check the renderer's files
-# independently of its own image_io (which stays the only product code using OIIO).
-target_link_libraries(morphox_tests PRIVATE morphox_api morphox_preview GTest::gtest_main
-                      OpenImageIO::OpenImageIO OpenEXR::OpenEXR morphox_warnings)
-target_compile_definitions(morphox_tests PRIVATE
-  MORPHOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MORPHOX_BINARY="$<TARGET_FILE:morphox>"
-  MORPHOX_MAKE_EXAMPLES="$<TARGET_FILE:morphox_make_examples>")
+# The suite: one object library per folder of tests/, each built on exactly the layers that
+# cmake/layers.cmake names for it (the layer it tests and, for fixtures, what it states), and
+# one GoogleTest executable linking them all. A test reaching past its folder's layers fails
+# the layer check (layer_order) like product code.
+#   morphox_add_test_layer(<target> FOLDER <folder under tests/> [READS_FILES]
+#                          [LINK <libraries>...] SOURCES <files>...)
+# READS_FILES: the tests read and write images with OpenImageIO and OpenEXR directly, to check
+# the renderer's files independently of its own image_io. LINK: libraries linked without
+# their headers being allowed (the API tests link morphox_api but see only include/morphox/).
+add_library(morphox_test_support INTERFACE)
+target_link_libraries(morphox_test_support INTERFACE morphox_public GTest::gtest)
+
+function(morphox_add_test_layer target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "READS_FILES" "FOLDER" "LINK;SOURCES")
+  list(TRANSFORM arg_SOURCES PREPEND ${arg_FOLDER}/)
+  add_library(${target} OBJECT ${arg_SOURCES})
+  get_property(layers GLOBAL PROPERTY MORPHOX_LAYER_DEPS_${target})
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${target} PUBLIC ${layers} ${arg_LINK} PRIVATE morphox_warnings)
+  if(arg_READS_FILES)
+    target_link_libraries(${target} PUBLIC OpenImageIO::OpenImageIO OpenEXR::OpenEXR)
+  endif()
+  target_compile_definitions(${target} PRIVATE
+    MORPHOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MORPHOX_BINARY="$<TARGET_FILE:morphox>"
+    MORPHOX_MAKE_EXAMPLES="$<TARGET_FILE:morphox_make_examples>")
+  if(MORPHOX_PRECOMPILE_HEADERS)
+    # One precompiled header for the whole suite (same flags and definitions everywhere).
+    if(TARGET morphox_tests_core AND NOT target STREQUAL morphox_tests_core)
+      target_precompile_headers(${target} REUSE_FROM morphox_tests_core)
+    else()
+      target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <cmath> <filesystem>
+                                <functional> <optional> <span> <string> <vector>)
+    endif()
+  endif()
+endfunction()
+
+morphox_add_test_layer(morphox_tests_core FOLDER core SOURCES
+  atomic_file_test.cpp
+  geometry_test.cpp
+  memory_policy_test.cpp
+  ordered_sum_test.cpp
+  parallel_test.cpp
+  polygon_test.cpp)
+morphox_add_test_layer(morphox_tests_scene FOLDER scene SOURCES
+  arap_interpolation_test.cpp
+  compression_test.cpp
+  coordinate_range_test.cpp
+  easing_test.cpp
+  enum_names_test.cpp
+  frame_chunk_test.cpp
+  frame_spec_test.cpp
+  fuzz_regression_test.cpp
+  hermite_test.cpp
+  pose_ops_test.cpp
+  read_cage_test.cpp
+  read_output_test.cpp
+  read_pose_test.cpp
+  read_settings_test.cpp
+  read_timeline_test.cpp
+  scene_defaults_test.cpp
+  scene_harmonic_test.cpp
+  scene_io_test.cpp
+  scene_overrides_test.cpp
+  scene_validate_test.cpp
+  timeline_modes_test.cpp
+  timeline_test.cpp
+  yaml_reader_test.cpp)
+morphox_add_test_layer(morphox_tests_mesh FOLDER renderer/mesh SOURCES
+  element_key_map_test.cpp
+  interpolation_error_test.cpp
+  refinement_criterion_test.cpp
+  rest_mesh_test.cpp
+  spatial_order_test.cpp
+  split_choice_test.cpp)
+morphox_add_test_layer(morphox_tests_coordinates FOLDER renderer/coordinates SOURCES
+  green_raw_test.cpp
+  green_test.cpp
+  harmonic_test.cpp
+  mean_value_maps_test.cpp
+  mean_value_test.cpp
+  vector_math_test.cpp)
+morphox_add_test_layer(morphox_tests_deform FOLDER renderer/deform SOURCES
+  build_coordinates_test.cpp
+  coordinate_table_test.cpp
+  deform_mesh_test.cpp
+  pose_basis_test.cpp)
+morphox_add_test_layer(morphox_tests_image FOLDER renderer/image READS_FILES SOURCES
+  direct_io_test.cpp
+  exr_file_test.cpp
+  gif_timing_test.cpp
+  image_header_test.cpp
+  image_io_test.cpp
+  transfer_function_test.cpp)
+morphox_add_test_layer(morphox_tests_trace FOLDER renderer/trace SOURCES
+  cage_polish_test.cpp
+  cage_regions_test.cpp
+  cell_grid_test.cpp
+  trace_cage_test.cpp
+  traced_scene_test.cpp)
+morphox_add_test_layer(morphox_tests_overlay FOLDER renderer/overlay SOURCES
+  overlay_test.cpp)
+morphox_add_test_layer(morphox_tests_raster FOLDER renderer/raster SOURCES
+  adaptive_filter_test.cpp
+  ewa_test.cpp
+  mesh_snapping_test.cpp
+  rasterizer_test.cpp
+  sampling_test.cpp)
+morphox_add_test_layer(morphox_tests_cache FOLDER renderer/cache SOURCES
+  coordinate_cache_test.cpp)
+morphox_add_test_layer(morphox_tests_render FOLDER renderer/render READS_FILES SOURCES
+  antialias_test.cpp
+  band_drawing_test.cpp
+  compression_io_test.cpp
+  deformed_mesh_test.cpp
+  draw_mesh_test.cpp
+  filter_render_test.cpp
+  frame_passes_test.cpp
+  frame_renderer_test.cpp
+  green_render_test.cpp
+  harmonic_render_test.cpp
+  inverse_render_test.cpp
+  memory_estimate_test.cpp
+  mesh_passes_test.cpp
+  motion_blur_test.cpp
+  prepare_colour_test.cpp
+  refinement_poses_test.cpp
+  render_pose_test.cpp
+  render_scene_test.cpp
+  render_settings_test.cpp
+  sequence_test.cpp)
+morphox_add_test_layer(morphox_tests_inspect FOLDER renderer/inspect SOURCES
+  coordinate_fields_test.cpp
+  exact_map_test.cpp
+  map_error_test.cpp
+  verify_test.cpp)
+morphox_add_test_layer(morphox_tests_preview FOLDER renderer/preview SOURCES
+  preview_test.cpp)
+morphox_add_test_layer(morphox_tests_api FOLDER api LINK morphox_api SOURCES
+  load_test.cpp
+  shot_test.cpp)
+morphox_add_test_layer(morphox_tests_tools FOLDER tools READS_FILES SOURCES
+  cli_errors_test.cpp
+  cli_faults_test.cpp
+  cli_fields_test.cpp
+  cli_green_test.cpp
+  cli_image_module_test.cpp
+  cli_keys_test.cpp
+  cli_memory_test.cpp
+  cli_ocio_test.cpp
+  cli_preview_test.cpp
+  cli_test.cpp
+  cli_trace_test.cpp
+  cli_traced_example_test.cpp
+  cli_verify_test.cpp
+  farm_cli_test.cpp)
+morphox_add_test_layer(morphox_tests_faults FOLDER faults READS_FILES SOURCES
+  disk_full_test.cpp
+  image_faults_test.cpp)
+
+add_executable(morphox_tests)
+target_link_libraries(morphox_tests PRIVATE
+  morphox_tests_core morphox_tests_scene morphox_tests_mesh morphox_tests_coordinates
+  morphox_tests_deform morphox_tests_image morphox_tests_trace morphox_tests_overlay
+  morphox_tests_raster morphox_tests_cache morphox_tests_render morphox_tests_inspect
+  morphox_tests_preview morphox_tests_api morphox_tests_tools morphox_tests_faults
+  GTest::gtest_main)
 add_dependencies(morphox_tests morphox morphox_make_examples)
-if(MORPHOX_PRECOMPILE_HEADERS)
-  target_precompile_headers(morphox_tests PRIVATE <gtest/gtest.h> <cmath> <filesystem> <functional>
-                            <optional> <span> <string> <vector>)
-endif()
 # The tests call image_io.h, which loads the OIIO module from beside the test executable.
 morphox_image_module_beside(morphox_tests)
 

@@ -6,6 +6,8 @@
 #include <unistd.h>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -44,6 +46,12 @@ inline Scene make_scene(std::vector<Vec2> cage, Exterior exterior = Exterior::de
   scene.sampling.filter = filter;
   scene.timeline.frames = {1};
   return scene;
+}
+
+/// The bytes of the file at `path` ("" if it cannot be read).
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 /// A fresh, empty folder for one test, removed when the object goes away.

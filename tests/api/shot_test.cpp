@@ -1,5 +1,5 @@
-// prepare / Shot / render_sequence (include/morphox/shot.h): a Shot renders what the renderer
-// renders, from any thread count, and reports its phases and cancellation.
+// prepare / Shot / render_sequence (include/morphox/shot.h): a Shot renders what its sequence
+// writes, from any thread count, and reports its phases and cancellation.
 #include "morphox/shot.h"
 
 #include <gtest/gtest.h>
@@ -15,8 +15,7 @@
 #include "morphox/image_file.h"
 #include "morphox/load.h"
 #include "morphox/verify.h"
-#include "renderer/render/frame_renderer.h"
-#include "renderer/render/prepare.h"
+#include "tests/test_support.h"
 
 namespace morphox {
 namespace {
@@ -29,16 +28,21 @@ std::string slurp(const std::filesystem::path& path) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-TEST(ApiShot, RendersWhatTheRendererRenders) {
-  const Scene scene = load_scene(kStar);
+TEST(ApiShot, RendersWhatTheSequenceWrites) {
+  // The frames render_sequence writes as float EXR read back to Shot::render's exact values.
+  const testing::TempDir dir;
+  LoadOptions load;
+  load.overrides = {"output.depth=float"};
+  load.output_pattern = dir.file("f.####.exr");
+  const Scene scene = load_scene(kStar, load);
   const Shot shot = prepare(scene);
-  const PreparedScene direct = prepare_scene(scene);
+  render_sequence(shot, {1, 24, 48}, scene.output.path);
   for (int frame : {1, 24, 48}) {
     const Image image = shot.render(frame);
-    const Image expected = render_frame(direct, frame);
-    ASSERT_EQ(image.width(), expected.width());
-    ASSERT_EQ(image.height(), expected.height());
-    EXPECT_TRUE(std::ranges::equal(image.pixels(), expected.pixels())) << frame;
+    const Image written = read_image(frame_path(scene.output.path, frame));
+    ASSERT_EQ(image.width(), written.width());
+    ASSERT_EQ(image.height(), written.height());
+    EXPECT_TRUE(std::ranges::equal(image.pixels(), written.pixels())) << frame;
   }
   EXPECT_EQ(shot.canvas().width, 512);
   EXPECT_EQ(shot.frames().size(), 48u);

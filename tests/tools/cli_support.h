@@ -24,11 +24,6 @@ struct CommandResult {
   std::string err;  ///< standard error
 };
 
-inline std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 /// Runs `morphox ARGS` with `stdin_text` on its standard input and `env` (e.g. "A=1 B=2")
 /// in its environment; its output files live in `dir`. `binary`: another morphox executable
 /// (e.g. a copy elsewhere).

@@ -11,8 +11,6 @@
 #include "core/parallel.h"
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/mesh/triangle_locator.h"
-#include "renderer/render/prepare.h"
-#include "scene/scene_defaults.h"
 #include "tests/renderer/coordinates/test_cages.h"
 
 namespace morphox {
@@ -41,21 +39,6 @@ RestMesh interior_mesh(const Cage& cage, double spacing) {
   options.spacing = spacing;
   options.min_spacing = std::min(options.min_spacing, spacing / 4.0);
   return build_rest_mesh(cage, options);
-}
-
-// Harmonic coordinates at p by point location + barycentric interpolation; zeros outside.
-std::vector<double> evaluate(const RestMesh& mesh, const TriangleLocator& locator,
-                             const std::vector<double>& values, std::size_t n, Vec2 p) {
-  std::vector<double> out(n, 0.0);
-  const TriangleLocation location = locator.locate(p);
-  if (location.triangle < 0) return out;
-  const auto& tri = mesh.triangles[location.triangle];
-  for (int k = 0; k < 3; ++k) {
-    for (std::size_t i = 0; i < n; ++i) {
-      out[i] += location.barycentric[k] * values[std::size_t(tri[k]) * n + i];
-    }
-  }
-  return out;
 }
 
 TEST(Harmonic, PartitionOfUnityAndLinearReproductionAtEveryNode) {
@@ -136,45 +119,6 @@ TEST(Harmonic, TriangleCageIsBarycentric) {
   RecordProperty("max_error", scientific(worst));
 }
 
-// Harmonic coordinates of a rectangle are the bilinear basis; P1 FEM approximates them to
-// O(h²). Measured at the renderer's default mesh (scene defaults: spacing 16 px, tolerance
-// 1.2e-3, graded corners) on a 160 × 96 px rectangle: 5.6e-4 at nodes and triangle centroids
-// (2.9e-4 with the CGAL-refined mesh before the size-field mesher, whose interior was finer
-// than the tolerance needs; 1.2e-3 with a plain spacing-8 mesh without tolerance
-// refinement); asserted ≤ 7e-4.
-TEST(Harmonic, RectangleIsBilinearToSecondOrder) {
-  const double w = 160.0, hgt = 96.0;
-  const Cage rectangle = {{0, 0}, {w, 0}, {w, hgt}, {0, hgt}};
-  // The renderer's mesh at the scene defaults.
-  Scene scene;
-  scene.cage = rectangle;
-  scene.coordinates.method = CoordinateMethod::harmonic;
-  scene.coordinates.exterior = default_exterior(scene.coordinates.method);
-  const RestMesh mesh = build_rest_mesh(rectangle, mesh_options_for(scene, int(w), int(hgt)));
-  const std::vector<double> h = harmonic_coordinates(mesh, 4);
-  auto bilinear = [&](Vec2 p, int i) {
-    const double s = p.x / w, t = p.y / hgt;
-    const double b[4] = {(1 - s) * (1 - t), s * (1 - t), s * t, (1 - s) * t};
-    return b[i];
-  };
-  double worst = 0.0;
-  for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
-    for (int i = 0; i < 4; ++i) {
-      worst = std::max(worst, std::abs(h[v * 4 + i] - bilinear(mesh.vertices[v], i)));
-    }
-  }
-  for (const auto& tri : mesh.triangles) {
-    const Vec2 c =
-        (1.0 / 3.0) * (mesh.vertices[tri[0]] + mesh.vertices[tri[1]] + mesh.vertices[tri[2]]);
-    for (int i = 0; i < 4; ++i) {
-      const double value = (h[tri[0] * 4 + i] + h[tri[1] * 4 + i] + h[tri[2] * 4 + i]) / 3.0;
-      worst = std::max(worst, std::abs(value - bilinear(c, i)));
-    }
-  }
-  EXPECT_LE(worst, 7e-4);
-  RecordProperty("max_error", scientific(worst));
-}
-
 // interior_mesh with the tolerance refined along with the spacing (tolerance ∝ spacing²), so
 // the tolerance-driven grading at reflex vertices shrinks with the spacing too.
 RestMesh refined_mesh(const Cage& cage, double spacing) {
@@ -215,44 +159,6 @@ TEST(Harmonic, ConvergesWithMeshSpacing) {
   EXPECT_LT(errors[1], 0.6 * errors[0]);
   EXPECT_LT(errors[2], 0.6 * errors[1]);
   EXPECT_LT(errors[2], 1e-3);
-}
-
-// The mesh of a harmonic scene (mesh_options_for: a-priori sizes only, graded at the reflex,
-// obtuse and straight vertices where the solution is singular) gives coordinates within the
-// seed workload's target, 1e-3, of a solve graded 4× finer (tolerance / 16, spacing 1 px: how
-// the benchmark builds its references). Without the obtuse/straight grading the worst error
-// was next to such a vertex.
-TEST(Harmonic, SceneMeshIsWithinTheSeedTargetOfAFinerSolve) {
-  // Vertex 1 is straight (180°), 4 reflex (250°), 6 and 7 obtuse (131°, 146°).
-  const Cage cage = {{0, 0},   {60, 0},   {120, 0},  {130, 70},
-                     {80, 60}, {50, 110}, {15, 100}, {-8, 50}};
-  const std::size_t n = cage.size();
-  Scene scene;
-  scene.cage = cage;
-  scene.coordinates.method = CoordinateMethod::harmonic;
-  const MeshOptions options = mesh_options_for(scene, 140, 120);
-  ASSERT_FALSE(options.refine_a_posteriori);
-  MeshOptions fine;
-  fine.spacing = 1.0;
-  fine.min_spacing = 0.05;
-  fine.tolerance = options.tolerance / 16.0;
-  fine.grade_singular_vertices = true;
-  const RestMesh mesh = build_rest_mesh(cage, options);
-  const RestMesh reference_mesh = build_rest_mesh(cage, fine);
-  const std::vector<double> h = harmonic_coordinates(mesh, n);
-  const std::vector<double> reference = harmonic_coordinates(reference_mesh, n);
-  const TriangleLocator locator(mesh), reference_locator(reference_mesh);
-  double worst = 0.0;
-  for (Vec2 p : random_points(cage, 4000, 5)) {
-    if (!inside(cage, p)) continue;
-    const std::vector<double> a = evaluate(mesh, locator, h, n, p);
-    const std::vector<double> b = evaluate(reference_mesh, reference_locator, reference, n, p);
-    for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
-  }
-  RecordProperty("nodes", int(mesh.vertices.size()));
-  RecordProperty("reference_nodes", int(reference_mesh.vertices.size()));
-  RecordProperty("max_error", scientific(worst));
-  EXPECT_LE(worst, 1e-3);
 }
 
 // In a U, the coordinate of the tip of one arm is tiny in the other arm; mean value

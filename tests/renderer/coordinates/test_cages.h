@@ -15,6 +15,8 @@
 #include "core/geometry.h"
 #include "core/polygon.h"
 #include "morphox/vec2.h"
+#include "renderer/mesh/rest_mesh.h"
+#include "renderer/mesh/triangle_locator.h"
 
 namespace morphox::coordinate_test {
 
@@ -145,6 +147,22 @@ inline std::string scientific(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.2e", value);
   return text;
+}
+
+// Coordinates given at the mesh nodes, at p by point location + barycentric interpolation; zeros
+// outside.
+inline std::vector<double> evaluate(const RestMesh& mesh, const TriangleLocator& locator,
+                                    const std::vector<double>& values, std::size_t n, Vec2 p) {
+  std::vector<double> out(n, 0.0);
+  const TriangleLocation location = locator.locate(p);
+  if (location.triangle < 0) return out;
+  const auto& tri = mesh.triangles[location.triangle];
+  for (int k = 0; k < 3; ++k) {
+    for (std::size_t i = 0; i < n; ++i) {
+      out[i] += location.barycentric[k] * values[std::size_t(tri[k]) * n + i];
+    }
+  }
+  return out;
 }
 
 }  // namespace morphox::coordinate_test

@@ -21,10 +21,8 @@
 #include <vector>
 
 #include "renderer/image/image_module.h"
-#include "scene/enum_names.h"
 #include "tests/renderer/image/handmade_png.h"
 #include "tests/test_support.h"
-#include "tests/tools/cli_support.h"
 
 namespace morphox {
 namespace {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "scene/scene_io.h"
+#include "tests/renderer/render/green_scenes.h"
 #include "tests/test_support.h"
 
 namespace morphox {
@@ -69,6 +70,30 @@ TEST(MapError, AffinePoseHasNoError) {
   for (Vec2 v : cage) pose.push_back({0.8 * v.x - 0.3 * v.y + 5, 0.2 * v.x + 1.1 * v.y - 7});
   // Float table (coordinate_table.h): 2⁻²⁴ · Σ|c| · motion, far below the 1/256 px grid.
   EXPECT_LT(measure_map_error(prepared, pose).max_px, 1e-4);
+}
+
+// The Green map of the arrow cage, closed and continued through two edges (green_render_test.cpp).
+TEST(GreenRender, RenderedMapIsWithinTargetOfTheExactGreenMap) {
+  for (const std::vector<int>& open_edges : {std::vector<int>{}, std::vector<int>{1, 3}}) {
+    const Scene scene = testing::green_scene(open_edges);
+    const PreparedScene prepared = prepare_scene(scene, Image(96, 72));
+    const MapError e = measure_map_error(prepared, testing::wavy_pose());
+    EXPECT_LT(e.max_px, kTargetPx) << "median " << e.median_px;
+    EXPECT_GT(e.samples, 500u);
+  }
+}
+
+TEST(GreenRender, PartialCageExampleIsWithinTargetOnItsPoses) {
+  SceneLoadResult r =
+      load_scene_file(std::string(MORPHOX_SOURCE_DIR) + "/examples/03_green_partial/scene.yaml");
+  ASSERT_TRUE(r.ok()) << (r.errors.empty() ? "" : format_diagnostic(r.errors.front()));
+  const Scene& scene = r.scene;
+  const PreparedScene prepared = prepare_scene(scene, Image(256, 256));
+  for (double frame : {1.0, 6.0, 12.0, 18.0, 24.0}) {
+    const MapError e = measure_map_error(prepared, prepared.timeline.pose_at(frame));
+    EXPECT_LT(e.max_px, kTargetPx) << "frame " << frame << " median " << e.median_px;
+    EXPECT_GT(e.samples, 1000u);
+  }
 }
 
 }  // namespace

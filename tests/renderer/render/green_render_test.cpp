@@ -10,33 +10,19 @@
 #include "renderer/coordinates/green.h"
 #include "renderer/deform/deform_mesh.h"
 #include "renderer/deform/green_map.h"
-#include "renderer/inspect/map_error.h"
 #include "renderer/raster/sampling.h"
 #include "renderer/render/frame_renderer.h"
 #include "scene/scene_io.h"
+#include "tests/renderer/render/green_scenes.h"
 #include "tests/test_support.h"
 
 namespace morphox {
 namespace {
 
-using testing::make_scene;
+using testing::green_arrow_cage;
+using testing::green_scene;
 using testing::pattern_image;
-
-// The accuracy target, as for mean value (map_error_test.cpp).
-constexpr double kTargetPx = 0.1;
-
-// A non-convex 8-vertex cage inside a 96 × 72 image; edge 1 ((44, 8) → (84, 16)) and edge 3
-// ((72, 38) → (86, 62)) face the image border with room beyond them.
-std::vector<Vec2> arrow_cage() {
-  return {{10, 12}, {44, 8}, {84, 16}, {72, 38}, {86, 62}, {48, 54}, {30, 64}, {14, 44}};
-}
-
-Scene green_scene(std::vector<int> open_edges, Filter filter = Filter::bilinear) {
-  Scene scene = make_scene(arrow_cage(), Exterior::clear, filter);
-  scene.coordinates.method = CoordinateMethod::green;
-  scene.coordinates.green.open_edges = std::move(open_edges);
-  return scene;
-}
+using testing::wavy_pose;
 
 // A rotation by 0.3 rad, scale 1.1 and shift: the Green map reproduces it exactly.
 Vec2 similarity(Vec2 p) {
@@ -47,15 +33,6 @@ Vec2 similarity_inverse(Vec2 q) {
   const double c = std::cos(0.3) / 1.1, s = std::sin(0.3) / 1.1;
   const Vec2 d{q.x - 7.0, q.y + 5.0};
   return {c * d.x + s * d.y, -s * d.x + c * d.y};
-}
-
-// A smooth non-affine pose of the arrow cage (every vertex moved up to ~5 px).
-Pose wavy_pose() {
-  Pose pose = arrow_cage();
-  for (std::size_t k = 0; k < pose.size(); ++k) {
-    pose[k] += Vec2{5 * std::sin(1.7 * k + 0.3), 4 * std::cos(2.3 * k + 1.1)};
-  }
-  return pose;
 }
 
 double distance_to_polygon(const std::vector<Vec2>& polygon, Vec2 p) {
@@ -138,29 +115,6 @@ TEST(GreenRender, OutsideTheCageAndBeyondNoOpenEdgeIsTransparent) {
   EXPECT_GT(checked, 500);
 }
 
-TEST(GreenRender, RenderedMapIsWithinTargetOfTheExactGreenMap) {
-  for (const std::vector<int>& open_edges : {std::vector<int>{}, std::vector<int>{1, 3}}) {
-    const Scene scene = green_scene(open_edges);
-    const PreparedScene prepared = prepare_scene(scene, Image(96, 72));
-    const MapError e = measure_map_error(prepared, wavy_pose());
-    EXPECT_LT(e.max_px, kTargetPx) << "median " << e.median_px;
-    EXPECT_GT(e.samples, 500u);
-  }
-}
-
-TEST(GreenRender, PartialCageExampleIsWithinTargetOnItsPoses) {
-  SceneLoadResult r =
-      load_scene_file(std::string(MORPHOX_SOURCE_DIR) + "/examples/03_green_partial/scene.yaml");
-  ASSERT_TRUE(r.ok()) << (r.errors.empty() ? "" : format_diagnostic(r.errors.front()));
-  const Scene& scene = r.scene;
-  const PreparedScene prepared = prepare_scene(scene, Image(256, 256));
-  for (double frame : {1.0, 6.0, 12.0, 18.0, 24.0}) {
-    const MapError e = measure_map_error(prepared, prepared.timeline.pose_at(frame));
-    EXPECT_LT(e.max_px, kTargetPx) << "frame " << frame << " median " << e.median_px;
-    EXPECT_GT(e.samples, 1000u);
-  }
-}
-
 TEST(GreenRender, NoSeamAcrossAnOpenEdge) {
   // Every canvas pixel around the deformed open edge, on both sides, is drawn exactly once:
   // the interior and the continuation share the edge's vertices, so no gap and no overlap.
@@ -220,7 +174,7 @@ TEST(GreenRender, VerticesOnTheCageGetTheInteriorLimitAndOpenEdgesStayShared) {
 }
 
 TEST(GreenRender, DeformPointsMatchesGreenDeform) {
-  const std::vector<Vec2> cage = arrow_cage();
+  const std::vector<Vec2> cage = green_arrow_cage();
   const std::vector<Vec2> points = {{30, 30}, {60, 30}, {20, 50}, {50, 45}};
   const CoordinateTable table = build_point_coordinates(CoordinateMethod::green, cage, points);
   const Pose pose = wavy_pose();
@@ -237,7 +191,7 @@ TEST(GreenRender, DeformPointsMatchesGreenDeform) {
 }
 
 TEST(GreenJacobian, MatchesFiniteDifferencesOfTheExactMapInsideAndBeyondAnOpenEdge) {
-  const std::vector<Vec2> cage = arrow_cage();
+  const std::vector<Vec2> cage = green_arrow_cage();
   const Pose pose = wavy_pose();
   const double h = 1e-4;
   const std::vector<std::pair<Vec2, int>> points = {

@@ -5,8 +5,13 @@
 #include <cmath>
 
 #include "core/polygon.h"
+#include "renderer/coordinates/harmonic.h"
+#include "renderer/mesh/triangle_locator.h"
 #include "renderer/raster/sampling.h"
 #include "renderer/render/frame_renderer.h"
+#include "renderer/render/prepare.h"
+#include "scene/scene_defaults.h"
+#include "tests/renderer/coordinates/test_cages.h"
 #include "tests/test_support.h"
 
 namespace morphox {
@@ -128,5 +133,82 @@ TEST(HarmonicRender, InverseAndForwardAgreeForASmallPose) {
   EXPECT_LT(worst, 0.05);
 }
 
+// Harmonic coordinates of a rectangle are the bilinear basis; P1 FEM approximates them to
+// O(h²). Measured at the renderer's default mesh (scene defaults: spacing 16 px, tolerance
+// 1.2e-3, graded corners) on a 160 × 96 px rectangle: 5.6e-4 at nodes and triangle centroids
+// (2.9e-4 with the CGAL-refined mesh before the size-field mesher, whose interior was finer
+// than the tolerance needs; 1.2e-3 with a plain spacing-8 mesh without tolerance
+// refinement); asserted ≤ 7e-4.
+TEST(HarmonicRender, RectangleIsBilinearToSecondOrderOnTheDefaultMesh) {
+  const double w = 160.0, hgt = 96.0;
+  const std::vector<Vec2> rectangle = {{0, 0}, {w, 0}, {w, hgt}, {0, hgt}};
+  // The renderer's mesh at the scene defaults.
+  Scene scene;
+  scene.cage = rectangle;
+  scene.coordinates.method = CoordinateMethod::harmonic;
+  scene.coordinates.exterior = default_exterior(scene.coordinates.method);
+  const RestMesh mesh = build_rest_mesh(rectangle, mesh_options_for(scene, int(w), int(hgt)));
+  const std::vector<double> h = harmonic_coordinates(mesh, 4);
+  auto bilinear = [&](Vec2 p, int i) {
+    const double s = p.x / w, t = p.y / hgt;
+    const double b[4] = {(1 - s) * (1 - t), s * (1 - t), s * t, (1 - s) * t};
+    return b[i];
+  };
+  double worst = 0.0;
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+    for (int i = 0; i < 4; ++i) {
+      worst = std::max(worst, std::abs(h[v * 4 + i] - bilinear(mesh.vertices[v], i)));
+    }
+  }
+  for (const auto& tri : mesh.triangles) {
+    const Vec2 c =
+        (1.0 / 3.0) * (mesh.vertices[tri[0]] + mesh.vertices[tri[1]] + mesh.vertices[tri[2]]);
+    for (int i = 0; i < 4; ++i) {
+      const double value = (h[tri[0] * 4 + i] + h[tri[1] * 4 + i] + h[tri[2] * 4 + i]) / 3.0;
+      worst = std::max(worst, std::abs(value - bilinear(c, i)));
+    }
+  }
+  EXPECT_LE(worst, 7e-4);
+  RecordProperty("max_error", coordinate_test::scientific(worst));
+}
+
+// The mesh of a harmonic scene (mesh_options_for: a-priori sizes only, graded at the reflex,
+// obtuse and straight vertices where the solution is singular) gives coordinates within the
+// seed workload's target, 1e-3, of a solve graded 4× finer (tolerance / 16, spacing 1 px: how
+// the benchmark builds its references). Without the obtuse/straight grading the worst error
+// was next to such a vertex.
+TEST(HarmonicRender, SceneMeshIsWithinTheSeedTargetOfAFinerSolve) {
+  // Vertex 1 is straight (180°), 4 reflex (250°), 6 and 7 obtuse (131°, 146°).
+  const std::vector<Vec2> cage = {{0, 0},   {60, 0},   {120, 0},  {130, 70},
+                                  {80, 60}, {50, 110}, {15, 100}, {-8, 50}};
+  const std::size_t n = cage.size();
+  Scene scene;
+  scene.cage = cage;
+  scene.coordinates.method = CoordinateMethod::harmonic;
+  const MeshOptions options = mesh_options_for(scene, 140, 120);
+  ASSERT_FALSE(options.refine_a_posteriori);
+  MeshOptions fine;
+  fine.spacing = 1.0;
+  fine.min_spacing = 0.05;
+  fine.tolerance = options.tolerance / 16.0;
+  fine.grade_singular_vertices = true;
+  const RestMesh mesh = build_rest_mesh(cage, options);
+  const RestMesh reference_mesh = build_rest_mesh(cage, fine);
+  const std::vector<double> h = harmonic_coordinates(mesh, n);
+  const std::vector<double> reference = harmonic_coordinates(reference_mesh, n);
+  const TriangleLocator locator(mesh), reference_locator(reference_mesh);
+  double worst = 0.0;
+  for (Vec2 p : coordinate_test::random_points(cage, 4000, 5)) {
+    if (!coordinate_test::inside(cage, p)) continue;
+    const std::vector<double> a = coordinate_test::evaluate(mesh, locator, h, n, p);
+    const std::vector<double> b =
+        coordinate_test::evaluate(reference_mesh, reference_locator, reference, n, p);
+    for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
+  }
+  RecordProperty("nodes", int(mesh.vertices.size()));
+  RecordProperty("reference_nodes", int(reference_mesh.vertices.size()));
+  RecordProperty("max_error", coordinate_test::scientific(worst));
+  EXPECT_LE(worst, 1e-3);
+}
 }  // namespace
 }  // namespace morphox

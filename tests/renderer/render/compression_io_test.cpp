@@ -21,7 +21,6 @@
 #include "scene/scene_io.h"
 #include "tests/scene/scene_text.h"
 #include "tests/test_support.h"
-#include "tests/tools/cli_support.h"
 
 namespace morphox {
 namespace {
