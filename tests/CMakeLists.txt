@@ -37,6 +37,7 @@ endfunction()
 
 morphox_add_test_layer(morphox_tests_core FOLDER core SOURCES
   atomic_file_test.cpp
+  cache_file_test.cpp
   geometry_test.cpp
   memory_policy_test.cpp
   ordered_sum_test.cpp

@@ -1,18 +1,12 @@
 #include "renderer/cache/coordinate_cache.h"
 
-#include "core/atomic_file.h"
+#include "core/cache_file.h"
 #include "renderer/deform/green_map.h"
 #include "renderer/deform/pose_basis.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <string_view>
-#include <system_error>
-#include <type_traits>
 
 namespace morphox {
 namespace {
@@ -24,83 +18,11 @@ namespace fs = std::filesystem;
 // 5: meshes refined for the scene's poses, tables of 32-bit floats; 6: pose-basis tables, meshes
 // checked through far-field pose maps; 7: lattice seeds within √2 of the size field).
 constexpr std::uint32_t kFormatVersion = 7;
-constexpr char kMagic[8] = {'M', 'O', 'R', 'P', 'H', 'O', 'X', 'C'};
-// Written natively; a file from a machine with the other byte order fails this check.
-constexpr std::uint32_t kByteOrderMark = 0x01020304;
-
-std::uint64_t fnv1a(std::string_view bytes) {
-  std::uint64_t hash = 1469598103934665603ull;
-  for (unsigned char c : bytes) {
-    hash ^= c;
-    hash *= 1099511628211ull;
-  }
-  return hash;
-}
-
-// Appends plain values to a byte string, native layout.
-class Writer {
- public:
-  template <typename T>
-  void put(const T& value) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    bytes_.append(reinterpret_cast<const char*>(&value), sizeof value);
-  }
-  template <typename T>
-  void put_vector(const std::vector<T>& values) {
-    put(std::uint64_t(values.size()));
-    bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
-  }
-  void put_string(const std::string& s) {
-    put(std::uint64_t(s.size()));
-    bytes_ += s;
-  }
-  std::string& bytes() { return bytes_; }
-
- private:
-  std::string bytes_;
-};
-
-// Reads what Writer wrote; every read is bounds-checked, so a truncated file fails cleanly.
-class Reader {
- public:
-  Reader(const char* data, std::size_t size) : data_(data), size_(size) {}
-  template <typename T>
-  bool get(T& value) {
-    if (size_ - offset_ < sizeof value) return false;
-    std::memcpy(&value, data_ + offset_, sizeof value);
-    offset_ += sizeof value;
-    return true;
-  }
-  template <typename T>
-  bool get_vector(std::vector<T>& values) {
-    std::uint64_t count = 0;
-    if (!get(count) || count > (size_ - offset_) / sizeof(T)) return false;
-    values.resize(count);
-    // An empty vector's data() may be null, which memcpy must not get even for 0 bytes
-    // (UndefinedBehaviorSanitizer: the empty ψ of a mean value table).
-    if (count > 0) std::memcpy(values.data(), data_ + offset_, count * sizeof(T));
-    offset_ += count * sizeof(T);
-    return true;
-  }
-  // A view into the buffer (no copy: payloads are megabytes).
-  bool get_bytes(std::string_view& out) {
-    std::uint64_t count = 0;
-    if (!get(count) || count > size_ - offset_) return false;
-    out = std::string_view(data_ + offset_, count);
-    offset_ += count;
-    return true;
-  }
-  bool at_end() const { return offset_ == size_; }
-
- private:
-  const char* data_;
-  std::size_t size_;
-  std::size_t offset_ = 0;
-};
+constexpr CacheEntryFormat kFormat{{'M', 'O', 'R', 'P', 'H', 'O', 'X', 'C'}, kFormatVersion};
 
 // Everything that determines the mesh and the table, in a canonical byte form.
 std::string key_inputs(const CoordinateCacheKey& key) {
-  Writer w;
+  ByteWriter w;
   w.put_string("morphox " MORPHOX_VERSION);
   w.put(kFormatVersion);
   w.put(std::int32_t(key.source_width));
@@ -128,7 +50,7 @@ std::string key_inputs(const CoordinateCacheKey& key) {
 }
 
 std::string payload(const RestMesh& mesh, const CoordinateTable& table) {
-  Writer w;
+  ByteWriter w;
   w.put_vector(mesh.vertices);
   w.put_vector(mesh.triangles);
   // Field by field: CageLocation has padding, whose bytes would make equal entries differ.
@@ -156,7 +78,7 @@ std::string payload(const RestMesh& mesh, const CoordinateTable& table) {
 }
 
 bool read_payload(std::string_view bytes, RestMesh& mesh, CoordinateTable& table) {
-  Reader r(bytes.data(), bytes.size());
+  ByteReader r(bytes);
   std::vector<std::uint8_t> inside;
   std::int32_t method = 0;
   std::uint64_t points = 0, cage_size = 0;
@@ -226,8 +148,8 @@ bool read_payload(std::string_view bytes, RestMesh& mesh, CoordinateTable& table
 bool fits_key(const CoordinateCacheKey& key, const RestMesh& mesh, const CoordinateTable& table) {
   const std::span<const Vec2> cage = key.rest_cage;
   const std::size_t n = cage.size();
-  if (table.method != key.coordinates->method || table.cage_size != n ||
-      mesh.vertices.size() < n || mesh.cage_location.size() != mesh.vertices.size()) {
+  if (table.method != key.coordinates->method || table.cage_size != n || mesh.vertices.size() < n ||
+      mesh.cage_location.size() != mesh.vertices.size()) {
     return false;
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -258,12 +180,6 @@ bool fits_key(const CoordinateCacheKey& key, const RestMesh& mesh, const Coordin
   return true;
 }
 
-std::string hex(std::uint64_t value) {
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(value));
-  return text;
-}
-
 }  // namespace
 
 const char* cache_lookup_name(CacheLookup lookup) {
@@ -281,126 +197,36 @@ const char* cache_lookup_name(CacheLookup lookup) {
 }
 
 std::string coordinate_cache_file_name(const CoordinateCacheKey& key) {
-  return "coords-" + hex(fnv1a(key_inputs(key))) + ".mxc";
+  return "coords-" + hex16(fnv1a(key_inputs(key))) + ".mxc";
 }
 
 bool load_cached_coordinates(CoordinateCache& cache, const CoordinateCacheKey& key_of_scene,
                              RestMesh& mesh, CoordinateTable& table) {
   const fs::path file = fs::path(cache.dir) / coordinate_cache_file_name(key_of_scene);
-  std::error_code ec;
-  const fs::file_status status = fs::status(file, ec);
-  if (!fs::exists(status)) {
-    cache.lookup = CacheLookup::missing;
-    return false;
-  }
-  // A folder or device under the entry's name is no entry (a stream would open a folder and
-  // report its size as 2^63 bytes).
-  const std::uintmax_t size = fs::is_regular_file(status) ? fs::file_size(file, ec) : 0;
-  std::ifstream in(file, std::ios::binary);
-  if (ec || size == 0 || !in) {
-    cache.lookup = CacheLookup::corrupt;
-    return false;
-  }
-  // Read in one piece: entries are megabytes, and a stream copy would double the cost. An entry
-  // too large for memory is as unusable as a corrupt one: the caller rebuilds.
   std::string bytes;
-  try {
-    bytes.resize(size);
-  } catch (const std::exception&) {
-    cache.lookup = CacheLookup::corrupt;
-    return false;
-  }
-  if (!in.read(bytes.data(), std::streamsize(size)) || in.peek() != std::char_traits<char>::eof()) {
-    cache.lookup = CacheLookup::corrupt;  // shorter or longer than when it was measured
-    return false;
-  }
-  Reader r(bytes.data(), bytes.size());
-  char magic[8] = {};
-  std::uint32_t version = 0, byte_order = 0;
-  std::string_view key, body;
-  std::uint64_t checksum = 0;
-  for (char& c : magic) {
-    if (!r.get(c)) break;
-  }
-  if (std::memcmp(magic, kMagic, sizeof kMagic) != 0 || !r.get(version) || !r.get(byte_order)) {
-    cache.lookup = CacheLookup::corrupt;
-    return false;
-  }
-  if (version != kFormatVersion || byte_order != kByteOrderMark) {
-    cache.lookup = CacheLookup::mismatch;
-    return false;
-  }
-  if (!r.get_bytes(key)) {
-    cache.lookup = CacheLookup::corrupt;
-    return false;
-  }
-  if (key != key_inputs(key_of_scene)) {
-    cache.lookup = CacheLookup::mismatch;  // a hash collision, or a hand-copied file
-    return false;
-  }
+  std::string_view body;
+  cache.lookup = read_cache_entry(file, kFormat, key_inputs(key_of_scene), bytes, body);
+  if (cache.lookup != CacheLookup::hit) return false;
   RestMesh loaded_mesh;
   CoordinateTable loaded_table;
-  if (!r.get(checksum) || !r.get_bytes(body) || !r.at_end() || fnv1a(body) != checksum ||
-      !read_payload(body, loaded_mesh, loaded_table) ||
+  if (!read_payload(body, loaded_mesh, loaded_table) ||
       !fits_key(key_of_scene, loaded_mesh, loaded_table)) {
     cache.lookup = CacheLookup::corrupt;
     return false;
   }
   mesh = std::move(loaded_mesh);
   table = std::move(loaded_table);
-  cache.lookup = CacheLookup::hit;
   return true;
 }
-
-namespace {
-
-void store_entry(CoordinateCache& cache, const CoordinateCacheKey& key, const RestMesh& mesh,
-                 const CoordinateTable& table) {
-  std::error_code ec;
-  fs::create_directories(cache.dir, ec);
-  if (ec) {
-    cache.store_error = "cannot create '" + cache.dir + "': " + ec.message();
-    return;
-  }
-  Writer w;
-  for (char c : kMagic) w.put(c);
-  w.put(kFormatVersion);
-  w.put(kByteOrderMark);
-  w.put_string(key_inputs(key));
-  const std::string body = payload(mesh, table);
-  w.put(fnv1a(body));
-  w.put_string(body);
-
-  const std::string name = coordinate_cache_file_name(key);
-  const fs::path final_path = fs::path(cache.dir) / name;
-  const std::string temp = temp_path_beside(final_path.string());
-  {
-    errno = 0;
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    out.write(w.bytes().data(), std::streamsize(w.bytes().size()));
-    out.close();
-    if (!out) {
-      // errno from the failing open, write or close (ENOSPC, EFBIG, EACCES, EROFS, …).
-      const std::string reason = errno ? std::strerror(errno) : "write failed";
-      remove_quietly(temp);
-      cache.store_error = "cannot write '" + temp + "': " + reason;
-      return;
-    }
-  }
-  if (const std::string problem = rename_into_place(temp, final_path.string()); !problem.empty()) {
-    cache.store_error = "cannot rename into '" + final_path.string() + "': " + problem;
-    return;
-  }
-  cache.stored = true;
-}
-
-}  // namespace
 
 void store_cached_coordinates(CoordinateCache& cache, const CoordinateCacheKey& key,
                               const RestMesh& mesh, const CoordinateTable& table) {
   cache.stored = false;
   try {
-    store_entry(cache, key, mesh, table);
+    const fs::path file = fs::path(cache.dir) / coordinate_cache_file_name(key);
+    cache.store_error =
+        write_cache_entry(file, cache_entry_bytes(kFormat, key_inputs(key), payload(mesh, table)));
+    cache.stored = cache.store_error.empty();
   } catch (const std::exception& e) {  // e.g. no memory for the entry's bytes: skip the store
     cache.store_error = "cannot store an entry in '" + cache.dir + "': " + e.what();
   }
