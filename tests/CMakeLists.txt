@@ -97,6 +97,7 @@ morphox_add_test_layer(morphox_tests_trace FOLDER renderer/trace SOURCES
   cage_polish_test.cpp
   cage_regions_test.cpp
   cell_grid_test.cpp
+  trace_cache_test.cpp
   trace_cage_test.cpp
   traced_scene_test.cpp)
 morphox_add_test_layer(morphox_tests_overlay FOLDER renderer/overlay SOURCES
@@ -159,7 +160,8 @@ morphox_add_test_layer(morphox_tests_faults FOLDER faults READS_FILES SOURCES
   disk_full_test.cpp
   image_faults_test.cpp)
 
-add_executable(morphox_tests)
+# The suite's environment (a cache folder of its own) and the layers' tests.
+add_executable(morphox_tests test_environment.cpp)
 target_link_libraries(morphox_tests PRIVATE
   morphox_tests_core morphox_tests_scene morphox_tests_mesh morphox_tests_coordinates
   morphox_tests_deform morphox_tests_image morphox_tests_trace morphox_tests_overlay

@@ -8,6 +8,7 @@
 /// - has no edge shorter than 1 px, or half the tolerance up to 4 px.
 /// Integer grid work and one serial simplification: the same cage on every machine.
 
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -19,6 +20,11 @@
 #include "morphox/vec2.h"
 
 namespace morphox {
+
+/// The trace's own version: bump it whenever trace_cage may give another cage for the same
+/// image and options, so that the traced-cage cache (trace_cache.h), which keys on it, traces
+/// again.
+inline constexpr std::uint32_t kTraceAlgorithmVersion = 1;
 
 /// Empty if `options` are valid, else a message naming the bad option.
 std::string trace_options_error(const TraceOptions& options);

@@ -15,7 +15,7 @@ TraceOptions trace_options_for(const CageTrace& trace) {
   return options;
 }
 
-std::vector<Diagnostic> resolve_traced_cage(Scene& scene) {
+std::vector<Diagnostic> resolve_traced_cage(Scene& scene, const TraceCache& cache) {
   if (!scene.cage_trace || !scene.cage.empty()) return {};
   const TraceOptions options = trace_options_for(*scene.cage_trace);
   if (const std::string error = trace_options_error(options); !error.empty()) {
@@ -30,12 +30,16 @@ std::vector<Diagnostic> resolve_traced_cage(Scene& scene) {
     return {{scene.file, scene.image_location, std::string("image: ") + e.what()}};
   }
   try {
-    scene.cage = trace_cage(image, options).vertices;
+    scene.cage = trace_cage_cached(image, options, cache).vertices;
   } catch (const TraceError& e) {
     return {{scene.file, location_of(scene, "cage.trace"),
              "cage.trace: cannot trace '" + scene.image + "': " + e.what()}};
   }
   return validate_scene(scene);
+}
+
+std::vector<Diagnostic> resolve_traced_cage(Scene& scene) {
+  return resolve_traced_cage(scene, TraceCache{default_trace_cache_dir()});
 }
 
 }  // namespace morphox

@@ -4,9 +4,10 @@
 
 #include <vector>
 
-#include "renderer/trace/trace_cage.h"
 #include "morphox/diagnostic.h"
 #include "morphox/scene.h"
+#include "renderer/trace/trace_cache.h"
+#include "renderer/trace/trace_cage.h"
 
 namespace morphox {
 
@@ -14,10 +15,14 @@ namespace morphox {
 TraceOptions trace_options_for(const CageTrace& trace);
 
 /// For a scene with `cage_trace` and no cage yet: reads the image, traces the cage into
-/// `scene.cage` and validates the scene again now that its vertices are known (groups, moves,
-/// open edges). Returns every problem, located in the scene (an unreadable image at `image:`,
-/// a bad option or a fully transparent image at `cage.trace`); empty on success. Scenes with
-/// an explicit cage are left alone. Throws ImageModuleError if the image module is missing.
+/// `scene.cage` (from `cache` when it holds this image's and options' cage, else traced and
+/// stored there; trace_cache.h) and validates the scene again now that its vertices are known
+/// (groups, moves, open edges). Returns every problem, located in the scene (an unreadable image at
+/// `image:`, a bad option or a fully transparent image at `cage.trace`); empty on success. Scenes
+/// with an explicit cage are left alone. Throws ImageModuleError if the image module is missing.
+std::vector<Diagnostic> resolve_traced_cage(Scene& scene, const TraceCache& cache);
+
+/// The same with the user's cache (default_trace_cache_dir()).
 std::vector<Diagnostic> resolve_traced_cage(Scene& scene);
 
 }  // namespace morphox
