@@ -43,7 +43,8 @@ Scene finish(SceneLoadResult result, const LoadOptions& options,
     }
   }
   if (!result.ok()) throw SceneError(std::move(result.errors));
-  if (std::vector<Diagnostic> errors = resolve_traced_cage(result.scene); !errors.empty()) {
+  const TraceCache cache{trace_cache_dir(options.cache_dir)};
+  if (std::vector<Diagnostic> errors = resolve_traced_cage(result.scene, cache); !errors.empty()) {
     throw SceneError(std::move(errors));
   }
   return std::move(result.scene);

@@ -2,6 +2,7 @@
 /// Loading scenes (docs/scene-format.md).
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,12 +24,19 @@ struct LoadOptions {
   /// own output.path, which is relative to the scene's folder), before validation: the output
   /// format's rules (depth, passes, compression) are checked against it.
   std::string output_pattern;
+  /// Where a traced cage (`cage: {trace: …}`) is cached, so that loading the scene again does
+  /// not trace it again (docs/tracing.md, "The traced-cage cache"): unset = the user's cache,
+  /// `$XDG_CACHE_HOME/morphox` (when set and absolute) or else `$HOME/.cache/morphox`; a
+  /// folder = that folder (the CLI's `render --cache DIR`, beside the coordinate cache); an
+  /// empty path = no cache. A cache that cannot be read or written only costs the trace.
+  std::optional<std::filesystem::path> cache_dir;
 };
 
 /// Loads, overrides, validates and completes the scene at `path` ("-" reads standard input):
 /// defaults filled, relative paths resolved against the scene's folder, and a traced cage
-/// (`cage: {trace: …}`) traced from the image's alpha. Throws SceneError listing every problem
-/// (file, line, column, field, message).
+/// (`cage: {trace: …}`) traced from the image's alpha, or read from options.cache_dir's
+/// entry for the same alpha and trace options (bit for bit the same cage). Throws SceneError
+/// listing every problem (file, line, column, field, message).
 MORPHOX_API Scene load_scene(const std::filesystem::path& path, const LoadOptions& options = {});
 
 /// Same, for scene text. `origin` names the text in diagnostics; relative paths in it resolve
