@@ -1,8 +1,10 @@
 // End-to-end: `morphox cage`, `cage: {trace: …}` in check and poses, `morphox init`.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <sstream>
 
@@ -176,6 +178,59 @@ TEST(CliCage, CheckAndPosesPrintTheTracedCage) {
   const CommandResult cage =
       run_cli("cage " + dir.file("shape.png") + " --vertices 10 --margin 3 --yaml", dir);
   EXPECT_EQ("# traced rest cage: " + cage.out.substr(6), lines[0] + "\n");
+}
+
+// The names in `dir` starting with `prefix`.
+std::vector<std::string> entries_in(const std::filesystem::path& dir, const std::string& prefix) {
+  std::vector<std::string> names = files_in(dir);
+  std::erase_if(names, [&](const std::string& n) { return n.rfind(prefix, 0) != 0; });
+  return names;
+}
+
+TEST(CliCage, CommandsCacheTheTracedCageAndRenderItsCacheFolderHoldsIt) {
+  TempDir dir;
+  write_blob(dir);
+  const std::string scene = dir.file("scene.yaml");
+  std::ofstream(scene) << kTracedScene;
+  // check, poses and preview use the user's cache ($XDG_CACHE_HOME/morphox).
+  const std::string xdg = "XDG_CACHE_HOME=" + dir.file("xdg");
+  const CommandResult cold = run_cli("check " + scene, dir, "", xdg);
+  ASSERT_EQ(cold.exit_code, 0) << cold.err;
+  const std::vector<std::string> entries = entries_in(dir.path() / "xdg/morphox", "trace-");
+  ASSERT_EQ(entries.size(), 1u);
+  // The next commands hit: the entry is not rewritten (same inode), its use time is refreshed.
+  const std::filesystem::path entry = dir.path() / "xdg/morphox" / entries[0];
+  const auto aged = std::filesystem::file_time_type::clock::now() - std::chrono::hours(1);
+  std::filesystem::last_write_time(entry, aged);
+  struct stat before {};
+  ASSERT_EQ(::stat(entry.c_str(), &before), 0);
+  EXPECT_EQ(run_cli("check " + scene, dir, "", xdg).out, cold.out);
+  EXPECT_EQ(run_cli("poses " + scene, dir, "", xdg).exit_code, 0);
+  struct stat after {};
+  ASSERT_EQ(::stat(entry.c_str(), &after), 0);
+  EXPECT_EQ(after.st_ino, before.st_ino);
+  EXPECT_GT(std::filesystem::last_write_time(entry), aged);
+  EXPECT_EQ(files_in(dir.path() / "xdg/morphox"), entries);
+
+  // render --cache DIR keeps the traced cage there, beside the coordinate cache's entry; the
+  // frames are the same bytes as without any cache (no XDG_CACHE_HOME, no HOME).
+  const std::string render = "render " + scene + " -q --frames 1,4 --cache " + dir.file("cache");
+  const std::string other_xdg = "XDG_CACHE_HOME=" + dir.file("xdg2");
+  ASSERT_EQ(run_cli(render + " -o " + dir.file("cold/f.#.png"), dir, "", other_xdg).exit_code, 0);
+  ASSERT_EQ(run_cli(render + " -o " + dir.file("warm/f.#.png"), dir, "", other_xdg).exit_code, 0);
+  EXPECT_EQ(entries_in(dir.path() / "cache", "trace-"), entries);
+  EXPECT_EQ(entries_in(dir.path() / "cache", "coords-").size(), 1u);
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "xdg2"));
+  const CommandResult none =
+      run_cli("render " + scene + " -q --frames 1,4 -o " + dir.file("none/f.#.png"), dir, "",
+              "XDG_CACHE_HOME= HOME=");
+  ASSERT_EQ(none.exit_code, 0) << none.err;
+  for (const char* frame : {"f.1.png", "f.4.png"}) {
+    const std::string bytes = slurp(dir.file(std::string("none/") + frame));
+    EXPECT_FALSE(bytes.empty());
+    EXPECT_EQ(slurp(dir.file(std::string("cold/") + frame)), bytes) << frame;
+    EXPECT_EQ(slurp(dir.file(std::string("warm/") + frame)), bytes) << frame;
+  }
 }
 
 TEST(CliCage, ATracedSceneOfATransparentImageIsASceneError) {

@@ -211,7 +211,9 @@ int run_render(const RenderOptions& o) {
   }
   Scene scene;
   try {
-    scene = load_scene(o.scene, LoadOptions{o.overrides, o.output});
+    LoadOptions load{o.overrides, o.output, std::nullopt};
+    if (!o.cache.empty()) load.cache_dir = o.cache;  // the traced cage's cache too
+    scene = load_scene(o.scene, load);
   } catch (const SceneError& e) {
     print_diagnostics(e.diagnostics());
     return kExitUsage;
