@@ -11,7 +11,6 @@
 #include "renderer/render/prepare.h"
 #include "renderer/render/sequence.h"
 #include "renderer/render/stopwatch.h"
-#include "scene/frame_spec.h"
 
 namespace morphox {
 
@@ -71,10 +70,6 @@ Shot prepare(const Scene& scene, const PrepareOptions& options) {
   impl->report =
       prepare_report(impl->prepared, cache, !options.cache_dir.empty(), preparing.seconds(), times);
   return Shot(std::move(impl));
-}
-
-std::string frame_path(const std::string& pattern, int frame) {
-  return expand_frame_pattern(pattern, frame);
 }
 
 SequenceReport render_sequence(const Shot& shot, const std::vector<int>& frames,

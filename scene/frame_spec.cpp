@@ -4,6 +4,8 @@
 #include <cctype>
 #include <charconv>
 #include <cstdint>
+#include <cstdlib>
+#include <stdexcept>
 #include <string_view>
 #include <vector>
 
@@ -270,6 +272,31 @@ std::vector<int> chunk_frames(const std::vector<int>& frames, FrameChunk chunk) 
   const std::int64_t begin = k * base + std::min(k, extra);
   const std::int64_t size = base + (k < extra ? 1 : 0);
   return {frames.begin() + begin, frames.begin() + begin + size};
+}
+
+// The public forms (morphox/frames.h): the same parsers, their errors thrown.
+
+std::vector<int> parse_frames(std::string_view spec) {
+  FrameSpecResult result = parse_frame_spec(std::string(spec));
+  if (!result.ok()) throw std::invalid_argument(result.error);
+  return std::move(result.frames);
+}
+
+FrameChunk parse_chunk(std::string_view text) {
+  const FrameChunkResult result = parse_frame_chunk(std::string(text));
+  if (!result.ok()) throw std::invalid_argument(result.error);
+  return result.chunk;
+}
+
+FrameChunk slurm_array_chunk() {
+  const FrameChunkResult result =
+      frame_chunk_from_slurm([](const char* name) { return std::getenv(name); });
+  if (!result.ok()) throw std::invalid_argument(result.error);
+  return result.chunk;
+}
+
+std::string frame_path(const std::string& pattern, int frame) {
+  return expand_frame_pattern(pattern, frame);
 }
 
 }  // namespace morphox

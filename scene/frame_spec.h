@@ -6,7 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "morphox/frames.h"
+
 namespace morphox {
+
+// The public, throwing forms (parse_frames, parse_chunk, slurm_array_chunk, frame_path) and
+// FrameChunk, chunk_frames and has_frame_placeholder are declared in morphox/frames.h; the
+// forms here report errors as text, for the loader's diagnostics and the fuzzers.
 
 struct FrameSpecResult {
   std::vector<int> frames;  ///< in the order given, duplicates removed
@@ -19,15 +25,6 @@ FrameSpecResult parse_frame_spec(const std::string& spec);
 /// Expands an output pattern for one frame: each run of k `#` becomes the frame number
 /// zero-padded to k digits; `%0Nd` / `%d` are accepted too.
 std::string expand_frame_pattern(const std::string& pattern, int frame);
-
-/// True when the pattern contains a frame placeholder (`#` or `%d`, `%0Nd`).
-bool has_frame_placeholder(const std::string& pattern);
-
-/// One of `count` contiguous chunks of a frame list; `index` is 1-based.
-struct FrameChunk {
-  int index = 1;
-  int count = 1;
-};
 
 struct FrameChunkResult {
   FrameChunk chunk;
@@ -43,10 +40,5 @@ FrameChunkResult parse_frame_chunk(const std::string& text);
 /// the array, (ID − MIN) / STEP + 1, is the chunk index, so `--array=0-3` and `--array=1-4`
 /// both make 4 chunks. `getenv` looks a variable up (nullptr = unset); tests pass their own.
 FrameChunkResult frame_chunk_from_slurm(const std::function<const char*(const char*)>& getenv);
-
-/// The frames of `chunk` within `frames`: the list is cut, in its order, into `chunk.count`
-/// contiguous runs whose lengths differ by at most one (the longer runs first). With more
-/// chunks than frames, the last chunks are empty. Concatenating chunks 1..N gives `frames`.
-std::vector<int> chunk_frames(const std::vector<int>& frames, FrameChunk chunk);
 
 }  // namespace morphox

@@ -1,14 +1,16 @@
 #pragma once
 /// The morphox library: animate an image with a keyframed polygon cage (docs/api.md).
 ///
-///   morphox::Scene scene = morphox::load_scene("shot.yaml", {.overrides =
-///   {"sampling.filter=ewa"}}); morphox::Shot shot = morphox::prepare(scene); morphox::Image frame
-///   = shot.render(12);   // linear premultiplied float RGBA morphox::write_frame(frame,
-///   "out/f.0012.exr", {.depth = morphox::OutputDepth::float32});
+///   morphox::LoadOptions options{.overrides = {"sampling.filter=ewa"}};
+///   morphox::Scene scene = morphox::load_scene("shot.yaml", options);
+///   morphox::Shot shot = morphox::prepare(scene);
+///   morphox::Image frame = shot.render(12);  // linear premultiplied float RGBA
+///   morphox::write_frame(frame, "out/f.0012.exr", {.depth = morphox::OutputDepth::float32});
 
 #include "morphox/coordinates.h"
 #include "morphox/diagnostic.h"
 #include "morphox/errors.h"
+#include "morphox/frames.h"
 #include "morphox/image.h"
 #include "morphox/image_file.h"
 #include "morphox/load.h"

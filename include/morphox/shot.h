@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "morphox/export.h"
+#include "morphox/frames.h"
 #include "morphox/image.h"
 #include "morphox/report.h"
 #include "morphox/scene.h"
@@ -113,9 +114,6 @@ class MORPHOX_API Shot {
 /// the cache). Throws SceneError for problems located in the scene (an unreadable image, over
 /// the memory limit), Cancelled, and std::runtime_error for other failures.
 MORPHOX_API Shot prepare(const Scene& scene, const PrepareOptions& options = {});
-
-/// The output path of `frame` for `pattern` (`#` runs = zero-padded digits, or `%04d`).
-MORPHOX_API std::string frame_path(const std::string& pattern, int frame);
 
 /// The outputs of `frames` that already exist, in frame order.
 MORPHOX_API std::vector<std::string> existing_outputs(const std::string& pattern,
