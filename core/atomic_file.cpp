@@ -7,11 +7,16 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <random>
 #include <set>
+#include <stdexcept>
 #include <system_error>
+
+#include "morphox/files.h"
 
 namespace morphox {
 
@@ -130,6 +135,28 @@ std::string rename_into_place(const std::string& temp, const std::string& path) 
 void remove_quietly(const std::string& path) {
   std::error_code ignored;
   fs::remove(path, ignored);
+}
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
+  const std::string target = path.string();
+  const std::string temp = temp_path_beside(target);
+  std::string problem;
+  {
+    // A temp file that cannot be created (no such folder) is left to the rename to explain.
+    std::ofstream out(temp, std::ios::binary);
+    if (out) {
+      errno = 0;
+      out.write(bytes.data(), std::streamsize(bytes.size()));
+      out.close();
+      if (!out) problem = errno != 0 ? std::strerror(errno) : "write failed";
+    }
+  }
+  if (problem.empty()) {
+    problem = rename_into_place(temp, target);
+  } else {
+    remove_quietly(temp);
+  }
+  if (!problem.empty()) throw std::runtime_error("cannot write '" + target + "': " + problem);
 }
 
 }  // namespace morphox

@@ -5,13 +5,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "morphox/threads.h"
+
 namespace morphox {
 
-/// Keeps large freed blocks (a 1080p float frame is 33 MB) in the heap for reuse. glibc
-/// otherwise maps and unmaps every block above its mmap threshold, so each frame would pay for
-/// thousands of fresh page faults on its output buffers.
-/// Call once at program start, before threads are started.
-void keep_large_allocations_for_reuse();
+// keep_large_allocations_for_reuse is declared in morphox/threads.h.
 
 /// The whole 2 MB pages inside [data, data + bytes), as addresses [begin, end); begin == end
 /// when the range is below 4 MB or holds no whole page (advice would not pay there).

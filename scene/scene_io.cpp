@@ -10,6 +10,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "morphox/load.h"
 #include "scene/read_sections.h"
 #include "scene/scene_defaults.h"
 #include "scene/scene_overrides.h"

@@ -40,9 +40,7 @@ SceneLoadResult load_scene_string(const std::string& text,
                                   const std::vector<std::string>& overrides,
                                   const std::string& file, const std::string& base_dir);
 
-/// The location recorded for `path` (see Scene::locations), or for its nearest recorded
-/// parent ("a.b[2].c" → "a.b[2]" → "a.b" → "a"); line 0 when nothing is recorded.
-SourceLocation location_of(const Scene& scene, const std::string& path);
+// location_of (the recorded place of a field) is declared in morphox/load.h.
 
 /// Cross-field checks on a scene: cage simplicity, vertex counts of poses, strictly increasing
 /// key frames, vertex / edge / group references. load_scene_* run it; scenes built in code can

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/polygon.h"
+#include "morphox/load.h"
 #include "scene/enum_names.h"
 #include "scene/scene_io.h"
 #include "scene/timeline.h"

@@ -40,4 +40,8 @@ MORPHOX_API Image read_image(const std::filesystem::path& path,
 MORPHOX_API void write_frame(const Image& image, const std::filesystem::path& path,
                              const FrameWriteSettings& settings = {});
 
+/// True when write_frame can write `path`: its extension is .png, .exr, .tif, .tiff, .jpg or
+/// .jpeg, in any case.
+MORPHOX_API bool is_writable_image_path(const std::string& path);
+
 }  // namespace morphox

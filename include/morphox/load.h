@@ -44,4 +44,10 @@ MORPHOX_API Scene load_scene(const std::filesystem::path& path, const LoadOption
 MORPHOX_API Scene load_scene_string(std::string_view text, std::string_view origin = "<string>",
                                     const LoadOptions& options = {});
 
+/// Where the field `path` ("coordinates.method", "timeline.keys[1].frame") was written in the
+/// scene's file (Scene::locations), or its nearest recorded parent ("a.b[2].c" → "a.b[2]" →
+/// "a.b" → "a" → the document itself); line 0 when nothing is recorded (a scene built in code).
+/// For diagnostics about a loaded scene's fields.
+MORPHOX_API SourceLocation location_of(const Scene& scene, const std::string& path);
+
 }  // namespace morphox

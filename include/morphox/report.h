@@ -49,4 +49,11 @@ struct PrepareReport {
   double other_seconds() const { return seconds > times.total() ? seconds - times.total() : 0.0; }
 };
 
+/// "hit", "missing", "mismatch" or "corrupt".
+MORPHOX_API const char* cache_lookup_name(CacheLookup lookup);
+
+/// A byte count as the library's messages write it (a memory estimate and limit): "1.23 GB"
+/// (10⁹ bytes, two decimals) from a gigabyte up, else whole megabytes rounded up, "456 MB".
+MORPHOX_API std::string format_bytes(std::uint64_t bytes);
+
 }  // namespace morphox

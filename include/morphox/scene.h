@@ -155,7 +155,7 @@ struct Scene {
 
   /// Where each field was written, by its path in the file: "coordinates.method",
   /// "timeline.keys[2].pose.move.3", "output.passes[1]" (sequence indices count from 0).
-  /// Filled by the loader; empty for scenes built in code. See `location_of` (scene_io.h).
+  /// Filled by the loader; empty for scenes built in code. See `location_of` (load.h).
   std::map<std::string, SourceLocation> locations;
 };
 

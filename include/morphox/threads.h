@@ -1,5 +1,5 @@
 #pragma once
-/// Controlling the worker threads morphox uses (oneTBB underneath).
+/// The process's resources morphox uses: its worker threads (oneTBB underneath) and the heap.
 
 #include <memory>
 
@@ -40,5 +40,12 @@ class MORPHOX_API WorkerThreadsJoin {
 /// The threads morphox's parallel work may use here and now (within ThreadLimit and the
 /// calling arena).
 MORPHOX_API int worker_threads();
+
+/// Keeps large freed blocks (a 1080p float frame is 33 MB) in the heap for reuse: glibc
+/// otherwise maps and unmaps every block above its mmap threshold, so each frame would pay for
+/// thousands of fresh page faults on its output buffers. Process-wide and for good; results
+/// are the same without it. Call once at program start, before any thread is started (the
+/// morphox command does).
+MORPHOX_API void keep_large_allocations_for_reuse();
 
 }  // namespace morphox

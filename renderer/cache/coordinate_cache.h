@@ -24,8 +24,7 @@
 
 namespace morphox {
 
-/// "hit", "missing", "mismatch" or "corrupt".
-const char* cache_lookup_name(CacheLookup lookup);
+// cache_lookup_name is declared in morphox/report.h.
 
 /// A cache folder and, after prepare_scene used it, what happened.
 struct CoordinateCache {

@@ -78,7 +78,6 @@ bool write_frame(const std::string& path, const Image& image, const FrameWriteSe
 void write_animated_gif(const std::string& path, int width, int height, int count, Rational fps,
                         const std::function<Image(int)>& frame_at);
 
-/// True for extensions morphox can write (.png .exr .tif .tiff .jpg .jpeg), any case.
-bool is_writable_image_path(const std::string& path);
+// is_writable_image_path is declared in morphox/image_file.h.
 
 }  // namespace morphox

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "morphox/report.h"
 #include "renderer/deform/pose_basis.h"
 #include "renderer/render/render_settings.h"
 #include "scene/timeline.h"
@@ -54,7 +55,6 @@ MemoryEstimate estimate_memory(const RenderSettings& settings, int source_width,
 inline constexpr double kDefaultMemoryFraction = 0.75;
 std::uint64_t default_memory_limit();
 
-/// "1.23 GB" (10⁹ bytes), "456 MB" below a gigabyte.
-std::string format_bytes(std::uint64_t bytes);
+// format_bytes is declared in morphox/report.h.
 
 }  // namespace morphox

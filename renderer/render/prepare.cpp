@@ -6,6 +6,7 @@
 
 #include "core/geometry.h"
 #include "core/parallel.h"
+#include "morphox/load.h"
 #include "renderer/cache/coordinate_cache.h"
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/coordinates/mean_value_maps.h"

@@ -1,5 +1,6 @@
 #include "renderer/trace/traced_scene.h"
 
+#include "morphox/load.h"
 #include "renderer/image/image_io.h"
 #include "scene/scene_io.h"
 

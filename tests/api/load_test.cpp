@@ -87,6 +87,17 @@ TEST(ApiLoad, RelativePathsResolveAgainstTheOriginsFolder) {
   EXPECT_EQ(scene.image, "shots/star.png");
 }
 
+TEST(ApiLoad, LocationsOfFieldsAndTheirNearestRecordedParent) {
+  const Scene scene = load_scene_string(
+      "morphox: 1\nimage: star.png\ncage: [[0, 0], [10, 0], [0, 10]]\ncoordinates:\n"
+      "  method: green\n");
+  EXPECT_EQ(location_of(scene, "coordinates.method").line, 5);
+  EXPECT_EQ(location_of(scene, "coordinates.method").column, 11);
+  EXPECT_EQ(location_of(scene, "coordinates.method.unknown").line, 5);  // its parent's
+  EXPECT_EQ(location_of(scene, "timeline.fps").line, 1);                // the document's
+  EXPECT_EQ(location_of(Scene{}, "image").line, 0);                     // built in code
+}
+
 TEST(ApiLoad, ATracedCageIsResolvedWhenLoaded) {
   const Scene scene =
       load_scene(std::string(MORPHOX_SOURCE_DIR) + "/examples/07_traced/scene.yaml");

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "morphox/load.h"
 #include "tests/scene/scene_text.h"
 
 namespace morphox {

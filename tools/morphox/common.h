@@ -9,6 +9,7 @@
 #include "morphox/image.h"
 #include "renderer/trace/trace_cage.h"
 #include "morphox/diagnostic.h"
+#include "morphox/load.h"
 #include "morphox/scene.h"
 
 namespace CLI {
