@@ -139,10 +139,12 @@ morphox_add_test_layer(morphox_tests_inspect FOLDER renderer/inspect SOURCES
 morphox_add_test_layer(morphox_tests_preview FOLDER renderer/preview SOURCES
   preview_test.cpp)
 morphox_add_test_layer(morphox_tests_api FOLDER api LINK morphox_api SOURCES
+  coordinates_test.cpp
   files_test.cpp
   frames_test.cpp
   image_file_test.cpp
   load_test.cpp
+  poses_test.cpp
   report_test.cpp
   shot_test.cpp)
 morphox_add_test_layer(morphox_tests_tools FOLDER tools READS_FILES SOURCES

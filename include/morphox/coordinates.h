@@ -3,9 +3,12 @@
 /// Points and cages are in pixel space (x right, y down); cages are simple polygons in the
 /// user's vertex order, either orientation.
 
+#include <array>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "morphox/export.h"
@@ -14,10 +17,22 @@
 
 namespace morphox {
 
+/// True when `cage` can carry coordinates: a simple polygon of at least 3 vertices, in either
+/// orientation, with non-zero area, where no two edges that are not neighbours touch and no two
+/// neighbours overlap. CoordinateField and mean_value_coordinates need one.
+MORPHOX_API bool is_simple_cage(std::span<const Vec2> cage);
+
 /// The mean value coordinates of `point` against `cage` (n ≥ 3 vertices): n values that sum to
 /// 1 and reproduce the point (Σ c_i v_i = point), exact at vertices and on edges, defined
 /// everywhere in the plane (docs/math.md §2).
 MORPHOX_API std::vector<double> mean_value_coordinates(std::span<const Vec2> cage, Vec2 point);
+
+/// The methods as scene files spell them (`coordinates.method`), in the order messages and the
+/// docs list them: "mean-value", "harmonic", "green".
+MORPHOX_API std::vector<std::string_view> coordinate_method_spellings();
+
+/// The method spelled `name` (exactly, as in coordinate_method_spellings), or nullopt.
+MORPHOX_API std::optional<CoordinateMethod> coordinate_method_named(std::string_view name);
 
 /// What a CoordinateField evaluates.
 struct CoordinateSpec {
@@ -50,6 +65,13 @@ class MORPHOX_API CoordinateField {
   /// undefined there (harmonic outside the cage: zeros; green outside its domain: the raw
   /// Green coordinates).
   bool evaluate(Vec2 point, std::span<double> out) const;
+
+  /// Green only: the exact Jacobian ∂F/∂x of the deformation F to `pose` (one position per cage
+  /// vertex) at `point`, row-major {∂Fx/∂x, ∂Fx/∂y, ∂Fy/∂x, ∂Fy/∂y}: always a similarity
+  /// [[a, −b], [b, a]] (docs/math.md §3.6). On the branch evaluate uses at `point` (inside the
+  /// cage, or beyond an open edge), else on the interior branch (the raw Green map). Throws
+  /// std::logic_error for the other methods, std::invalid_argument for a pose of another size.
+  std::array<double, 4> jacobian(Vec2 point, std::span<const Vec2> pose) const;
 
  private:
   struct Impl;

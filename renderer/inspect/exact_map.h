@@ -71,6 +71,9 @@ class ExactMap {
   /// interior branch (the raw Green map) where the partial-cage map is undefined.
   Jacobian2 jacobian(Vec2 x, std::span<const Vec2> pose) const;
 
+  /// The coordinates the map is made of.
+  const CoordinateSampler& coordinates() const { return coordinates_; }
+
  private:
   CoordinateMethod method_;
   std::vector<Vec2> cage_;

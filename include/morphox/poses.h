@@ -1,0 +1,40 @@
+#pragma once
+/// The cage's pose at any frame: a scene's timeline evaluated (docs/scene-format.md, timeline;
+/// docs/math.md §5).
+
+#include <memory>
+
+#include "morphox/export.h"
+#include "morphox/scene.h"
+#include "morphox/vec2.h"
+
+namespace morphox {
+
+/// The poses of a scene's timeline. Built once (the key poses resolved, the splines laid out,
+/// ARAP's triangulation and factorisation precomputed when a segment uses `arap`), then asked
+/// for any number of frames. Immutable: pose_at may be called from several threads at once, and
+/// copies share what was built.
+class MORPHOX_API PoseTimeline {
+ public:
+  /// The timeline of `scene`: one load_scene returned, or one built in code that keeps the
+  /// format's rules (every pose with one position per cage vertex, key frames increasing).
+  explicit PoseTimeline(const Scene& scene);
+  ~PoseTimeline();
+  PoseTimeline(const PoseTimeline&);
+  PoseTimeline(PoseTimeline&&) noexcept;
+  PoseTimeline& operator=(const PoseTimeline&);
+  PoseTimeline& operator=(PoseTimeline&&) noexcept;
+
+  /// The cage at `frame` (fractional frames allowed, as motion blur's sub-frames are): one
+  /// position per cage vertex, in the user's vertex order, in source pixel space; the pose the
+  /// renderer deforms the rest cage to. A key's pose exactly at its frame; before the first key
+  /// and after the last, the nearest key's pose; empty when the scene has no keys. Depends only
+  /// on the scene and the frame.
+  Pose pose_at(double frame) const;
+
+ private:
+  struct Impl;
+  std::shared_ptr<const Impl> impl_;
+};
+
+}  // namespace morphox
