@@ -9,6 +9,15 @@ target_compile_definitions(morphox_shared PRIVATE MORPHOX_VERSION="${PROJECT_VER
 target_link_libraries(morphox_shared
   PUBLIC morphox_public
   PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,morphox_api>")
+# Every layer below is linked whole as well: a public function a layer owns (trace_cage,
+# sample_coordinate_fields, …) is exported whether or not the API's own units call it.
+morphox_layer_closure(morphox_api morphox_api_layers)
+foreach(layer IN LISTS morphox_api_layers)
+  get_target_property(layer_type ${layer} TYPE)
+  if(layer_type STREQUAL "STATIC_LIBRARY")
+    set_property(TARGET morphox_shared PROPERTY LINK_LIBRARY_OVERRIDE_${layer} WHOLE_ARCHIVE)
+  endif()
+endforeach()
 set_target_properties(morphox_shared PROPERTIES
   OUTPUT_NAME morphox EXPORT_NAME morphox
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}

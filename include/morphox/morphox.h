@@ -10,6 +10,7 @@
 #include "morphox/coordinates.h"
 #include "morphox/diagnostic.h"
 #include "morphox/errors.h"
+#include "morphox/fields.h"
 #include "morphox/files.h"
 #include "morphox/frames.h"
 #include "morphox/image.h"
