@@ -22,7 +22,7 @@ morphox_layer(morphox_render       renderer/render      morphox_raster morphox_c
 morphox_layer(morphox_inspect      renderer/inspect     morphox_render)
 morphox_layer(morphox_preview      renderer/preview     morphox_render morphox_overlay)
 # The public API (include/morphox/) over the layers: libmorphox.
-morphox_layer(morphox_api          api                  morphox_inspect morphox_trace)
+morphox_layer(morphox_api          api                  morphox_inspect morphox_trace morphox_preview)
 # The programs sit on top; they are checked like the layers.
 morphox_layer(morphox              tools/morphox        morphox_api morphox_preview)
 morphox_layer(morphox_make_examples tools/make_examples morphox_image)

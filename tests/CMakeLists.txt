@@ -146,6 +146,7 @@ morphox_add_test_layer(morphox_tests_api FOLDER api LINK morphox_api SOURCES
   image_file_test.cpp
   load_test.cpp
   poses_test.cpp
+  preview_test.cpp
   report_test.cpp
   shot_test.cpp)
 morphox_add_test_layer(morphox_tests_tools FOLDER tools READS_FILES SOURCES

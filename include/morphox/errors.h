@@ -22,6 +22,13 @@ class MORPHOX_API ImageModuleError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Video previews: the ffmpeg program is missing or failed (its own message is on standard
+/// error).
+class MORPHOX_API VideoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// Bad tracing input: an image with no visible pixel, or impossible options.
 class MORPHOX_API TraceError : public std::runtime_error {
  public:

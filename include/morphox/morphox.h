@@ -17,6 +17,7 @@
 #include "morphox/image_file.h"
 #include "morphox/load.h"
 #include "morphox/poses.h"
+#include "morphox/preview.h"
 #include "morphox/report.h"
 #include "morphox/scene.h"
 #include "morphox/sequence.h"

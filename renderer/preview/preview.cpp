@@ -1,11 +1,15 @@
 #include "renderer/preview/preview.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "core/parallel.h"
+#include "renderer/image/image_io.h"
 #include "renderer/overlay/overlay.h"
+#include "renderer/preview/video_pipe.h"
 #include "renderer/render/frame_renderer.h"
 #include "renderer/render/render_pose.h"
 
@@ -117,6 +121,129 @@ Image contact_sheet(const std::vector<Image>& tiles, const std::vector<int>& fra
     draw_label(sheet, x, y, std::to_string(frames[i]), label, {1, 1, 1, 1}, {0, 0, 0, 0.7f});
   }
   return sheet;
+}
+
+std::optional<PreviewKind> preview_kind(const std::string& path) {
+  if (is_video_path(path)) return PreviewKind::video;
+  std::string ext = path.substr(std::min(path.size(), path.find_last_of('.')));
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".gif") return PreviewKind::gif;
+  if (ext == ".png" || ext == ".jpg" || ext == ".jpeg") return PreviewKind::sheet;
+  return std::nullopt;
+}
+
+namespace {
+
+constexpr double kFitWidth = 1280.0;
+
+// The look of the frames: the scale that fits kFitWidth unless one is given, the onion skins
+// kept within the frames previewed.
+PreviewLook look_for(const PreparedScene& prepared, const std::vector<int>& frames,
+                     PreviewKind kind, int columns, const PreviewSettings& settings) {
+  PreviewLook look;
+  const double fit =
+      kind == PreviewKind::sheet ? (kFitWidth - 4.0 * (columns + 1)) / columns : kFitWidth;
+  look.scale =
+      settings.scale > 0 ? settings.scale : std::min(1.0, fit / prepared.settings.canvas_width);
+  look.overlay = settings.overlay;
+  look.onion = settings.onion;
+  look.first_frame = *std::min_element(frames.begin(), frames.end());
+  look.last_frame = *std::max_element(frames.begin(), frames.end());
+  return look;
+}
+
+}  // namespace
+
+PreviewReport write_preview(const PreparedScene& prepared, const std::vector<int>& frames,
+                            const std::string& path, const PreviewSettings& settings) {
+  const std::optional<PreviewKind> kind = preview_kind(path);
+  if (!kind) {
+    throw std::invalid_argument("'" + path +
+                                "' is not a preview format (.png or .jpg contact sheet, .gif, "
+                                ".mp4, .mov, .webm)");
+  }
+  if (frames.empty()) throw std::invalid_argument("no frames to preview");
+  if (settings.scale < 0.0 || settings.onion < 0 || settings.columns < 0) {
+    throw std::invalid_argument("the scale, onion and columns of a preview must not be negative");
+  }
+  const std::atomic<bool>* cancel = settings.cancel;
+  const int total = int(frames.size());
+  const int columns = settings.columns ? settings.columns : std::min(4, total);
+  const PreviewLook look = look_for(prepared, frames, *kind, columns, settings);
+  const auto [width, height] = preview_size(prepared, look.scale);
+  PreviewReport report{total, width, height, false};
+  auto frame_done = [&](std::size_t i) {
+    if (!settings.on_frame_done) return;
+    FrameDone done;
+    done.frame = frames[i];
+    done.done = int(i) + 1;
+    done.total = total;
+    settings.on_frame_done(done);
+  };
+  if (*kind == PreviewKind::sheet) {
+    std::vector<Image> tiles(frames.size());
+    report.cancelled = !render_preview_frames(
+        prepared, frames, look,
+        [&](std::size_t i, Image&& tile) {
+          tiles[i] = std::move(tile);
+          frame_done(i);
+        },
+        cancel);
+    if (!report.cancelled) write_frame(path, contact_sheet(tiles, frames, columns), {});
+  } else if (*kind == PreviewKind::gif) {
+    // OIIO asks for frames in order; render them a batch at a time as it does.
+    std::vector<Image> batch;
+    std::size_t batch_start = 0;
+    const std::size_t batch_size = std::size_t(std::max(1, current_concurrency()));
+    try {
+      write_animated_gif(path, width, height, total, prepared.settings.fps, [&](int i) {
+        if (cancel && cancel->load()) throw Cancelled();
+        if (std::size_t(i) >= batch_start + batch.size()) {
+          batch_start = std::size_t(i);
+          const std::size_t end = std::min(frames.size(), batch_start + batch_size);
+          const std::vector<int> part(frames.begin() + std::ptrdiff_t(batch_start),
+                                      frames.begin() + std::ptrdiff_t(end));
+          batch.assign(part.size(), Image());
+          render_preview_frames(prepared, part, look,
+                                [&](std::size_t k, Image&& image) { batch[k] = std::move(image); });
+        }
+        frame_done(std::size_t(i));
+        return std::move(batch[std::size_t(i) - batch_start]);
+      });
+    } catch (const Cancelled&) {  // the GIF writer removed its temp file
+      report.cancelled = true;
+    }
+  } else {
+    const std::string ffmpeg = settings.ffmpeg.empty() ? find_ffmpeg() : settings.ffmpeg;
+    VideoPipe pipe(ffmpeg, path, width, height, prepared.settings.fps);
+    report.cancelled = !render_preview_frames(
+        prepared, frames, look,
+        [&](std::size_t i, Image&& image) {
+          pipe.write(image);
+          frame_done(i);
+        },
+        cancel);
+    if (!report.cancelled) pipe.finish();
+  }
+  return report;
+}
+
+Image cage_preview(const Image& image, std::span<const Vec2> cage) {
+  const double scale = std::max(1.0, std::floor(768.0 / std::max(image.width(), image.height())));
+  Image out = resized(image, scale);
+  put_over_checkerboard(out, 8);
+  for (std::size_t i = 0; i < cage.size(); ++i) {
+    draw_line(out, cage[i] * scale, cage[(i + 1) % cage.size()] * scale, 1.5,
+              {0.9f, 0.75f, 0.05f, 1.0f});
+  }
+  for (std::size_t i = 0; i < cage.size(); ++i) {
+    const Vec2 p = cage[i] * scale;
+    draw_dot(out, p, 3.0, {0.8f, 0.05f, 0.05f, 1.0f});
+    draw_label(out, int(p.x) + 4, int(p.y) + 4, std::to_string(i), 2, {1, 1, 1, 1},
+               {0, 0, 0, 0.75f});
+  }
+  return out;
 }
 
 }  // namespace morphox

@@ -7,14 +7,16 @@
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "morphox/image.h"
+#include "morphox/preview.h"
 #include "renderer/render/prepare.h"
 
 namespace morphox {
 
-enum class PreviewOverlay { none, cage, mesh };
+// PreviewOverlay, evenly_spaced and cage_preview are declared in morphox/preview.h.
 
 struct PreviewLook {
   double scale = 1.0;  ///< output pixels per canvas pixel (> 0)
@@ -41,11 +43,13 @@ bool render_preview_frames(const PreparedScene& prepared, const std::vector<int>
                            const std::function<void(std::size_t, Image&&)>& sink,
                            const std::atomic<bool>* cancel = nullptr);
 
-/// Up to `count` frames spread evenly over `frames` (first and last included), in order.
-std::vector<int> evenly_spaced(const std::vector<int>& frames, int count);
-
 /// The tiles in rows of `columns`, 4 px apart on dark grey, each labelled with its frame
 /// number in its top-left corner. All tiles must have one size.
 Image contact_sheet(const std::vector<Image>& tiles, const std::vector<int>& frames, int columns);
+
+/// The preview file of `frames` of `prepared` (write_preview of morphox/preview.h, which runs
+/// this in the shot's threads).
+PreviewReport write_preview(const PreparedScene& prepared, const std::vector<int>& frames,
+                            const std::string& path, const PreviewSettings& settings);
 
 }  // namespace morphox

@@ -7,23 +7,17 @@
 #include <stdexcept>
 #include <string>
 
+#include "morphox/errors.h"
 #include "morphox/image.h"
+#include "morphox/preview.h"
 #include "morphox/scene.h"
 
 namespace morphox {
 
-/// ffmpeg is missing or failed (exit 1).
-struct VideoError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+// VideoError (errors.h) and find_ffmpeg (preview.h) are declared with the public API.
 
 /// True for the extensions written through ffmpeg: .mp4 .mov (H.264) and .webm (VP9), any case.
 bool is_video_path(const std::string& path);
-
-/// The ffmpeg to run: $MORPHOX_FFMPEG when set (it must be an executable file), else the first
-/// executable `ffmpeg` on $PATH. Throws VideoError naming the program and where it was looked
-/// for when there is none.
-std::string find_ffmpeg();
 
 class VideoPipe {
  public:
