@@ -1,13 +1,14 @@
-// `morphox cage IMAGE`: traces a cage from the image's alpha (renderer/trace/trace_cage.h).
+// `morphox cage IMAGE`: traces a cage from the image's alpha (trace_cage, morphox/trace.h).
 
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
-#include "renderer/image/image_io.h"
-#include "renderer/overlay/overlay.h"
-#include "renderer/trace/trace_cage.h"
+#include "morphox/errors.h"
+#include "morphox/image_file.h"
+#include "morphox/preview.h"
+#include "morphox/trace.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
 
@@ -32,25 +33,6 @@ std::string cage_text(const TracedCage& cage, const CageOptions& o) {
   return out.str();
 }
 
-// The source enlarged so labels are legible, over a checkerboard, with the cage in yellow and
-// every vertex's index beside it.
-Image cage_preview(const Image& source, const std::vector<Vec2>& cage) {
-  const double scale = std::max(1.0, std::floor(768.0 / std::max(source.width(), source.height())));
-  Image image = resized(source, scale);
-  put_over_checkerboard(image, 8);
-  for (std::size_t i = 0; i < cage.size(); ++i) {
-    draw_line(image, cage[i] * scale, cage[(i + 1) % cage.size()] * scale, 1.5,
-              {0.9f, 0.75f, 0.05f, 1.0f});
-  }
-  for (std::size_t i = 0; i < cage.size(); ++i) {
-    const Vec2 p = cage[i] * scale;
-    draw_dot(image, p, 3.0, {0.8f, 0.05f, 0.05f, 1.0f});
-    draw_label(image, int(p.x) + 4, int(p.y) + 4, std::to_string(i), 2, {1, 1, 1, 1},
-               {0, 0, 0, 0.75f});
-  }
-  return image;
-}
-
 int run_cage(const CageOptions& o) {
   Image source;
   TracedCage cage;
@@ -63,7 +45,7 @@ int run_cage(const CageOptions& o) {
   }
   if (!o.preview.empty()) {
     try {
-      write_frame(o.preview, cage_preview(source, cage.vertices), {});
+      write_frame(cage_preview(source, cage.vertices), o.preview);
     } catch (const ImageIoError& e) {
       print_error(e.what());
       return kExitFailure;

@@ -7,15 +7,14 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <new>
+#include <stdexcept>
 
-#include "core/atomic_file.h"
-#include "renderer/image/image_io.h"
-#include "renderer/trace/traced_scene.h"
-#include "scene/frame_spec.h"
-#include "scene/scene_io.h"
+#include "morphox/errors.h"
+#include "morphox/files.h"
+#include "morphox/frames.h"
+#include "morphox/image_file.h"
 
 namespace morphox::cli {
 
@@ -29,17 +28,14 @@ std::optional<Scene> load_scene_or_report(const std::string& path) {
 
 std::optional<Scene> load_scene_or_report(const std::string& path,
                                           const std::vector<std::string>& overrides) {
-  SceneLoadResult result = load_scene_file(path, overrides);
-  if (!result.ok()) {
-    print_diagnostics(result.errors);
+  try {
+    LoadOptions options;
+    options.overrides = overrides;
+    return load_scene(path, options);  // `cage: {trace: …}` traced: every command sees it
+  } catch (const SceneError& e) {
+    print_diagnostics(e.diagnostics());
     return std::nullopt;
   }
-  // `cage: {trace: …}`: every command sees the traced cage (one image read).
-  if (std::vector<Diagnostic> errors = resolve_traced_cage(result.scene); !errors.empty()) {
-    print_diagnostics(errors);
-    return std::nullopt;
-  }
-  return std::move(result.scene);
 }
 
 CLI::Option* add_set_option(CLI::App& sub, std::vector<std::string>& overrides) {
@@ -51,12 +47,12 @@ CLI::Option* add_set_option(CLI::App& sub, std::vector<std::string>& overrides) 
 
 std::optional<std::vector<int>> frames_or_report(const Scene& scene, const std::string& spec) {
   if (spec.empty()) return scene.timeline.frames;
-  FrameSpecResult parsed = parse_frame_spec(spec);
-  if (!parsed.ok()) {
-    print_error("--frames: " + parsed.error);
+  try {
+    return parse_frames(spec);
+  } catch (const std::invalid_argument& e) {
+    print_error(std::string("--frames: ") + e.what());
     return std::nullopt;
   }
-  return std::move(parsed.frames);
 }
 
 std::string exact_number(double v) {
@@ -76,7 +72,7 @@ std::string cage_points_text(const std::vector<Vec2>& cage) {
 bool trace_image_or_report(const std::string& image, const TraceOptions& options, Image& source,
                            TracedCage& cage) {
   try {
-    source = read_source_image(image);
+    source = read_image(image);
     cage = trace_cage(source, options);
     return true;
   } catch (const ImageIoError& e) {
@@ -88,13 +84,13 @@ bool trace_image_or_report(const std::string& image, const TraceOptions& options
 }
 
 bool write_text_or_report(const std::string& path, const std::string& text) {
-  const std::string temp = temp_path_beside(path);
-  std::ofstream(temp, std::ios::binary) << text;
-  if (const std::string problem = rename_into_place(temp, path); !problem.empty()) {
-    print_error("cannot write '" + path + "': " + problem);
+  try {
+    write_file_atomically(path, text);
+    return true;
+  } catch (const std::runtime_error& e) {
+    print_error(e.what());
     return false;
   }
-  return true;
 }
 
 void print_error(const std::string& message) {
@@ -140,7 +136,7 @@ std::string output_problem(const OutputPattern& output, std::size_t frame_count,
     return "has no frame number placeholder (# or %04d), but " + std::to_string(frame_count) +
            " frames are rendered";
   }
-  const std::string first = expand_frame_pattern(pattern, first_frame);
+  const std::string first = frame_path(pattern, first_frame);
   return folder_problem(std::filesystem::path(first).parent_path());
 }
 

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "morphox/image.h"
-#include "renderer/trace/trace_cage.h"
 #include "morphox/diagnostic.h"
+#include "morphox/image.h"
 #include "morphox/load.h"
 #include "morphox/scene.h"
+#include "morphox/trace.h"
 
 namespace CLI {
 class App;
@@ -30,11 +30,11 @@ void print_diagnostics(const std::vector<Diagnostic>& diagnostics);
 /// on failure.
 std::optional<Scene> load_scene_or_report(const std::string& path);
 
-/// Same, with `--set KEY=VALUE` overrides applied (scene_io.h).
+/// Same, with `--set KEY=VALUE` overrides applied (LoadOptions::overrides).
 std::optional<Scene> load_scene_or_report(const std::string& path,
                                           const std::vector<std::string>& overrides);
 
-/// Adds the repeatable `--set KEY=VALUE` scene override option (scene_io.h; KEY a dotted path
+/// Adds the repeatable `--set KEY=VALUE` scene override option (morphox/load.h; KEY a dotted path
 /// such as coordinates.method) to `sub`, collecting the assignments in `overrides`, which must
 /// outlive the parse. Pass them to load_scene_or_report.
 CLI::Option* add_set_option(CLI::App& sub, std::vector<std::string>& overrides);

@@ -1,5 +1,6 @@
 // `morphox coords`: prints the cage coordinates of points, one line per point.
 
+#include <array>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -7,12 +8,12 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
 
-#include "core/polygon.h"
-#include "renderer/inspect/exact_map.h"
-#include "scene/enum_names.h"
-#include "scene/scene_defaults.h"
-#include "scene/timeline.h"
+#include "morphox/coordinates.h"
+#include "morphox/poses.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
 #include "tools/morphox/point_list.h"
@@ -53,26 +54,35 @@ bool read_points_file(const std::string& path, std::vector<Vec2>& points) {
   return true;
 }
 
+// "mean-value, harmonic or green": the methods for a message.
+std::string method_list() {
+  const std::vector<std::string_view> names = coordinate_method_spellings();
+  std::string list;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) list += i + 1 == names.size() ? " or " : ", ";
+    list += names[i];
+  }
+  return list;
+}
+
 // Prints one line per point (the Jacobian with --jacobian).
 int print_coordinates(const CoordsOptions& o, const std::optional<Scene>& scene,
-                      const RenderSettings& settings, const std::vector<Vec2>& points) {
+                      const CoordinateSpec& spec, const std::vector<Vec2>& points) {
+  // Harmonic solves on the rest mesh here (zeros outside the cage); green prints the
+  // partial-cage map's φ then ψ, the raw values outside the cage and beyond no open edge.
+  const CoordinateField field(spec);
   if (o.jacobian) {
     // The pose: the scene's timeline at --frame, else the rest cage (identity).
-    const Pose pose =
-        o.has_frame ? TimelineEvaluator(*scene).pose_at(o.frame) : Pose(settings.rest_cage);
-    const ExactMap map(settings);
+    const Pose pose = o.has_frame ? PoseTimeline(*scene).pose_at(o.frame) : Pose(spec.cage);
     for (const Vec2& p : points) {
-      const Jacobian2 j = map.jacobian(p, pose);
+      const std::array<double, 4> j = field.jacobian(p, pose);
       std::printf("%.17g %.17g %.17g %.17g\n", j[0], j[1], j[2], j[3]);
     }
     return kExitOk;
   }
-  // Harmonic solves on the rest mesh here (zeros outside the cage); green prints the
-  // partial-cage map's φ then ψ, the raw values outside the cage and beyond no open edge.
-  const CoordinateSampler sampler(settings);
-  std::vector<double> values(sampler.size());
+  std::vector<double> values(field.size());
   for (const Vec2& p : points) {
-    sampler.evaluate_or_raw(p, values);
+    field.evaluate(p, values);
     for (std::size_t i = 0; i < values.size(); ++i) {
       std::printf(i ? " %.17g" : "%.17g", values[i]);
     }
@@ -82,25 +92,27 @@ int print_coordinates(const CoordsOptions& o, const std::optional<Scene>& scene,
 }
 
 int run_coords(const CoordsOptions& o) {
-  std::vector<Vec2> cage;
-  RenderSettings settings;  // the scene's settings (open edges, mesh), or the defaults
+  // The cage and settings the coordinates are evaluated with: the scene's (its open edges and
+  // mesh settings), or the defaults for --cage.
+  CoordinateSpec spec;
   std::optional<Scene> scene;
   if (!o.scene.empty()) {
     scene = load_scene_or_report(o.scene, o.overrides);
     if (!scene) return kExitUsage;
-    cage = scene->cage;
-    settings = render_settings_for(*scene, 0, 0);  // no canvas is drawn
-  } else if (!read_points_file(o.cage, cage)) {
+    spec.cage = scene->cage;
+    spec.green_open_edges = scene->coordinates.green.open_edges;
+    spec.mesh = scene->coordinates.mesh;
+  } else if (!read_points_file(o.cage, spec.cage)) {
     return kExitUsage;
   }
-  if (cage.size() < 3 || !is_simple_polygon(cage)) {
+  if (!is_simple_cage(spec.cage)) {
     print_error("--cage '" + o.cage + "': the cage must be a simple polygon with at least 3 " +
                 "vertices");
     return kExitUsage;
   }
-  const std::optional<CoordinateMethod> method = enum_from_name<CoordinateMethod>(o.method);
+  const std::optional<CoordinateMethod> method = coordinate_method_named(o.method);
   if (!method) {
-    print_error("--method " + o.method + ": expected " + enum_name_list<CoordinateMethod>());
+    print_error("--method " + o.method + ": expected " + method_list());
     return kExitUsage;
   }
   if (o.jacobian && *method != CoordinateMethod::green) {
@@ -110,19 +122,15 @@ int run_coords(const CoordsOptions& o) {
   std::vector<Vec2> points;
   if (!read_points_file(o.points, points)) return kExitUsage;
 
-  // The cage and settings the coordinates are evaluated with: the scene's (its open edges and
-  // mesh settings), or the defaults for --cage.
-  settings.rest_cage = cage;
-  settings.method = *method;
+  spec.method = *method;
   if (*method == CoordinateMethod::harmonic) {
-    settings.exterior = default_exterior(*method);
-    if (o.spacing) settings.mesh.spacing = *o.spacing;
-    if (o.tolerance) settings.mesh.tolerance = *o.tolerance;
+    if (o.spacing) spec.mesh.spacing = *o.spacing;
+    if (o.tolerance) spec.mesh.tolerance = *o.tolerance;
   }
   const std::string doing =
       "computing " + o.method + " coordinates for '" + (o.scene.empty() ? o.cage : o.scene) + "'";
   try {
-    return print_coordinates(o, scene, settings, points);
+    return print_coordinates(o, scene, spec, points);
   } catch (const std::exception& e) {
     print_failure(doing, e);
     return kExitFailure;
@@ -135,10 +143,8 @@ Command add_coords_command(CLI::App& app) {
   auto options = std::make_shared<CoordsOptions>();
   CLI::App* sub = app.add_subcommand("coords", "Print cage coordinates of points");
   std::vector<std::string> methods;
-  for (const EnumName<CoordinateMethod>& m : enum_names<CoordinateMethod>()) {
-    methods.emplace_back(m.name);
-  }
-  sub->add_option("--method", options->method, enum_name_list<CoordinateMethod>())
+  for (const std::string_view name : coordinate_method_spellings()) methods.emplace_back(name);
+  sub->add_option("--method", options->method, method_list())
       ->required()
       ->check(CLI::IsMember(methods));
   auto* scene = sub->add_option("--scene", options->scene, "Take the rest cage from a scene");

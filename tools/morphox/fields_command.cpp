@@ -7,9 +7,9 @@
 #include <iostream>
 #include <memory>
 
-#include "renderer/image/image_io.h"
-#include "renderer/inspect/coordinate_fields.h"
-#include "scene/frame_spec.h"
+#include "morphox/fields.h"
+#include "morphox/frames.h"
+#include "morphox/image_file.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
 
@@ -38,7 +38,6 @@ int run_fields(const FieldsOptions& o) {
     return kExitUsage;
   }
   try {
-    configure_image_library();
     const CoordinateFieldGrid grid = sample_coordinate_fields(*scene, o.scale);
     const double psi_range = psi_colour_range(grid, o.psi_range);
     if (grid.method == CoordinateMethod::green) {
@@ -50,15 +49,14 @@ int run_fields(const FieldsOptions& o) {
     const std::filesystem::path folder = std::filesystem::path(o.output).parent_path();
     if (!folder.empty()) std::filesystem::create_directories(folder);
     if (o.sheet) {
-      const std::string path =
-          has_frame_placeholder(o.output) ? expand_frame_pattern(o.output, 0) : o.output;
-      write_frame(path, coordinate_field_sheet(grid, scene->cage, o.columns, psi_range), settings);
+      const std::string path = has_frame_placeholder(o.output) ? frame_path(o.output, 0) : o.output;
+      write_frame(coordinate_field_sheet(grid, scene->cage, o.columns, psi_range), path, settings);
       std::printf("%s\n", path.c_str());
       return kExitOk;
     }
     for (std::size_t i = 0; i < grid.field_count; ++i) {
-      const std::string path = expand_frame_pattern(o.output, int(i));
-      write_frame(path, coordinate_field_image(grid, scene->cage, i, psi_range), settings);
+      const std::string path = frame_path(o.output, int(i));
+      write_frame(coordinate_field_image(grid, scene->cage, i, psi_range), path, settings);
       std::printf("%s\n", path.c_str());
     }
   } catch (const std::exception& e) {

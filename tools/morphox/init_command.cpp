@@ -1,16 +1,14 @@
 // `morphox init IMAGE [-o scene.yaml]`: writes a commented starter scene for an image, with a
 // traced cage and a squash-and-stretch and a turn keyed on it; `morphox render` renders it.
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
-#include "core/geometry.h"
-#include "renderer/image/image_io.h"
-#include "renderer/trace/trace_cage.h"
+#include "morphox/trace.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
 
@@ -39,9 +37,13 @@ std::string point(Vec2 p) {
 
 std::string starter_scene(const InitOptions& o, const std::string& image_path, const Image& source,
                           const TracedCage& cage) {
-  const Box2 box = bounding_box(cage.vertices);
   // Squash and stretch stand on the shape's bottom; the turn leans about the same point.
-  const Vec2 base{(box.lo.x + box.hi.x) / 2, box.hi.y};
+  Vec2 lo = cage.vertices.front(), hi = lo;
+  for (const Vec2 v : cage.vertices) {
+    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
+    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
+  }
+  const Vec2 base{(lo.x + hi.x) / 2, hi.y};
   const std::string stem = fs::path(o.image).stem().string();
   std::ostringstream s;
   s << "# A starter scene for " << fs::path(o.image).filename().string() << " (" << source.width()

@@ -4,8 +4,7 @@
 
 #include <iostream>
 
-#include "core/memory_policy.h"
-#include "core/parallel.h"
+#include "morphox/morphox.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
 

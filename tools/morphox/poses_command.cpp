@@ -3,8 +3,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "scene/frame_spec.h"
-#include "scene/timeline.h"
+#include "morphox/poses.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
 
@@ -23,7 +22,7 @@ int run_poses(const PosesOptions& o) {
   const std::optional<std::vector<int>> frames = frames_or_report(*scene, o.frames);
   if (!frames) return kExitUsage;
   // Built once: every interpolation mode (ARAP's triangulation and factorisation included).
-  const TimelineEvaluator timeline(*scene);
+  const PoseTimeline timeline(*scene);
   if (scene->cage_trace) {
     std::printf("# traced rest cage: %s\n", cage_points_text(scene->cage).c_str());
   }

@@ -1,17 +1,18 @@
 // `morphox preview SCENE -o PATH`: a contact sheet, an animated GIF or a video of the scene,
-// rendered by the same code as `render` (renderer/preview/preview.h, docs/preview.md).
+// rendered by the same code as `render` (write_preview, morphox/preview.h; docs/preview.md).
 
-#include <algorithm>
-#include <chrono>
+#include <atomic>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
-#include "core/parallel.h"
-#include "renderer/image/image_io.h"
-#include "renderer/preview/preview.h"
-#include "renderer/preview/video_pipe.h"
-#include "renderer/render/prepare.h"
+#include "morphox/errors.h"
+#include "morphox/preview.h"
+#include "morphox/shot.h"
+#include "morphox/threads.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
 #include "tools/morphox/progress.h"
@@ -21,13 +22,12 @@ namespace morphox::cli {
 namespace {
 
 constexpr int kSheetFrames = 12;
-constexpr double kFitWidth = 1280.0;
 
 struct PreviewOptions {
   std::string scene;
   std::string output;
   std::string frames;
-  double scale = 0.0;  // 0 = fit kFitWidth
+  double scale = 0.0;  // 0 = fit 1280 px wide
   std::string overlay = "none";
   int onion = 0;
   int columns = 0;  // 0 = up to 4
@@ -36,20 +36,8 @@ struct PreviewOptions {
   std::vector<std::string> overrides;
 };
 
-enum class Kind { sheet, gif, video };
-
-std::optional<Kind> kind_of(const std::string& path) {
-  if (is_video_path(path)) return Kind::video;
-  std::string ext = path.substr(std::min(path.size(), path.find_last_of('.')));
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".gif") return Kind::gif;
-  if (ext == ".png" || ext == ".jpg" || ext == ".jpeg") return Kind::sheet;
-  return std::nullopt;
-}
-
 int run_preview(const PreviewOptions& o) {
-  const std::optional<Kind> kind = kind_of(o.output);
+  const std::optional<PreviewKind> kind = preview_kind(o.output);
   if (!kind) {
     print_error("-o: '" + o.output +
                 "' is not a preview format (.png or .jpg contact sheet, .gif, .mp4, .mov, .webm)");
@@ -66,10 +54,10 @@ int run_preview(const PreviewOptions& o) {
     print_error("--scale, --onion and --columns must not be negative");
     return kExitUsage;
   }
-  std::string ffmpeg;
-  if (*kind == Kind::video) {
+  PreviewSettings settings;
+  if (*kind == PreviewKind::video) {
     try {
-      ffmpeg = find_ffmpeg();  // before any work: the missing program is the whole answer
+      settings.ffmpeg = find_ffmpeg();  // before any work: the missing program is the whole answer
     } catch (const VideoError& e) {
       print_error(e.what());
       return kExitFailure;
@@ -83,9 +71,11 @@ int run_preview(const PreviewOptions& o) {
     print_error("no frames to preview");
     return kExitUsage;
   }
-  if (*kind == Kind::sheet && o.frames.empty()) *frames = evenly_spaced(*frames, kSheetFrames);
-  if (overlays.at(o.overlay) == PreviewOverlay::mesh &&
-      scene->coordinates.mapping != Mapping::forward) {
+  if (*kind == PreviewKind::sheet && o.frames.empty()) {
+    *frames = evenly_spaced(*frames, kSheetFrames);
+  }
+  settings.overlay = overlays.at(o.overlay);
+  if (settings.overlay == PreviewOverlay::mesh && scene->coordinates.mapping != Mapping::forward) {
     print_error("--overlay mesh: the scene has no render mesh (coordinates.mapping: inverse)");
     return kExitUsage;
   }
@@ -93,79 +83,26 @@ int run_preview(const PreviewOptions& o) {
   ThreadLimit limit(o.threads);
   const std::atomic<bool>& cancel = install_cancel_handlers();
   ProgressReporter progress(resolve_progress_style(o.progress), false);
+  settings.scale = o.scale;
+  settings.onion = o.onion;
+  settings.columns = o.columns;
+  settings.cancel = &cancel;
+  settings.on_frame_done = [&](const FrameDone& frame) { progress.frame_done(frame); };
   try {
-    const PreparedScene prepared = prepare_scene(*scene);
-    const int columns = o.columns ? o.columns : std::min(4, int(frames->size()));
-    PreviewLook look;
-    const double fit =
-        *kind == Kind::sheet ? (kFitWidth - 4.0 * (columns + 1)) / columns : kFitWidth;
-    look.scale = o.scale > 0 ? o.scale : std::min(1.0, fit / prepared.settings.canvas_width);
-    look.overlay = overlays.at(o.overlay);
-    look.onion = o.onion;
-    look.first_frame = *std::min_element(frames->begin(), frames->end());
-    look.last_frame = *std::max_element(frames->begin(), frames->end());
-    const auto [width, height] = preview_size(prepared, look.scale);
-
-    const int total = int(frames->size());
+    const Shot shot = prepare(*scene);
     progress.start();
-    auto frame_done = [&](std::size_t i) {
-      FrameDone done;
-      done.frame = (*frames)[i];
-      done.done = int(i) + 1;
-      done.total = total;
-      progress.frame_done(done);
-    };
-    bool complete = true;
-    if (*kind == Kind::sheet) {
-      std::vector<Image> tiles(frames->size());
-      complete = render_preview_frames(
-          prepared, *frames, look,
-          [&](std::size_t i, Image&& tile) {
-            tiles[i] = std::move(tile);
-            frame_done(i);
-          },
-          &cancel);
-      if (complete) write_frame(o.output, contact_sheet(tiles, *frames, columns), {});
-    } else if (*kind == Kind::gif) {
-      const Rational fps = scene->timeline.fps;
-      if (fps.numerator > 50 * fps.denominator) {
-        std::cerr << "morphox: warning: a GIF frame lasts at least 2/100 s in viewers, so this "
-                  << fps.numerator << "/" << fps.denominator
-                  << " fps scene plays at 50 fps in the GIF (preview to .mp4 for its rate)\n";
-      }
-      // OIIO asks for frames in order; render them a batch at a time as it does.
-      std::vector<Image> batch;
-      std::size_t batch_start = 0;
-      const std::size_t batch_size = std::size_t(std::max(1, current_concurrency()));
-      write_animated_gif(o.output, width, height, total, fps, [&](int i) {
-        if (cancel.load()) throw ImageIoError("cancelled");
-        if (std::size_t(i) >= batch_start + batch.size()) {
-          batch_start = std::size_t(i);
-          const std::size_t end = std::min(frames->size(), batch_start + batch_size);
-          const std::vector<int> part(frames->begin() + std::ptrdiff_t(batch_start),
-                                      frames->begin() + std::ptrdiff_t(end));
-          batch.assign(part.size(), Image());
-          render_preview_frames(prepared, part, look,
-                                [&](std::size_t k, Image&& image) { batch[k] = std::move(image); });
-        }
-        frame_done(std::size_t(i));
-        return std::move(batch[std::size_t(i) - batch_start]);
-      });
-    } else {
-      VideoPipe pipe(ffmpeg, o.output, width, height, scene->timeline.fps);
-      complete = render_preview_frames(
-          prepared, *frames, look,
-          [&](std::size_t i, Image&& image) {
-            pipe.write(image);
-            frame_done(i);
-          },
-          &cancel);
-      if (complete) pipe.finish();
+    const Rational fps = scene->timeline.fps;
+    if (*kind == PreviewKind::gif && fps.numerator > 50 * fps.denominator) {
+      std::cerr << "morphox: warning: a GIF frame lasts at least 2/100 s in viewers, so this "
+                << fps.numerator << "/" << fps.denominator
+                << " fps scene plays at 50 fps in the GIF (preview to .mp4 for its rate)\n";
     }
+    const PreviewReport report = write_preview(shot, *frames, o.output, settings);
     progress.finish();
-    if (!complete || cancel.load()) return exit_code_for_signal();
-    std::cerr << "morphox: preview of " << total << " frame(s), " << width << "x" << height
-              << (*kind == Kind::sheet ? " tiles" : "") << ", written to " << o.output << "\n";
+    if (report.cancelled || cancel.load()) return exit_code_for_signal();
+    std::cerr << "morphox: preview of " << report.frames << " frame(s), " << report.width << "x"
+              << report.height << (*kind == PreviewKind::sheet ? " tiles" : "") << ", written to "
+              << o.output << "\n";
     return kExitOk;
   } catch (const SceneError& e) {
     progress.finish();

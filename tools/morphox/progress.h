@@ -4,7 +4,7 @@
 #include <chrono>
 #include <string>
 
-#include "renderer/render/sequence.h"
+#include "morphox/sequence.h"
 
 namespace morphox::cli {
 

@@ -7,12 +7,11 @@
 #include <memory>
 #include <string>
 
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
 #include "morphox/morphox.h"
-#include "renderer/cache/coordinate_cache.h"
-#include "renderer/image/image_io.h"
-#include "renderer/render/memory_estimate.h"
-#include "renderer/render/sequence.h"
-#include "scene/frame_spec.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
 #include "tools/morphox/progress.h"
@@ -68,20 +67,19 @@ bool choose_frames(const RenderOptions& o, const Scene& scene, ChosenFrames& cho
   // A chunk is cut from the list above (the scene's frames, or --frames), so that chunks
   // 1..N together render exactly what one whole render would.
   if (!o.chunk.empty()) {
-    FrameChunkResult parsed = parse_frame_chunk(o.chunk);
-    if (!parsed.ok()) {
-      print_error("--chunk: " + parsed.error);
+    try {
+      chosen.chunk = parse_chunk(o.chunk);
+    } catch (const std::invalid_argument& e) {
+      print_error(std::string("--chunk: ") + e.what());
       return false;
     }
-    chosen.chunk = parsed.chunk;
   } else if (o.frames_from_env == "slurm") {
-    FrameChunkResult parsed =
-        frame_chunk_from_slurm([](const char* name) { return std::getenv(name); });
-    if (!parsed.ok()) {
-      print_error("--frames-from-env slurm: " + parsed.error);
+    try {
+      chosen.chunk = slurm_array_chunk();
+    } catch (const std::invalid_argument& e) {
+      print_error(std::string("--frames-from-env slurm: ") + e.what());
       return false;
     }
-    chosen.chunk = parsed.chunk;
   }
   chosen.all_frames = chosen.frames.size();
   if (!chosen.chunk) return true;
@@ -112,13 +110,13 @@ bool check_output_pattern(const Scene& scene, const OutputPattern& output,
 // --dry-run: one "frame path" line per frame on stdout (" exists" appended when the file is
 // there); nothing is read or written.
 void print_dry_run(const RenderOptions& o, const std::string& pattern, const ChosenFrames& c) {
-  const std::vector<std::string> paths = frame_paths(pattern, c.frames);
   int existing = 0;
-  for (std::size_t i = 0; i < c.frames.size(); ++i) {
+  for (const int frame : c.frames) {
+    const std::string path = frame_path(pattern, frame);
     std::error_code ec;
-    const bool exists = std::filesystem::exists(paths[i], ec);
+    const bool exists = std::filesystem::exists(path, ec);
     existing += exists;
-    std::cout << c.frames[i] << " " << paths[i] << (exists ? " exists" : "") << "\n";
+    std::cout << frame << " " << path << (exists ? " exists" : "") << "\n";
   }
   if (!o.quiet) {
     std::cerr << "morphox: dry run: " << c.frames.size() << " frame(s)"

@@ -1,6 +1,5 @@
 // `morphox verify SCENE --frame N`: checks a rendered frame's map against the exact coordinates
-// (verify_frame, renderer/inspect/verify.h) and reports max and median |F(x) − y| in canvas
-// pixels.
+// (verify, morphox/verify.h) and reports max and median |F(x) − y| in canvas pixels.
 
 #include <cstdio>
 #include <memory>
@@ -8,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "renderer/inspect/verify.h"
-#include "renderer/render/prepare.h"
+#include "morphox/shot.h"
+#include "morphox/verify.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
 
@@ -33,8 +32,7 @@ int run_verify(const VerifyOptions& o) {
   }
   FrameVerification result;
   try {
-    const PreparedScene prepared = prepare_scene(*scene);
-    result = verify_frame(prepared, o.frame);
+    result = verify(prepare(*scene), o.frame);
   } catch (const SceneError& e) {
     print_diagnostics(e.diagnostics());
     return kExitUsage;
