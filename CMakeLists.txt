@@ -86,8 +86,9 @@ if(MORPHOX_FUZZ)
   add_subdirectory(tools/fuzz)
 endif()
 
-# `cmake --install build --prefix <dir>`: <dir>/bin/morphox and the OpenImageIO module it loads
-# on first use, <dir>/lib/morphox/libmorphox_image_oiio.so (found relative to the executable).
+# `cmake --install build --prefix <dir>`: <dir>/bin/morphox (which finds <dir>/lib/libmorphox.so.0
+# through its RPATH) and the OpenImageIO module libmorphox loads on first use,
+# <dir>/lib/morphox/libmorphox_image_oiio.so (found relative to the library).
 install(TARGETS morphox RUNTIME DESTINATION bin)
 install(TARGETS morphox_image_oiio LIBRARY DESTINATION ${MORPHOX_IMAGE_MODULE_INSTALL_DIR})
 # The library: <dir>/include/morphox/*.h, <dir>/lib/libmorphox.so.0, its CMake package

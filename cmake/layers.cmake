@@ -27,7 +27,7 @@ morphox_layer(morphox_api          api                  morphox_inspect morphox_
 morphox_layer(morphox              tools/morphox        morphox_api morphox_preview)
 morphox_layer(morphox_make_examples tools/make_examples morphox_image)
 morphox_layer(morphox_bench        tools/bench          morphox_inspect)
-morphox_layer(morphox_fuzz         tools/fuzz           morphox)
+morphox_layer(morphox_fuzz         tools/fuzz           morphox morphox_scene)
 
 # The tests mirror the layers: the tests of a folder build on the layer they test (and the
 # support header tests/test_support.h), so a test needs nothing above what it tests. A test

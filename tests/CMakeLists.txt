@@ -23,6 +23,7 @@ function(morphox_add_test_layer target)
   target_compile_definitions(${target} PRIVATE
     MORPHOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MORPHOX_BINARY="$<TARGET_FILE:morphox>"
+    MORPHOX_LIBRARY="$<TARGET_SONAME_FILE:morphox_shared>"
     MORPHOX_MAKE_EXAMPLES="$<TARGET_FILE:morphox_make_examples>")
   if(MORPHOX_PRECOMPILE_HEADERS)
     # One precompiled header for the whole suite (same flags and definitions everywhere).

@@ -1,21 +1,34 @@
-morphox_add_layer(morphox PROGRAM
-  SOURCES
-    morphox/cage_command.cpp
-    morphox/check_command.cpp
-    morphox/common.cpp
-    morphox/coords_command.cpp
-    morphox/fields_command.cpp
-    morphox/init_command.cpp
-    morphox/main.cpp
-    morphox/point_list.cpp
-    morphox/poses_command.cpp
-    morphox/preview_command.cpp
-    morphox/progress.cpp
-    morphox/render_command.cpp
-    morphox/signals.cpp
-    morphox/verify_command.cpp
-  PRIVATE_LIBS CLI11::CLI11)
-target_compile_definitions(morphox PRIVATE MORPHOX_VERSION="${PROJECT_VERSION}")
+# The morphox program is built on libmorphox (morphox_shared) and the public headers alone.
+# check_command.cpp is the one unit still calling the layers below the API (the reason
+# cmake/layers.cmake still lets tools/morphox include them): it is compiled apart and linked
+# after libmorphox, so that only what it needs comes from the static layers. Once `check` has
+# its public function, it joins the sources below and morphox_cli_check goes.
+add_executable(morphox
+  morphox/cage_command.cpp
+  morphox/common.cpp
+  morphox/coords_command.cpp
+  morphox/fields_command.cpp
+  morphox/init_command.cpp
+  morphox/main.cpp
+  morphox/point_list.cpp
+  morphox/poses_command.cpp
+  morphox/preview_command.cpp
+  morphox/progress.cpp
+  morphox/render_command.cpp
+  morphox/signals.cpp
+  morphox/verify_command.cpp)
+add_library(morphox_cli_check STATIC morphox/check_command.cpp)
+foreach(target morphox morphox_cli_check)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+endforeach()
+target_link_libraries(morphox_cli_check PRIVATE morphox_api CLI11::CLI11 morphox_warnings)
+target_link_libraries(morphox PRIVATE morphox_shared morphox_cli_check CLI11::CLI11
+                      morphox_warnings)
+# libmorphox.so.0 is found beside the program (build/tools) or in the installed layout's
+# lib/ (bin/../lib): one RPATH for both, so the build tree's program is the installed one.
+set_target_properties(morphox PROPERTIES
+  BUILD_WITH_INSTALL_RPATH ON
+  INSTALL_RPATH "$ORIGIN;$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 if(MORPHOX_PRECOMPILE_HEADERS)
   # CLI11 2.1 is header-only and defines its validators in every file that includes it, so
   # the files that do not use it must not get it from the precompiled header either.
@@ -32,7 +45,7 @@ if(MORPHOX_UNITY_CLI)
   set_source_files_properties(morphox/point_list.cpp morphox/progress.cpp morphox/signals.cpp
                               PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
-# OpenImageIO is loaded at run time from the module beside the executable (image_module.h).
+# OpenImageIO is loaded at run time from the module beside libmorphox (image_module.h).
 add_dependencies(morphox morphox_image_oiio)
 
 morphox_add_layer(morphox_make_examples PROGRAM SOURCES make_examples/make_examples.cpp)

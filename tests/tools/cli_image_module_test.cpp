@@ -1,7 +1,8 @@
 // The lazily loaded image module (renderer/image/image_module.h): commands that touch no pixels
-// run without it, the ones that do find it beside the executable or in the installed layout,
-// and its absence is a clear error (exit 1) naming every path searched. The `install` CTest
-// entry (install_test.cmake) runs a real `cmake --install`.
+// run without it, the ones that do find it beside libmorphox (which the executable finds beside
+// itself or in the installed layout's lib/) and its absence is a clear error (exit 1) naming
+// every path searched. The `install` CTest entry (install_test.cmake) runs a real
+// `cmake --install`.
 
 #include <gtest/gtest.h>
 
@@ -52,18 +53,37 @@ std::string exe_dir() {
   return fs::path(MORPHOX_BINARY).parent_path().string();
 }
 
-TEST(ImageModule, TheExecutableDoesNotLinkOpenImageIO) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(
-      popen(("readelf -d " + std::string(MORPHOX_BINARY)).c_str(), "r"), pclose);
-  ASSERT_TRUE(pipe);
+// The program and the library it runs on (libmorphox.so.0), copied into `dir`.
+void copy_program(const std::string& dir) {
+  fs::copy_file(MORPHOX_BINARY, dir + "/morphox");
+  fs::copy_file(MORPHOX_LIBRARY, dir + "/" + fs::path(MORPHOX_LIBRARY).filename().string());
+}
+
+// `readelf -d FILE`: its dynamic section, NEEDED libraries and RUNPATH included.
+std::string dynamic_section(const std::string& file) {
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(("readelf -d " + file).c_str(), "r"), pclose);
   std::string dynamic;
   char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe.get()))
+  while (pipe) {
+    const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe.get());
+    if (n == 0) break;
     dynamic.append(buffer, n);
-  ASSERT_NE(dynamic.find("NEEDED"), std::string::npos) << dynamic;
-  EXPECT_EQ(dynamic.find("OpenImageIO"), std::string::npos) << dynamic;
+  }
+  return dynamic;
+}
+
+TEST(ImageModule, NeitherTheExecutableNorItsLibraryLinkOpenImageIO) {
+  const std::string program = dynamic_section(MORPHOX_BINARY);
+  ASSERT_NE(program.find("NEEDED"), std::string::npos) << program;
+  EXPECT_EQ(program.find("OpenImageIO"), std::string::npos) << program;
+  // It runs on libmorphox, found beside it (build/tools) or in the installed lib/.
+  EXPECT_NE(program.find("[libmorphox.so.0]"), std::string::npos) << program;
+  EXPECT_NE(program.find("$ORIGIN:$ORIGIN/../lib"), std::string::npos) << program;
+  const std::string library = dynamic_section(MORPHOX_LIBRARY);
+  ASSERT_NE(library.find("NEEDED"), std::string::npos) << library;
+  EXPECT_EQ(library.find("OpenImageIO"), std::string::npos) << library;
   // OpenEXR and libpng are linked: PNG and EXR are read and written without the module.
-  EXPECT_NE(dynamic.find("libpng"), std::string::npos) << dynamic;
+  EXPECT_NE(library.find("libpng"), std::string::npos) << library;
   EXPECT_TRUE(fs::exists(exe_dir() + "/" + image_module::kFileName));
 }
 
@@ -123,10 +143,10 @@ TEST(ImageModule, ItsAbsenceIsAClearErrorNamingThePathsSearched) {
   EXPECT_NE(r.err.find("MORPHOX_IMAGE_MODULE"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir.file("f.1.tif")));
 
-  // A copy of the executable alone: both places it looks are named.
+  // A copy of the executable and its library alone: both places it looks are named.
   const std::string bin = dir.file("bin");
   fs::create_directories(bin);
-  fs::copy_file(MORPHOX_BINARY, bin + "/morphox");
+  copy_program(bin);
   const CommandResult alone = run_binary(bin + "/morphox", render, dir);
   EXPECT_EQ(alone.exit_code, 1) << alone.err;
   EXPECT_NE(alone.err.find(bin + "/libmorphox_image_oiio.so: no such file"), std::string::npos)
@@ -152,11 +172,13 @@ TEST(ImageModule, ItsAbsenceIsAClearErrorNamingThePathsSearched) {
 
 TEST(ImageModule, FoundInTheInstalledLayoutAndThroughTheVariable) {
   TempDir dir;
-  // prefix/bin/morphox and prefix/lib/morphox/<module>, as `cmake --install` lays them out.
+  // prefix/bin/morphox, prefix/lib/libmorphox.so.0 and prefix/lib/morphox/<module>, as
+  // `cmake --install` lays them out.
   const std::string prefix = dir.file("prefix");
   fs::create_directories(prefix + "/bin");
   fs::create_directories(prefix + "/lib/morphox");
   fs::copy_file(MORPHOX_BINARY, prefix + "/bin/morphox");
+  fs::copy_file(MORPHOX_LIBRARY, prefix + "/lib/" + fs::path(MORPHOX_LIBRARY).filename().string());
   const std::string module = exe_dir() + "/" + image_module::kFileName;
   fs::copy_file(module, prefix + "/lib/morphox/" + image_module::kFileName);
   const std::string args = " --frames 24 --progress none -o ";
@@ -167,7 +189,7 @@ TEST(ImageModule, FoundInTheInstalledLayoutAndThroughTheVariable) {
   EXPECT_EQ(slurp(dir.file("inst.24.png")), slurp(dir.file("build.24.png")));
   // The variable wins over the executable's folder.
   fs::copy_file(module, dir.file("elsewhere.so"));
-  fs::copy_file(MORPHOX_BINARY, dir.file("morphox"));
+  copy_program(dir.path().string());
   const CommandResult variable =
       run_binary(dir.file("morphox"), "render " + kStar + args + dir.file("var.#.png"), dir,
                  "MORPHOX_IMAGE_MODULE=" + dir.file("elsewhere.so"));

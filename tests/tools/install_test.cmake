@@ -1,6 +1,7 @@
 # `cmake --install` to a fresh prefix, then <prefix>/bin/morphox renders frames of an example,
 # which must be byte-identical to the build tree's executable's: the installed executable finds
-# its OpenImageIO module in <prefix>/lib/morphox. CTest entry `install_layout` (label install):
+# libmorphox in <prefix>/lib (its RPATH), which finds its OpenImageIO module in
+# <prefix>/lib/morphox. CTest entry `install_layout` (label install):
 #   cmake -DBUILD_DIR=… -DSOURCE_DIR=… -DBUILD_MORPHOX=… -DWORK_DIR=… -P install_test.cmake
 foreach(var BUILD_DIR SOURCE_DIR BUILD_MORPHOX WORK_DIR)
   if(NOT DEFINED ${var})
@@ -15,7 +16,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${pr
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "cmake --install failed (${status}):\n${log}")
 endif()
-foreach(installed bin/morphox lib/morphox/libmorphox_image_oiio.so)
+foreach(installed bin/morphox lib/libmorphox.so.0 lib/morphox/libmorphox_image_oiio.so)
   if(NOT EXISTS "${prefix}/${installed}")
     message(FATAL_ERROR "cmake --install did not install ${installed}:\n${log}")
   endif()

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <string>
 
 #include "morphox/morphox.h"
 #include "tools/morphox/commands.h"
@@ -12,7 +13,7 @@ int main(int argc, char** argv) {
   morphox::keep_large_allocations_for_reuse();
   CLI::App app{"morphox: animate an image with a keyframed polygon cage", "morphox"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "morphox " MORPHOX_VERSION);
+  app.set_version_flag("--version", std::string("morphox ") + morphox::version());
   std::vector<std::pair<CLI::App*, morphox::cli::Command>> commands;
   using namespace morphox::cli;
   for (auto add : {add_render_command, add_check_command, add_coords_command, add_poses_command,
