@@ -129,7 +129,6 @@ morphox_add_test_layer(morphox_tests_render FOLDER renderer/render READS_FILES S
   prepare_colour_test.cpp
   refinement_poses_test.cpp
   render_pose_test.cpp
-  render_scene_test.cpp
   render_settings_test.cpp
   sequence_test.cpp)
 morphox_add_test_layer(morphox_tests_inspect FOLDER renderer/inspect SOURCES

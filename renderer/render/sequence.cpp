@@ -105,7 +105,7 @@ SequenceReport render_sequence(const PreparedScene& prepared, const SequenceJob&
   std::atomic<int> started{0}, finished{0};
   const RenderSettings& settings = prepared.settings;
   // The scene's depth and compression, or the defaults of the pattern's format when they are
-  // for another (render_scene_test: a PNG scene written to EXR).
+  // for another (a scene built in code for PNG frames, written to EXR).
   const FrameWriteSettings write_settings{
       depth_for_output(options.output_pattern, settings.depth), settings.fps,
       compression_for_output(options.output_pattern, settings.compression)};

@@ -124,6 +124,110 @@ TEST(ApiShot, RenderSequenceWritesTheFramesOfRender) {
   std::filesystem::remove_all(dir);
 }
 
+// A two-key scene whose source image is written into `dir`, its frames 1-3 to out.####.png there.
+Scene file_scene(const testing::TempDir& dir) {
+  Scene scene = testing::make_scene({{4, 4}, {28, 6}, {26, 26}, {6, 22}}, Exterior::clear);
+  scene.image = dir.file("source.png");
+  write_frame(testing::pattern_image(32, 32), scene.image);
+  Key first, last;
+  last.frame = 3;
+  last.pose.base = PoseSpec::Base::vertices;
+  last.pose.vertices = {{2, 6}, {30, 2}, {24, 30}, {8, 20}};
+  scene.timeline.keys = {first, last};
+  scene.timeline.frames = {1, 2, 3};
+  scene.output.path = dir.file("out.####.png");
+  return scene;
+}
+
+TEST(ApiShot, PreparesThroughTheCacheAndRendersTheSequence) {
+  const testing::TempDir dir;
+  const Scene scene = file_scene(dir);
+  const PrepareOptions cached{.cache_dir = dir.file("cache")};
+  const Shot shot = prepare(scene, cached);
+  EXPECT_TRUE(shot.report().cache_used);
+  EXPECT_EQ(shot.report().cache_lookup, CacheLookup::missing);
+  EXPECT_TRUE(shot.report().cache_stored);
+  int done = 0;
+  SequenceOptions options;
+  options.on_frame_done = [&](const FrameDone& frame) {
+    ++done;
+    EXPECT_EQ(frame.done, done);
+    EXPECT_EQ(frame.total, 3);
+  };
+  const SequenceReport report = render_sequence(shot, shot.frames(), scene.output.path, options);
+  EXPECT_FALSE(report.cancelled);
+  EXPECT_EQ(report.rendered, 3);
+  EXPECT_EQ(done, 3);
+  for (const char* f : {"out.0001.png", "out.0002.png", "out.0003.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir.file(f))) << f;
+  }
+  // A second preparation finds the cache entry, and renders the same frames over them.
+  const Shot again = prepare(scene, cached);
+  EXPECT_EQ(again.report().cache_lookup, CacheLookup::hit);
+  options.existing = ExistingFiles::overwrite;
+  options.on_frame_done = nullptr;
+  EXPECT_EQ(render_sequence(again, again.frames(), scene.output.path, options).rendered, 3);
+}
+
+TEST(ApiShot, ReportsWhereThePreparationAndFrameTimeWent) {
+  const testing::TempDir dir;
+  const Scene scene = file_scene(dir);
+  const PrepareOptions cached{.cache_dir = dir.file("cache")};
+  const Shot built = prepare(scene, cached);
+  const PrepareReport& first = built.report();
+  EXPECT_GT(first.times.read, 0.0);
+  EXPECT_GT(first.times.mesh, 0.0);
+  EXPECT_GT(first.times.coordinates, 0.0);
+  EXPECT_GT(first.times.cache_load, 0.0);  // the lookup that missed
+  EXPECT_GT(first.times.cache_store, 0.0);
+  EXPECT_LE(first.times.total(), first.seconds);
+  EXPECT_NEAR(first.times.total() + first.other_seconds(), first.seconds, 1e-12);
+  const SequenceReport frames = render_sequence(built, built.frames(), scene.output.path);
+  EXPECT_GT(frames.render_seconds, 0.0);
+  EXPECT_GT(frames.encode_seconds, 0.0);
+  // From the cache: nothing is meshed or solved.
+  const Shot loaded = prepare(scene, cached);
+  const PrepareReport& hit = loaded.report();
+  EXPECT_EQ(hit.cache_lookup, CacheLookup::hit);
+  EXPECT_EQ(hit.times.mesh, 0.0);
+  EXPECT_EQ(hit.times.coordinates, 0.0);
+  EXPECT_EQ(hit.times.cache_store, 0.0);
+  EXPECT_GT(hit.times.cache_load, 0.0);
+  EXPECT_NEAR(hit.times.total() + hit.other_seconds(), hit.seconds, 1e-12);
+}
+
+TEST(ApiShot, ExistingOutputsAreFoundBeforePreparingAndRefusedBeforeAnyFrame) {
+  const testing::TempDir dir;
+  Scene scene = file_scene(dir);
+  const std::string pattern = dir.file("f.#.png");
+  write_frame(testing::pattern_image(4, 4), dir.file("f.2.png"));
+  // Found without the scene's image: a caller refuses before anything is prepared.
+  EXPECT_EQ(existing_outputs(pattern, {1, 2, 3}), std::vector<std::string>{dir.file("f.2.png")});
+  const Shot shot = prepare(scene);
+  try {
+    render_sequence(shot, {1, 2, 3}, pattern);
+    FAIL() << "expected ExistingOutputsError";
+  } catch (const ExistingOutputsError& e) {
+    EXPECT_EQ(e.existing, std::vector<std::string>{dir.file("f.2.png")});
+    EXPECT_EQ(e.frame_count, 3u);
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.file("f.1.png")));
+}
+
+TEST(ApiShot, ACancelBeforeTheFramesWritesNothing) {
+  const testing::TempDir dir;
+  const Scene scene = file_scene(dir);
+  const Shot shot = prepare(scene);
+  const std::atomic<bool> cancel{true};
+  SequenceOptions options;
+  options.cancel = &cancel;
+  const SequenceReport report = render_sequence(shot, {1, 2}, scene.output.path, options);
+  EXPECT_TRUE(report.cancelled);
+  EXPECT_EQ(report.rendered, 0);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out.0001.png")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out.0002.png")));
+}
+
 TEST(ApiShot, VerifyMeasuresTheMapError) {
   const FrameVerification v = verify(prepare(load_scene(kStar)), 24);
   EXPECT_GT(v.pixels, 1000u);
