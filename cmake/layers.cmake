@@ -50,8 +50,9 @@ morphox_layer(morphox_tests_cache      tests/renderer/cache       morphox_cache 
 morphox_layer(morphox_tests_render     tests/renderer/render      morphox_render morphox_tests_scene morphox_tests_coordinates)
 morphox_layer(morphox_tests_inspect    tests/renderer/inspect     morphox_inspect morphox_tests_render)
 morphox_layer(morphox_tests_preview    tests/renderer/preview     morphox_preview morphox_tests_render)
-# The API's tests see only the public headers (they link morphox_api).
-morphox_layer(morphox_tests_api        tests/api                  morphox_public morphox_test_support)
+# The API's tests see the public headers (they link morphox_api) and, as the reference for
+# the key poses, the scene's own resolution of them.
+morphox_layer(morphox_tests_api        tests/api                  morphox_public morphox_scene morphox_test_support)
 # The program's tests run it and read what it wrote.
 morphox_layer(morphox_tests_tools      tests/tools                morphox_api morphox_preview morphox_tests_trace morphox_tests_scene)
 morphox_layer(morphox_tests_faults     tests/faults               morphox_tests_tools morphox_tests_image)

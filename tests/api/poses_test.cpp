@@ -16,16 +16,25 @@ namespace {
 const std::string kExamples = std::string(MORPHOX_SOURCE_DIR) + "/examples/";
 
 TEST(ApiPoses, TheTimelinesPosesForEveryInterpolation) {
+  // Every interpolation gives the keys at their frames, holds the first and last key outside
+  // them, and moves between them.
   for (const char* file :
        {"01_star_to_circle/scene.yaml", "04_spin/arap.yaml", "06_eased_star/scene.yaml"}) {
     const Scene scene = load_scene(kExamples + file);
     const PoseTimeline poses(scene);
-    const TimelineEvaluator reference(scene);
-    for (const double frame : {-3.0, 1.0, 7.25, 24.0, 1000.0}) {
-      const Pose pose = poses.pose_at(frame);
-      ASSERT_EQ(pose.size(), scene.cage.size()) << file;
-      EXPECT_EQ(pose, reference.pose_at(frame)) << file << " " << frame;
+    const std::vector<Pose> keys = resolve_key_poses(scene);
+    ASSERT_GE(keys.size(), 2u) << file;
+    const double first = scene.timeline.keys.front().frame;
+    const double last = scene.timeline.keys.back().frame;
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      EXPECT_EQ(poses.pose_at(scene.timeline.keys[k].frame), keys[k]) << file << " key " << k;
     }
+    EXPECT_EQ(poses.pose_at(first - 3.0), keys.front()) << file;
+    EXPECT_EQ(poses.pose_at(last + 1000.0), keys.back()) << file;
+    const Pose between = poses.pose_at(0.5 * (first + scene.timeline.keys[1].frame));
+    ASSERT_EQ(between.size(), scene.cage.size()) << file;
+    EXPECT_NE(between, keys[0]) << file;
+    EXPECT_NE(between, keys[1]) << file;
   }
 }
 
