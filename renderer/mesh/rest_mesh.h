@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "morphox/settings.h"
 #include "morphox/vec2.h"
 
 namespace morphox {
@@ -47,12 +48,13 @@ struct RestMesh {
 /// Evaluates n coordinates at a point (used to drive error-based refinement).
 using CoordinateFunction = std::function<void(Vec2, std::span<double>)>;
 
-struct MeshOptions {
-  /// Longest edge allowed anywhere, pixels (> 0).
-  double spacing = 16.0;
-  /// With `coordinates` set: refine until Σ_i |c_i(p) − I_h c_i(p)| ≤ tolerance at each
-  /// triangle's edge midpoints and centroid (docs/math.md §4.2).
-  double tolerance = 1.2e-3;
+/// The scene's mesh settings (morphox/settings.h, where their defaults are) and what else the
+/// mesher needs. From MeshSettings:
+/// - spacing: the longest edge allowed anywhere, pixels (> 0);
+/// - tolerance: with `coordinates` set, refine until Σ_i |c_i(p) − I_h c_i(p)| ≤ tolerance at
+///   each triangle's edge midpoints and centroid (docs/math.md §4.2);
+/// - map_tolerance: with `poses`, the bound on the map error at the checked points, output pixels.
+struct MeshOptions : MeshSettings {
   /// Smallest edge the refinement may create, pixels (stops refinement at singular corners).
   double min_spacing = 0.05;
   /// Mesh the rectangle [domain_min, domain_max] around the cage as well (cage edges remain
@@ -68,8 +70,6 @@ struct MeshOptions {
   /// is used only for the harmonic singular-vertex grading (docs/math.md §4.2). Empty = the
   /// pose-independent coordinate criterion above.
   std::vector<std::vector<Vec2>> poses;
-  /// Bound on the map error at the checked points, output pixels (with `poses`).
-  double map_tolerance = 0.07;
   /// Optional, with `poses`: evaluates the maps of all poses at a point at once, out[2p] and
   /// out[2p + 1] = (x, y) of F_p = Σ_i c_i pose_p,i, in place of the n coordinates and the dot
   /// products (MeanValueMaps: a far-field expansion, several times faster on large cages).

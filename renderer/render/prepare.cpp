@@ -96,8 +96,7 @@ MemoryEstimate estimate_scene_memory(const Scene& scene, const RenderSettings& s
 
 MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, int source_height) {
   MeshOptions options;
-  options.spacing = settings.mesh.spacing;
-  options.tolerance = settings.mesh.tolerance;
+  static_cast<MeshSettings&>(options) = settings.mesh;
   // Green partial cages draw the regions beyond their open edges too (docs/math.md §3.5).
   options.include_exterior = settings.exterior == Exterior::deform || settings.green_partial();
   // The exterior domain is the source rectangle, grown to hold the whole cage.
@@ -128,7 +127,6 @@ MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, i
   // they keep the coordinate criterion's a-priori sizes.
   if (settings.method == CoordinateMethod::harmonic) return options;
   options.poses = std::move(poses);
-  options.map_tolerance = settings.mesh.map_tolerance;
   // Next to a reflex vertex of interior angle θ the map's interpolation error falls only as
   // h^(π/θ) (h^0.51 at the 354° valleys of a zig-zag ring), so the check may need edges far
   // below the coordinate criterion's floor to meet the tolerance: at 0.05 px the 1080p/512 ring
