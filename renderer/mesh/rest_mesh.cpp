@@ -108,7 +108,10 @@ class MeshBuilder {
                                        : mesh_detail::RefinementCriterion{}),
         errors_(criterion_.values, criterion_.count, criterion_.positions) {}
 
-  RestMesh build();
+  /// The mesh, or nothing when it would exceed options.max_vertices (then over_budget() says
+  /// how many vertices it had when it stopped).
+  std::optional<RestMesh> build();
+  std::size_t over_budget() const { return over_budget_; }
 
  private:
   void insert_seeds(const Seeds& seeds);
@@ -132,10 +135,11 @@ class MeshBuilder {
                      length(position_[t[2]] - position_[t[1]]),
                      length(position_[t[0]] - position_[t[2]])});
   }
-  void check_budget() const {
-    if (options_.max_vertices > 0 && position_.size() > options_.max_vertices) {
-      throw MeshTooLarge(position_.size(), options_.max_vertices);
-    }
+  // False, recording `count`, when a mesh of `count` vertices would exceed the budget.
+  bool within_budget(std::size_t count) {
+    if (options_.max_vertices == 0 || count <= options_.max_vertices) return true;
+    over_budget_ = count;
+    return false;
   }
   RestMesh extract();
 
@@ -159,7 +163,8 @@ class MeshBuilder {
   // Vertices inserted by the last round start at this id; -1 before the first round.
   int round_first_id_ = -1;
   int round_ = 0;
-  double orientation_ = 1.0;  // sign of the cage's signed area
+  double orientation_ = 1.0;     // sign of the cage's signed area
+  std::size_t over_budget_ = 0;  // vertices when the budget stopped the build; 0 = it did not
 };
 
 void MeshBuilder::insert_seeds(const Seeds& seeds) {
@@ -296,9 +301,7 @@ bool MeshBuilder::refine_round() {
   const std::vector<EdgeSplit> splits = mesh_detail::choose_splits(position_, faces, errors, rule);
   if (splits.empty()) return false;
   // Each split adds one vertex: refused before the round is inserted.
-  if (options_.max_vertices > 0 && position_.size() + splits.size() > options_.max_vertices) {
-    throw MeshTooLarge(position_.size() + splits.size(), options_.max_vertices);
-  }
+  if (!within_budget(position_.size() + splits.size())) return false;
   insert_splits(splits);
   return true;
 }
@@ -407,7 +410,7 @@ RestMesh MeshBuilder::extract() {
   return mesh;
 }
 
-RestMesh MeshBuilder::build() {
+std::optional<RestMesh> MeshBuilder::build() {
   const Box2 cage_box = bounding_box(cage_);
   lo_ = cage_box.lo;
   hi_ = cage_box.hi;
@@ -427,7 +430,7 @@ RestMesh MeshBuilder::build() {
   const Seeds seeds = mesh_detail::make_seeds(cage_, options_, lo_, hi_, size);
   position_ = seeds.points;
   location_ = seeds.locations;
-  check_budget();
+  if (!within_budget(position_.size())) return std::nullopt;
   // Refinement rarely more than doubles the seeds.
   if (checks_coordinates()) {
     errors_.reserve_vertices(4 * seeds.points.size());
@@ -446,14 +449,25 @@ RestMesh MeshBuilder::build() {
   // Each round at least halves the failing edges; the bound is only a guard.
   for (int round = 0; round < 64 && refine_round(); ++round) {
   }
+  if (over_budget_ > 0) return std::nullopt;
   return extract();
 }
 
 }  // namespace
 
-RestMesh build_rest_mesh(std::span<const Vec2> cage, const MeshOptions& options) {
+RestMeshBuild build_rest_mesh_within(std::span<const Vec2> cage, const MeshOptions& options) {
   validate(cage, options);
-  return MeshBuilder(cage, options).build();
+  MeshBuilder builder(cage, options);
+  RestMeshBuild built;
+  built.mesh = builder.build();
+  built.vertices_needed = builder.over_budget();
+  return built;
+}
+
+RestMesh build_rest_mesh(std::span<const Vec2> cage, const MeshOptions& options) {
+  RestMeshBuild built = build_rest_mesh_within(cage, options);
+  if (!built.mesh) throw MeshTooLarge(built.vertices_needed, options.max_vertices);
+  return std::move(*built.mesh);
 }
 
 }  // namespace morphox

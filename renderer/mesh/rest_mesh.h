@@ -16,6 +16,7 @@
 
 #include <array>
 #include <functional>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -78,8 +79,8 @@ struct MeshOptions : MeshSettings {
   /// error stays within map_tolerance.
   CoordinateFunction pose_maps;
   double pose_map_error = 0.0;
-  /// Most vertices the mesh may get (0 = no limit): the build throws MeshTooLarge as soon as
-  /// its seeds or a refinement round would exceed it, before the memory is spent.
+  /// Most vertices the mesh may get (0 = no limit): the build stops as soon as its seeds or a
+  /// refinement round would exceed it, before the memory is spent (build_rest_mesh_within).
   std::size_t max_vertices = 0;
   /// With `coordinates`: after meshing to the a-priori sizes, split triangles until the
   /// criterion holds at their edge midpoints and centroids. false = the a-priori sizes alone
@@ -113,7 +114,20 @@ std::vector<double> local_displacements(std::span<const Vec2> cage,
 
 /// Builds the mesh. cage: simple polygon, either orientation, user order.
 /// Every interior edge of the result is locally Delaunay (cot weights ≥ 0) except across
-/// constraint edges. Throws std::invalid_argument on bad options (checked in release builds).
+/// constraint edges. Throws std::invalid_argument on bad options (checked in release builds),
+/// MeshTooLarge when the mesh would exceed options.max_vertices.
 RestMesh build_rest_mesh(std::span<const Vec2> cage, const MeshOptions& options);
+
+/// What build_rest_mesh_within built: the mesh, or, when it would exceed
+/// MeshOptions::max_vertices, nothing and the vertices it had when it stopped (a lower bound of
+/// what it needs).
+struct RestMeshBuild {
+  std::optional<RestMesh> mesh;
+  std::size_t vertices_needed = 0;  ///< set when `mesh` is not
+};
+
+/// build_rest_mesh for a caller that handles the vertex budget itself (prepare_scene: the
+/// budget is the memory limit's share of the mesh): over budget is a result, not an error.
+RestMeshBuild build_rest_mesh_within(std::span<const Vec2> cage, const MeshOptions& options);
 
 }  // namespace morphox

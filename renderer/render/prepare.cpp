@@ -285,19 +285,22 @@ PreparedScene prepare_scene(const Scene& scene, Image source, const PrepareContr
                               criterion_values(settings, poses), basis ? &*basis : nullptr);
     options.max_vertices = std::max<std::uint64_t>(
         1, (prepared.memory_limit - std::min(fixed, prepared.memory_limit)) / per_vertex);
-    try {
-      prepared.mesh = build_rest_mesh(settings.rest_cage, options);
-    } catch (const MeshTooLarge& too_large) {
+    RestMeshBuild built = build_rest_mesh_within(settings.rest_cage, options);
+    if (!built.mesh) {
+      // Refused on the field responsible, with what the mesh needed when it stopped.
       MemoryEstimate grown = e;
-      grown.mesh_vertices = too_large.vertices;
-      grown.mesh = std::uint64_t(too_large.vertices) * per_vertex;
+      grown.mesh_vertices = built.vertices_needed;
+      grown.mesh = std::uint64_t(built.vertices_needed) * per_vertex;
       grown.table = 0;
-      grown.spacing_share = e.spacing_share;
-      std::optional<Diagnostic> problem =
-          memory_budget_problem(scene, grown, prepared.memory_limit);
-      if (!problem) throw;  // the limit was met after all: report the mesher's own message
-      throw SceneError({std::move(*problem)});
+      // The mesh stopped at the budget's share, so this exceeds the limit: the mesher's own
+      // message is only a guard.
+      if (std::optional<Diagnostic> problem =
+              memory_budget_problem(scene, grown, prepared.memory_limit)) {
+        throw SceneError({std::move(*problem)});
+      }
+      throw MeshTooLarge(built.vertices_needed, options.max_vertices);
     }
+    prepared.mesh = std::move(*built.mesh);
     spent.mesh += phase.lap();
     enter(control, PreparePhase::computing_coordinates);
     phase.lap();

@@ -218,6 +218,16 @@ TEST(MapRefinement, StopsAtTheVertexBudget) {
   MeshOptions options = map_options(cage, {circle_pose(cage, 150)}, 0.05);
   options.max_vertices = 500;
   EXPECT_THROW(build_rest_mesh(cage, options), MeshTooLarge);
+  // build_rest_mesh_within says so as a result, with what the mesh had when it stopped.
+  const RestMeshBuild stopped = build_rest_mesh_within(cage, options);
+  EXPECT_FALSE(stopped.mesh);
+  EXPECT_GT(stopped.vertices_needed, 500u);
+  options.max_vertices = 0;
+  const RestMeshBuild whole = build_rest_mesh_within(cage, options);
+  ASSERT_TRUE(whole.mesh);
+  EXPECT_GT(whole.mesh->vertices.size(), 500u);
+  EXPECT_EQ(whole.vertices_needed, 0u);
+  EXPECT_EQ(whole.mesh->triangles, build_rest_mesh(cage, options).triangles);
 }
 
 }  // namespace

@@ -99,6 +99,21 @@ TEST(MemoryBudget, AHugeCageIsRefusedOnTheCage) {
   EXPECT_NE(error.find("for a cage of 6000 vertices"), std::string::npos) << error;
 }
 
+// A mesh that outgrows its share of the budget while refining (the estimate fit) is refused
+// on the field responsible, with the vertices it had when it stopped.
+TEST(MemoryBudget, AMeshOutgrowingTheBudgetWhileRefiningIsRefused) {
+  const Scene scene = load(ring_scene(96, 80, 64));
+  const PreparedScene unlimited = prepare_scene(scene, testing::pattern_image(96, 80));
+  // The estimate is below what this mesh needs, so a limit of exactly the estimate lets the
+  // build start and stops it.
+  ASSERT_GT(unlimited.mesh.vertices.size(), unlimited.estimate.mesh_vertices);
+  const std::string error = refusal(scene, 96, 80, unlimited.estimate.total());
+  EXPECT_EQ(error.rfind("scale.yaml:", 0), 0u) << error;
+  EXPECT_NE(error.find("the render would need about"), std::string::npos) << error;
+  EXPECT_NE(error.find("for a mesh of about"), std::string::npos) << error;
+  EXPECT_NE(error.find("more than the memory limit of"), std::string::npos) << error;
+}
+
 TEST(MemoryBudget, DefaultIsAFractionOfPhysicalMemory) {
   EXPECT_GT(default_memory_limit(), 100000000ull);
   EXPECT_EQ(format_bytes(2500000000ull), "2.50 GB");
