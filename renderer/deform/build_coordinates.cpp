@@ -1,12 +1,14 @@
 #include "renderer/deform/build_coordinates.h"
 
+#include <stdexcept>
+
 #include "renderer/coordinates/harmonic.h"
-#include "renderer/deform/green_map.h"
 
 namespace morphox {
 
-CoordinateTable build_coordinates(std::span<const Vec2> rest_cage, RestMesh& mesh,
-                                  const CoordinateOptions& options) {
+CoordinateTable build_coordinates(std::span<const Vec2> rest_cage, const RestMesh& mesh,
+                                  const CoordinateOptions& options,
+                                  std::span<const int> vertex_branches) {
   switch (options.method) {
     case CoordinateMethod::harmonic: {
       // The FEM mesh is the render mesh: the solve gives every mesh vertex's coordinates.
@@ -35,14 +37,16 @@ CoordinateTable build_coordinates(std::span<const Vec2> rest_cage, RestMesh& mes
       return table;
     }
     case CoordinateMethod::green: {
-      // Branches of the partial-cage map get their own vertices where their values differ.
-      const std::vector<int> branches =
-          split_green_branches(mesh, rest_cage, options.green_open_edges);
+      if (vertex_branches.size() != mesh.vertices.size()) {
+        throw std::invalid_argument(
+            "build_coordinates: green needs one branch per mesh vertex (split_green_branches)");
+      }
       if (options.basis) {
         return build_basis_point_maps(CoordinateMethod::green, *options.basis, rest_cage,
-                                      mesh.vertices, mesh.cage_location, branches);
+                                      mesh.vertices, mesh.cage_location, vertex_branches);
       }
-      return build_green_point_coordinates(rest_cage, mesh.vertices, mesh.cage_location, branches);
+      return build_green_point_coordinates(rest_cage, mesh.vertices, mesh.cage_location,
+                                           vertex_branches);
     }
     case CoordinateMethod::mean_value:
       break;

@@ -6,9 +6,9 @@
 #include <span>
 #include <vector>
 
+#include "morphox/settings.h"
 #include "renderer/deform/coordinate_table.h"
 #include "renderer/mesh/rest_mesh.h"
-#include "morphox/settings.h"
 
 namespace morphox {
 
@@ -25,13 +25,16 @@ struct CoordinateOptions {
 /// - mean_value: the closed form per vertex (build_point_coordinates).
 /// - harmonic: the FEM solve on `mesh` itself (the render mesh is the FEM mesh), so `mesh`
 ///   must be a harmonic mesh of this cage (mesh_options_for).
-/// - green: the partial-cage map (green_map.h). `mesh` is MODIFIED first: vertices shared by
-///   triangles of branches whose values differ are duplicated (split_green_branches), then each
-///   vertex gets the coordinates of its branch at its cage location.
-/// The result has one row per vertex of the (possibly split) mesh; method = options.method.
+/// - green: the partial-cage map (green_map.h). `mesh` must have been split per branch first
+///   (split_green_branches, the step before this one: vertices shared by triangles of branches
+///   whose values differ are duplicated), and `vertex_branches` is what that returned, one
+///   branch per vertex; each vertex gets the coordinates of its branch at its cage location.
+///   Throws std::invalid_argument when vertex_branches does not have one entry per vertex.
+/// The result has one row per vertex of `mesh`; method = options.method.
 /// With options.basis it is the pose-basis table instead (the maps of the basis's directions;
 /// harmonic: 2·dimension right-hand sides instead of n), and no coordinate table is held.
-CoordinateTable build_coordinates(std::span<const Vec2> rest_cage, RestMesh& mesh,
-                                  const CoordinateOptions& options);
+CoordinateTable build_coordinates(std::span<const Vec2> rest_cage, const RestMesh& mesh,
+                                  const CoordinateOptions& options,
+                                  std::span<const int> vertex_branches = {});
 
 }  // namespace morphox

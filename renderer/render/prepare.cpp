@@ -304,7 +304,13 @@ PreparedScene prepare_scene(const Scene& scene, Image source, const PrepareContr
     spent.mesh += phase.lap();
     enter(control, PreparePhase::computing_coordinates);
     phase.lap();
-    prepared.table = build_coordinates(settings.rest_cage, prepared.mesh, plan.coordinates);
+    // Green: each branch of the partial-cage map gets its own vertices first (green_map.h).
+    const std::vector<int> branches =
+        settings.method == CoordinateMethod::green
+            ? split_green_branches(prepared.mesh, settings.rest_cage, settings.green_open_edges)
+            : std::vector<int>{};
+    prepared.table =
+        build_coordinates(settings.rest_cage, prepared.mesh, plan.coordinates, branches);
     spent.coordinates += phase.lap();
     if (cache) {
       store_cached_coordinates(*cache, cache_key, prepared.mesh, prepared.table);

@@ -57,10 +57,9 @@ TEST(BuildCoordinates, OptionsComeFromTheSceneSettings) {
 
 TEST(BuildCoordinates, MeanValueIsTheClosedFormPerVertex) {
   const Scene scene = scene_for(CoordinateMethod::mean_value);
-  RestMesh mesh = build_rest_mesh(scene.cage, mesh_options_for(scene, 96, 72));
+  const RestMesh mesh = build_rest_mesh(scene.cage, mesh_options_for(scene, 96, 72));
   const std::size_t vertices = mesh.vertices.size();
-  const CoordinateTable table =
-      build_coordinates(scene.cage, mesh, options_of(scene));
+  const CoordinateTable table = build_coordinates(scene.cage, mesh, options_of(scene));
   EXPECT_EQ(mesh.vertices.size(), vertices);
   const CoordinateTable direct =
       build_point_coordinates(CoordinateMethod::mean_value, scene.cage, mesh.vertices);
@@ -72,9 +71,8 @@ TEST(BuildCoordinates, MeanValueIsTheClosedFormPerVertex) {
 
 TEST(BuildCoordinates, HarmonicSolvesOnTheMeshItself) {
   const Scene scene = scene_for(CoordinateMethod::harmonic);
-  RestMesh mesh = build_rest_mesh(scene.cage, mesh_options_for(scene, 96, 72));
-  const CoordinateTable table =
-      build_coordinates(scene.cage, mesh, options_of(scene));
+  const RestMesh mesh = build_rest_mesh(scene.cage, mesh_options_for(scene, 96, 72));
+  const CoordinateTable table = build_coordinates(scene.cage, mesh, options_of(scene));
   const std::size_t n = scene.cage.size();
   EXPECT_EQ(table.method, CoordinateMethod::harmonic);
   ASSERT_EQ(table.point_count, mesh.vertices.size());
@@ -89,21 +87,22 @@ TEST(BuildCoordinates, HarmonicSolvesOnTheMeshItself) {
   EXPECT_LT(rest_pose_error(table, scene.cage, mesh.vertices), 1e-6);
 }
 
-TEST(BuildCoordinates, GreenSplitsTheMeshPerBranch) {
+TEST(BuildCoordinates, GreenTakesTheMeshSplitPerBranch) {
   const Scene scene = scene_for(CoordinateMethod::green, {1, 3});
   RestMesh mesh = build_rest_mesh(scene.cage, mesh_options_for(scene, 96, 72));
-  RestMesh expected_mesh = mesh;
+  // Without the split's branches the table cannot be built.
+  EXPECT_THROW(build_coordinates(scene.cage, mesh, options_of(scene)), std::invalid_argument);
   const std::vector<int> branches =
-      split_green_branches(expected_mesh, scene.cage, scene.coordinates.green.open_edges);
-  const CoordinateTable table =
-      build_coordinates(scene.cage, mesh, options_of(scene));
-  // The mesh passed in is the split one, and the table has a row per split vertex.
-  EXPECT_EQ(mesh.vertices.size(), expected_mesh.vertices.size());
-  EXPECT_EQ(mesh.triangles, expected_mesh.triangles);
+      split_green_branches(mesh, scene.cage, scene.coordinates.green.open_edges);
+  const RestMesh split = mesh;
+  const CoordinateTable table = build_coordinates(scene.cage, mesh, options_of(scene), branches);
+  // The mesh is left as it was, and the table has a row per split vertex.
+  EXPECT_EQ(mesh.vertices, split.vertices);
+  EXPECT_EQ(mesh.triangles, split.triangles);
   EXPECT_EQ(table.method, CoordinateMethod::green);
   ASSERT_EQ(table.point_count, mesh.vertices.size());
-  const CoordinateTable direct = build_green_point_coordinates(
-      scene.cage, expected_mesh.vertices, expected_mesh.cage_location, branches);
+  const CoordinateTable direct =
+      build_green_point_coordinates(scene.cage, mesh.vertices, mesh.cage_location, branches);
   EXPECT_EQ(table.phi, direct.phi);
   EXPECT_EQ(table.psi, direct.psi);
   // Green coordinates reproduce the identity inside the cage and beyond the open edges.
