@@ -48,21 +48,15 @@ struct CoordinateField::Impl {
 
 namespace {
 
-RenderSettings settings_of(const CoordinateSpec& spec) {
+const CoordinateSpec& checked(const CoordinateSpec& spec) {
   check_cage(spec.cage);
-  RenderSettings settings;
-  settings.method = spec.method;
-  settings.rest_cage = spec.cage;
-  settings.green_open_edges = spec.green_open_edges;
-  settings.mesh = spec.mesh;
-  return settings;
+  return spec;
 }
 
 }  // namespace
 
 CoordinateField::CoordinateField(const CoordinateSpec& spec)
-    : impl_(std::make_unique<Impl>(
-          Impl{spec.method, spec.cage.size(), ExactMap(settings_of(spec))})) {}
+    : impl_(std::make_unique<Impl>(Impl{spec.method, spec.cage.size(), ExactMap(checked(spec))})) {}
 CoordinateField::~CoordinateField() = default;
 CoordinateField::CoordinateField(CoordinateField&&) noexcept = default;
 CoordinateField& CoordinateField::operator=(CoordinateField&&) noexcept = default;

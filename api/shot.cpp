@@ -78,6 +78,9 @@ SequenceReport render_sequence(const Shot& shot, const std::vector<int>& frames,
   static_cast<SequenceOptions&>(job) = options;
   job.frames = frames;
   job.output_pattern = pattern;
+  // The scene's depth and compression, or the pattern format's defaults when they are for
+  // another (a PNG scene written to EXR).
+  job.write = frame_write_settings(shot.scene(), pattern);
   return shot.impl().run([&] { return render_sequence(shot.impl().prepared, job); });
 }
 

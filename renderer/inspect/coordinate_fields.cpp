@@ -12,12 +12,12 @@
 
 namespace morphox {
 
-CoordinateFieldGrid sample_coordinate_fields(const RenderSettings& settings, int source_width,
-                                             int source_height, double scale) {
+CoordinateFieldGrid sample_coordinate_fields(const RenderSettings& settings, double scale) {
+  const int source_width = settings.source.width, source_height = settings.source.height;
   if (!(scale > 0.0) || source_width <= 0 || source_height <= 0) {
     throw std::invalid_argument("sample_coordinate_fields: sizes and scale must be > 0");
   }
-  const CoordinateSampler sampler(settings);
+  const CoordinateSampler sampler(settings.coordinate_spec());
   CoordinateFieldGrid grid;
   grid.width = std::max(1, int(std::lround(source_width * scale)));
   grid.height = std::max(1, int(std::lround(source_height * scale)));
@@ -46,9 +46,8 @@ CoordinateFieldGrid sample_coordinate_fields(const RenderSettings& settings, int
 }
 
 CoordinateFieldGrid sample_coordinate_fields(const Scene& scene, double scale) {
-  const ImageSize size = read_image_size(scene.image);
-  return sample_coordinate_fields(render_settings_for(scene, size.width, size.height), size.width,
-                                  size.height, scale);
+  return sample_coordinate_fields(
+      resolve_render_settings(scene, read_image_size(scene.image), scene.output.path), scale);
 }
 
 double psi_colour_range(const CoordinateFieldGrid& grid, double requested) {

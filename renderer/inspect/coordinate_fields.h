@@ -14,11 +14,10 @@
 
 namespace morphox {
 
-/// Samples every field of `settings` on a grid of round(scale × source size) pixels, in
-/// parallel. Pixels outside the rest cage are left undefined when settings.exterior is clear
-/// (for green: outside the cage and beyond no open edge).
-CoordinateFieldGrid sample_coordinate_fields(const RenderSettings& settings, int source_width,
-                                             int source_height, double scale);
+/// Samples every field of settings.coordinate_spec() on a grid of round(scale × settings.source)
+/// pixels, in parallel. Pixels outside the rest cage are left undefined when settings.exterior
+/// is clear (for green: outside the cage and beyond no open edge).
+CoordinateFieldGrid sample_coordinate_fields(const RenderSettings& settings, double scale);
 
 /// Largest |ψ_j| over every edge and defined pixel of a green grid (0 for other methods or
 /// when nothing is defined): the default half-range of the ψ colour map.

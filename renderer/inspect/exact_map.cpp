@@ -22,20 +22,17 @@ struct CoordinateSampler::Impl {
   bool evaluate(Vec2 p, std::span<double> out, bool raw_green) const;
 };
 
-CoordinateSampler::CoordinateSampler(const RenderSettings& settings)
-    : impl_(std::make_unique<Impl>()) {
+CoordinateSampler::CoordinateSampler(const CoordinateSpec& spec) : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
-  s.method = settings.method;
-  s.cage = settings.rest_cage;
-  s.open_edges = settings.green_open_edges;
+  s.method = spec.method;
+  s.cage = spec.cage;
+  s.open_edges = spec.green_open_edges;
   switch (s.method) {
     case CoordinateMethod::mean_value:
       break;
     case CoordinateMethod::harmonic: {
       // The renderer's own mesh, so `coords` and `fields` show exactly what renders use.
-      MeshOptions options = mesh_options_for(settings, 0, 0);
-      options.include_exterior = false;
-      s.mesh = build_rest_mesh(s.cage, options);
+      s.mesh = build_rest_mesh(s.cage, coordinate_mesh_options(spec));
       s.values = harmonic_coordinates(s.mesh, s.cage.size());
       s.locator = std::make_unique<TriangleLocator>(s.mesh);
       break;
@@ -96,8 +93,8 @@ bool CoordinateSampler::Impl::evaluate(Vec2 p, std::span<double> out, bool raw_g
   return true;
 }
 
-ExactMap::ExactMap(const RenderSettings& settings)
-    : method_(settings.method), cage_(settings.rest_cage), coordinates_(settings) {}
+ExactMap::ExactMap(const CoordinateSpec& spec)
+    : method_(spec.method), cage_(spec.cage), coordinates_(spec) {}
 
 std::optional<Vec2> ExactMap::operator()(Vec2 x, std::span<const Vec2> pose,
                                          std::vector<double>& scratch,

@@ -9,24 +9,29 @@
 #include <span>
 #include <vector>
 
+#include "morphox/coordinates.h"
 #include "renderer/deform/green_map.h"
 #include "renderer/render/render_settings.h"
 
 namespace morphox {
 
-/// Evaluates a scene's coordinate family (settings.method, against the rest cage
-/// settings.rest_cage) at points of source pixel space.
+/// Evaluates a coordinate family (spec.method, against the rest cage spec.cage) at points of
+/// source pixel space.
 /// - mean-value: the exact formula, everywhere in the plane.
-/// - harmonic: the FEM solution on the rest mesh of settings.mesh (built once, in
-///   the constructor), evaluated by point location + barycentric interpolation; zeros
-///   outside the cage.
+/// - harmonic: the FEM solution on the interior rest mesh of spec.mesh
+///   (coordinate_mesh_options; built once, in the constructor), evaluated by point location +
+///   barycentric interpolation; zeros outside the cage.
 /// - green: the partial-cage map the renderer draws (green_map.h): φ_0…φ_{n−1} then
 ///   ψ_0…ψ_{n−1} (ψ_j for edge j = v_j → v_{j+1}), the Green coordinates inside the cage and
-///   their continuation beyond each of settings.green_open_edges; undefined (zeros)
+///   their continuation beyond each of spec.green_open_edges; undefined (zeros)
 ///   outside the cage and beyond no open edge, where renders are transparent.
 class CoordinateSampler {
  public:
-  explicit CoordinateSampler(const RenderSettings& settings);
+  explicit CoordinateSampler(const CoordinateSpec& spec);
+  /// Deprecated: CoordinateSampler(settings.coordinate_spec()), for `morphox coords` until it
+  /// uses the public CoordinateField.
+  explicit CoordinateSampler(const RenderSettings& settings)
+      : CoordinateSampler(settings.coordinate_spec()) {}
   ~CoordinateSampler();
   CoordinateSampler(CoordinateSampler&&) noexcept;
 
@@ -52,13 +57,16 @@ class CoordinateSampler {
   std::unique_ptr<Impl> impl_;
 };
 
-/// The exact deformation F of the settings' rest cage for any pose (same vertex order):
+/// The exact deformation F of the rest cage spec.cage for any pose (same vertex order):
 /// F(x) = Σ c_i(x) v'_i for mean-value and harmonic (c from CoordinateSampler), green_map of
 /// x's branch for green. Built once per scene (harmonic solves on the renderer's mesh), then
 /// evaluated for any pose and point; thread-safe.
 class ExactMap {
  public:
-  explicit ExactMap(const RenderSettings& settings);
+  explicit ExactMap(const CoordinateSpec& spec);
+  /// Deprecated: ExactMap(settings.coordinate_spec()), for `morphox coords` until it uses the
+  /// public API.
+  explicit ExactMap(const RenderSettings& settings) : ExactMap(settings.coordinate_spec()) {}
 
   /// F(x) in source pixel space (no canvas offset), or nullopt where the map is not defined:
   /// harmonic outside the cage, green outside the cage and beyond every open edge. For green,

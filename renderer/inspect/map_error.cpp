@@ -19,7 +19,7 @@ MapError measure_map_error(const PreparedScene& prepared, const Pose& pose) {
         "measure_map_error: only mean-value and green maps are evaluated exactly");
   }
   const RestMesh& mesh = prepared.mesh;
-  const ExactMap exact_map(settings);
+  const ExactMap exact_map(settings.coordinate_spec());
   std::vector<Vec2> deformed(mesh.vertices.size());
   deform_mesh_vertices(prepared.table, mesh, settings.rest_cage, pose, deformed);
 

@@ -16,7 +16,7 @@ FrameVerification verify_frame(const PreparedScene& prepared, double frame) {
   DeformedMesh deformed = deformed_mesh(prepared, pose);
   const FramePasses passes = render_data_passes(prepared, deformed, frame, {Pass::st});
   const Vec2 offset = prepared.settings.canvas_offset;
-  const ExactMap exact(prepared.settings);
+  const ExactMap exact(prepared.settings.coordinate_spec());
   const int width = passes.width, height = passes.height;
   const double source_w = prepared.source.width(), source_h = prepared.source.height();
   // Per row, then concatenated in row order: the same list for any thread count.

@@ -26,8 +26,8 @@ void fill_background(Image& image, const std::array<float, 4>& background) {
 // barycentrically, which is what rasterizing the pose mesh does.
 Image render_inverse_harmonic(const PreparedScene& prepared, const Pose& pose) {
   const RenderSettings& settings = prepared.settings;
-  MeshOptions options = mesh_options_for(settings, prepared.source.width(), prepared.source.height());
-  options.include_exterior = false;
+  // The pose's own interior mesh, refined for its coordinates.
+  MeshOptions options = coordinate_mesh_options(settings.coordinate_spec());
   options.coordinates = [&pose](Vec2 p, std::span<double> out) {
     mean_value_coordinates(pose, p, out);
   };

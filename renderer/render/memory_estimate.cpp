@@ -51,11 +51,10 @@ std::uint64_t bytes_per_mesh_vertex(CoordinateMethod method, std::size_t cage_si
          kBuildBytesPerVertex + 8 * criterion_values;
 }
 
-MemoryEstimate estimate_memory(const RenderSettings& settings, int source_width, int source_height,
-                               const std::vector<Pose>& poses, int threads,
-                               const PoseBasis* basis) {
+MemoryEstimate estimate_memory(const RenderSettings& settings, const std::vector<Pose>& poses,
+                               int threads, const PoseBasis* basis) {
   MemoryEstimate e;
-  const double w = source_width, h = source_height;
+  const double w = settings.source.width, h = settings.source.height;
   e.source = std::uint64_t(w * h * 16.0 * (settings.filter == Filter::ewa ? 4.0 / 3.0 : 1.0));
   const double canvas = double(settings.canvas_width) * double(settings.canvas_height);
   const double passes = double(settings.passes.size());

@@ -42,13 +42,12 @@ std::size_t criterion_values(const RenderSettings& settings, const std::vector<P
 std::uint64_t bytes_per_mesh_vertex(CoordinateMethod method, std::size_t cage_size,
                                     std::size_t criterion_values, const PoseBasis* basis = nullptr);
 
-/// The estimate for a forward render of `settings` with a source of the given size, refined
-/// for `poses` (refinement_poses.h; empty = the coordinate criterion), `threads` frames at
-/// once, with the pose-basis table of `basis` when given (table_basis_for) and the coordinate
-/// table otherwise. O(n · poses): no coordinate is evaluated, so it answers in milliseconds.
-MemoryEstimate estimate_memory(const RenderSettings& settings, int source_width, int source_height,
-                               const std::vector<Pose>& poses, int threads,
-                               const PoseBasis* basis = nullptr);
+/// The estimate for a forward render of `settings` (with their source size), refined for
+/// `poses` (refinement_poses.h; empty = the coordinate criterion), `threads` frames at once,
+/// with the pose-basis table of `basis` when given (table_basis_for) and the coordinate table
+/// otherwise. O(n · poses): no coordinate is evaluated, so it answers in milliseconds.
+MemoryEstimate estimate_memory(const RenderSettings& settings, const std::vector<Pose>& poses,
+                               int threads, const PoseBasis* basis = nullptr);
 
 /// The default budget: kDefaultMemoryFraction of physical memory, or of the address-space
 /// limit (ulimit -v) when that is lower.

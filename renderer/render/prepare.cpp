@@ -82,35 +82,29 @@ TablePlan table_plan(const Scene& scene, const RenderSettings& settings,
 }  // namespace
 
 std::string cache_file_name_for(const Scene& scene, int source_width, int source_height) {
-  const RenderSettings settings = render_settings_for(scene, source_width, source_height);
+  const RenderSettings settings =
+      resolve_render_settings(scene, {source_width, source_height}, scene.output.path);
   const TablePlan plan = table_plan(scene, settings, TimelineEvaluator(scene));
   return coordinate_cache_file_name(plan.cache_key(settings, source_width, source_height));
 }
 
-MemoryEstimate estimate_scene_memory(const Scene& scene, const RenderSettings& settings, int width,
-                                     int height, const TimelineEvaluator& timeline) {
+MemoryEstimate estimate_scene_memory(const Scene& scene, const RenderSettings& settings,
+                                     const TimelineEvaluator& timeline) {
   const std::optional<PoseBasis> basis = table_basis_for(settings, timeline);
-  return estimate_memory(settings, width, height, refinement_poses_for(scene, settings, timeline),
+  return estimate_memory(settings, refinement_poses_for(scene, settings, timeline),
                          current_concurrency(), basis ? &*basis : nullptr);
 }
 
-MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, int source_height) {
+MeshOptions coordinate_mesh_options(const CoordinateSpec& spec) {
   MeshOptions options;
-  static_cast<MeshSettings&>(options) = settings.mesh;
-  // Green partial cages draw the regions beyond their open edges too (docs/math.md §3.5).
-  options.include_exterior = settings.exterior == Exterior::deform || settings.green_partial();
-  // The exterior domain is the source rectangle, grown to hold the whole cage.
-  const Box2 domain = bounding_box(settings.rest_cage,
-                                   Box2{{0.0, 0.0}, {double(source_width), double(source_height)}});
-  options.domain_min = domain.lo;
-  options.domain_max = domain.hi;
-  std::vector<Vec2> cage = settings.rest_cage;
+  static_cast<MeshSettings&>(options) = spec.mesh;
+  std::vector<Vec2> cage = spec.cage;
   // Mesh sizes are driven by mean value coordinates for every method: they share the
   // singular behaviour at cage vertices that makes the mesh fine there.
   options.coordinates = [cage](Vec2 p, std::span<double> out) {
     mean_value_coordinates(cage, p, out);
   };
-  const bool harmonic = settings.method == CoordinateMethod::harmonic;
+  const bool harmonic = spec.method == CoordinateMethod::harmonic;
   options.grade_singular_vertices = harmonic;
   options.check_sharp_vertices = !harmonic;
   // The mean value check would refine for the wrong function: harmonic meshes use the
@@ -119,9 +113,21 @@ MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, i
   return options;
 }
 
-MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, int source_height,
-                             std::vector<Pose> poses) {
-  MeshOptions options = mesh_options_for(settings, source_width, source_height);
+MeshOptions mesh_options_for(const RenderSettings& settings) {
+  MeshOptions options = coordinate_mesh_options(settings.coordinate_spec());
+  // Green partial cages draw the regions beyond their open edges too (docs/math.md §3.5).
+  options.include_exterior = settings.exterior == Exterior::deform || settings.green_partial();
+  // The exterior domain is the source rectangle, grown to hold the whole cage.
+  const Box2 domain = bounding_box(
+      settings.rest_cage,
+      Box2{{0.0, 0.0}, {double(settings.source.width), double(settings.source.height)}});
+  options.domain_min = domain.lo;
+  options.domain_max = domain.hi;
+  return options;
+}
+
+MeshOptions mesh_options_for(const RenderSettings& settings, std::vector<Pose> poses) {
+  MeshOptions options = mesh_options_for(settings);
   // Harmonic meshes are FEM meshes: their error is the solve's, which the mean value map of
   // the poses does not predict (measured: 0.2 px on examples/05 with pose-driven sizes), so
   // they keep the coordinate criterion's a-priori sizes.
@@ -146,8 +152,8 @@ MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, i
 }
 
 MeshOptions mesh_options_for(const Scene& scene, int source_width, int source_height) {
-  return mesh_options_for(render_settings_for(scene, source_width, source_height), source_width,
-                          source_height);
+  return mesh_options_for(
+      resolve_render_settings(scene, {source_width, source_height}, scene.output.path));
 }
 
 PreparedScene prepare_scene(const Scene& scene) {
@@ -214,11 +220,9 @@ PreparedScene prepare_scene(const Scene& scene, const PrepareControl& control) {
       throw SceneError({Diagnostic{scene.file, scene.image_location,
                                    "cannot read image '" + scene.image + "': " + problem}});
     }
-    const RenderSettings settings = render_settings_for(scene, size->width, size->height);
-    check_memory_budget(
-        scene,
-        estimate_scene_memory(scene, settings, size->width, size->height, TimelineEvaluator(scene)),
-        limit);
+    const RenderSettings settings = resolve_render_settings(scene, *size, scene.output.path);
+    check_memory_budget(scene, estimate_scene_memory(scene, settings, TimelineEvaluator(scene)),
+                        limit);
   }
   enter(control, PreparePhase::reading_image);
   Image source;
@@ -253,7 +257,8 @@ PreparedScene prepare_scene(const Scene& scene, Image source, const PrepareContr
   PreparedScene prepared;
   prepared.source = std::move(source);
   const int source_width = prepared.source.width(), source_height = prepared.source.height();
-  prepared.settings = render_settings_for(scene, source_width, source_height);
+  prepared.settings =
+      resolve_render_settings(scene, {source_width, source_height}, scene.output.path);
   const RenderSettings& settings = prepared.settings;
   if (filter_uses_pyramid(settings.filter)) prepared.pyramid = build_mip_pyramid(prepared.source);
   prepared.timeline = TimelineEvaluator(scene);
@@ -262,8 +267,8 @@ PreparedScene prepare_scene(const Scene& scene, Image source, const PrepareContr
   const std::vector<Pose>& poses = plan.refinement_poses;
   const std::optional<PoseBasis>& basis = plan.coordinates.basis;
   prepared.memory_limit = memory_limit > 0 ? memory_limit : default_memory_limit();
-  prepared.estimate = estimate_memory(settings, source_width, source_height, poses,
-                                      current_concurrency(), basis ? &*basis : nullptr);
+  prepared.estimate =
+      estimate_memory(settings, poses, current_concurrency(), basis ? &*basis : nullptr);
   check_memory_budget(scene, prepared.estimate, prepared.memory_limit);
   const CoordinateCacheKey cache_key = plan.cache_key(settings, source_width, source_height);
   bool loaded = false;
@@ -275,7 +280,7 @@ PreparedScene prepare_scene(const Scene& scene, Image source, const PrepareContr
   if (forward && !loaded) {
     enter(control, PreparePhase::building_mesh);
     Stopwatch phase;
-    MeshOptions options = mesh_options_for(settings, source_width, source_height, poses);
+    MeshOptions options = mesh_options_for(settings, poses);
     // What is left of the budget once the source and the frames are counted bounds the
     // mesh (and so its table): refining past it stops before the memory is spent.
     const MemoryEstimate& e = prepared.estimate;

@@ -64,20 +64,26 @@ std::vector<Pose> refinement_poses_for(const Scene& scene, const RenderSettings&
 std::optional<PoseBasis> table_basis_for(const RenderSettings& settings,
                                          const TimelineEvaluator& timeline);
 
-/// The memory estimate of a forward or inverse render of `scene` with `settings` (its render
-/// settings for a source of width × height), refined for its poses (refinement_poses_for),
-/// with the table table_basis_for chooses, one frame per thread: what prepare_scene checks
-/// against the budget before building anything.
-MemoryEstimate estimate_scene_memory(const Scene& scene, const RenderSettings& settings, int width,
-                                     int height, const TimelineEvaluator& timeline);
+/// The memory estimate of a forward or inverse render of `scene` with `settings` (its resolved
+/// settings), refined for its poses (refinement_poses_for), with the table table_basis_for
+/// chooses, one frame per thread: what prepare_scene checks against the budget before building
+/// anything.
+MemoryEstimate estimate_scene_memory(const Scene& scene, const RenderSettings& settings,
+                                     const TimelineEvaluator& timeline);
 
 /// The coordinate cache entry's file name (coordinate_cache.h) that prepare_scene looks up for
 /// `scene` with a source of source_width × source_height.
 std::string cache_file_name_for(const Scene& scene, int source_width, int source_height);
 
-/// Mesh options the settings ask for (domain, spacing, tolerance, refinement driver), with the
-/// pose-independent coordinate criterion (meshes of one pose, reference meshes).
-MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, int source_height);
+/// Mesh options of the coordinate family `spec` with the pose-independent coordinate criterion
+/// (spacing, tolerance, the refinement driver for the method), meshing the cage interior only:
+/// the mesh CoordinateSampler solves harmonic coordinates on, and (with the pose's own
+/// coordinates) each pose's mesh of harmonic inverse mapping.
+MeshOptions coordinate_mesh_options(const CoordinateSpec& spec);
+
+/// Same, with the domain the settings draw: the exterior too for exterior: deform and Green
+/// partial cages, over the source rectangle grown to hold the cage.
+MeshOptions mesh_options_for(const RenderSettings& settings);
 
 /// Smallest edge the map criterion may create, pixels (the coordinate criterion stops at
 /// MeshOptions' default, 0.05).
@@ -85,10 +91,10 @@ inline constexpr double kMapMinSpacing = 0.01;
 
 /// Same, refined for the map of `poses` to settings.mesh.map_tolerance output pixels
 /// (refinement_poses_for): the forward render's mesh. Harmonic scenes ignore the poses.
-MeshOptions mesh_options_for(const RenderSettings& settings, int source_width, int source_height,
-                             std::vector<Pose> poses);
+MeshOptions mesh_options_for(const RenderSettings& settings, std::vector<Pose> poses);
 
-/// Same, for the settings of `scene`.
+/// mesh_options_for the settings of `scene` with a source of the given size (tests,
+/// benchmarks).
 MeshOptions mesh_options_for(const Scene& scene, int source_width, int source_height);
 
 /// Reads the source and builds the mesh and table. A missing or unreadable image throws
@@ -97,8 +103,6 @@ PreparedScene prepare_scene(const Scene& scene);
 
 /// Same, for an already-loaded source (tests, benchmarks).
 PreparedScene prepare_scene(const Scene& scene, Image source);
-
-struct CoordinateCache;
 
 struct CoordinateCache;
 

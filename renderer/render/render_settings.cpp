@@ -1,27 +1,53 @@
 #include "renderer/render/render_settings.h"
 
+#include <utility>
+
+#include "core/output_format.h"
+
 namespace morphox {
 
-RenderSettings render_settings_for(const Scene& scene, int source_width, int source_height) {
+CoordinateSpec coordinate_spec_for(const Scene& scene) {
+  return {scene.coordinates.method, scene.cage, scene.coordinates.green.open_edges,
+          scene.coordinates.mesh};
+}
+
+FrameWriteSettings frame_write_settings(const Scene& scene, const std::string& pattern) {
+  FrameWriteSettings write;
+  write.depth = depth_for_output(pattern, scene.output.depth);
+  write.compression = compression_for_output(pattern, scene.output.compression);
+  write.fps = scene.timeline.fps;
+  return write;
+}
+
+RenderSettings resolve_render_settings(const Scene& scene, ImageSize source,
+                                       const std::string& output_pattern) {
   RenderSettings s;
-  s.canvas_width = scene.canvas.size ? (*scene.canvas.size)[0] : source_width;
-  s.canvas_height = scene.canvas.size ? (*scene.canvas.size)[1] : source_height;
+  s.source = source;
+  s.canvas_width = scene.canvas.size ? (*scene.canvas.size)[0] : source.width;
+  s.canvas_height = scene.canvas.size ? (*scene.canvas.size)[1] : source.height;
   s.canvas_offset = scene.canvas.offset;
   s.background = scene.canvas.background;
-  s.rest_cage = scene.cage;
-  s.method = scene.coordinates.method;
+  CoordinateSpec coordinates = coordinate_spec_for(scene);
+  s.rest_cage = std::move(coordinates.cage);
+  s.method = coordinates.method;
+  s.mesh = coordinates.mesh;
+  s.green_open_edges = std::move(coordinates.green_open_edges);
   s.mapping = scene.coordinates.mapping;
   s.exterior = scene.coordinates.exterior;
-  s.mesh = scene.coordinates.mesh;
-  s.green_open_edges = scene.coordinates.green.open_edges;
   s.filter = scene.sampling.filter;
   s.feather = scene.sampling.feather;
   s.motion_blur = scene.output.motion_blur;
   s.passes = scene.output.passes;
-  s.depth = scene.output.depth;
-  s.compression = scene.output.compression;
-  s.fps = scene.timeline.fps;
+  s.output_pattern = output_pattern;
+  const FrameWriteSettings write = frame_write_settings(scene, output_pattern);
+  s.depth = write.depth;
+  s.compression = write.compression;
+  s.fps = write.fps;
   return s;
+}
+
+RenderSettings render_settings_for(const Scene& scene, int source_width, int source_height) {
+  return resolve_render_settings(scene, {source_width, source_height}, scene.output.path);
 }
 
 bool has_data_passes(const std::vector<Pass>& passes) {

@@ -1,7 +1,5 @@
 #include "renderer/render/sequence.h"
 
-#include "core/output_format.h"
-
 #include <algorithm>
 #include <exception>
 #include <filesystem>
@@ -104,11 +102,8 @@ SequenceReport render_sequence(const PreparedScene& prepared, const SequenceJob&
   // Frames whose task has begun / ended, for the encoder's share of idle threads.
   std::atomic<int> started{0}, finished{0};
   const RenderSettings& settings = prepared.settings;
-  // The scene's depth and compression, or the defaults of the pattern's format when they are
-  // for another (a scene built in code for PNG frames, written to EXR).
-  const FrameWriteSettings write_settings{
-      depth_for_output(options.output_pattern, settings.depth), settings.fps,
-      compression_for_output(options.output_pattern, settings.compression)};
+  const FrameWriteSettings write_settings =
+      options.write ? *options.write : settings.write_settings();
   auto stopped = [&] { return failed.load() || (options.cancel && options.cancel->load()); };
 
   parallel_for(0, paths.size(), [&](std::size_t i) {

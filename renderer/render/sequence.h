@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -30,13 +31,16 @@ void refuse_existing_outputs(const std::string& pattern, const std::vector<int>&
 struct SequenceJob : SequenceOptions {
   std::vector<int> frames;     ///< frames to render, in order
   std::string output_pattern;  ///< resolved path pattern (`#` runs, `%04d`)
+  /// How the frames are written (frame_write_settings of the scene for output_pattern); unset =
+  /// prepared.settings.write_settings(), resolved for the pattern the scene was prepared with.
+  std::optional<FrameWriteSettings> write;
 };
 
-/// Renders and writes the frames with `prepared.settings` (output depth and frame rate
-/// included). Under ExistingFiles::refuse, refuse_existing_outputs first. Throws ImageIoError /
-/// std::runtime_error on failure (the first failing frame in frame order); frames already
-/// renamed into place stay complete. First removes the frames' temp files that a killed
-/// process on this machine left (orphaned_temp_files), so reruns leave no debris.
+/// Renders and writes the frames with `prepared.settings` (job.write for the output depth,
+/// compression and frame rate when given). Under ExistingFiles::refuse, refuse_existing_outputs
+/// first. Throws ImageIoError / std::runtime_error on failure (the first failing frame in frame
+/// order); frames already renamed into place stay complete. First removes the frames' temp files
+/// that a killed process on this machine left (orphaned_temp_files), so reruns leave no debris.
 SequenceReport render_sequence(const PreparedScene& prepared, const SequenceJob& job);
 
 }  // namespace morphox

@@ -22,7 +22,7 @@ Scene green_scene(std::vector<int> open_edges = {1}) {
 
 TEST(CoordinateFields, GreenSamplerGivesPhiThenPsiOfThePartialCageMap) {
   const Scene scene = green_scene();
-  const CoordinateSampler sampler(render_settings_for(scene, 0, 0));
+  const CoordinateSampler sampler(coordinate_spec_for(scene));
   ASSERT_EQ(sampler.size(), 8u);
   std::vector<Vec2> normals(4);
   green_edge_normals(scene.cage, normals);
@@ -44,20 +44,20 @@ TEST(CoordinateFields, GreenSamplerGivesPhiThenPsiOfThePartialCageMap) {
   EXPECT_FALSE(sampler.evaluate({4, 20}, c));
   for (double v : c) EXPECT_EQ(v, 0.0);
   // Closing the edge makes the region beyond it undefined too.
-  EXPECT_FALSE(CoordinateSampler(render_settings_for(green_scene({}), 0, 0)).evaluate({44, 20}, c));
+  EXPECT_FALSE(CoordinateSampler(coordinate_spec_for(green_scene({}))).evaluate({44, 20}, c));
 }
 
 TEST(CoordinateFields, GreenGridImagesAndSheet) {
   const Scene scene = green_scene();
   const CoordinateFieldGrid grid =
-      sample_coordinate_fields(render_settings_for(scene, 0, 0), 48, 40, 1.0);
+      sample_coordinate_fields(resolve_render_settings(scene, {48, 40}, ""), 1.0);
   ASSERT_EQ(grid.field_count, 8u);
   ASSERT_EQ(grid.values.size(), 48u * 40u * 8u);
   const double range = max_abs_psi(grid);
   ASSERT_GT(range, 0.0);
   // Pixel (20, 20) samples (20.5, 20.5): ψ_0 in the diverging map over ±range.
   std::vector<double> c(8);
-  ASSERT_TRUE(CoordinateSampler(render_settings_for(scene, 0, 0)).evaluate({20.5, 20.5}, c));
+  ASSERT_TRUE(CoordinateSampler(coordinate_spec_for(scene)).evaluate({20.5, 20.5}, c));
   const Image psi0 = coordinate_field_image(grid, scene.cage, 4);
   const std::array<float, 3> want = blue_white_red(c[4] / range);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(psi0.at(20, 20)[k], want[k], 1e-5f);

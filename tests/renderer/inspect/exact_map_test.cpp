@@ -35,7 +35,7 @@ Pose similarity_pose(const Scene& scene) {
 
 TEST(ExactMap, MeanValueReproducesSimilaritiesEverywhere) {
   const Scene scene = rectangle_scene(CoordinateMethod::mean_value);
-  const ExactMap map(render_settings_for(scene, 0, 0));
+  const ExactMap map(coordinate_spec_for(scene));
   const Pose pose = similarity_pose(scene);
   std::vector<double> scratch;
   for (const Vec2 x : {Vec2{20, 15}, Vec2{39, 31}, Vec2{60, 20}, Vec2{-5, -7}}) {
@@ -49,7 +49,7 @@ TEST(ExactMap, MeanValueReproducesSimilaritiesEverywhere) {
 
 TEST(ExactMap, HarmonicIsUndefinedOutsideTheCage) {
   const Scene scene = rectangle_scene(CoordinateMethod::harmonic);
-  const ExactMap map(render_settings_for(scene, 0, 0));
+  const ExactMap map(coordinate_spec_for(scene));
   const Pose pose = similarity_pose(scene);
   std::vector<double> scratch;
   const std::optional<Vec2> inside = map({20, 15}, pose, scratch);
@@ -60,7 +60,7 @@ TEST(ExactMap, HarmonicIsUndefinedOutsideTheCage) {
 
 TEST(ExactMap, GreenFollowsTheBranchOfThePoint) {
   const Scene scene = rectangle_scene(CoordinateMethod::green, {1});
-  const ExactMap map(render_settings_for(scene, 0, 0));
+  const ExactMap map(coordinate_spec_for(scene));
   const Pose pose = similarity_pose(scene);
   std::vector<double> scratch;
   // Inside and beyond the open edge: the similarity itself.
@@ -91,7 +91,7 @@ TEST(ExactMap, GreenFollowsTheBranchOfThePoint) {
 
 TEST(ExactMap, RawGreenValuesWhereTheMapIsUndefined) {
   const Scene scene = rectangle_scene(CoordinateMethod::green, {1});
-  const CoordinateSampler sampler(render_settings_for(scene, 0, 0));
+  const CoordinateSampler sampler(coordinate_spec_for(scene));
   EXPECT_EQ(sampler.branch({44, 20}), 1);
   EXPECT_EQ(sampler.branch({20, 15}), kGreenInterior);
   EXPECT_EQ(sampler.branch({4, 20}), kGreenNotDrawn);
@@ -111,10 +111,9 @@ TEST(ExactMap, RawGreenValuesWhereTheMapIsUndefined) {
   EXPECT_TRUE(sampler.evaluate({44, 20}, b));
   EXPECT_EQ(a, b);
   // Other methods: the branch is the interior.
-  EXPECT_EQ(
-      CoordinateSampler(render_settings_for(rectangle_scene(CoordinateMethod::mean_value), 0, 0))
-          .branch({60, 20}),
-      kGreenInterior);
+  EXPECT_EQ(CoordinateSampler(coordinate_spec_for(rectangle_scene(CoordinateMethod::mean_value)))
+                .branch({60, 20}),
+            kGreenInterior);
 }
 
 }  // namespace

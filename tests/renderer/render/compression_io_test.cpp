@@ -174,6 +174,7 @@ TEST(CompressionIo, SameBytesWithOneAndTwoThreads) {
         {"output.path=a" + std::string(exr ? ".exr" : ".png"), "output.compression=" + value},
         "s.yaml", "/");
     ASSERT_TRUE(parsed.ok()) << compression;
+    scene.output.path = parsed.scene.output.path;  // what the compression is resolved for
     scene.output.compression = parsed.scene.output.compression;
     const PreparedScene prepared = prepare_scene(scene, test_frame());
     ASSERT_EQ(prepared.settings.compression, scene.output.compression);
