@@ -126,6 +126,7 @@ morphox_add_test_layer(morphox_tests_render FOLDER renderer/render READS_FILES S
   memory_estimate_test.cpp
   mesh_passes_test.cpp
   motion_blur_test.cpp
+  preflight_test.cpp
   prepare_colour_test.cpp
   refinement_poses_test.cpp
   render_pose_test.cpp

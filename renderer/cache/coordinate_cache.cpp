@@ -25,22 +25,29 @@ std::string key_inputs(const CoordinateCacheKey& key) {
   ByteWriter w;
   w.put_string("morphox " MORPHOX_VERSION);
   w.put(kFormatVersion);
-  w.put(std::int32_t(key.source_width));
-  w.put(std::int32_t(key.source_height));
   w.put(std::uint64_t(key.rest_cage.size()));
   for (const Vec2& v : key.rest_cage) {
     w.put(v.x);
     w.put(v.y);
   }
+  const MeshOptions& m = *key.mesh;
+  w.put(m.spacing);
+  w.put(m.tolerance);
+  w.put(m.map_tolerance);
+  w.put(m.min_spacing);
+  w.put(std::uint8_t(m.include_exterior));
+  for (const Vec2& corner : {m.domain_min, m.domain_max}) {
+    w.put(corner.x);
+    w.put(corner.y);
+  }
+  w.put(std::uint8_t(bool(m.coordinates)));
+  w.put(std::uint8_t(m.refine_a_posteriori));
+  w.put(std::uint8_t(m.grade_singular_vertices));
+  w.put(std::uint8_t(m.check_sharp_vertices));
+  w.put(std::uint64_t(m.poses.size()));
+  for (const Pose& pose : m.poses) w.put_vector(pose);
   const CoordinateOptions& c = *key.coordinates;
   w.put(std::int32_t(c.method));
-  w.put(std::int32_t(key.mapping));
-  w.put(std::int32_t(key.exterior));
-  w.put(key.mesh.spacing);
-  w.put(key.mesh.tolerance);
-  w.put(key.mesh.map_tolerance);
-  w.put(std::uint64_t(key.refinement_poses.size()));
-  for (const Pose& pose : key.refinement_poses) w.put_vector(pose);
   // A pose-basis table holds the map of these directions.
   w.put(std::uint8_t(c.basis.has_value()));
   if (c.basis) w.put_vector(c.basis->directions);

@@ -1,8 +1,9 @@
 #pragma once
 /// An on-disk cache of the rest mesh and coordinate table, so that the chunks of a farm render
 /// (or a rerun) skip the precompute. One file per key in a cache folder; the key is a hash of
-/// everything that determines the mesh and table: source image size, rest cage, coordinate
-/// method and mapping, exterior, mesh settings, Green open edges, and the program version.
+/// everything that determines the mesh and table: the rest cage, the mesh options (spacing,
+/// tolerances, domain, the poses it is refined for), the coordinate options (method, Green open
+/// edges, pose basis), and the program version.
 ///
 /// A file is trusted only if its magic, format version, key inputs (stored in full, compared
 /// byte for byte, not just their hash) and payload checksum all match; anything else is
@@ -34,17 +35,15 @@ struct CoordinateCache {
   std::string store_error;                    ///< why storing failed (a cache is best effort)
 };
 
-/// Everything that determines a forward render's mesh and table, as prepare_scene hands it to
-/// build_rest_mesh and build_coordinates (the views must outlive the call they are passed to).
+/// Everything that determines a forward render's mesh and table, exactly as prepare_scene hands
+/// it to build_rest_mesh and build_coordinates (the views must outlive the call they are
+/// passed to).
 struct CoordinateCacheKey {
-  int source_width = 0;
-  int source_height = 0;
   std::span<const Vec2> rest_cage;  ///< user order
-  Mapping mapping = Mapping::forward;
-  Exterior exterior = Exterior::deform;
-  MeshSettings mesh;
-  /// The poses the mesh is refined for (refinement_poses_for).
-  std::span<const Pose> refinement_poses;
+  /// The mesh's options, but for those that are functions of the rest ones (the coordinates
+  /// and pose maps: of the rest cage, the method and `poses`) and the vertex budget (which only
+  /// stops a build).
+  const MeshOptions* mesh = nullptr;
   /// Method, Green open edges and the table's pose basis.
   const CoordinateOptions* coordinates = nullptr;
 };

@@ -19,6 +19,7 @@
 #include "renderer/raster/mip_pyramid.h"
 #include "renderer/raster/silhouette.h"
 #include "renderer/render/memory_estimate.h"
+#include "renderer/render/preflight.h"
 #include "renderer/render/render_settings.h"
 #include "scene/timeline.h"
 
@@ -44,58 +45,6 @@ struct PreparedScene {
   MemoryEstimate estimate;
   std::uint64_t memory_limit = 0;
 };
-
-/// Why a render of `scene` whose memory `estimate` exceeds `limit` is refused, located at the
-/// responsible field (MemoryEstimate::responsible_field); nothing when it fits.
-std::optional<Diagnostic> memory_budget_problem(const Scene& scene, const MemoryEstimate& estimate,
-                                                std::uint64_t limit);
-
-/// The budget check of prepare_scene: throws SceneError on the responsible field
-/// (MemoryEstimate::responsible_field) when `estimate` exceeds `limit`, saying what it needs.
-void check_memory_budget(const Scene& scene, const MemoryEstimate& estimate, std::uint64_t limit);
-
-/// The poses the forward mesh of `settings` is refined for (refinement_poses.h); empty for
-/// harmonic scenes (coordinate criterion) and inverse mapping (no rest mesh).
-std::vector<Pose> refinement_poses_for(const Scene& scene, const RenderSettings& settings,
-                                       const TimelineEvaluator& timeline);
-
-/// The pose basis of the render's table (table_pose_basis of the timeline), or nullopt for a
-/// coordinate table (and for inverse mapping, which has no table).
-std::optional<PoseBasis> table_basis_for(const RenderSettings& settings,
-                                         const TimelineEvaluator& timeline);
-
-/// The memory estimate of a forward or inverse render of `scene` with `settings` (its resolved
-/// settings), refined for its poses (refinement_poses_for), with the table table_basis_for
-/// chooses, one frame per thread: what prepare_scene checks against the budget before building
-/// anything.
-MemoryEstimate estimate_scene_memory(const Scene& scene, const RenderSettings& settings,
-                                     const TimelineEvaluator& timeline);
-
-/// The coordinate cache entry's file name (coordinate_cache.h) that prepare_scene looks up for
-/// `scene` with a source of source_width × source_height.
-std::string cache_file_name_for(const Scene& scene, int source_width, int source_height);
-
-/// Mesh options of the coordinate family `spec` with the pose-independent coordinate criterion
-/// (spacing, tolerance, the refinement driver for the method), meshing the cage interior only:
-/// the mesh CoordinateSampler solves harmonic coordinates on, and (with the pose's own
-/// coordinates) each pose's mesh of harmonic inverse mapping.
-MeshOptions coordinate_mesh_options(const CoordinateSpec& spec);
-
-/// Same, with the domain the settings draw: the exterior too for exterior: deform and Green
-/// partial cages, over the source rectangle grown to hold the cage.
-MeshOptions mesh_options_for(const RenderSettings& settings);
-
-/// Smallest edge the map criterion may create, pixels (the coordinate criterion stops at
-/// MeshOptions' default, 0.05).
-inline constexpr double kMapMinSpacing = 0.01;
-
-/// Same, refined for the map of `poses` to settings.mesh.map_tolerance output pixels
-/// (refinement_poses_for): the forward render's mesh. Harmonic scenes ignore the poses.
-MeshOptions mesh_options_for(const RenderSettings& settings, std::vector<Pose> poses);
-
-/// mesh_options_for the settings of `scene` with a source of the given size (tests,
-/// benchmarks).
-MeshOptions mesh_options_for(const Scene& scene, int source_width, int source_height);
 
 /// Reads the source and builds the mesh and table. A missing or unreadable image throws
 /// SceneError pointing at `image:`; other failures throw std::runtime_error.

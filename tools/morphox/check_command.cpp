@@ -60,10 +60,9 @@ std::string json_list(const std::vector<T>& items, F&& format) {
 // The estimate prepare_scene checks before building anything (memory_estimate.h): the mesh
 // and table are not built here, so these are the estimate's figures.
 std::string memory_json(const Scene& scene, ImageSize size) {
-  const RenderSettings settings = resolve_render_settings(scene, size, scene.output.path);
-  const TimelineEvaluator timeline(scene);
-  const MemoryEstimate e = estimate_scene_memory(scene, settings, timeline);
-  const std::optional<PoseBasis> basis = table_basis_for(settings, timeline);
+  const RenderPlan plan = plan_render(scene, size, 0);
+  const MemoryEstimate& e = plan.estimate;
+  const std::optional<PoseBasis>& basis = plan.coordinates.basis;
   std::ostringstream out;
   out << "  \"memory\": {\"estimated\": true, \"mesh_vertices\": " << e.mesh_vertices
       << ", \"mesh_triangles\": " << e.mesh_triangles << ", \"table_bytes\": " << e.table

@@ -123,6 +123,48 @@ TEST(CoordinateCache, KeyCoversEverythingThatShapesTheMeshAndTable) {
   EXPECT_EQ(cache_file_name_for(frames_only, 48, 40), base);
 }
 
+// The key is the options prepare hands to build_rest_mesh and build_coordinates, each of them.
+TEST(CoordinateCache, KeyHashesEveryOptionPrepareHandsDown) {
+  Scene scene = cached_scene();
+  Key last;
+  last.frame = 4;
+  last.pose.base = PoseSpec::Base::vertices;
+  last.pose.vertices = {{8, 4}, {42, 10}, {34, 31}, {21, 18}, {9, 33}};
+  scene.timeline.keys = {Key{}, last};
+  const RenderPlan plan = plan_render(scene, {48, 40}, 0);
+  ASSERT_FALSE(plan.mesh.poses.empty());  // refined for the key poses
+  ASSERT_TRUE(plan.coordinates.basis);    // a pose-basis table
+  const std::string base = coordinate_cache_file_name(plan.cache_key());
+  EXPECT_EQ(base, cache_file_name_for(scene, 48, 40));
+  auto name_with = [&](auto&& change) {
+    RenderPlan changed = plan;
+    change(changed.mesh, changed.coordinates);
+    return coordinate_cache_file_name(changed.cache_key());
+  };
+  using M = MeshOptions&;
+  using C = CoordinateOptions&;
+  const std::vector<std::string> names = {
+      name_with([](M m, C) { m.spacing *= 2; }),
+      name_with([](M m, C) { m.tolerance *= 2; }),
+      name_with([](M m, C) { m.map_tolerance *= 2; }),
+      name_with([](M m, C) { m.min_spacing *= 2; }),
+      name_with([](M m, C) { m.include_exterior = !m.include_exterior; }),
+      name_with([](M m, C) { m.domain_min.x -= 1; }),
+      name_with([](M m, C) { m.domain_max.y += 1; }),
+      name_with([](M m, C) { m.refine_a_posteriori = !m.refine_a_posteriori; }),
+      name_with([](M m, C) { m.grade_singular_vertices = !m.grade_singular_vertices; }),
+      name_with([](M m, C) { m.check_sharp_vertices = !m.check_sharp_vertices; }),
+      name_with([](M m, C) { m.poses.front()[0].x += 1e-9; }),
+      name_with([](M m, C) { m.poses.pop_back(); }),
+      name_with([](M, C c) { c.method = CoordinateMethod::harmonic; }),
+      name_with([](M, C c) { c.green_open_edges = {2}; }),
+      name_with([](M, C c) { c.basis.reset(); }),
+  };
+  for (std::size_t i = 0; i < names.size(); ++i) EXPECT_NE(names[i], base) << i;
+  // The vertex budget only stops a build: it is not part of the key.
+  EXPECT_EQ(name_with([](M m, C) { m.max_vertices = 1000; }), base);
+}
+
 TEST(CoordinateCache, GreenPartialCageFromTheCacheRendersIdenticalFrames) {
   TempDir dir;
   const Scene scene = green_cached_scene();
@@ -164,8 +206,7 @@ TEST(CoordinateCache, KeySeparatesGreenFromMeanValueAndEachSetOfOpenEdges) {
                                      green_cached_scene({1, 2})};
   for (std::size_t a = 0; a < scenes.size(); ++a) {
     for (std::size_t b = a + 1; b < scenes.size(); ++b) {
-      EXPECT_NE(cache_file_name_for(scenes[a], 48, 40),
-                cache_file_name_for(scenes[b], 48, 40))
+      EXPECT_NE(cache_file_name_for(scenes[a], 48, 40), cache_file_name_for(scenes[b], 48, 40))
           << a << " vs " << b;
     }
   }
@@ -177,8 +218,8 @@ TEST(CoordinateCache, KeySeparatesGreenFromMeanValueAndEachSetOfOpenEdges) {
     store.dir = dir.file("cache");
     prepare_scene(scenes[2], testing::pattern_image(48, 40), &store);
     ASSERT_TRUE(store.stored) << store.store_error;
-    std::filesystem::rename(
-        only_entry(dir), dir.path() / "cache" / cache_file_name_for(scenes[other], 48, 40));
+    std::filesystem::rename(only_entry(dir),
+                            dir.path() / "cache" / cache_file_name_for(scenes[other], 48, 40));
     CoordinateCache lookup;
     lookup.dir = dir.file("cache");
     const PreparedScene prepared =
@@ -296,8 +337,7 @@ TEST(CoordinateCache, AnEntryForOtherInputsIsAMismatchNotTrusted) {
   prepare_scene(other, testing::pattern_image(48, 40), &cache);
   // Put the other scene's entry under this scene's name (as a hash collision would).
   const std::filesystem::path other_entry = only_entry(dir);
-  std::filesystem::rename(other_entry,
-                          dir.path() / "cache" / cache_file_name_for(scene, 48, 40));
+  std::filesystem::rename(other_entry, dir.path() / "cache" / cache_file_name_for(scene, 48, 40));
   CoordinateCache lookup;
   lookup.dir = dir.file("cache");
   const PreparedScene prepared = prepare_scene(scene, testing::pattern_image(48, 40), &lookup);
