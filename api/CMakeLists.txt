@@ -2,7 +2,8 @@
 # tests built in this tree, and libmorphox.so, the installed shared library that exports it
 # (only what include/morphox/ declares MORPHOX_API; everything else is hidden).
 morphox_add_layer(morphox_api
-  SOURCES coordinates.cpp image_file.cpp load.cpp poses.cpp preview.cpp shot.cpp verify.cpp)
+  SOURCES check.cpp coordinates.cpp image_file.cpp load.cpp poses.cpp preview.cpp shot.cpp
+    spelling.cpp verify.cpp)
 
 add_library(morphox_shared SHARED version.cpp)
 target_compile_definitions(morphox_shared PRIVATE MORPHOX_VERSION="${PROJECT_VERSION}")

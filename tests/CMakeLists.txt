@@ -140,6 +140,7 @@ morphox_add_test_layer(morphox_tests_inspect FOLDER renderer/inspect SOURCES
 morphox_add_test_layer(morphox_tests_preview FOLDER renderer/preview SOURCES
   preview_test.cpp)
 morphox_add_test_layer(morphox_tests_api FOLDER api LINK morphox_api SOURCES
+  check_test.cpp
   coordinates_test.cpp
   fields_test.cpp
   files_test.cpp

@@ -7,6 +7,7 @@
 ///   morphox::Image frame = shot.render(12);  // linear premultiplied float RGBA
 ///   morphox::write_frame(frame, "out/f.0012.exr", {.depth = morphox::OutputDepth::float32});
 
+#include "morphox/check.h"
 #include "morphox/coordinates.h"
 #include "morphox/diagnostic.h"
 #include "morphox/errors.h"
@@ -23,6 +24,7 @@
 #include "morphox/sequence.h"
 #include "morphox/settings.h"
 #include "morphox/shot.h"
+#include "morphox/spelling.h"
 #include "morphox/threads.h"
 #include "morphox/trace.h"
 #include "morphox/vec2.h"

@@ -1,4 +1,4 @@
-// `morphox check SCENE`: loads and validates a scene and prints a summary.
+// `morphox check SCENE`: loads and validates a scene and prints a summary (check_scene).
 
 #include <cstdio>
 #include <iostream>
@@ -8,16 +8,9 @@
 #include <string_view>
 #include <vector>
 
-#include "core/output_format.h"
-#include "core/parallel.h"
-#include "renderer/image/image_io.h"
-#include "renderer/render/memory_estimate.h"
-#include "renderer/render/prepare.h"
-#include "scene/enum_names.h"
-#include "scene/frame_spec.h"
-#include "scene/scene_defaults.h"
-#include "scene/scene_io.h"
-#include "scene/timeline.h"
+#include "morphox/check.h"
+#include "morphox/frames.h"
+#include "morphox/spelling.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
 
@@ -26,9 +19,8 @@ namespace {
 
 // The compression frames of the output path are written with ("zip", "1:paeth:rle"), or null
 // for a format without the setting.
-std::string compression_json(const OutputSettings& output) {
-  const std::optional<Compression> c = compression_for_output(output.path, output.compression);
-  return c ? "\"" + compression_name(*c) + "\"" : "null";
+std::string compression_json(const CheckReport& report) {
+  return report.compression ? "\"" + spelling(*report.compression) + "\"" : "null";
 }
 
 // JSON text for a string: quotes, backslashes and control characters escaped.
@@ -57,33 +49,35 @@ std::string json_list(const std::vector<T>& items, F&& format) {
 }
 
 // The resolved scene for scripts: one JSON object on stdout (docs/farm.md lists the fields).
-// The estimate prepare_scene checks before building anything (memory_estimate.h): the mesh
-// and table are not built here, so these are the estimate's figures.
-std::string memory_json(const Scene& scene, ImageSize size) {
-  const RenderPlan plan = plan_render(scene, size, 0);
-  const MemoryEstimate& e = plan.estimate;
-  const std::optional<PoseBasis>& basis = plan.coordinates.basis;
+// The memory figures are the estimate prepare checks before building anything: the mesh and
+// table are not built here.
+std::string memory_json(const MemoryForecast& m) {
   std::ostringstream out;
-  out << "  \"memory\": {\"estimated\": true, \"mesh_vertices\": " << e.mesh_vertices
-      << ", \"mesh_triangles\": " << e.mesh_triangles << ", \"table_bytes\": " << e.table
-      << ", \"table_form\": \"" << (basis ? "pose-basis" : "coordinates")
-      << "\", \"basis_directions\": " << (basis ? basis->dimension() : 0)
-      << ", \"total_bytes\": " << e.total() << ", \"limit_bytes\": " << default_memory_limit()
-      << "}";
+  out << "  \"memory\": {\"estimated\": true, \"mesh_vertices\": " << m.mesh_vertices
+      << ", \"mesh_triangles\": " << m.mesh_triangles << ", \"table_bytes\": " << m.table_bytes
+      << ", \"table_form\": \"" << (m.pose_basis_table ? "pose-basis" : "coordinates")
+      << "\", \"basis_directions\": " << m.basis_directions
+      << ", \"total_bytes\": " << m.total_bytes() << ", \"limit_bytes\": " << m.limit_bytes << "}";
   return out.str();
 }
 
-void print_json(const Scene& scene, ImageSize size, int cw, int ch) {
+template <typename E>
+std::string spelled(E value) {
+  return json_string(spelling(value));
+}
+
+void print_json(const Scene& scene, const CheckReport& report) {
   const auto& t = scene.timeline;
   const auto& c = scene.coordinates;
+  const Canvas& canvas = report.canvas;
   auto integer = [](int v) { return std::to_string(v); };
   std::ostringstream out;
   out << "{\n"
       << "  \"file\": " << json_string(scene.file) << ",\n"
-      << "  \"image\": {\"path\": " << json_string(scene.image) << ", \"width\": " << size.width
-      << ", \"height\": " << size.height << "},\n"
-      << "  \"canvas\": {\"width\": " << cw << ", \"height\": " << ch << ", \"offset\": ["
-      << exact_number(scene.canvas.offset.x) << ", " << exact_number(scene.canvas.offset.y)
+      << "  \"image\": {\"path\": " << json_string(scene.image)
+      << ", \"width\": " << report.image_width << ", \"height\": " << report.image_height << "},\n"
+      << "  \"canvas\": {\"width\": " << canvas.width << ", \"height\": " << canvas.height
+      << ", \"offset\": [" << exact_number(canvas.offset.x) << ", " << exact_number(canvas.offset.y)
       << "], \"background\": [" << exact_number(scene.canvas.background[0]) << ", "
       << exact_number(scene.canvas.background[1]) << ", "
       << exact_number(scene.canvas.background[2]) << ", "
@@ -93,16 +87,15 @@ void print_json(const Scene& scene, ImageSize size, int cw, int ch) {
              scene.cage,
              [](const Vec2& v) { return "[" + exact_number(v.x) + ", " + exact_number(v.y) + "]"; })
       << "},\n"
-      << "  \"coordinates\": {\"method\": " << json_string(enum_name(c.method))
-      << ", \"mapping\": " << json_string(enum_name(c.mapping))
-      << ", \"exterior\": " << json_string(enum_name(c.exterior))
+      << "  \"coordinates\": {\"method\": " << spelled(c.method)
+      << ", \"mapping\": " << spelled(c.mapping) << ", \"exterior\": " << spelled(c.exterior)
       << ", \"mesh\": {\"spacing\": " << exact_number(c.mesh.spacing)
       << ", \"tolerance\": " << exact_number(c.mesh.tolerance)
       << ", \"map_tolerance\": " << exact_number(c.mesh.map_tolerance)
       << "}, \"open_edges\": " << json_list(c.green.open_edges, integer) << "},\n"
-      << "  \"sampling\": {\"filter\": " << json_string(enum_name(scene.sampling.filter)) << "},\n"
+      << "  \"sampling\": {\"filter\": " << spelled(scene.sampling.filter) << "},\n"
       << "  \"timeline\": {\"fps\": [" << t.fps.numerator << ", " << t.fps.denominator
-      << "], \"interpolation\": " << json_string(enum_name(t.interpolation))
+      << "], \"interpolation\": " << spelled(t.interpolation)
       << ", \"keys\": " << json_list(t.keys, [](const Key& k) { return std::to_string(k.frame); })
       << ", \"frame_count\": " << t.frames.size();
   if (!t.frames.empty()) {
@@ -110,74 +103,45 @@ void print_json(const Scene& scene, ImageSize size, int cw, int ch) {
   }
   out << ", \"frames\": " << json_list(t.frames, integer) << "},\n"
       << "  \"output\": {\"pattern\": " << json_string(scene.output.path)
-      << ", \"depth\": " << json_string(enum_name(scene.output.depth))
-      << ", \"compression\": " << compression_json(scene.output) << ", \"passes\": "
-      << json_list(scene.output.passes, [](Pass p) { return json_string(enum_name(p)); });
+      << ", \"depth\": " << spelled(report.depth)
+      << ", \"compression\": " << compression_json(report)
+      << ", \"passes\": " << json_list(scene.output.passes, [](Pass p) { return spelled(p); });
   if (!scene.output.path.empty() && !t.frames.empty()) {
-    out << ", \"first\": " << json_string(expand_frame_pattern(scene.output.path, t.frames.front()))
-        << ", \"last\": " << json_string(expand_frame_pattern(scene.output.path, t.frames.back()));
+    out << ", \"first\": " << json_string(frame_path(scene.output.path, t.frames.front()))
+        << ", \"last\": " << json_string(frame_path(scene.output.path, t.frames.back()));
   }
-  out << "},\n" << memory_json(scene, size) << "\n}\n";
+  out << "},\n" << memory_json(report.memory) << "\n}\n";
   std::cout << out.str();
 }
 
 int run_check(const std::string& path, const std::vector<std::string>& overrides, bool json) {
   std::optional<Scene> scene = load_scene_or_report(path, overrides);
   if (!scene) return kExitUsage;
-  // What `render` would refuse before preparing: the frames cannot be written as the scene
-  // says (several frames to one file, a folder that cannot be created).
-  if (!scene->output.path.empty()) {
-    const OutputPattern output{scene->output.path, false};
-    const auto& frames = scene->timeline.frames;
-    const std::string problem =
-        output_problem(output, frames.size(), frames.empty() ? 0 : frames.front());
-    if (!problem.empty()) {
-      report_output_problem(*scene, output, problem);
-      return kExitUsage;
-    }
-  }
-  ImageSize size;
+  CheckReport report;
   try {
-    size = read_image_size(scene->image);
-  } catch (const ImageIoError& e) {
-    print_diagnostics({Diagnostic{scene->file, scene->image_location,
-                                  "cannot read image '" + scene->image + "': " + e.what()}});
+    report = check_scene(*scene);
+  } catch (const SceneError& e) {
+    print_diagnostics(e.diagnostics());
     return kExitUsage;
   } catch (const ImageModuleError& e) {  // a PNG/EXR size needs no module; others do
-    print_failure("reading the size of image '" + scene->image + "'", e);
+    print_error(e.what());
     return kExitFailure;
   }
-  if (!scene->image_colorspace.empty()) {
-    std::string problem;
-    try {
-      problem = colour_space_error(scene->image_colorspace);
-    } catch (const ImageModuleError& e) {
-      print_failure("checking image_colorspace '" + scene->image_colorspace + "'", e);
-      return kExitFailure;
-    }
-    if (!problem.empty()) {
-      print_diagnostics({Diagnostic{scene->file, location_of(*scene, "image_colorspace"),
-                                    "image_colorspace: " + problem}});
-      return kExitUsage;
-    }
-  }
-  const auto& t = scene->timeline;
-  const int cw = scene->canvas.size ? (*scene->canvas.size)[0] : size.width;
-  const int ch = scene->canvas.size ? (*scene->canvas.size)[1] : size.height;
   if (json) {
-    print_json(*scene, size, cw, ch);
+    print_json(*scene, report);
     return kExitOk;
   }
+  const auto& t = scene->timeline;
+  const auto& c = scene->coordinates;
   std::cout << scene->file << ": ok\n"
-            << "  image:       " << scene->image << " (" << size.width << "x" << size.height
-            << ")\n"
-            << "  canvas:      " << cw << "x" << ch << "\n"
+            << "  image:       " << scene->image << " (" << report.image_width << "x"
+            << report.image_height << ")\n"
+            << "  canvas:      " << report.canvas.width << "x" << report.canvas.height << "\n"
             << "  cage:        " << scene->cage.size() << " vertices"
             << (scene->cage_trace ? ", traced: " + cage_points_text(scene->cage) : "") << "\n"
-            << "  coordinates: " << enum_name(scene->coordinates.method) << ", "
-            << enum_name(scene->coordinates.mapping) << ", exterior "
-            << enum_name(scene->coordinates.exterior) << ", mesh spacing "
-            << scene->coordinates.mesh.spacing << " px\n"
+            << "  coordinates: " << spelling(c.method) << ", " << spelling(c.mapping)
+            << ", exterior " << spelling(c.exterior) << ", mesh spacing " << c.mesh.spacing
+            << " px\n"
             << "  timeline:    " << t.keys.size() << " key(s), " << t.frames.size() << " frame(s)";
   if (!t.frames.empty()) std::cout << " " << t.frames.front() << ".." << t.frames.back();
   std::cout << " at " << t.fps.numerator;
