@@ -163,18 +163,18 @@ Preflight preflight_scene(const Scene& scene, SourceSize size_from, std::uint64_
   } else {
     result.source = read_header_size(scene.image);
   }
+  if (!scene.image_colorspace.empty()) {
+    if (std::string problem = colour_space_error(scene.image_colorspace); !problem.empty()) {
+      result.problem = Diagnostic{scene.file, location_of(scene, "image_colorspace"),
+                                  "image_colorspace: " + problem, "image_colorspace"};
+      return result;
+    }
+  }
   // A size beyond what morphox reads at all is named as such, not as a memory estimate.
   if (result.source) {
     if (const std::string problem = source_size_error(result.source->width, result.source->height);
         !problem.empty()) {
       result.problem = image_problem(scene, problem);
-      return result;
-    }
-  }
-  if (!scene.image_colorspace.empty()) {
-    if (std::string problem = colour_space_error(scene.image_colorspace); !problem.empty()) {
-      result.problem = Diagnostic{scene.file, location_of(scene, "image_colorspace"),
-                                  "image_colorspace: " + problem, "image_colorspace"};
       return result;
     }
   }

@@ -71,10 +71,11 @@ struct Preflight {
 };
 
 /// The checks before a render reads its source's pixels, in order, stopping at the first
-/// problem: the source's size (as `size_from` says), its limits, image_colorspace, then
-/// plan_render for that size. Throws ImageModuleError when a check needs the image module
-/// (a format other than PNG and EXR with SourceSize::any, an OCIO colour space) and it cannot
-/// be loaded.
+/// problem: the source's size (as `size_from` says; with SourceSize::any an unreadable image,
+/// or a header beyond the limits, is the problem), image_colorspace, the size's limits
+/// (image_limits.h), then plan_render for that size. Throws ImageModuleError when a check needs the
+/// image module (a format other than PNG and EXR with SourceSize::any, an OCIO colour space) and it
+/// cannot be loaded.
 Preflight preflight_scene(const Scene& scene, SourceSize size_from, std::uint64_t memory_limit);
 
 /// Why a render of `scene` whose memory `estimate` exceeds `limit` is refused, located at the
