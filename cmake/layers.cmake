@@ -23,8 +23,9 @@ morphox_layer(morphox_inspect      renderer/inspect     morphox_render)
 morphox_layer(morphox_preview      renderer/preview     morphox_render morphox_overlay)
 # The public API (include/morphox/) over the layers: libmorphox.
 morphox_layer(morphox_api          api                  morphox_inspect morphox_trace morphox_preview)
-# The programs sit on top; they are checked like the layers.
-morphox_layer(morphox              tools/morphox        morphox_api morphox_preview)
+# The programs sit on top; they are checked like the layers. The morphox program includes only
+# the public headers (it is linked to libmorphox.so).
+morphox_layer(morphox              tools/morphox        morphox_public)
 morphox_layer(morphox_make_examples tools/make_examples morphox_image)
 morphox_layer(morphox_bench        tools/bench          morphox_inspect)
 morphox_layer(morphox_fuzz         tools/fuzz           morphox morphox_scene)

@@ -1,10 +1,8 @@
-# The morphox program is built on libmorphox (morphox_shared) and the public headers alone.
-# check_command.cpp is the one unit still calling the layers below the API (the reason
-# cmake/layers.cmake still lets tools/morphox include them): it is compiled apart and linked
-# after libmorphox, so that only what it needs comes from the static layers. Once `check` has
-# its public function, it joins the sources below and morphox_cli_check goes.
+# The morphox program is built on libmorphox (morphox_shared) and the public headers alone
+# (cmake/layers.cmake lets tools/morphox include nothing else).
 add_executable(morphox
   morphox/cage_command.cpp
+  morphox/check_command.cpp
   morphox/common.cpp
   morphox/coords_command.cpp
   morphox/fields_command.cpp
@@ -17,13 +15,8 @@ add_executable(morphox
   morphox/render_command.cpp
   morphox/signals.cpp
   morphox/verify_command.cpp)
-add_library(morphox_cli_check STATIC morphox/check_command.cpp)
-foreach(target morphox morphox_cli_check)
-  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
-endforeach()
-target_link_libraries(morphox_cli_check PRIVATE morphox_api CLI11::CLI11 morphox_warnings)
-target_link_libraries(morphox PRIVATE morphox_shared morphox_cli_check CLI11::CLI11
-                      morphox_warnings)
+target_include_directories(morphox PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(morphox PRIVATE morphox_shared CLI11::CLI11 morphox_warnings)
 # libmorphox.so.0 is found beside the program (build/tools) or in the installed layout's
 # lib/ (bin/../lib): one RPATH for both, so the build tree's program is the installed one.
 set_target_properties(morphox PROPERTIES
