@@ -11,6 +11,7 @@
 #include "morphox/image.h"
 #include "morphox/scene.h"
 #include "renderer/inspect/exact_map.h"
+#include "renderer/render/render_settings.h"
 
 namespace morphox {
 

@@ -11,7 +11,6 @@
 
 #include "morphox/coordinates.h"
 #include "renderer/deform/green_map.h"
-#include "renderer/render/render_settings.h"
 
 namespace morphox {
 
@@ -28,10 +27,6 @@ namespace morphox {
 class CoordinateSampler {
  public:
   explicit CoordinateSampler(const CoordinateSpec& spec);
-  /// Deprecated: CoordinateSampler(settings.coordinate_spec()), for `morphox coords` until it
-  /// uses the public CoordinateField.
-  explicit CoordinateSampler(const RenderSettings& settings)
-      : CoordinateSampler(settings.coordinate_spec()) {}
   ~CoordinateSampler();
   CoordinateSampler(CoordinateSampler&&) noexcept;
 
@@ -64,9 +59,6 @@ class CoordinateSampler {
 class ExactMap {
  public:
   explicit ExactMap(const CoordinateSpec& spec);
-  /// Deprecated: ExactMap(settings.coordinate_spec()), for `morphox coords` until it uses the
-  /// public API.
-  explicit ExactMap(const RenderSettings& settings) : ExactMap(settings.coordinate_spec()) {}
 
   /// F(x) in source pixel space (no canvas offset), or nullopt where the map is not defined:
   /// harmonic outside the cage, green outside the cage and beyond every open edge. For green,

@@ -46,10 +46,6 @@ RenderSettings resolve_render_settings(const Scene& scene, ImageSize source,
   return s;
 }
 
-RenderSettings render_settings_for(const Scene& scene, int source_width, int source_height) {
-  return resolve_render_settings(scene, {source_width, source_height}, scene.output.path);
-}
-
 bool has_data_passes(const std::vector<Pass>& passes) {
   for (Pass p : passes) {
     if (p != Pass::rgba) return true;

@@ -71,10 +71,6 @@ FrameWriteSettings frame_write_settings(const Scene& scene, const std::string& p
 RenderSettings resolve_render_settings(const Scene& scene, ImageSize source,
                                        const std::string& output_pattern);
 
-/// resolve_render_settings(scene, {source_width, source_height}, scene.output.path).
-/// Deprecated: only `morphox coords` calls it, until it uses the public CoordinateField.
-RenderSettings render_settings_for(const Scene& scene, int source_width, int source_height);
-
 /// True when `passes` asks for anything besides rgba.
 bool has_data_passes(const std::vector<Pass>& passes);
 

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "renderer/render/render_settings.h"
 #include "scene/timeline.h"
 #include "tests/test_support.h"
 
