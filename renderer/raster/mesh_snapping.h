@@ -11,9 +11,10 @@
 #include <span>
 #include <vector>
 
-#include "morphox/vec2.h"
 #include "morphox/detail/default_init_allocator.h"
+#include "morphox/vec2.h"
 #include "renderer/mesh/rest_mesh.h"
+#include "renderer/raster/double2.h"
 #include "renderer/raster/rasterizer.h"
 #include "renderer/raster/source_box.h"
 
@@ -30,18 +31,24 @@ struct Affine {
 /// degenerate (y0, y1, y2).
 /// Inline: the renderer calls it once per drawn triangle and band.
 inline Affine source_from_canvas(Vec2 y0, Vec2 y1, Vec2 y2, Vec2 x0, Vec2 x1, Vec2 x2) {
-  const Vec2 dy1 = y1 - y0, dy2 = y2 - y0, dx1 = x1 - x0, dx2 = x2 - x0;
+  const Vec2 dy1 = y1 - y0, dy2 = y2 - y0;
   const double det = cross(dy1, dy2);
   Affine m;
   if (det == 0.0) return m;
   // M = X · Y⁻¹ with Y⁻¹ = [[dy2.y, −dy2.x], [−dy1.y, dy1.x]] / det. Four divisions rather
   // than one reciprocal: a triangle mapped onto itself then gives exactly the identity.
-  m.a = (dx1.x * dy2.y - dx2.x * dy1.y) / det;
-  m.b = (dx2.x * dy1.x - dx1.x * dy2.x) / det;
-  m.d = (dx1.y * dy2.y - dx2.y * dy1.y) / det;
-  m.e = (dx2.y * dy1.x - dx1.y * dy2.x) / det;
-  m.c = x0.x - (m.a * y0.x + m.b * y0.y);
-  m.f = x0.y - (m.d * y0.x + m.e * y0.y);
+  // Lane by lane (x, then y) the scalar expressions a = (dx1.x·dy2.y − dx2.x·dy1.y) / det,
+  // … c = x0.x − (a·y0.x + b·y0.y), two at a time: (a, d), (b, e), (c, f).
+  const Double2 v0{x0.x, x0.y}, dx1 = Double2{x1.x, x1.y} - v0, dx2 = Double2{x2.x, x2.y} - v0;
+  const Double2 ad = (dx1 * dy2.y - dx2 * dy1.y) / det;
+  const Double2 be = (dx2 * dy1.x - dx1 * dy2.x) / det;
+  const Double2 cf = v0 - (ad * y0.x + be * y0.y);
+  m.a = ad[0];
+  m.d = ad[1];
+  m.b = be[0];
+  m.e = be[1];
+  m.c = cf[0];
+  m.f = cf[1];
   return m;
 }
 
@@ -74,7 +81,8 @@ inline SourceBox source_box(const Affine& m, const SnappedTriangle& t) {
 /// an empty slot (SnappedTriangle::empty) where it is not drawn or culled (the same for any
 /// thread count). Triangles outside the rest cage are drawn only with `draw_exterior`, or
 /// where a non-empty `drawn` mask (Green partial cages, PreparedScene::drawn_triangles) says so.
-using SnappedTriangles = std::vector<SnappedTriangle, detail::DefaultInitAllocator<SnappedTriangle>>;
+using SnappedTriangles =
+    std::vector<SnappedTriangle, detail::DefaultInitAllocator<SnappedTriangle>>;
 SnappedTriangles snap_drawn_triangles(const RestMesh& mesh, bool draw_exterior,
                                       const std::vector<Vec2>& canvas_vertices, int width,
                                       int height, const std::vector<bool>& drawn = {});

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <tuple>
 
@@ -115,6 +117,34 @@ TEST(MeshSnapping, AnEmptyListGivesEmptyBands) {
   const TriangleBands bands = bin_triangles_by_band({}, 70, 32);
   ASSERT_EQ(bands.count(), 3u);
   for (std::size_t b = 0; b < 3; ++b) EXPECT_TRUE(bands.band(b).empty());
+}
+
+// source_from_canvas computes two coefficients at a time; each is the scalar formula bit for
+// bit, so that rendered bytes do not depend on how it is vectorized.
+TEST(MeshSnapping, SourceFromCanvasIsTheScalarFormulaBitForBit) {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> coordinate(-50.0, 4000.0);
+  auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  for (int trial = 0; trial < 20000; ++trial) {
+    Vec2 y[3], x[3];
+    for (int k = 0; k < 3; ++k) {
+      y[k] = {coordinate(rng), coordinate(rng)};
+      x[k] = {coordinate(rng), coordinate(rng)};
+    }
+    const Affine m = source_from_canvas(y[0], y[1], y[2], x[0], x[1], x[2]);
+    const Vec2 dy1 = y[1] - y[0], dy2 = y[2] - y[0], dx1 = x[1] - x[0], dx2 = x[2] - x[0];
+    const double det = cross(dy1, dy2);
+    const double a = (dx1.x * dy2.y - dx2.x * dy1.y) / det;
+    const double b = (dx2.x * dy1.x - dx1.x * dy2.x) / det;
+    const double d = (dx1.y * dy2.y - dx2.y * dy1.y) / det;
+    const double e = (dx2.y * dy1.x - dx1.y * dy2.x) / det;
+    ASSERT_EQ(bits(m.a), bits(a)) << trial;
+    ASSERT_EQ(bits(m.b), bits(b)) << trial;
+    ASSERT_EQ(bits(m.c), bits(x[0].x - (a * y[0].x + b * y[0].y))) << trial;
+    ASSERT_EQ(bits(m.d), bits(d)) << trial;
+    ASSERT_EQ(bits(m.e), bits(e)) << trial;
+    ASSERT_EQ(bits(m.f), bits(x[0].y - (d * y[0].x + e * y[0].y))) << trial;
+  }
 }
 
 // Every pixel a triangle claims maps (as the renderer computes it, row terms first) into the
