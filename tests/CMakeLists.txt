@@ -131,7 +131,8 @@ morphox_add_test_layer(morphox_tests_render FOLDER renderer/render READS_FILES S
   refinement_poses_test.cpp
   render_pose_test.cpp
   render_settings_test.cpp
-  sequence_test.cpp)
+  sequence_test.cpp
+  triangle_passes_test.cpp)
 morphox_add_test_layer(morphox_tests_inspect FOLDER renderer/inspect SOURCES
   coordinate_fields_test.cpp
   exact_map_test.cpp

@@ -10,8 +10,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "morphox/vec2.h"
 #include "morphox/image.h"
+#include "morphox/vec2.h"
 #include "renderer/mesh/rest_mesh.h"
 #include "renderer/raster/mesh_snapping.h"
 #include "renderer/raster/rasterizer.h"
@@ -20,6 +20,7 @@
 #include "renderer/render/mesh_passes.h"
 #include "renderer/render/prepare.h"
 #include "renderer/render/render_internal.h"
+#include "renderer/render/triangle_passes.h"
 
 namespace morphox::render_detail {
 
@@ -58,7 +59,11 @@ namespace band_drawing_detail {
 
 // The passes of a drawing without data passes: nothing to write.
 struct NoPasses {
-  [[gnu::always_inline]] void write(int, int, double, double, double, double) const {}
+  struct Row {
+    [[gnu::always_inline]] void write(std::size_t, double, double) const {}
+    [[gnu::always_inline]] void step() {}
+  };
+  [[gnu::always_inline]] Row row(int, int) const { return {}; }
 };
 
 // Shades the band's pixels that `triangle` (canvas → source map m, key `key`) claims with
@@ -77,17 +82,19 @@ template <bool kOverBackground, typename SampleAt, typename Passes>
   const std::int32_t key = triangle.key;
   for_each_claimed_span(triangle, row0, band.rows.row1, [=, &passes](int row, int first, int last) {
     std::int32_t* const owner = band_owners + std::size_t(row - row0) * width;
-    float* const pixel = frame + std::size_t(row) * width * 4;
+    const std::size_t row_first = std::size_t(row) * width;  // the row's first canvas pixel
+    float* const pixel = frame + 4 * row_first;
     // m.apply(col + 0.5, row + 0.5) with the terms that do not change along the row summed
     // once (differs from m.apply by rounding only).
     const double y = row + 0.5, u0 = m.b * y + m.c, v0 = m.e * y + m.f;
+    auto row_passes = passes.row(row, first);
     double x = first + 0.5;  // exact: integer + 0.5 steps of 1
-    for (int col = first; col < last; ++col, x += 1.0) {
+    for (int col = first; col < last; ++col, x += 1.0, row_passes.step()) {
       if (!claim_pixel(owner[col], key)) continue;
       const double ax = m.a * x, dx = m.d * x;
       const Rgba sample = sample_at(Vec2{ax + u0, dx + v0});
       store_rgba(kOverBackground ? sample + (1.0f - sample[3]) * under : sample, pixel + 4 * col);
-      passes.write(col, row, x, y, ax, dx);
+      row_passes.write(row_first + col, ax, dx);
     }
   });
 }
@@ -126,14 +133,17 @@ template <bool kOverBackground, typename SamplerFor, typename Passes>
   }
 }
 
-// The loop of draw_band, with sampler_for from render_internal.h's sampler_factory.
-template <typename SamplerFor, bool kOverBackground, bool kPasses>
+// The loop of draw_band, with sampler_for from render_internal.h's sampler_factory, writing
+// the passes kSt and kMotion say (none: no data passes in the pixel loop).
+template <typename SamplerFor, bool kOverBackground, bool kSt, bool kMotion>
 void draw_triangles(const MeshBand& band, SamplerFor sampler_for,
-                    std::bool_constant<kOverBackground>, std::bool_constant<kPasses>) {
+                    std::bool_constant<kOverBackground>, std::bool_constant<kSt>,
+                    std::bool_constant<kMotion>) {
   for (std::uint32_t i : band.triangles) {
     const SnappedTriangle& triangle = band.deformed.snapped[i];
-    if constexpr (kPasses) {
-      const TrianglePasses passes(*band.passes, band.deformed, band.source_vertices, triangle.key);
+    if constexpr (kSt || kMotion) {
+      const TrianglePasses<kSt, kMotion> passes(*band.passes, band.deformed, band.source_vertices,
+                                                triangle.key);
       draw_triangle<kOverBackground>(band, triangle, passes.source, sampler_for, passes);
     } else {
       draw_triangle<kOverBackground>(band, triangle, band.affine_of(triangle.key), sampler_for,
@@ -148,9 +158,11 @@ template <typename SamplerFor>
 void draw_triangles(const MeshBand& band, SamplerFor sampler_for) {
   auto draw = [&](auto over_background) {
     if (band.passes) {
-      draw_triangles(band, sampler_for, over_background, std::true_type{});
+      with_pass_set(*band.passes, [&](auto st, auto motion) {
+        draw_triangles(band, sampler_for, over_background, st, motion);
+      });
     } else {
-      draw_triangles(band, sampler_for, over_background, std::false_type{});
+      draw_triangles(band, sampler_for, over_background, std::false_type{}, std::false_type{});
     }
   };
   if (band.transparent) {

@@ -1,8 +1,9 @@
 #pragma once
 // Internal to renderer/render: the data passes (frame_passes.h) written by the drawing of the
 // deformed mesh that finds its owners, band by band: st and motion at each pixel a triangle
-// claims, in the loop that claims it (the RGBA's, band_drawing.h, or without RGBA
-// draw_mesh_passes); the rest (unowned pixels, coverage) once the band's owners are known.
+// claims, in the loop that claims it (triangle_passes.h; the RGBA's loop, band_drawing.h, or
+// without RGBA draw_mesh_passes); the rest (unowned pixels, coverage) once the band's owners are
+// known.
 
 #include <cstddef>
 #include <cstdint>
@@ -34,45 +35,6 @@ struct MeshPassTargets {
     for (float* plane : {st, motion}) {
       if (plane) plane[2 * pixel] = plane[2 * pixel + 1] = 0.0f;
     }
-  }
-};
-
-// One triangle's passes: st from its canvas → source map (the RGBA's), motion from its canvas →
-// next frame's canvas map, both evaluated at the pixel centres it owns.
-struct TrianglePasses {
-  const MeshPassTargets& targets;
-  int width;       // of the canvas
-  Affine source;   // canvas → source (the map the RGBA samples through)
-  Affine moved{};  // canvas → canvas at frame + 1, when motion is wanted
-
-  // The passes of triangle `key` of `deformed`, whose source positions are `source_vertices`.
-  TrianglePasses(const MeshPassTargets& targets, const DeformedMesh& deformed,
-                 std::span<const Vec2> source_vertices, std::int32_t key)
-      : targets(targets), width(deformed.width), source(deformed.map_to(source_vertices, key)) {
-    if (targets.motion) moved = deformed.map_to(targets.next, key);
-  }
-
-  // Writes the passes of pixel (col, row), whose centre is (x, y) = (col + 0.5, row + 0.5);
-  // ax, dx: source.a · x and source.d · x, which the RGBA loop has.
-  [[gnu::always_inline]] void write(int col, int row, double x, double y, double ax,
-                                    double dx) const {
-    const std::size_t at = 2 * (std::size_t(row) * width + col);
-    if (targets.st) {
-      // source.apply(x, y) = (a·x + b·y) + c, in the STMap convention.
-      targets.st[at] = float(((ax + source.b * y) + source.c) * targets.inv_width);
-      targets.st[at + 1] = float(1.0 - ((dx + source.e * y) + source.f) * targets.inv_height);
-    }
-    if (targets.motion) {
-      const Vec2 to = moved.apply(x, y);
-      targets.motion[at] = float(to.x - x);
-      targets.motion[at + 1] = float(y - to.y);  // Nuke: v points up
-    }
-  }
-
-  // The same outside the RGBA loop.
-  [[gnu::always_inline]] void write(int col, int row) const {
-    const double x = col + 0.5, y = row + 0.5;
-    write(col, row, x, y, source.a * x, source.d * x);
   }
 };
 

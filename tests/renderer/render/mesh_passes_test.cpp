@@ -1,7 +1,7 @@
 // mesh_passes: the data passes written by the drawing that finds a placed mesh's owners. Without
 // RGBA (draw_mesh_passes) the owners are claim_owners', every owned centre gets its owner's st
 // and motion, the others (0, 0), and the coverage is 1 / 0 by owner with the boundary's exact
-// cells; TrianglePasses evaluates a triangle's maps at a pixel centre.
+// cells; MeshPassTargets::clear puts (0, 0) at one pixel.
 
 #include "renderer/render/mesh_passes.h"
 
@@ -45,36 +45,18 @@ Fans fans() {
   return f;
 }
 
-TEST(MeshPasses, TrianglePassesEvaluateTheTrianglesMapsAtTheCentre) {
-  const Fans f = fans();
-  const DeformedMesh deformed = place_mesh(f.mesh, f.canvas, kWidth, kHeight, true, {}, {});
-  std::vector<float> st(2 * kWidth * kHeight, -1.0f), motion(st);
+TEST(MeshPasses, ClearPutsZeroIntoStAndMotionAtOnePixel) {
+  std::vector<float> st(8, -1.0f), motion(8, -1.0f);
   MeshPassTargets targets;
   targets.st = st.data();
   targets.motion = motion.data();
-  targets.next = f.next;
-  targets.inv_width = 1.0 / 64;
-  targets.inv_height = 1.0 / 48;
-  const std::int32_t key = deformed.snapped[3].key;
-  const TrianglePasses passes(targets, deformed, f.source, key);
-  passes.write(17, 40);
-  const Affine to_source = deformed.map_to(f.source, key), to_next = deformed.map_to(f.next, key);
-  const Vec2 x = to_source.apply(17.5, 40.5), y = to_next.apply(17.5, 40.5);
-  const std::size_t at = 2 * (40 * kWidth + 17);
-  EXPECT_EQ(st[at], float(x.x * targets.inv_width));
-  EXPECT_EQ(st[at + 1], float(1.0 - x.y * targets.inv_height));
-  EXPECT_EQ(motion[at], float(y.x - 17.5));
-  EXPECT_EQ(motion[at + 1], float(40.5 - y.y));
-  // Nothing else written; clear() puts (0, 0) into both planes at one pixel.
-  for (std::size_t i = 0; i < st.size(); ++i) {
-    if (i != at && i != at + 1) ASSERT_EQ(st[i], -1.0f);
-  }
-  targets.clear(40 * kWidth + 17);
-  EXPECT_EQ(st[at], 0.0f);
-  EXPECT_EQ(st[at + 1], 0.0f);
-  EXPECT_EQ(motion[at], 0.0f);
-  EXPECT_EQ(motion[at + 1], 0.0f);
-  EXPECT_EQ(st[at + 2], -1.0f);
+  targets.clear(2);
+  EXPECT_EQ(st, (std::vector<float>{-1, -1, -1, -1, 0, 0, -1, -1}));
+  EXPECT_EQ(motion, st);
+  targets.motion = nullptr;  // a plane not wanted is left alone
+  targets.clear(0);
+  EXPECT_EQ(st, (std::vector<float>{0, 0, -1, -1, 0, 0, -1, -1}));
+  EXPECT_EQ(motion, (std::vector<float>{-1, -1, -1, -1, 0, 0, -1, -1}));
 }
 
 TEST(MeshPasses, WithoutRgbaTheOwnersAndEveryPixelsPassesAreWritten) {
