@@ -58,7 +58,11 @@ set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 
 # Warnings for the project's own targets only.
 add_library(morphox_warnings INTERFACE)
-target_compile_options(morphox_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-sign-compare)
+# GCC 12's -Wmissing-field-initializers fires on designated initializers that leave members at
+# their defaults (`{.depth = OutputDepth::half}`), which is how the public option structs are
+# meant to be filled.
+target_compile_options(morphox_warnings
+  INTERFACE -Wall -Wextra -Wpedantic -Wno-sign-compare -Wno-missing-field-initializers)
 
 # The layers (cmake/layers.cmake), checked at configure time and by the test suite.
 include(cmake/layer_rules.cmake)

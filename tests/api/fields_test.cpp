@@ -26,7 +26,7 @@ TEST(ApiFields, TheGridSamplesTheScenesCoordinatesAtPixelCentres) {
   const CoordinateField field({.method = scene.coordinates.method, .cage = scene.cage});
   std::vector<double> c(field.size());
   // The centre is inside the star; the corner outside it, undefined with exterior: clear.
-  for (const auto [x, y] : {std::pair{32, 32}, std::pair{0, 0}}) {
+  for (const auto& [x, y] : {std::pair{32, 32}, std::pair{0, 0}}) {
     const std::size_t pixel = std::size_t(y) * grid.width + x;
     const bool inside = x == 32;
     EXPECT_EQ(grid.defined[pixel], inside);

@@ -3,7 +3,7 @@
 // and against the plate size at n = 64, for each coordinate method, and the 4K / n = 1024 case
 // (docs/performance.md, scale rows). Peak memory is the process's (getrusage), so run one case per
 // process:
-//   morphox_bench --benchmark_format=json \
+//   morphox_bench --benchmark_format=json
 //     --benchmark_filter='scale_case/mean_value_clear/n:1024/plate:1080/'
 
 #include <sys/resource.h>

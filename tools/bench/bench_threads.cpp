@@ -37,7 +37,7 @@ const Image& frame_4k() {
 // Args: encoder threads.
 void BM_WriteFrameExr4kHalfZip(benchmark::State& state) {
   const Image& image = frame_4k();
-  FrameWriteSettings settings{OutputDepth::half, {24, 1}};
+  FrameWriteSettings settings{.depth = OutputDepth::half, .fps = {24, 1}};
   settings.encoder_threads = int(state.range(0));
   const std::string path = scratch_file("write_frame.exr");
   for (auto _ : state) write_frame(path, image, settings);

@@ -78,7 +78,9 @@ TEST(CompressionIo, EveryExrMethodRoundTrips) {
   const Image frame = test_frame();
   // `none` is the reference: the frame exactly as half.
   FrameWriteSettings settings{
-      OutputDepth::half, {24, 1}, Compression{Compression::Format::exr, ExrCompression::none}};
+      .depth = OutputDepth::half,
+      .fps = {24, 1},
+      .compression = Compression{Compression::Format::exr, ExrCompression::none}};
   ASSERT_TRUE(write_frame(dir.file("none.exr"), frame, settings));
   const std::vector<float> exact = read_back(dir.file("none.exr")).pixels;
   for (const EnumName<ExrCompression>& n : exr_compression_names) {
@@ -89,7 +91,9 @@ TEST(CompressionIo, EveryExrMethodRoundTrips) {
       ASSERT_TRUE(write_frame(path, frame, settings));
       const ReadBack r = read_back(path);
       EXPECT_EQ(r.compression, n.name);
-      if (exr_compression_has_level(n.value)) EXPECT_EQ(r.dwa_level, float(level)) << n.name;
+      if (exr_compression_has_level(n.value)) {
+        EXPECT_EQ(r.dwa_level, float(level)) << n.name;
+      }
       const float error = max_difference(r.pixels, exact);
       switch (n.value) {
         case ExrCompression::b44:

@@ -112,7 +112,9 @@ TEST(DrawMesh, OwnedCentresShowTheirSampleTheRestTheBackgroundTheBoundaryItsCove
     }
     EXPECT_GT(inside, 500);
     EXPECT_GT(outside, 500);
-    if (background[3] == 0.0f) EXPECT_GT(crossed, 100);
+    if (background[3] == 0.0f) {
+      EXPECT_GT(crossed, 100);
+    }
   }
 }
 

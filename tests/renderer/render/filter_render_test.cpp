@@ -359,7 +359,9 @@ TEST(FilterRender, TwiceMagnifiedIsAsSharpAsBicubicWithoutRinging) {
         for (int c = 0; c < 4; ++c) {
           ASSERT_GE(p[c], lo) << x << "," << y;
           ASSERT_LE(p[c], hi) << x << "," << y;
-          if (c < 3) ASSERT_LE(p[c], p[3] + 1e-6f) << x << "," << y;
+          if (c < 3) {
+            ASSERT_LE(p[c], p[3] + 1e-6f) << x << "," << y;
+          }
         }
       }
     }

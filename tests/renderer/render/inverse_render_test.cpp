@@ -100,8 +100,11 @@ TEST(InverseRender, HarmonicDrawsOnlyThePosePolygonsInterior) {
       const bool in = point_in_polygon(pose, Vec2{x + 0.5, y + 0.5});
       const float alpha = out.at(x, y)[3];
       // Centres outside the polygon get at most the antialiased edge, centres inside at least.
-      if (!in) ASSERT_LT(alpha, 1.0f) << x << "," << y;
-      if (in) ASSERT_GT(alpha, 0.0f) << x << "," << y;
+      if (in) {
+        ASSERT_GT(alpha, 0.0f) << x << "," << y;
+      } else {
+        ASSERT_LT(alpha, 1.0f) << x << "," << y;
+      }
       drawn += alpha == 1.0f;
     }
   }

@@ -144,8 +144,8 @@ TEST(Sequence, EncoderThreadsDoNotChangeAByte) {
   for (const std::string name : {"h.exr", "f.exr", "l.exr", "p.png"}) {
     std::string first;
     for (int threads : {1, 2, 4}) {
-      FrameWriteSettings settings{name == "f.exr" ? OutputDepth::float32 : OutputDepth::half,
-                                  {24, 1}};
+      FrameWriteSettings settings{
+          .depth = name == "f.exr" ? OutputDepth::float32 : OutputDepth::half, .fps = {24, 1}};
       if (name == "p.png") settings.depth = OutputDepth::uint8;
       settings.encoder_threads = threads;
       const std::string path = dir.file(std::to_string(threads) + name);
@@ -241,7 +241,7 @@ TEST(Sequence, PngIsSrgbAndExrIsLinearPremultiplied) {
   const float opaque[4] = {1.0f, 0.0f, 0.0f, 1.0f};
   std::copy(opaque, opaque + 4, image.at(1, 0));
   write_frame(dir.file("p.png"), image, {});
-  write_frame(dir.file("p.exr"), image, {OutputDepth::float32, {24, 1}});
+  write_frame(dir.file("p.exr"), image, {.depth = OutputDepth::float32, .fps = {24, 1}});
   const Image png = read_source_image(dir.file("p.png"));
   const Image exr = read_source_image(dir.file("p.exr"));
   // Linear 0.214 is sRGB 0.5 (8-bit 128): round trip through 8 bits stays within 1/255.

@@ -41,7 +41,9 @@ TEST(CageRegions, RequiredCellsCoverTheMarginAndTheOutlineStaysWithinItsGap) {
         if (nearest + kRootTwo / (2 * kFine) <= margin) {
           ASSERT_TRUE(regions->required.in(x, y)) << x << "," << y;
         }
-        if (regions->required.in(x, y)) ASSERT_TRUE(regions->outline.in(x, y)) << x << "," << y;
+        if (regions->required.in(x, y)) {
+          ASSERT_TRUE(regions->outline.in(x, y)) << x << "," << y;
+        }
         if (regions->outline.in(x, y)) {
           ASSERT_LE(nearest, margin + gap + kRootTwo / kFine + 1e-9) << x << "," << y;
           const int bx = x / lattice * lattice, by = y / lattice * lattice;

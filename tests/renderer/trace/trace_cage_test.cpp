@@ -81,7 +81,9 @@ void expect_minimum_edge(const Image& image, const TraceOptions& options, bool c
     EXPECT_EQ(v.x / cage.lattice, std::round(v.x / cage.lattice));
     EXPECT_EQ(v.y / cage.lattice, std::round(v.y / cage.lattice));
   }
-  if (options.vertices) EXPECT_EQ(int(cage.vertices.size()), *options.vertices);
+  if (options.vertices) {
+    EXPECT_EQ(int(cage.vertices.size()), *options.vertices);
+  }
   if (check_bounds) {
     expect_cage_bounds(cage.vertices, image, options.alpha, options.margin,
                        options.margin + cage.tolerance + 1.0);
@@ -375,14 +377,14 @@ TEST(TraceCage, EightAndSixteenBitFiles) {
   }
   image.at(30, 12)[3] = 200.0f / 65535.0f;
   image.at(34, 25)[3] = 100.0f / 65535.0f;
-  write_frame(dir.file("a16.png"), image, {OutputDepth::uint16, {24, 1}});
+  write_frame(dir.file("a16.png"), image, {.depth = OutputDepth::uint16, .fps = {24, 1}});
   const Image read16 = read_source_image(dir.file("a16.png"));
   const TracedCage c16 = trace_cage(read16, {});
   EXPECT_TRUE(point_in_polygon(c16.vertices, {30.5, 12.5}));
   EXPECT_FALSE(point_in_polygon(c16.vertices, {34.5, 25.5}));
   expect_cage_bounds(c16.vertices, read16, kVisibleAlpha, 4.0, 6.0);
 
-  write_frame(dir.file("a8.png"), image, {OutputDepth::uint8, {24, 1}});
+  write_frame(dir.file("a8.png"), image, {.depth = OutputDepth::uint8, .fps = {24, 1}});
   const Image read8 = read_source_image(dir.file("a8.png"));
   const TracedCage c8 = trace_cage(read8, {});
   EXPECT_EQ(c8.visible_pixels, 12 * 16 + 1);

@@ -19,7 +19,7 @@ SceneLoadResult traced_scene(const TempDir& dir, const std::string& cage_text,
                              const std::string& keys = "[{frame: 1, pose: rest}]",
                              const Image& image = testing::alpha_image(72, 64,
                                                                        testing::blob(36, 32, 18))) {
-  write_frame(dir.file("shape.png"), image, {OutputDepth::uint8, {24, 1}});
+  write_frame(dir.file("shape.png"), image, {.depth = OutputDepth::uint8, .fps = {24, 1}});
   const std::string text = "morphox: 1\nimage: shape.png\ncage: " + cage_text +
                            "\ncoordinates: {exterior: clear}\n"
                            "timeline: {keys: " +
