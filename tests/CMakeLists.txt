@@ -103,6 +103,8 @@ morphox_add_test_layer(morphox_tests_trace FOLDER renderer/trace SOURCES
   traced_scene_test.cpp)
 morphox_add_test_layer(morphox_tests_overlay FOLDER renderer/overlay SOURCES
   overlay_test.cpp)
+morphox_add_test_layer(morphox_tests_composite FOLDER renderer/composite SOURCES
+  cryptomatte_test.cpp)
 morphox_add_test_layer(morphox_tests_raster FOLDER renderer/raster SOURCES
   adaptive_filter_test.cpp
   ewa_test.cpp
@@ -176,8 +178,8 @@ add_executable(morphox_tests test_environment.cpp)
 target_link_libraries(morphox_tests PRIVATE
   morphox_tests_core morphox_tests_scene morphox_tests_mesh morphox_tests_coordinates
   morphox_tests_deform morphox_tests_image morphox_tests_trace morphox_tests_overlay
-  morphox_tests_raster morphox_tests_cache morphox_tests_render morphox_tests_inspect
-  morphox_tests_preview morphox_tests_api morphox_tests_tools morphox_tests_faults
+  morphox_tests_composite morphox_tests_raster morphox_tests_cache morphox_tests_render
+  morphox_tests_inspect morphox_tests_preview morphox_tests_api morphox_tests_tools morphox_tests_faults
   GTest::gtest_main)
 add_dependencies(morphox_tests morphox morphox_make_examples)
 # The tests call image_io.h, which loads the OIIO module from beside the test executable.
