@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "core/output_target.h"
 #include "morphox/files.h"
 
 namespace morphox {
@@ -139,22 +140,22 @@ void remove_quietly(const std::string& path) {
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
   const std::string target = path.string();
-  const std::string temp = temp_path_beside(target);
+  StagedOutput output(target, /*sequential=*/true);
+  if (!output.problem().empty()) throw std::runtime_error(output.problem());
   std::string problem;
-  {
+  if (output.target().kind == OutputKind::stream) {
+    // Nothing to stage: the bytes are already whole.
+    problem = write_to_stream(output.target(), bytes);
+  } else {
     // A temp file that cannot be created (no such folder) is left to the rename to explain.
-    std::ofstream out(temp, std::ios::binary);
+    std::ofstream out(output.write_path(), std::ios::binary);
     if (out) {
       errno = 0;
       out.write(bytes.data(), std::streamsize(bytes.size()));
       out.close();
       if (!out) problem = errno != 0 ? std::strerror(errno) : "write failed";
     }
-  }
-  if (problem.empty()) {
-    problem = rename_into_place(temp, target);
-  } else {
-    remove_quietly(temp);
+    if (problem.empty()) problem = output.commit();  // else the temp goes with `output`
   }
   if (!problem.empty()) throw std::runtime_error("cannot write '" + target + "': " + problem);
 }

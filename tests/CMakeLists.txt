@@ -42,6 +42,7 @@ morphox_add_test_layer(morphox_tests_core FOLDER core SOURCES
   geometry_test.cpp
   memory_policy_test.cpp
   ordered_sum_test.cpp
+  output_target_test.cpp
   parallel_test.cpp
   polygon_test.cpp)
 morphox_add_test_layer(morphox_tests_scene FOLDER scene SOURCES
