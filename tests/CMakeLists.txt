@@ -91,6 +91,7 @@ morphox_add_test_layer(morphox_tests_deform FOLDER renderer/deform SOURCES
 morphox_add_test_layer(morphox_tests_image FOLDER renderer/image READS_FILES SOURCES
   direct_io_test.cpp
   exr_file_test.cpp
+  frame_file_test.cpp
   gif_timing_test.cpp
   image_header_test.cpp
   image_io_test.cpp

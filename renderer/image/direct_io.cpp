@@ -7,13 +7,12 @@
 #include <fstream>
 #include <vector>
 
-#include "core/atomic_file.h"
+#include "core/output_format.h"
 #include "renderer/image/display_encoding.h"
 #include "renderer/image/exr_file.h"
 #include "renderer/image/frame_file.h"
 #include "renderer/image/png_file.h"
 #include "renderer/image/transfer_function.h"
-#include "core/output_format.h"
 
 // Each step mirrors image_io.cpp's OIIO calls (read as float with unassociated alpha kept,
 // expand to RGBA, colorconvert the colour channels, premultiply), so that the two paths agree
@@ -95,24 +94,25 @@ std::optional<Image> read_exr_source(const std::string& path, const std::string&
   return read_exr(path);
 }
 
-// write_png / write_exr into a temp file beside `path`, renamed into place unless cancelled.
+// write_png / write_exr into the staged output for `path` (a temp file beside it, or a stream
+// itself for the sequential PNG encoder), committed unless cancelled.
 template <typename Write>
-bool write_atomically(const std::string& path, const std::atomic<bool>* cancel, Write&& write) {
-  const std::string temp = temp_path_beside(path);
+bool write_staged(const std::string& path, bool sequential, const std::atomic<bool>* cancel,
+                  Write&& write) {
+  StagedOutput output(path, sequential);
+  check_frame_output(output);
+  const std::string& temp = output.write_path();
   try {
     write(temp);
   } catch (const ImageIoError& e) {
-    remove_quietly(temp);
+    output.abandon();
     // Name the frame's path rather than the temp file's, which is gone.
     std::string reason = e.what();
     const std::string prefix = "cannot write '" + temp + "': ";
     if (reason.starts_with(prefix)) reason.erase(0, prefix.size());
     throw ImageIoError("cannot write '" + path + "': " + reason);
-  } catch (...) {
-    remove_quietly(temp);
-    throw;
   }
-  return finish_frame_file(temp, path, cancel);
+  return finish_frame_file(output, cancel);
 }
 
 void write_png_frame(const std::string& temp, const Image& image, const FrameWriteSettings& s,
@@ -201,7 +201,8 @@ bool write_frame(const std::string& path, const Image& image, const FrameWriteSe
   }
   const std::optional<Compression> compression = compression_for_output(path, settings.compression);
   if (!compression) throw ImageIoError(path + ": no compression for '" + ext + "'");
-  return write_atomically(path, cancel, [&](const std::string& temp) {
+  // libpng writes front to back; OpenEXR seeks back to its offset table.
+  return write_staged(path, /*sequential=*/!exr, cancel, [&](const std::string& temp) {
     if (exr) {
       write_exr_frame(temp, image, settings, *compression, layers);
     } else {

@@ -1,18 +1,24 @@
 #include "renderer/image/frame_file.h"
 
-#include "core/atomic_file.h"
 #include "renderer/image/image_io.h"
 
 namespace morphox {
 
-bool finish_frame_file(const std::string& temp, const std::string& path,
-                       const std::atomic<bool>* cancel) {
+void check_frame_output(const StagedOutput& output) {
+  if (!output.problem().empty()) throw ImageIoError(output.problem());
+}
+
+bool finish_frame_file(StagedOutput& output, const std::atomic<bool>* cancel) {
   if (cancel && cancel->load()) {
-    remove_quietly(temp);
+    output.abandon();
     return false;
   }
-  if (const std::string problem = rename_into_place(temp, path); !problem.empty()) {
-    throw ImageIoError("cannot rename '" + temp + "' to '" + path + "': " + problem);
+  const std::string temp = output.write_path();
+  if (const std::string problem = output.commit(); !problem.empty()) {
+    const std::string& path = output.target().final_path;
+    throw ImageIoError(output.target().kind == OutputKind::file
+                           ? "cannot rename '" + temp + "' to '" + path + "': " + problem
+                           : "cannot write '" + path + "': " + problem);
   }
   return true;
 }

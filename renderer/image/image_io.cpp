@@ -16,7 +16,6 @@
 #include <filesystem>
 #include <vector>
 
-#include "core/atomic_file.h"
 #include "core/output_format.h"
 #include "renderer/image/display_encoding.h"
 #include "renderer/image/frame_file.h"
@@ -286,18 +285,19 @@ bool write_frame(const std::string& path, const Image& image, const FrameWriteSe
     buf.set_write_format(eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16);
   }
 
-  const std::string temp = temp_path_beside(path);
+  // OIIO's writers may seek (TIFF, OpenEXR): a stream gets the file once it is whole.
+  StagedOutput output(path, /*sequential=*/false);
+  check_frame_output(output);
+  const std::string& temp = output.write_path();
   buf.threads(std::max(1, settings.encoder_threads));
   // OpenEXR compresses on its own pool, sized when the writer opens; -1 = the calling thread.
   if (exr) {
     OIIO::attribute("exr_threads", settings.encoder_threads > 1 ? settings.encoder_threads : -1);
   }
   if (!buf.write(temp, OIIO::TypeUnknown, format)) {
-    std::string err = buf.geterror();
-    remove_quietly(temp);
-    throw ImageIoError("cannot write '" + path + "': " + err);
+    throw ImageIoError("cannot write '" + path + "': " + buf.geterror());
   }
-  return finish_frame_file(temp, path, cancel);
+  return finish_frame_file(output, cancel);
 }
 
 void write_animated_gif(const std::string& path, int width, int height, int count, Rational fps,
@@ -310,10 +310,13 @@ void write_animated_gif(const std::string& path, int width, int height, int coun
   const int rate[2] = {fps.numerator, fps.denominator};
   spec.attribute("FramesPerSecond", OIIO::TypeRational, rate);
   spec.attribute("oiio:Movie", 1);
-  const std::string temp = temp_path_beside(path);
+  // The frame delays are patched into the finished file: a stream gets it once it is whole.
+  StagedOutput output(path, /*sequential=*/false);
+  check_frame_output(output);
+  const std::string& temp = output.write_path();
   auto fail = [&](const std::string& why) {
     out.reset();
-    remove_quietly(temp);
+    output.abandon();
     throw ImageIoError("cannot write '" + path + "': " + why);
   };
   for (int i = 0; i < count; ++i) {
@@ -322,7 +325,7 @@ void write_animated_gif(const std::string& path, int width, int height, int coun
       frame = frame_at(i);
     } catch (...) {  // e.g. cancelled: no partial GIF may stay behind
       out.reset();
-      remove_quietly(temp);
+      output.abandon();
       throw;
     }
     if (frame.width() != width || frame.height() != height) fail("frames differ in size");
@@ -339,9 +342,7 @@ void write_animated_gif(const std::string& path, int width, int height, int coun
       !problem.empty()) {
     fail("frame delays: " + problem);
   }
-  if (const std::string problem = rename_into_place(temp, path); !problem.empty()) {
-    throw ImageIoError("cannot rename '" + temp + "' to '" + path + "': " + problem);
-  }
+  finish_frame_file(output, nullptr);
 }
 
 }  // namespace oiio_module

@@ -15,8 +15,6 @@
 #include <sstream>
 #include <vector>
 
-#include "core/atomic_file.h"
-
 extern char** environ;
 
 namespace morphox {
@@ -79,7 +77,8 @@ std::string to_srgb8_rgb(const Image& image) {
 
 VideoPipe::VideoPipe(const std::string& ffmpeg, const std::string& path, int width, int height,
                      Rational fps)
-    : path_(path), temp_(temp_path_beside(path)), width_(width), height_(height) {
+    : path_(path), output_(path, /*sequential=*/false), width_(width), height_(height) {
+  if (!output_.problem().empty()) throw VideoError(output_.problem());
   // A dying ffmpeg must surface as a write error, not kill this process.
   std::signal(SIGPIPE, SIG_IGN);
   const std::string ext = lower_extension(path);
@@ -96,7 +95,7 @@ VideoPipe::VideoPipe(const std::string& ffmpeg, const std::string& path, int wid
     args.insert(args.end(), {"-c:v", "libx264", "-preset", "veryfast", "-crf", "18"});
     if (ext == ".mp4" || ext == ".mov") args.insert(args.end(), {"-movflags", "+faststart"});
   }
-  args.push_back(temp_);
+  args.push_back(output_.write_path());
 
   int fds[2];
   if (::pipe(fds) != 0)
@@ -127,7 +126,7 @@ VideoPipe::~VideoPipe() {
     int status = 0;
     while (::waitpid(child_, &status, 0) < 0 && errno == EINTR) {
     }
-    remove_quietly(temp_);
+    output_.abandon();
   }
 }
 
@@ -160,12 +159,13 @@ void VideoPipe::finish() {
   }
   child_ = -1;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    remove_quietly(temp_);
+    output_.abandon();
     throw VideoError("ffmpeg failed to write '" + path_ + "' (exit status " +
                      std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
   }
-  if (const std::string problem = rename_into_place(temp_, path_); !problem.empty()) {
-    throw VideoError("cannot rename '" + temp_ + "' to '" + path_ + "': " + problem);
+  const std::string temp = output_.write_path();
+  if (const std::string problem = output_.commit(); !problem.empty()) {
+    throw VideoError("cannot write '" + path_ + "' (from '" + temp + "'): " + problem);
   }
 }
 

@@ -1,12 +1,15 @@
 #pragma once
 /// Videos through the `ffmpeg` program (docs/preview.md): frames are piped to it as raw 8-bit
 /// sRGB, never written to disk first. ffmpeg writes a temp name beside the output, renamed
-/// into place once it exits cleanly.
+/// into place once it exits cleanly (core/output_target.h: for a FIFO or a character device,
+/// a temp file in the system's temp folder, copied into it, as MP4 seeks back to its index).
 
 #include <sys/types.h>
+
 #include <stdexcept>
 #include <string>
 
+#include "core/output_target.h"
 #include "morphox/errors.h"
 #include "morphox/image.h"
 #include "morphox/preview.h"
@@ -21,7 +24,8 @@ bool is_video_path(const std::string& path);
 
 class VideoPipe {
  public:
-  /// Starts `ffmpeg` encoding width × height frames at `fps` into `path`.
+  /// Starts `ffmpeg` encoding width × height frames at `fps` into `path`; throws VideoError
+  /// first if `path` cannot be written (a directory, a block device, a socket).
   VideoPipe(const std::string& ffmpeg, const std::string& path, int width, int height,
             Rational fps);
   /// Without finish(): stops ffmpeg and removes its temp file.
@@ -38,7 +42,7 @@ class VideoPipe {
  private:
   void stop();
   std::string path_;
-  std::string temp_;
+  StagedOutput output_;
   int width_ = 0;
   int height_ = 0;
   int input_ = -1;  // the write end of ffmpeg's standard input
