@@ -165,6 +165,7 @@ morphox_add_test_layer(morphox_tests_tools FOLDER tools READS_FILES SOURCES
   cli_keys_test.cpp
   cli_memory_test.cpp
   cli_ocio_test.cpp
+  cli_outputs_test.cpp
   cli_preview_test.cpp
   cli_test.cpp
   cli_trace_test.cpp

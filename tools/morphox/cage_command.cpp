@@ -79,7 +79,7 @@ Command add_cage_command(CLI::App& app) {
       ->excludes(vertices);
   sub->add_flag("--largest", o->trace.largest, "Trace only the largest shape (else all, bridged)");
   sub->add_option("-o,--output", o->output,
-                  "Write the cage here (\"x y\" lines, as coords --cage)");
+                  "Write the cage here (\"x y\" lines, as coords --cage; - = standard output)");
   sub->add_flag("--yaml", o->yaml, "Print a 'cage: [...]' line for a scene instead");
   sub->add_option("--preview", o->preview, "Also draw the cage, vertices numbered, over the image");
   return [o] { return run_cage(*o); };

@@ -84,6 +84,12 @@ bool trace_image_or_report(const std::string& image, const TraceOptions& options
 }
 
 bool write_text_or_report(const std::string& path, const std::string& text) {
+  if (path == "-") {
+    std::cout << text << std::flush;
+    if (std::cout) return true;
+    print_error("cannot write the standard output");
+    return false;
+  }
   try {
     write_file_atomically(path, text);
     return true;

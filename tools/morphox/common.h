@@ -54,8 +54,9 @@ std::string cage_points_text(const std::vector<Vec2>& cage);
 bool trace_image_or_report(const std::string& image, const TraceOptions& options, Image& source,
                            TracedCage& cage);
 
-/// Writes `text` to `path` under a temp name renamed into place; prints the problem and
-/// returns false on failure.
+/// Writes `text` to `path` ("-" = standard output) as write_file_atomically does (a temp
+/// name renamed onto a regular file or a link's target, a FIFO or device written in place);
+/// prints the problem and returns false on failure (a directory, a socket, a block device).
 bool write_text_or_report(const std::string& path, const std::string& text);
 
 /// Prints `morphox: error: message` to stderr.

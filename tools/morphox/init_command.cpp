@@ -102,7 +102,8 @@ std::string starter_scene(const InitOptions& o, const std::string& image_path, c
 }
 
 int run_init(const InitOptions& o) {
-  if (!o.force && fs::exists(o.output)) {
+  const bool to_standard_output = o.output == "-";
+  if (!o.force && !to_standard_output && fs::exists(o.output)) {
     print_error("'" + o.output + "' exists (use --force to replace it)");
     return kExitUsage;
   }
@@ -121,9 +122,10 @@ int run_init(const InitOptions& o) {
   if (!write_text_or_report(o.output, starter_scene(o, image_path, source, cage))) {
     return kExitFailure;
   }
-  std::cerr << "morphox: wrote " << o.output << " (" << cage.vertices.size()
-            << "-vertex traced cage, 48 frames); render it with: morphox render " << o.output
-            << "\n";
+  std::cerr << "morphox: wrote " << (to_standard_output ? "the scene" : o.output) << " ("
+            << cage.vertices.size() << "-vertex traced cage, 48 frames)";
+  if (!to_standard_output) std::cerr << "; render it with: morphox render " << o.output;
+  std::cerr << "\n";
   return kExitOk;
 }
 
@@ -133,7 +135,8 @@ Command add_init_command(CLI::App& app) {
   auto o = std::make_shared<InitOptions>();
   CLI::App* sub = app.add_subcommand("init", "Write a commented starter scene for an image");
   sub->add_option("image", o->image, "The image to animate")->required();
-  sub->add_option("-o,--output", o->output, "The scene file to write")->capture_default_str();
+  sub->add_option("-o,--output", o->output, "The scene file to write (- = standard output)")
+      ->capture_default_str();
   sub->add_option("--vertices", o->vertices, "Vertices of the traced cage")->capture_default_str();
   sub->add_option("--margin", o->margin, "Clearance of the cage around the image, px")
       ->capture_default_str();
