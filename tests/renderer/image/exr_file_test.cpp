@@ -30,19 +30,24 @@ namespace {
 using testing::TempDir;
 
 // Writes `path` under a file-size limit of `limit` bytes in a child process (SIGXFSZ ignored,
-// so write() fails with EFBIG) and exits 3 with the error on stderr, 0 if nothing failed.
+// so write() fails with EFBIG) and exits 3 with the error on stderr, 0 if nothing failed. The
+// child (a rerun of the test, death_test_style threadsafe) removes its own copy of the test's
+// folder `dir` first: it leaves by _Exit, without destructors.
 void write_limited(const std::string& path, const ExrWriteHeader& header,
-                   const std::vector<ExrChannel>& channels, rlim_t limit) {
+                   const std::vector<ExrChannel>& channels, rlim_t limit, const TempDir& dir) {
   std::signal(SIGXFSZ, SIG_IGN);
   const rlimit fsize{limit, limit};
   setrlimit(RLIMIT_FSIZE, &fsize);
+  int code = 0;
   try {
     write_exr(path, header, channels);
   } catch (const ImageIoError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    std::_Exit(3);
+    code = 3;
   }
-  std::_Exit(0);
+  std::error_code ignored;
+  std::filesystem::remove_all(dir.path(), ignored);
+  std::_Exit(code);
 }
 
 TEST(ExrFile, FramesSayTheirPrimariesAndWhitePoint) {
@@ -93,12 +98,12 @@ TEST(ExrFileDeathTest, AFileSystemRefusingTheLastBytesIsReportedNamingTheFile) {
   const std::string path = dir.file("limited.exr");
   // One byte short: only the final flush fails. Half: the pixels themselves.
   for (const rlim_t limit : {size - 1, size / 2}) {
-    EXPECT_EXIT(write_limited(path, header, channels, limit), ::testing::ExitedWithCode(3),
+    EXPECT_EXIT(write_limited(path, header, channels, limit, dir), ::testing::ExitedWithCode(3),
                 "cannot write '.*limited\\.exr': File too large")
         << "limit " << limit << " of " << size;
   }
   // The full size is enough: the same writer then succeeds.
-  EXPECT_EXIT(write_limited(path, header, channels, size), ::testing::ExitedWithCode(0), "");
+  EXPECT_EXIT(write_limited(path, header, channels, size, dir), ::testing::ExitedWithCode(0), "");
 }
 
 }  // namespace
