@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "morphox/load.h"
 #include "renderer/image/image_io.h"
 #include "renderer/overlay/overlay.h"
 #include "renderer/trace/cell_grid.h"
@@ -266,10 +267,54 @@ TEST(CliInit, WritesAStarterSceneThatRendersAsWritten) {
     EXPECT_TRUE(
         std::filesystem::exists(dir.path() / "anim/out" / ("art." + std::string(f) + ".png")));
   }
-  // Frame 1 is the rest pose: the image itself.
+  // Frame 1 is the rest pose: the image itself, where the canvas places it.
   const Image rest = read_source_image(dir.file("anim/out/art.0001.png"));
   const Image source = read_source_image(dir.file("art.png"));
-  EXPECT_LE(max_abs_difference(rest, source), 1e-6);
+  const Scene loaded = load_scene(scene);
+  const int ox = int(loaded.canvas.offset.x), oy = int(loaded.canvas.offset.y);
+  double worst = 0;
+  for (int y = 0; y < rest.height(); ++y) {
+    for (int x = 0; x < rest.width(); ++x) {
+      const bool inside = x >= ox && y >= oy && x < ox + source.width() && y < oy + source.height();
+      for (int c = 0; c < 4; ++c) {
+        const float expected = inside ? source.at(x - ox, y - oy)[c] : 0.0f;
+        worst = std::max(worst, double(std::abs(rest.at(x, y)[c] - expected)));
+      }
+    }
+  }
+  EXPECT_LE(worst, 1e-6);
+}
+
+// A shape that fills its image: the squash, the stretch and the turn leave the image, so init
+// grows the canvas and no frame draws on its outermost pixels (nothing is cut off).
+TEST(CliInit, TheStarterAnimationStaysOnItsCanvas) {
+  TempDir dir;
+  write_frame(dir.file("wide.png"), alpha_image(96, 48, blob(48, 24, 23)), {});
+  const std::string scene = dir.file("scene.yaml");
+  CommandResult r = run_cli("init " + dir.file("wide.png") + " -o " + scene, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = slurp(scene);
+  EXPECT_NE(text.find("\ncanvas: {size: ["), std::string::npos) << text;
+  r = run_cli("render " + scene + " -q", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Scene loaded = load_scene(scene);
+  ASSERT_TRUE(loaded.canvas.size.has_value());
+  ASSERT_GT((*loaded.canvas.size)[1], 48) << text;  // the stretch rises above the image
+  ASSERT_GT(loaded.canvas.offset.y, 0.0) << text;
+  int frames = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path() / "out")) {
+    const Image frame = read_source_image(entry.path().string());
+    ++frames;
+    float edge = 0;
+    for (int x = 0; x < frame.width(); ++x) {
+      edge = std::max({edge, frame.at(x, 0)[3], frame.at(x, frame.height() - 1)[3]});
+    }
+    for (int y = 0; y < frame.height(); ++y) {
+      edge = std::max({edge, frame.at(0, y)[3], frame.at(frame.width() - 1, y)[3]});
+    }
+    EXPECT_EQ(edge, 0.0f) << entry.path();
+  }
+  EXPECT_EQ(frames, 48);
 }
 
 }  // namespace

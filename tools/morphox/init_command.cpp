@@ -8,6 +8,8 @@
 #include <memory>
 #include <sstream>
 
+#include "morphox/load.h"
+#include "morphox/poses.h"
 #include "morphox/trace.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
@@ -35,8 +37,39 @@ std::string point(Vec2 p) {
   return "[" + rounded_number(p.x) + ", " + rounded_number(p.y) + "]";
 }
 
+// The canvas lines of the starter scene: none when every frame's cage stays on the image, else
+// a canvas grown (and offset) to hold them all with `kRoom` px to spare.
+struct StarterCanvas {
+  int width = 0;
+  int height = 0;
+  Vec2 offset;
+  bool grown = false;
+};
+
+// Pixels kept clear around the animation: the antialiased edge and a little air.
+constexpr int kRoom = 2;
+
+// The canvas that holds every frame of `scene`: with `exterior: clear` nothing is drawn
+// outside the cage, so the cages of all frames bound what is drawn.
+StarterCanvas canvas_holding(const Scene& scene, int width, int height) {
+  const PoseTimeline timeline(scene);
+  double x0 = 0, y0 = 0, x1 = width, y1 = height;
+  for (const int frame : scene.timeline.frames) {
+    for (const Vec2 v : timeline.pose_at(frame)) {
+      x0 = std::min(x0, std::floor(v.x) - kRoom);
+      y0 = std::min(y0, std::floor(v.y) - kRoom);
+      x1 = std::max(x1, std::ceil(v.x) + kRoom);
+      y1 = std::max(y1, std::ceil(v.y) + kRoom);
+    }
+  }
+  StarterCanvas canvas{int(x1 - x0), int(y1 - y0), {0.0 - x0, 0.0 - y0}, false};  // no −0
+  canvas.grown = canvas.width != width || canvas.height != height;
+  return canvas;
+}
+
 std::string starter_scene(const InitOptions& o, const std::string& image_path, const Image& source,
-                          const TracedCage& cage) {
+                          const TracedCage& cage, const std::string& cage_value,
+                          const StarterCanvas& canvas) {
   // Squash and stretch stand on the shape's bottom; the turn leans about the same point.
   Vec2 lo = cage.vertices.front(), hi = lo;
   for (const Vec2 v : cage.vertices) {
@@ -62,9 +95,15 @@ std::string starter_scene(const InitOptions& o, const std::string& image_path, c
     << " --preview cage.png`\n"
     << "# draws it with its vertex numbers (for `move:` and groups); `--yaml` prints it as a\n"
     << "# list to paste here instead, to keep it fixed.\n"
-    << "cage: {trace: {margin: " << rounded_number(o.margin) << ", vertices: " << o.vertices
-    << "}}\n"
-    << "\n"
+    << "cage: " << cage_value << "\n"
+    << "\n";
+  if (canvas.grown) {
+    s << "# Room for the squash, the stretch and the turn: every frame stays on the canvas.\n"
+      << "canvas: {size: [" << canvas.width << ", " << canvas.height
+      << "], offset: " << point(canvas.offset) << "}\n"
+      << "\n";
+  }
+  s
     << "coordinates:\n"
     << "  method: mean-value    # or harmonic, green\n"
     << "  exterior: clear       # draw nothing outside the cage\n"
@@ -117,9 +156,25 @@ int run_init(const InitOptions& o) {
   const fs::path scene_dir = fs::absolute(o.output).parent_path();
   const std::string image_path =
       fs::absolute(o.image).lexically_normal().lexically_relative(scene_dir).string();
+  // The canvas from the animation itself: the scene with this cage written out, loaded and
+  // played (the written scene traces the same cage from the same image).
+  std::ostringstream cage_list;
+  cage_list.precision(17);
+  cage_list << "[";
+  for (std::size_t i = 0; i < cage.vertices.size(); ++i) {
+    cage_list << (i ? ", " : "") << "[" << cage.vertices[i].x << ", " << cage.vertices[i].y
+              << "]";
+  }
+  cage_list << "]";
+  const std::string origin = (scene_dir / fs::path(o.output).filename()).string();
+  const Scene played = load_scene_string(
+      starter_scene(o, image_path, source, cage, cage_list.str(), {}), origin);
+  const StarterCanvas canvas = canvas_holding(played, source.width(), source.height());
+  const std::string traced = "{trace: {margin: " + rounded_number(o.margin) +
+                             ", vertices: " + std::to_string(o.vertices) + "}}";
   std::error_code ignored;  // a failure shows as the write's error below
   fs::create_directories(scene_dir, ignored);
-  if (!write_text_or_report(o.output, starter_scene(o, image_path, source, cage))) {
+  if (!write_text_or_report(o.output, starter_scene(o, image_path, source, cage, traced, canvas))) {
     return kExitFailure;
   }
   std::cerr << "morphox: wrote " << (to_standard_output ? "the scene" : o.output) << " ("
