@@ -5,8 +5,10 @@ morphox_add_layer(morphox_scene
     easing.cpp
     frame_spec.cpp
     hermite.cpp
+    layers.cpp
     pose_ops.cpp
     read_cage.cpp
+    read_layers.cpp
     read_output.cpp
     read_pose.cpp
     read_settings.cpp

@@ -7,8 +7,7 @@
 namespace morphox::yaml_io {
 namespace {
 
-void read_trace_options(Reader& r, const Entry& e, CageTrace& trace) {
-  const std::string path = "cage.trace";
+void read_trace_options(Reader& r, const Entry& e, const std::string& path, CageTrace& trace) {
   r.record(path, e.where());
   if (e.value.IsNull()) return;  // `trace:` alone: every option at its default
   auto f = r.map(e, path, {"alpha", "margin", "tolerance", "vertices", "largest"});
@@ -26,36 +25,33 @@ void read_trace_options(Reader& r, const Entry& e, CageTrace& trace) {
     if (r.integer(*vertices, path + ".vertices", value)) trace.vertices = value;
   }
   if (const Entry* largest = f->find("largest")) {
-    r.record(path + ".largest", largest->where());
-    const std::string text = largest->value.IsScalar() ? largest->value.Scalar() : "";
-    if (text == "true" || text == "false") {
-      trace.largest = text == "true";
-    } else {
-      r.error(largest->where(),
-              path + ".largest: expected true or false, got " + quoted_scalar(largest->value));
-      r.fail(path + ".largest");
-    }
+    r.boolean(*largest, path + ".largest", trace.largest);
   }
 }
 
 }  // namespace
 
+void read_cage_at(Reader& r, const Entry& e, const std::string& path, std::vector<Vec2>& cage,
+                  SourceLocation& location, std::optional<CageTrace>& trace) {
+  location = e.where();
+  if (!e.value.IsMap()) {
+    if (!r.points(e.value, e.where(), path, cage)) cage.clear();
+    return;
+  }
+  r.record(path, e.where());
+  auto f = r.map(e, path, {"trace"});
+  const Entry* trace_entry = f ? r.required(*f, "trace", path) : nullptr;
+  if (!trace_entry) {
+    r.fail(path);
+    return;
+  }
+  trace.emplace();
+  read_trace_options(r, *trace_entry, join_path(path, "trace"), *trace);
+}
+
 void read_cage(Reader& r, const Entry& e) {
   Scene& scene = r.scene();
-  scene.cage_location = e.where();
-  if (!e.value.IsMap()) {
-    if (!r.points(e.value, e.where(), "cage", scene.cage)) scene.cage.clear();
-    return;
-  }
-  r.record("cage", e.where());
-  auto f = r.map(e, "cage", {"trace"});
-  const Entry* trace = f ? r.required(*f, "trace", "cage") : nullptr;
-  if (!trace) {
-    r.fail("cage");
-    return;
-  }
-  scene.cage_trace.emplace();
-  read_trace_options(r, *trace, *scene.cage_trace);
+  read_cage_at(r, e, "cage", scene.cage, scene.cage_location, scene.cage_trace);
 }
 
 }  // namespace morphox::yaml_io

@@ -64,6 +64,8 @@ bool read_fps(Reader& r, const Entry& e) {
   return true;
 }
 
+}  // namespace
+
 bool read_ease(Reader& r, const Entry& e, const std::string& path, Easing& out) {
   r.record(path, e.where());
   if (e.value.IsScalar()) {
@@ -100,6 +102,8 @@ bool read_ease(Reader& r, const Entry& e, const std::string& path, Easing& out) 
   return r.fail(path);
 }
 
+namespace {
+
 void read_key(Reader& r, const YAML::Node& node, const std::string& path, Key& key) {
   key.location = to_location(node.Mark());
   auto f = r.map(node, key.location, path,
@@ -135,6 +139,15 @@ void read_key(Reader& r, const YAML::Node& node, const std::string& path, Key& k
 
 }  // namespace
 
+void read_keys_at(Reader& r, const Entry& e, const std::string& path, std::vector<Key>& keys) {
+  if (!r.sequence(e, path)) return;
+  for (std::size_t i = 0; i < e.value.size(); ++i) {
+    Key key;
+    read_key(r, e.value[i], index_path(path, i), key);
+    keys.push_back(std::move(key));
+  }
+}
+
 void read_timeline(Reader& r, const Entry& e) {
   auto f = r.map(e, "timeline", {"fps", "frames", "interpolation", "keys"});
   if (!f) return;
@@ -143,15 +156,7 @@ void read_timeline(Reader& r, const Entry& e) {
   if (const Entry* interp = f->find("interpolation")) {
     r.choice(*interp, "timeline.interpolation", t.interpolation);
   }
-  if (const Entry* keys = f->find("keys")) {
-    if (r.sequence(*keys, "timeline.keys")) {
-      for (std::size_t i = 0; i < keys->value.size(); ++i) {
-        Key key;
-        read_key(r, keys->value[i], index_path("timeline.keys", i), key);
-        t.keys.push_back(std::move(key));
-      }
-    }
-  }
+  if (const Entry* keys = f->find("keys")) read_keys_at(r, *keys, "timeline.keys", t.keys);
   if (const Entry* frames = f->find("frames")) {
     const std::string path = "timeline.frames";
     if (r.text(*frames, path, t.frames_spec)) {

@@ -23,6 +23,49 @@ namespace {
 using namespace yaml_io;
 namespace fs = std::filesystem;
 
+// The top level's image, cage, groups, coordinates and sampling: a single-image scene.
+void read_single_image_fields(Reader& r, const Fields& f) {
+  Scene& scene = r.scene();
+  if (const Entry* image = r.required(f, "image", "")) {
+    read_image_at(r, *image, "image", scene.image, scene.image_location);
+  }
+  if (const Entry* colour = f.find("image_colorspace")) {
+    read_colorspace_at(r, *colour, "image_colorspace", scene.image_colorspace);
+  }
+  if (const Entry* cage = r.required(f, "cage", "")) read_cage(r, *cage);
+  if (const Entry* e = f.find("groups")) read_groups(r, *e);
+  if (const Entry* e = f.find("coordinates")) read_coordinates(r, *e);
+  if (const Entry* e = f.find("sampling")) read_sampling(r, *e);
+}
+
+// With `layers:`, what belongs to each layer is an error at its key; so are the timeline's keys
+// and the canvas offset (each layer has its own).
+void refuse_single_image_fields(Reader& r, const Fields& f) {
+  auto refuse = [&](const YAML::Node& key_node, const std::string& path) {
+    r.error(to_location(key_node.Mark()),
+            path +
+                ": belongs to each layer in a scene with 'layers' (give it in the layers "
+                "that need it)");
+    r.fail(path);
+  };
+  for (const char* key :
+       {"image", "image_colorspace", "cage", "groups", "coordinates", "sampling"}) {
+    if (const Entry* e = f.find(key)) refuse(e->key_node, key);
+  }
+  auto refuse_inside = [&](const char* section, const char* key) {
+    const Entry* e = f.find(section);
+    if (!e || !e->value.IsMap()) return;
+    for (auto it = e->value.begin(); it != e->value.end(); ++it) {
+      const YAML::Node key_node = it->first;
+      if (key_node.IsScalar() && key_node.Scalar() == key) {
+        refuse(key_node, std::string(section) + "." + key);
+      }
+    }
+  };
+  refuse_inside("timeline", "keys");
+  refuse_inside("canvas", "offset");
+}
+
 void read_scene(Reader& r, const YAML::Node& root) {
   Scene& scene = r.scene();
   if (!root.IsDefined() || root.IsNull()) {
@@ -32,7 +75,7 @@ void read_scene(Reader& r, const YAML::Node& root) {
   }
   auto f = r.map(root, to_location(root.Mark()), "",
                  {"morphox", "image", "image_colorspace", "canvas", "cage", "groups", "coordinates",
-                  "sampling", "timeline", "output"});
+                  "sampling", "timeline", "output", "layers", "order"});
   if (!f) {
     r.fail("cage");
     return;
@@ -48,44 +91,39 @@ void read_scene(Reader& r, const YAML::Node& root) {
       }
     }
   }
-  if (const Entry* image = r.required(*f, "image", "")) {
-    scene.image_location = image->where();
-    std::string value;
-    if (r.text(*image, "image", value)) {
-      if (value.empty()) {
-        r.error(image->where(), "image: must not be empty");
-        r.fail("image");
-      } else {
-        scene.image = resolve_path(scene.base_dir, value);
-      }
-    }
+  const Entry* layers = f->find("layers");
+  if (layers) {
+    refuse_single_image_fields(r, *f);
+  } else {
+    read_single_image_fields(r, *f);
   }
-  if (const Entry* colour = f->find("image_colorspace")) {
-    std::string value;
-    if (r.text(*colour, "image_colorspace", value)) {
-      if (value.empty()) {
-        r.error(colour->where(),
-                "image_colorspace: must not be empty (leave the key out to use "
-                "the file's own colour space)");
-        r.fail("image_colorspace");
-      } else {
-        scene.image_colorspace = value;
-      }
-    }
-  }
-  if (const Entry* cage = r.required(*f, "cage", "")) read_cage(r, *cage);
   // Sections are read in a fixed order (coordinates before timeline) whatever their order in
   // the file; diagnostics are sorted by position afterwards.
   if (const Entry* e = f->find("canvas")) read_canvas(r, *e);
-  if (const Entry* e = f->find("groups")) read_groups(r, *e);
-  if (const Entry* e = f->find("coordinates")) read_coordinates(r, *e);
-  if (const Entry* e = f->find("sampling")) read_sampling(r, *e);
   if (const Entry* e = f->find("timeline")) read_timeline(r, *e);
   if (const Entry* e = f->find("output")) read_output(r, *e);
+  if (layers) read_layers(r, *layers);
+  if (const Entry* order = f->find("order")) {
+    if (layers) {
+      read_order(r, *order);
+    } else {
+      r.error(to_location(order->key_node.Mark()),
+              "order: is the draw order of layers, but the scene has no 'layers'");
+      r.fail("order");
+    }
+  }
+  if (layers && !scene.locations.contains("canvas.size")) {
+    const Entry* canvas = f->find("canvas");
+    r.error(canvas ? canvas->where() : f->location,
+            std::string(canvas ? "canvas" : "the scene") +
+                ": a scene with layers needs canvas.size ([width, height] or fit): there is no "
+                "single image to take the size from");
+    r.fail("canvas.size");
+  }
 
   // Without `timeline.frames`, the frames from the first key to the last.
   if (!scene.locations.contains("timeline.frames")) {
-    scene.timeline.frames = default_frames(scene.timeline.keys);
+    scene.timeline.frames = scene_default_frames(scene);
   }
 }
 

@@ -199,6 +199,17 @@ bool Reader::text(const Entry& e, const std::string& path, std::string& out) {
   return true;
 }
 
+bool Reader::boolean(const Entry& e, const std::string& path, bool& out) {
+  record(path, e.where());
+  const std::string text = e.value.IsScalar() ? e.value.Scalar() : "";
+  if (text != "true" && text != "false") {
+    error(e.where(), path + ": expected true or false, got " + quoted_scalar(e.value));
+    return fail(path);
+  }
+  out = text == "true";
+  return true;
+}
+
 bool Reader::vec2(const YAML::Node& node, SourceLocation at, const std::string& path, Vec2& out) {
   record(path, at);
   if (!node.IsSequence() || node.size() != 2) {

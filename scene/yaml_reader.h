@@ -99,6 +99,8 @@ class Reader {
   bool integer(const YAML::Node& node, SourceLocation at, const std::string& path, int& out);
   bool integer(const Entry& e, const std::string& path, int& out);
   bool text(const Entry& e, const std::string& path, std::string& out);
+  /// `true` or `false`.
+  bool boolean(const Entry& e, const std::string& path, bool& out);
   /// A point [x, y].
   bool vec2(const YAML::Node& node, SourceLocation at, const std::string& path, Vec2& out);
   bool vec2(const Entry& e, const std::string& path, Vec2& out);

@@ -50,13 +50,16 @@ morphox_add_test_layer(morphox_tests_scene FOLDER scene SOURCES
   compression_test.cpp
   coordinate_range_test.cpp
   easing_test.cpp
+  example_scenes_test.cpp
   enum_names_test.cpp
   frame_chunk_test.cpp
   frame_spec_test.cpp
   fuzz_regression_test.cpp
   hermite_test.cpp
+  layers_test.cpp
   pose_ops_test.cpp
   read_cage_test.cpp
+  read_layers_test.cpp
   read_output_test.cpp
   read_pose_test.cpp
   read_settings_test.cpp

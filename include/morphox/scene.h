@@ -16,10 +16,16 @@
 namespace morphox {
 
 struct CanvasSettings {
-  /// Output size in pixels; unset = the source image's size.
+  /// Output size in pixels; unset = the source image's size (or, with `fit`, the fitted size).
   std::optional<std::array<int, 2>> size;
   /// Canvas position of source pixel space's origin.
   Vec2 offset{0.0, 0.0};
+  /// `size: fit`: the canvas is to be sized (and placed) to hold every drawn pixel of every
+  /// frame of the range, plus `margin` px on each side; `size` is then unset. Stored for the
+  /// renderer: prepare refuses it for now (docs/scene-format.md "canvas").
+  bool fit = false;
+  /// `margin:` with `size: fit`: pixels ≥ 0 added around the fitted window.
+  double margin = 0.0;
   /// Linear, premultiplied RGBA drawn where nothing is rendered.
   std::array<float, 4> background{0.0f, 0.0f, 0.0f, 0.0f};
 };
@@ -127,6 +133,72 @@ struct CageTrace {
   bool largest = false;         ///< only the largest shape instead of bridging all
 };
 
+/// One key of a keyed value: the value at `frame`, and the easing of the segment that starts
+/// there (linear in the value, shaped by the CSS curve like a pose key's `ease`; stepped values
+/// ignore it).
+template <typename T>
+struct ValueKey {
+  int frame = 1;
+  T value{};
+  Easing ease;
+  SourceLocation location;
+};
+
+/// A layer field that is a constant or keyed in time (`offset`, `opacity`, `visible`,
+/// docs/scene-format.md "Layers"). Evaluated by value_at (scene/keyed_value.h): before the
+/// first key the first value is held, after the last the last.
+template <typename T>
+struct Keyed {
+  T value{};                      ///< the value when `keys` is empty
+  std::vector<ValueKey<T>> keys;  ///< strictly increasing frames; empty = the constant `value`
+};
+
+/// One part of a layered shot (`layers:` in the scene, docs/scene-format.md "Layers"): an image
+/// with its own cage, coordinates and keys, placed on the canvas by `offset`. The fields named
+/// as Scene's mean what they mean there, in the layer's own source pixels.
+struct Layer {
+  /// Unique in the scene, `[A-Za-z_][A-Za-z0-9_]*`, not a pass name (rgba, st, coverage,
+  /// forward, motion) nor beginning with `Crypto`.
+  std::string name;
+  SourceLocation location;  ///< the layer's map in the file
+
+  std::string image;  ///< resolved against Scene::base_dir
+  SourceLocation image_location;
+  std::string image_colorspace;  ///< as Scene::image_colorspace; empty = what the file says
+
+  /// The rest cage; empty with no `cage_trace` = a layer without a cage (a static image, placed
+  /// by offset, opacity and visibility only).
+  std::vector<Vec2> cage;
+  SourceLocation cage_location;
+  std::optional<CageTrace> cage_trace;  ///< `cage: {trace: …}`; `cage` filled when traced
+  std::map<std::string, std::vector<int>> groups;
+  CoordinateSettings coordinates;
+  SamplingSettings sampling;
+  /// As Timeline::keys, in the shot's frames; interpolated with Timeline::interpolation as
+  /// the default.
+  std::vector<Key> keys;
+
+  /// Where the layer's source pixel (0, 0) lands on the canvas (for a layer with a parent:
+  /// relative to the parent's offset).
+  Keyed<Vec2> offset;
+  /// Multiplies the layer's own premultiplied RGBA (not inherited by children); in [0, 1].
+  Keyed<double> opacity{1.0, {}};
+  /// Stepped: whether the layer is drawn from each key's frame on.
+  Keyed<bool> visible{true, {}};
+  /// The name of the layer whose deformation this one rides on; empty = none.
+  std::string parent;
+
+  bool has_cage() const { return !cage.empty() || cage_trace.has_value(); }
+};
+
+/// One key of the draw order (`order:`): from `frame` on (stepped), the layers drawn back to
+/// front, every layer exactly once.
+struct OrderKey {
+  int frame = 1;
+  std::vector<std::string> layers;  ///< layer names, back to front
+  SourceLocation location;
+};
+
 struct Scene {
   std::string file = "-";      ///< the scene path as given ("-" = standard input)
   std::string base_dir = ".";  ///< folder relative paths resolve against
@@ -152,6 +224,13 @@ struct Scene {
   Timeline timeline;
   OutputSettings output;
   SourceLocation output_location;
+
+  /// `layers:`, back to front by default. Empty: a single-image scene (image, cage, groups,
+  /// coordinates, sampling and timeline.keys above). Not empty: those stay empty or at their
+  /// defaults, and each layer has its own; timeline keeps fps, frames and interpolation.
+  std::vector<Layer> layers;
+  /// Draw-order keys, frames strictly increasing; empty = the order of `layers` at every frame.
+  std::vector<OrderKey> order;
 
   /// Where each field was written, by its path in the file: "coordinates.method",
   /// "timeline.keys[2].pose.move.3", "output.passes[1]" (sequence indices count from 0).

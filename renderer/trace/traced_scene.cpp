@@ -16,27 +16,62 @@ TraceOptions trace_options_for(const CageTrace& trace) {
   return options;
 }
 
-std::vector<Diagnostic> resolve_traced_cage(Scene& scene, const TraceCache& cache) {
-  if (!scene.cage_trace || !scene.cage.empty()) return {};
-  const TraceOptions options = trace_options_for(*scene.cage_trace);
+namespace {
+
+// Traces one cage (`prefix` "" for the scene's, "layers[2]." for a layer's) into `cage`;
+// returns its problems, located in `scene`.
+std::vector<Diagnostic> trace_into(const Scene& scene, const std::string& prefix,
+                                   const std::string& image_path, SourceLocation image_location,
+                                   const std::string& colorspace, const CageTrace& trace,
+                                   const TraceCache& cache, std::vector<Vec2>& cage) {
+  const TraceOptions options = trace_options_for(trace);
+  const std::string at = prefix + "cage.trace";
   if (const std::string error = trace_options_error(options); !error.empty()) {
     // The message starts with the option's name: point at that option.
     const std::string option = error.substr(0, error.find(':'));
-    return {{scene.file, location_of(scene, "cage.trace." + option), "cage.trace." + error}};
+    return {{scene.file, location_of(scene, at + "." + option), at + "." + error}};
   }
   Image image;
   try {
-    image = read_source_image(scene.image, scene.image_colorspace);
+    image = read_source_image(image_path, colorspace);
   } catch (const ImageIoError& e) {
-    return {{scene.file, scene.image_location, std::string("image: ") + e.what()}};
+    return {{scene.file, image_location, prefix + "image: " + e.what()}};
   }
   try {
-    scene.cage = trace_cage_cached(image, options, cache).vertices;
+    cage = trace_cage_cached(image, options, cache).vertices;
   } catch (const TraceError& e) {
-    return {{scene.file, location_of(scene, "cage.trace"),
-             "cage.trace: cannot trace '" + scene.image + "': " + e.what()}};
+    return {{scene.file, location_of(scene, at),
+             at + ": cannot trace '" + image_path + "': " + e.what()}};
   }
-  return validate_scene(scene);
+  return {};
+}
+
+}  // namespace
+
+std::vector<Diagnostic> resolve_traced_cage(Scene& scene, const TraceCache& cache) {
+  bool traced = false;
+  if (scene.cage_trace && scene.cage.empty()) {
+    if (std::vector<Diagnostic> errors =
+            trace_into(scene, "", scene.image, scene.image_location, scene.image_colorspace,
+                       *scene.cage_trace, cache, scene.cage);
+        !errors.empty()) {
+      return errors;
+    }
+    traced = true;
+  }
+  std::vector<Diagnostic> problems;
+  for (std::size_t i = 0; i < scene.layers.size(); ++i) {
+    Layer& layer = scene.layers[i];
+    if (!layer.cage_trace || !layer.cage.empty()) continue;
+    const std::string prefix = "layers[" + std::to_string(i) + "].";
+    std::vector<Diagnostic> errors =
+        trace_into(scene, prefix, layer.image, layer.image_location, layer.image_colorspace,
+                   *layer.cage_trace, cache, layer.cage);
+    problems.insert(problems.end(), errors.begin(), errors.end());
+    traced = true;
+  }
+  if (!problems.empty()) return problems;
+  return traced ? validate_scene(scene) : std::vector<Diagnostic>{};
 }
 
 std::vector<Diagnostic> resolve_traced_cage(Scene& scene) {

@@ -42,7 +42,7 @@ TEST(ReadCanvas, ABadSizeLeavesTheSizeUnset) {
   EXPECT_FALSE(zero.scene.canvas.size);
   const SectionRead one = read_section("canvas: {size: 512}\n", yaml_io::read_canvas);
   EXPECT_EQ(one.messages(),
-            "s.yaml:1:16: error: canvas.size: expected [width, height], got '512'\n");
+            "s.yaml:1:16: error: canvas.size: expected [width, height] or fit, got '512'\n");
   EXPECT_FALSE(one.scene.canvas.size);
   EXPECT_TRUE(one.unparsed.contains("canvas.size"));
 }
