@@ -75,6 +75,14 @@ CheckReport check_scene(const Scene& scene, const CheckOptions& options) {
                                    "output.path: '" + pattern + "' " + problem, "output.path"}});
     }
   }
+  if (!scene.layers.empty()) {
+    // Not rendered yet (not_yet_renderable): what is known without a renderer.
+    CheckReport report;
+    if (scene.canvas.size) report.canvas = {(*scene.canvas.size)[0], (*scene.canvas.size)[1], {}};
+    report.depth = scene.output.depth;
+    report.compression = scene.output.compression;
+    return report;
+  }
   Preflight preflight = preflight_scene(scene, SourceSize::any, options.memory_limit);
   if (preflight.problem) throw SceneError({std::move(*preflight.problem)});
   // SourceSize::any sizes every readable image, so the plan is there.

@@ -149,8 +149,30 @@ Diagnostic image_problem(const Scene& scene, const std::string& why) {
 
 }  // namespace
 
+std::optional<Diagnostic> not_yet_renderable(const Scene& scene) {
+  // The single-image pipeline would render these wrong (a layered scene has no top-level image
+  // or cage; fit would be taken as the image's size), so they are refused here until the
+  // renderer handles them.
+  if (!scene.layers.empty()) {
+    return Diagnostic{scene.file, location_of(scene, "layers"),
+                      "layers: rendering a scene with layers is not available yet (morphox "
+                      "check reads it)",
+                      "layers"};
+  }
+  if (scene.canvas.fit) {
+    return Diagnostic{scene.file, location_of(scene, "canvas.size"),
+                      "canvas.size: 'fit' is not rendered yet; give the size as [width, height]",
+                      "canvas.size"};
+  }
+  return std::nullopt;
+}
+
 Preflight preflight_scene(const Scene& scene, SourceSize size_from, std::uint64_t memory_limit) {
   Preflight result;
+  if (std::optional<Diagnostic> problem = not_yet_renderable(scene)) {
+    result.problem = std::move(problem);
+    return result;
+  }
   if (size_from == SourceSize::any) {
     // An unreadable image is the scene's problem, located at `image:` (the size reader says
     // why only by throwing).

@@ -70,12 +70,18 @@ struct Preflight {
   std::optional<Diagnostic> problem;
 };
 
+/// Why the renderer cannot render `scene` yet although the scene is valid: a scene with
+/// `layers` (located at `layers`) or `canvas: {size: fit}` (at canvas.size). Nothing when it
+/// can. The one place these are refused (preflight_scene and prepare_scene with a source call
+/// it): remove a case when the renderer handles it.
+std::optional<Diagnostic> not_yet_renderable(const Scene& scene);
+
 /// The checks before a render reads its source's pixels, in order, stopping at the first
-/// problem: the source's size (as `size_from` says; with SourceSize::any an unreadable image,
-/// or a header beyond the limits, is the problem), image_colorspace, the size's limits
-/// (image_limits.h), then plan_render for that size. Throws ImageModuleError when a check needs the
-/// image module (a format other than PNG and EXR with SourceSize::any, an OCIO colour space) and it
-/// cannot be loaded.
+/// problem: not_yet_renderable, the source's size (as `size_from` says; with SourceSize::any an
+/// unreadable image, or a header beyond the limits, is the problem), image_colorspace, the size's
+/// limits (image_limits.h), then plan_render for that size. Throws ImageModuleError when a check
+/// needs the image module (a format other than PNG and EXR with SourceSize::any, an OCIO colour
+/// space) and it cannot be loaded.
 Preflight preflight_scene(const Scene& scene, SourceSize size_from, std::uint64_t memory_limit);
 
 /// Why a render of `scene` whose memory `estimate` exceeds `limit` is refused, located at the

@@ -175,6 +175,7 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
 }
 
 PreparedScene prepare_scene(const Scene& scene, Image source, const PrepareControl& control) {
+  if (std::optional<Diagnostic> problem = not_yet_renderable(scene)) throw SceneError({*problem});
   RenderPlan plan = plan_render(scene, {source.width(), source.height()}, control.memory_limit);
   return prepare_planned(scene, std::move(source), std::move(plan), control);
 }

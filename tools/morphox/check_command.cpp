@@ -114,6 +114,128 @@ void print_json(const Scene& scene, const CheckReport& report) {
   std::cout << out.str();
 }
 
+// ---- scenes with layers (not rendered yet: the scene as loaded, no image sizes or memory) ----
+
+std::string point_json(Vec2 v) {
+  return "[" + exact_number(v.x) + ", " + exact_number(v.y) + "]";
+}
+
+// A constant as its value, keys as [{"frame": f, "value": v}, …].
+template <typename T, typename F>
+std::string keyed_json(const Keyed<T>& keyed, F&& format) {
+  if (keyed.keys.empty()) return format(keyed.value);
+  return json_list(keyed.keys, [&](const ValueKey<T>& k) {
+    return "{\"frame\": " + std::to_string(k.frame) + ", \"value\": " + format(k.value) + "}";
+  });
+}
+
+// "none", "points" or "traced".
+std::string cage_kind(const Layer& layer) {
+  if (layer.cage_trace) return "traced";
+  return layer.cage.empty() ? "none" : "points";
+}
+
+std::string layer_json(const Layer& layer) {
+  const auto& c = layer.coordinates;
+  std::ostringstream out;
+  out << "    {\"name\": " << json_string(layer.name) << ", \"image\": " << json_string(layer.image)
+      << ", \"image_colorspace\": " << json_string(layer.image_colorspace)
+      << ", \"cage\": {\"kind\": \"" << cage_kind(layer)
+      << "\", \"vertices\": " << layer.cage.size()
+      << ", \"points\": " << json_list(layer.cage, point_json) << "}";
+  if (layer.has_cage()) {
+    out << ", \"coordinates\": {\"method\": " << spelled(c.method)
+        << ", \"mapping\": " << spelled(c.mapping) << ", \"exterior\": " << spelled(c.exterior)
+        << "}";
+  } else {
+    out << ", \"coordinates\": null";
+  }
+  out << ", \"sampling\": {\"filter\": " << spelled(layer.sampling.filter) << "}"
+      << ", \"keys\": "
+      << json_list(layer.keys, [](const Key& k) { return std::to_string(k.frame); })
+      << ", \"offset\": " << keyed_json(layer.offset, point_json)
+      << ", \"opacity\": " << keyed_json(layer.opacity, exact_number) << ", \"visible\": "
+      << keyed_json(layer.visible, [](bool v) { return std::string(v ? "true" : "false"); })
+      << ", \"parent\": " << (layer.parent.empty() ? "null" : json_string(layer.parent)) << "}";
+  return out.str();
+}
+
+void print_layered_json(const Scene& scene) {
+  const auto& t = scene.timeline;
+  const auto& canvas = scene.canvas;
+  auto integer = [](int v) { return std::to_string(v); };
+  std::ostringstream out;
+  out << "{\n  \"file\": " << json_string(scene.file) << ",\n  \"canvas\": {";
+  if (canvas.fit) {
+    out << "\"size\": \"fit\", \"margin\": " << exact_number(canvas.margin);
+  } else if (canvas.size) {
+    out << "\"width\": " << (*canvas.size)[0] << ", \"height\": " << (*canvas.size)[1];
+  }
+  out << ", \"background\": [" << exact_number(canvas.background[0]) << ", "
+      << exact_number(canvas.background[1]) << ", " << exact_number(canvas.background[2]) << ", "
+      << exact_number(canvas.background[3]) << "]},\n"
+      << "  \"timeline\": {\"fps\": [" << t.fps.numerator << ", " << t.fps.denominator
+      << "], \"interpolation\": " << spelled(t.interpolation)
+      << ", \"frame_count\": " << t.frames.size();
+  if (!t.frames.empty()) {
+    out << ", \"first_frame\": " << t.frames.front() << ", \"last_frame\": " << t.frames.back();
+  }
+  out << ", \"frames\": " << json_list(t.frames, integer) << "},\n  \"layers\": [\n";
+  for (std::size_t i = 0; i < scene.layers.size(); ++i) {
+    out << layer_json(scene.layers[i]) << (i + 1 < scene.layers.size() ? ",\n" : "\n");
+  }
+  out << "  ],\n  \"order\": "
+      << json_list(scene.order,
+                   [](const OrderKey& k) {
+                     return "{\"frame\": " + std::to_string(k.frame) + ", \"layers\": " +
+                            json_list(k.layers,
+                                      [](const std::string& n) { return json_string(n); }) +
+                            "}";
+                   })
+      << ",\n"
+      << "  \"output\": {\"pattern\": " << json_string(scene.output.path)
+      << ", \"passes\": " << json_list(scene.output.passes, [](Pass p) { return spelled(p); })
+      << "},\n  \"renderable\": false\n}\n";
+  std::cout << out.str();
+}
+
+// One line per layer: name, image, cage, method, parent, offset.
+void print_layered(const Scene& scene) {
+  const auto& t = scene.timeline;
+  std::cout << scene.file << ": ok (layered rendering is not available yet)\n"
+            << "  canvas:      ";
+  if (scene.canvas.fit) {
+    std::cout << "fit, margin " << scene.canvas.margin << " px\n";
+  } else {
+    std::cout << (*scene.canvas.size)[0] << "x" << (*scene.canvas.size)[1] << "\n";
+  }
+  std::cout << "  timeline:    " << t.frames.size() << " frame(s)";
+  if (!t.frames.empty()) std::cout << " " << t.frames.front() << ".." << t.frames.back();
+  std::cout << " at " << t.fps.numerator;
+  if (t.fps.denominator != 1) std::cout << "/" << t.fps.denominator;
+  std::cout << " fps\n  layers:      " << scene.layers.size() << " (back to front)\n";
+  for (const Layer& layer : scene.layers) {
+    std::cout << "    " << layer.name << ": " << layer.image << ", ";
+    if (!layer.has_cage()) {
+      std::cout << "no cage";
+    } else {
+      std::cout << (layer.cage_trace ? "traced " : "") << layer.cage.size() << "-vertex cage, "
+                << spelling(layer.coordinates.method) << ", " << layer.keys.size() << " key(s)";
+    }
+    if (!layer.parent.empty()) std::cout << ", parent " << layer.parent;
+    std::cout << ", offset ";
+    if (layer.offset.keys.empty()) {
+      std::cout << "[" << exact_number(layer.offset.value.x) << ", "
+                << exact_number(layer.offset.value.y) << "]";
+    } else {
+      std::cout << "keyed (" << layer.offset.keys.size() << " keys)";
+    }
+    std::cout << "\n";
+  }
+  if (!scene.order.empty()) std::cout << "  order:       " << scene.order.size() << " key(s)\n";
+  if (!scene.output.path.empty()) std::cout << "  output:      " << scene.output.path << "\n";
+}
+
 int run_check(const std::string& path, const std::vector<std::string>& overrides, bool json) {
   std::optional<Scene> scene = load_scene_or_report(path, overrides);
   if (!scene) return kExitUsage;
@@ -126,6 +248,14 @@ int run_check(const std::string& path, const std::vector<std::string>& overrides
   } catch (const ImageModuleError& e) {  // a PNG/EXR size needs no module; others do
     print_error(e.what());
     return kExitFailure;
+  }
+  if (!scene->layers.empty()) {
+    if (json) {
+      print_layered_json(*scene);
+    } else {
+      print_layered(*scene);
+    }
+    return kExitOk;
   }
   if (json) {
     print_json(*scene, report);

@@ -15,6 +15,7 @@
 #include "morphox/files.h"
 #include "morphox/frames.h"
 #include "morphox/image_file.h"
+#include "morphox/load.h"
 
 namespace morphox::cli {
 
@@ -36,6 +37,20 @@ std::optional<Scene> load_scene_or_report(const std::string& path,
     print_diagnostics(e.diagnostics());
     return std::nullopt;
   }
+}
+
+std::optional<Scene> load_single_image_scene_or_report(const std::string& path,
+                                                       const std::vector<std::string>& overrides,
+                                                       const std::string& command) {
+  std::optional<Scene> scene = load_scene_or_report(path, overrides);
+  if (scene && !scene->layers.empty()) {
+    print_diagnostics({{scene->file, location_of(*scene, "layers"),
+                        "layers: 'morphox " + command +
+                            "' does not read scenes with layers yet (morphox check lists them)",
+                        "layers"}});
+    return std::nullopt;
+  }
+  return scene;
 }
 
 CLI::Option* add_set_option(CLI::App& sub, std::vector<std::string>& overrides) {

@@ -34,6 +34,12 @@ std::optional<Scene> load_scene_or_report(const std::string& path);
 std::optional<Scene> load_scene_or_report(const std::string& path,
                                           const std::vector<std::string>& overrides);
 
+/// Same, for a command that reads a single-image scene's cage (`poses`, `coords`, `fields`): a
+/// scene with layers is reported at `layers` (they do not read one yet) and nullopt returned.
+std::optional<Scene> load_single_image_scene_or_report(const std::string& path,
+                                                       const std::vector<std::string>& overrides,
+                                                       const std::string& command);
+
 /// Adds the repeatable `--set KEY=VALUE` scene override option (morphox/load.h; KEY a dotted path
 /// such as coordinates.method) to `sub`, collecting the assignments in `overrides`, which must
 /// outlive the parse. Pass them to load_scene_or_report.

@@ -97,7 +97,7 @@ int run_coords(const CoordsOptions& o) {
   CoordinateSpec spec;
   std::optional<Scene> scene;
   if (!o.scene.empty()) {
-    scene = load_scene_or_report(o.scene, o.overrides);
+    scene = load_single_image_scene_or_report(o.scene, o.overrides, "coords");
     if (!scene) return kExitUsage;
     spec.cage = scene->cage;
     spec.green_open_edges = scene->coordinates.green.open_edges;

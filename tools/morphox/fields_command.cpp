@@ -27,7 +27,7 @@ struct FieldsOptions {
 };
 
 int run_fields(const FieldsOptions& o) {
-  std::optional<Scene> scene = load_scene_or_report(o.scene, o.overrides);
+  std::optional<Scene> scene = load_single_image_scene_or_report(o.scene, o.overrides, "fields");
   if (!scene) return kExitUsage;
   if (!is_writable_image_path(o.output)) {
     print_error("-o " + o.output + ": unsupported image extension");

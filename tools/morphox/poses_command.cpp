@@ -17,7 +17,7 @@ struct PosesOptions {
 };
 
 int run_poses(const PosesOptions& o) {
-  std::optional<Scene> scene = load_scene_or_report(o.scene, o.overrides);
+  std::optional<Scene> scene = load_single_image_scene_or_report(o.scene, o.overrides, "poses");
   if (!scene) return kExitUsage;
   const std::optional<std::vector<int>> frames = frames_or_report(*scene, o.frames);
   if (!frames) return kExitUsage;

@@ -164,5 +164,37 @@ TEST(RenderPlan, IsWhatPrepareBuilds) {
   EXPECT_TRUE(plan_render(inverse, {64, 48}, 0).mesh.poses.empty());
 }
 
+// Layered scenes and fitted canvases load, but the renderer does not draw them yet: refused
+// at their field by the one check preflight and prepare share, before anything is read.
+TEST(Preflight, LayersAndFitAreRefusedAtTheirField) {
+  TempDir dir;
+  write_png_header(dir.file("plate.png"), 64, 48);
+  Scene fit = scene_in(dir);
+  fit.canvas.fit = true;
+  fit.locations["canvas.size"] = {3, 17};
+  ASSERT_TRUE(not_yet_renderable(fit));
+  EXPECT_EQ(not_yet_renderable(fit)->field, "canvas.size");
+  EXPECT_EQ(not_yet_renderable(fit)->location.line, 3);
+  const Preflight preflight = preflight_scene(fit, SourceSize::header, 0);
+  ASSERT_TRUE(preflight.problem);
+  EXPECT_EQ(preflight.problem->field, "canvas.size");
+  EXPECT_FALSE(preflight.plan);
+
+  Scene layered = scene_in(dir);
+  layered.layers.resize(1);
+  layered.locations["layers"] = {4, 3};
+  try {
+    prepare_scene(layered, Image(4, 4));
+    FAIL() << "a layered scene was prepared";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.diagnostics()[0].field, "layers");
+    EXPECT_EQ(e.diagnostics()[0].location.line, 4);
+    EXPECT_EQ(e.diagnostics()[0].location.column, 3);
+    EXPECT_NE(e.diagnostics()[0].message.find("not available yet"), std::string::npos);
+  }
+  EXPECT_THROW(prepare_scene(layered), SceneError);
+  EXPECT_FALSE(not_yet_renderable(scene_in(dir)));
+}
+
 }  // namespace
 }  // namespace morphox
