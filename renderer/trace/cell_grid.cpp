@@ -134,19 +134,11 @@ bool remove_pinches(CellGrid& grid, const CellGrid& keep) {
     changed = false;
     for (int y = 0; y + 1 < grid.height; ++y) {
       for (int x = 0; x + 1 < grid.width; ++x) {
-        const bool a = grid.in(x, y), b = grid.in(x + 1, y);
-        const bool c = grid.in(x, y + 1), d = grid.in(x + 1, y + 1);
-        int cx = -1, cy = -1, ox = -1, oy = -1;
-        if (a && d && !b && !c) {
-          cx = x, cy = y, ox = x + 1, oy = y + 1;
-        } else if (b && c && !a && !d) {
-          cx = x + 1, cy = y, ox = x, oy = y + 1;
-        } else {
-          continue;
-        }
-        if (keep.in(cx, cy)) std::swap(cx, ox), std::swap(cy, oy);
-        if (keep.in(cx, cy)) return false;
-        grid.set(cx, cy, false);
+        const auto cell = pinch_cell([&](int cx, int cy) { return grid.in(cx, cy); },
+                                     [&](int cx, int cy) { return keep.in(cx, cy); }, x, y);
+        if (!cell) continue;
+        if ((*cell)[0] < 0) return false;
+        grid.set((*cell)[0], (*cell)[1], false);
         changed = true;
       }
     }
@@ -169,20 +161,14 @@ std::vector<std::array<std::int64_t, 2>> trace_boundary(const CellGrid& grid) {
   const int sx = int(start_cell % grid.width);
   const int sy = int(start_cell / grid.width);
   // Directed boundary edges keep the in cells on their right on screen (clockwise walk).
-  auto next_direction = [&](int x, int y) -> int {
-    if (grid.in(x, y) && !grid.in(x, y - 1)) return 0;          // right, along a top side
-    if (grid.in(x - 1, y) && !grid.in(x, y)) return 1;          // down, along a right side
-    if (grid.in(x - 1, y - 1) && !grid.in(x - 1, y)) return 2;  // left, along a bottom side
-    if (grid.in(x, y - 1) && !grid.in(x - 1, y - 1)) return 3;  // up, along a left side
-    throw std::logic_error("trace_boundary: lattice corner on no boundary edge");
-  };
+  auto in = [&](int cx, int cy) { return grid.in(cx, cy); };
   constexpr int kMove[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
   std::vector<std::array<std::int64_t, 2>> corners;
   int x = sx, y = sy;
   int direction = 0;
   const std::size_t limit = 4 * grid.cells.size() + 4;
   for (std::size_t steps = 0; steps < limit; ++steps) {
-    const int d = next_direction(x, y);
+    const int d = boundary_direction(in, x, y);
     if (steps == 0 || d != direction) corners.push_back({x, y});
     direction = d;
     x += kMove[d][0];

@@ -5,6 +5,9 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace morphox::trace {
@@ -43,8 +46,40 @@ void fill_holes(CellGrid& grid);
 /// curve. Returns false if a pinch could only be broken by clearing a kept cell.
 bool remove_pinches(CellGrid& grid, const CellGrid& keep);
 
+/// The cell remove_pinches clears for the 2×2 block whose top-left cell is (x, y): nothing if the
+/// block is no pinch, else the first of its two in cells (top row first) that `keep` does not
+/// mark, or {−1, −1} if it marks both.
+template <typename In, typename Keep>
+std::optional<std::array<int, 2>> pinch_cell(const In& in, const Keep& keep, int x, int y) {
+  const bool a = in(x, y), b = in(x + 1, y), c = in(x, y + 1), d = in(x + 1, y + 1);
+  std::array<int, 2> cell, other;
+  if (a && d && !b && !c) {
+    cell = {x, y}, other = {x + 1, y + 1};
+  } else if (b && c && !a && !d) {
+    cell = {x + 1, y}, other = {x, y + 1};
+  } else {
+    return std::nullopt;
+  }
+  if (keep(cell[0], cell[1])) std::swap(cell, other);
+  if (keep(cell[0], cell[1])) return std::array<int, 2>{-1, -1};
+  return cell;
+}
+
 /// Keeps only the 4-connected component of `grid` containing cell (x, y), which must be in.
 void keep_component_of(CellGrid& grid, int x, int y);
+
+/// The direction the clockwise boundary walk leaves lattice corner (x, y) in, for cells that
+/// are in where in(x, y): 0 right along a top side, 1 down along a right side, 2 left along a
+/// bottom side, 3 up along a left side (the first that applies). Throws if the corner is on no
+/// boundary edge.
+template <typename In>
+int boundary_direction(const In& in, int x, int y) {
+  if (in(x, y) && !in(x, y - 1)) return 0;
+  if (in(x - 1, y) && !in(x, y)) return 1;
+  if (in(x - 1, y - 1) && !in(x - 1, y)) return 2;
+  if (in(x, y - 1) && !in(x - 1, y - 1)) return 3;
+  throw std::logic_error("trace_boundary: lattice corner on no boundary edge");
+}
 
 /// The boundary of the in cells as lattice corners in grid units, clockwise on screen (y
 /// down), starting at the top-left corner of the first in cell in row-major order, with
