@@ -8,6 +8,10 @@ Image read_image(const std::filesystem::path& path, const std::string& colour_sp
   return read_source_image(path.string(), colour_space);
 }
 
+AlphaPlane read_alpha(const std::filesystem::path& path, const std::string& colour_space) {
+  return read_source_alpha(path.string(), colour_space);
+}
+
 void write_frame(const Image& image, const std::filesystem::path& path,
                  const FrameWriteSettings& settings) {
   write_frame(path.string(), image, settings);

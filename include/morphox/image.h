@@ -58,4 +58,13 @@ class Image {
   std::vector<float, detail::DefaultInitAllocator<float>> pixels_;
 };
 
+/// An image's alpha channel alone (read_alpha, morphox/image_file.h): what tracing a cage reads,
+/// a quarter of the image's memory.
+struct AlphaPlane {
+  int width = 0;
+  int height = 0;
+  /// width × height values, rows top to bottom, pixels left to right.
+  std::vector<float> alpha;
+};
+
 }  // namespace morphox

@@ -30,6 +30,13 @@ struct FrameWriteSettings {
 MORPHOX_API Image read_image(const std::filesystem::path& path,
                              const std::string& colour_space = "");
 
+/// The alpha channel of read_image(path, colour_space) alone: the same values and the same
+/// errors, in a quarter of the memory (4 bytes a pixel). PNG and EXR files are read without
+/// their colour channels (a PNG a row at a time, so that an 8192² file needs its 256 MiB alpha
+/// plane and a row); other formats are read whole and their alpha kept. Throws ImageIoError.
+MORPHOX_API AlphaPlane read_alpha(const std::filesystem::path& path,
+                                  const std::string& colour_space = "");
+
 /// Writes `image` (linear, premultiplied) to `path`, whose extension picks the format: .png,
 /// .tif and .jpg sRGB with straight alpha at settings.depth (8 or 16 bits; .jpg 8), .exr linear
 /// premultiplied half or float RGBA with the `framesPerSecond` attribute and `chromaticities`

@@ -50,18 +50,35 @@ bool ocio_configured() {
   return ocio && *ocio;
 }
 
-std::optional<Image> read_png_source(const std::string& path, const std::string& requested) {
+// Whether a PNG read from colour space `requested` can go the direct path at all.
+bool png_direct(const std::string& requested) {
   // With $OCIO set, OIIO resolves even "sRGB" through that config: leave it to the module.
   const bool requested_linear =
       !requested.empty() && builtin_transfer_function(requested) &&
       builtin_transfer_function(requested)->kind == TransferFunction::Kind::linear;
-  if (ocio_configured() && !requested_linear) return std::nullopt;
-  if (!requested.empty() && !builtin_transfer_function(requested)) return std::nullopt;
+  if (ocio_configured() && !requested_linear) return false;
+  return requested.empty() || builtin_transfer_function(requested).has_value();
+}
 
+// The transfer function of a PNG read from `requested`, nothing for a text chunk naming an
+// OpenColorIO space (left to the module).
+std::optional<TransferFunction> png_transfer(const PngPixels& png, const std::string& requested) {
+  return builtin_transfer_function(requested.empty() ? png.colour_space : requested);
+}
+
+// Whether an EXR read from colour space `requested` can go the direct path: an EXR is
+// linear, and converting from another space needs OIIO's unpremultiplying transform.
+bool exr_direct(const std::string& requested) {
+  if (requested.empty()) return true;
+  const std::optional<TransferFunction> t = builtin_transfer_function(requested);
+  return t && t->kind == TransferFunction::Kind::linear;
+}
+
+std::optional<Image> read_png_source(const std::string& path, const std::string& requested) {
+  if (!png_direct(requested)) return std::nullopt;
   PngPixels png = read_png(path);
-  const std::optional<TransferFunction> transfer =
-      builtin_transfer_function(requested.empty() ? png.colour_space : requested);
-  if (!transfer) return std::nullopt;  // a text chunk naming an OpenColorIO space
+  const std::optional<TransferFunction> transfer = png_transfer(png, requested);
+  if (!transfer) return std::nullopt;
   const int n = png.channels;
   const bool grey = n <= 2;
   const int alpha = (n == 2 || n == 4) ? n - 1 : -1;
@@ -86,11 +103,7 @@ std::optional<Image> read_png_source(const std::string& path, const std::string&
 }
 
 std::optional<Image> read_exr_source(const std::string& path, const std::string& requested) {
-  // An EXR is linear; converting from another space needs OIIO's unpremultiplying transform.
-  if (!requested.empty()) {
-    const std::optional<TransferFunction> t = builtin_transfer_function(requested);
-    if (!t || t->kind != TransferFunction::Kind::linear) return std::nullopt;
-  }
+  if (!exr_direct(requested)) return std::nullopt;
   return read_exr(path);
 }
 
@@ -177,6 +190,24 @@ std::optional<Image> read_source_image(const std::string& path, const std::strin
       return read_png_source(path, colour_space);
     case FileKind::exr:
       return read_exr_source(path, colour_space);
+    case FileKind::other:
+      break;
+  }
+  return std::nullopt;
+}
+
+std::optional<AlphaPlane> read_source_alpha(const std::string& path,
+                                            const std::string& colour_space) {
+  switch (sniff(path)) {
+    case FileKind::png: {
+      if (!png_direct(colour_space)) return std::nullopt;
+      PngPixels png = read_png_alpha(path);
+      if (!png_transfer(png, colour_space)) return std::nullopt;
+      return AlphaPlane{png.width, png.height, std::move(png.samples)};
+    }
+    case FileKind::exr:
+      if (!exr_direct(colour_space)) return std::nullopt;
+      return read_exr_alpha(path);
     case FileKind::other:
       break;
   }

@@ -18,6 +18,11 @@ namespace morphox::direct_io {
 /// extension); nothing if the file or the colour space is one this path leaves to OIIO.
 std::optional<Image> read_source_image(const std::string& path, const std::string& colour_space);
 
+/// read_source_alpha for the files read_source_image above reads (and only those): the alpha
+/// values it would give, without the colour channels (PNG a row at a time).
+std::optional<AlphaPlane> read_source_alpha(const std::string& path,
+                                            const std::string& colour_space);
+
 /// Whether colour_space_error accepts `name` without OIIO: a built-in name
 /// (transfer_function.h) while $OCIO is unset.
 bool knows_colour_space(const std::string& name);

@@ -154,20 +154,28 @@ void write_exr(const std::string& path, const ExrWriteHeader& h,
   }
 }
 
-std::optional<Image> read_exr(const std::string& path) {
+namespace {
+
+// Reads a linear EXR whose layout the direct path takes (read_exr) into `base`, each pixel
+// `stride` floats apart: R, G, B, A at offsets 0-3 (a lone Y at 0), or with `alpha_only`
+// only A at offset 0 (1 where the file has none). `allocate(width, height)` gives `base`
+// once the size is known. False for a layout left to OIIO.
+template <typename Allocate>
+bool read_exr_into(const std::string& path, bool alpha_only, std::size_t stride,
+                   Allocate&& allocate, bool& grey) {
   // The size from our own header reader first: OpenEXR allocates its offset table from the
   // data window before reading a pixel.
   const std::optional<ImageSize> size = read_header_size(path);
-  if (!size) return std::nullopt;  // malformed: OIIO says how, in its words
+  if (!size) return false;  // malformed: OIIO says how, in its words
   if (const std::string problem = source_size_error(size->width, size->height); !problem.empty()) {
     throw ImageIoError(path + ": " + problem);
   }
   try {
     Imf::MultiPartInputFile parts(path.c_str());
-    if (parts.parts() != 1) return std::nullopt;
+    if (parts.parts() != 1) return false;
     const Imf::Header& header = parts.header(0);
-    if (header.hasType() && Imf::isDeepData(header.type())) return std::nullopt;
-    if (header.find("oiio:ColorSpace") != header.end()) return std::nullopt;
+    if (header.hasType() && Imf::isDeepData(header.type())) return false;
+    if (header.find("oiio:ColorSpace") != header.end()) return false;
     const Imf::ChannelList& list = header.channels();
     auto usable = [&](const char* name) {
       const Imf::Channel* c = list.findChannel(name);
@@ -180,38 +188,73 @@ std::optional<Image> read_exr(const std::string& path) {
     for (auto it = list.begin(); it != list.end(); ++it) ++count;
     const bool rgb = usable("R") && usable("G") && usable("B");
     const bool alpha = usable("A");
-    const bool grey = count == 1 && usable("Y");
-    if (!((rgb && (alpha || count == 3)) || grey)) return std::nullopt;
+    grey = count == 1 && usable("Y");
+    if (!((rgb && (alpha || count == 3)) || grey)) return false;
 
     const Imath::Box2i window = header.dataWindow();
     const int width = window.max.x - window.min.x + 1, height = window.max.y - window.min.y + 1;
-    Image image = Image::uninitialised(width, height);
-    float* base = image.pixels().data();
-    const std::size_t xs = 4 * sizeof(float), ys = xs * std::size_t(width);
+    float* base = allocate(width, height);
+    const std::size_t xs = stride * sizeof(float), ys = xs * std::size_t(width);
     Imf::FrameBuffer frame;
     auto slice = [&](int offset, double fill = 0.0) {
       return Imf::Slice::Make(Imf::FLOAT, base + offset, window, xs, ys, 1, 1, fill);
     };
-    if (grey) {
-      frame.insert("Y", slice(0));
+    if (alpha_only) {
+      frame.insert("A", slice(0, 1.0));  // absent from the file: filled with 1
     } else {
-      frame.insert("R", slice(0));
-      frame.insert("G", slice(1));
-      frame.insert("B", slice(2));
+      if (grey) {
+        frame.insert("Y", slice(0));
+      } else {
+        frame.insert("R", slice(0));
+        frame.insert("G", slice(1));
+        frame.insert("B", slice(2));
+      }
+      frame.insert("A", slice(3, 1.0));
     }
-    frame.insert("A", slice(3, 1.0));  // absent from the file: filled with 1
     Imf::InputFile in(path.c_str(), 1);
     in.setFrameBuffer(frame);
     in.readPixels(window.min.y, window.max.y);
-    if (grey) {
-      for (std::size_t i = 0; i < image.pixels().size(); i += 4) {
-        image.pixels()[i + 1] = image.pixels()[i + 2] = image.pixels()[i];
-      }
-    }
-    return image;
+    return true;
   } catch (const std::exception& e) {
     throw ImageIoError(path + ": not a readable OpenEXR file (" + e.what() + ")");
   }
+}
+
+}  // namespace
+
+std::optional<Image> read_exr(const std::string& path) {
+  Image image;
+  bool grey = false;
+  const bool read = read_exr_into(
+      path, false, 4,
+      [&](int width, int height) {
+        image = Image::uninitialised(width, height);
+        return image.pixels().data();
+      },
+      grey);
+  if (!read) return std::nullopt;
+  if (grey) {
+    for (std::size_t i = 0; i < image.pixels().size(); i += 4) {
+      image.pixels()[i + 1] = image.pixels()[i + 2] = image.pixels()[i];
+    }
+  }
+  return image;
+}
+
+std::optional<AlphaPlane> read_exr_alpha(const std::string& path) {
+  AlphaPlane plane;
+  bool grey = false;
+  const bool read = read_exr_into(
+      path, true, 1,
+      [&](int width, int height) {
+        plane.width = width;
+        plane.height = height;
+        plane.alpha.resize(std::size_t(width) * std::size_t(height));
+        return plane.alpha.data();
+      },
+      grey);
+  if (!read) return std::nullopt;
+  return plane;
 }
 
 }  // namespace morphox

@@ -43,4 +43,7 @@ void write_exr(const std::string& path, const ExrWriteHeader& header,
 /// files, or a header naming its own colour space.
 std::optional<Image> read_exr(const std::string& path);
 
+/// read_exr's alpha alone (1 where the file has no A), the same values, for the same files.
+std::optional<AlphaPlane> read_exr_alpha(const std::string& path);
+
 }  // namespace morphox

@@ -35,6 +35,12 @@ void configure_image_library();
 ///   linear if it stores floats.
 Image read_source_image(const std::string& path, const std::string& colour_space = "");
 
+/// The alpha channel of read_source_image(path, colour_space), the same values and the same
+/// errors, reading no more of the file than it needs: a PNG or EXR without its colour
+/// channels (4 bytes a pixel instead of 16; a PNG a row at a time), other formats whole
+/// through the module.
+AlphaPlane read_source_alpha(const std::string& path, const std::string& colour_space = "");
+
 /// Empty if read_source_image can convert from colour space `name`: OIIO's built-in names
 /// (linear, sRGB, Rec709, GammaX.Y such as Gamma2.2; case-insensitive) and, when $OCIO names a
 /// config, that config's colour spaces. Otherwise a message naming the valid names.

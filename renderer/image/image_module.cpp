@@ -139,6 +139,17 @@ Image read_source_image(const std::string& path, const std::string& colour_space
   return image_module::table("read image '" + path + "'").read_source_image(path, colour_space);
 }
 
+AlphaPlane read_source_alpha(const std::string& path, const std::string& colour_space) {
+  if (std::optional<AlphaPlane> alpha = direct_io::read_source_alpha(path, colour_space)) {
+    return std::move(*alpha);
+  }
+  const Image image = read_source_image(path, colour_space);
+  AlphaPlane plane{image.width(), image.height(), {}};
+  plane.alpha.resize(std::size_t(image.width()) * std::size_t(image.height()));
+  for (std::size_t i = 0; i < plane.alpha.size(); ++i) plane.alpha[i] = image.pixels()[4 * i + 3];
+  return plane;
+}
+
 std::string colour_space_error(const std::string& name) {
   if (direct_io::knows_colour_space(name)) return "";
   return image_module::table("check colour space '" + name + "'").colour_space_error(name);

@@ -9,10 +9,11 @@
 #include <memory>
 #include <optional>
 
+#include "core/memory_policy.h"
+#include "morphox/settings.h"
 #include "renderer/image/image_header.h"
 #include "renderer/image/image_io.h"
 #include "renderer/image/image_limits.h"
-#include "morphox/settings.h"
 
 // libpng reports errors by longjmp to the setjmp of the function calling it. Each function
 // that calls libpng below therefore holds only trivially destructible locals between its
@@ -88,6 +89,19 @@ bool read_rows(png_structp png, png_infop info, png_bytep* rows) {
   return true;
 }
 
+// One row of a non-interlaced image (the next), for reading a row at a time.
+bool read_one_row(png_structp png, png_bytep row) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_row(png, row, nullptr);
+  return true;
+}
+
+bool read_end(png_structp png, png_infop info) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_end(png, info);
+  return true;
+}
+
 struct WriteParams {
   int width, height, bit_depth;
   int level, filter, strategy;
@@ -152,9 +166,10 @@ int png_filter(PngFilter f) {
   return PNG_ALL_FILTERS;
 }
 
-}  // namespace
-
-PngPixels read_png(const std::string& path) {
+// read_png, or with `alpha_only` only the alpha samples (channels 1; all 1 when the file has
+// no alpha), a row at a time for a non-interlaced file so that no more than a row of the
+// other samples is ever held.
+PngPixels read_png_samples(const std::string& path, bool alpha_only) {
   // The claimed size first, in our words: libpng refuses sides over 1,000,000 itself, but only
   // as "Invalid IHDR data".
   if (const std::optional<ImageSize> size = read_header_size(path)) {
@@ -191,20 +206,54 @@ PngPixels read_png(const std::string& path) {
   }
   char colour_space[64] = {};
   if (!read_colour_space(png, info, colour_space, sizeof colour_space)) throw fail("reading tags");
-
   const std::size_t row_samples = std::size_t(width) * std::size_t(channels);
   const std::size_t sample_bytes = bit_depth == 16 ? 2 : 1;
-  std::vector<unsigned char> bytes(row_samples * sample_bytes * height);
-  std::vector<png_bytep> rows(height);
-  for (png_uint_32 y = 0; y < height; ++y) rows[y] = bytes.data() + y * row_samples * sample_bytes;
-  if (!read_rows(png, info, rows.data())) throw fail("reading its pixels");
-
+  const float scale = bit_depth == 16 ? 1.0f / 65535.0f : 1.0f / 255.0f;
+  // Samples as OIIO converts them: v · (1 / (2^depth − 1)).
+  auto convert = [&](const unsigned char* bytes, std::size_t i) {
+    if (bit_depth == 16) {
+      std::uint16_t v;
+      std::memcpy(&v, bytes + 2 * i, 2);
+      return float(v) * scale;
+    }
+    return float(bytes[i]) * scale;
+  };
   PngPixels out;
   out.width = int(width);
   out.height = int(height);
-  out.channels = channels;
+  out.channels = alpha_only ? 1 : channels;
   out.bit_depth = bit_depth;
   out.colour_space = colour_space;
+  // Without an alpha channel every alpha is 1; the pixels are still read, so that a damaged
+  // file fails as it does when read whole.
+  const bool has_alpha = channels == 2 || channels == 4;
+  auto alpha_at = [&](const unsigned char* row_bytes, std::size_t i) {
+    return has_alpha ? convert(row_bytes, i * std::size_t(channels) + std::size_t(channels) - 1)
+                     : 1.0f;
+  };
+  const bool by_row = alpha_only && interlace == 1;
+  std::vector<unsigned char> bytes(row_samples * sample_bytes * (by_row ? 1 : height));
+  if (by_row) {
+    // Appended row by row into storage advised for huge pages: no zeroing, few page faults.
+    out.samples.reserve(std::size_t(width) * height);
+    advise_huge_pages(out.samples.data(), std::size_t(width) * height * sizeof(float));
+    std::vector<float> alpha(width);
+    for (png_uint_32 y = 0; y < height; ++y) {
+      if (!read_one_row(png, bytes.data())) throw fail("reading its pixels");
+      for (png_uint_32 x = 0; x < width; ++x) alpha[x] = alpha_at(bytes.data(), x);
+      out.samples.insert(out.samples.end(), alpha.begin(), alpha.end());
+    }
+    if (!read_end(png, info)) throw fail("reading its pixels");
+    return out;
+  }
+  std::vector<png_bytep> rows(height);
+  for (png_uint_32 y = 0; y < height; ++y) rows[y] = bytes.data() + y * row_samples * sample_bytes;
+  if (!read_rows(png, info, rows.data())) throw fail("reading its pixels");
+  if (alpha_only) {
+    out.samples.resize(std::size_t(width) * height);
+    for (std::size_t i = 0; i < out.samples.size(); ++i) out.samples[i] = alpha_at(bytes.data(), i);
+    return out;
+  }
   out.samples.resize(row_samples * height);
   if (bit_depth == 16) {
     const auto* s = reinterpret_cast<const std::uint16_t*>(bytes.data());
@@ -217,6 +266,16 @@ PngPixels read_png(const std::string& path) {
     }
   }
   return out;
+}
+
+}  // namespace
+
+PngPixels read_png(const std::string& path) {
+  return read_png_samples(path, false);
+}
+
+PngPixels read_png_alpha(const std::string& path) {
+  return read_png_samples(path, true);
 }
 
 void write_png(const std::string& path, int width, int height, int bit_depth, const void* pixels,

@@ -28,6 +28,12 @@ struct PngPixels {
 /// before any pixel memory is allocated.
 PngPixels read_png(const std::string& path);
 
+/// The same, keeping only the alpha samples (channels 1; 1 everywhere for a file without
+/// alpha), the values read_png gives them. A non-interlaced file is read a row at a time, so
+/// that besides the alpha plane only a row of samples is held; an interlaced one is held
+/// whole while it is read, as by read_png.
+PngPixels read_png_alpha(const std::string& path);
+
 /// What write_png stores beside the pixels: OIIO's tEXt chunks in OIIO's order.
 struct PngTextChunk {
   std::string key;

@@ -302,5 +302,81 @@ TEST(DirectIo, ReadsByContentWhateverTheExtension) {
   expect_same_pixels(misnamed);
 }
 
+// read_source_alpha is read_source_image's alpha channel, value for value, whichever path reads
+// the file: PNGs of every layout, depth and tag (a row at a time), interlaced and palette
+// PNGs, EXRs with and without A, colour spaces the direct path leaves to OIIO, other formats.
+void expect_same_alpha(const std::string& path, const std::string& colour_space = "") {
+  const Image image = read_source_image(path, colour_space);
+  const AlphaPlane alpha = read_source_alpha(path, colour_space);
+  ASSERT_EQ(alpha.width, image.width()) << path;
+  ASSERT_EQ(alpha.height, image.height()) << path;
+  ASSERT_EQ(alpha.alpha.size(), std::size_t(image.width()) * std::size_t(image.height()));
+  int differ = 0;
+  for (std::size_t i = 0; i < alpha.alpha.size(); ++i) {
+    differ += std::memcmp(&alpha.alpha[i], &image.pixels()[4 * i + 3], sizeof(float)) != 0;
+  }
+  EXPECT_EQ(differ, 0) << path << " '" << colour_space << "': alpha values differing";
+}
+
+TEST(DirectIo, TheAlphaPlaneIsTheImagesAlpha) {
+  TempDir dir;
+  for (int channels = 1; channels <= 4; ++channels) {
+    for (int depth : {8, 16}) {
+      const std::string name = "a" + std::to_string(channels) + "-" + std::to_string(depth);
+      const std::string path = write_test_png(dir, name + ".png", channels, depth, "Gamma2.2");
+      expect_same_alpha(path);
+      expect_same_alpha(path, "linear");
+      EXPECT_TRUE(direct_io::read_source_alpha(path, "")) << path << " left to OIIO";
+    }
+  }
+  // Interlaced (held whole while read), and a palette with transparency.
+  const int w = 13, h = 11;
+  std::string pixels;
+  for (int i = 0; i < w * h * 4; ++i) pixels += char((i * 37 + i / 7) & 0xff);
+  std::ofstream(dir.file("adam7.png"), std::ios::binary)
+      << handmade_png(w, h, 8, 6, "", testing::adam7_rows(w, h, 4, pixels), 1);
+  expect_same_alpha(dir.file("adam7.png"));
+  const std::string palette =
+      png_chunk("PLTE", std::string("\xff\x00\x00\x20\xc0\x40\x00\x00\xff", 9)) +
+      png_chunk("tRNS", std::string("\xff\x80\x00", 3));
+  const std::string rows4 =
+      std::string("\0\x01\x20\x12\x00", 5) + std::string("\0\x21\x02\x10\x22", 5);
+  std::ofstream(dir.file("palette.png"), std::ios::binary)
+      << handmade_png(8, 2, 4, 3, palette, rows4);
+  expect_same_alpha(dir.file("palette.png"));
+  // EXR with A in half and float, and without A (1 there).
+  for (OutputDepth depth : {OutputDepth::half, OutputDepth::float32}) {
+    const std::string path = dir.file("a" + std::to_string(int(depth)) + ".exr");
+    ASSERT_TRUE(write_frame(path, test_frame(), with_depth(depth)));
+    expect_same_alpha(path);
+    EXPECT_TRUE(direct_io::read_source_alpha(path, ""));
+  }
+  const std::string rgb = dir.file("rgb.exr");
+  OIIO::ImageSpec spec(9, 5, 3, OIIO::TypeDesc::HALF);
+  std::vector<float> values(9 * 5 * 3, 0.25f);
+  auto out = OIIO::ImageOutput::create(rgb);
+  ASSERT_TRUE(out && out->open(rgb, spec));
+  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data()));
+  ASSERT_TRUE(out->close());
+  expect_same_alpha(rgb);
+  // Another format goes through the module, and so would an OpenColorIO name.
+  ASSERT_TRUE(write_frame(dir.file("a.tif"), test_frame(), {}));
+  EXPECT_FALSE(direct_io::read_source_alpha(dir.file("a.tif"), ""));
+  expect_same_alpha(dir.file("a.tif"));
+  const std::string png = write_test_png(dir, "b.png", 4, 8, "");
+  EXPECT_FALSE(direct_io::read_source_alpha(png, "ACEScg"));
+  expect_same_alpha(png, "Rec709");
+}
+
+TEST(DirectIo, TheAlphaPlaneFailsWhereTheImageFails) {
+  TempDir dir;
+  const std::string png = write_test_png(dir, "whole.png", 3, 8, "");  // no alpha: all 1
+  std::string bytes = slurp(png);
+  std::ofstream(dir.file("cut.png"), std::ios::binary) << bytes.substr(0, bytes.size() - 30);
+  EXPECT_THROW(read_source_image(dir.file("cut.png")), ImageIoError);
+  EXPECT_THROW(read_source_alpha(dir.file("cut.png")), ImageIoError);
+  EXPECT_THROW(read_source_alpha(dir.file("missing.png")), ImageIoError);
+}
+
 }  // namespace
 }  // namespace morphox
