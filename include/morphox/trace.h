@@ -51,4 +51,11 @@ struct TracedCage {
 /// or `vertices` too few for the shape.
 MORPHOX_API TracedCage trace_cage(const Image& image, const TraceOptions& options = {});
 
+/// The same from an image's alpha plane (read_alpha, morphox/image_file.h): bit for bit the
+/// cage of trace_cage(image) for the image it was read from. Tracing costs time and memory in
+/// proportion to the shape's outline and the rows, not to the pixels (docs/tracing.md,
+/// "Cost"): a 4096² image traces in well under a second, in a few tens of MB besides its
+/// alpha plane.
+MORPHOX_API TracedCage trace_cage(const AlphaPlane& alpha, const TraceOptions& options = {});
+
 }  // namespace morphox

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -14,14 +15,19 @@
 namespace morphox::trace {
 
 /// Simplifies the lattice outline so that no removed corner is farther than `distance` px from
-/// its replacement edge; CGAL keeps the polygon simple while it removes corners (and keeps the
-/// others where they are, on the lattice).
+/// its replacement edge, keeping the polygon simple (and the kept corners where they are, on
+/// the lattice): CGAL's Polyline_simplification_2 (Squared_distance_cost,
+/// Stop_above_cost_threshold), the same corners removed in the same order, in O(n log n) for
+/// n corners without its constrained triangulation.
 std::vector<Vec2> simplify(const std::vector<std::array<std::int64_t, 2>>& corners,
                            double distance);
+/// The same through CGAL itself (the reference the tests compare simplify with).
+std::vector<Vec2> simplify_with_cgal(const std::vector<std::array<std::int64_t, 2>>& corners,
+                                     double distance);
 
 /// Whether every required cell's centre is inside the cage: a check of the bounds the
 /// construction guarantees (docs/tracing.md), cheap next to the rest.
-bool contains_required(const std::vector<Vec2>& cage, const CellGrid& required);
+bool contains_required(const std::vector<Vec2>& cage, const RunGrid& required);
 
 /// What polishing keeps, in pixels (docs/tracing.md, "Bounds"): every visible pixel's square
 /// and every bridge's centre line at least `margin` inside the cage, and every point of the
@@ -32,6 +38,10 @@ class CageBounds {
  public:
   CageBounds(const PixelMask& mask, std::vector<std::array<Vec2, 2>> bridge_lines, double margin,
              double reach);
+  /// The same with the mask's rim pixels already found (rim_of(mask.runs)), to be shared by
+  /// the bounds of several tolerances.
+  CageBounds(std::shared_ptr<const RunGrid> rim, std::vector<std::array<Vec2, 2>> bridge_lines,
+             double margin, double reach);
   /// Segment a-b keeps the margin (and touches no visible pixel, also when the margin is 0).
   bool clear(Vec2 a, Vec2 b) const;
   /// Every point of a-b is within the reach: certified by steps along it (the distance to the
@@ -45,10 +55,7 @@ class CageBounds {
   template <typename Visit>
   bool all_rim_in(double x0, double y0, double x1, double y1, Visit visit) const;
 
-  int width_ = 0;
-  int height_ = 0;
-  std::vector<std::uint8_t> rim_;
-  std::vector<std::array<int, 2>> rim_list_;
+  std::shared_ptr<const RunGrid> rim_;  // image pixels
   std::vector<std::array<Vec2, 2>> bridge_lines_;
   double margin_ = 0.0;
   double reach_ = 0.0;
@@ -58,7 +65,8 @@ class CageBounds {
 /// by edge in order until none changes: an end of a short edge is removed, or else both ends
 /// are replaced by one point of the `lattice` (px) near the edge's midpoint, nearest first.
 /// Each step checks every promise exactly (CageBounds, and no edge meets another), so the
-/// cage stays simple, contains what it contained and stays within the reach.
+/// cage stays simple, contains what it contained and stays within the reach. Each step costs
+/// the edges near it (a grid of them), not the whole cage.
 void merge_short_edges(std::vector<Vec2>& cage, const CageBounds& bounds, double min_edge,
                        double lattice);
 

@@ -1,15 +1,25 @@
-// Growing the required and outline cell regions (docs/tracing.md, "How", steps 1-4).
-// Distances are in cells.
+// Growing the required and outline cell regions (docs/tracing.md, "How", steps 1-4), on
+// run-length grids. Distances are in cells.
 
 #include "renderer/trace/cage_regions.h"
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Hilbert_policy_tags.h>
+#include <CGAL/Hilbert_sort_2.h>
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/property_map.h>
 
 #include <algorithm>
 #include <map>
 #include <numeric>
 #include <stdexcept>
 #include <tuple>
+#include <utility>
 
 #include "core/geometry.h"
+#include "core/memory_policy.h"
 
 namespace morphox::trace {
 namespace {
@@ -22,172 +32,288 @@ double outline_radius(double margin, double gap) {
   return required_radius(margin) + gap * kFine;
 }
 
+// The largest integer squared distance d² with double(d²) ≤ r² (the comparison of the
+// distance field with a radius: d² is an integer, exact in a double).
+std::int64_t squared_threshold(double r) {
+  return std::int64_t(std::floor(r * r));
+}
+
 // Makes `outline` a union of whole lattice blocks (`lattice` × `lattice` cells, aligned to the
 // grid): a block stays when all its cells are in. Pinches between blocks are broken by clearing
 // a block holding no required cell (never needed for one: with the gaps of lattice_cells, a
 // block beside a block with a required cell lies within the outline radius, so it stays).
-// False if a pinch could only be broken at a required block.
-bool block_outline(CellGrid& outline, const CellGrid& required, int lattice) {
-  const int bw = outline.width / lattice, bh = outline.height / lattice;
-  CellGrid blocks(bw, bh), keep(bw, bh);
-  for (int by = 0; by < bh; ++by) {
-    for (int bx = 0; bx < bw; ++bx) {
-      bool all = true, any_required = false;
-      for (int j = 0; j < lattice; ++j) {
-        for (int i = 0; i < lattice; ++i) {
-          all = all && outline.in(bx * lattice + i, by * lattice + j);
-          any_required = any_required || required.in(bx * lattice + i, by * lattice + j);
-        }
-      }
-      blocks.set(bx, by, all);
-      keep.set(bx, by, any_required);
-      if (any_required && !all) return false;
-    }
-  }
-  fill_holes(blocks);
+// False if a block with a required cell is not whole or a pinch could only be broken at one.
+bool block_outline(RunGrid& outline, const RunGrid& required, int lattice) {
+  RunGrid blocks = whole_blocks(outline, lattice);
+  const RunGrid keep = touched_blocks(required, lattice);
+  if (!contains(blocks, keep)) return false;
+  blocks = fill_holes(blocks);
   if (!remove_pinches(blocks, keep)) return false;
-  for (int y = 0; y < outline.height; ++y) {
-    for (int x = 0; x < outline.width; ++x) {
-      outline.set(x, y, blocks.in(x / lattice, y / lattice));
-    }
-  }
+  outline = block_cells(blocks, lattice, outline.width, outline.height);
   return true;
 }
 
-// Joins the shapes (components of `regions.required`) by a minimum spanning tree of straight
-// bridges between their nearest visible cells, found by one breadth-first search from all
-// visible cells at once. Each bridge is widened like a line of visible pixels would be.
-void add_bridges(const Frame& frame, const std::vector<int>& labels, int shapes, double r_req,
-                 double r_out, Regions& regions) {
-  const CellGrid& visible = frame.visible;
-  const int w = visible.width;
-  std::vector<int> owner(labels.size(), -1);
-  std::vector<std::size_t> source(labels.size(), 0);
-  std::vector<std::size_t> queue;
-  for (std::size_t i = 0; i < labels.size(); ++i) {
-    if (!visible.cells[i]) continue;
-    owner[i] = labels[i];
-    source[i] = i;
-    queue.push_back(i);
-  }
-  using Candidate = std::tuple<std::int64_t, std::size_t, std::size_t>;  // squared length, ends
-  std::map<std::pair<int, int>, Candidate> best;
-  constexpr int kSteps[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-  auto length2 = [&](std::size_t a, std::size_t b) {
-    const std::int64_t dx = std::int64_t(a % w) - std::int64_t(b % w);
-    const std::int64_t dy = std::int64_t(a / w) - std::int64_t(b / w);
-    return dx * dx + dy * dy;
+// The cells of row y whose centres are within r of segment a-b: an interval (the capsule is
+// convex), found from its closed form and settled with the exact test, so that it holds
+// exactly the cells for which distance_to_segment(centre) ≤ r.
+std::optional<Run> capsule_row(Vec2 a, Vec2 b, double r, int y, int width) {
+  const double cy = y + 0.5;
+  double lo = 1e300, hi = -1e300;
+  auto take = [&](double l, double h) {
+    if (l <= h) lo = std::min(lo, l), hi = std::max(hi, h);
   };
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const std::size_t c = queue[head];
-    const int x = int(c % w), y = int(c / w);
-    for (const auto& s : kSteps) {
-      if (!visible.inside(x + s[0], y + s[1])) continue;
-      const std::size_t n = visible.index(x + s[0], y + s[1]);
-      if (owner[n] < 0) {
-        owner[n] = owner[c];
-        source[n] = source[c];
-        queue.push_back(n);
-      } else if (owner[n] != owner[c]) {
-        std::size_t a = source[c], b = source[n];
-        int la = owner[c], lb = owner[n];
-        if (la > lb) std::swap(la, lb), std::swap(a, b);
-        const Candidate candidate{length2(a, b), a, b};
-        auto [it, inserted] = best.emplace(std::pair(la, lb), candidate);
-        if (!inserted && candidate < it->second) it->second = candidate;
+  for (const Vec2 p : {a, b}) {
+    const double dy = cy - p.y;
+    if (std::abs(dy) <= r) {
+      const double w = std::sqrt(r * r - dy * dy);
+      take(p.x - w, p.x + w);
+    }
+  }
+  const Vec2 d = b - a;
+  const double len2 = dot(d, d);
+  if (len2 > 0) {
+    // Projection in [0, len2] and distance to the line ≤ r, both linear in x.
+    double l = -1e300, h = 1e300;
+    auto within = [&](double slope, double offset, double min, double max) {  // min ≤ s·x + o ≤ max
+      if (slope == 0) {
+        if (offset < min || offset > max) l = 1e300, h = -1e300;
+        return;
+      }
+      double x0 = (min - offset) / slope, x1 = (max - offset) / slope;
+      if (x0 > x1) std::swap(x0, x1);
+      l = std::max(l, x0), h = std::min(h, x1);
+    };
+    within(d.x, (cy - a.y) * d.y - a.x * d.x, 0.0, len2);
+    const double root = std::sqrt(len2);
+    within(-d.y, d.x * (cy - a.y) + d.y * a.x, -r * root, r * root);
+    take(l, h);
+  }
+  if (lo > hi) return std::nullopt;
+  auto inside = [&](int x) {
+    return x >= 0 && x < width && distance_to_segment({x + 0.5, cy}, a, b) <= r;
+  };
+  int x0 = int(std::clamp(std::ceil(lo - 0.5), -1.0, double(width)));
+  int x1 = int(std::clamp(std::floor(hi - 0.5), -1.0, double(width)));
+  if (x0 > x1) std::swap(x0, x1);
+  // Rounding moves the ends by a cell at most; the capsule keeps them within [x0 - 1, x1 + 1].
+  while (x0 <= x1 + 1 && !inside(x0)) ++x0;
+  if (x0 > x1 + 1) return std::nullopt;
+  while (inside(x0 - 1)) --x0;
+  x1 = std::max(x1, x0);
+  while (x1 > x0 && !inside(x1)) --x1;
+  while (inside(x1 + 1)) ++x1;
+  return Run{x0, x1 + 1};
+}
+
+// Adds the cells within r of segment a-b to `grid`.
+void add_capsule(RunGrid& grid, Vec2 a, Vec2 b, double r) {
+  const int y0 = std::max(0, int(std::floor(std::min(a.y, b.y) - r)) - 1);
+  const int y1 = std::min(grid.height - 1, int(std::ceil(std::max(a.y, b.y) + r)) + 1);
+  RunGrid out = RunGrid::building(grid.width, grid.height);
+  std::vector<Run> runs;
+  for (int y = 0; y < grid.height; ++y) {
+    runs.assign(grid.row(y).begin(), grid.row(y).end());
+    if (y >= y0 && y <= y1) {
+      if (const std::optional<Run> run = capsule_row(a, b, r, y, grid.width)) {
+        runs.push_back(*run);
+        normalise_runs(runs, grid.width);
       }
     }
+    out.append_row(runs);
+  }
+  out.finish();
+  grid = std::move(out);
+}
+
+// The visible pixels with a 4-neighbour that is not visible (frame pixel coordinates), each
+// with the label of its shape: the nearest visible pixel of one shape to another is one.
+struct RimPixel {
+  int x = 0;
+  int y = 0;
+  int label = 0;
+};
+
+std::vector<RimPixel> rim_pixels(const Frame& frame, const RunGrid& required,
+                                 const std::vector<int>& labels) {
+  const RunGrid rim = rim_of(frame.pixels);
+  std::vector<RimPixel> out;
+  for (int y = 0; y < rim.height; ++y) {
+    for (const Run& run : rim.row(y)) {
+      // A rim run lies within one pixel run, whose cells are all in one required run.
+      const std::ptrdiff_t at = required.run_at(kFine * run.begin, kFine * y);
+      if (at < 0) throw std::logic_error("trace_cage: a visible pixel is not required");
+      for (int x = run.begin; x < run.end; ++x) out.push_back({x, y, labels[std::size_t(at)]});
+    }
+  }
+  return out;
+}
+
+// Joins the shapes (components of `regions.required`) by a minimum spanning tree of straight
+// bridges between visible pixels: the Euclidean minimum spanning tree of the shapes, from the
+// Delaunay triangulation of their rim pixels' centres (which holds it: an edge outside it
+// is the longest of some triangle). Each bridge is widened like a line of visible pixels
+// would be. The triangulation is built in a Hilbert order and pairs are compared by length,
+// then pixel order: the same bridges on every run.
+std::vector<std::array<Vec2, 2>> choose_bridges(const Frame& frame, const Regions& regions,
+                                                const std::vector<int>& labels) {
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, Kernel>;
+  using Tds = CGAL::Triangulation_data_structure_2<Vb>;
+  using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
+  const std::vector<RimPixel> rim = rim_pixels(frame, regions.required, labels);
+  std::vector<Kernel::Point_2> points;
+  points.reserve(rim.size());
+  for (const RimPixel& p : rim) points.emplace_back(p.x, p.y);
+  std::vector<std::uint32_t> order(rim.size());
+  std::iota(order.begin(), order.end(), 0);
+  using Map = CGAL::Pointer_property_map<Kernel::Point_2>::const_type;
+  const Map map = CGAL::make_property_map(std::as_const(points));
+  using Traits = CGAL::Spatial_sort_traits_adapter_2<Kernel, Map>;
+  CGAL::Hilbert_sort_2<Traits, CGAL::Hilbert_sort_median_policy>(Traits(map))(order.begin(),
+                                                                              order.end());
+  Delaunay dt;
+  Delaunay::Face_handle hint;
+  for (const std::uint32_t i : order) {
+    const Delaunay::Vertex_handle v = dt.insert(points[i], hint);
+    v->info() = i;
+    hint = v->face();
+  }
+  // For each pair of shapes, its shortest triangulation edge: (squared length, ends).
+  using Candidate = std::tuple<std::int64_t, std::uint32_t, std::uint32_t>;
+  std::map<std::pair<int, int>, Candidate> best;
+  for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
+    std::uint32_t a = e->first->vertex(Delaunay::cw(e->second))->info();
+    std::uint32_t b = e->first->vertex(Delaunay::ccw(e->second))->info();
+    int la = rim[a].label, lb = rim[b].label;
+    if (la == lb) continue;
+    if (la > lb || (la == lb && a > b)) std::swap(la, lb), std::swap(a, b);
+    const std::int64_t dx = rim[a].x - rim[b].x, dy = rim[a].y - rim[b].y;
+    const Candidate candidate{dx * dx + dy * dy, std::min(a, b), std::max(a, b)};
+    auto [it, inserted] = best.emplace(std::pair(la, lb), candidate);
+    if (!inserted && candidate < it->second) it->second = candidate;
   }
   std::vector<std::tuple<Candidate, int, int>> edges;
   for (const auto& [pair, candidate] : best) edges.emplace_back(candidate, pair.first, pair.second);
   std::sort(edges.begin(), edges.end());
-  std::vector<int> parent(shapes);
+  std::vector<int> parent(std::size_t(regions.shapes));
   std::iota(parent.begin(), parent.end(), 0);
   auto root = [&](int i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    while (parent[std::size_t(i)] != i)
+      i = parent[std::size_t(i)] = parent[std::size_t(parent[std::size_t(i)])];
     return i;
   };
+  std::vector<std::array<Vec2, 2>> lines;
   for (const auto& [candidate, la, lb] : edges) {
     const int ra = root(la), rb = root(lb);
     if (ra == rb) continue;
-    parent[std::max(ra, rb)] = std::min(ra, rb);
-    ++regions.bridges;
+    parent[std::size_t(std::max(ra, rb))] = std::min(ra, rb);
     const auto [len2, a, b] = candidate;
-    const Vec2 pa{double(a % w) + 0.5, double(a / w) + 0.5};
-    const Vec2 pb{double(b % w) + 0.5, double(b / w) + 0.5};
+    auto centre = [&](const RimPixel& p) {  // image pixels
+      return Vec2{frame.origin_x + p.x + 0.5, frame.origin_y + p.y + 0.5};
+    };
+    lines.push_back({centre(rim[a]), centre(rim[b])});
+  }
+  return lines;
+}
+
+// Adds the bridges (image pixels) to the regions, each widened like a line of visible pixels.
+void add_bridges(const Frame& frame, const std::vector<std::array<Vec2, 2>>& lines, double r_req,
+                 double r_out, Regions& regions) {
+  for (const auto& [a, b] : lines) {
+    auto cells = [&](Vec2 p) {
+      return Vec2{(p.x - frame.origin_x) * kFine, (p.y - frame.origin_y) * kFine};
+    };
+    const Vec2 pa = cells(a), pb = cells(b);
+    ++regions.bridges;
     regions.bridge_lines.push_back({pa, pb});
-    const int reach = int(std::ceil(r_out)) + 1;
-    const int xa = std::max(0, int(std::min(pa.x, pb.x)) - reach);
-    const int xb = std::min(w - 1, int(std::max(pa.x, pb.x)) + reach);
-    const int ya = std::max(0, int(std::min(pa.y, pb.y)) - reach);
-    const int yb = std::min(visible.height - 1, int(std::max(pa.y, pb.y)) + reach);
-    for (int y = ya; y <= yb; ++y) {
-      for (int x = xa; x <= xb; ++x) {
-        const double d = distance_to_segment({x + 0.5, y + 0.5}, pa, pb);
-        if (d <= r_req) regions.required.set(x, y, true);
-        if (d <= r_out) regions.outline.set(x, y, true);
-      }
-    }
+    add_capsule(regions.required, pa, pb, r_req);
+    add_capsule(regions.outline, pa, pb, r_out);
   }
 }
 
 }  // namespace
 
-PixelMask visible_pixels(const Image& image, double alpha) {
+PixelMask visible_pixels(const float* alpha, std::size_t stride, int width, int height,
+                         double threshold) {
   PixelMask mask;
-  mask.width = image.width();
-  mask.height = image.height();
-  mask.visible.assign(std::size_t(image.width()) * image.height(), 0);
-  mask.x0 = image.width(), mask.y0 = image.height();
-  for (int y = 0; y < image.height(); ++y) {
-    for (int x = 0; x < image.width(); ++x) {
-      if (!(double(image.at(x, y)[3]) > alpha)) continue;
-      mask.visible[std::size_t(y) * image.width() + x] = 1;
-      ++mask.count;
-      mask.x0 = std::min(mask.x0, x), mask.y0 = std::min(mask.y0, y);
-      mask.x1 = std::max(mask.x1, x + 1), mask.y1 = std::max(mask.y1, y + 1);
+  mask.width = width;
+  mask.height = height;
+  mask.visible = huge_page_vector<std::uint8_t>(std::size_t(width) * std::size_t(height), 0);
+  mask.runs = RunGrid::building(width, height);
+  mask.x0 = width, mask.y0 = height;
+  std::vector<Run> runs;
+  for (int y = 0; y < height; ++y) {
+    runs.clear();
+    const float* row = alpha + std::size_t(y) * std::size_t(width) * stride;
+    std::uint8_t* out = mask.visible.data() + std::size_t(y) * std::size_t(width);
+    for (int x = 0; x < width; ++x) {
+      if (!(double(row[std::size_t(x) * stride]) > threshold)) continue;
+      out[x] = 1;
+      if (!runs.empty() && runs.back().end == x) {
+        runs.back().end = x + 1;
+      } else {
+        runs.push_back({x, x + 1});
+      }
+    }
+    mask.runs.append_row(runs);
+    for (const Run& r : runs) mask.count += r.end - r.begin;
+    if (!runs.empty()) {
+      mask.x0 = std::min(mask.x0, runs.front().begin), mask.y0 = std::min(mask.y0, y);
+      mask.x1 = std::max(mask.x1, runs.back().end), mask.y1 = std::max(mask.y1, y + 1);
     }
   }
+  mask.runs.finish();
   return mask;
+}
+
+PixelMask visible_pixels(const Image& image, double alpha) {
+  return visible_pixels(image.pixels().empty() ? nullptr : image.pixels().data() + 3, 4,
+                        image.width(), image.height(), alpha);
 }
 
 Frame make_frame(const PixelMask& mask, int pad) {
   Frame f;
   f.origin_x = mask.x0 - pad;
   f.origin_y = mask.y0 - pad;
-  f.visible =
-      CellGrid((mask.x1 - mask.x0 + 2 * pad) * kFine, (mask.y1 - mask.y0 + 2 * pad) * kFine);
-  for (int y = mask.y0; y < mask.y1; ++y) {
-    for (int x = mask.x0; x < mask.x1; ++x) {
-      if (!mask.visible[std::size_t(y) * mask.width + x]) continue;
-      const int cx = (x - f.origin_x) * kFine, cy = (y - f.origin_y) * kFine;
-      for (int j = 0; j < kFine; ++j) {
-        for (int i = 0; i < kFine; ++i) f.visible.set(cx + i, cy + j, true);
+  const int pw = mask.x1 - mask.x0 + 2 * pad, ph = mask.y1 - mask.y0 + 2 * pad;
+  f.pixels = RunGrid::building(pw, ph);
+  f.visible = RunGrid::building(pw * kFine, ph * kFine);
+  std::vector<Run> runs, cells;
+  for (int y = 0; y < ph; ++y) {
+    runs.clear();
+    cells.clear();
+    const int iy = y + f.origin_y;
+    if (iy >= mask.y0 && iy < mask.y1) {
+      for (const Run& r : mask.runs.row(iy)) {
+        runs.push_back({r.begin - f.origin_x, r.end - f.origin_x});
+        cells.push_back({kFine * runs.back().begin, kFine * runs.back().end});
       }
     }
+    f.pixels.append_row(runs);
+    for (int j = 0; j < kFine; ++j) f.visible.append_row(cells);
   }
+  f.pixels.finish();
+  f.visible.finish();
   return f;
 }
 
-std::optional<Regions> grow(const Frame& frame, double margin, double gap, int lattice,
-                            bool bridge) {
-  const std::vector<std::int64_t> d2 = squared_distance_transform(frame.visible);
+std::optional<Regions> grow(const Frame& frame, double margin, double gap, int lattice, bool bridge,
+                            Bridging* reuse) {
   const double r_req = required_radius(margin);
   const double r_out = outline_radius(margin, gap);
+  const int width = frame.visible.width, height = frame.visible.height;
   Regions regions;
-  regions.required = CellGrid(frame.visible.width, frame.visible.height);
-  regions.outline = regions.required;
-  for (std::size_t i = 0; i < d2.size(); ++i) {
-    regions.required.cells[i] = double(d2[i]) <= r_req * r_req;
-    regions.outline.cells[i] = double(d2[i]) <= r_out * r_out;
-  }
-  const std::vector<int> labels = label_components(regions.required, regions.shapes);
+  regions.required = dilate(frame.pixels, kFine, squared_threshold(r_req), width, height);
+  regions.outline = dilate(frame.pixels, kFine, squared_threshold(r_out), width, height);
+  const std::vector<int> labels = label_runs(regions.required, regions.shapes);
   if (bridge && regions.shapes > 1) {
-    add_bridges(frame, labels, regions.shapes, r_req, r_out, regions);
+    Bridging chosen;
+    Bridging& bridging = reuse ? *reuse : chosen;
+    if (!bridging.chosen) bridging = {true, choose_bridges(frame, regions, labels)};
+    add_bridges(frame, bridging.lines, r_req, r_out, regions);
   }
-  fill_holes(regions.required);
-  for (std::size_t i = 0; i < d2.size(); ++i) regions.outline.cells[i] |= regions.required.cells[i];
-  fill_holes(regions.outline);
+  regions.required = fill_holes(regions.required);
+  regions.outline = fill_holes(unite(regions.outline, regions.required));
   if (lattice > 1 && !block_outline(regions.outline, regions.required, lattice)) {
     return std::nullopt;
   }
@@ -195,9 +321,9 @@ std::optional<Regions> grow(const Frame& frame, double margin, double gap, int l
   if (!remove_pinches(regions.outline, regions.required)) {
     throw std::logic_error("trace_cage: a required cell sits at a pinch of the outline");
   }
-  const auto first = std::find(regions.required.cells.begin(), regions.required.cells.end(), 1);
-  const std::size_t f = std::size_t(first - regions.required.cells.begin());
-  keep_component_of(regions.outline, int(f % frame.visible.width), int(f / frame.visible.width));
+  int y = 0;
+  while (y < height && regions.required.row(y).empty()) ++y;
+  regions.outline = component_of(regions.outline, regions.required.row(y).front().begin, y);
   return regions;
 }
 

@@ -33,12 +33,29 @@ constexpr std::string_view kPrefix = "trace-", kExtension = ".mxt";
 // shift and a small product.
 __extension__ using Hash128 = unsigned __int128;
 
-Hash128 alpha_hash(const Image& image) {
+// The alpha plane the key is made of, whichever form it came in: an Image's fourth floats or
+// an AlphaPlane's.
+struct AlphaView {
+  const float* values = nullptr;
+  std::size_t stride = 1;
+  int width = 0;
+  int height = 0;
+
+  explicit AlphaView(const Image& image)
+      : values(image.pixels().empty() ? nullptr : image.pixels().data() + 3),
+        stride(4),
+        width(image.width()),
+        height(image.height()) {}
+  explicit AlphaView(const AlphaPlane& plane)
+      : values(plane.alpha.data()), width(plane.width), height(plane.height) {}
+  std::size_t size() const { return values ? std::size_t(width) * std::size_t(height) : 0; }
+};
+
+Hash128 alpha_hash(const AlphaView& alpha) {
   Hash128 hash = (Hash128(0x6c62272e07bb0142ull) << 64) | 0x62b821756295c58dull;
-  const std::span<const float> pixels = image.pixels();
-  for (std::size_t i = 3; i < pixels.size(); i += 4) {
+  for (std::size_t i = 0; i < alpha.size(); ++i) {
     unsigned char bytes[sizeof(float)];
-    std::memcpy(bytes, &pixels[i], sizeof bytes);
+    std::memcpy(bytes, alpha.values + i * alpha.stride, sizeof bytes);
     for (unsigned char c : bytes) {
       hash ^= c;
       hash = (hash << 88) + hash * 0x13b;
@@ -48,15 +65,15 @@ Hash128 alpha_hash(const Image& image) {
 }
 
 // Everything trace_cage's result depends on, in a canonical byte form.
-std::string key_inputs(const Image& image, const TraceOptions& options) {
+std::string key_inputs(const AlphaView& image, const TraceOptions& options) {
   ByteWriter w;
   w.put_string("morphox " MORPHOX_VERSION);
   w.put(kFormatVersion);
   w.put(kTraceAlgorithmVersion);
   // The simplification is CGAL's.
   w.put(std::uint64_t(CGAL_VERSION_NR));
-  w.put(std::int32_t(image.width()));
-  w.put(std::int32_t(image.height()));
+  w.put(std::int32_t(image.width));
+  w.put(std::int32_t(image.height));
   const Hash128 hash = alpha_hash(image);
   w.put(std::uint64_t(hash >> 64));
   w.put(std::uint64_t(hash));
@@ -88,7 +105,7 @@ std::string payload(const TracedCage& cage) {
 
 // The entry's cage, if it is one the trace could have given for this key: never trusted on its
 // checksum alone (a faulty writer, or an entry altered with its checksum recomputed).
-bool read_payload(std::string_view bytes, const Image& image, const TraceOptions& options,
+bool read_payload(std::string_view bytes, const AlphaView& image, const TraceOptions& options,
                   TracedCage& out) {
   ByteReader r(bytes);
   TracedCage cage;
@@ -107,7 +124,7 @@ bool read_payload(std::string_view bytes, const Image& image, const TraceOptions
   for (double v : {cage.tolerance, cage.shortest_edge, cage.min_edge, cage.lattice}) {
     if (!std::isfinite(v) || v < 0) return false;
   }
-  const long long pixels = (long long)image.width() * image.height();
+  const long long pixels = (long long)image.width * image.height;
   if (shapes < 1 || bridges < 0 || visible < 1 || visible > pixels) return false;
   if (options.vertices && cage.vertices.size() != std::size_t(*options.vertices)) return false;
   if (!is_simple_polygon(cage.vertices)) return false;
@@ -178,12 +195,11 @@ fs::path trace_cache_dir(const std::optional<fs::path>& requested) {
   return requested ? *requested : default_trace_cache_dir();
 }
 
-std::string trace_cache_file_name(const Image& image, const TraceOptions& options) {
-  return name_for(key_inputs(image, options));
-}
+namespace {
 
-TracedCage trace_cage_cached(const Image& image, const TraceOptions& options,
-                             const TraceCache& cache, TraceCacheOutcome* outcome) {
+template <typename Alpha>
+TracedCage cached_trace(const Alpha& image, const TraceOptions& options, const TraceCache& cache,
+                        TraceCacheOutcome* outcome) {
   if (cache.dir.empty()) return trace_cage(image, options);
   TraceCacheOutcome ignored;
   TraceCacheOutcome& result = outcome ? *outcome : ignored;
@@ -191,14 +207,14 @@ TracedCage trace_cage_cached(const Image& image, const TraceOptions& options,
   std::string key;
   fs::path file;
   try {
-    key = key_inputs(image, options);
+    key = key_inputs(AlphaView(image), options);
     file = cache.dir / name_for(key);
     std::string bytes;
     std::string_view body;
     result.lookup = read_cache_entry(file, kFormat, key, bytes, body);
     TracedCage cached;
     if (result.lookup == CacheLookup::hit) {
-      if (read_payload(body, image, options, cached)) {
+      if (read_payload(body, AlphaView(image), options, cached)) {
         // A hit is a use: the entry moves to the back of the eviction order. A folder this
         // process may read but not write keeps its order.
         std::error_code ec;
@@ -220,6 +236,26 @@ TracedCage trace_cage_cached(const Image& image, const TraceOptions& options,
     result.store_error = "cannot store an entry in '" + cache.dir.string() + "': " + e.what();
   }
   return traced;
+}
+
+}  // namespace
+
+std::string trace_cache_file_name(const Image& image, const TraceOptions& options) {
+  return name_for(key_inputs(AlphaView(image), options));
+}
+
+std::string trace_cache_file_name(const AlphaPlane& alpha, const TraceOptions& options) {
+  return name_for(key_inputs(AlphaView(alpha), options));
+}
+
+TracedCage trace_cage_cached(const Image& image, const TraceOptions& options,
+                             const TraceCache& cache, TraceCacheOutcome* outcome) {
+  return cached_trace(image, options, cache, outcome);
+}
+
+TracedCage trace_cage_cached(const AlphaPlane& alpha, const TraceOptions& options,
+                             const TraceCache& cache, TraceCacheOutcome* outcome) {
+  return cached_trace(alpha, options, cache, outcome);
 }
 
 }  // namespace morphox

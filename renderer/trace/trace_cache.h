@@ -51,12 +51,17 @@ std::filesystem::path trace_cache_dir(const std::optional<std::filesystem::path>
 
 /// The entry's file name for this image and these options: `trace-<16 hex digits>.mxt`.
 std::string trace_cache_file_name(const Image& image, const TraceOptions& options);
+/// The same for the image's alpha plane (the same name: the key is the alpha).
+std::string trace_cache_file_name(const AlphaPlane& alpha, const TraceOptions& options);
 
 /// trace_cage(image, options), from `cache` when it holds a valid entry, else traced and
 /// stored there. Bit for bit the same result either way. Throws what trace_cage throws (a
 /// failed trace is not cached); never for the cache itself. `outcome`, when given, says what
 /// happened (untouched when cache.dir is empty).
 TracedCage trace_cage_cached(const Image& image, const TraceOptions& options,
+                             const TraceCache& cache, TraceCacheOutcome* outcome = nullptr);
+/// The same from the image's alpha plane (read_source_alpha), the same entry.
+TracedCage trace_cage_cached(const AlphaPlane& alpha, const TraceOptions& options,
                              const TraceCache& cache, TraceCacheOutcome* outcome = nullptr);
 
 }  // namespace morphox

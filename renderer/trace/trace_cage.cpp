@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -63,15 +64,26 @@ struct Attempt {
   double lattice = 0.0;  // px
 };
 
+// What the traces of one image at several tolerances share: its visible pixels, their rim
+// (CageBounds) and the bridges between its shapes, which depend on the margin only.
+struct Shared {
+  const PixelMask& mask;
+  const TraceOptions& options;
+  std::shared_ptr<const trace::RunGrid> rim;
+  trace::Bridging bridging;
+};
+
 // The cage on the lattice lattice_cells(tolerance), or on a finer one where a coarser one cannot
 // keep every promise (safeguards: docs/tracing.md).
-Attempt trace_once(const PixelMask& mask, const TraceOptions& options, double tolerance) {
+Attempt trace_once(Shared& shared, double tolerance) {
+  const TraceOptions& options = shared.options;
   const int pad = int(std::ceil(options.margin + tolerance / 2)) + 3;
-  const Frame frame = trace::make_frame(mask, pad);
+  const Frame frame = trace::make_frame(shared.mask, pad);
   for (int lattice = lattice_cells(tolerance);; lattice /= 2) {
     const double simplification = simplification_tolerance(tolerance, lattice);
     const std::optional<Regions> regions =
-        trace::grow(frame, options.margin, outline_gap(simplification, lattice), lattice, true);
+        trace::grow(frame, options.margin, outline_gap(simplification, lattice), lattice, true,
+                    &shared.bridging);
     if (!regions) continue;
     std::vector<Vec2> cage =
         trace::simplify(trace::trace_boundary(regions->outline), simplification);
@@ -87,7 +99,7 @@ Attempt trace_once(const PixelMask& mask, const TraceOptions& options, double to
     for (const auto& [a, b] : regions->bridge_lines) {
       bridge_lines.push_back({to_pixels(a), to_pixels(b)});
     }
-    const trace::CageBounds bounds(mask, std::move(bridge_lines), options.margin,
+    const trace::CageBounds bounds(shared.rim, std::move(bridge_lines), options.margin,
                                    options.margin + tolerance + 1.0);
     const double lattice_px = double(lattice) / kFine;
     trace::merge_short_edges(cage, bounds, min_edge_for(tolerance), lattice_px);
@@ -110,32 +122,47 @@ PixelMask largest_shape(const PixelMask& mask, double margin, int& shapes) {
   const Frame frame = trace::make_frame(mask, int(std::ceil(margin)) + 3);
   const Regions regions = *trace::grow(frame, margin, outline_gap(0.0, 1), 1, false);
   int count = 0;
-  const std::vector<int> labels = trace::label_components(regions.required, count);
+  const std::vector<int> labels = trace::label_runs(regions.required, count);
   shapes = count;
-  std::vector<int> pixels(count, 0);
-  auto label_of = [&](int x, int y) {
-    return labels[frame.visible.index((x - frame.origin_x) * kFine, (y - frame.origin_y) * kFine)];
-  };
-  for (int y = mask.y0; y < mask.y1; ++y) {
-    for (int x = mask.x0; x < mask.x1; ++x) {
-      if (mask.visible[std::size_t(y) * mask.width + x]) ++pixels[label_of(x, y)];
+  // The label of each of the frame's pixel runs (all its cells are in one required run).
+  std::vector<int> run_label;
+  std::vector<int> pixels(std::size_t(count), 0);
+  for (int y = 0; y < frame.pixels.height; ++y) {
+    for (const trace::Run& r : frame.pixels.row(y)) {
+      const int label = labels[std::size_t(regions.required.run_at(kFine * r.begin, kFine * y))];
+      run_label.push_back(label);
+      pixels[std::size_t(label)] += r.end - r.begin;
     }
   }
   const int keep = int(std::max_element(pixels.begin(), pixels.end()) - pixels.begin());
-  PixelMask kept = mask;
-  kept.count = 0;
+  PixelMask kept;
+  kept.width = mask.width;
+  kept.height = mask.height;
+  kept.visible.assign(mask.visible.size(), 0);
+  kept.runs = trace::RunGrid::building(mask.width, mask.height);
   kept.x0 = mask.width, kept.y0 = mask.height, kept.x1 = 0, kept.y1 = 0;
-  for (int y = mask.y0; y < mask.y1; ++y) {
-    for (int x = mask.x0; x < mask.x1; ++x) {
-      std::uint8_t& v = kept.visible[std::size_t(y) * mask.width + x];
-      if (!v) continue;
-      v = label_of(x, y) == keep;
-      if (!v) continue;
-      ++kept.count;
-      kept.x0 = std::min(kept.x0, x), kept.y0 = std::min(kept.y0, y);
-      kept.x1 = std::max(kept.x1, x + 1), kept.y1 = std::max(kept.y1, y + 1);
+  std::vector<trace::Run> runs;
+  std::size_t at = 0;
+  for (int y = 0; y < mask.height; ++y) {
+    runs.clear();
+    const int fy = y - frame.origin_y;
+    if (fy >= 0 && fy < frame.pixels.height) {
+      for (const trace::Run& r : frame.pixels.row(fy)) {
+        if (run_label[at++] != keep) continue;
+        const trace::Run image_run{r.begin + frame.origin_x, r.end + frame.origin_x};
+        runs.push_back(image_run);
+        std::fill(
+            kept.visible.begin() + std::ptrdiff_t(std::size_t(y) * mask.width + image_run.begin),
+            kept.visible.begin() + std::ptrdiff_t(std::size_t(y) * mask.width + image_run.end),
+            std::uint8_t(1));
+        kept.count += image_run.end - image_run.begin;
+        kept.x0 = std::min(kept.x0, image_run.begin), kept.y0 = std::min(kept.y0, y);
+        kept.x1 = std::max(kept.x1, image_run.end), kept.y1 = std::max(kept.y1, y + 1);
+      }
     }
+    kept.runs.append_row(runs);
   }
+  kept.runs.finish();
   return kept;
 }
 
@@ -163,11 +190,16 @@ std::string trace_options_error(const TraceOptions& options) {
   return "";
 }
 
-TracedCage trace_cage(const Image& image, const TraceOptions& options) {
+namespace {
+
+// trace_cage of an alpha plane: pixel (x, y)'s alpha at alpha[(y · width + x) · stride].
+TracedCage trace_alpha(const float* alpha, std::size_t stride, int width, int height,
+                       const TraceOptions& options) {
   if (const std::string error = trace_options_error(options); !error.empty()) {
     throw TraceError(error);
   }
-  PixelMask mask = trace::visible_pixels(image, options.alpha);
+  if (!alpha && width > 0 && height > 0) throw TraceError("the image has no pixels to trace");
+  PixelMask mask = trace::visible_pixels(alpha, stride, width, height, options.alpha);
   if (mask.count == 0) {
     throw TraceError("no pixel has alpha above " + number_text(options.alpha) +
                      " (the image is fully transparent there), so there is no shape to trace");
@@ -177,19 +209,21 @@ TracedCage trace_cage(const Image& image, const TraceOptions& options) {
   if (options.largest) mask = largest_shape(mask, options.margin, shapes_before);
   result.visible_pixels = mask.count;
 
+  Shared shared{
+      mask, options, std::make_shared<const trace::RunGrid>(trace::rim_of(mask.runs)), {}};
   Attempt attempt;
   if (!options.vertices) {
     result.tolerance = options.tolerance;
-    attempt = trace_once(mask, options, options.tolerance);
+    attempt = trace_once(shared, options.tolerance);
   } else {
-    // The smallest tolerance (to 1/1024 of the range) whose cage needs no more than n corners.
     const int n = *options.vertices;
+    // The smallest tolerance (to 1/1024 of the range) whose cage needs no more than n corners.
     double low = 0.0;
     double high = std::max(mask.x1 - mask.x0, mask.y1 - mask.y0) / 2.0 + 1.0;
-    attempt = trace_once(mask, options, low);
+    attempt = trace_once(shared, low);
     result.tolerance = low;
     if (int(attempt.vertices.size()) > n) {
-      Attempt at_high = trace_once(mask, options, high);
+      Attempt at_high = trace_once(shared, high);
       if (int(at_high.vertices.size()) > n) {
         throw TraceError("vertices: " + std::to_string(n) + " are too few for this shape; " +
                          "the fewest the tracer reaches is " +
@@ -197,7 +231,7 @@ TracedCage trace_cage(const Image& image, const TraceOptions& options) {
       }
       for (int step = 0; step < 10; ++step) {
         const double mid = (low + high) / 2;
-        Attempt at_mid = trace_once(mask, options, mid);
+        Attempt at_mid = trace_once(shared, mid);
         if (int(at_mid.vertices.size()) <= n) {
           high = mid;
           at_high = std::move(at_mid);
@@ -226,6 +260,22 @@ TracedCage trace_cage(const Image& image, const TraceOptions& options) {
                  length(result.vertices[(i + 1) % result.vertices.size()] - result.vertices[i]));
   }
   return result;
+}
+
+}  // namespace
+
+TracedCage trace_cage(const Image& image, const TraceOptions& options) {
+  return trace_alpha(image.pixels().empty() ? nullptr : image.pixels().data() + 3, 4, image.width(),
+                     image.height(), options);
+}
+
+TracedCage trace_cage(const AlphaPlane& alpha, const TraceOptions& options) {
+  if (alpha.alpha.size() != std::size_t(alpha.width) * std::size_t(alpha.height)) {
+    throw TraceError("the alpha plane holds " + std::to_string(alpha.alpha.size()) +
+                     " values, not width × height = " + std::to_string(alpha.width) + " × " +
+                     std::to_string(alpha.height));
+  }
+  return trace_alpha(alpha.alpha.data(), 1, alpha.width, alpha.height, options);
 }
 
 }  // namespace morphox

@@ -24,7 +24,7 @@ namespace morphox {
 /// The trace's own version: bump it whenever trace_cage may give another cage for the same
 /// image and options, so that the traced-cage cache (trace_cache.h), which keys on it, traces
 /// again.
-inline constexpr std::uint32_t kTraceAlgorithmVersion = 1;
+inline constexpr std::uint32_t kTraceAlgorithmVersion = 2;
 
 /// Empty if `options` are valid, else a message naming the bad option.
 std::string trace_options_error(const TraceOptions& options);

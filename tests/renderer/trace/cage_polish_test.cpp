@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/polygon.h"
+#include "renderer/trace/run_grid.h"
 #include "tests/renderer/trace/trace_support.h"
 
 namespace morphox::trace {
@@ -70,6 +71,42 @@ TEST(CagePolish, NothingIsMergedBeyondTheBounds) {
   merged = cage;
   merge_short_edges(merged, wide, 1.0, 0.25);
   testing::expect_cage_bounds(merged, image, 0.5 / 255, 1.5 - 1e-9, 10.0);
+}
+
+// The simplification removes the corners CGAL's Polyline_simplification_2 removes, in the same
+// order, so that every traced cage is the one CGAL's simplification gives: outlines of blobs,
+// of two shapes, of thin slanted lines and of speckle at distances from 0.05 to 20 px.
+TEST(CagePolish, SimplificationMatchesCgal) {
+  std::vector<Image> images{testing::alpha_image(96, 80, testing::blob(46, 40, 24)),
+                            testing::alpha_image(60, 40,
+                                                 [](double x, double y) {
+                                                   return std::max(testing::blob(15, 20, 9)(x, y),
+                                                                   testing::blob(44, 18, 10)(x, y));
+                                                 }),
+                            testing::alpha_image(48, 40, [](double x, double y) {
+                              return std::abs(y - 20 - (x - 24) * 0.7) < 0.8 ? 1.0 : 0.0;
+                            })};
+  std::uint32_t seed = 5;
+  images.push_back(testing::alpha_image(40, 36, [&](double x, double y) {
+    seed = seed * 1664525u + 1013904223u;
+    return std::hypot(x - 20, y - 18) < 14 && (seed >> 28) < 5 ? 1.0 : 0.0;
+  }));
+  int compared = 0;
+  for (std::size_t k = 0; k < images.size(); ++k) {
+    const Frame frame = make_frame(visible_pixels(images[k], 0.5 / 255), 14);
+    for (const double margin : {0.0, 2.0}) {
+      for (const double distance : {0.05, 0.3, 0.55, 1.05, 2.2, 5.0, 20.0}) {
+        SCOPED_TRACE(::testing::Message()
+                     << "image " << k << " margin " << margin << " distance " << distance);
+        const std::optional<Regions> regions = grow(frame, margin, distance + 0.4, 1, true);
+        ASSERT_TRUE(regions);
+        const auto corners = trace_boundary(regions->outline);
+        EXPECT_EQ(simplify(corners, distance), simplify_with_cgal(corners, distance));
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 56);
 }
 
 TEST(CagePolish, StartsAtTheTopLeftVertex) {

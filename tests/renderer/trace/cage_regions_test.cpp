@@ -73,5 +73,37 @@ TEST(CageRegions, SeparateShapesAreBridged) {
   EXPECT_EQ(count, 2);
 }
 
+// Three shapes are joined by the minimum spanning tree of their nearest pixels: the shortest
+// gap (between the two upper squares) is bridged straight across, from rim pixel centre to
+// rim pixel centre, and the lower square by one of its two equal gaps.
+TEST(CageRegions, BridgesJoinTheNearestPixelsOfNeighbouringShapes) {
+  auto square = [](double cx, double cy) {
+    return [cx, cy](double x, double y) {
+      return std::abs(x - cx) < 6 && std::abs(y - cy) < 6 ? 1.0 : 0.0;
+    };
+  };
+  const Image image = alpha_image(100, 80, [&](double x, double y) {
+    return std::max({square(14, 16)(x, y), square(50, 16)(x, y), square(32, 62)(x, y)});
+  });
+  const Frame frame = make_frame(visible_pixels(image, 0.5 / 255), 6);
+  const Regions regions = *grow(frame, 1.0, 1.0, 1, true);
+  EXPECT_EQ(regions.shapes, 3);
+  ASSERT_EQ(regions.bridges, 2);
+  int straight = 0;
+  for (const auto& [a, b] : regions.bridge_lines) {
+    const Vec2 pa{a.x / kFine + frame.origin_x, a.y / kFine + frame.origin_y};
+    const Vec2 pb{b.x / kFine + frame.origin_x, b.y / kFine + frame.origin_y};
+    // The upper squares span pixels [8, 20) and [44, 56): centres 19.5 and 44.5 face each other.
+    if (pa.y == pb.y) {
+      ++straight;
+      EXPECT_EQ(std::min(pa.x, pb.x), 19.5);
+      EXPECT_EQ(std::max(pa.x, pb.x), 44.5);
+    } else {
+      EXPECT_GT(length(pb - pa), 25.0);  // down to the lower square
+    }
+  }
+  EXPECT_EQ(straight, 1);
+}
+
 }  // namespace
 }  // namespace morphox::trace

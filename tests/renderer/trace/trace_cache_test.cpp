@@ -132,6 +132,24 @@ TEST(TraceCache, AMissTracesAndStoresAndAHitIsTheSameCage) {
   expect_identical(loose_cached, loose_direct);
 }
 
+// An image and its alpha plane (what load_scene reads) share one entry.
+TEST(TraceCache, AnAlphaPlaneSharesItsImagesEntry) {
+  TempDir dir;
+  const TraceCache cache{dir.path() / "cache"};
+  const Image image = blob_image();
+  AlphaPlane alpha{image.width(), image.height(), {}};
+  for (std::size_t i = 3; i < image.pixels().size(); i += 4)
+    alpha.alpha.push_back(image.pixels()[i]);
+  EXPECT_EQ(trace_cache_file_name(alpha, sixteen()), trace_cache_file_name(image, sixteen()));
+  trace_cage_cached(image, sixteen(), cache);
+  TraceCacheOutcome outcome;
+  const TracedCage cached = trace_cage_cached(alpha, sixteen(), cache, &outcome);
+  EXPECT_EQ(outcome.lookup, CacheLookup::hit);
+  expect_identical(cached, trace_cage(image, sixteen()));
+  alpha.alpha[100] = 0.5f;
+  EXPECT_NE(trace_cache_file_name(alpha, sixteen()), trace_cache_file_name(image, sixteen()));
+}
+
 TEST(TraceCache, AHitReturnsTheEntrysCage) {
   // An entry resealed with other (still valid) figures is what a hit gives: the cage comes from
   // the file, not from tracing again.

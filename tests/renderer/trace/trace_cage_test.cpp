@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/parallel.h"
 #include "renderer/image/image_io.h"
 #include "tests/renderer/trace/trace_support.h"
 #include "tests/test_support.h"
@@ -289,6 +290,41 @@ TEST(TraceCage, IsDeterministic) {
   for (const Vec2& v : a.vertices) {
     EXPECT_EQ(v.x * 8, std::round(v.x * 8));
     EXPECT_EQ(v.y * 8, std::round(v.y * 8));
+  }
+}
+
+// The alpha plane alone (read_alpha) traces the image's cage, bit for bit.
+TEST(TraceCage, AnAlphaPlaneTracesAsItsImage) {
+  for (const auto& [name, image] : edge_test_images()) {
+    SCOPED_TRACE(name);
+    AlphaPlane alpha{image.width(), image.height(), {}};
+    for (std::size_t i = 3; i < image.pixels().size(); i += 4) {
+      alpha.alpha.push_back(image.pixels()[i]);
+    }
+    TraceOptions options;
+    options.vertices = 12;
+    const TracedCage a = trace_cage(image, options), b = trace_cage(alpha, options);
+    EXPECT_EQ(a.vertices, b.vertices);
+    EXPECT_EQ(a.tolerance, b.tolerance);
+    EXPECT_EQ(a.shapes, b.shapes);
+  }
+  AlphaPlane short_plane{4, 4, std::vector<float>(15, 1.0f)};
+  EXPECT_THROW(trace_cage(short_plane, {}), TraceError);
+}
+
+// The regions are computed in parallel row blocks: the cage is the same on one thread.
+TEST(TraceCage, IsTheSameForAnyThreadCount) {
+  const Image image = alpha_image(120, 60, [](double x, double y) {
+    return std::max(blob(30, 30, 16)(x, y), blob(90, 30, 14)(x, y));
+  });
+  for (const int vertices : {0, 10}) {
+    TraceOptions options;
+    options.tolerance = 2.0;
+    if (vertices) options.vertices = vertices;
+    TracedCage one, two;
+    TaskArena(1).run([&] { one = trace_cage(image, options); });
+    TaskArena(2).run([&] { two = trace_cage(image, options); });
+    EXPECT_EQ(one.vertices, two.vertices);
   }
 }
 
