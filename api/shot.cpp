@@ -63,12 +63,13 @@ Shot prepare(const Scene& scene, const PrepareOptions& options) {
   CoordinateCache cache;
   cache.dir = options.cache_dir.string();
   PrepareTimes times;
+  times.trace = scene.cage_trace ? scene.cage_trace->seconds : 0.0;
   const PrepareControl control{options.cache_dir.empty() ? nullptr : &cache, &times,
                                options.memory_limit, options.on_phase, options.cancel};
   const Stopwatch preparing;
   impl->prepared = impl->run([&] { return prepare_scene_explained(impl->scene, control); });
-  impl->report =
-      prepare_report(impl->prepared, cache, !options.cache_dir.empty(), preparing.seconds(), times);
+  impl->report = prepare_report(impl->prepared, cache, !options.cache_dir.empty(),
+                                times.trace + preparing.seconds(), times);
   return Shot(std::move(impl));
 }
 

@@ -19,17 +19,22 @@ enum class CacheLookup {
 
 /// Wall seconds of the phases of prepare that it ran (0 for those it did not).
 struct PrepareTimes {
+  /// Tracing the rest cage of a `cage: {trace: …}` scene (reading the image's alpha, the
+  /// traced-cage cache, the trace), which load_scene did (CageTrace::seconds): counted here
+  /// and in PrepareReport::seconds, since it is part of what preparing the scene cost.
+  double trace = 0.0;
   double read = 0.0;         ///< reading and linearising the source image
   double mesh = 0.0;         ///< build_rest_mesh
   double coordinates = 0.0;  ///< build_coordinates
   double cache_load = 0.0;   ///< looking up and reading the coordinate cache entry
   double cache_store = 0.0;  ///< writing the coordinate cache entry
-  double total() const { return read + mesh + coordinates + cache_load + cache_store; }
+  double total() const { return trace + read + mesh + coordinates + cache_load + cache_store; }
 };
 
 /// What preparing the scene did.
 struct PrepareReport {
-  double seconds = 0.0;  ///< wall time of the whole preparation
+  /// Wall time of the whole preparation, and of the cage's trace when load_scene traced it.
+  double seconds = 0.0;
   /// Its phases (image read, mesh, coordinates, cache); the rest of `seconds` is other_seconds.
   PrepareTimes times;
   bool cache_used = false;  ///< PrepareOptions::cache_dir was given

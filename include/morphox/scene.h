@@ -131,6 +131,10 @@ struct CageTrace {
   double tolerance = 1.0;       ///< px the simplified cage may stray beyond the grown outline
   std::optional<int> vertices;  ///< exactly this many vertices (then tolerance is searched)
   bool largest = false;         ///< only the largest shape instead of bridging all
+  /// Set by load_scene once it has traced the cage (not read from the file): the wall seconds
+  /// that took — reading the image's alpha, the traced-cage cache and the trace itself.
+  /// prepare reports it as PrepareTimes::trace.
+  double seconds = 0.0;
 };
 
 /// One key of a keyed value: the value at `frame`, and the easing of the segment that starts

@@ -1,5 +1,7 @@
 #include "renderer/trace/traced_scene.h"
 
+#include <chrono>
+
 #include "morphox/load.h"
 #include "renderer/image/image_io.h"
 #include "scene/scene_io.h"
@@ -22,7 +24,7 @@ namespace {
 // returns its problems, located in `scene`.
 std::vector<Diagnostic> trace_into(const Scene& scene, const std::string& prefix,
                                    const std::string& image_path, SourceLocation image_location,
-                                   const std::string& colorspace, const CageTrace& trace,
+                                   const std::string& colorspace, CageTrace& trace,
                                    const TraceCache& cache, std::vector<Vec2>& cage) {
   const TraceOptions options = trace_options_for(trace);
   const std::string at = prefix + "cage.trace";
@@ -31,18 +33,20 @@ std::vector<Diagnostic> trace_into(const Scene& scene, const std::string& prefix
     const std::string option = error.substr(0, error.find(':'));
     return {{scene.file, location_of(scene, at + "." + option), at + "." + error}};
   }
-  Image image;
+  const auto start = std::chrono::steady_clock::now();
+  AlphaPlane alpha;  // the trace reads nothing else of the image
   try {
-    image = read_source_image(image_path, colorspace);
+    alpha = read_source_alpha(image_path, colorspace);
   } catch (const ImageIoError& e) {
     return {{scene.file, image_location, prefix + "image: " + e.what()}};
   }
   try {
-    cage = trace_cage_cached(image, options, cache).vertices;
+    cage = trace_cage_cached(alpha, options, cache).vertices;
   } catch (const TraceError& e) {
     return {{scene.file, location_of(scene, at),
              at + ": cannot trace '" + image_path + "': " + e.what()}};
   }
+  trace.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return {};
 }
 

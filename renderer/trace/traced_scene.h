@@ -15,13 +15,13 @@ namespace morphox {
 TraceOptions trace_options_for(const CageTrace& trace);
 
 /// For a scene with `cage_trace` and no cage yet (and for each layer with one): reads the
-/// image, traces the cage into `scene.cage` (`layer.cage`) (from `cache` when it holds this
-/// image's and options' cage, else traced and stored there; trace_cache.h) and validates the
-/// scene again now that its vertices are known (groups, moves, open edges). Returns every
-/// problem, located in the scene (an unreadable image at `image:`, a bad option or a fully
-/// transparent image at `cage.trace`, or at `layers[i].image` / `layers[i].cage.trace`); empty
-/// on success. Cages given explicitly are left alone. Throws ImageModuleError if the image
-/// module is missing.
+/// image's alpha, traces the cage into `scene.cage` (`layer.cage`) (from `cache` when it holds
+/// this image's and options' cage, else traced and stored there; trace_cache.h) and validates
+/// the scene again now that its vertices are known (groups, moves, open edges);
+/// `cage_trace->seconds` says how long each took. Returns every problem, located in the scene
+/// (an unreadable image at `image:`, a bad option or a fully transparent image at `cage.trace`,
+/// or at `layers[i].image` / `layers[i].cage.trace`); empty on success. Cages given explicitly
+/// are left alone. Throws ImageModuleError if the image module is missing.
 std::vector<Diagnostic> resolve_traced_cage(Scene& scene, const TraceCache& cache);
 
 /// The same with the user's cache (default_trace_cache_dir()).

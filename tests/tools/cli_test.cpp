@@ -199,18 +199,19 @@ TEST(Cli, RenderSummarySplitAddsUpToItsTotals) {
         "^morphox: 5 frame\\(s\\) written in " + general + " s \\(prepare " + general +
         " s, frames " + general + " s, " + general + " frames/s\\) to .*; render " + number +
         " s \\+ encode " + number + " s = " + number + " s over 5 frame\\(s\\), " + number +
-        " s elapsed; prepare " + number + " s = image " + number + " s \\+ mesh " + number +
-        " s \\+ coordinates " + number + " s \\+ cache load " + number + " s \\+ cache store " +
-        number + " s \\+ other " + number + " s$");
+        " s elapsed; prepare " + number + " s = trace " + number + " s \\+ image " + number +
+        " s \\+ mesh " + number + " s \\+ coordinates " + number + " s \\+ cache load " + number +
+        " s \\+ cache store " + number + " s \\+ other " + number + " s$");
     std::smatch m;
     ASSERT_TRUE(std::regex_match(text, m, summary)) << text;
     auto at = [&](int i) { return std::stod(m[i].str()); };
     const double render = at(5), encode = at(6), frames_sum = at(7), elapsed = at(8);
-    const double prepare = at(9), image = at(10), mesh = at(11), coordinates = at(12),
-                 load = at(13), store = at(14), other = at(15);
+    const double prepare = at(9), trace = at(10), image = at(11), mesh = at(12),
+                 coordinates = at(13), load = at(14), store = at(15), other = at(16);
     // Each printed term is rounded to 1 ms: n terms differ from their total by < n × 0.5 ms.
     EXPECT_NEAR(render + encode, frames_sum, 1.5e-3) << r.err;
-    EXPECT_NEAR(image + mesh + coordinates + load + store + other, prepare, 3.5e-3) << r.err;
+    EXPECT_NEAR(trace + image + mesh + coordinates + load + store + other, prepare, 4e-3) << r.err;
+    EXPECT_EQ(trace, 0.0);              // the cage is typed in
     EXPECT_NEAR(prepare, at(2), 1e-3);  // the leading part's prepare and frames seconds
     EXPECT_NEAR(elapsed, at(3), 1e-3);
     EXPECT_GT(render, 0.0);

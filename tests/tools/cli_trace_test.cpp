@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <regex>
 #include <sstream>
 
 #include "morphox/load.h"
@@ -232,6 +233,28 @@ TEST(CliCage, CommandsCacheTheTracedCageAndRenderItsCacheFolderHoldsIt) {
     EXPECT_EQ(slurp(dir.file(std::string("cold/") + frame)), bytes) << frame;
     EXPECT_EQ(slurp(dir.file(std::string("warm/") + frame)), bytes) << frame;
   }
+}
+
+// The render summary's prepare split names the trace, which load_scene did before prepare
+// began: "prepare P s = trace T s + image …", T counted in P.
+TEST(CliCage, TheRenderSummaryShowsTheTraceTime) {
+  TempDir dir;
+  write_blob(dir);
+  const std::string scene = dir.file("scene.yaml");
+  std::ofstream(scene) << kTracedScene;
+  const CommandResult r =
+      run_cli("render " + scene + " --frames 1 --progress none -o " + dir.file("f.#.png"), dir, "",
+              "XDG_CACHE_HOME= HOME=");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::regex split(
+      "prepare ([0-9.]+) s = trace ([0-9.]+) s \\+ image ([0-9.]+) s \\+ mesh "
+      "([0-9.]+) s \\+ coordinates ([0-9.]+) s \\+ other ([0-9.]+) s");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.err, m, split)) << r.err;
+  double parts = 0.0;
+  for (int i = 2; i <= 6; ++i) parts += std::stod(m[i].str());
+  EXPECT_GT(std::stod(m[2].str()), 0.0) << r.err;
+  EXPECT_NEAR(parts, std::stod(m[1].str()), 3e-3) << r.err;
 }
 
 TEST(CliCage, ATracedSceneOfATransparentImageIsASceneError) {

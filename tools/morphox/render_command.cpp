@@ -125,12 +125,14 @@ void print_dry_run(const RenderOptions& o, const std::string& pattern, const Cho
   }
 }
 
-// "image 0.100 s + mesh 0.500 s + coordinates 0.600 s + other 0.000 s", with "+ cache load …
-// + cache store …" before "other" when a cache was used: the parts of PrepareReport::seconds.
+// "trace 0.000 s + image 0.100 s + mesh 0.500 s + coordinates 0.600 s + other 0.000 s", with
+// "+ cache load … + cache store …" before "other" when a cache was used: the parts of
+// PrepareReport::seconds.
 std::string prepare_parts(const PrepareReport& prepare) {
   const PrepareTimes& t = prepare.times;
-  std::string text = "image " + seconds_text(t.read) + " + mesh " + seconds_text(t.mesh) +
-                     " + coordinates " + seconds_text(t.coordinates);
+  std::string text = "trace " + seconds_text(t.trace) + " + image " + seconds_text(t.read) +
+                     " + mesh " + seconds_text(t.mesh) + " + coordinates " +
+                     seconds_text(t.coordinates);
   if (prepare.cache_used) {
     text += " + cache load " + seconds_text(t.cache_load) + " + cache store " +
             seconds_text(t.cache_store);
