@@ -45,7 +45,7 @@ int run_cage(const CageOptions& o) {
   }
   if (!o.preview.empty()) {
     try {
-      write_frame(cage_preview(source, cage.vertices), o.preview);
+      write_frame(cage_preview(read_image(o.image), cage.vertices), o.preview);
     } catch (const ImageIoError& e) {
       print_error(e.what());
       return kExitFailure;

@@ -87,8 +87,9 @@ std::string cage_points_text(const std::vector<Vec2>& cage) {
 bool trace_image_or_report(const std::string& image, const TraceOptions& options, Image& source,
                            TracedCage& cage) {
   try {
-    source = read_image(image);
-    cage = trace_cage(source, options);
+    const AlphaPlane alpha = read_alpha(image);  // the trace reads nothing else
+    source = Image::size_only(alpha.width, alpha.height);
+    cage = trace_cage(alpha, options);
     return true;
   } catch (const ImageIoError& e) {
     print_error(e.what());

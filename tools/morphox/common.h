@@ -55,8 +55,9 @@ std::string exact_number(double v);
 /// `[[x, y], [x, y], …]` with full precision: a cage as a scene writes it.
 std::string cage_points_text(const std::vector<Vec2>& cage);
 
-/// Reads `image` and traces its cage (`morphox cage`, `morphox init`); prints the problem and
-/// returns false for an unreadable image, bad options or nothing to trace (exit 2).
+/// Reads `image`'s alpha and traces its cage (`morphox cage`, `morphox init`), `source` its size
+/// only (Image::size_only); prints the problem and returns false for an unreadable image, bad
+/// options or nothing to trace (exit 2).
 bool trace_image_or_report(const std::string& image, const TraceOptions& options, Image& source,
                            TracedCage& cage);
 
