@@ -19,7 +19,6 @@
 #include <utility>
 
 #include "core/geometry.h"
-#include "core/memory_policy.h"
 
 namespace morphox::trace {
 namespace {
@@ -238,17 +237,14 @@ PixelMask visible_pixels(const float* alpha, std::size_t stride, int width, int 
   PixelMask mask;
   mask.width = width;
   mask.height = height;
-  mask.visible = huge_page_vector<std::uint8_t>(std::size_t(width) * std::size_t(height), 0);
   mask.runs = RunGrid::building(width, height);
   mask.x0 = width, mask.y0 = height;
   std::vector<Run> runs;
   for (int y = 0; y < height; ++y) {
     runs.clear();
     const float* row = alpha + std::size_t(y) * std::size_t(width) * stride;
-    std::uint8_t* out = mask.visible.data() + std::size_t(y) * std::size_t(width);
     for (int x = 0; x < width; ++x) {
       if (!(double(row[std::size_t(x) * stride]) > threshold)) continue;
-      out[x] = 1;
       if (!runs.empty() && runs.back().end == x) {
         runs.back().end = x + 1;
       } else {
@@ -267,8 +263,16 @@ PixelMask visible_pixels(const float* alpha, std::size_t stride, int width, int 
 }
 
 PixelMask visible_pixels(const Image& image, double alpha) {
-  return visible_pixels(image.pixels().empty() ? nullptr : image.pixels().data() + 3, 4,
-                        image.width(), image.height(), alpha);
+  PixelMask mask = visible_pixels(image.pixels().empty() ? nullptr : image.pixels().data() + 3, 4,
+                                  image.width(), image.height(), alpha);
+  mask.visible.assign(std::size_t(image.width()) * std::size_t(image.height()), 0);
+  for (int y = 0; y < mask.height; ++y) {
+    for (const Run& r : mask.runs.row(y)) {
+      std::fill_n(mask.visible.begin() + std::ptrdiff_t(std::size_t(y) * mask.width + r.begin),
+                  r.end - r.begin, std::uint8_t(1));
+    }
+  }
+  return mask;
 }
 
 Frame make_frame(const PixelMask& mask, int pad) {

@@ -26,14 +26,17 @@ inline const double kRootTwo = std::sqrt(2.0);
 struct PixelMask {
   int width = 0;
   int height = 0;
-  std::vector<std::uint8_t> visible;  ///< a byte per pixel, row-major
-  RunGrid runs;                       ///< the same pixels as runs
+  RunGrid runs;  ///< the visible pixels, as runs: what the tracer reads
+  /// The same as a byte per pixel, row-major: filled by visible_pixels(const Image&, …) for
+  /// checks only (empty otherwise: at 8192² it would be 64 MB written for nothing).
+  std::vector<std::uint8_t> visible;
   int count = 0;
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  ///< bounding box of the visible pixels, [x0, x1) × [y0, y1)
 };
 
 PixelMask visible_pixels(const Image& image, double alpha);
-/// The same for an alpha plane: pixel (x, y)'s alpha is alpha[(y · width + x) · stride].
+/// The runs of visible pixels of an alpha plane (pixel (x, y)'s alpha at
+/// alpha[(y · width + x) · stride]), without the bytes.
 PixelMask visible_pixels(const float* alpha, std::size_t stride, int width, int height,
                          double threshold);
 

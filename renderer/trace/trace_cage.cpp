@@ -138,7 +138,6 @@ PixelMask largest_shape(const PixelMask& mask, double margin, int& shapes) {
   PixelMask kept;
   kept.width = mask.width;
   kept.height = mask.height;
-  kept.visible.assign(mask.visible.size(), 0);
   kept.runs = trace::RunGrid::building(mask.width, mask.height);
   kept.x0 = mask.width, kept.y0 = mask.height, kept.x1 = 0, kept.y1 = 0;
   std::vector<trace::Run> runs;
@@ -149,15 +148,10 @@ PixelMask largest_shape(const PixelMask& mask, double margin, int& shapes) {
     if (fy >= 0 && fy < frame.pixels.height) {
       for (const trace::Run& r : frame.pixels.row(fy)) {
         if (run_label[at++] != keep) continue;
-        const trace::Run image_run{r.begin + frame.origin_x, r.end + frame.origin_x};
-        runs.push_back(image_run);
-        std::fill(
-            kept.visible.begin() + std::ptrdiff_t(std::size_t(y) * mask.width + image_run.begin),
-            kept.visible.begin() + std::ptrdiff_t(std::size_t(y) * mask.width + image_run.end),
-            std::uint8_t(1));
-        kept.count += image_run.end - image_run.begin;
-        kept.x0 = std::min(kept.x0, image_run.begin), kept.y0 = std::min(kept.y0, y);
-        kept.x1 = std::max(kept.x1, image_run.end), kept.y1 = std::max(kept.y1, y + 1);
+        runs.push_back({r.begin + frame.origin_x, r.end + frame.origin_x});
+        kept.count += r.end - r.begin;
+        kept.x0 = std::min(kept.x0, runs.back().begin), kept.y0 = std::min(kept.y0, y);
+        kept.x1 = std::max(kept.x1, runs.back().end), kept.y1 = std::max(kept.y1, y + 1);
       }
     }
     kept.runs.append_row(runs);
