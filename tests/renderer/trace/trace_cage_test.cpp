@@ -2,10 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <random>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -20,6 +24,7 @@ namespace {
 using testing::alpha_image;
 using testing::blob;
 using testing::expect_cage_bounds;
+using testing::expect_large_cage_bounds;
 
 TEST(TraceCage, ContainsEveryVisiblePixelWithTheMarginAndStaysWithinTheBound) {
   const Image image = alpha_image(96, 80, blob(46, 40, 24));
@@ -326,6 +331,94 @@ TEST(TraceCage, IsTheSameForAnyThreadCount) {
     TaskArena(2).run([&] { two = trace_cage(image, options); });
     EXPECT_EQ(one.vertices, two.vertices);
   }
+}
+
+// Large images (what the run-length regions are for): a 2048² ten-pointed star with a 1 px
+// anti-aliased edge, one shape, and seven wobbly blobs apart, bridged into one cage, as alpha
+// planes. The promises are checked as on the small images (expect_large_cage_bounds), by
+// tolerance and with --vertices as init asks (16) and at the top of the usual range (256).
+AlphaPlane large_star(int size) {
+  std::vector<Vec2> star;
+  for (int k = 0; k < 10; ++k) {
+    const double a = -std::numbers::pi / 2 + std::numbers::pi * k / 5,
+                 r = size * (k % 2 ? 0.164 : 0.39);
+    star.push_back({size / 2.0 + r * std::cos(a), size / 2.0 + r * std::sin(a)});
+  }
+  AlphaPlane plane{size, size, std::vector<float>(std::size_t(size) * std::size_t(size))};
+  for (int y = 0; y < size; ++y) {
+    for (int x = 0; x < size; ++x) {
+      const Vec2 p{x + 0.5, y + 0.5};
+      double d = 1e300;
+      for (std::size_t i = 0; i < star.size(); ++i) {
+        d = std::min(d, distance_to_segment(p, star[i], star[(i + 1) % star.size()]));
+      }
+      if (point_in_polygon(star, p)) d = -d;
+      plane.alpha[std::size_t(y) * std::size_t(size) + std::size_t(x)] =
+          float(std::clamp(0.5 - d, 0.0, 1.0));
+    }
+  }
+  return plane;
+}
+
+AlphaPlane large_blobs(int size) {
+  const std::array<std::array<double, 3>, 7> blobs{{{0.2, 0.2, 0.12},
+                                                    {0.55, 0.18, 0.09},
+                                                    {0.84, 0.26, 0.1},
+                                                    {0.24, 0.62, 0.14},
+                                                    {0.6, 0.55, 0.11},
+                                                    {0.86, 0.78, 0.08},
+                                                    {0.45, 0.88, 0.05}}};
+  AlphaPlane plane{size, size, std::vector<float>(std::size_t(size) * std::size_t(size))};
+  for (const auto& [bx, by, br] : blobs) {
+    const auto alpha = blob(bx * size, by * size, br * size);
+    const int x0 = int((bx - 1.4 * br) * size), x1 = int((bx + 1.4 * br) * size);
+    const int y0 = int((by - 1.4 * br) * size), y1 = int((by + 1.4 * br) * size);
+    for (int y = std::max(0, y0); y < std::min(size, y1); ++y) {
+      for (int x = std::max(0, x0); x < std::min(size, x1); ++x) {
+        float& a = plane.alpha[std::size_t(y) * std::size_t(size) + std::size_t(x)];
+        a = std::max(a, float(std::clamp(alpha(x + 0.5, y + 0.5), 0.0, 1.0)));
+      }
+    }
+  }
+  return plane;
+}
+
+TEST(TraceCage, LargeImagesKeepEveryPromise) {
+  const AlphaPlane star = large_star(2048), blobs = large_blobs(2048);
+  for (const auto& [name, plane, shapes] :
+       {std::tuple{"star", &star, 1}, std::tuple{"blobs", &blobs, 7}}) {
+    for (const int vertices : {0, 16, 256}) {
+      for (const double margin : {0.0, 4.0}) {
+        SCOPED_TRACE(::testing::Message()
+                     << name << " vertices " << vertices << " margin " << margin);
+        TraceOptions options;
+        options.margin = margin;
+        if (vertices) options.vertices = vertices;
+        const TracedCage cage = trace_cage(*plane, options);
+        EXPECT_EQ(cage.shapes, shapes);
+        EXPECT_EQ(cage.bridges, shapes - 1);
+        if (vertices) EXPECT_EQ(int(cage.vertices.size()), vertices);
+        EXPECT_EQ(cage.lattice, expected_lattice(cage.tolerance));
+        EXPECT_EQ(cage.min_edge, expected_min_edge(cage.tolerance));
+        EXPECT_GE(shortest_edge(cage.vertices), cage.min_edge);
+        expect_large_cage_bounds(cage.vertices, *plane, options.alpha, margin,
+                                 shapes == 1 ? margin + cage.tolerance + 1.0 : 0.0);
+      }
+    }
+  }
+}
+
+// The row blocks of a large image's regions are computed in parallel: the same cage on one
+// thread, bridges and bisection included.
+TEST(TraceCage, LargeImagesAreTheSameForAnyThreadCount) {
+  const AlphaPlane blobs = large_blobs(2048);
+  TraceOptions options;
+  options.vertices = 16;
+  TracedCage one, two;
+  TaskArena(1).run([&] { one = trace_cage(blobs, options); });
+  TaskArena(2).run([&] { two = trace_cage(blobs, options); });
+  EXPECT_EQ(one.vertices, two.vertices);
+  EXPECT_EQ(one.tolerance, two.tolerance);
 }
 
 TEST(TraceCage, SeparateShapesAreBridgedIntoOneCage) {

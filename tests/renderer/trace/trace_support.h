@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <functional>
 #include <vector>
 
@@ -52,8 +54,8 @@ struct VisiblePixels {
 inline VisiblePixels visible_pixels(const Image& image, double threshold) {
   VisiblePixels v;
   auto visible = [&](int x, int y) {
-    return x >= 0 && y >= 0 && x < image.width() &&
-           y<image.height()&& double(image.at(x, y)[3])> threshold;
+    return x >= 0 && y >= 0 && x < image.width() && y < image.height() &&
+           double(image.at(x, y)[3]) > threshold;
   };
   for (int y = 0; y < image.height(); ++y) {
     for (int x = 0; x < image.width(); ++x) {
@@ -106,6 +108,70 @@ inline void expect_cage_bounds(const std::vector<Vec2>& cage, const Image& image
     }
   }
   EXPECT_LE(farthest, bound);
+}
+
+/// expect_cage_bounds for an alpha plane too large for its brute force (thousands of rim
+/// pixels, thousands of edges): the same checks, each looking only at what can matter. A rim
+/// pixel is checked against the edges whose bounding box comes within the margin of its
+/// square, and each sample of the cage (every 0.05 px) against the rim pixels of the 16 px
+/// buckets within `bound` of it. `bound` 0 skips closeness (it does not hold along bridges).
+inline void expect_large_cage_bounds(const std::vector<Vec2>& cage, const AlphaPlane& plane,
+                                     double threshold, double margin, double bound) {
+  ASSERT_TRUE(is_simple_polygon(cage));
+  const int w = plane.width, h = plane.height;
+  auto visible = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < w &&
+           y<h&& double(plane.alpha[std::size_t(y) * std::size_t(w) + std::size_t(x)])> threshold;
+  };
+  constexpr int kBucket = 16;
+  const int bw = (w + kBucket - 1) / kBucket, bh = (h + kBucket - 1) / kBucket;
+  std::vector<std::vector<std::array<int, 2>>> buckets(std::size_t(bw) * std::size_t(bh));
+  std::size_t rim_count = 0;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      if (!visible(x, y) ||
+          (visible(x - 1, y) && visible(x + 1, y) && visible(x, y - 1) && visible(x, y + 1))) {
+        continue;
+      }
+      ++rim_count;
+      buckets[std::size_t(y / kBucket) * std::size_t(bw) + std::size_t(x / kBucket)].push_back(
+          {x, y});
+      ASSERT_TRUE(point_in_polygon(cage, {x + 0.5, y + 0.5})) << "pixel " << x << "," << y;
+      for (std::size_t i = 0; i < cage.size(); ++i) {
+        const Vec2 a = cage[i], b = cage[(i + 1) % cage.size()];
+        if (std::min(a.x, b.x) > x + 1 + margin || std::max(a.x, b.x) < x - margin ||
+            std::min(a.y, b.y) > y + 1 + margin || std::max(a.y, b.y) < y - margin) {
+          continue;  // the edge's box is farther than the margin from the square
+        }
+        ASSERT_GE(clearance({a, b}, x, y), margin - 1e-9) << "pixel " << x << "," << y;
+      }
+    }
+  }
+  ASSERT_GT(rim_count, 0u);
+  if (bound <= 0) return;
+  const int reach = int(std::ceil(bound / kBucket)) + 1;
+  int far_samples = 0;
+  for (std::size_t i = 0; i < cage.size(); ++i) {
+    const Vec2 a = cage[i], b = cage[(i + 1) % cage.size()];
+    const int steps = std::max(1, int(std::ceil(length(b - a) / 0.05)));
+    for (int s = 0; s < steps; ++s) {
+      const Vec2 p = a + (double(s) / steps) * (b - a);
+      const int px = int(std::floor(p.x / kBucket)), py = int(std::floor(p.y / kBucket));
+      bool near = false;
+      for (int by = std::max(0, py - reach); by <= std::min(bh - 1, py + reach) && !near; ++by) {
+        for (int bx = std::max(0, px - reach); bx <= std::min(bw - 1, px + reach) && !near; ++bx) {
+          for (const auto& [x, y] : buckets[std::size_t(by) * std::size_t(bw) + std::size_t(bx)]) {
+            if (distance_to_pixel(p, x, y) <= bound) {
+              near = true;
+              break;
+            }
+          }
+        }
+      }
+      far_samples += near ? 0 : 1;
+    }
+  }
+  EXPECT_EQ(far_samples, 0) << "points of the cage farther than " << bound << " px";
 }
 
 }  // namespace morphox::testing
