@@ -28,7 +28,7 @@ morphox_layer(morphox_api          api                  morphox_inspect morphox_
 # the public headers (it is linked to libmorphox.so).
 morphox_layer(morphox              tools/morphox        morphox_public)
 morphox_layer(morphox_make_examples tools/make_examples morphox_image)
-morphox_layer(morphox_bench        tools/bench          morphox_inspect)
+morphox_layer(morphox_bench        tools/bench          morphox_inspect morphox_trace)
 morphox_layer(morphox_fuzz         tools/fuzz           morphox morphox_scene)
 
 # The tests mirror the layers: the tests of a folder build on the layer they test (and the

@@ -14,6 +14,7 @@ morphox_add_layer(morphox_bench PROGRAM
     bench_scale.cpp
     bench_sequence.cpp
     bench_threads.cpp
+    bench_trace.cpp
   PRIVATE_LIBS benchmark::benchmark OpenImageIO::OpenImageIO Eigen3::Eigen CGAL::CGAL)
 morphox_image_module_beside(morphox_bench)
 
