@@ -397,7 +397,9 @@ TEST(TraceCage, LargeImagesKeepEveryPromise) {
         const TracedCage cage = trace_cage(*plane, options);
         EXPECT_EQ(cage.shapes, shapes);
         EXPECT_EQ(cage.bridges, shapes - 1);
-        if (vertices) EXPECT_EQ(int(cage.vertices.size()), vertices);
+        if (vertices) {
+          EXPECT_EQ(int(cage.vertices.size()), vertices);
+        }
         EXPECT_EQ(cage.lattice, expected_lattice(cage.tolerance));
         EXPECT_EQ(cage.min_edge, expected_min_edge(cage.tolerance));
         EXPECT_GE(shortest_edge(cage.vertices), cage.min_edge);
