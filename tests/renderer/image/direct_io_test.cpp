@@ -57,6 +57,16 @@ Image test_frame() {
   return image;
 }
 
+// 8 × 2, 4-bit palette of three colours, tRNS making them opaque, half and clear.
+std::string palette_png() {
+  const std::string palette =
+      png_chunk("PLTE", std::string("\xff\x00\x00\x20\xc0\x40\x00\x00\xff", 9)) +
+      png_chunk("tRNS", std::string("\xff\x80\x00", 3));
+  const std::string rows4 =
+      std::string("\0\x01\x20\x12\x00", 5) + std::string("\0\x21\x02\x10\x22", 5);
+  return handmade_png(8, 2, 4, 3, palette, rows4);
+}
+
 FrameWriteSettings with_depth(OutputDepth depth) {
   FrameWriteSettings s;
   s.depth = depth;
@@ -202,14 +212,7 @@ TEST(DirectIo, PngValuesAreOiiosForEveryLayoutAndTag) {
 
 TEST(DirectIo, PalettesLowBitDepthsAndTransparencyReadAsOiio) {
   TempDir dir;
-  // 8 × 2, 4-bit palette of three colours, tRNS making them opaque, half and clear.
-  const std::string palette =
-      png_chunk("PLTE", std::string("\xff\x00\x00\x20\xc0\x40\x00\x00\xff", 9)) +
-      png_chunk("tRNS", std::string("\xff\x80\x00", 3));
-  const std::string rows4 =
-      std::string("\0\x01\x20\x12\x00", 5) + std::string("\0\x21\x02\x10\x22", 5);
-  std::ofstream(dir.file("palette.png"), std::ios::binary)
-      << handmade_png(8, 2, 4, 3, palette, rows4);
+  std::ofstream(dir.file("palette.png"), std::ios::binary) << palette_png();
   expect_same_pixels(dir.file("palette.png"));
   // 2-bit grey with a tRNS key (grey level 2 transparent), tagged gAMA 1/2.2.
   const std::string grey =
@@ -336,13 +339,7 @@ TEST(DirectIo, TheAlphaPlaneIsTheImagesAlpha) {
   std::ofstream(dir.file("adam7.png"), std::ios::binary)
       << handmade_png(w, h, 8, 6, "", testing::adam7_rows(w, h, 4, pixels), 1);
   expect_same_alpha(dir.file("adam7.png"));
-  const std::string palette =
-      png_chunk("PLTE", std::string("\xff\x00\x00\x20\xc0\x40\x00\x00\xff", 9)) +
-      png_chunk("tRNS", std::string("\xff\x80\x00", 3));
-  const std::string rows4 =
-      std::string("\0\x01\x20\x12\x00", 5) + std::string("\0\x21\x02\x10\x22", 5);
-  std::ofstream(dir.file("palette.png"), std::ios::binary)
-      << handmade_png(8, 2, 4, 3, palette, rows4);
+  std::ofstream(dir.file("palette.png"), std::ios::binary) << palette_png();
   expect_same_alpha(dir.file("palette.png"));
   // EXR with A in half and float, and without A (1 there).
   for (OutputDepth depth : {OutputDepth::half, OutputDepth::float32}) {
