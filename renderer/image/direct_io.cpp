@@ -146,7 +146,8 @@ void write_png_frame(const std::string& temp, const Image& image, const FrameWri
 }
 
 void write_exr_frame(const std::string& temp, const Image& image, const FrameWriteSettings& s,
-                     const Compression& compression, std::span<const DataLayer> layers) {
+                     const Compression& compression, std::span<const DataLayer> layers,
+                     std::span<const HeaderAttribute> attributes) {
   const std::size_t pixels = std::size_t(image.width()) * std::size_t(image.height());
   const bool rgba = !image.pixels().empty();
   if (rgba && image.pixels().size() != pixels * 4) {
@@ -179,6 +180,7 @@ void write_exr_frame(const std::string& temp, const Image& image, const FrameWri
   header.software = kSoftware;
   header.date_time = kDateTime;
   header.threads = s.encoder_threads;
+  header.attributes = attributes;
   write_exr(temp, header, channels);
 }
 
@@ -224,18 +226,22 @@ bool writes(const std::string& path) {
 }
 
 bool write_frame(const std::string& path, const Image& image, const FrameWriteSettings& settings,
-                 const std::atomic<bool>* cancel, std::span<const DataLayer> layers) {
+                 const std::atomic<bool>* cancel, std::span<const DataLayer> layers,
+                 std::span<const HeaderAttribute> attributes) {
   const std::string ext = output_extension(path);
   const bool exr = ext == ".exr";
   if (!layers.empty() && !exr) {
     throw ImageIoError(path + ": data passes need an .exr output, not '" + ext + "'");
+  }
+  if (!attributes.empty() && !exr) {
+    throw ImageIoError(path + ": header attributes need an .exr output, not '" + ext + "'");
   }
   const std::optional<Compression> compression = compression_for_output(path, settings.compression);
   if (!compression) throw ImageIoError(path + ": no compression for '" + ext + "'");
   // libpng writes front to back; OpenEXR seeks back to its offset table.
   return write_staged(path, /*sequential=*/!exr, cancel, [&](const std::string& temp) {
     if (exr) {
-      write_exr_frame(temp, image, settings, *compression, layers);
+      write_exr_frame(temp, image, settings, *compression, layers, attributes);
     } else {
       write_png_frame(temp, image, settings, *compression);
     }

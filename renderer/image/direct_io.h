@@ -32,6 +32,7 @@ bool writes(const std::string& path);
 
 /// write_frame of image_io.h for .png and .exr.
 bool write_frame(const std::string& path, const Image& image, const FrameWriteSettings& settings,
-                 const std::atomic<bool>* cancel, std::span<const DataLayer> layers);
+                 const std::atomic<bool>* cancel, std::span<const DataLayer> layers,
+                 std::span<const HeaderAttribute> attributes = {});
 
 }  // namespace morphox::direct_io

@@ -115,6 +115,12 @@ void write_exr(const std::string& path, const ExrWriteHeader& h,
   // linearised into them), which OpenEXR's default chromaticities are; saying so lets
   // colour-managed readers (Nuke, Resolve, OCIO's file rules) interpret them without a guess.
   Imf::addChromaticities(header, Imf::Chromaticities());
+  for (const HeaderAttribute& a : h.attributes) {
+    if (a.name.empty() || header.find(a.name) != header.end()) {
+      throw ImageIoError(path + ": header attribute '" + a.name + "' is not free to set");
+    }
+    header.insert(a.name, Imf::StringAttribute(a.value));
+  }
   Imf::FrameBuffer frame;
   const std::size_t row = std::size_t(h.width), pixels = row * std::size_t(h.height);
   // OpenEXR converts types when reading only: half channels are converted here (Imath's

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "renderer/image/image_io.h"
 #include "morphox/settings.h"
+#include "renderer/image/image_io.h"
 
 namespace morphox {
 
@@ -30,6 +30,8 @@ struct ExrWriteHeader {
   std::string software;
   std::string date_time;  ///< "YYYY:MM:DD hh:mm:ss", stored as `capDate`
   int threads = 1;        ///< > 1: OpenEXR's global pool compresses with that many threads
+  /// More string attributes (refused if one names an attribute this header sets itself).
+  std::span<const HeaderAttribute> attributes;
 };
 
 /// Writes a single-part scanline file. Every write is checked, including the offset table

@@ -65,17 +65,26 @@ struct DataLayer {
   std::span<const float> values;
 };
 
+/// A string attribute written into an EXR frame's header (e.g. Cryptomatte's
+/// `cryptomatte/<key>/manifest`), beside the ones every frame carries.
+struct HeaderAttribute {
+  std::string name;
+  std::string value;
+};
+
 /// Writes `image` (linear, premultiplied) to `path`, whose extension picks the format:
 /// .png/.tif/.jpg are written sRGB with straight alpha (un-premultiplied before the transfer
 /// function); .exr linear premultiplied half or float RGBA with `framesPerSecond` and a fixed
-/// `DateTime` (byte-identical reruns), followed by the float channels of `layers` (.exr only;
-/// other formats throw ImageIoError). An image with no pixels (width and height still set)
-/// writes the layers alone.
-/// Writes to a unique temp name in the same folder and renames it into place; on any
-/// failure the temp file is removed and ImageIoError is thrown. If `cancel` becomes true
-/// before the rename, the temp file is removed and the frame is not written (returns false).
+/// `DateTime` (byte-identical reruns), followed by the float channels of `layers`, with the
+/// string `attributes` in its header (layers and attributes: .exr only; other formats throw
+/// ImageIoError; an attribute may not replace one the frame writes itself). An image with no pixels
+/// (width and height still set) writes the layers alone. Writes to a unique temp name in the same
+/// folder and renames it into place; on any failure the temp file is removed and ImageIoError is
+/// thrown. If `cancel` becomes true before the rename, the temp file is removed and the frame is
+/// not written (returns false).
 bool write_frame(const std::string& path, const Image& image, const FrameWriteSettings& settings,
-                 const std::atomic<bool>* cancel = nullptr, std::span<const DataLayer> layers = {});
+                 const std::atomic<bool>* cancel = nullptr, std::span<const DataLayer> layers = {},
+                 std::span<const HeaderAttribute> attributes = {});
 
 /// Writes an animated GIF of `count` frames of `width` × `height` at `fps` (OIIO writes each
 /// subimage as a frame, 8-bit sRGB with a palette per frame, looping), asking `frame_at(i)`

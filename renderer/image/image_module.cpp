@@ -170,8 +170,15 @@ ImageSize read_image_size(const std::string& path) {
 }
 
 bool write_frame(const std::string& path, const Image& image, const FrameWriteSettings& settings,
-                 const std::atomic<bool>* cancel, std::span<const DataLayer> layers) {
-  if (direct_io::writes(path)) return direct_io::write_frame(path, image, settings, cancel, layers);
+                 const std::atomic<bool>* cancel, std::span<const DataLayer> layers,
+                 std::span<const HeaderAttribute> attributes) {
+  if (direct_io::writes(path)) {
+    return direct_io::write_frame(path, image, settings, cancel, layers, attributes);
+  }
+  // Every .exr is written directly: the module's formats carry no header attributes.
+  if (!attributes.empty()) {
+    throw ImageIoError(path + ": header attributes need an .exr output");
+  }
   return image_module::table("write '" + path + "'")
       .write_frame(path, image, settings, cancel, layers);
 }

@@ -16,7 +16,9 @@
 #include <string>
 #include <vector>
 
+#include <ImfChannelList.h>
 #include <ImfChromaticities.h>
+#include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfStandardAttributes.h>
@@ -104,6 +106,61 @@ TEST(ExrFileDeathTest, AFileSystemRefusingTheLastBytesIsReportedNamingTheFile) {
   }
   // The full size is enough: the same writer then succeeds.
   EXPECT_EXIT(write_limited(path, header, channels, size, dir), ::testing::ExitedWithCode(0), "");
+}
+
+}  // namespace
+}  // namespace morphox
+
+namespace morphox {
+namespace {
+
+// Cryptomatte's way of writing its manifest: string attributes in the header, beside the ID
+// channels as a float data layer, both read back exactly.
+TEST(ExrFile, FramesCarryHeaderAttributesAndFloatLayers) {
+  TempDir dir;
+  const Image image = testing::pattern_image(5, 3);
+  std::vector<float> ids(5 * 3 * 4);
+  for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = std::ldexp(float(i) + 0.1f, -70);
+  const std::vector<DataLayer> layers = {{"CryptoObject00", {"R", "G", "B", "A"}, ids}};
+  const std::vector<HeaderAttribute> attributes = {
+      {"cryptomatte/abc1234/name", "CryptoObject"},
+      {"cryptomatte/abc1234/manifest", "{\"plate\":\"0123abcd\"}"}};
+  const std::string path = dir.file("matte.exr");
+  FrameWriteSettings settings;
+  settings.depth = OutputDepth::half;
+  ASSERT_TRUE(write_frame(path, image, settings, nullptr, layers, attributes));
+  Imf::InputFile file(path.c_str());
+  const Imf::Header& header = file.header();
+  for (const HeaderAttribute& a : attributes) {
+    const auto* read = header.findTypedAttribute<Imf::StringAttribute>(a.name);
+    ASSERT_NE(read, nullptr) << a.name;
+    EXPECT_EQ(read->value(), a.value);
+  }
+  ASSERT_NE(header.channels().findChannel("CryptoObject00.R"), nullptr);
+  EXPECT_EQ(header.channels().findChannel("CryptoObject00.R")->type, Imf::FLOAT);
+  std::vector<float> back(ids.size());
+  Imf::FrameBuffer frame;
+  const char* names[] = {"CryptoObject00.R", "CryptoObject00.G", "CryptoObject00.B",
+                         "CryptoObject00.A"};
+  for (int c = 0; c < 4; ++c) {
+    frame.insert(names[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(back.data() + c),
+                                      4 * sizeof(float), 4 * sizeof(float) * 5));
+  }
+  file.setFrameBuffer(frame);
+  file.readPixels(0, 2);
+  EXPECT_EQ(back, ids);
+}
+
+TEST(ExrFile, HeaderAttributesAreRefusedWhereTheyCannotGo) {
+  TempDir dir;
+  const Image image = testing::pattern_image(4, 4);
+  const std::vector<HeaderAttribute> ours = {{"framesPerSecond", "24"}};
+  EXPECT_THROW(write_frame(dir.file("a.exr"), image, {}, nullptr, {}, ours), ImageIoError);
+  const std::vector<HeaderAttribute> fine = {{"note", "x"}};
+  EXPECT_THROW(write_frame(dir.file("a.png"), image, {}, nullptr, {}, fine), ImageIoError);
+  EXPECT_THROW(write_frame(dir.file("a.tif"), image, {}, nullptr, {}, fine), ImageIoError);
+  // Nothing written, nothing left behind.
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 
 }  // namespace
