@@ -78,8 +78,9 @@ struct HeaderAttribute {
 /// `DateTime` (byte-identical reruns), followed by the float channels of `layers`, with the
 /// string `attributes` in its header (layers and attributes: .exr only; other formats throw
 /// ImageIoError; an attribute may not replace one the frame writes itself). An image with no pixels
-/// (width and height still set) writes the layers alone. Writes to a unique temp name in the same
-/// folder and renames it into place; on any failure the temp file is removed and ImageIoError is
+/// (width and height still set) writes the layers alone. Written as core/output_target.h says:
+/// a regular file (or a link's final target) through a temp name beside it renamed into place, a
+/// FIFO or character device in place; on any failure the temp file is removed and ImageIoError is
 /// thrown. If `cancel` becomes true before the rename, the temp file is removed and the frame is
 /// not written (returns false).
 bool write_frame(const std::string& path, const Image& image, const FrameWriteSettings& settings,
