@@ -1,11 +1,8 @@
 #include "tools/morphox/common.h"
 
-#include <unistd.h>
 #include <CLI/CLI.hpp>
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <new>
@@ -122,44 +119,6 @@ void print_error(const std::string& message) {
 void print_failure(const std::string& doing, const std::exception& e) {
   const bool memory = dynamic_cast<const std::bad_alloc*>(&e) != nullptr;
   print_error(doing + ": " + (memory ? std::string("out of memory") : std::string(e.what())));
-}
-
-namespace {
-
-// Why frames cannot be written into `folder` (created as needed): its nearest existing ancestor
-// must be a folder this process may write into. Checked before preparing, so that a typo
-// fails in a millisecond, not after the mesh and coordinates are built.
-std::string folder_problem(const std::filesystem::path& folder) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::path existing = folder.empty() ? fs::path(".") : folder;
-  while (!fs::exists(existing, ec)) {
-    if (!existing.has_relative_path() || existing.parent_path() == existing) break;
-    existing = existing.parent_path();
-    if (existing.empty()) existing = ".";
-  }
-  const std::string start =
-      existing == folder || folder.empty()
-          ? "writes into '" + existing.string() + "', which"
-          : "needs folder '" + folder.string() + "', but '" + existing.string() + "'";
-  if (!fs::is_directory(existing, ec)) return start + " is not a folder";
-  if (::access(existing.c_str(), W_OK | X_OK) != 0) {
-    return start + " is not writable (" + std::strerror(errno) + ")";
-  }
-  return "";
-}
-
-}  // namespace
-
-std::string output_problem(const OutputPattern& output, std::size_t frame_count, int first_frame) {
-  const std::string& pattern = output.pattern;
-  if (!is_writable_image_path(pattern)) return "is not a .png, .exr, .tif or .jpg path";
-  if (frame_count > 1 && !has_frame_placeholder(pattern)) {
-    return "has no frame number placeholder (# or %04d), but " + std::to_string(frame_count) +
-           " frames are rendered";
-  }
-  const std::string first = frame_path(pattern, first_frame);
-  return folder_problem(std::filesystem::path(first).parent_path());
 }
 
 void report_output_problem(const Scene& scene, const OutputPattern& output,

@@ -79,12 +79,7 @@ struct OutputPattern {
   bool from_flag = false;  ///< -o/--output rather than the scene's output.path
 };
 
-/// Why frames written to `output` as `frame_count` frames (the first one `first_frame`) would
-/// fail: no placeholder for several frames, an unwritable format, a folder that cannot be
-/// created or written. Empty when none. Nothing is created.
-std::string output_problem(const OutputPattern& output, std::size_t frame_count, int first_frame);
-
-/// Prints an output problem: `scene.yaml:line:col: error: output.path: …` for the scene's
+/// Prints an output problem (morphox::output_problem's text): `scene.yaml:line:col: error: output.path: …` for the scene's
 /// pattern, `morphox: error: --output 'PATTERN': …` for the flag's.
 void report_output_problem(const Scene& scene, const OutputPattern& output,
                            const std::string& problem);

@@ -101,7 +101,7 @@ bool check_output_pattern(const Scene& scene, const OutputPattern& output,
   // A chunk of one frame from a longer list still needs a pattern: its siblings share it.
   const std::size_t count = std::max(chosen.frames.size(), chosen.chunk ? chosen.all_frames : 0);
   const int first = chosen.frames.empty() ? 0 : chosen.frames.front();
-  const std::string problem = output_problem(output, count, first);
+  const std::string problem = morphox::output_problem(output.pattern, count, first);
   if (problem.empty()) return true;
   report_output_problem(scene, output, problem);
   return false;
