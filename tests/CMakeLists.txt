@@ -103,6 +103,7 @@ morphox_add_test_layer(morphox_tests_trace FOLDER renderer/trace SOURCES
   cage_polish_test.cpp
   cage_regions_test.cpp
   cell_grid_test.cpp
+  run_dilation_test.cpp
   run_grid_test.cpp
   trace_cache_test.cpp
   trace_cage_test.cpp

@@ -19,6 +19,7 @@
 #include <utility>
 
 #include "core/geometry.h"
+#include "renderer/trace/run_dilation.h"
 
 namespace morphox::trace {
 namespace {

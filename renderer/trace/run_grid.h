@@ -76,13 +76,6 @@ It run_ending_after(It first, It last, int x) {
 /// Sorts `runs` by begin and merges the overlapping and touching ones, clipped to [0, width).
 void normalise_runs(std::vector<Run>& runs, int width);
 
-/// The cells within a squared distance of `threshold` (in cells) of a cell of a pixel of
-/// `pixels`, on a grid of `scale` × `scale` cells per pixel, `width` × `height` cells: the
-/// cells whose squared_distance_transform over those pixels' cells is ≤ threshold, found per
-/// row from the pixel rows within reach (each run widened by the exact half-width of the
-/// disc at its distance), so the cost is the rows times the runs within reach.
-RunGrid dilate(const RunGrid& pixels, int scale, std::int64_t threshold, int width, int height);
-
 /// The in cells of either.
 RunGrid unite(const RunGrid& a, const RunGrid& b);
 

@@ -7,45 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "tests/renderer/trace/run_grid_support.h"
+
 namespace morphox::trace {
 namespace {
-
-// Random grids of blobs, speckle and stripes (the shapes that make holes and pinches).
-CellGrid random_grid(std::mt19937& rng, int width, int height) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  CellGrid g(width, height);
-  const int kind = int(rng() % 3);
-  const double density = 0.2 + 0.6 * u(rng);
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      bool in = false;
-      if (kind == 0) in = u(rng) < density;
-      if (kind == 1)
-        in = std::hypot(x - width / 2.0, y - height / 2.0) < width / 3.0 && u(rng) < 0.9;
-      if (kind == 2) in = ((x + 2 * y) / 3) % 3 != 0 && u(rng) < 0.95;
-      g.set(x, y, in);
-    }
-  }
-  return g;
-}
-
-void expect_same_cells(const RunGrid& runs, const CellGrid& cells) {
-  ASSERT_EQ(runs.width, cells.width);
-  ASSERT_EQ(runs.height, cells.height);
-  for (int y = 0; y < cells.height; ++y) {
-    for (int x = 0; x < cells.width; ++x) ASSERT_EQ(runs.in(x, y), cells.in(x, y)) << x << "," << y;
-  }
-  // The runs are sorted, disjoint and apart.
-  for (int y = 0; y < runs.height; ++y) {
-    const auto row = runs.row(y);
-    for (std::size_t i = 0; i < row.size(); ++i) {
-      ASSERT_LT(row[i].begin, row[i].end);
-      if (i > 0) {
-        ASSERT_LT(row[i - 1].end, row[i].begin);
-      }
-    }
-  }
-}
 
 TEST(RunGrid, ConvertsBothWays) {
   std::mt19937 rng(3);
@@ -134,27 +99,6 @@ TEST(RunGrid, OperationsMatchTheDenseOnes) {
           ASSERT_EQ(cells.in(x, y), whole.in(x / lattice, y / lattice));
         }
       }
-    }
-  }
-}
-
-// dilate: the cells within the threshold of a pixel's cells, by the exact distance transform.
-TEST(RunGrid, DilationMatchesTheDistanceTransform) {
-  std::mt19937 rng(11);
-  for (int trial = 0; trial < 30; ++trial) {
-    SCOPED_TRACE(trial);
-    const int scale = trial % 3 == 0 ? 1 : 4;
-    const CellGrid pixels = random_grid(rng, 8 + trial % 9, 7 + trial % 6);
-    CellGrid cells(pixels.width * scale, pixels.height * scale);
-    for (int y = 0; y < cells.height; ++y) {
-      for (int x = 0; x < cells.width; ++x) cells.set(x, y, pixels.in(x / scale, y / scale));
-    }
-    const std::vector<std::int64_t> d2 = squared_distance_transform(cells);
-    for (const std::int64_t threshold : {0, 1, 2, 5, 17, 40, 200}) {
-      CellGrid within(cells.width, cells.height);
-      for (std::size_t i = 0; i < d2.size(); ++i) within.cells[i] = d2[i] <= threshold;
-      expect_same_cells(dilate(to_runs(pixels), scale, threshold, cells.width, cells.height),
-                        within);
     }
   }
 }
