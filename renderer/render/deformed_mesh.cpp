@@ -35,21 +35,27 @@ void claim_owners(DeformedMesh& deformed) {
   });
 }
 
-std::vector<Vec2> deformed_canvas_vertices(const PreparedScene& prepared, const Pose& pose) {
+std::vector<Vec2> deformed_canvas_vertices(const PreparedScene& prepared, const Pose& pose,
+                                           Vec2 shift) {
   std::vector<Vec2> vertices(prepared.mesh.vertices.size());
   deform_mesh_vertices(prepared.table, prepared.mesh, prepared.settings.rest_cage, pose, vertices);
   for (Vec2& v : vertices) v += prepared.settings.canvas_offset;
+  // Only when placed: a single-image scene's vertices stay bit for bit what they were.
+  if (shift.x != 0.0 || shift.y != 0.0) {
+    for (Vec2& v : vertices) v += shift;
+  }
   return vertices;
 }
 
-DeformedMesh deformed_mesh(const PreparedScene& prepared, const Pose& pose) {
+DeformedMesh deformed_mesh(const PreparedScene& prepared, const Pose& pose, Vec2 shift) {
   const RenderSettings& settings = prepared.settings;
   if (settings.mapping != Mapping::forward) {
     throw std::invalid_argument("deformed_mesh: needs coordinates.mapping: forward");
   }
-  return place_mesh(prepared.mesh, deformed_canvas_vertices(prepared, pose), settings.canvas_width,
-                    settings.canvas_height, settings.exterior == Exterior::deform,
-                    prepared.drawn_triangles, prepared.boundary_edges);
+  return place_mesh(prepared.mesh, deformed_canvas_vertices(prepared, pose, shift),
+                    settings.canvas_width, settings.canvas_height,
+                    settings.exterior == Exterior::deform, prepared.drawn_triangles,
+                    prepared.boundary_edges);
 }
 
 }  // namespace morphox

@@ -141,12 +141,16 @@ DeformedMesh place_mesh(const RestMesh& mesh, std::vector<Vec2> canvas_vertices,
 void claim_owners(DeformedMesh& deformed);
 
 /// Deformed mesh vertices for `pose` in canvas pixel space (forward mapping only): the
-/// coordinate table applied to the pose, shifted by the canvas offset.
-std::vector<Vec2> deformed_canvas_vertices(const PreparedScene& prepared, const Pose& pose);
+/// coordinate table applied to the pose, shifted by the canvas offset and by `shift` (where a
+/// shot places a layer: a translation applied after the map, which every method reproduces, so
+/// that a pose-basis table still renders the pose).
+std::vector<Vec2> deformed_canvas_vertices(const PreparedScene& prepared, const Pose& pose,
+                                           Vec2 shift = {0.0, 0.0});
 
-/// The prepared mesh deformed to `pose` and placed on the scene's canvas, drawn as the settings
-/// say (exterior, Green's drawn triangles, the boundary edges). Forward mapping only (throws
-/// std::invalid_argument otherwise).
-DeformedMesh deformed_mesh(const PreparedScene& prepared, const Pose& pose);
+/// The prepared mesh deformed to `pose`, shifted by `shift` and placed on the scene's canvas,
+/// drawn as the settings say (exterior, Green's drawn triangles, the boundary edges). Forward
+/// mapping only (throws std::invalid_argument otherwise).
+DeformedMesh deformed_mesh(const PreparedScene& prepared, const Pose& pose,
+                           Vec2 shift = {0.0, 0.0});
 
 }  // namespace morphox

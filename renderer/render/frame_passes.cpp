@@ -7,13 +7,9 @@
 #include "renderer/render/render_internal.h"
 
 namespace morphox {
-namespace {
-
-bool wants(const std::vector<Pass>& passes, Pass pass) {
+bool wants_pass(const std::vector<Pass>& passes, Pass pass) {
   return std::find(passes.begin(), passes.end(), pass) != passes.end();
 }
-
-}  // namespace
 
 std::vector<DataLayer> exr_layers(const FramePasses& passes) {
   std::vector<DataLayer> layers;
@@ -26,6 +22,16 @@ std::vector<DataLayer> exr_layers(const FramePasses& passes) {
 
 FramePasses render_data_passes(const PreparedScene& prepared, DeformedMesh& deformed, double frame,
                                const std::vector<Pass>& passes, Image* rgba) {
+  std::vector<Vec2> next;
+  if (wants_pass(passes, Pass::motion)) {
+    next = deformed_canvas_vertices(prepared, prepared.timeline.pose_at(frame + 1));
+  }
+  return render_data_passes(prepared, deformed, next, passes, rgba);
+}
+
+FramePasses render_data_passes(const PreparedScene& prepared, DeformedMesh& deformed,
+                               std::span<const Vec2> next, const std::vector<Pass>& passes,
+                               Image* rgba) {
   using render_detail::MeshPassTargets;
   FramePasses planes;
   planes.width = deformed.width;
@@ -33,20 +39,18 @@ FramePasses render_data_passes(const PreparedScene& prepared, DeformedMesh& defo
   const std::size_t pixels = std::size_t(deformed.width) * std::size_t(deformed.height);
   // Written band by band by the drawing that finds the owners.
   MeshPassTargets targets;
-  std::vector<Vec2> next;
-  if (wants(passes, Pass::st)) {
+  if (wants_pass(passes, Pass::st)) {
     planes.st.resize(2 * pixels);
     targets.st = planes.st.data();
     targets.inv_width = 1.0 / prepared.source.width();
     targets.inv_height = 1.0 / prepared.source.height();
   }
-  if (wants(passes, Pass::motion)) {
+  if (wants_pass(passes, Pass::motion)) {
     planes.motion.resize(2 * pixels);
     targets.motion = planes.motion.data();
-    next = deformed_canvas_vertices(prepared, prepared.timeline.pose_at(frame + 1));
     targets.next = next;
   }
-  if (wants(passes, Pass::coverage)) {
+  if (wants_pass(passes, Pass::coverage)) {
     planes.coverage.resize(pixels);
     targets.coverage = planes.coverage.data();
     targets.coverage_segments = bin_segments(deformed.boundary, deformed.height, kBandRows);
@@ -67,7 +71,7 @@ RenderedFrame render_frame_with_passes(const PreparedScene& prepared, double fra
                                        const std::vector<Pass>& passes) {
   const RenderSettings& settings = prepared.settings;
   RenderedFrame result;
-  const bool want_rgba = wants(passes, Pass::rgba);
+  const bool want_rgba = wants_pass(passes, Pass::rgba);
   if (!want_rgba) {
     result.rgba = Image::size_only(settings.canvas_width, settings.canvas_height);
   }

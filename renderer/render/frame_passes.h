@@ -67,6 +67,15 @@ RenderedFrame render_frame_with_passes(const PreparedScene& prepared, double fra
 FramePasses render_data_passes(const PreparedScene& prepared, DeformedMesh& deformed, double frame,
                                const std::vector<Pass>& passes, Image* rgba = nullptr);
 
+/// Same, with the canvas vertices the motion pass moves to given (`next`, one per mesh vertex:
+/// the mesh at frame + 1 as the caller places it, e.g. a shot's layer); ignored without motion.
+FramePasses render_data_passes(const PreparedScene& prepared, DeformedMesh& deformed,
+                               std::span<const Vec2> next, const std::vector<Pass>& passes,
+                               Image* rgba = nullptr);
+
+/// Whether `passes` holds `pass`.
+bool wants_pass(const std::vector<Pass>& passes, Pass pass);
+
 /// The EXR layers of the non-empty planes of `passes` (they refer to its memory): st.s, st.t;
 /// coverage.A; forward.u, forward.v (docs/passes.md).
 std::vector<DataLayer> exr_layers(const FramePasses& passes);

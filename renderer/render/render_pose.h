@@ -13,7 +13,8 @@
 namespace morphox {
 
 /// The canvas for the cage `pose` (source pixel space, user vertex order), drawn with
-/// `prepared.settings`.
-Image render_pose(const PreparedScene& prepared, const Pose& pose);
+/// `prepared.settings`, the picture translated by `shift` canvas pixels (deformed_mesh; for
+/// inverse mapping the pose is translated, which every method's map reproduces).
+Image render_pose(const PreparedScene& prepared, const Pose& pose, Vec2 shift = {0.0, 0.0});
 
 }  // namespace morphox
