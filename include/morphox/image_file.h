@@ -20,6 +20,10 @@ struct FrameWriteSettings {
   std::optional<Compression> compression;
   /// Threads the encoder may use (OIIO's and OpenEXR's; PNG encodes on one); bytes unchanged.
   int encoder_threads = 1;
+  /// EXR: where the frame lies on a larger canvas, written as its data window's (and display
+  /// window's) origin: a `canvas: {size: fit}` window's origin. Other formats ignore it.
+  int origin_x = 0;
+  int origin_y = 0;
 };
 
 /// Reads any image OpenImageIO reads (PNG and EXR without it), converted from its colour space

@@ -166,8 +166,9 @@ void write_exr_frame(const std::string& temp, const Image& image, const FrameWri
     }
     for (std::size_t c = 0; c < layer.channels.size(); ++c) {
       // Data always float: half would move a normalised st coordinate by up to 2^-11 of the
-      // image (about 1 px at 2K).
-      channels.push_back({layer.layer + "." + layer.channels[c], false, layer.values.data() + c,
+      // image (about 1 px at 2K). Colour as the RGBA.
+      const bool half = layer.colour && s.depth != OutputDepth::float32;
+      channels.push_back({layer.layer + "." + layer.channels[c], half, layer.values.data() + c,
                           layer.channels.size()});
     }
   }
@@ -175,6 +176,8 @@ void write_exr_frame(const std::string& temp, const Image& image, const FrameWri
   ExrWriteHeader header;
   header.width = image.width();
   header.height = image.height();
+  header.x = s.origin_x;
+  header.y = s.origin_y;
   header.compression = compression;
   header.fps = s.fps;
   header.software = kSoftware;

@@ -101,6 +101,12 @@ struct FileCloser {
 void write_exr(const std::string& path, const ExrWriteHeader& h,
                std::span<const ExrChannel> channels) {
   Imf::Header header(h.width, h.height);
+  if (h.x != 0 || h.y != 0) {
+    const Imath::Box2i window(Imath::V2i(h.x, h.y),
+                              Imath::V2i(h.x + h.width - 1, h.y + h.height - 1));
+    header.dataWindow() = window;
+    header.displayWindow() = window;
+  }
   header.compression() = imf_compression(h.compression.exr);
   if (exr_compression_has_level(h.compression.exr)) {
     // The attribute, as OIIO writes it, and the header field OpenEXR 3.1's compressor reads.
@@ -123,6 +129,9 @@ void write_exr(const std::string& path, const ExrWriteHeader& h,
   }
   Imf::FrameBuffer frame;
   const std::size_t row = std::size_t(h.width), pixels = row * std::size_t(h.height);
+  // OpenEXR addresses slices by data-window coordinates: Slice::Make places the first value
+  // at the window's origin.
+  const Imath::Box2i window = header.dataWindow();
   // OpenEXR converts types when reading only: half channels are converted here (Imath's
   // round-to-nearest-even, as OIIO converts them), one plane each.
   std::vector<std::vector<Imath::half>> planes;
@@ -131,12 +140,11 @@ void write_exr(const std::string& path, const ExrWriteHeader& h,
     if (c.half) {
       std::vector<Imath::half>& plane = planes.emplace_back(pixels);
       for (std::size_t i = 0; i < pixels; ++i) plane[i] = Imath::half(c.values[i * c.stride]);
-      frame.insert(c.name, Imf::Slice(Imf::HALF, reinterpret_cast<char*>(plane.data()),
-                                      sizeof(Imath::half), sizeof(Imath::half) * row));
+      frame.insert(c.name, Imf::Slice::Make(Imf::HALF, plane.data(), window, sizeof(Imath::half),
+                                            sizeof(Imath::half) * row));
     } else {
-      frame.insert(c.name,
-                   Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(c.values)),
-                              sizeof(float) * c.stride, sizeof(float) * c.stride * row));
+      frame.insert(c.name, Imf::Slice::Make(Imf::FLOAT, c.values, window, sizeof(float) * c.stride,
+                                            sizeof(float) * c.stride * row));
     }
   }
   std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "wb"));

@@ -25,6 +25,9 @@ struct ExrChannel {
 struct ExrWriteHeader {
   int width = 0;
   int height = 0;
+  /// The data (and display) window's origin; the window is width × height from it.
+  int x = 0;
+  int y = 0;
   Compression compression;  ///< an EXR compression
   Rational fps;
   std::string software;

@@ -63,6 +63,9 @@ struct DataLayer {
   std::vector<std::string> channels;
   /// width × height × channels.size() floats, pixel-interleaved, row-major, top row first.
   std::span<const float> values;
+  /// Colour (a shot's layer alone, `<name>.R/G/B/A`): written at the frame's depth like its RGBA
+  /// (half unless float). Otherwise data, always float.
+  bool colour = false;
 };
 
 /// A string attribute written into an EXR frame's header (e.g. Cryptomatte's

@@ -151,6 +151,31 @@ TEST(ExrFile, FramesCarryHeaderAttributesAndFloatLayers) {
   EXPECT_EQ(back, ids);
 }
 
+TEST(ExrFile, AFrameSaysWhereItLiesOnItsCanvasAndItsColourLayersFollowTheDepth) {
+  TempDir dir;
+  const Image image = testing::pattern_image(5, 3);
+  const std::vector<DataLayer> layers = {{"arm", {"R", "G", "B", "A"}, image.pixels(), true},
+                                         {"arm.st", {"s", "t"}, std::vector<float>(30, 0.25f)}};
+  const std::string path = dir.file("fit.exr");
+  FrameWriteSettings settings;
+  settings.depth = OutputDepth::half;
+  settings.origin_x = -14;
+  settings.origin_y = 7;
+  ASSERT_TRUE(write_frame(path, image, settings, nullptr, layers));
+  Imf::InputFile file(path.c_str());
+  const Imf::Header& header = file.header();
+  EXPECT_EQ(header.dataWindow().min, Imath::V2i(-14, 7));
+  EXPECT_EQ(header.dataWindow().max, Imath::V2i(-10, 9));
+  EXPECT_EQ(header.displayWindow(), header.dataWindow());
+  EXPECT_EQ(header.channels().findChannel("arm.R")->type, Imf::HALF);
+  EXPECT_EQ(header.channels().findChannel("arm.st.s")->type, Imf::FLOAT);
+  // The pixels are where the window says: the frame reads back as written.
+  const Image back = read_image(path);
+  ASSERT_EQ(back.width(), 5);
+  EXPECT_NEAR(back.at(4, 2)[0], image.at(4, 2)[0], 1e-3);
+  EXPECT_NEAR(back.at(0, 0)[3], image.at(0, 0)[3], 1e-3);
+}
+
 TEST(ExrFile, HeaderAttributesAreRefusedWhereTheyCannotGo) {
   TempDir dir;
   const Image image = testing::pattern_image(4, 4);
