@@ -33,7 +33,8 @@ inline constexpr EnumName<Interpolation> interpolation_names[] = {
     {"tcb", Interpolation::tcb},
     {"arap", Interpolation::arap}};
 inline constexpr EnumName<Pass> pass_names[] = {
-    {"rgba", Pass::rgba}, {"st", Pass::st}, {"coverage", Pass::coverage}, {"motion", Pass::motion}};
+    {"rgba", Pass::rgba},     {"st", Pass::st},         {"coverage", Pass::coverage},
+    {"motion", Pass::motion}, {"layers", Pass::layers}, {"cryptomatte", Pass::cryptomatte}};
 /// The operations of a pose map (`translate: [dx, dy]`, …).
 inline constexpr EnumName<PoseOperation::Kind> pose_operation_names[] = {
     {"translate", PoseOperation::Kind::translate}, {"rotate", PoseOperation::Kind::rotate},

@@ -241,11 +241,22 @@ void check_passes(const Part& part, Checker& c) {
   if (scene.coordinates.mapping != Mapping::inverse) return;
   for (std::size_t i = 0; i < scene.output.passes.size(); ++i) {
     const Pass p = scene.output.passes[i];
-    if (p == Pass::rgba) continue;
+    if (p == Pass::rgba || p == Pass::layers || p == Pass::cryptomatte) continue;
     c.error("output.passes[" + std::to_string(i) + "]",
             "output.passes: pass '" + std::string(enum_name(p)) + "' needs " +
                 part.path("coordinates.mapping") +
                 ": forward (the inverse mapping has no mesh to take it from)");
+  }
+}
+
+// `layers` and `cryptomatte` name a shot's layers: a single-image scene has none.
+void check_shot_passes(const Scene& scene, Checker& c) {
+  for (std::size_t i = 0; i < scene.output.passes.size(); ++i) {
+    const Pass p = scene.output.passes[i];
+    if (p != Pass::layers && p != Pass::cryptomatte) continue;
+    c.error("output.passes[" + std::to_string(i) + "]",
+            "output.passes: pass '" + std::string(enum_name(p)) +
+                "' needs a scene with layers (it writes each layer's own channels)");
   }
 }
 
@@ -412,6 +423,7 @@ std::vector<Diagnostic> validate_scene(const Scene& scene, const UnparsedPaths& 
   if (!c.parsed("layers")) return c.take();  // `layers:` written, but malformed
   const Part part{scene, "", "timeline.keys"};
   check_part(part, c);
+  check_shot_passes(scene, c);
   // Resolving poses needs consistent keys, groups and vertex counts.
   if (c.clean()) check_key_pose_range(part, c);
   return c.take();

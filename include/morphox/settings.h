@@ -11,7 +11,10 @@ enum class Mapping { forward, inverse };
 enum class Exterior { deform, clear };
 enum class Filter { nearest, bilinear, bicubic, ewa, adaptive };
 enum class Interpolation { step, linear, catmull_rom, tcb, arap };
-enum class Pass { rgba, st, coverage, motion };
+/// What an EXR frame carries besides its RGBA (docs/passes.md): data passes (st, coverage,
+/// motion) and, for a scene with layers, each layer alone (`layers`) and an ID matte
+/// (`cryptomatte`).
+enum class Pass { rgba, st, coverage, motion, layers, cryptomatte };
 enum class OutputDepth { uint8, uint16, half, float32 };
 /// OpenEXR's compression methods (`output.compression` of an .exr output).
 enum class ExrCompression { none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa, dwab };

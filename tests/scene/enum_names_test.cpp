@@ -40,7 +40,7 @@ TEST(EnumNames, EveryValueRoundTripsThroughItsName) {
   expect_round_trip(Exterior::clear);
   expect_round_trip(Filter::adaptive);
   expect_round_trip(Interpolation::arap);
-  expect_round_trip(Pass::motion);
+  expect_round_trip(Pass::cryptomatte);
   expect_round_trip(OutputDepth::float32);
   expect_round_trip(PoseOperation::Kind::regular);
 }
@@ -107,9 +107,14 @@ TEST(EnumNames, LoaderAcceptsEverySpelling) {
     EXPECT_EQ(s.timeline.keys[0].interpolation, n.value);
   }
   for (const auto& n : pass_names) {
-    const Scene s =
-        load_with({"output.path=a.####.exr", "output.passes=[" + std::string(n.name) + "]"});
-    EXPECT_EQ(s.output.passes, std::vector<Pass>{n.value});
+    // A shot's passes are read in a single-image scene too, then refused there for want of
+    // layers (read_layers_test.cpp reads them in a shot).
+    const SceneLoadResult r = load_scene_string(
+        kScene, {"output.path=a.####.exr", "output.passes=[" + std::string(n.name) + "]"}, "s.yaml",
+        "/shots");
+    EXPECT_EQ(r.scene.output.passes, std::vector<Pass>{n.value});
+    const bool shot_pass = n.value == Pass::layers || n.value == Pass::cryptomatte;
+    EXPECT_EQ(r.ok(), !shot_pass) << testing::all_errors(r);
   }
   // Each depth with a format that allows it.
   for (const auto& n : depth_names) {
@@ -157,7 +162,8 @@ TEST(EnumNames, LoaderMessagesListTheTable) {
       kScene, {"output.path=a.####.exr", "output.passes=[rgba, depth]"}, "s.yaml", "/");
   ASSERT_EQ(p.errors.size(), 1u);
   EXPECT_EQ(p.errors[0].message,
-            "output.passes[1]: expected rgba, st, coverage or motion, got 'depth'");
+            "output.passes[1]: expected rgba, st, coverage, motion, layers or cryptomatte, got "
+            "'depth'");
 }
 
 TEST(EnumNames, ValidationNamesPassesFromTheTable) {

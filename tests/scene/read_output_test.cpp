@@ -94,7 +94,8 @@ TEST(ReadOutput, PassesReplaceTheDefaultRgba) {
 TEST(ReadOutput, EachPassIsANameListedOnce) {
   const SectionRead read = read_output_text("output: {passes: [st, depth, st, motion]}\n");
   EXPECT_EQ(read.messages(),
-            "s.yaml:1:23: error: output.passes[1]: expected rgba, st, coverage or motion, got "
+            "s.yaml:1:23: error: output.passes[1]: expected rgba, st, coverage, motion, layers or "
+            "cryptomatte, got "
             "'depth'\n"
             "s.yaml:1:30: error: output.passes: pass 'st' is listed twice\n");
   EXPECT_EQ(read.scene.output.passes, (std::vector<Pass>{Pass::st, Pass::motion}));
