@@ -71,7 +71,26 @@ namespace {
 
 }  // namespace
 
-SequenceReport render_sequence(const PreparedScene& prepared, const SequenceJob& options) {
+SequenceReport render_sequence(const PreparedScene& prepared, const SequenceJob& job) {
+  const RenderSettings& settings = prepared.settings;
+  const FrameWriteSettings write = job.write ? *job.write : settings.write_settings();
+  const FrameRendering render = [&](double frame) {
+    FrameToWrite out;
+    if (has_data_passes(settings.passes)) {
+      auto rendered = std::make_shared<RenderedFrame>(render_frame_with_passes(prepared, frame));
+      out.rgba = std::move(rendered->rgba);
+      out.layers = exr_layers(rendered->passes);
+      out.storage = std::move(rendered);
+    } else {
+      out.rgba = render_frame(prepared, frame);
+    }
+    return out;
+  };
+  return render_sequence(render, job, write);
+}
+
+SequenceReport render_sequence(const FrameRendering& render, const SequenceJob& options,
+                               const FrameWriteSettings& write_settings) {
   const Stopwatch elapsed;
   const std::vector<std::string> paths = frame_paths(options.output_pattern, options.frames);
   if (options.existing == ExistingFiles::refuse) {
@@ -101,9 +120,6 @@ SequenceReport render_sequence(const PreparedScene& prepared, const SequenceJob&
   const int threads = current_concurrency();
   // Frames whose task has begun / ended, for the encoder's share of idle threads.
   std::atomic<int> started{0}, finished{0};
-  const RenderSettings& settings = prepared.settings;
-  const FrameWriteSettings write_settings =
-      options.write ? *options.write : settings.write_settings();
   auto stopped = [&] { return failed.load() || (options.cancel && options.cancel->load()); };
 
   parallel_for(0, paths.size(), [&](std::size_t i) {
@@ -130,17 +146,10 @@ SequenceReport render_sequence(const PreparedScene& prepared, const SequenceJob&
       if (options.existing == ExistingFiles::skip && std::filesystem::exists(paths[i], ec)) {
         timing.skipped = true;
       } else {
-        const double frame = double(options.frames[i]);
-        if (has_data_passes(settings.passes)) {
-          const RenderedFrame rendered = render_frame_with_passes(prepared, frame);
-          if (stopped()) return;
-          wrote = write_frame(paths[i], rendered.rgba, encoder_settings(), options.cancel,
-                              exr_layers(rendered.passes));
-        } else {
-          const Image image = render_frame(prepared, frame);
-          if (stopped()) return;
-          wrote = write_frame(paths[i], image, encoder_settings(), options.cancel);
-        }
+        const FrameToWrite rendered = render(double(options.frames[i]));
+        if (stopped()) return;
+        wrote = write_frame(paths[i], rendered.rgba, encoder_settings(), options.cancel,
+                            rendered.layers, rendered.attributes);
         timing.encode_seconds = phase.lap();
       }
     } catch (...) {  // named with its frame and file below (a full disk fails one frame)

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,7 @@
 
 #include "morphox/sequence.h"
 #include "morphox/shot.h"
+#include "renderer/image/image_io.h"
 #include "renderer/render/prepare.h"
 
 namespace morphox {
@@ -35,6 +37,23 @@ struct SequenceJob : SequenceOptions {
   /// prepared.settings.write_settings(), resolved for the pattern the scene was prepared with.
   std::optional<FrameWriteSettings> write;
 };
+
+/// One rendered frame as it is written: its RGBA and the EXR layers and header attributes
+/// beside it (write_frame); `storage` keeps what the layers' values refer to alive.
+struct FrameToWrite {
+  Image rgba;
+  std::vector<DataLayer> layers;
+  std::vector<HeaderAttribute> attributes;
+  std::shared_ptr<const void> storage;
+};
+
+/// Renders the frame `frame` of a sequence; called from several threads at once.
+using FrameRendering = std::function<FrameToWrite(double frame)>;
+
+/// Renders each of job.frames with `render` and writes it as `write` says, frames in parallel:
+/// the loop of the overload below, for any renderer (a single-image scene, a layered shot).
+SequenceReport render_sequence(const FrameRendering& render, const SequenceJob& job,
+                               const FrameWriteSettings& write);
 
 /// Renders and writes the frames with `prepared.settings` (job.write for the output depth,
 /// compression and frame rate when given). Under ExistingFiles::refuse, refuse_existing_outputs
