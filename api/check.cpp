@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "morphox/load.h"
+#include "morphox/shot.h"
 #include "renderer/image/image_io.h"
 #include "renderer/render/preflight.h"
 #include "scene/frame_spec.h"
@@ -52,6 +53,14 @@ MemoryForecast forecast_of(const RenderPlan& plan) {
   return m;
 }
 
+// The window `canvas: {size: fit}` chooses: it holds what every frame draws, so the scene
+// is prepared (mesh and coordinates built) to find it.
+Canvas fitted_canvas(const Scene& scene, const CheckOptions& options) {
+  PrepareOptions preparing;
+  preparing.memory_limit = options.memory_limit;
+  return prepare(scene, preparing).canvas();
+}
+
 }  // namespace
 
 std::string output_problem(const std::string& pattern, std::size_t frame_count, int first_frame) {
@@ -76,9 +85,10 @@ CheckReport check_scene(const Scene& scene, const CheckOptions& options) {
     }
   }
   if (!scene.layers.empty()) {
-    // Not rendered yet (not_yet_renderable): what is known without a renderer.
+    // Each layer's image and memory are checked when it is prepared; the canvas is the shot's.
     CheckReport report;
     if (scene.canvas.size) report.canvas = {(*scene.canvas.size)[0], (*scene.canvas.size)[1], {}};
+    if (scene.canvas.fit) report.canvas = fitted_canvas(scene, options);
     report.depth = scene.output.depth;
     report.compression = scene.output.compression;
     return report;
@@ -92,6 +102,7 @@ CheckReport check_scene(const Scene& scene, const CheckOptions& options) {
   report.image_width = settings.source.width;
   report.image_height = settings.source.height;
   report.canvas = {settings.canvas_width, settings.canvas_height, settings.canvas_offset};
+  if (scene.canvas.fit && !plan.memory_problem) report.canvas = fitted_canvas(scene, options);
   report.depth = settings.depth;
   report.compression = settings.compression;
   report.memory = forecast_of(plan);

@@ -6,13 +6,17 @@
 
 #include "core/parallel.h"
 #include "morphox/shot.h"
+#include "renderer/render/layered_shot.h"
 #include "renderer/render/prepare.h"
 
 namespace morphox {
 
 struct Shot::Impl {
   Scene scene;
+  /// A single-image scene's preparation (unused for a shot of layers).
   PreparedScene prepared;
+  /// A shot of layers' preparation.
+  std::optional<PreparedShot> layered;
   PrepareReport report;
   std::unique_ptr<TaskArena> arena;  ///< PrepareOptions::threads
 

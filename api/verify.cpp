@@ -8,6 +8,9 @@
 namespace morphox {
 
 FrameVerification verify(const Shot& shot, int frame) {
+  if (shot.impl().layered) {
+    throw std::invalid_argument("verify: a shot of layers is verified layer by layer");
+  }
   if (shot.scene().coordinates.mapping != Mapping::forward) {
     throw std::logic_error("verify: mapping: inverse has no st pass to check");
   }

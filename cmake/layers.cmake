@@ -19,7 +19,7 @@ morphox_layer(morphox_overlay      renderer/overlay     morphox_image)
 morphox_layer(morphox_composite    renderer/composite   morphox_core)
 morphox_layer(morphox_raster       renderer/raster      morphox_image morphox_mesh)
 morphox_layer(morphox_cache        renderer/cache       morphox_deform)
-morphox_layer(morphox_render       renderer/render      morphox_raster morphox_cache morphox_scene)
+morphox_layer(morphox_render       renderer/render      morphox_raster morphox_cache morphox_scene morphox_composite)
 morphox_layer(morphox_inspect      renderer/inspect     morphox_render)
 morphox_layer(morphox_preview      renderer/preview     morphox_render morphox_overlay)
 # The public API (include/morphox/) over the layers: libmorphox.

@@ -123,6 +123,7 @@ morphox_add_test_layer(morphox_tests_cache FOLDER renderer/cache SOURCES
 morphox_add_test_layer(morphox_tests_render FOLDER renderer/render READS_FILES SOURCES
   antialias_test.cpp
   band_drawing_test.cpp
+  canvas_fit_test.cpp
   compression_io_test.cpp
   deformed_mesh_test.cpp
   draw_mesh_test.cpp
@@ -141,6 +142,7 @@ morphox_add_test_layer(morphox_tests_render FOLDER renderer/render READS_FILES S
   render_pose_test.cpp
   render_settings_test.cpp
   sequence_test.cpp
+  shot_frame_test.cpp
   triangle_passes_test.cpp)
 morphox_add_test_layer(morphox_tests_inspect FOLDER renderer/inspect SOURCES
   coordinate_fields_test.cpp

@@ -70,9 +70,11 @@ struct CheckReport {
 /// over CheckOptions::memory_limit is reported (memory_problem), not thrown. Throws
 /// ImageModuleError when the image's size (a format other than PNG and EXR) or image_colorspace
 /// (an OpenColorIO name) needs the image module and it cannot be loaded. No pixel is read and
-/// nothing is built: it answers in milliseconds. A scene with layers is not rendered yet: it is
-/// checked for its output path only, and the report holds the canvas size given (0 × 0 for
-/// `fit`), the output's depth and compression, no image size and no memory figures.
+/// nothing is built: it answers in milliseconds — except for `canvas: {size: fit}`, whose window
+/// is found by preparing the scene (prepare), as long as a render's preparation takes. A scene
+/// with layers is checked for its output path (each layer's image when it is prepared), and the
+/// report holds the canvas (given, or fitted), the output's depth and compression, no image
+/// size and no memory figures.
 MORPHOX_API CheckReport check_scene(const Scene& scene, const CheckOptions& options = {});
 
 /// Why `frame_count` frames, the first numbered `first_frame`, cannot be written to `pattern`

@@ -36,6 +36,9 @@ struct SequenceOptions {
   const std::atomic<bool>* cancel = nullptr;
   /// Called once per finished frame, serialised.
   std::function<void(const FrameDone&)> on_frame_done;
+  /// A layered shot's layer to render alone, by name (`render --layer`): after its opacity, on
+  /// a transparent canvas, placed by its parents; empty = the composite of all layers.
+  std::string layer;
 };
 
 /// What render_sequence did.

@@ -47,12 +47,17 @@ class MORPHOX_API Cancelled : public std::runtime_error {
   Cancelled() : std::runtime_error("cancelled") {}
 };
 
-/// The output window: `width` × `height` pixels; canvas pixel (0, 0) shows the point `offset`
-/// to the right of and below source pixel space's origin (canvas.offset of the scene).
+/// The output window: `width` × `height` pixels. A single-image scene: source pixel (x, y)
+/// lands on output pixel (x, y) + `offset` (canvas.offset, or what `size: fit` chose). A shot of
+/// layers: output pixel (0, 0) is canvas pixel `origin` ([0, 0] unless the canvas is fitted).
 struct Canvas {
   int width = 0;
   int height = 0;
   Vec2 offset{0.0, 0.0};
+  /// Where the window lies on the scene's canvas: the canvas point output pixel (0, 0) shows
+  /// (whole pixels; [0, 0] for a canvas of a given size). With `size: fit` the window is what
+  /// fit chose, and its origin is written as the EXR data window's offset.
+  Vec2 origin{0.0, 0.0};
 };
 
 /// One data plane of a frame, laid out as its EXR channels (docs/passes.md).
@@ -97,8 +102,17 @@ class MORPHOX_API Shot {
   Image render(int frame) const;
 
   /// The frame's st, coverage and motion planes (docs/passes.md), of the pose at `frame`.
-  /// Forward mapping only: throws std::logic_error for `mapping: inverse`.
+  /// Forward mapping only: throws std::logic_error for `mapping: inverse`. A shot of layers
+  /// gives each layer's planes, named `<layer>.st`, `<layer>.coverage`, `<layer>.forward`.
   FramePlanes render_passes(int frame) const;
+
+  /// The names of a shot's layers, in the scene's list order; empty for a single-image scene.
+  std::vector<std::string> layers() const;
+
+  /// Layer `name` of a shot alone at `frame` (as `render --layer`): after its opacity, on a
+  /// transparent canvas of canvas()'s size, placed by its parents. Throws
+  /// std::invalid_argument for a name the shot does not have (or a single-image scene).
+  Image render_layer(int frame, const std::string& name) const;
 
   struct Impl;
   /// For the library's own use.

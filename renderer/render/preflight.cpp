@@ -150,19 +150,14 @@ Diagnostic image_problem(const Scene& scene, const std::string& why) {
 }  // namespace
 
 std::optional<Diagnostic> not_yet_renderable(const Scene& scene) {
-  // The single-image pipeline would render these wrong (a layered scene has no top-level image
-  // or cage; fit would be taken as the image's size), so they are refused here until the
-  // renderer handles them.
+  // The single-image pipeline would render it wrong (a layered scene has no top-level image or
+  // cage): a shot is prepared layer by layer (prepare_layered_shot), and the commands that read
+  // one image's cage refuse it here.
   if (!scene.layers.empty()) {
     return Diagnostic{scene.file, location_of(scene, "layers"),
-                      "layers: rendering a scene with layers is not available yet (morphox "
-                      "check reads it)",
+                      "layers: a scene with layers is prepared as a shot, layer by layer, not "
+                      "as one image",
                       "layers"};
-  }
-  if (scene.canvas.fit) {
-    return Diagnostic{scene.file, location_of(scene, "canvas.size"),
-                      "canvas.size: 'fit' is not rendered yet; give the size as [width, height]",
-                      "canvas.size"};
   }
   return std::nullopt;
 }

@@ -70,10 +70,10 @@ struct Preflight {
   std::optional<Diagnostic> problem;
 };
 
-/// Why the renderer cannot render `scene` yet although the scene is valid: a scene with
-/// `layers` (located at `layers`) or `canvas: {size: fit}` (at canvas.size). Nothing when it
-/// can. The one place these are refused (preflight_scene and prepare_scene with a source call
-/// it): remove a case when the renderer handles it.
+/// Why the single-image pipeline cannot render `scene` although it is valid: a scene with
+/// `layers` (located at `layers`; prepare_layered_shot prepares it). Nothing when it can.
+/// preflight_scene and prepare_scene call it. A `canvas: {size: fit}` scene is prepared with the
+/// source's size and then fitted (canvas_fit.h).
 std::optional<Diagnostic> not_yet_renderable(const Scene& scene);
 
 /// The checks before a render reads its source's pixels, in order, stopping at the first

@@ -1,10 +1,11 @@
 // Scenes with layers at the command line: `check` (and `check --json`) lists each layer with
-// its image, cage, method, parent and offset; the commands that would draw or read a single
-// image's cage refuse them at `layers` (exit 2), and `render` refuses `canvas: {size: fit}` at
-// canvas.size, until the renderer handles them.
+// its image, cage, method, parent and offset; `render` renders the shot (or `--layer NAME`
+// alone); the commands that read a single image's cage refuse them at `layers` (exit 2).
+// `canvas: {size: fit}` is fitted by check and render.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <string>
 
@@ -48,7 +49,7 @@ TEST(CliLayers, CheckListsEveryLayer) {
   const std::string scene = layered_scene(dir);
   const CommandResult r = testing::run_cli("check " + scene, dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("ok (layered rendering is not available yet)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(scene + ": ok\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("canvas:      200x100\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("timeline:    10 frame(s) 1..10"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("    plate: " + dir.file("src.png") + ", no cage, offset [0, 0]\n"),
@@ -89,44 +90,73 @@ TEST(CliLayers, CheckJsonListsEveryLayer) {
   EXPECT_NE(r.out.find("\"order\": [{\"frame\": 1, \"layers\": [\"plate\", \"arm\", \"body\"]}]"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("\"renderable\": false"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"renderable\": true"), std::string::npos) << r.out;
 }
 
-TEST(CliLayers, OtherCommandsRefuseLayersAtTheirKey) {
+TEST(CliLayers, RenderWritesTheShotAndTheCommandsThatReadOneCageRefuseIt) {
   TempDir dir;
   const std::string scene = layered_scene(dir);
-  const CommandResult render = testing::run_cli("render " + scene, dir);
-  EXPECT_EQ(render.exit_code, 2);
-  EXPECT_EQ(render.err, scene +
-                            ":4:3: error: layers: rendering a scene with layers is not available "
-                            "yet (morphox check reads it)\n");
-  for (const std::string command : {"poses", "verify", "fields"}) {
+  const CommandResult render = testing::run_cli("render -q " + scene, dir);
+  EXPECT_EQ(render.exit_code, 0) << render.err;
+  for (int frame = 1; frame <= 10; ++frame) {
+    const std::string path =
+        dir.file("out/f.00" + std::string(frame < 10 ? "0" : "") + std::to_string(frame) + ".exr");
+    const Image image = read_image(path);
+    EXPECT_EQ(image.width(), 200) << path;
+    EXPECT_EQ(image.height(), 100) << path;
+  }
+  for (const std::string command : {"poses", "verify", "fields", "preview"}) {
     const CommandResult r = testing::run_cli(command + " " + scene +
-                                                 (command == "fields"   ? " -o f.#.png"
-                                                  : command == "verify" ? " --frame 1"
-                                                                        : ""),
+                                                 (command == "fields"    ? " -o f.#.png"
+                                                  : command == "verify"  ? " --frame 1"
+                                                  : command == "preview" ? " -o p.png"
+                                                                         : ""),
                                              dir);
     EXPECT_EQ(r.exit_code, 2) << command << r.err;
     EXPECT_NE(r.err.find(scene + ":4:3: error: layers: "), std::string::npos) << command << r.err;
   }
 }
 
-TEST(CliLayers, RenderRefusesAFittedCanvasAtItsSize) {
+TEST(CliLayers, RenderLayerRendersOneLayerAloneAndNamesTheLayersOtherwise) {
+  TempDir dir;
+  const std::string scene = layered_scene(dir);
+  const CommandResult r = testing::run_cli("render -q --frames 3 --layer arm " + scene, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Image arm = read_image(dir.file("out/f.0003.exr"));
+  EXPECT_EQ(arm.at(2, 2)[3], 0.0f);  // the plate is not drawn: transparent there
+  float peak = 0.0f;
+  for (std::size_t k = 3; k < arm.pixels().size(); k += 4) peak = std::max(peak, arm.pixels()[k]);
+  EXPECT_GT(peak, 0.5f);
+  const CommandResult unknown = testing::run_cli("render --layer leg " + scene, dir);
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(unknown.err,
+            "morphox: error: --layer leg: the scene has no layer of that name (its layers: "
+            "plate, body, arm)\n");
+}
+
+TEST(CliLayers, CheckAndRenderFitTheCanvasToTheAnimation) {
   TempDir dir;
   write_frame(dir.file("src.png"), testing::pattern_image(32, 24), {});
   std::ofstream(dir.file("fit.yaml")) << "morphox: 1\n"
                                          "image: src.png\n"
                                          "cage: [[0, 0], [20, 0], [20, 10]]\n"
                                          "canvas: {size: fit, margin: 4}\n"
-                                         "output: {path: out/f.png}\n";
-  for (const std::string command : {"check ", "render "}) {
-    const CommandResult r = testing::run_cli(command + dir.file("fit.yaml"), dir);
-    EXPECT_EQ(r.exit_code, 2) << command;
-    EXPECT_EQ(r.err, dir.file("fit.yaml") +
-                         ":4:16: error: canvas.size: 'fit' is not rendered yet; give the size as "
-                         "[width, height]\n")
-        << command;
-  }
+                                         "coordinates: {exterior: clear}\n"
+                                         "timeline:\n"
+                                         "  keys: [{frame: 1, pose: rest},\n"
+                                         "         {frame: 3, pose: {translate: [-10, 0]}}]\n"
+                                         "output: {path: out/f.#.png}\n";
+  const CommandResult check = testing::run_cli("check " + dir.file("fit.yaml"), dir);
+  ASSERT_EQ(check.exit_code, 0) << check.err;
+  // The triangle spans x 0..20 and moves to −10..10, y 0..10: 30 × 10 plus 4 on each side.
+  EXPECT_NE(check.out.find("  canvas:      38x18 at [-14, -4] (fit, margin 4 px)\n"),
+            std::string::npos)
+      << check.out;
+  const CommandResult render = testing::run_cli("render -q " + dir.file("fit.yaml"), dir);
+  ASSERT_EQ(render.exit_code, 0) << render.err;
+  const Image last = read_image(dir.file("out/f.3.png"));
+  EXPECT_EQ(last.width(), 38);
+  EXPECT_EQ(last.height(), 18);
 }
 
 }  // namespace

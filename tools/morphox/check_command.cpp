@@ -78,7 +78,9 @@ void print_json(const Scene& scene, const CheckReport& report) {
       << ", \"width\": " << report.image_width << ", \"height\": " << report.image_height << "},\n"
       << "  \"canvas\": {\"width\": " << canvas.width << ", \"height\": " << canvas.height
       << ", \"offset\": [" << exact_number(canvas.offset.x) << ", " << exact_number(canvas.offset.y)
-      << "], \"background\": [" << exact_number(scene.canvas.background[0]) << ", "
+      << "], \"origin\": [" << exact_number(canvas.origin.x) << ", "
+      << exact_number(canvas.origin.y) << "], \"background\": ["
+      << exact_number(scene.canvas.background[0]) << ", "
       << exact_number(scene.canvas.background[1]) << ", "
       << exact_number(scene.canvas.background[2]) << ", "
       << exact_number(scene.canvas.background[3]) << "]},\n"
@@ -160,17 +162,16 @@ std::string layer_json(const Layer& layer) {
   return out.str();
 }
 
-void print_layered_json(const Scene& scene) {
+void print_layered_json(const Scene& scene, const CheckReport& report) {
   const auto& t = scene.timeline;
   const auto& canvas = scene.canvas;
   auto integer = [](int v) { return std::to_string(v); };
   std::ostringstream out;
   out << "{\n  \"file\": " << json_string(scene.file) << ",\n  \"canvas\": {";
-  if (canvas.fit) {
-    out << "\"size\": \"fit\", \"margin\": " << exact_number(canvas.margin);
-  } else if (canvas.size) {
-    out << "\"width\": " << (*canvas.size)[0] << ", \"height\": " << (*canvas.size)[1];
-  }
+  out << "\"width\": " << report.canvas.width << ", \"height\": " << report.canvas.height
+      << ", \"origin\": [" << exact_number(report.canvas.origin.x) << ", "
+      << exact_number(report.canvas.origin.y) << "]";
+  if (canvas.fit) out << ", \"size\": \"fit\", \"margin\": " << exact_number(canvas.margin);
   out << ", \"background\": [" << exact_number(canvas.background[0]) << ", "
       << exact_number(canvas.background[1]) << ", " << exact_number(canvas.background[2]) << ", "
       << exact_number(canvas.background[3]) << "]},\n"
@@ -195,20 +196,26 @@ void print_layered_json(const Scene& scene) {
       << ",\n"
       << "  \"output\": {\"pattern\": " << json_string(scene.output.path)
       << ", \"passes\": " << json_list(scene.output.passes, [](Pass p) { return spelled(p); })
-      << "},\n  \"renderable\": false\n}\n";
+      << "},\n  \"renderable\": true\n}\n";
   std::cout << out.str();
 }
 
+// "640x480", or for a fitted canvas "640x480 at [-12, 4] (fit, margin 2 px)": the window and
+// the canvas point its pixel (0, 0) shows.
+std::string canvas_text(const Scene& scene, const Canvas& canvas) {
+  std::string text = std::to_string(canvas.width) + "x" + std::to_string(canvas.height);
+  if (!scene.canvas.fit) return text;
+  std::ostringstream margin;
+  margin << scene.canvas.margin;
+  return text + " at [" + exact_number(canvas.origin.x) + ", " + exact_number(canvas.origin.y) +
+         "] (fit, margin " + margin.str() + " px)";
+}
+
 // One line per layer: name, image, cage, method, parent, offset.
-void print_layered(const Scene& scene) {
+void print_layered(const Scene& scene, const CheckReport& report) {
   const auto& t = scene.timeline;
-  std::cout << scene.file << ": ok (layered rendering is not available yet)\n"
-            << "  canvas:      ";
-  if (scene.canvas.fit) {
-    std::cout << "fit, margin " << scene.canvas.margin << " px\n";
-  } else {
-    std::cout << (*scene.canvas.size)[0] << "x" << (*scene.canvas.size)[1] << "\n";
-  }
+  std::cout << scene.file << ": ok\n"
+            << "  canvas:      " << canvas_text(scene, report.canvas) << "\n";
   std::cout << "  timeline:    " << t.frames.size() << " frame(s)";
   if (!t.frames.empty()) std::cout << " " << t.frames.front() << ".." << t.frames.back();
   std::cout << " at " << t.fps.numerator;
@@ -251,9 +258,9 @@ int run_check(const std::string& path, const std::vector<std::string>& overrides
   }
   if (!scene->layers.empty()) {
     if (json) {
-      print_layered_json(*scene);
+      print_layered_json(*scene, report);
     } else {
-      print_layered(*scene);
+      print_layered(*scene, report);
     }
     return kExitOk;
   }
@@ -266,7 +273,7 @@ int run_check(const std::string& path, const std::vector<std::string>& overrides
   std::cout << scene->file << ": ok\n"
             << "  image:       " << scene->image << " (" << report.image_width << "x"
             << report.image_height << ")\n"
-            << "  canvas:      " << report.canvas.width << "x" << report.canvas.height << "\n"
+            << "  canvas:      " << canvas_text(*scene, report.canvas) << "\n"
             << "  cage:        " << scene->cage.size() << " vertices"
             << (scene->cage_trace ? ", traced: " + cage_points_text(scene->cage) : "") << "\n"
             << "  coordinates: " << spelling(c.method) << ", " << spelling(c.mapping)

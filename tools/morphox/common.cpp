@@ -50,6 +50,16 @@ std::optional<Scene> load_single_image_scene_or_report(const std::string& path,
   return scene;
 }
 
+std::string layer_flag_problem(const Scene& scene, const std::string& name) {
+  if (scene.layers.empty()) return "the scene has no layers";
+  std::string names;
+  for (const Layer& layer : scene.layers) {
+    if (layer.name == name) return "";
+    names += (names.empty() ? "" : ", ") + layer.name;
+  }
+  return "the scene has no layer of that name (its layers: " + names + ")";
+}
+
 CLI::Option* add_set_option(CLI::App& sub, std::vector<std::string>& overrides) {
   return sub
       .add_option("--set", overrides,

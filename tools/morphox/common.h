@@ -40,6 +40,10 @@ std::optional<Scene> load_single_image_scene_or_report(const std::string& path,
                                                        const std::vector<std::string>& overrides,
                                                        const std::string& command);
 
+/// Why `--layer NAME` cannot pick a layer of `scene` ("" when it can): the scene has no layers,
+/// or none of that name (the names it has are listed).
+std::string layer_flag_problem(const Scene& scene, const std::string& name);
+
 /// Adds the repeatable `--set KEY=VALUE` scene override option (morphox/load.h; KEY a dotted path
 /// such as coordinates.method) to `sub`, collecting the assignments in `overrides`, which must
 /// outlive the parse. Pass them to load_scene_or_report.
@@ -79,8 +83,8 @@ struct OutputPattern {
   bool from_flag = false;  ///< -o/--output rather than the scene's output.path
 };
 
-/// Prints an output problem (morphox::output_problem's text): `scene.yaml:line:col: error: output.path: …` for the scene's
-/// pattern, `morphox: error: --output 'PATTERN': …` for the flag's.
+/// Prints an output problem (morphox::output_problem's text): `scene.yaml:line:col: error:
+/// output.path: …` for the scene's pattern, `morphox: error: --output 'PATTERN': …` for the flag's.
 void report_output_problem(const Scene& scene, const OutputPattern& output,
                            const std::string& problem);
 

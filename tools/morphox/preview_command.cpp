@@ -63,7 +63,7 @@ int run_preview(const PreviewOptions& o) {
       return kExitFailure;
     }
   }
-  std::optional<Scene> scene = load_scene_or_report(o.scene, o.overrides);
+  std::optional<Scene> scene = load_single_image_scene_or_report(o.scene, o.overrides, "preview");
   if (!scene) return kExitUsage;
   std::optional<std::vector<int>> frames = frames_or_report(*scene, o.frames);
   if (!frames) return kExitUsage;

@@ -37,6 +37,7 @@ struct RenderOptions {
   bool dry_run = false;
   std::vector<std::string> overrides;  // --set KEY=VALUE
   std::string cache;                   // --cache DIR
+  std::string layer;                   // --layer NAME: that layer alone
 };
 
 // --threads wins; then the variables farm managers and OIIO users set.
@@ -218,6 +219,12 @@ int run_render(const RenderOptions& o) {
     print_diagnostics(e.diagnostics());
     return kExitUsage;
   }
+  if (!o.layer.empty()) {
+    if (const std::string problem = layer_flag_problem(scene, o.layer); !problem.empty()) {
+      print_error("--layer " + o.layer + ": " + problem);
+      return kExitUsage;
+    }
+  }
   ChosenFrames chosen;
   if (!choose_frames(o, scene, chosen)) return kExitUsage;
   const std::vector<int>& frames = chosen.frames;
@@ -265,6 +272,7 @@ int run_render(const RenderOptions& o) {
     progress.start();
     frames_started = true;
     sequence.cancel = &cancel;
+    sequence.layer = o.layer;
     sequence.on_frame_done = [&](const FrameDone& frame) { progress.frame_done(frame); };
     // Refuse is checked again there: a file that appeared while preparing is not overwritten.
     const SequenceReport report = render_sequence(shot, frames, pattern, sequence);
@@ -320,6 +328,8 @@ Command add_render_command(CLI::App& app) {
       ->allow_extra_args(false);
   sub->add_option("--cache", options->cache,
                   "Folder for the coordinate cache (mesh + table, shared by chunks and reruns)");
+  sub->add_option("--layer", options->layer,
+                  "Render one layer of a shot alone (after its opacity, on a transparent canvas)");
   sub->add_flag("-n,--dry-run", options->dry_run,
                 "Print the frames and output paths that would be rendered, render nothing");
   sub->add_flag("-q,--quiet", options->quiet, "No progress and no summary");

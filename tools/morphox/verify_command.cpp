@@ -24,7 +24,7 @@ struct VerifyOptions {
 };
 
 int run_verify(const VerifyOptions& o) {
-  std::optional<Scene> scene = load_scene_or_report(o.scene, o.overrides);
+  std::optional<Scene> scene = load_single_image_scene_or_report(o.scene, o.overrides, "verify");
   if (!scene) return kExitUsage;
   if (scene->coordinates.mapping != Mapping::forward) {
     print_error("verify needs coordinates.mapping: forward (it checks the st pass of the mesh)");

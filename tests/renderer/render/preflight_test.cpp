@@ -164,21 +164,19 @@ TEST(RenderPlan, IsWhatPrepareBuilds) {
   EXPECT_TRUE(plan_render(inverse, {64, 48}, 0).mesh.poses.empty());
 }
 
-// Layered scenes and fitted canvases load, but the renderer does not draw them yet: refused
-// at their field by the one check preflight and prepare share, before anything is read.
-TEST(Preflight, LayersAndFitAreRefusedAtTheirField) {
+// A layered scene is not one image: the single-image pipeline refuses it at `layers`, before
+// anything is read (prepare_layered_shot prepares it). A fitted canvas is prepared with the
+// source's size and fitted afterwards (canvas_fit.h).
+TEST(Preflight, LayersAreRefusedAtTheirFieldAndFitIsPlanned) {
   TempDir dir;
   write_png_header(dir.file("plate.png"), 64, 48);
   Scene fit = scene_in(dir);
   fit.canvas.fit = true;
-  fit.locations["canvas.size"] = {3, 17};
-  ASSERT_TRUE(not_yet_renderable(fit));
-  EXPECT_EQ(not_yet_renderable(fit)->field, "canvas.size");
-  EXPECT_EQ(not_yet_renderable(fit)->location.line, 3);
+  EXPECT_FALSE(not_yet_renderable(fit));
   const Preflight preflight = preflight_scene(fit, SourceSize::header, 0);
-  ASSERT_TRUE(preflight.problem);
-  EXPECT_EQ(preflight.problem->field, "canvas.size");
-  EXPECT_FALSE(preflight.plan);
+  EXPECT_FALSE(preflight.problem);
+  ASSERT_TRUE(preflight.plan);
+  EXPECT_EQ(preflight.plan->settings.canvas_width, 64);
 
   Scene layered = scene_in(dir);
   layered.layers.resize(1);
@@ -190,7 +188,7 @@ TEST(Preflight, LayersAndFitAreRefusedAtTheirField) {
     EXPECT_EQ(e.diagnostics()[0].field, "layers");
     EXPECT_EQ(e.diagnostics()[0].location.line, 4);
     EXPECT_EQ(e.diagnostics()[0].location.column, 3);
-    EXPECT_NE(e.diagnostics()[0].message.find("not available yet"), std::string::npos);
+    EXPECT_NE(e.diagnostics()[0].message.find("prepared as a shot"), std::string::npos);
   }
   EXPECT_THROW(prepare_scene(layered), SceneError);
   EXPECT_FALSE(not_yet_renderable(scene_in(dir)));
