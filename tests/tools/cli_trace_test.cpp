@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "morphox/load.h"
+#include "morphox/shot.h"
 #include "renderer/image/image_io.h"
 #include "renderer/overlay/overlay.h"
 #include "renderer/trace/cell_grid.h"
@@ -293,8 +294,9 @@ TEST(CliInit, WritesAStarterSceneThatRendersAsWritten) {
   // Frame 1 is the rest pose: the image itself, where the canvas places it.
   const Image rest = read_source_image(dir.file("anim/out/art.0001.png"));
   const Image source = read_source_image(dir.file("art.png"));
-  const Scene loaded = load_scene(scene);
-  const int ox = int(loaded.canvas.offset.x), oy = int(loaded.canvas.offset.y);
+  // Where source pixel (0, 0) lands on the output (a fitted canvas has moved it).
+  const Canvas canvas = prepare(load_scene(scene)).canvas();
+  const int ox = int(canvas.offset.x), oy = int(canvas.offset.y);
   double worst = 0;
   for (int y = 0; y < rest.height(); ++y) {
     for (int x = 0; x < rest.width(); ++x) {
@@ -317,17 +319,16 @@ TEST(CliInit, TheStarterAnimationStaysOnItsCanvas) {
   CommandResult r = run_cli("init " + dir.file("wide.png") + " -o " + scene, dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string text = slurp(scene);
-  EXPECT_NE(text.find("\ncanvas: {size: ["), std::string::npos) << text;
+  EXPECT_NE(text.find("\ncanvas: {size: fit, margin: 2}\n"), std::string::npos) << text;
   r = run_cli("render " + scene + " -q", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Scene loaded = load_scene(scene);
-  ASSERT_TRUE(loaded.canvas.size.has_value());
-  ASSERT_GT((*loaded.canvas.size)[1], 48) << text;  // the stretch rises above the image
-  ASSERT_GT(loaded.canvas.offset.y, 0.0) << text;
+  ASSERT_TRUE(loaded.canvas.fit);
   int frames = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir.path() / "out")) {
     const Image frame = read_source_image(entry.path().string());
     ++frames;
+    EXPECT_GT(frame.height(), 48) << entry.path();  // the stretch rises above the image
     float edge = 0;
     for (int x = 0; x < frame.width(); ++x) {
       edge = std::max({edge, frame.at(x, 0)[3], frame.at(x, frame.height() - 1)[3]});

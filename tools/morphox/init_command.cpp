@@ -37,8 +37,8 @@ std::string point(Vec2 p) {
   return "[" + rounded_number(p.x) + ", " + rounded_number(p.y) + "]";
 }
 
-// The canvas lines of the starter scene: none when every frame's cage stays on the image, else
-// a canvas grown (and offset) to hold them all with `kRoom` px to spare.
+// Whether the starter animation leaves the image: then the scene fits its canvas
+// (`canvas: {size: fit, margin: kRoom}`), else the canvas is the image.
 struct StarterCanvas {
   int width = 0;
   int height = 0;
@@ -98,13 +98,12 @@ std::string starter_scene(const InitOptions& o, const std::string& image_path, c
     << "cage: " << cage_value << "\n"
     << "\n";
   if (canvas.grown) {
-    s << "# Room for the squash, the stretch and the turn: every frame stays on the canvas.\n"
-      << "canvas: {size: [" << canvas.width << ", " << canvas.height
-      << "], offset: " << point(canvas.offset) << "}\n"
+    s << "# The squash, the stretch and the turn leave the image: the canvas is fitted to hold\n"
+      << "# every frame, with room for the antialiased edge.\n"
+      << "canvas: {size: fit, margin: " << kRoom << "}\n"
       << "\n";
   }
-  s
-    << "coordinates:\n"
+  s << "coordinates:\n"
     << "  method: mean-value    # or harmonic, green\n"
     << "  exterior: clear       # draw nothing outside the cage\n"
     << "sampling:\n"
@@ -162,13 +161,12 @@ int run_init(const InitOptions& o) {
   cage_list.precision(17);
   cage_list << "[";
   for (std::size_t i = 0; i < cage.vertices.size(); ++i) {
-    cage_list << (i ? ", " : "") << "[" << cage.vertices[i].x << ", " << cage.vertices[i].y
-              << "]";
+    cage_list << (i ? ", " : "") << "[" << cage.vertices[i].x << ", " << cage.vertices[i].y << "]";
   }
   cage_list << "]";
   const std::string origin = (scene_dir / fs::path(o.output).filename()).string();
-  const Scene played = load_scene_string(
-      starter_scene(o, image_path, source, cage, cage_list.str(), {}), origin);
+  const Scene played =
+      load_scene_string(starter_scene(o, image_path, source, cage, cage_list.str(), {}), origin);
   const StarterCanvas canvas = canvas_holding(played, source.width(), source.height());
   const std::string traced = "{trace: {margin: " + rounded_number(o.margin) +
                              ", vertices: " + std::to_string(o.vertices) + "}}";
