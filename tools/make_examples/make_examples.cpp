@@ -3,13 +3,15 @@
 //
 //   morphox_make_examples EXAMPLES_DIR
 //
-// writes EXAMPLES_DIR/01_star_to_circle/star.png, EXAMPLES_DIR/02_l_to_rectangle/l.png and
-// EXAMPLES_DIR/03_green_partial/figure.png.
+// writes EXAMPLES_DIR/01_star_to_circle/star.png, EXAMPLES_DIR/02_l_to_rectangle/l.png,
+// EXAMPLES_DIR/03_green_partial/figure.png, EXAMPLES_DIR/07_traced/creature.png and the plate
+// and parts of EXAMPLES_DIR/08_shot.
 
+#include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <cstdio>
 #include <functional>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -115,17 +117,53 @@ int main(int argc, char** argv) {
     const auto creature_texture = [&](Vec2 p, float rgb[3]) {
       band_texture(p, Vec2{160, 170}, rgb);
     };
-    Image c = draw(320, 320, polar(Vec2{160, 206}, 100, 0.8, [](double t) {
-                     return 1 + 0.12 * std::sin(3 * t) + 0.06 * std::cos(5 * t);
-                   }), creature_texture);
-    const Image head = draw(320, 320, polar(Vec2{146, 96}, 56, 1.0, [](double t) {
-                              return 1 + 0.06 * std::sin(4 * t);
-                            }), creature_texture);
+    Image c =
+        draw(320, 320,
+             polar(Vec2{160, 206}, 100, 0.8,
+                   [](double t) { return 1 + 0.12 * std::sin(3 * t) + 0.06 * std::cos(5 * t); }),
+             creature_texture);
+    const Image head =
+        draw(320, 320,
+             polar(Vec2{146, 96}, 56, 1.0, [](double t) { return 1 + 0.06 * std::sin(4 * t); }),
+             creature_texture);
     for (std::size_t i = 0; i < c.pixels().size(); i += 4) {
       const float a = head.pixels()[i + 3];
-      for (int k = 0; k < 4; ++k) c.pixels()[i + k] = head.pixels()[i + k] + (1 - a) * c.pixels()[i + k];
+      for (int k = 0; k < 4; ++k)
+        c.pixels()[i + k] = head.pixels()[i + k] + (1 - a) * c.pixels()[i + k];
     }
     morphox::write_frame(dir + "/07_traced/creature.png", c, {});
+
+    // A shot: a plate (sky bands over a gridded ground) and three parts, each on its own image:
+    // a body, a head and an arm, drawn apart so that each layer moves on its own.
+    const Image plate =
+        draw(640, 360, {{0, 0}, {640, 0}, {640, 360}, {0, 360}}, [](Vec2 p, float rgb[3]) {
+          static const float kSky[3][3] = {
+              {0.55f, 0.75f, 0.95f}, {0.65f, 0.82f, 0.97f}, {0.75f, 0.88f, 0.98f}};
+          if (p.y < 260) {
+            const float* c = kSky[std::min(2, int(p.y / 90))];
+            for (int k = 0; k < 3; ++k) rgb[k] = c[k];
+            return;
+          }
+          const bool grid = std::fmod(p.x, 40.0) < 2.0 || std::fmod(p.y - 260, 25.0) < 2.0;
+          const float ground[3] = {0.35f, 0.6f, 0.3f};
+          for (int k = 0; k < 3; ++k) rgb[k] = grid ? 0.2f : ground[k];
+        });
+    morphox::write_frame(dir + "/08_shot/plate.png", plate, {});
+    const auto part_texture = [](Vec2 centre) {
+      return [centre](Vec2 p, float rgb[3]) { band_texture(p, centre, rgb); };
+    };
+    const Image body =
+        draw(160, 200,
+             polar(Vec2{80, 104}, 70, 1.3, [](double t) { return 1 + 0.05 * std::sin(3 * t); }),
+             part_texture(Vec2{80, 104}));
+    morphox::write_frame(dir + "/08_shot/body.png", body, {});
+    const Image head_part = draw(
+        100, 100, polar(Vec2{50, 50}, 44, 1.0, [](double t) { return 1 + 0.04 * std::sin(5 * t); }),
+        part_texture(Vec2{50, 50}));
+    morphox::write_frame(dir + "/08_shot/head.png", head_part, {});
+    const Image arm =
+        draw(128, 32, {{4, 6}, {110, 4}, {124, 16}, {110, 28}, {4, 26}}, part_texture(Vec2{4, 16}));
+    morphox::write_frame(dir + "/08_shot/arm.png", arm, {});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "morphox_make_examples: %s\n", e.what());
     return 1;
