@@ -43,6 +43,11 @@ find_package(TBB REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CGAL 5.5 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
+# OpenRaster layers (renderer/image/ora_file.cpp): the zip and its stack.xml. libzip through
+# pkg-config: Debian 12's CMake package for it names the tools of another package (zipcmp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip>=1.7)
+find_package(pugixml 1.13 REQUIRED)
 # SLEEF ships no CMake configuration: cmake/FindSleef.cmake.
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(Sleef REQUIRED)

@@ -12,6 +12,16 @@ AlphaPlane read_alpha(const std::filesystem::path& path, const std::string& colo
   return read_source_alpha(path.string(), colour_space);
 }
 
+Image read_image(const std::filesystem::path& path, const std::string& colour_space,
+                 const std::string& layer) {
+  return read_source_image(path.string(), colour_space, layer);
+}
+
+AlphaPlane read_alpha(const std::filesystem::path& path, const std::string& colour_space,
+                      const std::string& layer) {
+  return read_source_alpha(path.string(), colour_space, layer);
+}
+
 void write_frame(const Image& image, const std::filesystem::path& path,
                  const FrameWriteSettings& settings) {
   write_frame(path.string(), image, settings);

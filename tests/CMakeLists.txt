@@ -8,7 +8,8 @@
 # the renderer's files independently of its own image_io. LINK: libraries linked without
 # their headers being allowed (the API tests link morphox_api but see only include/morphox/).
 add_library(morphox_test_support INTERFACE)
-target_link_libraries(morphox_test_support INTERFACE morphox_public GTest::gtest)
+# libzip: tests/layered_files.h writes OpenRaster files.
+target_link_libraries(morphox_test_support INTERFACE morphox_public GTest::gtest PkgConfig::LIBZIP)
 
 function(morphox_add_test_layer target)
   cmake_parse_arguments(PARSE_ARGV 1 arg "READS_FILES" "FOLDER" "LINK;SOURCES")
@@ -98,6 +99,7 @@ morphox_add_test_layer(morphox_tests_image FOLDER renderer/image READS_FILES SOU
   gif_timing_test.cpp
   image_header_test.cpp
   image_io_test.cpp
+  layered_image_test.cpp
   transfer_function_test.cpp)
 morphox_add_test_layer(morphox_tests_trace FOLDER renderer/trace SOURCES
   cage_polish_test.cpp

@@ -40,13 +40,15 @@ if [[ ${MORPHOX_SANITIZED_SUITE:-} == 1 ]]; then
   sanitized=1
 fi
 
-# What the build and the tests need (ffmpeg: the preview video tests). Every library, header
+# What the build and the tests need (ffmpeg: the preview video tests; libzip and pugixml:
+# OpenRaster files). Every library, header
 # and CMake package the build finds must come from these packages or their dependencies (the
 # CTest entry `package_closure` checks it).
 packages=(
   build-essential cmake ninja-build pkg-config
   libopenimageio-dev libopenexr-dev libyaml-cpp-dev libtbb-dev libpng-dev
   libeigen3-dev libcgal-dev libcli11-dev libgtest-dev libgmock-dev libsleef-dev
+  libzip-dev libpugixml-dev
   ffmpeg
 )
 if ((!ci)); then

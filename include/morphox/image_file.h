@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "morphox/export.h"
 #include "morphox/image.h"
@@ -40,6 +41,56 @@ MORPHOX_API Image read_image(const std::filesystem::path& path,
 /// plane and a row); other formats are read whole and their alpha kept. Throws ImageIoError.
 MORPHOX_API AlphaPlane read_alpha(const std::filesystem::path& path,
                                   const std::string& colour_space = "");
+
+/// One layer of a layered image file (read_image_layers).
+struct ImageLayerInfo {
+  /// As the file names it (UTF-8): what `layer:` in a scene picks it by.
+  std::string name;
+  int x = 0;  ///< where the layer's pixel (0, 0) lies on the file's canvas
+  int y = 0;
+  int width = 0;  ///< its own rectangle of pixels (0 × 0 for a layer without any)
+  int height = 0;
+  /// The layer's opacity in the file times those of the groups holding it, in [0, 1].
+  double opacity = 1.0;
+  /// Shown in the file: the layer and every group holding it are visible.
+  bool visible = true;
+  /// How the file blends it: "normal" (PSD `norm`, OpenRaster `svg:src-over`), or another
+  /// mode's name ("multiply", "screen", …; an unknown mode by the file's own key).
+  std::string blend = "normal";
+  /// What else the file applies to the layer that reading it does not: "a layer mask", "a
+  /// clipping mask (clipped to the layer below)", "group 'Hair' blends with 'multiply'".
+  std::vector<std::string> notes;
+};
+
+/// The layers of a layered image file (read_image_layers).
+struct LayeredImageInfo {
+  std::string format;  ///< "PSD" or "OpenRaster"
+  int width = 0;       ///< the file's canvas
+  int height = 0;
+  /// Back to front (the file's stacking order, bottom first); groups are not layers: their
+  /// opacity and visibility are folded into their layers'.
+  std::vector<ImageLayerInfo> layers;
+};
+
+/// The layers of `path` if it is a layered image file, recognised by its content: a
+/// Photoshop document (.psd, .psb; the layers OpenImageIO 2.4 reads: those of 8-bit RGB and
+/// greyscale documents) or an OpenRaster file (.ora: a zip with stack.xml and PNG layers).
+/// Reads the file's structure, no pixels. Nothing for any other file. Throws ImageIoError if it
+/// cannot be opened or its structure is damaged.
+MORPHOX_API std::optional<LayeredImageInfo> read_image_layers(const std::filesystem::path& path);
+
+/// read_image for one layer of a layered image file, by its name (ImageLayerInfo::name): the
+/// layer's own rectangle of pixels, as stored (its offset, opacity, visibility, blend mode and
+/// masks are not applied). Throws ImageIoError when `path` is not a layered file, has no layer
+/// of that name (the message lists those it has) or two, or the layer has no pixels. An empty
+/// `layer` is read_image(path, colour_space): a PSD's flattened composite; an OpenRaster file,
+/// which has none to read, is refused.
+MORPHOX_API Image read_image(const std::filesystem::path& path, const std::string& colour_space,
+                             const std::string& layer);
+
+/// read_alpha for one layer of a layered image file, as read_image(path, colour_space, layer).
+MORPHOX_API AlphaPlane read_alpha(const std::filesystem::path& path,
+                                  const std::string& colour_space, const std::string& layer);
 
 /// Writes `image` (linear, premultiplied) to `path`, whose extension picks the format: .png,
 /// .tif and .jpg sRGB with straight alpha at settings.depth (8 or 16 bits; .jpg 8), .exr linear

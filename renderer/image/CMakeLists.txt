@@ -4,10 +4,13 @@
 find_package(PNG 1.6 REQUIRED)
 set(MORPHOX_IMAGE_SHARED_SOURCES display_encoding.cpp frame_file.cpp gif_timing.cpp
                                    transfer_function.cpp)
+# Layered files (layered_image.cpp): OpenRaster's zip and stack.xml through libzip and pugixml,
+# PSD layer records read directly.
 morphox_add_layer(morphox_image
   SOURCES colour_map.cpp direct_io.cpp exr_file.cpp image_header.cpp image_limits.cpp
-          image_module.cpp png_file.cpp ${MORPHOX_IMAGE_SHARED_SOURCES}
-  PRIVATE_LIBS ${CMAKE_DL_LIBS} PNG::PNG OpenEXR::OpenEXR)
+          image_module.cpp layered_image.cpp ora_file.cpp png_file.cpp psd_file.cpp
+          ${MORPHOX_IMAGE_SHARED_SOURCES}
+  PRIVATE_LIBS ${CMAKE_DL_LIBS} PNG::PNG OpenEXR::OpenEXR PkgConfig::LIBZIP pugixml::pugixml)
 target_compile_definitions(morphox_image PRIVATE MORPHOX_VERSION="${PROJECT_VERSION}")
 # Relative to the installed executable's folder's parent (install rules: CMakeLists.txt).
 set(MORPHOX_IMAGE_MODULE_INSTALL_DIR "lib/morphox" CACHE INTERNAL "")

@@ -74,9 +74,9 @@ bool exr_direct(const std::string& requested) {
   return t && t->kind == TransferFunction::Kind::linear;
 }
 
-std::optional<Image> read_png_source(const std::string& path, const std::string& requested) {
-  if (!png_direct(requested)) return std::nullopt;
-  PngPixels png = read_png(path);
+// The PNG's samples as read_source_image gives them; nothing for a text chunk naming an
+// OpenColorIO space.
+std::optional<Image> png_source(const PngPixels& png, const std::string& requested) {
   const std::optional<TransferFunction> transfer = png_transfer(png, requested);
   if (!transfer) return std::nullopt;
   const int n = png.channels;
@@ -100,6 +100,17 @@ std::optional<Image> read_png_source(const std::string& path, const std::string&
     }
   }
   return image;
+}
+
+std::optional<Image> read_png_source(const std::string& path, const std::string& requested) {
+  if (!png_direct(requested)) return std::nullopt;
+  return png_source(read_png(path), requested);
+}
+
+// The alpha plane of a PNG read for `requested`, nothing when the module must convert it.
+std::optional<AlphaPlane> png_alpha(PngPixels png, const std::string& requested) {
+  if (!png_transfer(png, requested)) return std::nullopt;
+  return AlphaPlane{png.width, png.height, std::move(png.samples)};
 }
 
 std::optional<Image> read_exr_source(const std::string& path, const std::string& requested) {
@@ -204,12 +215,9 @@ std::optional<Image> read_source_image(const std::string& path, const std::strin
 std::optional<AlphaPlane> read_source_alpha(const std::string& path,
                                             const std::string& colour_space) {
   switch (sniff(path)) {
-    case FileKind::png: {
+    case FileKind::png:
       if (!png_direct(colour_space)) return std::nullopt;
-      PngPixels png = read_png_alpha(path);
-      if (!png_transfer(png, colour_space)) return std::nullopt;
-      return AlphaPlane{png.width, png.height, std::move(png.samples)};
-    }
+      return png_alpha(read_png_alpha(path), colour_space);
     case FileKind::exr:
       if (!exr_direct(colour_space)) return std::nullopt;
       return read_exr_alpha(path);
@@ -217,6 +225,18 @@ std::optional<AlphaPlane> read_source_alpha(const std::string& path,
       break;
   }
   return std::nullopt;
+}
+
+std::optional<Image> read_png_bytes_source(std::string_view bytes, const std::string& name,
+                                           const std::string& colour_space) {
+  if (!png_direct(colour_space)) return std::nullopt;
+  return png_source(read_png(bytes, name), colour_space);
+}
+
+std::optional<AlphaPlane> read_png_bytes_alpha(std::string_view bytes, const std::string& name,
+                                               const std::string& colour_space) {
+  if (!png_direct(colour_space)) return std::nullopt;
+  return png_alpha(read_png_alpha(bytes, name), colour_space);
 }
 
 bool knows_colour_space(const std::string& name) {

@@ -9,6 +9,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "renderer/image/image_io.h"
 
@@ -22,6 +23,13 @@ std::optional<Image> read_source_image(const std::string& path, const std::strin
 /// values it would give, without the colour channels (PNG a row at a time).
 std::optional<AlphaPlane> read_source_alpha(const std::string& path,
                                             const std::string& colour_space);
+
+/// The same two for a PNG file's bytes in memory (an OpenRaster layer), named `name` in
+/// messages: nothing if the colour space (or the file's own tag) is one left to OIIO.
+std::optional<Image> read_png_bytes_source(std::string_view bytes, const std::string& name,
+                                           const std::string& colour_space);
+std::optional<AlphaPlane> read_png_bytes_alpha(std::string_view bytes, const std::string& name,
+                                               const std::string& colour_space);
 
 /// Whether colour_space_error accepts `name` without OIIO: a built-in name
 /// (transfer_function.h) while $OCIO is unset.

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <fstream>
 
+#include "renderer/image/layered_image.h"
+
 namespace morphox {
 namespace {
 
@@ -82,6 +84,19 @@ std::optional<ImageSize> exr_size(std::istream& in) {
 std::optional<ImageSize> read_header_size(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
+  return read_header_size(in);
+}
+
+std::optional<ImageSize> read_header_size(const std::string& path, const std::string& layer) {
+  if (layer.empty()) return read_header_size(path);
+  try {
+    return read_layer_size(path, layer);
+  } catch (const ImageIoError&) {
+    return std::nullopt;
+  }
+}
+
+std::optional<ImageSize> read_header_size(std::istream& in) {
   unsigned char magic[8] = {};
   if (!read_bytes(in, magic, 4)) return std::nullopt;
   if (std::memcmp(magic, kExrMagic.data(), 4) == 0) return exr_size(in);

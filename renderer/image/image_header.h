@@ -2,6 +2,7 @@
 /// Image sizes read from a file's header without OpenImageIO, so that `morphox check` and
 /// other commands that only need a size do not load the image module.
 
+#include <istream>
 #include <optional>
 #include <string>
 
@@ -14,5 +15,13 @@ namespace morphox {
 /// is truncated or malformed: the caller then asks OIIO, which reports the problem in its own
 /// words.
 std::optional<ImageSize> read_header_size(const std::string& path);
+
+/// With a `layer` (not empty): that layer's size from the layered file's structure
+/// (layered_image.h), no pixels read; nothing if it cannot be read (read_image_size then says
+/// why). An empty `layer`: read_header_size(path).
+std::optional<ImageSize> read_header_size(const std::string& path, const std::string& layer);
+
+/// The same for a file's first bytes in `in` (a PNG or EXR inside another file).
+std::optional<ImageSize> read_header_size(std::istream& in);
 
 }  // namespace morphox

@@ -151,14 +151,15 @@ std::string colour_space_error(const std::string& name) {
          (std::getenv("OCIO") ? "" : "; set $OCIO to use an OpenColorIO config's names") + ")";
 }
 
-Image read_source_image(const std::string& path, const std::string& requested_colour_space) {
+Image read_source_subimage(const std::string& path, const std::string& requested_colour_space,
+                           int subimage) {
   configure_image_library();
   // Keep straight alpha as stored so we linearise colour before premultiplying.
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
-  OIIO::ImageBuf buf(path, 0, 0, nullptr, &config);
+  OIIO::ImageBuf buf(path, subimage, 0, nullptr, &config);
   buf.threads(1);
-  if (!buf.read(0, 0, /*force=*/true, OIIO::TypeDesc::FLOAT)) {
+  if (!buf.read(subimage, 0, /*force=*/true, OIIO::TypeDesc::FLOAT)) {
     std::string err = buf.geterror();
     throw ImageIoError(err.empty() ? "cannot read image '" + path + "'" : err);
   }
@@ -167,7 +168,10 @@ Image read_source_image(const std::string& path, const std::string& requested_co
   if (channels < 1 || spec.width <= 0 || spec.height <= 0) {
     throw ImageIoError("image '" + path + "' has no pixels");
   }
-  const bool straight_alpha = spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0;
+  // OIIO 2.4's PSD reader keeps a layer's straight alpha as asked but tags only the last
+  // layer so: every PSD layer (subimages 1…) is straight.
+  const bool psd_layer = subimage > 0 && std::string(buf.file_format_name()) == "psd";
+  const bool straight_alpha = psd_layer || spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0;
   std::string colour_space = requested_colour_space;
   if (colour_space.empty()) colour_space = spec.get_string_attribute("oiio:ColorSpace", "");
   if (colour_space.empty()) colour_space = default_colour_space(buf.nativespec());
@@ -207,6 +211,10 @@ Image read_source_image(const std::string& path, const std::string& requested_co
     throw ImageIoError(path + ": " + rgba.geterror());
   }
   return image;
+}
+
+Image read_source_image(const std::string& path, const std::string& requested_colour_space) {
+  return read_source_subimage(path, requested_colour_space, 0);
 }
 
 bool write_frame(const std::string& path, const Image& image, const FrameWriteSettings& settings,
@@ -353,6 +361,7 @@ extern "C" const morphox::image_module::Table* morphox_image_module_table() {
   static const morphox::image_module::Table table{morphox::image_module::kAbiVersion,
                                                   configure_image_library,
                                                   read_source_image,
+                                                  read_source_subimage,
                                                   colour_space_error,
                                                   read_image_size,
                                                   write_frame,

@@ -33,13 +33,18 @@ void configure_image_library();
 ///   colour_space_error accepts; empty = the file's own tag (PNG sRGB/gAMA chunks, JPEG Exif,
 ///   EXR always linear), and for an untagged file sRGB if it stores integers (8/16-bit),
 ///   linear if it stores floats.
-Image read_source_image(const std::string& path, const std::string& colour_space = "");
+/// - layer: one layer of a layered file by its name (Scene::image_layer; layered_image.h):
+///   its own rectangle of pixels; empty = the file's single image (a PSD's composite; an
+///   OpenRaster file, which has none, is refused).
+Image read_source_image(const std::string& path, const std::string& colour_space = "",
+                        const std::string& layer = "");
 
 /// The alpha channel of read_source_image(path, colour_space), the same values and the same
 /// errors, reading no more of the file than it needs: a PNG or EXR without its colour
 /// channels (4 bytes a pixel instead of 16; a PNG a row at a time), other formats whole
 /// through the module.
-AlphaPlane read_source_alpha(const std::string& path, const std::string& colour_space = "");
+AlphaPlane read_source_alpha(const std::string& path, const std::string& colour_space = "",
+                             const std::string& layer = "");
 
 /// Empty if read_source_image can convert from colour space `name`: OIIO's built-in names
 /// (linear, sRGB, Rec709, GammaX.Y such as Gamma2.2; case-insensitive) and, when $OCIO names a
@@ -52,9 +57,10 @@ struct ImageSize {
 };
 
 /// Reads only the header of an image: PNG and OpenEXR without OIIO (image_header.h), other
-/// formats through the module. Throws ImageIoError if it cannot be opened or claims more pixels
-/// than image_limits.h allows.
-ImageSize read_image_size(const std::string& path);
+/// formats through the module; a layer of a layered file (`layer`, as read_source_image) from
+/// the file's structure, without OIIO. Throws ImageIoError if it cannot be opened or claims
+/// more pixels than image_limits.h allows, and for a layer as read_source_image does.
+ImageSize read_image_size(const std::string& path, const std::string& layer = "");
 
 /// A data layer written after RGBA into the same (single-part) EXR, as float channels named
 /// `layer.channel` (docs/passes.md): e.g. layer "st", channels {"s", "t"} → st.s, st.t.

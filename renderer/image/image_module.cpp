@@ -17,6 +17,7 @@
 #include "renderer/image/direct_io.h"
 #include "renderer/image/image_header.h"
 #include "renderer/image/image_limits.h"
+#include "renderer/image/layered_image.h"
 
 namespace morphox {
 namespace image_module {
@@ -132,18 +133,23 @@ void configure_image_library() {
   image_module::table("set up OpenImageIO");
 }
 
-Image read_source_image(const std::string& path, const std::string& colour_space) {
+Image read_source_image(const std::string& path, const std::string& colour_space,
+                        const std::string& layer) {
+  if (!layer.empty()) return read_layer_image(path, colour_space, layer);
   if (std::optional<Image> image = direct_io::read_source_image(path, colour_space)) return *image;
   // Any other format: its header's size checked first (OIIO would allocate what it claims).
   read_image_size(path);
   return image_module::table("read image '" + path + "'").read_source_image(path, colour_space);
 }
 
-AlphaPlane read_source_alpha(const std::string& path, const std::string& colour_space) {
-  if (std::optional<AlphaPlane> alpha = direct_io::read_source_alpha(path, colour_space)) {
+AlphaPlane read_source_alpha(const std::string& path, const std::string& colour_space,
+                             const std::string& layer) {
+  if (std::optional<AlphaPlane> alpha = layer.empty()
+                                            ? direct_io::read_source_alpha(path, colour_space)
+                                            : read_layer_alpha(path, colour_space, layer)) {
     return std::move(*alpha);
   }
-  const Image image = read_source_image(path, colour_space);
+  const Image image = read_source_image(path, colour_space, layer);
   AlphaPlane plane{image.width(), image.height(), {}};
   plane.alpha.resize(std::size_t(image.width()) * std::size_t(image.height()));
   for (std::size_t i = 0; i < plane.alpha.size(); ++i) plane.alpha[i] = image.pixels()[4 * i + 3];
@@ -155,11 +161,14 @@ std::string colour_space_error(const std::string& name) {
   return image_module::table("check colour space '" + name + "'").colour_space_error(name);
 }
 
-ImageSize read_image_size(const std::string& path) {
+ImageSize read_image_size(const std::string& path, const std::string& layer) {
   ImageSize size;
-  if (const std::optional<ImageSize> header = read_header_size(path)) {
+  if (!layer.empty()) {
+    size = read_layer_size(path, layer);
+  } else if (const std::optional<ImageSize> header = read_header_size(path)) {
     size = *header;
   } else {
+    refuse_unpicked_layers(path);
     size = image_module::table("read the size of image '" + path + "'").read_image_size(path);
   }
   // Refused here too, so that `check` reports what the render would.

@@ -20,8 +20,9 @@
 namespace morphox::image_module {
 
 /// Bumped whenever Table changes, so a stale module is refused rather than called wrongly.
-inline constexpr int kAbiVersion =
-    3;  // 2: FrameWriteSettings gained compression and encoder_threads; 3: write_animated_gif
+// 2: FrameWriteSettings gained compression and encoder_threads; 3: write_animated_gif;
+// 4: read_source_subimage.
+inline constexpr int kAbiVersion = 4;
 
 /// The module's file name and the C symbol it exports.
 inline constexpr const char* kFileName = "libmorphox_image_oiio.so";
@@ -31,6 +32,9 @@ struct Table {
   int abi_version = 0;
   void (*configure_image_library)() = nullptr;
   Image (*read_source_image)(const std::string& path, const std::string& colour_space) = nullptr;
+  /// read_source_image of subimage `subimage` (a PSD's layer: layered_image.h).
+  Image (*read_source_subimage)(const std::string& path, const std::string& colour_space,
+                                int subimage) = nullptr;
   std::string (*colour_space_error)(const std::string& name) = nullptr;
   ImageSize (*read_image_size)(const std::string& path) = nullptr;
   bool (*write_frame)(const std::string& path, const Image& image,

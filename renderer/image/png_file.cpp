@@ -8,6 +8,8 @@
 #include <cstring>
 #include <memory>
 #include <optional>
+#include <sstream>
+#include <string_view>
 
 #include "core/memory_policy.h"
 #include "morphox/settings.h"
@@ -169,17 +171,17 @@ int png_filter(PngFilter f) {
 // read_png, or with `alpha_only` only the alpha samples (channels 1; all 1 when the file has
 // no alpha), a row at a time for a non-interlaced file so that no more than a row of the
 // other samples is ever held.
-PngPixels read_png_samples(const std::string& path, bool alpha_only) {
+// `file` is named `path` in messages; `claimed` is the size its header claims, if known.
+PngPixels read_png_samples(const std::string& path, std::FILE* file,
+                           const std::optional<ImageSize>& claimed, bool alpha_only) {
   // The claimed size first, in our words: libpng refuses sides over 1,000,000 itself, but only
   // as "Invalid IHDR data".
-  if (const std::optional<ImageSize> size = read_header_size(path)) {
-    if (const std::string problem = source_size_error(size->width, size->height);
+  if (claimed) {
+    if (const std::string problem = source_size_error(claimed->width, claimed->height);
         !problem.empty()) {
       throw ImageIoError(path + ": " + problem);
     }
   }
-  File file(std::fopen(path.c_str(), "rb"));
-  if (!file) throw ImageIoError("cannot open '" + path + "': " + std::strerror(errno));
   PngError error;
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &error, on_error, on_warning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -195,7 +197,7 @@ PngPixels read_png_samples(const std::string& path, bool alpha_only) {
   auto fail = [&](const char* doing) {
     return ImageIoError(path + ": not a readable PNG file (" + doing + ": " + error.message + ")");
   };
-  png_init_io(png, file.get());
+  png_init_io(png, file);
   png_uint_32 width = 0, height = 0;
   int channels = 0, bit_depth = 0, interlace = 0;
   if (!read_info(png, info, width, height, channels, bit_depth, interlace)) {
@@ -268,6 +270,23 @@ PngPixels read_png_samples(const std::string& path, bool alpha_only) {
   return out;
 }
 
+PngPixels read_png_samples(const std::string& path, bool alpha_only) {
+  const std::optional<ImageSize> claimed = read_header_size(path);
+  File file(std::fopen(path.c_str(), "rb"));
+  if (!file) throw ImageIoError("cannot open '" + path + "': " + std::strerror(errno));
+  return read_png_samples(path, file.get(), claimed, alpha_only);
+}
+
+PngPixels read_png_bytes(std::string_view bytes, const std::string& name, bool alpha_only) {
+  std::istringstream header(std::string(bytes.substr(0, 64)));
+  const std::optional<ImageSize> claimed = read_header_size(header);
+  // A read-only stream over the bytes: libpng reads it as it reads a file.
+  File file(bytes.empty() ? nullptr
+                          : fmemopen(const_cast<char*>(bytes.data()), bytes.size(), "rb"));
+  if (!file) throw ImageIoError(name + ": not a readable PNG file (empty)");
+  return read_png_samples(name, file.get(), claimed, alpha_only);
+}
+
 }  // namespace
 
 PngPixels read_png(const std::string& path) {
@@ -276,6 +295,14 @@ PngPixels read_png(const std::string& path) {
 
 PngPixels read_png_alpha(const std::string& path) {
   return read_png_samples(path, true);
+}
+
+PngPixels read_png(std::string_view bytes, const std::string& name) {
+  return read_png_bytes(bytes, name, false);
+}
+
+PngPixels read_png_alpha(std::string_view bytes, const std::string& name) {
+  return read_png_bytes(bytes, name, true);
 }
 
 void write_png(const std::string& path, int width, int height, int bit_depth, const void* pixels,

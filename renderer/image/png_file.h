@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "morphox/settings.h"
@@ -33,6 +34,11 @@ PngPixels read_png(const std::string& path);
 /// that besides the alpha plane only a row of samples is held; an interlaced one is held
 /// whole while it is read, as by read_png.
 PngPixels read_png_alpha(const std::string& path);
+
+/// read_png and read_png_alpha for a PNG file's bytes in memory (an OpenRaster layer), named
+/// `name` in messages.
+PngPixels read_png(std::string_view bytes, const std::string& name);
+PngPixels read_png_alpha(std::string_view bytes, const std::string& name);
 
 /// What write_png stores beside the pixels: OIIO's tEXt chunks in OIIO's order.
 struct PngTextChunk {
