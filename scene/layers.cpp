@@ -89,6 +89,7 @@ Scene layer_scene(const Scene& shot, std::size_t index) {
   scene.image = layer.image;
   scene.image_location = layer.image_location;
   scene.image_colorspace = layer.image_colorspace;
+  scene.image_layer = layer.image_layer;
   scene.canvas.size = shot.canvas.size;
   scene.canvas.fit = shot.canvas.fit;
   scene.canvas.margin = shot.canvas.margin;

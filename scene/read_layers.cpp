@@ -44,13 +44,21 @@ void read_keyed(Reader& r, const Entry& e, const std::string& path, bool eased, 
 void read_layer(Reader& r, const YAML::Node& node, const std::string& path, Layer& layer) {
   layer.location = to_location(node.Mark());
   auto f = r.map(node, layer.location, path,
-                 {"name", "image", "image_colorspace", "cage", "groups", "coordinates", "sampling",
-                  "keys", "offset", "opacity", "visible", "parent"});
+                 {"name", "image", "layer", "image_colorspace", "cage", "groups", "coordinates",
+                  "sampling", "keys", "offset", "opacity", "visible", "parent"});
   if (!f) return;
   const auto at = [&](std::string_view key) { return join_path(path, key); };
   if (const Entry* name = r.required(*f, "name", path)) r.text(*name, at("name"), layer.name);
   if (const Entry* image = r.required(*f, "image", path)) {
     read_image_at(r, *image, at("image"), layer.image, layer.image_location);
+  }
+  if (const Entry* layer_name = f->find("layer")) {
+    // Checked against the file when the scene is loaded (renderer/trace/traced_scene.h).
+    if (r.text(*layer_name, at("layer"), layer.image_layer) && layer.image_layer.empty()) {
+      r.error(layer_name->where(),
+              at("layer") + ": must not be empty (leave the key out to read the file's image)");
+      r.fail(at("layer"));
+    }
   }
   if (const Entry* colour = f->find("image_colorspace")) {
     read_colorspace_at(r, *colour, at("image_colorspace"), layer.image_colorspace);

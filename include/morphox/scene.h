@@ -169,6 +169,10 @@ struct Layer {
   std::string image;  ///< resolved against Scene::base_dir
   SourceLocation image_location;
   std::string image_colorspace;  ///< as Scene::image_colorspace; empty = what the file says
+  /// `layer:` beside `image:`: one layer of a layered image file (PSD, OpenRaster), by its
+  /// name in the file; empty = the file's single image (a PSD's composite). As
+  /// Scene::image_layer.
+  std::string image_layer;
 
   /// The rest cage; empty with no `cage_trace` = a layer without a cage (a static image, placed
   /// by offset, opacity and visibility only).
@@ -215,6 +219,13 @@ struct Scene {
   /// the file says (untagged 8/16-bit files are sRGB, float files linear). Checked when the
   /// image is read (the names depend on the colour library, which the scene does not use).
   std::string image_colorspace;
+  /// One layer of a layered image file (PSD, OpenRaster: renderer/image/layered_image.h), by
+  /// its name in the file: the source is that layer's own rectangle of pixels as stored (its
+  /// offset in the file is not applied, nor its opacity, visibility or blend mode). Set from a
+  /// layer's `layer:` by layer_scene (scene/layers.h); a single-image scene file has no such
+  /// key. Empty = the file's single image (for a PSD, its flattened composite); a layered file
+  /// that has no composite (OpenRaster) is then refused.
+  std::string image_layer;
 
   CanvasSettings canvas;
   std::vector<Vec2> cage;  ///< rest cage, user's vertex order

@@ -47,7 +47,9 @@ CoordinateFieldGrid sample_coordinate_fields(const RenderSettings& settings, dou
 
 CoordinateFieldGrid sample_coordinate_fields(const Scene& scene, double scale) {
   return sample_coordinate_fields(
-      resolve_render_settings(scene, read_image_size(scene.image), scene.output.path), scale);
+      resolve_render_settings(scene, read_image_size(scene.image, scene.image_layer),
+                              scene.output.path),
+      scale);
 }
 
 double psi_colour_range(const CoordinateFieldGrid& grid, double requested) {

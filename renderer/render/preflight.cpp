@@ -172,13 +172,13 @@ Preflight preflight_scene(const Scene& scene, SourceSize size_from, std::uint64_
     // An unreadable image is the scene's problem, located at `image:` (the size reader says
     // why only by throwing).
     try {
-      result.source = read_image_size(scene.image);
+      result.source = read_image_size(scene.image, scene.image_layer);
     } catch (const ImageIoError& e) {
       result.problem = image_problem(scene, e.what());
       return result;
     }
   } else {
-    result.source = read_header_size(scene.image);
+    result.source = read_header_size(scene.image, scene.image_layer);
   }
   if (!scene.image_colorspace.empty()) {
     if (std::string problem = colour_space_error(scene.image_colorspace); !problem.empty()) {

@@ -53,8 +53,9 @@ RenderPlan plan_render(const Scene& scene, ImageSize source, std::uint64_t memor
 
 /// How preflight_scene learns the source's size.
 enum class SourceSize {
-  /// From a PNG's or EXR's header only; other formats are sized when their pixels are read
-  /// (prepare_scene, which reads them next).
+  /// From a PNG's or EXR's header only (or, for Scene::image_layer, the layered file's
+  /// structure); other formats are sized when their pixels are read (prepare_scene, which reads
+  /// them next).
   header,
   /// Also through the image module for other formats (check, which reads no pixels).
   any,

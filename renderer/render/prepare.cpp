@@ -149,7 +149,7 @@ PreparedScene prepare_scene(const Scene& scene, const PrepareControl& control) {
   Image source;
   const Stopwatch reading;
   try {
-    source = read_source_image(scene.image, scene.image_colorspace);
+    source = read_source_image(scene.image, scene.image_colorspace, scene.image_layer);
   } catch (const ImageIoError& e) {  // the reader says why only by throwing
     throw SceneError({Diagnostic{scene.file, scene.image_location,
                                  "cannot read image '" + scene.image + "': " + e.what()}});

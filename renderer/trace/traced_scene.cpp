@@ -1,9 +1,11 @@
 #include "renderer/trace/traced_scene.h"
 
 #include <chrono>
+#include <optional>
 
 #include "morphox/load.h"
 #include "renderer/image/image_io.h"
+#include "renderer/image/layered_image.h"
 #include "scene/scene_io.h"
 
 namespace morphox {
@@ -24,8 +26,9 @@ namespace {
 // returns its problems, located in `scene`.
 std::vector<Diagnostic> trace_into(const Scene& scene, const std::string& prefix,
                                    const std::string& image_path, SourceLocation image_location,
-                                   const std::string& colorspace, CageTrace& trace,
-                                   const TraceCache& cache, std::vector<Vec2>& cage) {
+                                   const std::string& colorspace, const std::string& image_layer,
+                                   CageTrace& trace, const TraceCache& cache,
+                                   std::vector<Vec2>& cage) {
   const TraceOptions options = trace_options_for(trace);
   const std::string at = prefix + "cage.trace";
   if (const std::string error = trace_options_error(options); !error.empty()) {
@@ -36,7 +39,7 @@ std::vector<Diagnostic> trace_into(const Scene& scene, const std::string& prefix
   const auto start = std::chrono::steady_clock::now();
   AlphaPlane alpha;  // the trace reads nothing else of the image
   try {
-    alpha = read_source_alpha(image_path, colorspace);
+    alpha = read_source_alpha(image_path, colorspace, image_layer);
   } catch (const ImageIoError& e) {
     return {{scene.file, image_location, prefix + "image: " + e.what()}};
   }
@@ -50,6 +53,19 @@ std::vector<Diagnostic> trace_into(const Scene& scene, const std::string& prefix
   return {};
 }
 
+// The problem with layer `index`'s pick of one layer of its image (`layer:`), located at
+// `layers[i].layer` or `layers[i].image`.
+std::optional<Diagnostic> layer_pick_diagnostic(const Scene& scene, std::size_t index) {
+  const Layer& layer = scene.layers[index];
+  const std::optional<LayerPickProblem> problem =
+      layer_pick_problem(layer.image, layer.image_layer);
+  if (!problem) return std::nullopt;
+  const std::string field =
+      "layers[" + std::to_string(index) + "]." + (problem->at_layer ? "layer" : "image");
+  const SourceLocation at = problem->at_layer ? location_of(scene, field) : layer.image_location;
+  return Diagnostic{scene.file, at, field + ": " + problem->message, field};
+}
+
 }  // namespace
 
 std::vector<Diagnostic> resolve_traced_cage(Scene& scene, const TraceCache& cache) {
@@ -57,7 +73,7 @@ std::vector<Diagnostic> resolve_traced_cage(Scene& scene, const TraceCache& cach
   if (scene.cage_trace && scene.cage.empty()) {
     if (std::vector<Diagnostic> errors =
             trace_into(scene, "", scene.image, scene.image_location, scene.image_colorspace,
-                       *scene.cage_trace, cache, scene.cage);
+                       scene.image_layer, *scene.cage_trace, cache, scene.cage);
         !errors.empty()) {
       return errors;
     }
@@ -66,11 +82,16 @@ std::vector<Diagnostic> resolve_traced_cage(Scene& scene, const TraceCache& cach
   std::vector<Diagnostic> problems;
   for (std::size_t i = 0; i < scene.layers.size(); ++i) {
     Layer& layer = scene.layers[i];
+    // Checked from the file's structure, whether the layer is traced or not.
+    if (std::optional<Diagnostic> problem = layer_pick_diagnostic(scene, i)) {
+      problems.push_back(std::move(*problem));
+      continue;
+    }
     if (!layer.cage_trace || !layer.cage.empty()) continue;
     const std::string prefix = "layers[" + std::to_string(i) + "].";
     std::vector<Diagnostic> errors =
         trace_into(scene, prefix, layer.image, layer.image_location, layer.image_colorspace,
-                   *layer.cage_trace, cache, layer.cage);
+                   layer.image_layer, *layer.cage_trace, cache, layer.cage);
     problems.insert(problems.end(), errors.begin(), errors.end());
     traced = true;
   }

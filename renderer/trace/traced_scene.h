@@ -15,13 +15,18 @@ namespace morphox {
 TraceOptions trace_options_for(const CageTrace& trace);
 
 /// For a scene with `cage_trace` and no cage yet (and for each layer with one): reads the
-/// image's alpha, traces the cage into `scene.cage` (`layer.cage`) (from `cache` when it holds
-/// this image's and options' cage, else traced and stored there; trace_cache.h) and validates
-/// the scene again now that its vertices are known (groups, moves, open edges);
-/// `cage_trace->seconds` says how long each took. Returns every problem, located in the scene
-/// (an unreadable image at `image:`, a bad option or a fully transparent image at `cage.trace`,
-/// or at `layers[i].image` / `layers[i].cage.trace`); empty on success. Cages given explicitly
-/// are left alone. Throws ImageModuleError if the image module is missing.
+/// image's alpha (of its Scene::image_layer / Layer::image_layer when it names one), traces the
+/// cage into `scene.cage` (`layer.cage`) (from `cache` when it holds this alpha's and options'
+/// cage, else traced and stored there; trace_cache.h: the key is the alpha itself, so two
+/// layers of one file have their own entries) and validates the scene again now that its
+/// vertices are known (groups, moves, open edges); `cage_trace->seconds` says how long each
+/// took. First, for every layer, traced or not, checks its pick of one layer of a layered
+/// image from the file's structure alone (layered_image.h: `layer:` on an image without
+/// layers, a name the file does not have, a layered file without `layer:`). Returns every
+/// problem, located in the scene (an unreadable image at `image:`, a bad option or a fully
+/// transparent image at `cage.trace`, or at `layers[i].image` / `layers[i].layer` /
+/// `layers[i].cage.trace`); empty on success. Cages given explicitly are left alone. Throws
+/// ImageModuleError if the image module is missing.
 std::vector<Diagnostic> resolve_traced_cage(Scene& scene, const TraceCache& cache);
 
 /// The same with the user's cache (default_trace_cache_dir()).

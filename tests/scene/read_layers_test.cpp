@@ -190,6 +190,27 @@ TEST(ReadLayers, TheSmallShotLoads) {
   EXPECT_EQ(r.scene.layers.size(), 2u);
 }
 
+TEST(ReadLayers, ALayerOfALayeredImage) {
+  SceneLoadResult r = load_test_scene(small("    layer: \"Body copy\"\n"));
+  ASSERT_TRUE(r.ok()) << all_errors(r);
+  const Layer& b = r.scene.layers[1];
+  EXPECT_EQ(b.image_layer, "Body copy");
+  EXPECT_EQ(location_of(r.scene, "layers[1].layer").line, 9);
+  EXPECT_EQ(location_of(r.scene, "layers[1].layer").column, 12);
+  EXPECT_TRUE(r.scene.layers[0].image_layer.empty());
+  // Carried to the layer's single-image scene, found there at its own place.
+  const Scene single = layer_scene(r.scene, 1);
+  EXPECT_EQ(single.image_layer, "Body copy");
+  EXPECT_EQ(location_of(single, "layer").line, 9);
+  EXPECT_TRUE(layer_scene(r.scene, 0).image_layer.empty());
+  // The file is not read here: whether it has that layer is checked when the scene is
+  // loaded with its images (renderer/trace/traced_scene.h).
+  expect_one_error(small("    layer: \"\"\n"), 9, 12, "layers[1].layer: must not be empty");
+  expect_one_error(small("    layer: [a]\n"), 9, 12, "layers[1].layer: expected text");
+  // A single-image scene has no such key: its image is one picture.
+  expect_one_error(testing::square_scene_head + "layer: a\n", 4, 1, "unknown key 'layer'");
+}
+
 TEST(ReadLayers, SingleImageFieldsAreErrorsAtTheirKey) {
   SceneLoadResult r = load_test_scene(
       "morphox: 1\n"

@@ -2,10 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "renderer/image/image_io.h"
 #include "renderer/render/frame_renderer.h"
+#include "renderer/render/preflight.h"
 #include "renderer/render/prepare.h"
+#include "scene/layers.h"
 #include "scene/scene_io.h"
+#include "tests/layered_files.h"
 #include "tests/renderer/trace/trace_support.h"
 #include "tests/test_support.h"
 
@@ -122,6 +127,140 @@ TEST(TracedScene, RestPoseRenderReproducesTheSourceExactly) {
     ASSERT_EQ(frame.width(), prepared.source.width());
     EXPECT_LE(testing::max_abs_difference(frame, prepared.source), 1e-6);
   }
+}
+
+// A PSD of two layers of their own shapes and sizes, and a shot of them (each traced).
+std::string write_two_layer_psd(const TempDir& dir) {
+  const testing::PsdTestLayer left =
+      testing::psd_layer("Left", 2, 3, 30, 30, {250, 20, 20, 255}, {6, 4, 24, 26});
+  const testing::PsdTestLayer right =
+      testing::psd_layer("Right", 40, 10, 36, 40, {20, 20, 250, 200}, {3, 10, 30, 36});
+  const std::string path = dir.file("art.psd");
+  std::ofstream(path, std::ios::binary) << testing::psd_file(80, 60, {left, right});
+  return path;
+}
+
+std::string two_layer_shot(const std::string& left_extra = "    layer: Left\n",
+                           const std::string& right_image = "art.psd") {
+  return "morphox: 1\n"                                     // 1
+         "canvas: {size: [80, 60]}\n"                       // 2
+         "layers:\n"                                        // 3
+         "  - name: left\n"                                 // 4
+         "    image: art.psd\n"                             // 5
+         "    cage: {trace: {margin: 2, vertices: 8}}\n" +  // 6
+         left_extra +                                       // 7
+         "  - name: right\n"                                // 8
+         "    image: " +
+         right_image +
+         "\n"                  // 9
+         "    layer: Right\n"  // 10
+         "    cage: {trace: {margin: 2, vertices: 8}}\n"
+         "output: {path: out/f.#.png}\n";
+}
+
+TEST(TracedScene, LayersOfAPsdAreTracedEachFromItsOwnAlpha) {
+  TempDir dir;
+  const std::string psd = write_two_layer_psd(dir);
+  const TraceCache cache{dir.path() / "cache"};
+  SceneLoadResult loaded = load_scene_string(two_layer_shot(), "scene.yaml", dir.path().string());
+  ASSERT_TRUE(loaded.ok()) << format_diagnostic(loaded.errors[0]);
+  Scene& shot = loaded.scene;
+  const std::vector<Diagnostic> errors = resolve_traced_cage(shot, cache);
+  ASSERT_TRUE(errors.empty()) << format_diagnostic(errors[0]);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Layer& layer = shot.layers[i];
+    const AlphaPlane alpha = read_source_alpha(psd, "", layer.image_layer);
+    EXPECT_EQ(layer.cage, trace_cage(alpha, trace_options_for(*layer.cage_trace)).vertices);
+    for (const Vec2 v : layer.cage) {  // in the layer's own pixels
+      EXPECT_GE(v.x, -2.0);
+      EXPECT_LE(v.x, alpha.width + 2.0);
+    }
+  }
+  EXPECT_NE(shot.layers[0].cage, shot.layers[1].cage);
+  // The cache holds one entry per layer (its key is the alpha), and gives the same cages.
+  int entries = 0;
+  for (const auto& e : std::filesystem::directory_iterator(cache.dir)) {
+    entries += e.path().extension() == ".mxt";
+  }
+  EXPECT_EQ(entries, 2);
+  SceneLoadResult again = load_scene_string(two_layer_shot(), "scene.yaml", dir.path().string());
+  ASSERT_TRUE(resolve_traced_cage(again.scene, cache).empty());
+  EXPECT_EQ(again.scene.layers[1].cage, shot.layers[1].cage);
+}
+
+TEST(TracedScene, ALayersSceneReadsAndRendersThatLayer) {
+  TempDir dir;
+  const std::string psd = write_two_layer_psd(dir);
+  SceneLoadResult loaded = load_scene_string(two_layer_shot(), "scene.yaml", dir.path().string());
+  ASSERT_TRUE(loaded.ok());
+  ASSERT_TRUE(resolve_traced_cage(loaded.scene, TraceCache{}).empty());
+  Scene single = layer_scene(loaded.scene, 1);
+  ASSERT_EQ(single.image_layer, "Right");
+  single.coordinates.exterior = Exterior::clear;
+  // Its size from the file's structure, before any pixel is read.
+  const Preflight preflight = preflight_scene(single, SourceSize::header, 0);
+  ASSERT_FALSE(preflight.problem);
+  ASSERT_TRUE(preflight.source);
+  EXPECT_EQ(preflight.source->width, 36);
+  EXPECT_EQ(preflight.source->height, 40);
+  const PreparedScene prepared = prepare_scene(single);
+  const Image layer = read_source_image(psd, "", "Right");
+  EXPECT_EQ(testing::max_abs_difference(prepared.source, layer), 0.0);
+  // The rest pose draws the layer's pixels where its own (0, 0) is: nothing of the other.
+  const Image frame = render_frame(prepared, 1.0);
+  ASSERT_EQ(frame.width(), 80);
+  double worst = 0;
+  for (int y = 0; y < 40; ++y) {
+    for (int x = 0; x < 36; ++x) {
+      for (int c = 0; c < 4; ++c) {
+        worst = std::max(worst, double(std::abs(frame.at(x, y)[c] - layer.at(x, y)[c])));
+      }
+    }
+  }
+  EXPECT_LE(worst, 1e-6);
+}
+
+TEST(TracedScene, LayerPicksAreCheckedFromTheFilesStructureAndLocated) {
+  TempDir dir;
+  write_two_layer_psd(dir);
+  write_frame(dir.file("flat.png"), testing::alpha_image(16, 16, testing::blob(8, 8, 5)), {});
+  testing::write_ora(dir.file("art.ora"),
+                     "<image w='4' h='4'><stack><layer name='x' src='data/x.png'/></stack></image>",
+                     {{"data/x.png", testing::slurp(dir.file("flat.png"))}});
+  auto errors_of = [&](const std::string& text) {
+    SceneLoadResult loaded = load_scene_string(text, "scene.yaml", dir.path().string());
+    EXPECT_TRUE(loaded.ok()) << format_diagnostic(loaded.errors[0]);
+    return resolve_traced_cage(loaded.scene, TraceCache{});
+  };
+  // A name the file does not have, on a layer with an explicit cage (nothing is traced).
+  std::string text = two_layer_shot("    layer: Nose\n");
+  text.replace(text.find("{trace: {margin: 2, vertices: 8}}"), 33, "[[0, 0], [9, 0], [9, 9]]");
+  std::vector<Diagnostic> errors = errors_of(text);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].location.line, 7);
+  EXPECT_EQ(errors[0].location.column, 12);
+  EXPECT_EQ(errors[0].field, "layers[0].layer");
+  EXPECT_EQ(errors[0].message, "layers[0].layer: '" + dir.file("art.psd") +
+                                   "' has no layer named 'Nose' (its layers, back to front: "
+                                   "'Left', 'Right')");
+  // A PSD without `layer:` is its composite; `layer:` on an image without layers is refused
+  // at `layer:`.
+  errors = errors_of(two_layer_shot("", "flat.png"));
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].field, "layers[1].layer");
+  EXPECT_EQ(errors[0].location.line, 9);
+  EXPECT_NE(errors[0].message.find("is not a layered image"), std::string::npos);
+  // An OpenRaster file has no single image: without `layer:` it is refused at `image:`.
+  text = two_layer_shot("    layer: Left\n", "art.ora");
+  text.replace(text.find("    layer: Right\n"), 17, "");
+  errors = errors_of(text);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].field, "layers[1].image");
+  EXPECT_EQ(errors[0].location.line, 9);
+  EXPECT_EQ(errors[0].location.column, 12);
+  EXPECT_NE(errors[0].message.find("is an OpenRaster file of layers"), std::string::npos)
+      << errors[0].message;
+  EXPECT_NE(errors[0].message.find("its layers, back to front: 'x'"), std::string::npos);
 }
 
 }  // namespace
