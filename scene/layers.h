@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "morphox/load.h"
 #include "morphox/scene.h"
 
 namespace morphox {
@@ -29,13 +30,10 @@ double opacity_at(const Layer& layer, double frame);
 /// know are skipped (the loader refuses them).
 std::vector<std::size_t> layer_order_at(const Scene& scene, double frame);
 
-/// Why `name` cannot name a layer ("" when it can): it must be an identifier
-/// `[A-Za-z_][A-Za-z0-9_]*` and not a pass's channel prefix (`rgba`, `st`, `coverage`,
-/// `forward`, `motion`) nor begin with `Crypto` (Cryptomatte's channels). The text follows
-/// "'NAME' " in a message.
-std::string layer_name_problem(const std::string& name);
+// layer_name_problem(name), the rules for names, is public: morphox/load.h.
 
-/// Layer `index` of `shot` as a single-image scene: its image, colour space, cage (or trace),
+/// Layer `index` of `shot` as a single-image scene: its image, colour space, image layer
+/// (`layer:` → Scene::image_layer), cage (or trace),
 /// groups, coordinates, sampling and keys, with the shot's file, folder, fps, frames,
 /// interpolation, canvas size and output. The canvas offset is [0, 0] and the background
 /// transparent: placing the layer (offset, parent, opacity, visibility, order) is the

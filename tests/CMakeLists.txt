@@ -172,6 +172,7 @@ morphox_add_test_layer(morphox_tests_tools FOLDER tools READS_FILES SOURCES
   cli_green_test.cpp
   cli_image_module_test.cpp
   cli_keys_test.cpp
+  cli_layered_files_test.cpp
   cli_layers_test.cpp
   cli_memory_test.cpp
   cli_ocio_test.cpp

@@ -50,4 +50,10 @@ MORPHOX_API Scene load_scene_string(std::string_view text, std::string_view orig
 /// For diagnostics about a loaded scene's fields.
 MORPHOX_API SourceLocation location_of(const Scene& scene, const std::string& path);
 
+/// Why `name` cannot name a layer (docs/scene-format.md "Names"), "" when it can: it must be an
+/// identifier `[A-Za-z_][A-Za-z0-9_]*` and not a pass's channel prefix (`rgba`, `st`,
+/// `coverage`, `forward`, `motion`) nor begin with `Crypto` (Cryptomatte's channels). The text
+/// follows "'NAME' " in a message.
+MORPHOX_API std::string layer_name_problem(const std::string& name);
+
 }  // namespace morphox

@@ -74,7 +74,8 @@ TEST(CliLayers, CheckJsonListsEveryLayer) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("\"canvas\": {\"width\": 200, \"height\": 100"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("{\"name\": \"plate\", \"image\": \"" + dir.file("src.png") +
-                       "\", \"image_colorspace\": \"\", \"cage\": {\"kind\": \"none\", "
+                       "\", \"layer\": null, \"image_colorspace\": \"\", \"cage\": {\"kind\": "
+                       "\"none\", "
                        "\"vertices\": 0, \"points\": []}, \"coordinates\": null"),
             std::string::npos)
       << r.out;

@@ -141,6 +141,7 @@ std::string layer_json(const Layer& layer) {
   const auto& c = layer.coordinates;
   std::ostringstream out;
   out << "    {\"name\": " << json_string(layer.name) << ", \"image\": " << json_string(layer.image)
+      << ", \"layer\": " << (layer.image_layer.empty() ? "null" : json_string(layer.image_layer))
       << ", \"image_colorspace\": " << json_string(layer.image_colorspace)
       << ", \"cage\": {\"kind\": \"" << cage_kind(layer)
       << "\", \"vertices\": " << layer.cage.size()
@@ -222,7 +223,9 @@ void print_layered(const Scene& scene, const CheckReport& report) {
   if (t.fps.denominator != 1) std::cout << "/" << t.fps.denominator;
   std::cout << " fps\n  layers:      " << scene.layers.size() << " (back to front)\n";
   for (const Layer& layer : scene.layers) {
-    std::cout << "    " << layer.name << ": " << layer.image << ", ";
+    std::cout << "    " << layer.name << ": " << layer.image;
+    if (!layer.image_layer.empty()) std::cout << " (layer '" << layer.image_layer << "')";
+    std::cout << ", ";
     if (!layer.has_cage()) {
       std::cout << "no cage";
     } else {
