@@ -52,7 +52,11 @@ void add_drawn_bounds(const PreparedScene& prepared, const Scene& scene, const P
     for (Vec2 v : pose) bounds.add(v + settings.canvas_offset + shift);
     return;
   }
-  const std::vector<Vec2> vertices = deformed_canvas_vertices(prepared, pose, shift);
+  add_drawn_vertices(prepared, deformed_canvas_vertices(prepared, pose, shift), bounds);
+}
+
+void add_drawn_vertices(const PreparedScene& prepared, std::span<const Vec2> vertices,
+                        DrawnBounds& bounds) {
   const RestMesh& mesh = prepared.mesh;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     if (!triangle_drawn(prepared, t)) continue;

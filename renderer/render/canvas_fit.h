@@ -4,6 +4,7 @@
 /// plus M pixels on each side, in whole pixels.
 
 #include <limits>
+#include <span>
 
 #include "morphox/scene.h"
 #include "renderer/render/layered_shot.h"
@@ -20,6 +21,11 @@ struct DrawnBounds {
   bool empty() const { return !(x0 <= x1 && y0 <= y1); }
   void add(Vec2 p);
 };
+
+/// Adds to `bounds` the vertices of the triangles of `prepared`'s mesh that its frames draw,
+/// at `vertices` (one per mesh vertex, canvas pixels; forward mapping).
+void add_drawn_vertices(const PreparedScene& prepared, std::span<const Vec2> vertices,
+                        DrawnBounds& bounds);
 
 /// Adds to `bounds` the region `prepared` draws for `pose` translated by `shift`, in its
 /// canvas's pixels (its settings' canvas offset applied): the vertices of the drawn triangles

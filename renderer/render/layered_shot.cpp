@@ -19,7 +19,7 @@ namespace {
 void give_image_rectangle_cage(Scene& layer) {
   ImageSize size;
   try {
-    size = read_image_size(layer.image);
+    size = read_image_size(layer.image, layer.image_layer);
   } catch (const ImageIoError& e) {
     throw SceneError({Diagnostic{layer.file, layer.image_location,
                                  "cannot read image '" + layer.image + "': " + e.what(), "image"}});

@@ -1,15 +1,18 @@
 #include "renderer/render/shot_frame.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <utility>
 
 #include "core/parallel.h"
 #include "renderer/composite/cryptomatte.h"
 #include "renderer/coordinates/mean_value.h"
+#include "renderer/render/canvas_fit.h"
 #include "renderer/render/deformed_mesh.h"
 #include "renderer/render/frame_passes.h"
 #include "renderer/render/motion_blur.h"
+#include "renderer/render/render_internal.h"
 #include "renderer/render/render_pose.h"
 #include "scene/layers.h"
 
@@ -76,18 +79,85 @@ LayerAtTime layer_at(const PreparedShot& shot, std::size_t i, double time,
   return at;
 }
 
-// Premultiplied `over` of `front` onto `back`, in place: back = front + back · (1 − αfront).
-void over(const Image& front, Image& back) {
-  const std::span<const float> f = front.pixels();
-  const std::span<float> b = back.pixels();
-  parallel_for(0, std::size_t(back.height()), [&](std::size_t row) {
-    const std::size_t begin = row * std::size_t(back.width()) * 4;
-    const std::size_t end = begin + std::size_t(back.width()) * 4;
-    for (std::size_t k = begin; k < end; k += 4) {
+// The pixels of a window a layer may draw: [x0, x1) × [y0, y1).
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  int width() const { return std::max(0, x1 - x0); }
+  int height() const { return std::max(0, y1 - y0); }
+};
+
+// A layer drawn alone: `image` covers `rect` of the window (transparent outside it).
+struct LayerImage {
+  Image image;
+  PixelRect rect;
+  // The premultiplied RGBA at window pixel (x, y), which must lie in rect.
+  const float* at(int x, int y) const { return image.at(x - rect.x0, y - rect.y0); }
+};
+
+// Layer i's mesh at `placed`, placed over the window's pixels its drawn triangles touch only:
+// deformed once, the drawn box found from those vertices, the mesh moved into that box by
+// whole pixels and placed there. Forward mapping; `rect` is empty when nothing is drawn.
+struct CroppedMesh {
+  DeformedMesh deformed;
+  PixelRect rect;
+};
+
+CroppedMesh crop_layer_mesh(const PreparedShot& shot, std::size_t i, const LayerPlacement& placed) {
+  const PreparedScene& prepared = shot.layers[i].prepared;
+  const int width = shot.window.width, height = shot.window.height;
+  std::vector<Vec2> vertices = deformed_canvas_vertices(prepared, placed.pose, placed.shift);
+  DrawnBounds bounds;
+  add_drawn_vertices(prepared, vertices, bounds);
+  if (bounds.empty()) return {};
+  auto clamp = [](double v, int hi) { return int(std::clamp(v, 0.0, double(hi))); };
+  const PixelRect rect{clamp(std::floor(bounds.x0), width), clamp(std::floor(bounds.y0), height),
+                       clamp(std::ceil(bounds.x1), width), clamp(std::ceil(bounds.y1), height)};
+  if (rect.width() == 0 || rect.height() == 0) return {};
+  const Vec2 corner{double(rect.x0), double(rect.y0)};
+  for (Vec2& v : vertices) v = v - corner;
+  const RenderSettings& settings = prepared.settings;
+  return {place_mesh(prepared.mesh, std::move(vertices), rect.width(), rect.height(),
+                     settings.exterior == Exterior::deform, prepared.drawn_triangles,
+                     prepared.boundary_edges),
+          rect};
+}
+
+// Layer i drawn alone at `placed` (crop_layer_mesh; inverse mapping draws the whole window).
+LayerImage draw_layer(const PreparedShot& shot, std::size_t i, const LayerPlacement& placed) {
+  const PreparedScene& prepared = shot.layers[i].prepared;
+  if (prepared.settings.mapping != Mapping::forward) {
+    return {render_pose(prepared, placed.pose, placed.shift),
+            {0, 0, shot.window.width, shot.window.height}};
+  }
+  CroppedMesh cropped = crop_layer_mesh(shot, i, placed);
+  if (cropped.rect.width() == 0) return {};
+  return {render_detail::draw_mesh(prepared, cropped.deformed, prepared.mesh.vertices),
+          cropped.rect};
+}
+
+// Premultiplied `over` of `front` onto the window-sized `back`, in place: back = front + back ·
+// (1 − αfront), where front is not transparent.
+void over(const LayerImage& front, Image& back) {
+  const PixelRect r = front.rect;
+  parallel_for(std::size_t(r.y0), std::size_t(r.y0 + r.height()), [&](std::size_t row) {
+    const float* f = front.at(r.x0, int(row));
+    float* b = back.at(r.x0, int(row));
+    for (int k = 0; k < 4 * r.width(); k += 4) {
       const float keep = 1.0f - f[k + 3];
       for (int c = 0; c < 4; ++c) b[k + c] = f[k + c] + b[k + c] * keep;
     }
   });
+}
+
+// sum += layer, sum window-sized (allocated, transparent, when empty).
+void add_layer_into(Image& sum, const LayerImage& layer, int width, int height) {
+  if (sum.pixels().empty()) sum = Image(width, height);
+  const PixelRect r = layer.rect;
+  for (int row = r.y0; row < r.y0 + r.height(); ++row) {
+    const float* f = layer.at(r.x0, row);
+    float* s = sum.at(r.x0, row);
+    for (int k = 0; k < 4 * r.width(); ++k) s[k] += f[k];
+  }
 }
 
 Image background_image(const PreparedShot& shot, LayerSelection selection) {
@@ -104,7 +174,7 @@ Image background_image(const PreparedShot& shot, LayerSelection selection) {
 // What one sample time of a frame draws: each layer alone (after opacity; empty when not
 // drawn), and the draw order then.
 struct SampleLayers {
-  std::vector<Image> images;
+  std::vector<LayerImage> images;
   std::vector<std::size_t> order;  // back to front, drawn layers only
 };
 
@@ -120,8 +190,8 @@ SampleLayers draw_layers(const PreparedShot& shot, double time, LayerSelection s
   // Layers in parallel (each parallel inside too): frames alone may leave cores idle.
   parallel_for(0, sample.order.size(), [&](std::size_t k) {
     const std::size_t i = sample.order[k];
-    Image image = render_pose(shot.layers[i].prepared, placed[i].pose, placed[i].shift);
-    scale_pixels(image, at[i].opacity);
+    LayerImage image = draw_layer(shot, i, placed[i]);
+    scale_pixels(image.image, at[i].opacity);
     sample.images[i] = std::move(image);
   });
   return sample;
@@ -145,12 +215,15 @@ void add_visible_coverage(const SampleLayers& sample, std::vector<std::vector<fl
     std::vector<float> through(std::size_t(width), 1.0f);  // Π(1 − α) of the layers in front
     const std::size_t first = row * std::size_t(width);
     for (auto it = sample.order.rbegin(); it != sample.order.rend(); ++it) {
-      const std::span<const float> px = sample.images[*it].pixels();
-      float* const c = coverage[*it].data();
-      for (std::size_t x = 0; x < std::size_t(width); ++x) {
-        const float alpha = px[4 * (first + x) + 3];
-        c[first + x] += alpha * through[x];
-        through[x] *= 1.0f - alpha;
+      const LayerImage& layer = sample.images[*it];
+      const PixelRect r = layer.rect;
+      if (int(row) < r.y0 || int(row) >= r.y0 + r.height()) continue;  // transparent there
+      const float* px = layer.at(r.x0, int(row));
+      float* const c = coverage[*it].data() + first;
+      for (int x = r.x0; x < r.x0 + r.width(); ++x) {
+        const float alpha = px[4 * (x - r.x0) + 3];
+        c[x] += alpha * through[std::size_t(x)];
+        through[std::size_t(x)] *= 1.0f - alpha;
       }
     }
   });
@@ -190,19 +263,6 @@ namespace {
 
 // The data passes of layer i at `frame` (its pose then), with its RGBA drawn in the same
 // pass when `rgba` is given.
-FramePasses layer_data_passes(const PreparedShot& shot, std::size_t i,
-                              const std::vector<LayerPlacement>& now,
-                              const std::vector<LayerPlacement>& next,
-                              const std::vector<Pass>& passes, Image* rgba) {
-  const PreparedScene& prepared = shot.layers[i].prepared;
-  DeformedMesh deformed = deformed_mesh(prepared, now[i].pose, now[i].shift);
-  std::vector<Vec2> moved;
-  if (wants_pass(passes, Pass::motion)) {
-    moved = deformed_canvas_vertices(prepared, next[i].pose, next[i].shift);
-  }
-  return render_data_passes(prepared, deformed, moved, passes, rgba);
-}
-
 // The data passes of a layer the frame does not draw: zero, so every frame has its channels.
 FramePasses zero_passes(const std::vector<Pass>& data, int width, int height) {
   FramePasses passes;
@@ -213,6 +273,52 @@ FramePasses zero_passes(const std::vector<Pass>& data, int width, int height) {
   if (wants_pass(data, Pass::coverage)) passes.coverage.assign(pixels, 0.0f);
   if (wants_pass(data, Pass::motion)) passes.motion.assign(2 * pixels, 0.0f);
   return passes;
+}
+
+// A window-sized plane of `channels` values per pixel holding `part` (rect-sized) at `rect`,
+// zero elsewhere.
+FramePasses::Plane expand_plane(const FramePasses::Plane& part, PixelRect rect, int channels,
+                                int width, int height) {
+  FramePasses::Plane full;
+  full.assign(std::size_t(width) * std::size_t(height) * std::size_t(channels), 0.0f);
+  const std::size_t n = std::size_t(rect.width()) * std::size_t(channels);
+  for (int row = 0; row < rect.height(); ++row) {
+    const float* from = part.data() + std::size_t(row) * n;
+    float* to =
+        full.data() + (std::size_t(rect.y0 + row) * std::size_t(width) + std::size_t(rect.x0)) *
+                          std::size_t(channels);
+    std::copy(from, from + n, to);
+  }
+  return full;
+}
+
+// The data passes of layer i at `now` (the frame's pose), moving to `next` for motion, on the
+// window; with `rgba`, its RGBA drawn in the same pass over its (cropped) mesh.
+FramePasses layer_data_passes(const PreparedShot& shot, std::size_t i, const LayerPlacement& now,
+                              const LayerPlacement& next, const std::vector<Pass>& passes,
+                              LayerImage* rgba) {
+  const PreparedScene& prepared = shot.layers[i].prepared;
+  const int width = shot.window.width, height = shot.window.height;
+  CroppedMesh cropped = crop_layer_mesh(shot, i, now);
+  const PixelRect rect = cropped.rect;
+  if (rect.width() == 0) return zero_passes(passes, width, height);
+  std::vector<Vec2> moved;
+  if (wants_pass(passes, Pass::motion)) {
+    moved = deformed_canvas_vertices(prepared, next.pose, next.shift);
+    const Vec2 corner{double(rect.x0), double(rect.y0)};
+    for (Vec2& v : moved) v = v - corner;
+  }
+  Image image;
+  const FramePasses part =
+      render_data_passes(prepared, cropped.deformed, moved, passes, rgba ? &image : nullptr);
+  if (rgba) *rgba = {std::move(image), rect};
+  FramePasses out;
+  out.width = width;
+  out.height = height;
+  if (!part.st.empty()) out.st = expand_plane(part.st, rect, 2, width, height);
+  if (!part.coverage.empty()) out.coverage = expand_plane(part.coverage, rect, 1, width, height);
+  if (!part.motion.empty()) out.motion = expand_plane(part.motion, rect, 2, width, height);
+  return out;
 }
 
 // The planes of one layer's data passes, named `<layer>.st` etc.
@@ -268,12 +374,11 @@ ShotFrame render_shot_frame_with_passes(const PreparedShot& shot, double frame,
         layer_passes[i] = zero_passes(data, width, height);
         return;
       }
-      Image rgba;
-      layer_passes[i] = layer_data_passes(shot, i, now, next, data, blurred ? nullptr : &rgba);
-      if (!rgba.pixels().empty()) {
-        scale_pixels(rgba, at[i].opacity);
-        sample.images[i] = std::move(rgba);
-      }
+      LayerImage rgba;
+      layer_passes[i] = layer_data_passes(shot, i, now[i], next.empty() ? now[i] : next[i], data,
+                                          blurred ? nullptr : &rgba);
+      scale_pixels(rgba.image, at[i].opacity);
+      sample.images[i] = std::move(rgba);
     });
     if (!blurred) at_frame = std::move(sample);
   }
@@ -295,13 +400,8 @@ ShotFrame render_shot_frame_with_passes(const PreparedShot& shot, double frame,
       }
     }
     if (want_layers) {
-      for (std::size_t i : sample.order) {
-        if (layer_sums[i].pixels().empty()) {
-          layer_sums[i] = sample.images[i];
-        } else {
-          add_into(layer_sums[i], sample.images[i]);
-        }
-      }
+      for (std::size_t i : sample.order)
+        add_layer_into(layer_sums[i], sample.images[i], width, height);
     }
     if (want_crypto) add_visible_coverage(sample, coverage, width, height);
   }

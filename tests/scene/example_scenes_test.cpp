@@ -121,6 +121,7 @@ TEST(ExampleScenes, LoadFieldByFieldAsBeforeLayers) {
       SceneLoadResult r = load_scene_file(relative);
       fs::current_path(cwd);
       ASSERT_TRUE(r.ok()) << relative;  // NOLINT
+      if (!r.scene.layers.empty()) continue;  // shots came after layers; their tests are theirs
       const fs::path expected_file =
           dumps / (dir.path().filename().string() + "_" + file.path().stem().string() + ".txt");
       const std::string text = dump(r.scene);

@@ -13,6 +13,7 @@ morphox_add_layer(morphox_bench PROGRAM
     bench_render.cpp
     bench_scale.cpp
     bench_sequence.cpp
+    bench_shot.cpp
     bench_threads.cpp
     bench_trace.cpp
   PRIVATE_LIBS benchmark::benchmark OpenImageIO::OpenImageIO Eigen3::Eigen CGAL::CGAL)
