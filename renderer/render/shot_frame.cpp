@@ -64,7 +64,7 @@ void scale_pixels(Image& image, float factor) {
   for (float& v : image.pixels()) v *= factor;
 }
 
-// Layer i at `time`, alone on the window after its opacity; nullopt when not drawn then.
+// Whether layer i is drawn at `time` (visible, opacity above 0, selected), and its opacity.
 struct LayerAtTime {
   bool drawn = false;
   float opacity = 1.0f;

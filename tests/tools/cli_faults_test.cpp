@@ -246,6 +246,14 @@ TEST(CliFaults, ReadOnlyCacheFolderIsReadButNotWritten) {
   // to it); otherwise the folder loses its write permission.
   std::string as_reader;
   if (::geteuid() == 0) {
+    // `nobody` must reach the program and its library: not so in a build under /root (0700).
+    for (fs::path p = fs::path(MORPHOX_BINARY).parent_path(); !p.empty() && p != p.root_path();
+         p = p.parent_path()) {
+      if ((fs::status(p).permissions() & fs::perms::others_exec) == fs::perms::none) {
+        GTEST_SKIP() << "run as root, and 'nobody' cannot reach " << MORPHOX_BINARY << " ("
+                     << p << " is closed to others)";
+      }
+    }
     as_reader = "setpriv --reuid=65534 --regid=65534 --clear-groups";
     fs::permissions(dir.path(), fs::perms::all);
   } else {
