@@ -178,15 +178,24 @@ struct SampleLayers {
   std::vector<std::size_t> order;  // back to front, drawn layers only
 };
 
-SampleLayers draw_layers(const PreparedShot& shot, double time, LayerSelection selection,
-                         const std::vector<LayerPlacement>& placed) {
+// Every layer's state at `time` (`at`, one per layer) and a sample with its images sized and
+// the drawn layers' order, to be drawn.
+SampleLayers start_sample(const PreparedShot& shot, double time, LayerSelection selection,
+                          std::vector<LayerAtTime>& at) {
   SampleLayers sample;
   sample.images.resize(shot.layers.size());
-  std::vector<LayerAtTime> at(shot.layers.size());
+  at.resize(shot.layers.size());
   for (std::size_t i = 0; i < shot.layers.size(); ++i) at[i] = layer_at(shot, i, time, selection);
   for (std::size_t i : layer_order_at(shot.scene, time)) {
     if (at[i].drawn) sample.order.push_back(i);
   }
+  return sample;
+}
+
+SampleLayers draw_layers(const PreparedShot& shot, double time, LayerSelection selection,
+                         const std::vector<LayerPlacement>& placed) {
+  std::vector<LayerAtTime> at;
+  SampleLayers sample = start_sample(shot, time, selection, at);
   // Layers in parallel (each parallel inside too): frames alone may leave cores idle.
   parallel_for(0, sample.order.size(), [&](std::size_t k) {
     const std::size_t i = sample.order[k];
@@ -361,13 +370,8 @@ ShotFrame render_shot_frame_with_passes(const PreparedShot& shot, double frame,
     const std::vector<LayerPlacement> now = place_layers(shot, frame);
     std::vector<LayerPlacement> next;
     if (wants_pass(data, Pass::motion)) next = place_layers(shot, frame + 1);
-    SampleLayers sample;
-    sample.images.resize(count);
-    std::vector<LayerAtTime> at(count);
-    for (std::size_t i = 0; i < count; ++i) at[i] = layer_at(shot, i, frame, selection);
-    for (std::size_t i : layer_order_at(shot.scene, frame)) {
-      if (at[i].drawn) sample.order.push_back(i);
-    }
+    std::vector<LayerAtTime> at;
+    SampleLayers sample = start_sample(shot, frame, selection, at);
     parallel_for(0, count, [&](std::size_t i) {
       if (!selection.draws(i)) return;
       if (!at[i].drawn) {

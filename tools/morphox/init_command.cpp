@@ -44,39 +44,28 @@ std::string point(Vec2 p) {
   return "[" + rounded_number(p.x) + ", " + rounded_number(p.y) + "]";
 }
 
-// Whether the starter animation leaves the image: then the scene fits its canvas
-// (`canvas: {size: fit, margin: kRoom}`), else the canvas is the image.
-struct StarterCanvas {
-  int width = 0;
-  int height = 0;
-  Vec2 offset;
-  bool grown = false;
-};
-
 // Pixels kept clear around the animation: the antialiased edge and a little air.
 constexpr int kRoom = 2;
 
-// The canvas that holds every frame of `scene`: with `exterior: clear` nothing is drawn
-// outside the cage, so the cages of all frames bound what is drawn.
-StarterCanvas canvas_holding(const Scene& scene, int width, int height) {
+// Whether the starter animation leaves the width × height image (with kRoom px to spare):
+// then the scene fits its canvas (`canvas: {size: fit, margin: kRoom}`), else the canvas is the
+// image. With `exterior: clear` nothing is drawn outside the cage, so the cages of all frames
+// bound what is drawn.
+bool animation_leaves_image(const Scene& scene, int width, int height) {
   const PoseTimeline timeline(scene);
-  double x0 = 0, y0 = 0, x1 = width, y1 = height;
   for (const int frame : scene.timeline.frames) {
     for (const Vec2 v : timeline.pose_at(frame)) {
-      x0 = std::min(x0, std::floor(v.x) - kRoom);
-      y0 = std::min(y0, std::floor(v.y) - kRoom);
-      x1 = std::max(x1, std::ceil(v.x) + kRoom);
-      y1 = std::max(y1, std::ceil(v.y) + kRoom);
+      if (std::floor(v.x) - kRoom < 0 || std::floor(v.y) - kRoom < 0 ||
+          std::ceil(v.x) + kRoom > width || std::ceil(v.y) + kRoom > height) {
+        return true;
+      }
     }
   }
-  StarterCanvas canvas{int(x1 - x0), int(y1 - y0), {0.0 - x0, 0.0 - y0}, false};  // no −0
-  canvas.grown = canvas.width != width || canvas.height != height;
-  return canvas;
+  return false;
 }
 
 std::string starter_scene(const InitOptions& o, const std::string& image_path, const Image& source,
-                          const TracedCage& cage, const std::string& cage_value,
-                          const StarterCanvas& canvas) {
+                          const TracedCage& cage, const std::string& cage_value, bool fit_canvas) {
   // Squash and stretch stand on the shape's bottom; the turn leans about the same point.
   Vec2 lo = cage.vertices.front(), hi = lo;
   for (const Vec2 v : cage.vertices) {
@@ -104,7 +93,7 @@ std::string starter_scene(const InitOptions& o, const std::string& image_path, c
     << "# list to paste here instead, to keep it fixed.\n"
     << "cage: " << cage_value << "\n"
     << "\n";
-  if (canvas.grown) {
+  if (fit_canvas) {
     s << "# The squash, the stretch and the turn leave the image: the canvas is fitted to hold\n"
       << "# every frame, with room for the antialiased edge.\n"
       << "canvas: {size: fit, margin: " << kRoom << "}\n"
@@ -361,13 +350,14 @@ int run_init(const InitOptions& o) {
   cage_list << "]";
   const std::string origin = (scene_dir / fs::path(o.output).filename()).string();
   const Scene played =
-      load_scene_string(starter_scene(o, image_path, source, cage, cage_list.str(), {}), origin);
-  const StarterCanvas canvas = canvas_holding(played, source.width(), source.height());
+      load_scene_string(starter_scene(o, image_path, source, cage, cage_list.str(), false), origin);
+  const bool fit_canvas = animation_leaves_image(played, source.width(), source.height());
   const std::string traced = "{trace: {margin: " + rounded_number(o.margin) +
                              ", vertices: " + std::to_string(o.vertices) + "}}";
   std::error_code ignored;  // a failure shows as the write's error below
   fs::create_directories(scene_dir, ignored);
-  if (!write_text_or_report(o.output, starter_scene(o, image_path, source, cage, traced, canvas))) {
+  if (!write_text_or_report(o.output,
+                            starter_scene(o, image_path, source, cage, traced, fit_canvas))) {
     return kExitFailure;
   }
   std::cerr << "morphox: wrote " << (to_standard_output ? "the scene" : o.output) << " ("
