@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <vector>
 
 #include "core/output_format.h"
@@ -27,7 +28,7 @@ constexpr const char* kDateTime = "2000:01:01 00:00:00";
 
 enum class FileKind { png, exr, other };
 
-FileKind sniff(const std::string& path) {
+std::ifstream open_source(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     // Said here, with the system's reason, rather than by loading OIIO just to be told.
@@ -35,11 +36,18 @@ FileKind sniff(const std::string& path) {
     throw ImageIoError("cannot open '" + path +
                        "': " + (reason ? std::strerror(reason) : "cannot be opened"));
   }
+  return in;
+}
+
+// The kind by the first bytes; the stream is left where it was.
+FileKind sniff(std::istream& in) {
+  const std::istream::pos_type start = in.tellg();
   std::array<unsigned char, 8> magic{};
-  if (!in.read(reinterpret_cast<char*>(magic.data()), 8)) {
-    // Shorter than any PNG or EXR: OIIO's reader reports it.
-    return FileKind::other;
-  }
+  const bool whole = bool(in.read(reinterpret_cast<char*>(magic.data()), 8));
+  in.clear();
+  in.seekg(start);
+  // Shorter than any PNG or EXR: OIIO's reader reports it.
+  if (!whole) return FileKind::other;
   if (std::memcmp(magic.data(), "\x89PNG\r\n\x1a\n", 8) == 0) return FileKind::png;
   if (std::memcmp(magic.data(), "\x76\x2f\x31\x01", 4) == 0) return FileKind::exr;
   return FileKind::other;
@@ -102,9 +110,10 @@ std::optional<Image> png_source(const PngPixels& png, const std::string& request
   return image;
 }
 
-std::optional<Image> read_png_source(const std::string& path, const std::string& requested) {
+std::optional<Image> read_png_source(std::istream& in, const std::string& path,
+                                     const std::string& requested) {
   if (!png_direct(requested)) return std::nullopt;
-  return png_source(read_png(path), requested);
+  return png_source(read_png(in, path), requested);
 }
 
 // The alpha plane of a PNG read for `requested`, nothing when the module must convert it.
@@ -113,9 +122,10 @@ std::optional<AlphaPlane> png_alpha(PngPixels png, const std::string& requested)
   return AlphaPlane{png.width, png.height, std::move(png.samples)};
 }
 
-std::optional<Image> read_exr_source(const std::string& path, const std::string& requested) {
+std::optional<Image> read_exr_source(std::istream& in, const std::string& path,
+                                     const std::string& requested) {
   if (!exr_direct(requested)) return std::nullopt;
-  return read_exr(path);
+  return read_exr(in, path);
 }
 
 // write_png / write_exr into the staged output for `path` (a temp file beside it, or a stream
@@ -200,43 +210,57 @@ void write_exr_frame(const std::string& temp, const Image& image, const FrameWri
 
 }  // namespace
 
-std::optional<Image> read_source_image(const std::string& path, const std::string& colour_space) {
-  switch (sniff(path)) {
+std::optional<Image> read_source_image(std::istream& in, const std::string& path,
+                                       const std::string& colour_space) {
+  switch (sniff(in)) {
     case FileKind::png:
-      return read_png_source(path, colour_space);
+      return read_png_source(in, path, colour_space);
     case FileKind::exr:
-      return read_exr_source(path, colour_space);
+      return read_exr_source(in, path, colour_space);
     case FileKind::other:
       break;
   }
   return std::nullopt;
 }
 
-std::optional<AlphaPlane> read_source_alpha(const std::string& path,
+std::optional<AlphaPlane> read_source_alpha(std::istream& in, const std::string& path,
                                             const std::string& colour_space) {
-  switch (sniff(path)) {
+  switch (sniff(in)) {
     case FileKind::png:
       if (!png_direct(colour_space)) return std::nullopt;
-      return png_alpha(read_png_alpha(path), colour_space);
+      return png_alpha(read_png_alpha(in, path), colour_space);
     case FileKind::exr:
       if (!exr_direct(colour_space)) return std::nullopt;
-      return read_exr_alpha(path);
+      return read_exr_alpha(in, path);
     case FileKind::other:
       break;
   }
   return std::nullopt;
+}
+
+std::optional<Image> read_source_image(const std::string& path, const std::string& colour_space) {
+  std::ifstream in = open_source(path);
+  return read_source_image(in, path, colour_space);
+}
+
+std::optional<AlphaPlane> read_source_alpha(const std::string& path,
+                                            const std::string& colour_space) {
+  std::ifstream in = open_source(path);
+  return read_source_alpha(in, path, colour_space);
 }
 
 std::optional<Image> read_png_bytes_source(std::string_view bytes, const std::string& name,
                                            const std::string& colour_space) {
   if (!png_direct(colour_space)) return std::nullopt;
-  return png_source(read_png(bytes, name), colour_space);
+  std::istringstream in{std::string(bytes)};
+  return png_source(read_png(in, name), colour_space);
 }
 
 std::optional<AlphaPlane> read_png_bytes_alpha(std::string_view bytes, const std::string& name,
                                                const std::string& colour_space) {
   if (!png_direct(colour_space)) return std::nullopt;
-  return png_alpha(read_png_alpha(bytes, name), colour_space);
+  std::istringstream in{std::string(bytes)};
+  return png_alpha(read_png_alpha(in, name), colour_space);
 }
 
 bool knows_colour_space(const std::string& name) {

@@ -6,6 +6,7 @@
 /// module for everything they leave (other formats, OpenColorIO names, unusual EXR layouts).
 
 #include <atomic>
+#include <istream>
 #include <optional>
 #include <span>
 #include <string>
@@ -22,6 +23,14 @@ std::optional<Image> read_source_image(const std::string& path, const std::strin
 /// read_source_alpha for the files read_source_image above reads (and only those): the alpha
 /// values it would give, without the colour channels (PNG a row at a time).
 std::optional<AlphaPlane> read_source_alpha(const std::string& path,
+                                            const std::string& colour_space);
+
+/// The same two of a file in a seekable stream, from its current position (what the path
+/// forms read; the fuzz targets tools/fuzz/fuzz_png.cpp and fuzz_exr.cpp give them bytes).
+/// `name` is the file's name in messages.
+std::optional<Image> read_source_image(std::istream& in, const std::string& name,
+                                       const std::string& colour_space);
+std::optional<AlphaPlane> read_source_alpha(std::istream& in, const std::string& name,
                                             const std::string& colour_space);
 
 /// The same two for a PNG file's bytes in memory (an OpenRaster layer), named `name` in

@@ -7,7 +7,7 @@
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfIO.h>
-#include <ImfInputFile.h>
+#include <ImfInputPart.h>
 #include <ImfMultiPartInputFile.h>
 #include <ImfOutputFile.h>
 #include <ImfPartType.h>
@@ -21,6 +21,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <limits>
 #include <mutex>
 #include <vector>
 
@@ -94,6 +96,38 @@ void use_global_threads(int threads) {
 
 struct FileCloser {
   void operator()(std::FILE* f) const { std::fclose(f); }
+};
+
+// OpenEXR's input from a std::istream, positions counted from where the stream stood when
+// this was made, failing as OpenEXR's own file stream (Imf::StdIFStream) fails.
+class StdInputStream : public Imf::IStream {
+ public:
+  StdInputStream(std::istream& in, const std::string& name)
+      : Imf::IStream(name.c_str()), in_(in), start_(in.tellg()) {}
+
+  bool read(char c[], int n) override {
+    if (!in_) throw Iex::InputExc("Unexpected end of file.");
+    in_.read(c, n);
+    if (in_.gcount() < n) {
+      throw Iex::InputExc("Early end of file: read " + std::to_string(in_.gcount()) + " out of " +
+                          std::to_string(n) + " requested bytes.");
+    }
+    return true;
+  }
+  std::uint64_t tellg() override { return std::uint64_t(in_.tellg() - start_); }
+  void seekg(std::uint64_t pos) override {
+    // Offsets come from the file: one past what a stream can address is a failed seek, not an
+    // overflow.
+    if (pos > std::uint64_t(std::numeric_limits<std::streamoff>::max() - start_)) {
+      throw Iex::InputExc("File input failed.");
+    }
+    if (!in_.seekg(start_ + std::streamoff(pos))) throw Iex::InputExc("File input failed.");
+  }
+  void clear() override { in_.clear(); }
+
+ private:
+  std::istream& in_;
+  std::streamoff start_;
 };
 
 }  // namespace
@@ -175,17 +209,23 @@ namespace {
 // only A at offset 0 (1 where the file has none). `allocate(width, height)` gives `base`
 // once the size is known. False for a layout left to OIIO.
 template <typename Allocate>
-bool read_exr_into(const std::string& path, bool alpha_only, std::size_t stride,
+bool read_exr_into(std::istream& in, const std::string& path, bool alpha_only, std::size_t stride,
                    Allocate&& allocate, bool& grey) {
   // The size from our own header reader first: OpenEXR allocates its offset table from the
   // data window before reading a pixel.
-  const std::optional<ImageSize> size = read_header_size(path);
+  const std::istream::pos_type start = in.tellg();
+  if (start == std::istream::pos_type(-1)) return false;  // cannot seek: left to OIIO
+  const std::optional<ImageSize> size = read_header_size(in);
   if (!size) return false;  // malformed: OIIO says how, in its words
   if (const std::string problem = source_size_error(size->width, size->height); !problem.empty()) {
     throw ImageIoError(path + ": " + problem);
   }
+  in.clear();
+  in.seekg(start);
   try {
-    Imf::MultiPartInputFile parts(path.c_str());
+    // One reader over the stream, at most 1 thread (the global pool's) decoding its chunks.
+    StdInputStream stream(in, path);
+    Imf::MultiPartInputFile parts(stream, 1);
     if (parts.parts() != 1) return false;
     const Imf::Header& header = parts.header(0);
     if (header.hasType() && Imf::isDeepData(header.type())) return false;
@@ -225,9 +265,9 @@ bool read_exr_into(const std::string& path, bool alpha_only, std::size_t stride,
       }
       frame.insert("A", slice(3, 1.0));
     }
-    Imf::InputFile in(path.c_str(), 1);
-    in.setFrameBuffer(frame);
-    in.readPixels(window.min.y, window.max.y);
+    Imf::InputPart part(parts, 0);
+    part.setFrameBuffer(frame);
+    part.readPixels(window.min.y, window.max.y);
     return true;
   } catch (const std::exception& e) {
     throw ImageIoError(path + ": not a readable OpenEXR file (" + e.what() + ")");
@@ -236,11 +276,11 @@ bool read_exr_into(const std::string& path, bool alpha_only, std::size_t stride,
 
 }  // namespace
 
-std::optional<Image> read_exr(const std::string& path) {
+std::optional<Image> read_exr(std::istream& in, const std::string& path) {
   Image image;
   bool grey = false;
   const bool read = read_exr_into(
-      path, false, 4,
+      in, path, false, 4,
       [&](int width, int height) {
         image = Image::uninitialised(width, height);
         return image.pixels().data();
@@ -255,11 +295,11 @@ std::optional<Image> read_exr(const std::string& path) {
   return image;
 }
 
-std::optional<AlphaPlane> read_exr_alpha(const std::string& path) {
+std::optional<AlphaPlane> read_exr_alpha(std::istream& in, const std::string& path) {
   AlphaPlane plane;
   bool grey = false;
   const bool read = read_exr_into(
-      path, true, 1,
+      in, path, true, 1,
       [&](int width, int height) {
         plane.width = width;
         plane.height = height;
@@ -269,6 +309,19 @@ std::optional<AlphaPlane> read_exr_alpha(const std::string& path) {
       grey);
   if (!read) return std::nullopt;
   return plane;
+}
+
+// A file that cannot be opened is left to OIIO, which says why.
+std::optional<Image> read_exr(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  return read_exr(in, path);
+}
+
+std::optional<AlphaPlane> read_exr_alpha(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  return read_exr_alpha(in, path);
 }
 
 }  // namespace morphox

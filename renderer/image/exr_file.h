@@ -4,6 +4,7 @@
 /// interpretation, for the direct path of direct_io.h. Failures throw ImageIoError naming the
 /// file.
 
+#include <istream>
 #include <optional>
 #include <span>
 #include <string>
@@ -50,5 +51,11 @@ std::optional<Image> read_exr(const std::string& path);
 
 /// read_exr's alpha alone (1 where the file has no A), the same values, for the same files.
 std::optional<AlphaPlane> read_exr_alpha(const std::string& path);
+
+/// read_exr and read_exr_alpha of an EXR in a seekable stream, from its current position to
+/// its end (what the path forms read; the fuzz target tools/fuzz/fuzz_exr.cpp gives them
+/// bytes). `name` is the file's name in messages.
+std::optional<Image> read_exr(std::istream& in, const std::string& name);
+std::optional<AlphaPlane> read_exr_alpha(std::istream& in, const std::string& name);
 
 }  // namespace morphox

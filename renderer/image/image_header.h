@@ -21,7 +21,9 @@ std::optional<ImageSize> read_header_size(const std::string& path);
 /// why). An empty `layer`: read_header_size(path).
 std::optional<ImageSize> read_header_size(const std::string& path, const std::string& layer);
 
-/// The same for a file's first bytes in `in` (a PNG or EXR inside another file).
+/// The same from a stream's current position (what the path form reads; a PNG or EXR inside
+/// another file, the fuzz target tools/fuzz/fuzz_image_header.cpp's bytes). Leaves the stream
+/// where it stopped.
 std::optional<ImageSize> read_header_size(std::istream& in);
 
 }  // namespace morphox

@@ -6,10 +6,9 @@
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <memory>
 #include <optional>
-#include <sstream>
-#include <string_view>
 
 #include "core/memory_policy.h"
 #include "morphox/settings.h"
@@ -82,6 +81,14 @@ bool read_colour_space(png_structp png, png_infop info, char* out, std::size_t s
       std::snprintf(out, size, "%s", text[i].text);
   }
   return true;
+}
+
+// libpng's input from a std::istream, failing as its stdio reader does.
+void read_stream(png_structp png, png_bytep data, std::size_t length) {
+  auto* in = static_cast<std::istream*>(png_get_io_ptr(png));
+  if (!in->read(reinterpret_cast<char*>(data), std::streamsize(length))) {
+    png_error(png, "Read Error");
+  }
 }
 
 bool read_rows(png_structp png, png_infop info, png_bytep* rows) {
@@ -171,17 +178,18 @@ int png_filter(PngFilter f) {
 // read_png, or with `alpha_only` only the alpha samples (channels 1; all 1 when the file has
 // no alpha), a row at a time for a non-interlaced file so that no more than a row of the
 // other samples is ever held.
-// `file` is named `path` in messages; `claimed` is the size its header claims, if known.
-PngPixels read_png_samples(const std::string& path, std::FILE* file,
-                           const std::optional<ImageSize>& claimed, bool alpha_only) {
+PngPixels read_png_samples(std::istream& in, const std::string& path, bool alpha_only) {
   // The claimed size first, in our words: libpng refuses sides over 1,000,000 itself, but only
   // as "Invalid IHDR data".
-  if (claimed) {
-    if (const std::string problem = source_size_error(claimed->width, claimed->height);
+  const std::istream::pos_type start = in.tellg();
+  if (const std::optional<ImageSize> size = read_header_size(in)) {
+    if (const std::string problem = source_size_error(size->width, size->height);
         !problem.empty()) {
       throw ImageIoError(path + ": " + problem);
     }
   }
+  in.clear();
+  in.seekg(start);
   PngError error;
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &error, on_error, on_warning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -197,7 +205,7 @@ PngPixels read_png_samples(const std::string& path, std::FILE* file,
   auto fail = [&](const char* doing) {
     return ImageIoError(path + ": not a readable PNG file (" + doing + ": " + error.message + ")");
   };
-  png_init_io(png, file);
+  png_set_read_fn(png, &in, read_stream);
   png_uint_32 width = 0, height = 0;
   int channels = 0, bit_depth = 0, interlace = 0;
   if (!read_info(png, info, width, height, channels, bit_depth, interlace)) {
@@ -270,39 +278,28 @@ PngPixels read_png_samples(const std::string& path, std::FILE* file,
   return out;
 }
 
-PngPixels read_png_samples(const std::string& path, bool alpha_only) {
-  const std::optional<ImageSize> claimed = read_header_size(path);
-  File file(std::fopen(path.c_str(), "rb"));
-  if (!file) throw ImageIoError("cannot open '" + path + "': " + std::strerror(errno));
-  return read_png_samples(path, file.get(), claimed, alpha_only);
-}
-
-PngPixels read_png_bytes(std::string_view bytes, const std::string& name, bool alpha_only) {
-  std::istringstream header(std::string(bytes.substr(0, 64)));
-  const std::optional<ImageSize> claimed = read_header_size(header);
-  // A read-only stream over the bytes: libpng reads it as it reads a file.
-  File file(bytes.empty() ? nullptr
-                          : fmemopen(const_cast<char*>(bytes.data()), bytes.size(), "rb"));
-  if (!file) throw ImageIoError(name + ": not a readable PNG file (empty)");
-  return read_png_samples(name, file.get(), claimed, alpha_only);
+PngPixels read_png_file(const std::string& path, bool alpha_only) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ImageIoError("cannot open '" + path + "': " + std::strerror(errno));
+  return read_png_samples(in, path, alpha_only);
 }
 
 }  // namespace
 
 PngPixels read_png(const std::string& path) {
-  return read_png_samples(path, false);
+  return read_png_file(path, false);
 }
 
 PngPixels read_png_alpha(const std::string& path) {
-  return read_png_samples(path, true);
+  return read_png_file(path, true);
 }
 
-PngPixels read_png(std::string_view bytes, const std::string& name) {
-  return read_png_bytes(bytes, name, false);
+PngPixels read_png(std::istream& in, const std::string& name) {
+  return read_png_samples(in, name, false);
 }
 
-PngPixels read_png_alpha(std::string_view bytes, const std::string& name) {
-  return read_png_bytes(bytes, name, true);
+PngPixels read_png_alpha(std::istream& in, const std::string& name) {
+  return read_png_samples(in, name, true);
 }
 
 void write_png(const std::string& path, int width, int height, int bit_depth, const void* pixels,

@@ -4,8 +4,8 @@
 /// direct_io.h. Failures throw ImageIoError naming the file.
 
 #include <cstdint>
+#include <istream>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "morphox/settings.h"
@@ -35,10 +35,11 @@ PngPixels read_png(const std::string& path);
 /// whole while it is read, as by read_png.
 PngPixels read_png_alpha(const std::string& path);
 
-/// read_png and read_png_alpha for a PNG file's bytes in memory (an OpenRaster layer), named
-/// `name` in messages.
-PngPixels read_png(std::string_view bytes, const std::string& name);
-PngPixels read_png_alpha(std::string_view bytes, const std::string& name);
+/// read_png and read_png_alpha of a PNG in a stream, from its current position to its end
+/// (what the path forms read; the fuzz target tools/fuzz/fuzz_png.cpp gives them bytes).
+/// `name` is the file's name in messages.
+PngPixels read_png(std::istream& in, const std::string& name);
+PngPixels read_png_alpha(std::istream& in, const std::string& name);
 
 /// What write_png stores beside the pixels: OIIO's tEXt chunks in OIIO's order.
 struct PngTextChunk {

@@ -17,6 +17,7 @@
 #include <cstring>
 #include <fstream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -303,6 +304,44 @@ TEST(DirectIo, ReadsByContentWhateverTheExtension) {
   ASSERT_TRUE(image);
   EXPECT_EQ(image->width(), 23);
   expect_same_pixels(misnamed);
+}
+
+// The stream forms (what the path forms read, and what tools/fuzz feeds) read a file from the
+// stream's position, whatever comes before it: positions inside an EXR are its own.
+TEST(DirectIo, StreamsAreReadFromTheirPositionAsFilesAre) {
+  TempDir dir;
+  const std::string png = write_test_png(dir, "a.png", 4, 16, "Gamma2.2");
+  const std::string exr = dir.file("a.exr");
+  ASSERT_TRUE(write_frame(exr, test_frame(), with_depth(OutputDepth::half)));
+  for (const std::string& path : {png, exr}) {
+    const std::optional<Image> from_file = direct_io::read_source_image(path, "");
+    const std::optional<AlphaPlane> alpha_from_file = direct_io::read_source_alpha(path, "");
+    ASSERT_TRUE(from_file && alpha_from_file) << path;
+    const std::string junk = "not part of the file";
+    std::istringstream in(junk + slurp(path));
+    in.seekg(std::streamoff(junk.size()));
+    const std::optional<Image> from_stream = direct_io::read_source_image(in, path, "");
+    ASSERT_TRUE(from_stream) << path;
+    EXPECT_EQ(from_stream->width(), from_file->width());
+    EXPECT_EQ(from_stream->height(), from_file->height());
+    EXPECT_TRUE(std::equal(from_stream->pixels().begin(), from_stream->pixels().end(),
+                           from_file->pixels().begin()))
+        << path;
+    in.clear();
+    in.seekg(std::streamoff(junk.size()));
+    const std::optional<AlphaPlane> alpha = direct_io::read_source_alpha(in, path, "");
+    ASSERT_TRUE(alpha) << path;
+    EXPECT_EQ(alpha->alpha, alpha_from_file->alpha) << path;
+    // Cut short, the stream fails as the file does, naming the name given.
+    const std::string bytes = slurp(path);
+    std::istringstream cut(bytes.substr(0, bytes.size() - 30));
+    try {
+      (void)direct_io::read_source_image(cut, "named.img", "");
+      ADD_FAILURE() << path << " cut short was read";
+    } catch (const ImageIoError& e) {
+      EXPECT_TRUE(std::string(e.what()).starts_with("named.img: not a readable")) << e.what();
+    }
+  }
 }
 
 // read_source_alpha is read_source_image's alpha channel, value for value, whichever path reads
