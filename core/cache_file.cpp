@@ -67,10 +67,20 @@ std::string cache_entry_bytes(const CacheEntryFormat& format, std::string_view k
 CacheLookup read_cache_entry(const fs::path& file, const CacheEntryFormat& format,
                              std::string_view key_inputs, std::string& file_bytes,
                              std::string_view& payload) {
+  const CacheLookup read = read_cache_file(file, file_bytes);
+  if (read != CacheLookup::hit) return read;
+  return parse_cache_entry(file_bytes, format, key_inputs, payload);
+}
+
+CacheLookup read_cache_file(const fs::path& file, std::string& file_bytes) {
   std::error_code ec;
   const fs::file_status status = fs::status(file, ec);
   if (!fs::exists(status)) return CacheLookup::missing;
-  if (!read_whole_file(file, status, file_bytes)) return CacheLookup::corrupt;
+  return read_whole_file(file, status, file_bytes) ? CacheLookup::hit : CacheLookup::corrupt;
+}
+
+CacheLookup parse_cache_entry(std::string_view file_bytes, const CacheEntryFormat& format,
+                              std::string_view key_inputs, std::string_view& payload) {
   ByteReader r(file_bytes);
   std::array<char, 8> magic{};
   std::uint32_t version = 0, byte_order = 0;

@@ -123,6 +123,15 @@ CacheLookup read_cache_entry(const std::filesystem::path& file, const CacheEntry
                              std::string_view key_inputs, std::string& file_bytes,
                              std::string_view& payload);
 
+/// read_cache_entry's two steps. read_cache_file reads the whole regular file at `file` into
+/// `file_bytes`: missing when there is no file, corrupt when it cannot be read whole (not a
+/// regular file, unreadable, changing size), else hit (the bytes are to be parsed).
+CacheLookup read_cache_file(const std::filesystem::path& file, std::string& file_bytes);
+/// parse_cache_entry checks an entry's bytes as read_cache_entry describes and points
+/// `payload` into them (the caches' readers call it; the fuzz targets give it bytes).
+CacheLookup parse_cache_entry(std::string_view file_bytes, const CacheEntryFormat& format,
+                              std::string_view key_inputs, std::string_view& payload);
+
 /// Writes `bytes` to `file` atomically, creating its folder: a temp name in the folder, then a
 /// rename. Returns "" on success, else why not (nothing is left behind). May throw
 /// std::bad_alloc; callers treat a cache as best effort.

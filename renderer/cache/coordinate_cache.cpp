@@ -211,19 +211,27 @@ bool load_cached_coordinates(CoordinateCache& cache, const CoordinateCacheKey& k
                              RestMesh& mesh, CoordinateTable& table) {
   const fs::path file = fs::path(cache.dir) / coordinate_cache_file_name(key_of_scene);
   std::string bytes;
-  std::string_view body;
-  cache.lookup = read_cache_entry(file, kFormat, key_inputs(key_of_scene), bytes, body);
+  cache.lookup = read_cache_file(file, bytes);
   if (cache.lookup != CacheLookup::hit) return false;
+  cache.lookup = read_coordinate_cache_entry(bytes, key_of_scene, mesh, table);
+  return cache.lookup == CacheLookup::hit;
+}
+
+CacheLookup read_coordinate_cache_entry(std::string_view file_bytes,
+                                        const CoordinateCacheKey& key_of_scene, RestMesh& mesh,
+                                        CoordinateTable& table) {
+  std::string_view body;
+  const CacheLookup lookup = parse_cache_entry(file_bytes, kFormat, key_inputs(key_of_scene), body);
+  if (lookup != CacheLookup::hit) return lookup;
   RestMesh loaded_mesh;
   CoordinateTable loaded_table;
   if (!read_payload(body, loaded_mesh, loaded_table) ||
       !fits_key(key_of_scene, loaded_mesh, loaded_table)) {
-    cache.lookup = CacheLookup::corrupt;
-    return false;
+    return CacheLookup::corrupt;
   }
   mesh = std::move(loaded_mesh);
   table = std::move(loaded_table);
-  return true;
+  return CacheLookup::hit;
 }
 
 void store_cached_coordinates(CoordinateCache& cache, const CoordinateCacheKey& key,

@@ -14,6 +14,7 @@
 #include <string>
 
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "morphox/report.h"
@@ -55,6 +56,12 @@ std::string coordinate_cache_file_name(const CoordinateCacheKey& key);
 /// for a bad entry (it is reported as mismatch or corrupt and the caller rebuilds).
 bool load_cached_coordinates(CoordinateCache& cache, const CoordinateCacheKey& key, RestMesh& mesh,
                              CoordinateTable& table);
+
+/// What load_cached_coordinates makes of an entry file's bytes for `key`: hit (mesh and table
+/// set), mismatch or corrupt (both left alone). It reads the file and calls this; the fuzz
+/// target tools/fuzz/fuzz_coordinate_cache.cpp gives it bytes.
+CacheLookup read_coordinate_cache_entry(std::string_view file_bytes, const CoordinateCacheKey& key,
+                                        RestMesh& mesh, CoordinateTable& table);
 
 /// Writes the entry atomically (temp file + rename). Failures are recorded in
 /// cache.store_error, not thrown: a render never fails because its cache could not be written.

@@ -132,6 +132,15 @@ bool read_payload(std::string_view bytes, const AlphaView& image, const TraceOpt
   return true;
 }
 
+// parse_cache_entry, then read_payload: what an entry's bytes give for this key.
+CacheLookup decode_entry(std::string_view file_bytes, std::string_view key, const AlphaView& image,
+                         const TraceOptions& options, TracedCage& out) {
+  std::string_view body;
+  const CacheLookup lookup = parse_cache_entry(file_bytes, kFormat, key, body);
+  if (lookup != CacheLookup::hit) return lookup;
+  return read_payload(body, image, options, out) ? CacheLookup::hit : CacheLookup::corrupt;
+}
+
 // `trace-<16 hex>.mxt` exactly: not a temp file (`trace-….tmp-HOST-PID-….mxt`), nor anything
 // else someone keeps in the folder.
 bool is_entry_name(const std::string& name) {
@@ -210,18 +219,17 @@ TracedCage cached_trace(const Alpha& image, const TraceOptions& options, const T
     key = key_inputs(AlphaView(image), options);
     file = cache.dir / name_for(key);
     std::string bytes;
-    std::string_view body;
-    result.lookup = read_cache_entry(file, kFormat, key, bytes, body);
+    result.lookup = read_cache_file(file, bytes);
     TracedCage cached;
     if (result.lookup == CacheLookup::hit) {
-      if (read_payload(body, AlphaView(image), options, cached)) {
+      result.lookup = decode_entry(bytes, key, AlphaView(image), options, cached);
+      if (result.lookup == CacheLookup::hit) {
         // A hit is a use: the entry moves to the back of the eviction order. A folder this
         // process may read but not write keeps its order.
         std::error_code ec;
         fs::last_write_time(file, fs::file_time_type::clock::now(), ec);
         return cached;
       }
-      result.lookup = CacheLookup::corrupt;
     }
   } catch (const std::exception& e) {  // no memory for the key or the entry: just trace
     result.store_error = std::string("cannot use the cache: ") + e.what();
@@ -246,6 +254,12 @@ std::string trace_cache_file_name(const Image& image, const TraceOptions& option
 
 std::string trace_cache_file_name(const AlphaPlane& alpha, const TraceOptions& options) {
   return name_for(key_inputs(AlphaView(alpha), options));
+}
+
+CacheLookup read_trace_cache_entry(std::string_view file_bytes, const AlphaPlane& alpha,
+                                   const TraceOptions& options, TracedCage& out) {
+  const AlphaView image(alpha);
+  return decode_entry(file_bytes, key_inputs(image, options), image, options, out);
 }
 
 TracedCage trace_cage_cached(const Image& image, const TraceOptions& options,

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "morphox/image.h"
 #include "morphox/report.h"
@@ -53,6 +54,12 @@ std::filesystem::path trace_cache_dir(const std::optional<std::filesystem::path>
 std::string trace_cache_file_name(const Image& image, const TraceOptions& options);
 /// The same for the image's alpha plane (the same name: the key is the alpha).
 std::string trace_cache_file_name(const AlphaPlane& alpha, const TraceOptions& options);
+
+/// What trace_cage_cached makes of an entry file's bytes for this alpha plane and these
+/// options: hit (the cage in `out`), mismatch or corrupt (`out` left alone). It reads the file
+/// and does the same; the fuzz target tools/fuzz/fuzz_trace_cache.cpp gives it bytes.
+CacheLookup read_trace_cache_entry(std::string_view file_bytes, const AlphaPlane& alpha,
+                                   const TraceOptions& options, TracedCage& out);
 
 /// trace_cage(image, options), from `cache` when it holds a valid entry, else traced and
 /// stored there. Bit for bit the same result either way. Throws what trace_cage throws (a
