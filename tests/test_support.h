@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -83,5 +84,39 @@ inline double max_abs_difference(const Image& a, const Image& b) {
   }
   return m;
 }
+
+/// The process's resident memory, and its peak since the last reset_peak_memory(), in bytes
+/// (Linux's VmRSS and VmHWM); 0 where /proc cannot tell.
+inline std::int64_t proc_status_bytes(const std::string& field) {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.starts_with(field + ":")) return std::stoll(line.substr(field.size() + 1)) * 1024;
+  }
+  return 0;
+}
+
+/// How far `f` raised the process's resident memory at its peak, in bytes: what it touched,
+/// not what it only allocated. The peak is reset first (/proc/self/clear_refs).
+template <typename F>
+std::int64_t peak_memory_growth(F&& f) {
+  std::ofstream("/proc/self/clear_refs") << "5";
+  const std::int64_t before = proc_status_bytes("VmRSS");
+  f();
+  return proc_status_bytes("VmHWM") - before;
+}
+
+/// Whether this build runs under AddressSanitizer, whose shadow memory counts as resident.
+inline constexpr bool kAddressSanitizer =
+#if defined(__SANITIZE_ADDRESS__)
+    true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+    true;
+#else
+    false;
+#endif
+#else
+    false;
+#endif
 
 }  // namespace morphox::testing

@@ -215,7 +215,7 @@ bool read_exr_into(std::istream& in, const std::string& path, bool alpha_only, s
   // data window before reading a pixel.
   const std::istream::pos_type start = in.tellg();
   if (start == std::istream::pos_type(-1)) return false;  // cannot seek: left to OIIO
-  const std::optional<ImageSize> size = read_header_size(in);
+  const std::optional<ImageSize> size = read_header_size(in, path);
   if (!size) return false;  // malformed: OIIO says how, in its words
   if (const std::string problem = source_size_error(size->width, size->height); !problem.empty()) {
     throw ImageIoError(path + ": " + problem);

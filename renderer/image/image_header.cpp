@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <utility>
 
 #include "renderer/image/layered_image.h"
 
@@ -52,29 +53,126 @@ bool read_name(std::istream& in, std::string& out) {
   return false;
 }
 
+// The value sizes of OpenEXR 3.1's attribute types that have one: OpenEXR reads that many
+// bytes whatever size the file gives, so a file giving another is read by OpenEXR from other
+// places than by the walk below.
+std::optional<std::int32_t> fixed_value_size(const std::string& type) {
+  static constexpr std::pair<const char*, std::int32_t> kSizes[] = {{"box2i", 16},
+                                                                    {"box2f", 16},
+                                                                    {"chromaticities", 32},
+                                                                    {"compression", 1},
+                                                                    {"deepImageState", 1},
+                                                                    {"double", 8},
+                                                                    {"envmap", 1},
+                                                                    {"float", 4},
+                                                                    {"int", 4},
+                                                                    {"keycode", 28},
+                                                                    {"lineOrder", 1},
+                                                                    {"m33f", 36},
+                                                                    {"m33d", 72},
+                                                                    {"m44f", 64},
+                                                                    {"m44d", 128},
+                                                                    {"rational", 8},
+                                                                    {"tiledesc", 9},
+                                                                    {"timecode", 8},
+                                                                    {"v2i", 8},
+                                                                    {"v2f", 8},
+                                                                    {"v2d", 16},
+                                                                    {"v3i", 12},
+                                                                    {"v3f", 12},
+                                                                    {"v3d", 24}};
+  for (const auto& [name, size] : kSizes) {
+    if (type == name) return size;
+  }
+  return std::nullopt;
+}
+
+// Reads a value of `size` bytes whose structure OpenEXR walks rather than taking its size
+// (a channel list: entries of a name and 16 bytes up to an empty name; a string vector:
+// entries of a length and that many bytes), false unless that structure fills it exactly.
+bool walk_structured_value(std::istream& in, const std::string& type, std::int32_t size) {
+  std::int64_t left = size;
+  if (type == "chlist") {
+    std::string channel;
+    while (true) {
+      if (!read_name(in, channel)) return false;
+      left -= std::int64_t(channel.size()) + 1;
+      if (channel.empty()) return left == 0;
+      unsigned char rest[16];
+      if (left < 16 || !read_bytes(in, rest, sizeof rest)) return false;
+      left -= 16;
+    }
+  }
+  // stringvector
+  while (left > 0) {
+    unsigned char length_bytes[4];
+    if (left < 4 || !read_bytes(in, length_bytes, 4)) return false;
+    const std::int32_t length = little_endian32(length_bytes);
+    left -= 4;
+    if (length < 0 || length > left || !in.seekg(length, std::ios::cur)) return false;
+    left -= length;
+  }
+  return true;
+}
+
 // OpenEXR: magic, version and flags, then the first part's header: attributes (name, type,
 // little-endian size, value) up to an empty name. The size is the dataWindow box2i
-// (xMin, yMin, xMax, yMax; inclusive), as OIIO reports it.
-std::optional<ImageSize> exr_size(std::istream& in) {
+// (xMin, yMin, xMax, yMax; inclusive), as OIIO reports it; given more than once, the last
+// counts, as OpenEXR reads it. Every attribute is checked as the walk passes it: its value
+// within the stream, of its type's size or structure. Those are what make OpenEXR (in the
+// direct reader and in OIIO) read the header as this walk does and allocate no more for a
+// value than the file holds: it allocates, and for strings zeroes, the size a value claims
+// before reading it (a 1 KB file whose Software string claimed 2 GB cost 2.2 GB and 9 s).
+// A header failing them is `problem`, said here, not left to OIIO.
+std::optional<ImageSize> exr_size(std::istream& in, std::string& problem) {
   unsigned char version[4];
   if (!read_bytes(in, version, sizeof version) || version[0] != 2) return std::nullopt;
+  // Where the stream ends, when it can tell (a file or a buffer).
+  std::optional<std::streamoff> end;
+  if (const std::streampos here = in.tellg(); here != std::streampos(-1)) {
+    if (in.seekg(0, std::ios::end)) end = std::streamoff(in.tellg());
+    in.clear();
+    in.seekg(here);
+  }
+  std::optional<ImageSize> window;
   std::string name, type;
   for (int attributes = 0; attributes < 100000; ++attributes) {
-    if (!read_name(in, name) || name.empty()) return std::nullopt;
+    if (!read_name(in, name)) return std::nullopt;
+    if (name.empty()) return window;
     unsigned char size_bytes[4];
     if (!read_name(in, type) || !read_bytes(in, size_bytes, 4)) return std::nullopt;
     const std::int32_t size = little_endian32(size_bytes);
-    if (size < 0) return std::nullopt;
+    const std::string attribute = "its header's attribute '" + name + "' (" + type + ")";
+    if (size < 0) {
+      problem = attribute + " has a negative size, " + std::to_string(size);
+      return std::nullopt;
+    }
+    // Also what a file cut inside its header looks like.
+    if (end && size > *end - std::streamoff(in.tellg())) {
+      problem = attribute + " claims " + std::to_string(size) + " bytes, more than the file holds";
+      return std::nullopt;
+    }
+    if (const std::optional<std::int32_t> fixed = fixed_value_size(type); fixed && size != *fixed) {
+      problem =
+          attribute + " has " + std::to_string(size) + " bytes, not " + std::to_string(*fixed);
+      return std::nullopt;
+    }
     if (name == "dataWindow") {
       unsigned char box[16];
-      if (type != "box2i" || size != 16 || !read_bytes(in, box, 16)) return std::nullopt;
+      if (type != "box2i" || !read_bytes(in, box, 16)) return std::nullopt;
       const std::int64_t width = std::int64_t(little_endian32(box + 8)) - little_endian32(box) + 1;
       const std::int64_t height =
           std::int64_t(little_endian32(box + 12)) - little_endian32(box + 4) + 1;
       if (width <= 0 || height <= 0 || width > INT_MAX || height > INT_MAX) return std::nullopt;
-      return ImageSize{int(width), int(height)};
+      window = ImageSize{int(width), int(height)};
+    } else if (type == "chlist" || type == "stringvector") {
+      if (!walk_structured_value(in, type, size)) {
+        problem = attribute + " does not fill its " + std::to_string(size) + " bytes";
+        return std::nullopt;
+      }
+    } else if (!in.seekg(size, std::ios::cur)) {
+      return std::nullopt;
     }
-    if (!in.seekg(size, std::ios::cur)) return std::nullopt;
   }
   return std::nullopt;
 }
@@ -84,7 +182,7 @@ std::optional<ImageSize> exr_size(std::istream& in) {
 std::optional<ImageSize> read_header_size(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
-  return read_header_size(in);
+  return read_header_size(in, path);
 }
 
 std::optional<ImageSize> read_header_size(const std::string& path, const std::string& layer) {
@@ -96,10 +194,16 @@ std::optional<ImageSize> read_header_size(const std::string& path, const std::st
   }
 }
 
-std::optional<ImageSize> read_header_size(std::istream& in) {
+std::optional<ImageSize> read_header_size(std::istream& in, const std::string& name) {
   unsigned char magic[8] = {};
   if (!read_bytes(in, magic, 4)) return std::nullopt;
-  if (std::memcmp(magic, kExrMagic.data(), 4) == 0) return exr_size(in);
+  if (std::memcmp(magic, kExrMagic.data(), 4) == 0) {
+    std::string problem;
+    const std::optional<ImageSize> size = exr_size(in, problem);
+    if (!problem.empty())
+      throw ImageIoError(name + ": not a readable OpenEXR file (" + problem + ")");
+    return size;
+  }
   if (!read_bytes(in, magic + 4, 4)) return std::nullopt;
   if (std::memcmp(magic, kPngSignature.data(), 8) == 0) return png_size(in);
   return std::nullopt;

@@ -145,7 +145,7 @@ void collect(zip_t* zip, const std::string& path, const pugi::xml_node& stack, c
     info.notes = outer.notes;
     // The size from the PNG's header (its first bytes, inflated from the entry's start).
     std::istringstream header(read_entry(zip, path, layer.entry, 64, false));
-    const std::optional<ImageSize> size = read_header_size(header);
+    const std::optional<ImageSize> size = read_header_size(header, path + ": " + layer.entry);
     if (!size) damaged(path, "layer '" + info.name + "': '" + layer.entry + "' is not a PNG");
     info.width = size->width;
     info.height = size->height;

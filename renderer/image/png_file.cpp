@@ -182,7 +182,7 @@ PngPixels read_png_samples(std::istream& in, const std::string& path, bool alpha
   // The claimed size first, in our words: libpng refuses sides over 1,000,000 itself, but only
   // as "Invalid IHDR data".
   const std::istream::pos_type start = in.tellg();
-  if (const std::optional<ImageSize> size = read_header_size(in)) {
+  if (const std::optional<ImageSize> size = read_header_size(in, path)) {
     if (const std::string problem = source_size_error(size->width, size->height);
         !problem.empty()) {
       throw ImageIoError(path + ": " + problem);

@@ -168,17 +168,15 @@ Preflight preflight_scene(const Scene& scene, SourceSize size_from, std::uint64_
     result.problem = std::move(problem);
     return result;
   }
-  if (size_from == SourceSize::any) {
-    // An unreadable image is the scene's problem, located at `image:` (the size reader says
-    // why only by throwing).
-    try {
-      result.source = read_image_size(scene.image, scene.image_layer);
-    } catch (const ImageIoError& e) {
-      result.problem = image_problem(scene, e.what());
-      return result;
-    }
-  } else {
-    result.source = read_header_size(scene.image, scene.image_layer);
+  // An unreadable image is the scene's problem, located at `image:` (the size readers say
+  // why only by throwing; the header reader for a header no reader should be given).
+  try {
+    result.source = size_from == SourceSize::any
+                        ? read_image_size(scene.image, scene.image_layer)
+                        : read_header_size(scene.image, scene.image_layer);
+  } catch (const ImageIoError& e) {
+    result.problem = image_problem(scene, e.what());
+    return result;
   }
   if (!scene.image_colorspace.empty()) {
     if (std::string problem = colour_space_error(scene.image_colorspace); !problem.empty()) {

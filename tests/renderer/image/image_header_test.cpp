@@ -8,6 +8,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -106,7 +107,17 @@ TEST(ImageHeader, TruncatedFilesGiveNothingOrTheRightSize) {
     bool some_prefix_failed = false;
     for (std::size_t n = 0; n < std::min<std::size_t>(bytes.size(), 400); ++n) {
       write_bytes(cut, bytes.substr(0, n));
-      const std::optional<ImageSize> size = read_header_size(cut);
+      std::optional<ImageSize> size;
+      try {
+        size = read_header_size(cut);
+      } catch (const ImageIoError& e) {
+        // An EXR cut inside an attribute's value: refused, naming it (as a value claiming
+        // more than the file holds would be).
+        EXPECT_NE(std::string(e.what()).find("more than the file holds"), std::string::npos)
+            << e.what();
+        some_prefix_failed = true;
+        continue;
+      }
       if (!size) {
         some_prefix_failed = true;
         continue;
@@ -136,8 +147,7 @@ TEST(ImageHeader, GarbageAndOtherFormatsGiveNothing) {
       exr_magic + std::string("\x02\0\0\0dataWindow\0box2f\0\x10\0\0\0", 25) +
           std::string(16, '\0'),  // wrong type
       exr_magic + std::string("\x02\0\0\0dataWindow\0box2i\0\x10\0\0\0", 25) +
-          std::string("\5\0\0\0\0\0\0\0\4\0\0\0\1\0\0\0", 16),          // xMax < xMin
-      exr_magic + std::string("\x02\0\0\0a\0b\0\xff\xff\xff\xff", 12),  // negative size
+          std::string("\5\0\0\0\0\0\0\0\4\0\0\0\1\0\0\0", 16),  // xMax < xMin
   };
   for (std::size_t i = 0; i < garbage.size(); ++i) {
     const std::string path = dir.file("g" + std::to_string(i) + ".png");
@@ -152,6 +162,93 @@ TEST(ImageHeader, GarbageAndOtherFormatsGiveNothing) {
   EXPECT_EQ(size.width, 21);
   EXPECT_EQ(size.height, 13);
   EXPECT_THROW(read_image_size(dir.file("missing.png")), ImageIoError);
+}
+
+// `bytes` (an EXR) with the attribute `name` of `type`, claiming `size` bytes and holding
+// `value`, inserted before the header's first attribute.
+std::string with_attribute_first(const std::string& bytes, const std::string& name,
+                                 const std::string& type, std::int32_t size,
+                                 const std::string& value) {
+  std::string size_bytes(4, '\0');
+  for (int i = 0; i < 4; ++i) size_bytes[std::size_t(i)] = char(std::uint32_t(size) >> (8 * i));
+  return bytes.substr(0, 8) + name + '\0' + type + '\0' + size_bytes + value + bytes.substr(8);
+}
+
+// fuzz_exr: OpenEXR allocates what an attribute's size claims before reading its value (and a
+// string's it zeroes), and reads a fixed-size value's own size whatever the file says, so that
+// the header OpenEXR reads is not the one walked by the sizes. A 1 KB file whose Software
+// string claimed 2 GB cost 2.2 GB and 9 s, through OIIO, which the header reader left it to.
+// Such headers are now refused naming the attribute, for the direct reader and OIIO alike.
+TEST(ImageHeader, ExrHeadersOpenExrWouldReadOtherwiseOrBeyondTheFileAreRefused) {
+  TempDir dir;
+  const std::string base = dir.file("base.exr");
+  write_with_oiio(base, OIIO::ImageSpec(9, 3, 4, OIIO::TypeDesc::HALF));
+  const std::string bytes = bytes_of(base);
+  const std::string channel = std::string("R\0", 2) + std::string(16, '\1');
+  struct Case {
+    std::string file, why;
+  };
+  const std::vector<Case> cases = {
+      {with_attribute_first(bytes, "Software", "string", 0x7ffffff0, "x"),
+       "attribute 'Software' (string) claims 2147483632 bytes, more than the file holds"},
+      {with_attribute_first(bytes, "aspect", "float", 260, std::string(260, '\0')),
+       "attribute 'aspect' (float) has 260 bytes, not 4"},
+      {with_attribute_first(bytes, "extra", "chlist", 40, channel + std::string(22, '\0')),
+       "attribute 'extra' (chlist) does not fill its 40 bytes"},
+      {with_attribute_first(bytes, "names", "stringvector", 8, std::string("\7\0\0\0abcd", 8)),
+       "attribute 'names' (stringvector) does not fill its 8 bytes"},
+      {with_attribute_first(bytes, "odd", "opaque", -4, ""),
+       "attribute 'odd' (opaque) has a negative size, -4"},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string path = dir.file("bad" + std::to_string(i) + ".exr");
+    write_bytes(path, cases[i].file);
+    for (int reader = 0; reader < 3; ++reader) {
+      try {
+        if (reader == 0) (void)read_header_size(path);
+        if (reader == 1) (void)read_image_size(path);  // `check`: not asking OIIO
+        if (reader == 2) (void)read_source_image(path);
+        ADD_FAILURE() << "case " << i << " was read by reader " << reader;
+      } catch (const ImageIoError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  path + ": not a readable OpenEXR file (its header's " + cases[i].why + ")")
+            << "reader " << reader;
+      }
+    }
+  }
+  // Refused before anything is allocated for the 2 GB string.
+  const std::int64_t grown = testing::peak_memory_growth(
+      [&] { EXPECT_THROW(read_source_image(dir.file("bad0.exr")), ImageIoError); });
+  if (!testing::kAddressSanitizer) EXPECT_LT(grown, std::int64_t(64) << 20);
+  // The same attributes with their right sizes are read.
+  const std::string fine = dir.file("fine.exr");
+  write_bytes(fine, with_attribute_first(bytes, "Software", "string", 1, "x"));
+  ASSERT_TRUE(read_header_size(fine));
+  EXPECT_EQ(read_header_size(fine)->width, 9);
+  write_bytes(fine, with_attribute_first(bytes, "extra", "chlist", 19, channel + '\0'));
+  EXPECT_TRUE(read_header_size(fine));
+  write_bytes(fine, with_attribute_first(bytes, "names", "stringvector", 8,
+                                         std::string("\4\0\0\0abcd", 8)));
+  EXPECT_TRUE(read_header_size(fine));
+}
+
+// A dataWindow given twice is the last, as OpenEXR keeps the last (the first used to be taken,
+// which the size limits were then checked on).
+TEST(ImageHeader, AnExrDataWindowGivenTwiceIsTheLast) {
+  TempDir dir;
+  const std::string base = dir.file("base.exr");
+  write_with_oiio(base, OIIO::ImageSpec(9, 3, 4, OIIO::TypeDesc::HALF));
+  const std::string small_first =
+      with_attribute_first(bytes_of(base), "dataWindow", "box2i", 16,
+                           std::string("\0\0\0\0\0\0\0\0\1\0\0\0\1\0\0\0", 16));
+  const std::string path = dir.file("twice.exr");
+  write_bytes(path, small_first);
+  const std::optional<ImageSize> size = read_header_size(path);
+  ASSERT_TRUE(size);
+  EXPECT_EQ(size->width, 9);
+  EXPECT_EQ(size->height, 3);
+  EXPECT_EQ(size->width, oiio_size(path).width);
+  EXPECT_EQ(size->height, oiio_size(path).height);
 }
 
 }  // namespace
