@@ -3,6 +3,7 @@
 #include <png.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
@@ -83,11 +84,40 @@ bool read_colour_space(png_structp png, png_infop info, char* out, std::size_t s
   return true;
 }
 
-// libpng's input from a std::istream, failing as its stdio reader does.
+// libpng's input: a stream and, when the stream can tell, how many bytes it has left.
+struct PngInput {
+  std::istream* in;
+  std::optional<std::uint64_t> left;
+};
+
+std::optional<std::uint64_t> stream_left(std::istream& in) {
+  const std::istream::pos_type here = in.tellg();
+  if (here == std::istream::pos_type(-1) || !in.seekg(0, std::ios::end)) {
+    in.clear();
+    return std::nullopt;
+  }
+  const std::istream::pos_type end = in.tellg();
+  in.seekg(here);
+  return std::uint64_t(end - here);
+}
+
+// libpng's input from a std::istream, failing as its stdio reader does, and refusing a chunk
+// that claims more bytes than the file has left: libpng allocates and zeroes a buffer of the
+// claimed length for the chunks it keeps (text, ICC profile, Exif, unknown ones) before reading
+// them, and Debian's build applies no limit to it (a 310-byte file claiming a 771 MB tEXt
+// chunk cost 760 MB and 2.8 s).
 void read_stream(png_structp png, png_bytep data, std::size_t length) {
-  auto* in = static_cast<std::istream*>(png_get_io_ptr(png));
-  if (!in->read(reinterpret_cast<char*>(data), std::streamsize(length))) {
+  auto* input = static_cast<PngInput*>(png_get_io_ptr(png));
+  if (!input->in->read(reinterpret_cast<char*>(data), std::streamsize(length))) {
     png_error(png, "Read Error");
+  }
+  if (!input->left) return;
+  *input->left -= std::min<std::uint64_t>(*input->left, length);
+  // libpng reads a chunk's length and type in one call: then its data and CRC must follow.
+  if ((png_get_io_state(png) & PNG_IO_CHUNK_HDR) != 0 && length == 8) {
+    const std::uint64_t claimed = std::uint64_t(data[0]) << 24 | std::uint64_t(data[1]) << 16 |
+                                  std::uint64_t(data[2]) << 8 | std::uint64_t(data[3]);
+    if (claimed + 4 > *input->left) png_error(png, "a chunk runs past the end of the file");
   }
 }
 
@@ -205,7 +235,8 @@ PngPixels read_png_samples(std::istream& in, const std::string& path, bool alpha
   auto fail = [&](const char* doing) {
     return ImageIoError(path + ": not a readable PNG file (" + doing + ": " + error.message + ")");
   };
-  png_set_read_fn(png, &in, read_stream);
+  PngInput input{&in, stream_left(in)};
+  png_set_read_fn(png, &input, read_stream);
   png_uint_32 width = 0, height = 0;
   int channels = 0, bit_depth = 0, interlace = 0;
   if (!read_info(png, info, width, height, channels, bit_depth, interlace)) {
@@ -242,31 +273,35 @@ PngPixels read_png_samples(std::istream& in, const std::string& path, bool alpha
                      : 1.0f;
   };
   const bool by_row = alpha_only && interlace == 1;
-  std::vector<unsigned char> bytes(row_samples * sample_bytes * (by_row ? 1 : height));
+  // Not zeroed: libpng writes every byte before a read succeeds, so that a file whose header
+  // claims far more pixels than it holds touches no more memory than the rows it has (a
+  // zeroed buffer cost a 90-byte file 150 MB and 0.9 s; up to 2 GiB at the size limit).
+  const auto bytes = std::make_unique_for_overwrite<unsigned char[]>(row_samples * sample_bytes *
+                                                                     (by_row ? 1 : height));
   if (by_row) {
     // Appended row by row into storage advised for huge pages: no zeroing, few page faults.
     out.samples.reserve(std::size_t(width) * height);
     advise_huge_pages(out.samples.data(), std::size_t(width) * height * sizeof(float));
     std::vector<float> alpha(width);
     for (png_uint_32 y = 0; y < height; ++y) {
-      if (!read_one_row(png, bytes.data())) throw fail("reading its pixels");
-      for (png_uint_32 x = 0; x < width; ++x) alpha[x] = alpha_at(bytes.data(), x);
+      if (!read_one_row(png, bytes.get())) throw fail("reading its pixels");
+      for (png_uint_32 x = 0; x < width; ++x) alpha[x] = alpha_at(bytes.get(), x);
       out.samples.insert(out.samples.end(), alpha.begin(), alpha.end());
     }
     if (!read_end(png, info)) throw fail("reading its pixels");
     return out;
   }
   std::vector<png_bytep> rows(height);
-  for (png_uint_32 y = 0; y < height; ++y) rows[y] = bytes.data() + y * row_samples * sample_bytes;
+  for (png_uint_32 y = 0; y < height; ++y) rows[y] = bytes.get() + y * row_samples * sample_bytes;
   if (!read_rows(png, info, rows.data())) throw fail("reading its pixels");
   if (alpha_only) {
     out.samples.resize(std::size_t(width) * height);
-    for (std::size_t i = 0; i < out.samples.size(); ++i) out.samples[i] = alpha_at(bytes.data(), i);
+    for (std::size_t i = 0; i < out.samples.size(); ++i) out.samples[i] = alpha_at(bytes.get(), i);
     return out;
   }
   out.samples.resize(row_samples * height);
   if (bit_depth == 16) {
-    const auto* s = reinterpret_cast<const std::uint16_t*>(bytes.data());
+    const auto* s = reinterpret_cast<const std::uint16_t*>(bytes.get());
     for (std::size_t i = 0; i < out.samples.size(); ++i) {
       out.samples[i] = float(s[i]) * (1.0f / 65535.0f);
     }

@@ -3,8 +3,8 @@
 // layer, the same values read for every PNG layout and tag, byte-identical across encoder
 // thread counts; other formats still go through the module.
 
-#include "core/output_format.h"
 #include "renderer/image/direct_io.h"
+#include "core/output_format.h"
 
 #include <gtest/gtest.h>
 
@@ -14,6 +14,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <optional>
@@ -139,7 +140,8 @@ TEST(DirectIo, ExrBytesAreOiiosForEveryDepthCompressionAndLayer) {
 TEST(DirectIo, BytesDoNotDependOnEncoderThreads) {
   TempDir dir;
   Image image(640, 300);
-  for (std::size_t i = 0; i < image.pixels().size(); ++i) image.pixels()[i] = float(i % 701) / 700.0f;
+  for (std::size_t i = 0; i < image.pixels().size(); ++i)
+    image.pixels()[i] = float(i % 701) / 700.0f;
   for (const char* name : {"a.exr", "a.png"}) {
     std::string first;
     for (int threads : {1, 2, 4, 1}) {
@@ -412,6 +414,62 @@ TEST(DirectIo, TheAlphaPlaneFailsWhereTheImageFails) {
   EXPECT_THROW(read_source_image(dir.file("cut.png")), ImageIoError);
   EXPECT_THROW(read_source_alpha(dir.file("cut.png")), ImageIoError);
   EXPECT_THROW(read_source_alpha(dir.file("missing.png")), ImageIoError);
+}
+
+// fuzz_png: a PNG whose header claims far more pixels than the file holds had its whole pixel
+// buffer zeroed before libpng found the data short (a 90-byte file claiming 248 x 196617
+// interlaced RGB pixels: 150 MB and 0.9 s; 2 GiB at the size limit). The buffer is now left
+// untouched until libpng writes it.
+TEST(DirectIo, AHeaderClaimingMorePixelsThanTheFileHoldsTouchesNoMemoryForThem) {
+  TempDir dir;
+  for (int interlace : {0, 1}) {
+    // 16384 x 16384 RGBA at 16 bits, the largest size read at all: 2 GiB of samples.
+    const std::string path = dir.file("claims" + std::to_string(interlace) + ".png");
+    std::ofstream(path, std::ios::binary)
+        << handmade_png(16384, 16384, 16, 6, "", std::string(64, '\0'), interlace);
+    for (bool alpha : {false, true}) {
+      const std::int64_t grown = testing::peak_memory_growth([&] {
+        if (alpha) {
+          EXPECT_THROW(direct_io::read_source_alpha(path, ""), ImageIoError);
+        } else {
+          EXPECT_THROW(direct_io::read_source_image(path, ""), ImageIoError);
+        }
+      });
+      if (!testing::kAddressSanitizer) {
+        EXPECT_LT(grown, std::int64_t(64) << 20) << "interlace " << interlace << " alpha " << alpha;
+      }
+    }
+  }
+}
+
+// fuzz_png: a chunk claiming more bytes than the file holds (a tEXt chunk of 771 MB in a
+// 310-byte file) had libpng allocate and zero the claimed length before reading it: Debian's
+// libpng applies no limit to it (760 MB and 2.8 s). The reader now refuses such a chunk as it
+// reads its header, before it as after the pixels.
+TEST(DirectIo, AChunkRunningPastTheEndOfTheFileIsRefusedBeforeLibpngAllocatesIt) {
+  TempDir dir;
+  const std::string huge_text = testing::be32(771751956) + "tEXt" + "oiio:ColorSpace";
+  const std::string whole = handmade_png(2, 1, 8, 6, "", std::string("\0\1\2\3\4\5\6\7\x08", 9));
+  const std::size_t iend = whole.size() - 12;
+  const std::string before = whole.substr(0, 33) + huge_text;   // after IHDR
+  const std::string after = whole.substr(0, iend) + huge_text;  // after IDAT
+  for (const std::string& bytes : {before, after}) {
+    const std::string path = dir.file("text.png");
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+    const std::int64_t grown = testing::peak_memory_growth([&] {
+      try {
+        (void)direct_io::read_source_image(path, "");
+        ADD_FAILURE() << "read";
+      } catch (const ImageIoError& e) {
+        EXPECT_NE(std::string(e.what()).find("a chunk runs past the end of the file"),
+                  std::string::npos)
+            << e.what();
+      }
+    });
+    EXPECT_LT(grown, std::int64_t(64) << 20);
+  }
+  std::ofstream(dir.file("whole.png"), std::ios::binary) << whole;
+  EXPECT_TRUE(direct_io::read_source_image(dir.file("whole.png"), ""));
 }
 
 }  // namespace
