@@ -170,6 +170,15 @@ bool fits_key(const CoordinateCacheKey& key, const RestMesh& mesh, const Coordin
   for (const CageLocation& c : mesh.cage_location) {
     if (c.edge < -1 || c.edge >= int(n) || !std::isfinite(c.t)) return false;
   }
+  // The table's form is the key's: a pose-basis table of the key's basis (stored in full in
+  // both), or a coordinate table when the key has none. A table of other directions would
+  // decompose poses into maps it does not hold.
+  const std::optional<PoseBasis>& basis = key.coordinates->basis;
+  if (basis.has_value() != table.basis.has_value()) return false;
+  if (basis && (table.basis->remove_affine != basis->remove_affine ||
+                table.basis->directions != basis->directions)) {
+    return false;
+  }
   for (const std::vector<float>* values : {&table.phi, &table.psi, &table.basis_maps}) {
     for (float v : *values) {
       if (!std::isfinite(v)) return false;

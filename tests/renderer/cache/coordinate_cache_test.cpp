@@ -263,12 +263,20 @@ TEST(CoordinateCache, CorruptEntriesAreIgnoredAndRebuilt) {
 // The entry with the table's last float (the last of basis_maps in a pose-basis table, the last
 // of a mean value table's phi, which the empty psi and branch lists and the form flag follow:
 // 8 + 8 + 1 bytes) replaced by `value`, and the checksum made to match.
+std::string with_checksum(std::string entry);
+
 std::string with_last_coordinate(std::string entry, float value, bool basis) {
+  const std::size_t trailing = basis ? 0 : 17;
+  std::memcpy(entry.data() + entry.size() - trailing - sizeof value, &value, sizeof value);
+  return with_checksum(std::move(entry));
+}
+
+// The entry with its checksum recomputed for its payload, as a writer that computed a bad
+// table would store it.
+std::string with_checksum(std::string entry) {
   std::uint64_t key_size = 0;
   std::memcpy(&key_size, entry.data() + 16, 8);
   const std::size_t checksum_at = 24 + key_size, body_at = checksum_at + 16;
-  const std::size_t trailing = basis ? 0 : 17;
-  std::memcpy(entry.data() + entry.size() - trailing - sizeof value, &value, sizeof value);
   std::uint64_t hash = 1469598103934665603ull;
   for (std::size_t i = body_at; i < entry.size(); ++i) {
     hash ^= static_cast<unsigned char>(entry[i]);
@@ -325,6 +333,44 @@ TEST(CoordinateCache, AnEntryWithAValidChecksumButANonFiniteCoordinateIsNotUsed)
     EXPECT_EQ(again.lookup, CacheLookup::corrupt);
     expect_same(built, rebuilt);
   }
+}
+
+// fuzz_coordinate_cache: a pose-basis entry whose stored basis (its remove_affine flag, a
+// direction) is not the one in its key was used, its maps read as those of other directions.
+TEST(CoordinateCache, AnEntryWhosePoseBasisIsNotItsKeysIsNotUsed) {
+  const Scene scene = keyed_cached_scene({{{6, 5}, {40, 8}, {30, 32}, {20, 20}, {8, 34}}});
+  TempDir dir;
+  CoordinateCache cache;
+  cache.dir = dir.file("cache");
+  const PreparedScene built = prepare_scene(scene, testing::pattern_image(48, 40), &cache);
+  ASSERT_TRUE(built.table.basis.has_value());
+  const std::filesystem::path entry = only_entry(dir);
+  const std::string good = read_bytes(entry);
+  // The payload ends with the basis: remove_affine (1 byte), the directions (u64 count, doubles)
+  // and the maps (u64 count, floats).
+  const std::size_t maps_at = good.size() - 8 - 4 * built.table.basis_maps.size();
+  const std::size_t directions_at = maps_at - 8 - 8 * built.table.basis->directions.size();
+  const std::size_t remove_affine_at = directions_at - 1;
+  ASSERT_EQ(good[remove_affine_at], char(built.table.basis->remove_affine));
+  std::string flipped = good;
+  flipped[remove_affine_at] = char(!built.table.basis->remove_affine);
+  std::string turned = good;
+  const double first = -built.table.basis->directions[0];
+  std::memcpy(turned.data() + directions_at + 8, &first, sizeof first);
+  for (const std::string& bad : {with_checksum(flipped), with_checksum(turned)}) {
+    write_bytes(entry, bad);
+    CoordinateCache again;
+    again.dir = cache.dir;
+    const PreparedScene rebuilt = prepare_scene(scene, testing::pattern_image(48, 40), &again);
+    EXPECT_EQ(again.lookup, CacheLookup::corrupt);
+    expect_same(built, rebuilt);
+  }
+  // The same bytes under a recomputed checksum are still a hit: only the basis differs above.
+  write_bytes(entry, with_checksum(good));
+  CoordinateCache same;
+  same.dir = cache.dir;
+  prepare_scene(scene, testing::pattern_image(48, 40), &same);
+  EXPECT_EQ(same.lookup, CacheLookup::hit);
 }
 
 TEST(CoordinateCache, AnEntryForOtherInputsIsAMismatchNotTrusted) {
