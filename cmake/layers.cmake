@@ -29,7 +29,10 @@ morphox_layer(morphox_api          api                  morphox_inspect morphox_
 morphox_layer(morphox              tools/morphox        morphox_public)
 morphox_layer(morphox_make_examples tools/make_examples morphox_image)
 morphox_layer(morphox_bench        tools/bench          morphox_inspect morphox_trace)
-morphox_layer(morphox_fuzz         tools/fuzz           morphox morphox_scene)
+# The fuzz targets; their seed writer also makes the tests' handmade PNGs
+# (tests/renderer/image/handmade_png.h).
+morphox_layer(morphox_fuzz         tools/fuzz           morphox morphox_scene morphox_render morphox_trace
+                                                        morphox_tests_image)
 
 # The tests mirror the layers: the tests of a folder build on the layer they test (and the
 # support header tests/test_support.h), so a test needs nothing above what it tests. A test

@@ -2,14 +2,28 @@
 # Builds the libFuzzer targets (clang-14, ASan + UBSan) in build-fuzz/ and runs each for
 # SECONDS (default 60). Exits 0 iff no target found a crash, sanitizer report, timeout (an
 # input taking > 1 s) or out-of-memory (> 2 GB); otherwise names the target and reproducer.
-#   tools/fuzz/run.sh [SECONDS] [TARGET...]    TARGET: scene overrides frame_spec point_list
+#   tools/fuzz/run.sh [SECONDS] [TARGET...]
+# TARGET (default: all, one after the other):
+#   scene             scene text (load and validate)        seeds: corpus/, the examples
+#   overrides         --set KEY=VALUE on a valid scene      seeds: corpus/, the tests' overrides
+#   frame_spec        frame lists, chunks, output patterns  seeds: corpus/, the tests, examples
+#   point_list        coords --cage / --points files        seeds: corpus/
+#   image_header      the PNG / EXR header reader           seeds: fuzz_seeds (PNG and EXR)
+#   png               the direct PNG reader (libpng)        seeds: fuzz_seeds
+#   exr               the direct EXR reader (OpenEXR)       seeds: fuzz_seeds
+#   coordinate_cache  --cache DIR entries                   seeds: fuzz_seeds (real entries)
+#   trace_cache       traced-cage cache entries             seeds: fuzz_seeds (real entries)
+# fuzz_seeds (built here) writes small files with morphox's own writers. The text targets use
+# scene.dict, the image ones image.dict. libpng and OpenEXR are Debian's, not instrumented:
+# their bugs are found only where they crash, or where they misuse memory morphox gave them.
 # Reproduce a finding with: build-fuzz/tools/fuzz/fuzz_<target> <reproducer file>
 set -euo pipefail
 
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[[ ${#targets[@]} -gt 0 ]] || targets=(scene overrides frame_spec point_list)
+[[ ${#targets[@]} -gt 0 ]] ||
+  targets=(scene overrides frame_spec point_list image_header png exr coordinate_cache trace_cache)
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=$root/build-fuzz
@@ -31,7 +45,13 @@ seed() {  # seed <target> <name> <text>
 }
 for t in "${targets[@]}"; do
   mkdir -p "$work/corpus/$t" "$work/findings/$t"
-  cp "$fuzz_dir/corpus/$t"/* "$work/corpus/$t/"
+  if [[ -d $fuzz_dir/corpus/$t ]]; then
+    cp "$fuzz_dir/corpus/$t"/* "$work/corpus/$t/"
+  fi
+  case $t in
+    image_header | png | exr | coordinate_cache | trace_cache)
+      "$build/tools/fuzz/fuzz_seeds" "$t" "$work/corpus/$t" ;;
+  esac
 done
 if [[ -d $work/corpus/scene ]]; then
   for f in "$root"/examples/*/*.yaml; do
@@ -72,6 +92,11 @@ for t in "${targets[@]}"; do
   # Findings of an earlier run must not count for this one.
   rm -f "$work/findings/$t"/{crash,leak,timeout,oom,slow-unit}-*
   : > "$log"
+  case $t in
+    image_header | png | exr) dict=(-dict="$fuzz_dir/image.dict") ;;
+    coordinate_cache | trace_cache) dict=() ;;  # binary entries: no words to offer
+    *) dict=(-dict="$fuzz_dir/scene.dict") ;;
+  esac
   end=$((SECONDS + seconds))
   failed=0
   while ((SECONDS < end)); do
@@ -79,7 +104,7 @@ for t in "${targets[@]}"; do
     # alarm lands inside the sanitizer's allocator the process deadlocks and never exits.
     budget=$((end - SECONDS))
     timeout -s KILL $((budget + 120)) "$build/tools/fuzz/fuzz_$t" "$work/corpus/$t" \
-      -dict="$fuzz_dir/scene.dict" -max_total_time=$budget -timeout=1 \
+      "${dict[@]}" -max_total_time=$budget -timeout=1 \
       -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$work/findings/$t/" \
       >> "$log" 2>&1 && break
     if (($? == 137)); then
