@@ -3,6 +3,7 @@
 #include <array>
 #include <climits>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <utility>
@@ -115,15 +116,78 @@ bool walk_structured_value(std::istream& in, const std::string& type, std::int32
   return true;
 }
 
-// OpenEXR: magic, version and flags, then the first part's header: attributes (name, type,
-// little-endian size, value) up to an empty name. The size is the dataWindow box2i
-// (xMin, yMin, xMax, yMax; inclusive), as OIIO reports it; given more than once, the last
-// counts, as OpenEXR reads it. Every attribute is checked as the walk passes it: its value
-// within the stream, of its type's size or structure. Those are what make OpenEXR (in the
-// direct reader and in OIIO) read the header as this walk does and allocate no more for a
-// value than the file holds: it allocates, and for strings zeroes, the size a value claims
-// before reading it (a 1 KB file whose Software string claimed 2 GB cost 2.2 GB and 9 s).
-// A header failing them is `problem`, said here, not left to OIIO.
+// `text` from a file, for a message: bytes outside printable ASCII as \xNN.
+std::string printable(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c >= 0x20 && c < 0x7f && c != '\\') {
+      out += c;
+    } else {
+      char escaped[5];
+      std::snprintf(escaped, sizeof escaped, "\\x%02x", unsigned(static_cast<unsigned char>(c)));
+      out += escaped;
+    }
+  }
+  return out;
+}
+
+// One part's OpenEXR header: attributes (name, type, little-endian size, value) up to an empty
+// name. `window` gets each dataWindow box2i (xMin, yMin, xMax, yMax; inclusive) as the walk
+// passes it, so that a window given twice is the last, as OpenEXR keeps it. Every attribute is
+// checked: its value within the stream (`end`, when known), of its type's size or structure.
+// Those are what make OpenEXR (in the direct reader and in OIIO) read the header as this walk
+// does and allocate no more for a value than the file holds: it allocates, and for strings
+// zeroes, the size a value claims before reading it (a 1 KB file whose Software string claimed
+// 2 GB cost 2.2 GB and 9 s). False for a header cut short or malformed, with `problem` set for
+// those failing the checks (said here, not left to OIIO).
+bool walk_header(std::istream& in, std::optional<std::streamoff> end, int& attributes_left,
+                 std::optional<ImageSize>& window, std::string& problem) {
+  std::string name, type;
+  for (; attributes_left > 0; --attributes_left) {
+    if (!read_name(in, name)) return false;
+    if (name.empty()) return true;
+    unsigned char size_bytes[4];
+    if (!read_name(in, type) || !read_bytes(in, size_bytes, 4)) return false;
+    const std::int32_t size = little_endian32(size_bytes);
+    const std::string attribute =
+        "its header's attribute '" + printable(name) + "' (" + printable(type) + ")";
+    if (size < 0) {
+      problem = attribute + " has a negative size, " + std::to_string(size);
+      return false;
+    }
+    // Also what a file cut inside its header looks like.
+    if (end && size > *end - std::streamoff(in.tellg())) {
+      problem = attribute + " claims " + std::to_string(size) + " bytes, more than the file holds";
+      return false;
+    }
+    if (const std::optional<std::int32_t> fixed = fixed_value_size(type); fixed && size != *fixed) {
+      problem =
+          attribute + " has " + std::to_string(size) + " bytes, not " + std::to_string(*fixed);
+      return false;
+    }
+    if (name == "dataWindow") {
+      unsigned char box[16];
+      if (type != "box2i" || !read_bytes(in, box, 16)) return false;
+      const std::int64_t width = std::int64_t(little_endian32(box + 8)) - little_endian32(box) + 1;
+      const std::int64_t height =
+          std::int64_t(little_endian32(box + 12)) - little_endian32(box + 4) + 1;
+      if (width <= 0 || height <= 0 || width > INT_MAX || height > INT_MAX) return false;
+      window = ImageSize{int(width), int(height)};
+    } else if (type == "chlist" || type == "stringvector") {
+      if (!walk_structured_value(in, type, size)) {
+        problem = attribute + " does not fill its " + std::to_string(size) + " bytes";
+        return false;
+      }
+    } else if (!in.seekg(size, std::ios::cur)) {
+      return false;
+    }
+  }
+  return false;
+}
+
+// OpenEXR: magic, version and flags, then the first part's header (walk_header), whose last
+// dataWindow is the size, as OIIO reports it. A multi-part file (flag bit 12) has more headers,
+// up to an empty one, which OpenEXR reads as well: they are walked and checked too.
 std::optional<ImageSize> exr_size(std::istream& in, std::string& problem) {
   unsigned char version[4];
   if (!read_bytes(in, version, sizeof version) || version[0] != 2) return std::nullopt;
@@ -134,47 +198,19 @@ std::optional<ImageSize> exr_size(std::istream& in, std::string& problem) {
     in.clear();
     in.seekg(here);
   }
+  int attributes_left = 100000;
   std::optional<ImageSize> window;
-  std::string name, type;
-  for (int attributes = 0; attributes < 100000; ++attributes) {
-    if (!read_name(in, name)) return std::nullopt;
-    if (name.empty()) return window;
-    unsigned char size_bytes[4];
-    if (!read_name(in, type) || !read_bytes(in, size_bytes, 4)) return std::nullopt;
-    const std::int32_t size = little_endian32(size_bytes);
-    const std::string attribute = "its header's attribute '" + name + "' (" + type + ")";
-    if (size < 0) {
-      problem = attribute + " has a negative size, " + std::to_string(size);
-      return std::nullopt;
-    }
-    // Also what a file cut inside its header looks like.
-    if (end && size > *end - std::streamoff(in.tellg())) {
-      problem = attribute + " claims " + std::to_string(size) + " bytes, more than the file holds";
-      return std::nullopt;
-    }
-    if (const std::optional<std::int32_t> fixed = fixed_value_size(type); fixed && size != *fixed) {
-      problem =
-          attribute + " has " + std::to_string(size) + " bytes, not " + std::to_string(*fixed);
-      return std::nullopt;
-    }
-    if (name == "dataWindow") {
-      unsigned char box[16];
-      if (type != "box2i" || !read_bytes(in, box, 16)) return std::nullopt;
-      const std::int64_t width = std::int64_t(little_endian32(box + 8)) - little_endian32(box) + 1;
-      const std::int64_t height =
-          std::int64_t(little_endian32(box + 12)) - little_endian32(box + 4) + 1;
-      if (width <= 0 || height <= 0 || width > INT_MAX || height > INT_MAX) return std::nullopt;
-      window = ImageSize{int(width), int(height)};
-    } else if (type == "chlist" || type == "stringvector") {
-      if (!walk_structured_value(in, type, size)) {
-        problem = attribute + " does not fill its " + std::to_string(size) + " bytes";
-        return std::nullopt;
-      }
-    } else if (!in.seekg(size, std::ios::cur)) {
-      return std::nullopt;
+  if (!walk_header(in, end, attributes_left, window, problem)) return std::nullopt;
+  if ((version[1] & 0x10) != 0) {
+    std::optional<ImageSize> other_window;
+    while (true) {
+      const int next = in.peek();
+      if (next == EOF) return std::nullopt;
+      if (next == 0) break;  // the empty header ending the list
+      if (!walk_header(in, end, attributes_left, other_window, problem)) return std::nullopt;
     }
   }
-  return std::nullopt;
+  return window;
 }
 
 }  // namespace

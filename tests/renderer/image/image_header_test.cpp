@@ -6,6 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfMultiPartOutputFile.h>
+#include <ImfOutputPart.h>
+#include <ImfPartType.h>
 #include <OpenImageIO/imageio.h>
 
 #include <cstdint>
@@ -230,6 +236,65 @@ TEST(ImageHeader, ExrHeadersOpenExrWouldReadOtherwiseOrBeyondTheFileAreRefused) 
   write_bytes(fine, with_attribute_first(bytes, "names", "stringvector", 8,
                                          std::string("\4\0\0\0abcd", 8)));
   EXPECT_TRUE(read_header_size(fine));
+}
+
+// fuzz_exr: a multi-part file's later headers, which OpenEXR reads as well, were not walked: an
+// attribute claiming 2 GB in the second header of an 86-byte file was allocated.
+TEST(ImageHeader, EveryHeaderOfAMultiPartExrIsChecked) {
+  TempDir dir;
+  // A real two-part file: its size is the first part's, as OIIO reports its first subimage.
+  const std::string real = dir.file("parts.exr");
+  {
+    // Parts share their display window (OpenEXR requires it); their data windows differ.
+    const Imath::Box2i display({0, 0}, {19, 9});
+    std::vector<Imf::Header> headers = {Imf::Header(display, Imath::Box2i({0, 0}, {8, 2})),
+                                        Imf::Header(display, display)};
+    for (std::size_t i = 0; i < headers.size(); ++i) {
+      headers[i].setName("part" + std::to_string(i));
+      headers[i].setType(Imf::SCANLINEIMAGE);
+      headers[i].channels().insert("R", Imf::Channel(Imf::FLOAT));
+    }
+    Imf::MultiPartOutputFile out(real.c_str(), headers.data(), int(headers.size()));
+    std::vector<float> zeros(20 * 10, 0.0f);
+    for (int i = 0; i < 2; ++i) {
+      Imf::OutputPart part(out, i);
+      const int width = i == 0 ? 9 : 20, height = i == 0 ? 3 : 10;
+      Imf::FrameBuffer frame;
+      frame.insert("R", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(zeros.data()), sizeof(float),
+                                   sizeof(float) * std::size_t(width)));
+      part.setFrameBuffer(frame);
+      part.writePixels(height);
+    }
+  }
+  ASSERT_TRUE(read_header_size(real));
+  EXPECT_EQ(read_header_size(real)->width, 9);
+  EXPECT_EQ(read_header_size(real)->height, 3);
+  EXPECT_EQ(oiio_size(real).width, 9);
+  // Two headers, the second with a string claiming 2 GB, then the empty header ending them.
+  auto le32 = [](std::uint32_t v) {
+    return std::string{char(v), char(v >> 8), char(v >> 16), char(v >> 24)};
+  };
+  const std::string window = std::string("dataWindow\0box2i\0", 17) + le32(16) + le32(0) + le32(0) +
+                             le32(8) + le32(2) + std::string(1, '\0');
+  const std::string bomb = std::string("Software\0string\0", 16) + le32(0x7ffffff0) + "x";
+  const std::string parts =
+      std::string("\x76\x2f\x31\x01\x02\x10\0\0", 8) + window + bomb + std::string(2, '\0');
+  const std::string path = dir.file("bomb.exr");
+  write_bytes(path, parts);
+  try {
+    (void)read_header_size(path);
+    ADD_FAILURE() << "read";
+  } catch (const ImageIoError& e) {
+    EXPECT_NE(std::string(e.what()).find("attribute 'Software' (string) claims 2147483632 bytes"),
+              std::string::npos)
+        << e.what();
+  }
+  // The same bytes as a single-part file: OpenEXR reads the first header only, and so does this.
+  std::string single = parts;
+  single[5] = '\0';
+  write_bytes(path, single);
+  ASSERT_TRUE(read_header_size(path));
+  EXPECT_EQ(read_header_size(path)->width, 9);
 }
 
 // A dataWindow given twice is the last, as OpenEXR keeps the last (the first used to be taken,
