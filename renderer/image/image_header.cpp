@@ -165,6 +165,11 @@ bool walk_header(std::istream& in, std::optional<std::streamoff> end, int& attri
           attribute + " has " + std::to_string(size) + " bytes, not " + std::to_string(*fixed);
       return false;
     }
+    // OpenEXR reads size / 4 floats of a float vector.
+    if (type == "floatvector" && size % 4 != 0) {
+      problem = attribute + " has " + std::to_string(size) + " bytes, not a multiple of 4";
+      return false;
+    }
     if (name == "dataWindow") {
       unsigned char box[16];
       if (type != "box2i" || !read_bytes(in, box, 16)) return false;

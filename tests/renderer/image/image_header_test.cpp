@@ -203,6 +203,8 @@ TEST(ImageHeader, ExrHeadersOpenExrWouldReadOtherwiseOrBeyondTheFileAreRefused) 
        "attribute 'extra' (chlist) does not fill its 40 bytes"},
       {with_attribute_first(bytes, "names", "stringvector", 8, std::string("\7\0\0\0abcd", 8)),
        "attribute 'names' (stringvector) does not fill its 8 bytes"},
+      {with_attribute_first(bytes, "weights", "floatvector", 6, std::string(6, '\0')),
+       "attribute 'weights' (floatvector) has 6 bytes, not a multiple of 4"},
       {with_attribute_first(bytes, "odd", "opaque", -4, ""),
        "attribute 'odd' (opaque) has a negative size, -4"},
   };
