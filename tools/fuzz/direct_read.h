@@ -11,9 +11,10 @@
 // freed, so that a header claiming 16384 x 16384 pixels, which the reader allocates untouched
 // before finding the data short (0.02 s without sanitizers), takes seconds, and so does an EXR
 // claiming tiles of 2 x 825 M pixels on a 5 x 3 image, for which OpenEXR allocates its
-// decompression buffers untouched (0.05 s). No input of a fuzzer's size holds such pixels:
-// skipped are headers claiming more than kMaxFuzzPixels, and EXRs whose chunk of lines or tile
-// would take more than kMaxFuzzChunkBytes.
+// decompression buffers untouched (0.05 s). An input of a fuzzer's size (4 KB, some 4 MB once
+// inflated) holds no more than about a million pixels: skipped are headers claiming more than
+// kMaxFuzzPixels, and EXRs whose chunk of lines or tile would take more than
+// kMaxFuzzChunkBytes.
 
 #include <ImfChannelList.h>
 #include <ImfHeader.h>
@@ -34,8 +35,8 @@
 
 namespace morphox::fuzz {
 
-inline constexpr std::int64_t kMaxFuzzPixels = std::int64_t(1) << 22;
-inline constexpr std::uint64_t kMaxFuzzChunkBytes = std::uint64_t(64) << 20;
+inline constexpr std::int64_t kMaxFuzzPixels = std::int64_t(1) << 20;
+inline constexpr std::uint64_t kMaxFuzzChunkBytes = std::uint64_t(16) << 20;
 
 /// The bytes of one chunk (a block of scanlines, or a tile) of the EXR's first part, of all its
 /// channels, as OpenEXR sizes its buffers; 0 for what OpenEXR cannot open. Only for a header
