@@ -3,8 +3,8 @@
 // alpha plane through the direct reader (renderer/image/direct_io.h over png_file.cpp and
 // exr_file.cpp), as `render` and `cage` read images. A bad file must end in ImageIoError or in
 // "left to OIIO" (nothing), never in a crash, a sanitizer report or another exception; what
-// is read must be consistent: the size within the limits and the header reader's, and the
-// alpha plane the image's alpha, bit for bit.
+// is read must be consistent: the size within the limits and the header reader's (when it
+// gives one), and the alpha plane the image's alpha, bit for bit.
 //
 // Inputs that claim more than fuzzing can give are skipped, or AddressSanitizer's costs would
 // pass for the reader's: it poisons the shadow of every large block when it is allocated and
@@ -121,8 +121,10 @@ inline void read_directly(const std::string& bytes) {
   if (!image) return;
   const int width = image->width(), height = image->height();
   if (!source_size_error(width, height).empty()) __builtin_trap();
-  // `check` sizes sources by the header reader: it must agree with the pixels read.
-  if (!header || header->width != width || header->height != height) __builtin_trap();
+  // `check` sizes sources by the header reader: a size it gives must be the pixels read. (It may
+  // give none where libpng still reads the file, e.g. for an unknown chunk before IHDR: then
+  // `check` asks OIIO.)
+  if (header && (header->width != width || header->height != height)) __builtin_trap();
   const std::size_t pixels = std::size_t(width) * std::size_t(height);
   if (image->pixels().size() != pixels * 4) __builtin_trap();
   if (alpha->width != width || alpha->height != height || alpha->alpha.size() != pixels) {
