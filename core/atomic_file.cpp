@@ -17,6 +17,7 @@
 #include <system_error>
 
 #include "core/output_target.h"
+#include "core/temp_registry.h"
 #include "morphox/files.h"
 
 namespace morphox {
@@ -100,7 +101,9 @@ std::string temp_path_beside(const std::string& path) {
   const fs::path p(path);
   const std::string name = p.stem().string() + ".tmp-" + pid_owner_for_names() + "-" +
                            std::to_string(::getpid()) + "-" + suffix + p.extension().string();
-  return (p.parent_path() / name).string();
+  std::string temp = (p.parent_path() / name).string();
+  register_temp_file(temp);  // before it exists: see temp_registry.h
+  return temp;
 }
 
 std::vector<std::string> orphaned_temp_files(const std::vector<std::string>& paths) {
@@ -128,7 +131,10 @@ std::vector<std::string> orphaned_temp_files(const std::vector<std::string>& pat
 std::string rename_into_place(const std::string& temp, const std::string& path) {
   std::error_code ec;
   fs::rename(temp, path, ec);
-  if (!ec) return "";
+  if (!ec) {
+    unregister_temp_file(temp);
+    return "";
+  }
   remove_quietly(temp);
   return ec.message();
 }
@@ -136,6 +142,7 @@ std::string rename_into_place(const std::string& temp, const std::string& path) 
 void remove_quietly(const std::string& path) {
   std::error_code ignored;
   fs::remove(path, ignored);
+  unregister_temp_file(path);
 }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {

@@ -13,7 +13,9 @@ namespace morphox {
 /// `<stem>.tmp-<host>~<pid namespace>-<pid>-<64 random bits in hex><extension>`, the real
 /// extension last so that writers choosing a format by extension still recognise it. Host,
 /// namespace and pid say who wrote it, so that orphaned_temp_files can tell a dead writer's
-/// file from a live one's.
+/// file from a live one's. The name is registered (core/temp_registry.h) until
+/// rename_into_place or remove_quietly is called with it, so every temp file must end in one
+/// of them.
 std::string temp_path_beside(const std::string& path);
 
 /// The temp files (temp_path_beside names) of the files in `paths` that a process on this
@@ -27,7 +29,8 @@ std::vector<std::string> orphaned_temp_files(const std::vector<std::string>& pat
 /// returns the system's reason.
 std::string rename_into_place(const std::string& temp, const std::string& path);
 
-/// Removes `path` if it exists, ignoring errors (clean-up after a failed or cancelled write).
+/// Removes `path` if it exists, ignoring errors (clean-up after a failed or cancelled write),
+/// and unregisters it as a temp file.
 void remove_quietly(const std::string& path);
 
 }  // namespace morphox

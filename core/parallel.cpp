@@ -10,6 +10,8 @@
 #include <new>
 #include <optional>
 
+#include "core/cancel.h"
+
 namespace morphox {
 
 struct ThreadLimit::Impl {
@@ -50,20 +52,28 @@ void TaskArena::run(const std::function<void()>& work) const {
   impl_->arena.execute(work);
 }
 
-void parallel_for(std::size_t begin, std::size_t end,
-                  const std::function<void(std::size_t)>& body) {
+void parallel_for(std::size_t begin, std::size_t end, const std::function<void(std::size_t)>& body,
+                  const std::atomic<bool>* cancel) {
   if (begin >= end) return;
+  // TBB cancels the loop's other tasks on the first exception and rethrows it here.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 1),
                     [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t i = r.begin(); i != r.end(); ++i) body(i);
+                      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                        throw_if_cancelled(cancel);
+                        body(i);
+                      }
                     });
 }
 
 void parallel_for_blocks(std::size_t begin, std::size_t end, std::size_t grain,
-                         const std::function<void(std::size_t, std::size_t)>& body) {
+                         const std::function<void(std::size_t, std::size_t)>& body,
+                         const std::atomic<bool>* cancel) {
   if (begin >= end) return;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, grain == 0 ? 1 : grain),
-                    [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      throw_if_cancelled(cancel);
+                      body(r.begin(), r.end());
+                    });
 }
 
 int worker_threads() {

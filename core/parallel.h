@@ -2,6 +2,7 @@
 /// The one place morphox schedules parallel work (oneTBB underneath). Everything run through
 /// it must give results independent of the thread count and of the order tasks run in.
 
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -26,12 +27,18 @@ class TaskArena {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Calls body(i) for every i in [begin, end), possibly concurrently, one task per index.
-void parallel_for(std::size_t begin, std::size_t end, const std::function<void(std::size_t)>& body);
+/// Calls body(i) for every i in [begin, end), possibly concurrently, one task per index. With
+/// `cancel` (core/cancel.h), an index not yet started once it is set is not run and Cancelled
+/// is thrown, after the bodies already running have returned. An exception from a body stops
+/// the loop the same way and is rethrown.
+void parallel_for(std::size_t begin, std::size_t end, const std::function<void(std::size_t)>& body,
+                  const std::atomic<bool>* cancel = nullptr);
 
-/// Like parallel_for, with indices handed out in contiguous blocks of about `grain`.
+/// Like parallel_for, with indices handed out in contiguous blocks of about `grain` (`cancel`
+/// is checked before each block: a block should be milliseconds of work for a prompt stop).
 void parallel_for_blocks(std::size_t begin, std::size_t end, std::size_t grain,
-                         const std::function<void(std::size_t, std::size_t)>& body);
+                         const std::function<void(std::size_t, std::size_t)>& body,
+                         const std::atomic<bool>* cancel = nullptr);
 
 /// The number of threads work will use under the current limit.
 int current_concurrency();

@@ -45,7 +45,8 @@ morphox_add_test_layer(morphox_tests_core FOLDER core SOURCES
   ordered_sum_test.cpp
   output_target_test.cpp
   parallel_test.cpp
-  polygon_test.cpp)
+  polygon_test.cpp
+  temp_registry_test.cpp)
 morphox_add_test_layer(morphox_tests_scene FOLDER scene SOURCES
   arap_interpolation_test.cpp
   compression_test.cpp

@@ -35,4 +35,13 @@ class MORPHOX_API TraceError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Thrown by the library's long computations (prepare, load_scene's tracing, trace_cage, the
+/// image readers and writers) when the cancellation flag they were given
+/// (PrepareOptions::cancel, LoadOptions::cancel, TraceOptions::cancel, …) was set: within a
+/// fraction of a second of it being set, having removed the temp files it had made.
+class MORPHOX_API Cancelled : public std::runtime_error {
+ public:
+  Cancelled() : std::runtime_error("cancelled") {}
+};
+
 }  // namespace morphox

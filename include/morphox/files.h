@@ -2,6 +2,7 @@
 /// Writing a file whole, as frames are written: readers see the old file or the new one, never
 /// a part.
 
+#include <cstddef>
 #include <filesystem>
 #include <string_view>
 
@@ -16,5 +17,14 @@ namespace morphox {
 /// "cannot write 'PATH': REASON" (the folder missing or not writable, the disk full; a
 /// directory, a block device or a socket at `path`), the temp file removed.
 MORPHOX_API void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
+
+/// For a program about to end with _exit (a watchdog that gives up waiting for a cancelled
+/// render, tools/morphox/signals.cpp): kills the child processes the library started to write
+/// files (ffmpeg), removes every temp file the library is writing at this moment (frames,
+/// previews, cache entries, text files), and keeps any new one from being made — a thread
+/// that would start one (or rename one into place) blocks until the process ends. Returns how
+/// many files it removed. Nothing under a final name is touched: a file that was renamed into
+/// place was complete.
+MORPHOX_API std::size_t abandon_temp_files();
 
 }  // namespace morphox

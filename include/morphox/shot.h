@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "morphox/errors.h"
 #include "morphox/export.h"
 #include "morphox/frames.h"
 #include "morphox/image.h"
@@ -39,12 +40,6 @@ struct PrepareOptions {
   std::function<void(PreparePhase)> on_phase;
   /// Set from any thread to stop: checked between the phases; prepare then throws Cancelled.
   const std::atomic<bool>* cancel = nullptr;
-};
-
-/// Thrown by prepare when PrepareOptions::cancel was set.
-class MORPHOX_API Cancelled : public std::runtime_error {
- public:
-  Cancelled() : std::runtime_error("cancelled") {}
 };
 
 /// The output window: `width` × `height` pixels. A single-image scene: source pixel (x, y)

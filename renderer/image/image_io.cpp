@@ -365,6 +365,7 @@ extern "C" const morphox::image_module::Table* morphox_image_module_table() {
                                                   colour_space_error,
                                                   read_image_size,
                                                   write_frame,
-                                                  write_animated_gif};
+                                                  write_animated_gif,
+                                                  morphox::forward_temp_registry};
   return &table;
 }

@@ -79,6 +79,7 @@ LoadResult load() {
   for (const std::string& path : search_paths()) {
     std::string reason;
     if (const Table* t = open_module(path, reason)) {
+      t->use_temp_registry(temp_registry_hooks());
       t->configure_image_library();
       result.table = t;
       loaded_flag.store(true);

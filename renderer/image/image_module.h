@@ -15,14 +15,15 @@
 #include <string>
 #include <vector>
 
+#include "core/temp_registry.h"
 #include "renderer/image/image_io.h"
 
 namespace morphox::image_module {
 
 /// Bumped whenever Table changes, so a stale module is refused rather than called wrongly.
 // 2: FrameWriteSettings gained compression and encoder_threads; 3: write_animated_gif;
-// 4: read_source_subimage.
-inline constexpr int kAbiVersion = 4;
+// 4: read_source_subimage; 5: use_temp_registry.
+inline constexpr int kAbiVersion = 5;
 
 /// The module's file name and the C symbol it exports.
 inline constexpr const char* kFileName = "libmorphox_image_oiio.so";
@@ -42,6 +43,9 @@ struct Table {
                       std::span<const DataLayer> layers) = nullptr;
   void (*write_animated_gif)(const std::string& path, int width, int height, int count,
                              Rational fps, const std::function<Image(int)>& frame_at) = nullptr;
+  /// Called once, right after loading: the module's temp files go to the program's registry
+  /// (core/temp_registry.h), where a signal's watchdog finds them.
+  void (*use_temp_registry)(const TempRegistryHooks& hooks) = nullptr;
 };
 
 /// The paths tried, in the order above, for the running executable and environment.

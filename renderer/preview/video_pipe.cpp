@@ -15,6 +15,8 @@
 #include <sstream>
 #include <vector>
 
+#include "core/temp_registry.h"
+
 extern char** environ;
 
 namespace morphox {
@@ -117,6 +119,7 @@ VideoPipe::VideoPipe(const std::string& ffmpeg, const std::string& path, int wid
     throw VideoError("cannot run '" + ffmpeg + "': " + std::strerror(spawned));
   }
   input_ = fds[1];
+  register_temp_writer(child_);
 }
 
 VideoPipe::~VideoPipe() {
@@ -126,6 +129,7 @@ VideoPipe::~VideoPipe() {
     int status = 0;
     while (::waitpid(child_, &status, 0) < 0 && errno == EINTR) {
     }
+    unregister_temp_writer(child_);
     output_.abandon();
   }
 }
@@ -157,6 +161,7 @@ void VideoPipe::finish() {
   int status = 0;
   while (::waitpid(child_, &status, 0) < 0 && errno == EINTR) {
   }
+  unregister_temp_writer(child_);
   child_ = -1;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     output_.abandon();
