@@ -3,14 +3,23 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/cancel.h"
 #include "core/memory_policy.h"
 #include "core/parallel.h"
 
 namespace morphox::mesh_detail {
+namespace {
+
+constexpr std::size_t kFacesPerPoll = 8192;
+
+}  // namespace
 
 InterpolationErrors::InterpolationErrors(const CoordinateFunction& coordinates, int n,
-                                         bool positions)
-    : coordinates_function_(coordinates), n_(std::size_t(n)), positions_(positions) {}
+                                         bool positions, const std::atomic<bool>* cancel)
+    : coordinates_function_(coordinates),
+      n_(std::size_t(n)),
+      positions_(positions),
+      cancel_(cancel) {}
 
 void InterpolationErrors::reserve_vertices(std::size_t count) {
   // Reserved once up front: growing the table by reallocation copied it each time.
@@ -33,11 +42,13 @@ void InterpolationErrors::evaluate_vertices(std::span<const Vec2> positions) {
   const std::size_t n = n_;
   coordinates_.resize(std::size_t(count) * n);
   parallel_for_blocks(
-      std::size_t(evaluated_), std::size_t(count), 512, [&](std::size_t begin, std::size_t end) {
+      std::size_t(evaluated_), std::size_t(count), 512,
+      [&](std::size_t begin, std::size_t end) {
         for (std::size_t v = begin; v < end; ++v) {
           coordinates_function_(positions[v], std::span<double>(coordinates_.data() + v * n, n));
         }
-      });
+      },
+      cancel_);
   evaluated_ = count;
 }
 
@@ -85,6 +96,8 @@ std::vector<std::optional<FaceErrors>> InterpolationErrors::evaluate(
   };
   std::vector<Pending> pending(faces.size());
   for (std::size_t k = 0; k < faces.size(); ++k) {
+    // Serial hash-table work, about a microsecond a face: polled every few milliseconds.
+    if (k % kFacesPerPoll == 0) throw_if_cancelled(cancel_);
     if (!checked[k]) continue;
     const auto& t = faces[k];
     for (int i = 0; i < 3; ++i) {
@@ -111,7 +124,8 @@ std::vector<std::optional<FaceErrors>> InterpolationErrors::evaluate(
   std::vector<double> edge_results(edge_jobs.size()), centroid_results(centroid_jobs.size());
   const std::size_t edges = edge_jobs.size();
   parallel_for_blocks(
-      0, edges + centroid_jobs.size(), 256, [&](std::size_t begin, std::size_t end) {
+      0, edges + centroid_jobs.size(), 256,
+      [&](std::size_t begin, std::size_t end) {
         std::vector<double> scratch(n_);
         static constexpr double kHalf[2] = {0.5, 0.5};
         static constexpr double kQuarter[2] = {0.25, 0.75};
@@ -132,7 +146,8 @@ std::vector<std::optional<FaceErrors>> InterpolationErrors::evaluate(
             centroid_results[w - edges] = error_at(positions, t.data(), kThird, 3, scratch);
           }
         }
-      });
+      },
+      cancel_);
 
   // Distinct entries, and the table does not move (reserved): in parallel blocks.
   parallel_for_blocks(0, edges, 8192, [&](std::size_t begin, std::size_t end) {

@@ -4,6 +4,7 @@
 // edge midpoints and centroids of triangles, in parallel, with every value computed once.
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -31,7 +32,9 @@ class InterpolationErrors {
   /// coordinates: n values per point; must outlive this object. positions = false: a point's
   /// error is Σ_i |c_i − I_h c_i|; true: the values are (x, y) pairs (pose maps) and the error
   /// is the largest pair's |F − I_h F| (refinement_criterion.h).
-  InterpolationErrors(const CoordinateFunction& coordinates, int n, bool positions = false);
+  /// `cancel` (core/cancel.h): the evaluations stop with Cancelled once it is set.
+  InterpolationErrors(const CoordinateFunction& coordinates, int n, bool positions = false,
+                      const std::atomic<bool>* cancel = nullptr);
 
   /// Room for the coordinates of `count` vertices (address space: pages are touched as they
   /// fill).
@@ -78,6 +81,7 @@ class InterpolationErrors {
   const CoordinateFunction& coordinates_function_;
   std::size_t n_;
   bool positions_ = false;
+  const std::atomic<bool>* cancel_ = nullptr;
   std::vector<double> coordinates_;  // n per vertex of [0, evaluated_)
   int evaluated_ = 0;
   ElementKeyMap<EdgeError> edge_errors_;  // midpoint error per edge

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <numeric>
 
+#include "core/cancel.h"
 #include "core/parallel.h"
 #include "core/polygon.h"
 #include "renderer/mesh/mesh_types.h"
@@ -93,6 +94,7 @@ Seeds make_seeds(std::span<const Vec2> cage, const MeshOptions& options, Vec2 lo
   const EdgeParameters parameters(cage, size.smallest());
   seeds.edge_start.assign(n + 1, 0);
   for (int j = 0; j < n; ++j) {
+    if (j % 256 == 0) throw_if_cancelled(options.cancel);
     seeds.edge_start[j] = int(seeds.points.size());
     const Vec2 a = cage[j], b = cage[(j + 1) % n];
     const double total = length(b - a);
@@ -174,52 +176,57 @@ Seeds make_seeds(std::span<const Vec2> cage, const MeshOptions& options, Vec2 lo
   constexpr std::size_t kRootGroup = 32;
   std::vector<std::vector<std::uint64_t>> group_corners((roots.size() + kRootGroup - 1) /
                                                         kRootGroup);
-  parallel_for(0, group_corners.size(), [&](std::size_t group) {
-    std::vector<Cell> stack(
-        roots.begin() + std::ptrdiff_t(group * kRootGroup),
-        roots.begin() + std::ptrdiff_t(std::min(roots.size(), (group + 1) * kRootGroup)));
-    std::vector<std::uint64_t>& corners = group_corners[group];
-    while (!stack.empty()) {
-      const Cell cell = stack.back();
-      stack.pop_back();
-      const Vec2 a = position(cell.i[0], cell.j[0]), b = position(cell.i[1], cell.j[1]),
-                 c = position(cell.i[2], cell.j[2]);
-      const Vec2 centre = (1.0 / 3.0) * (a + b + c);
-      const double edge = s0 / double(std::int64_t(1) << cell.level);
-      const double radius = edge / std::sqrt(3.0);
-      // Entirely outside the domain?
-      if (centre.x < lo.x - radius || centre.x > hi.x + radius || centre.y < lo.y - radius ||
-          centre.y > hi.y + radius) {
-        continue;
-      }
-      const double to_cage = edge_distance.at(centre);  // at most edge_distance_range
-      if (!exterior && to_cage > radius && !point_in_polygon(cage, centre)) continue;
-      // Next to the cage the check's few points per triangle are the likeliest to miss a
-      // peak (thin spikes, the vertices' singularities): there the lattice keeps to the
-      // field's size (a 4K zig-zag ring's worst pixel 0.088 px without this, 0.081 with).
-      const double split_size = to_cage < edge_distance_range ? edge : edge / split_above;
-      // The field is smooth (Lipschitz kGrade): its value at the corners and the centre is
-      // within kGrade·radius of its minimum over the cell.
-      // (The minimum is below the split size iff one of the four is: stop at the first.)
-      if (cell.level < levels && (size.at(a) < split_size || size.at(b) < split_size ||
-                                  size.at(c) < split_size || size.at(centre) < split_size)) {
-        const std::int64_t mi[3] = {(cell.i[1] + cell.i[2]) / 2, (cell.i[2] + cell.i[0]) / 2,
-                                    (cell.i[0] + cell.i[1]) / 2};
-        const std::int64_t mj[3] = {(cell.j[1] + cell.j[2]) / 2, (cell.j[2] + cell.j[0]) / 2,
-                                    (cell.j[0] + cell.j[1]) / 2};
-        const int l = cell.level + 1;
-        stack.push_back({{cell.i[0], mi[2], mi[1]}, {cell.j[0], mj[2], mj[1]}, l});
-        stack.push_back({{mi[2], cell.i[1], mi[0]}, {mj[2], cell.j[1], mj[0]}, l});
-        stack.push_back({{mi[1], mi[0], cell.i[2]}, {mj[1], mj[0], cell.j[2]}, l});
-        stack.push_back({{mi[0], mi[1], mi[2]}, {mj[0], mj[1], mj[2]}, l});
-        continue;
-      }
-      for (int k = 0; k < 3; ++k) {
-        corners.push_back((std::uint64_t(cell.i[k] + offset) << 32) |
-                          std::uint64_t(cell.j[k] + offset));
-      }
-    }
-  });
+  parallel_for(
+      0, group_corners.size(),
+      [&](std::size_t group) {
+        std::vector<Cell> stack(
+            roots.begin() + std::ptrdiff_t(group * kRootGroup),
+            roots.begin() + std::ptrdiff_t(std::min(roots.size(), (group + 1) * kRootGroup)));
+        std::vector<std::uint64_t>& corners = group_corners[group];
+        std::size_t visited = 0;
+        while (!stack.empty()) {
+          if (++visited % 256 == 0) throw_if_cancelled(options.cancel);
+          const Cell cell = stack.back();
+          stack.pop_back();
+          const Vec2 a = position(cell.i[0], cell.j[0]), b = position(cell.i[1], cell.j[1]),
+                     c = position(cell.i[2], cell.j[2]);
+          const Vec2 centre = (1.0 / 3.0) * (a + b + c);
+          const double edge = s0 / double(std::int64_t(1) << cell.level);
+          const double radius = edge / std::sqrt(3.0);
+          // Entirely outside the domain?
+          if (centre.x < lo.x - radius || centre.x > hi.x + radius || centre.y < lo.y - radius ||
+              centre.y > hi.y + radius) {
+            continue;
+          }
+          const double to_cage = edge_distance.at(centre);  // at most edge_distance_range
+          if (!exterior && to_cage > radius && !point_in_polygon(cage, centre)) continue;
+          // Next to the cage the check's few points per triangle are the likeliest to miss a
+          // peak (thin spikes, the vertices' singularities): there the lattice keeps to the
+          // field's size (a 4K zig-zag ring's worst pixel 0.088 px without this, 0.081 with).
+          const double split_size = to_cage < edge_distance_range ? edge : edge / split_above;
+          // The field is smooth (Lipschitz kGrade): its value at the corners and the centre is
+          // within kGrade·radius of its minimum over the cell.
+          // (The minimum is below the split size iff one of the four is: stop at the first.)
+          if (cell.level < levels && (size.at(a) < split_size || size.at(b) < split_size ||
+                                      size.at(c) < split_size || size.at(centre) < split_size)) {
+            const std::int64_t mi[3] = {(cell.i[1] + cell.i[2]) / 2, (cell.i[2] + cell.i[0]) / 2,
+                                        (cell.i[0] + cell.i[1]) / 2};
+            const std::int64_t mj[3] = {(cell.j[1] + cell.j[2]) / 2, (cell.j[2] + cell.j[0]) / 2,
+                                        (cell.j[0] + cell.j[1]) / 2};
+            const int l = cell.level + 1;
+            stack.push_back({{cell.i[0], mi[2], mi[1]}, {cell.j[0], mj[2], mj[1]}, l});
+            stack.push_back({{mi[2], cell.i[1], mi[0]}, {mj[2], cell.j[1], mj[0]}, l});
+            stack.push_back({{mi[1], mi[0], cell.i[2]}, {mj[1], mj[0], cell.j[2]}, l});
+            stack.push_back({{mi[0], mi[1], mi[2]}, {mj[0], mj[1], mj[2]}, l});
+            continue;
+          }
+          for (int k = 0; k < 3; ++k) {
+            corners.push_back((std::uint64_t(cell.i[k] + offset) << 32) |
+                              std::uint64_t(cell.j[k] + offset));
+          }
+        }
+      },
+      options.cancel);
   std::size_t corner_count = 0;
   for (const auto& part : group_corners) corner_count += part.size();
   std::vector<std::uint64_t> corners;
@@ -232,22 +239,25 @@ Seeds make_seeds(std::span<const Vec2> cage, const MeshOptions& options, Vec2 lo
   corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
   // Which corners are seeds, in parallel blocks; kept in corner order.
   std::vector<char> keep(corners.size(), 0);
-  parallel_for_blocks(0, corners.size(), 1024, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) {
-      const std::uint64_t key = corners[k];
-      const Vec2 p =
-          position(std::int64_t(key >> 32) - offset, std::int64_t(key & 0xFFFFFFFFu) - offset);
-      const double h = size.at(p);
-      const double margin = kClearance * h;
-      if (p.x < lo.x + margin || p.x > hi.x - margin || p.y < lo.y + margin ||
-          p.y > hi.y - margin) {
-        continue;
-      }
-      if (!clear_of_cage(p, h)) continue;
-      if (!exterior && !point_in_polygon(cage, p)) continue;
-      keep[k] = 1;
-    }
-  });
+  parallel_for_blocks(
+      0, corners.size(), 1024,
+      [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+          const std::uint64_t key = corners[k];
+          const Vec2 p =
+              position(std::int64_t(key >> 32) - offset, std::int64_t(key & 0xFFFFFFFFu) - offset);
+          const double h = size.at(p);
+          const double margin = kClearance * h;
+          if (p.x < lo.x + margin || p.x > hi.x - margin || p.y < lo.y + margin ||
+              p.y > hi.y - margin) {
+            continue;
+          }
+          if (!clear_of_cage(p, h)) continue;
+          if (!exterior && !point_in_polygon(cage, p)) continue;
+          keep[k] = 1;
+        }
+      },
+      options.cancel);
   for (std::size_t k = 0; k < corners.size(); ++k) {
     if (!keep[k]) continue;
     const std::uint64_t key = corners[k];

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/cancel.h"
 #include "core/geometry.h"
 #include "renderer/mesh/interpolation_error.h"
 #include "renderer/mesh/mesh_types.h"
@@ -91,6 +92,10 @@ void validate(std::span<const Vec2> cage, const MeshOptions& options) {
 
 // ---- The build -------------------------------------------------------------------------------
 
+// Serial loops over the triangulation's faces poll the cancellation flag this often (well under
+// a millisecond of work).
+constexpr std::size_t kFacesPerPoll = 16384;
+
 // Map criterion: a triangle farther than this × its longest edge from every cage vertex has its
 // centroid error predicted by its edge midpoints (F is smooth there: the quadratic model of
 // docs/math.md §4.2 holds), so only triangles nearer a vertex — where F has its r·g(θ)
@@ -106,7 +111,7 @@ class MeshBuilder {
         parameters_(cage, std::min(options.min_spacing, options.spacing)),
         criterion_(options.coordinates ? mesh_detail::refinement_criterion(cage, options)
                                        : mesh_detail::RefinementCriterion{}),
-        errors_(criterion_.values, criterion_.count, criterion_.positions) {}
+        errors_(criterion_.values, criterion_.count, criterion_.positions, options.cancel) {}
 
   /// The mesh, or nothing when it would exceed options.max_vertices (then over_budget() says
   /// how many vertices it had when it stopped).
@@ -142,6 +147,11 @@ class MeshBuilder {
     return false;
   }
   RestMesh extract();
+  // Polls the cancellation flag, then announces the step.
+  void step(std::string_view name) const {
+    throw_if_cancelled(options_.cancel);
+    if (options_.on_step) options_.on_step(name);
+  }
 
   std::span<const Vec2> cage_;
   const MeshOptions& options_;
@@ -187,8 +197,10 @@ void MeshBuilder::insert_seeds(const Seeds& seeds) {
       throw std::logic_error("build_rest_mesh: duplicate seed point");
     }
   }
+  throw_if_cancelled(options_.cancel);
   // Cage edges as chains of constraints through their boundary points.
   for (int j = 0; j < n_; ++j) {
+    if (j % 256 == 0) throw_if_cancelled(options_.cancel);
     int previous = j;
     for (int k = seeds.edge_start[j]; k < seeds.edge_start[j + 1]; ++k) {
       cdt_.insert_constraint(handle_[previous], handle_[k]);
@@ -218,7 +230,9 @@ void MeshBuilder::classify_faces() {
   std::deque<FaceHandle> queue;
   cdt_.infinite_face()->info().inside_cage = 0;
   queue.push_back(cdt_.infinite_face());
+  std::size_t visited = 0;
   while (!queue.empty()) {
+    if (++visited % kFacesPerPoll == 0) throw_if_cancelled(options_.cancel);
     const FaceHandle f = queue.front();
     queue.pop_front();
     for (int i = 0; i < 3; ++i) {
@@ -234,7 +248,9 @@ void MeshBuilder::classify_faces() {
 std::vector<FaceHandle> MeshBuilder::domain_faces() {
   std::vector<FaceHandle> faces;
   faces.reserve(cdt_.number_of_faces());
+  std::size_t visited = 0;
   for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) {
+    if (++visited % kFacesPerPoll == 0) throw_if_cancelled(options_.cancel);
     if (options_.include_exterior || f->info().inside_cage == 1) faces.push_back(f);
   }
   return faces;
@@ -294,8 +310,11 @@ std::vector<FaceHandle> MeshBuilder::faces_around(int first_id) {
 // (serially, in the order chosen: deterministic).
 bool MeshBuilder::refine_round() {
   ++round_;
+  step("refinement round " + std::to_string(round_));
   const std::vector<std::array<int, 3>> faces = round_faces();
+  throw_if_cancelled(options_.cancel);
   const std::vector<std::optional<FaceErrors>> errors = evaluate(faces);
+  throw_if_cancelled(options_.cancel);
   const mesh_detail::SplitRule rule{options_.spacing, criterion_.tolerance,
                                     2.0 * std::min(options_.min_spacing, options_.spacing)};
   const std::vector<EdgeSplit> splits = mesh_detail::choose_splits(position_, faces, errors, rule);
@@ -328,7 +347,10 @@ std::vector<std::array<int, 3>> MeshBuilder::round_faces() {
 std::vector<std::optional<FaceErrors>> MeshBuilder::evaluate(
     std::span<const std::array<int, 3>> faces) {
   if (!checks_coordinates()) return {};
-  if (round_ == 1) errors_.reserve_faces(faces.size());
+  if (round_ == 1) {
+    errors_.reserve_faces(faces.size());
+    throw_if_cancelled(options_.cancel);
+  }
   // Not near the vertices where the criterion is not applied (SizeField::kSmoothReach).
   // Per face, independent of the others: in parallel blocks.
   std::vector<char> checked(faces.size());
@@ -351,7 +373,10 @@ std::vector<std::optional<FaceErrors>> MeshBuilder::evaluate(
 }
 
 void MeshBuilder::insert_splits(std::span<const EdgeSplit> splits) {
+  std::size_t inserted = 0;
   for (const auto& [a, b] : splits) {
+    // One CGAL insertion each, a few microseconds: polled every thousand.
+    if (++inserted % 1024 == 0) throw_if_cancelled(options_.cancel);
     const VertexHandle va = handle_[a], vb = handle_[b];
     FaceHandle f;
     int i = 0;
@@ -421,16 +446,21 @@ std::optional<RestMesh> MeshBuilder::build() {
            std::max({hi_.y, options_.domain_min.y, options_.domain_max.y})};
   }
   orientation_ = signed_area(cage_) > 0.0 ? 1.0 : -1.0;
+  step("size field");
   const SizeField size(cage_, options_, criterion_, lo_, hi_);
   size_ = &size;
   if (criterion_.positions) {
     vertex_distance_.emplace(cage_, kCentroidReach * options_.spacing,
                              EdgeDistance::Sites::vertices);
   }
+  step("seeds");
   const Seeds seeds = mesh_detail::make_seeds(cage_, options_, lo_, hi_, size);
   position_ = seeds.points;
   location_ = seeds.locations;
   if (!within_budget(position_.size())) return std::nullopt;
+  // CGAL inserts the seeds in one call that cannot be stopped (a signal's watchdog ends the
+  // program if it runs past a second: tools/morphox/signals.cpp); everything around it polls.
+  step("triangulation");
   // Refinement rarely more than doubles the seeds.
   if (checks_coordinates()) {
     errors_.reserve_vertices(4 * seeds.points.size());
@@ -450,6 +480,7 @@ std::optional<RestMesh> MeshBuilder::build() {
   for (int round = 0; round < 64 && refine_round(); ++round) {
   }
   if (over_budget_ > 0) return std::nullopt;
+  step("numbering");
   return extract();
 }
 

@@ -15,11 +15,13 @@
 /// CGAL triangulation.)
 
 #include <array>
+#include <atomic>
 #include <functional>
 #include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "morphox/settings.h"
@@ -94,6 +96,14 @@ struct MeshOptions : MeshSettings {
   /// criterion near convex vertices sharper than 60° (harmonic scenes: harmonic coordinates
   /// are smooth there while the mean value ones that drive the check are not).
   bool check_sharp_vertices = true;
+  /// Set from any thread to stop the build (core/cancel.h): polled between its steps and within
+  /// each every few milliseconds of work; the build then throws Cancelled. Only CGAL's
+  /// insertion of the seeds into the triangulation runs to its end first.
+  const std::atomic<bool>* cancel = nullptr;
+  /// Called on the calling thread as each step of the build starts: "size field", "seeds",
+  /// "triangulation", "refinement round N", "numbering" (progress display; not part of the
+  /// result, nor of the cache key).
+  std::function<void(std::string_view)> on_step;
 };
 
 /// Thrown by build_rest_mesh when the mesh would exceed MeshOptions::max_vertices.
@@ -115,7 +125,8 @@ std::vector<double> local_displacements(std::span<const Vec2> cage,
 /// Builds the mesh. cage: simple polygon, either orientation, user order.
 /// Every interior edge of the result is locally Delaunay (cot weights ≥ 0) except across
 /// constraint edges. Throws std::invalid_argument on bad options (checked in release builds),
-/// MeshTooLarge when the mesh would exceed options.max_vertices.
+/// MeshTooLarge when the mesh would exceed options.max_vertices, Cancelled once
+/// options.cancel is set.
 RestMesh build_rest_mesh(std::span<const Vec2> cage, const MeshOptions& options);
 
 /// What build_rest_mesh_within built: the mesh, or, when it would exceed

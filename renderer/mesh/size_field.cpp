@@ -1,5 +1,6 @@
 #include "renderer/mesh/size_field.h"
 
+#include "core/cancel.h"
 #include "core/geometry.h"
 #include "core/memory_policy.h"
 #include "core/parallel.h"
@@ -91,9 +92,10 @@ SizeField::SizeField(std::span<const Vec2> cage, const MeshOptions& options,
     }
   }
   interior_only_ = !options.include_exterior;
-  if (error_driven_) build_hessian_grid(cage, criterion, domain_lo, domain_hi);
+  if (error_driven_) build_hessian_grid(cage, criterion, options.cancel, domain_lo, domain_hi);
 
   for (std::size_t i = 0; i < n; ++i) {
+    if (i % 1024 == 0) throw_if_cancelled(options.cancel);
     const Vec2 e_in = cage[i] - cage[(i + n - 1) % n];
     const Vec2 e_out = cage[(i + 1) % n] - cage[i];
     const double theta = interior_angle(i);
@@ -176,7 +178,7 @@ double SizeField::size_from(const Source& s, double d) const {
 }
 
 void SizeField::build_hessian_grid(std::span<const Vec2> cage, const RefinementCriterion& criterion,
-                                   Vec2 lo, Vec2 hi) {
+                                   const std::atomic<bool>* cancel, Vec2 lo, Vec2 hi) {
   const double area = std::max((hi.x - lo.x) * (hi.y - lo.y), 1e-9);
   const double g = std::max(0.5 * spacing_, std::sqrt(area / 250000.0));
   const int columns = int(std::ceil((hi.x - lo.x) / g)) + 1;
@@ -189,12 +191,15 @@ void SizeField::build_hessian_grid(std::span<const Vec2> cage, const RefinementC
   const std::size_t nodes = std::size_t(columns) * rows;
   auto node_position = [&](int x, int y) { return Vec2{lo.x + g * x, lo.y + g * y}; };
   std::vector<double> c = huge_page_vector<double>(nodes * n);
-  parallel_for_blocks(0, nodes, 256, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) {
-      criterion.values(node_position(int(k % columns), int(k / columns)),
-                       std::span<double>(c.data() + k * n, n));
-    }
-  });
+  parallel_for_blocks(
+      0, nodes, 256,
+      [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+          criterion.values(node_position(int(k % columns), int(k / columns)),
+                           std::span<double>(c.data() + k * n, n));
+        }
+      },
+      cancel);
   // Coordinates are only C⁰ across cage edges: no stencil may straddle one.
   const EdgeDistance edge_distance(cage, 1.5 * g);
   hessian_h_.assign(nodes, spacing_);

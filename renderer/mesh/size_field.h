@@ -2,6 +2,7 @@
 // Internal to renderer/mesh: the a-priori target edge length of the rest mesh and the
 // spatial look-ups that make evaluating it (and distances to the cage) cheap.
 
+#include <atomic>
 #include <span>
 #include <vector>
 
@@ -100,8 +101,9 @@ class SizeField {
   bool graded_ = false;         // grade_singular_vertices
   bool interior_only_ = false;  // !include_exterior
   // Hessian-based sizes on a grid (coordinate criterion only); empty otherwise.
-  void build_hessian_grid(std::span<const Vec2> cage, const RefinementCriterion& criterion, Vec2 lo,
-                          Vec2 hi);
+  // Polls `cancel` (MeshOptions::cancel) per block of nodes.
+  void build_hessian_grid(std::span<const Vec2> cage, const RefinementCriterion& criterion,
+                          const std::atomic<bool>* cancel, Vec2 lo, Vec2 hi);
   double hessian_size(Vec2 p) const;
   Vec2 hessian_origin_{};
   double hessian_cell_ = 1.0;

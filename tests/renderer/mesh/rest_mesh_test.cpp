@@ -1,5 +1,6 @@
 #include "renderer/mesh/rest_mesh.h"
 
+#include "core/cancel.h"
 #include "core/geometry.h"
 #include "core/parallel.h"
 #include "core/polygon.h"
@@ -16,6 +17,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -401,9 +403,8 @@ TEST_P(RestMeshCoordinateModes, InterpolationErrorMeetsTolerance) {
 INSTANTIATE_TEST_SUITE_P(RestMesh, RestMeshCoordinateModes, ::testing::Bool(),
                          [](const auto& info) { return info.param ? "exterior" : "interior"; });
 
-TEST(RestMeshCoordinates, MeanValueCoordinatesMeetTolerance) {
-  // The real consumer: MVC are C⁰ only at cage vertices, where min_spacing stops refinement.
-  const Cage cage = l_cage();
+// The L cage's mean value coordinates refined to 2e-3 on a domain around it.
+MeshOptions l_cage_mean_value_options(const Cage& cage) {
   MeshOptions options;
   options.spacing = 16.0;
   options.tolerance = 2e-3;
@@ -414,6 +415,13 @@ TEST(RestMeshCoordinates, MeanValueCoordinatesMeetTolerance) {
   options.coordinates = [cage](Vec2 x, std::span<double> out) {
     mean_value_coordinates(cage, x, out);
   };
+  return options;
+}
+
+TEST(RestMeshCoordinates, MeanValueCoordinatesMeetTolerance) {
+  // The real consumer: MVC are C⁰ only at cage vertices, where min_spacing stops refinement.
+  const Cage cage = l_cage();
+  const MeshOptions options = l_cage_mean_value_options(cage);
   const RestMesh mesh = build_rest_mesh(cage, options);
   expect_valid_mesh(mesh, cage, options);
   const int n = static_cast<int>(cage.size());
@@ -429,6 +437,44 @@ TEST(RestMeshCoordinates, MeanValueCoordinatesMeetTolerance) {
   }
   EXPECT_GT(coarse_free.triangles.size(), 0.95 * mesh.triangles.size());
   EXPECT_LE(max_interpolation_error(coarse_free, options.coordinates, n), options.tolerance);
+}
+
+// The build polls MeshOptions::cancel inside its steps, not only between them: set as a step
+// starts, the build throws Cancelled before that step's coordinate evaluations (the size
+// field's grid, the seeds' values, a round's checks) have run, where an uncancelled build
+// makes tens of thousands. The steps are announced in order.
+TEST(RestMeshCancel, ASetFlagStopsTheStepInProgress) {
+  const Cage cage = l_cage();
+  MeshOptions options = l_cage_mean_value_options(cage);
+  std::atomic<long> evaluations{0};
+  options.coordinates = [&](Vec2 x, std::span<double> out) {
+    ++evaluations;
+    mean_value_coordinates(cage, x, out);
+  };
+  std::vector<std::string> steps;
+  options.on_step = [&](std::string_view step) { steps.emplace_back(step); };
+  build_rest_mesh(cage, options);
+  const long uncancelled = evaluations.load();
+  EXPECT_GT(uncancelled, 20000);
+  ASSERT_GE(steps.size(), 5u);
+  EXPECT_EQ(
+      std::vector<std::string>(steps.begin(), steps.begin() + 4),
+      (std::vector<std::string>{"size field", "seeds", "triangulation", "refinement round 1"}));
+  EXPECT_EQ(steps.back(), "numbering");
+  for (const char* stop_at : {"size field", "triangulation", "refinement round 1"}) {
+    std::atomic<bool> cancel{false};
+    long at_flag = -1;
+    options.cancel = &cancel;
+    options.on_step = [&](std::string_view step) {
+      if (step != stop_at) return;
+      at_flag = evaluations.load();
+      cancel = true;
+    };
+    evaluations = 0;
+    EXPECT_THROW(build_rest_mesh(cage, options), Cancelled) << stop_at;
+    ASSERT_GE(at_flag, 0) << stop_at;
+    EXPECT_LT(evaluations.load() - at_flag, 1000) << stop_at;
+  }
 }
 
 // Harmonic scenes (coordinates + grade_singular_vertices) skip the mean value check within the
