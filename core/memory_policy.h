@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/cancel.h"
 #include "morphox/threads.h"
 
 namespace morphox {
@@ -25,13 +26,18 @@ HugePageRange huge_page_range(const void* data, std::size_t bytes);
 void advise_huge_pages(void* data, std::size_t bytes);
 
 /// A vector of `count` copies of `value` whose storage was advised (advise_huge_pages) before
-/// it was first written.
+/// it was first written; with `cancel`, filled a piece at a time polling it (fill_polled).
 template <typename T>
-std::vector<T> huge_page_vector(std::size_t count, const T& value = T()) {
+std::vector<T> huge_page_vector(std::size_t count, const T& value = T(),
+                                const std::atomic<bool>* cancel = nullptr) {
   std::vector<T> v;
   v.reserve(count);
   advise_huge_pages(v.data(), count * sizeof(T));
-  v.resize(count, value);
+  if (cancel) {
+    fill_polled(v, count, value, cancel);
+  } else {
+    v.resize(count, value);
+  }
   return v;
 }
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/cancel.h"
 #include "core/memory_policy.h"
 #include "core/parallel.h"
 
@@ -33,11 +34,20 @@ struct HarmonicSolver::Impl {
   // LDLᵀ with AMD ordering (docs/math.md §2.3 step 4). Measured against SimplicialLLT on the
   // benchmark meshes: the same to within noise; LDLᵀ avoids square roots.
   Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> cholesky;
+  const std::atomic<bool>* cancel = nullptr;
 };
 
-HarmonicSolver::HarmonicSolver(const RestMesh& mesh, std::size_t cage_size)
+// Rows of a triangular solve (or triangles of the assembly) between two polls of the
+// cancellation flag: well under a millisecond of work.
+constexpr std::size_t kRowsPerPoll = 4096;
+
+HarmonicSolver::HarmonicSolver(const RestMesh& mesh, std::size_t cage_size,
+                               const std::atomic<bool>* cancel,
+                               const std::function<void(std::string_view)>& on_step)
     : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
+  s.cancel = cancel;
+  if (on_step) on_step("harmonic ordering");
   const std::size_t nodes = mesh.vertices.size();
   if (cage_size < 3) throw std::invalid_argument("HarmonicSolver: the cage needs ≥ 3 vertices");
   if (mesh.cage_location.size() != nodes || mesh.inside_cage.size() != mesh.triangles.size()) {
@@ -81,6 +91,7 @@ HarmonicSolver::HarmonicSolver(const RestMesh& mesh, std::size_t cage_size)
   ii.reserve(mesh.triangles.size() * 6);
   ib.reserve(s.boundary_nodes.size() * 6);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    if (t % kRowsPerPoll == 0) throw_if_cancelled(cancel);
     if (!mesh.inside_cage[t]) continue;
     const auto& tri = mesh.triangles[t];
     const Vec2 x[3] = {mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]};
@@ -108,7 +119,13 @@ HarmonicSolver::HarmonicSolver(const RestMesh& mesh, std::size_t cage_size)
   s.k_ib.resize(interior, Eigen::Index(s.boundary_nodes.size()));
   s.k_ib.setFromTriplets(ib.begin(), ib.end());
   if (interior > 0) {
-    s.cholesky.compute(k_ii);
+    // compute() in its two steps, to poll in between.
+    throw_if_cancelled(cancel);
+    s.cholesky.analyzePattern(k_ii);
+    throw_if_cancelled(cancel);
+    if (on_step) on_step("harmonic factorization");
+    s.cholesky.factorize(k_ii);
+    throw_if_cancelled(cancel);
     if (s.cholesky.info() != Eigen::Success) {
       throw std::runtime_error("HarmonicSolver: the stiffness matrix could not be factorized");
     }
@@ -147,7 +164,7 @@ std::vector<T> HarmonicSolver::solve_as(std::span<const double> vertex_values,
   if (vertex_values.size() != n * k) {
     throw std::invalid_argument("HarmonicSolver::solve: vertex_values must be cage_size × k");
   }
-  std::vector<T> out = huge_page_vector<T>(s.node_count * k, T(0));
+  std::vector<T> out = huge_page_vector<T>(s.node_count * k, T(0), s.cancel);
   if (k == 0) return out;
 
   // Dirichlet data at the boundary nodes: linear along the edge they were inserted on.
@@ -181,47 +198,56 @@ std::vector<T> HarmonicSolver::solve_as(std::span<const double> vertex_values,
   const std::size_t threads = std::size_t(std::max(1, current_concurrency()));
   const std::size_t width = std::clamp<std::size_t>((k + threads - 1) / threads, 1, kMaxBlockWidth);
   const std::size_t blocks = (k + width - 1) / width;
-  parallel_for(0, blocks, [&](std::size_t block) {
-    const std::size_t c0 = block * width, w = std::min(k, c0 + width) - c0;
-    // −K_IB G, subtracted over the boundary columns in order: the same values as Eigen's
-    // −(K_IB G), signed zeros included.
-    std::vector<double> x = huge_page_vector<double>(std::size_t(interior) * w, 0.0);
-    std::vector<double> gb(w);
-    for (Eigen::Index b = 0; b < boundary; ++b) {
-      for (std::size_t c = 0; c < w; ++c) gb[c] = dirichlet(b, c0 + c);
-      for (int q = ib_starts[b]; q < ib_starts[b + 1]; ++q) {
-        double* xi = x.data() + std::size_t(p[ib_rows[q]]) * w;
-        const double kib = ib_values[q];
-        for (std::size_t c = 0; c < w; ++c) xi[c] -= gb[c] * kib;
-      }
-    }
-    for (Eigen::Index j = 0; j < interior; ++j) {  // L y = P b, then y /= D
-      const double* xj = x.data() + std::size_t(j) * w;
-      for (int q = starts[j]; q < starts[j + 1]; ++q) {
-        double* xr = x.data() + std::size_t(rows[q]) * w;
-        const double lij = values[q];
-        for (std::size_t c = 0; c < w; ++c) xr[c] -= lij * xj[c];
-      }
-    }
-    for (Eigen::Index j = 0; j < interior; ++j) {
-      double* xj = x.data() + std::size_t(j) * w;
-      const double inverse = 1.0 / d[j];
-      for (std::size_t c = 0; c < w; ++c) xj[c] *= inverse;
-    }
-    for (Eigen::Index j = interior - 1; j >= 0; --j) {  // Lᵀ z = y
-      double* xj = x.data() + std::size_t(j) * w;
-      for (int q = starts[j]; q < starts[j + 1]; ++q) {
-        const double* xr = x.data() + std::size_t(rows[q]) * w;
-        const double lij = values[q];
-        for (std::size_t c = 0; c < w; ++c) xj[c] -= lij * xr[c];
-      }
-    }
-    for (Eigen::Index i = 0; i < interior; ++i) {  // u = Pᵀ z
-      const double* xi = x.data() + std::size_t(p[i]) * w;
-      T* row = out.data() + std::size_t(s.interior_nodes[i]) * k + c0;
-      for (std::size_t c = 0; c < w; ++c) row[c] = T(xi[c]);
-    }
-  });
+  const std::atomic<bool>* const cancel = s.cancel;
+  auto poll = [cancel](Eigen::Index row) {
+    if (std::size_t(row) % kRowsPerPoll == 0) throw_if_cancelled(cancel);
+  };
+  parallel_for(
+      0, blocks,
+      [&](std::size_t block) {
+        const std::size_t c0 = block * width, w = std::min(k, c0 + width) - c0;
+        // −K_IB G, subtracted over the boundary columns in order: the same values as Eigen's
+        // −(K_IB G), signed zeros included.
+        std::vector<double> x = huge_page_vector<double>(std::size_t(interior) * w, 0.0);
+        std::vector<double> gb(w);
+        for (Eigen::Index b = 0; b < boundary; ++b) {
+          for (std::size_t c = 0; c < w; ++c) gb[c] = dirichlet(b, c0 + c);
+          for (int q = ib_starts[b]; q < ib_starts[b + 1]; ++q) {
+            double* xi = x.data() + std::size_t(p[ib_rows[q]]) * w;
+            const double kib = ib_values[q];
+            for (std::size_t c = 0; c < w; ++c) xi[c] -= gb[c] * kib;
+          }
+        }
+        for (Eigen::Index j = 0; j < interior; ++j) {  // L y = P b, then y /= D
+          poll(j);
+          const double* xj = x.data() + std::size_t(j) * w;
+          for (int q = starts[j]; q < starts[j + 1]; ++q) {
+            double* xr = x.data() + std::size_t(rows[q]) * w;
+            const double lij = values[q];
+            for (std::size_t c = 0; c < w; ++c) xr[c] -= lij * xj[c];
+          }
+        }
+        for (Eigen::Index j = 0; j < interior; ++j) {
+          double* xj = x.data() + std::size_t(j) * w;
+          const double inverse = 1.0 / d[j];
+          for (std::size_t c = 0; c < w; ++c) xj[c] *= inverse;
+        }
+        for (Eigen::Index j = interior - 1; j >= 0; --j) {  // Lᵀ z = y
+          poll(j);
+          double* xj = x.data() + std::size_t(j) * w;
+          for (int q = starts[j]; q < starts[j + 1]; ++q) {
+            const double* xr = x.data() + std::size_t(rows[q]) * w;
+            const double lij = values[q];
+            for (std::size_t c = 0; c < w; ++c) xj[c] -= lij * xr[c];
+          }
+        }
+        for (Eigen::Index i = 0; i < interior; ++i) {  // u = Pᵀ z
+          const double* xi = x.data() + std::size_t(p[i]) * w;
+          T* row = out.data() + std::size_t(s.interior_nodes[i]) * k + c0;
+          for (std::size_t c = 0; c < w; ++c) row[c] = T(xi[c]);
+        }
+      },
+      cancel);
   return out;
 }
 
@@ -241,8 +267,12 @@ std::vector<double> harmonic_coordinates(const RestMesh& mesh, std::size_t cage_
 }
 
 std::vector<float> harmonic_coordinates_float(const RestMesh& mesh, std::size_t cage_size) {
-  const HarmonicSolver solver(mesh, cage_size);
-  return solver.solve_float(identity_values(cage_size), cage_size);
+  return harmonic_coordinates_float(HarmonicSolver(mesh, cage_size));
+}
+
+std::vector<float> harmonic_coordinates_float(const HarmonicSolver& solver) {
+  const std::size_t n = solver.cage_size();
+  return solver.solve_float(identity_values(n), n);
 }
 
 }  // namespace morphox

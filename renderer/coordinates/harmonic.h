@@ -15,9 +15,12 @@
 ///   coordinates h_j(node): 0 ≤ h ≤ 1 (discrete maximum principle: the rest mesh is locally
 ///   Delaunay), Σ_j h_j = 1 and Σ_j h_j v_j = node to solver round-off.
 
+#include <atomic>
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "morphox/vec2.h"
@@ -31,9 +34,16 @@ class HarmonicSolver {
  public:
   /// Assembles K_II and K_IB and factorizes K_II.
   /// - mesh: a cage-interior mesh as above; cage_size: number of cage vertices n ≥ 3.
+  /// - cancel (core/cancel.h): polled while assembling, between the factorization's symbolic
+  ///   and numeric steps (Eigen's, which cannot be stopped), and by every solve, per block of
+  ///   rows; set, they throw Cancelled.
+  /// - on_step: told "harmonic ordering" as the assembly and the fill-reducing ordering start,
+  ///   then "harmonic factorization" as the numeric factorization does (progress display).
   /// Throws std::invalid_argument on inconsistent input (cage_location sizes, edges ≥ n) and
   /// std::runtime_error if the factorization fails (a node with no interior triangle).
-  HarmonicSolver(const RestMesh& mesh, std::size_t cage_size);
+  HarmonicSolver(const RestMesh& mesh, std::size_t cage_size,
+                 const std::atomic<bool>* cancel = nullptr,
+                 const std::function<void(std::string_view)>& on_step = {});
   ~HarmonicSolver();
   HarmonicSolver(HarmonicSolver&&) noexcept;
   HarmonicSolver& operator=(HarmonicSolver&&) noexcept;
@@ -64,5 +74,8 @@ std::vector<double> harmonic_coordinates(const RestMesh& mesh, std::size_t cage_
 
 /// Same, rounded to float (HarmonicSolver::solve_float).
 std::vector<float> harmonic_coordinates_float(const RestMesh& mesh, std::size_t cage_size);
+
+/// The same from a solver already factorized (its cancellation flag applies).
+std::vector<float> harmonic_coordinates_float(const HarmonicSolver& solver);
 
 }  // namespace morphox

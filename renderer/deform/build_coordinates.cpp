@@ -9,6 +9,10 @@ namespace morphox {
 CoordinateTable build_coordinates(std::span<const Vec2> rest_cage, const RestMesh& mesh,
                                   const CoordinateOptions& options,
                                   std::span<const int> vertex_branches) {
+  auto step = [&](std::string_view name) {
+    if (options.on_step) options.on_step(name);
+  };
+  const std::atomic<bool>* const cancel = options.cancel;
   switch (options.method) {
     case CoordinateMethod::harmonic: {
       // The FEM mesh is the render mesh: the solve gives every mesh vertex's coordinates.
@@ -17,8 +21,10 @@ CoordinateTable build_coordinates(std::span<const Vec2> rest_cage, const RestMes
       table.point_count = mesh.vertices.size();
       table.cage_size = rest_cage.size();
       table.points = mesh.vertices;
+      const HarmonicSolver solver(mesh, rest_cage.size(), cancel, options.on_step);
+      step("harmonic solve");
       if (!options.basis) {
-        table.phi = harmonic_coordinates_float(mesh, rest_cage.size());
+        table.phi = harmonic_coordinates_float(solver);
         return table;
       }
       // Boundary data: column 2j (2j + 1) is the x (y) of direction j at every cage vertex.
@@ -33,7 +39,7 @@ CoordinateTable build_coordinates(std::span<const Vec2> rest_cage, const RestMes
         }
       }
       table.basis = basis;
-      if (columns > 0) table.basis_maps = HarmonicSolver(mesh, n).solve_float(values, columns);
+      if (columns > 0) table.basis_maps = solver.solve_float(values, columns);
       return table;
     }
     case CoordinateMethod::green: {
@@ -41,20 +47,23 @@ CoordinateTable build_coordinates(std::span<const Vec2> rest_cage, const RestMes
         throw std::invalid_argument(
             "build_coordinates: green needs one branch per mesh vertex (split_green_branches)");
       }
+      step("coordinates");
       if (options.basis) {
         return build_basis_point_maps(CoordinateMethod::green, *options.basis, rest_cage,
-                                      mesh.vertices, mesh.cage_location, vertex_branches);
+                                      mesh.vertices, mesh.cage_location, vertex_branches, cancel);
       }
       return build_green_point_coordinates(rest_cage, mesh.vertices, mesh.cage_location,
-                                           vertex_branches);
+                                           vertex_branches, cancel);
     }
     case CoordinateMethod::mean_value:
       break;
   }
+  step("coordinates");
   if (options.basis) {
-    return build_basis_point_maps(options.method, *options.basis, rest_cage, mesh.vertices);
+    return build_basis_point_maps(options.method, *options.basis, rest_cage, mesh.vertices, {}, {},
+                                  cancel);
   }
-  return build_point_coordinates(options.method, rest_cage, mesh.vertices);
+  return build_point_coordinates(options.method, rest_cage, mesh.vertices, cancel);
 }
 
 }  // namespace morphox

@@ -2,8 +2,11 @@
 /// The one place a render's coordinate table is built, for every coordinate method: the
 /// coordinates of the rest mesh's vertices against the rest cage.
 
+#include <atomic>
+#include <functional>
 #include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "morphox/settings.h"
@@ -19,6 +22,12 @@ struct CoordinateOptions {
   std::vector<int> green_open_edges;
   /// When set, the table is built in its pose-basis form for this basis (table_pose_basis).
   std::optional<PoseBasis> basis;
+  /// Neither decides the table (nor is part of the cache key): set from any thread to stop the
+  /// build, which then throws Cancelled (core/cancel.h); called on the calling thread as each
+  /// step starts ("coordinates", or "harmonic ordering", "harmonic factorization" and
+  /// "harmonic solve").
+  const std::atomic<bool>* cancel = nullptr;
+  std::function<void(std::string_view)> on_step;
 };
 
 /// Coordinates of every vertex of `mesh` against `rest_cage` (user order), in parallel.

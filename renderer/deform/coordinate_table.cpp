@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/affine_fit.h"
+#include "core/cancel.h"
 #include "core/geometry.h"
 #include "core/parallel.h"
 #include "renderer/coordinates/green.h"
@@ -16,11 +17,43 @@
 #include "renderer/deform/green_map.h"
 
 namespace morphox {
+namespace {
+
+// Points per parallel block when each costs `cage_size` vertex evaluations: at most `most`
+// (the blocks' own grain), fewer for large cages, so that a block stays a few milliseconds
+// (the cancellation flag is polled per block; each point's row is its own, so the blocking
+// does not change any value).
+std::size_t points_per_block(std::size_t cage_size, std::size_t most) {
+  constexpr std::size_t kVertexEvaluations = std::size_t(1) << 18;
+  return std::clamp<std::size_t>(kVertexEvaluations / std::max<std::size_t>(cage_size, 1), 1, most);
+}
+
+// Calls use(p, φ, ψ) with the Green coordinates of every point of its branch at its place
+// (green_branch_coordinates), in parallel blocks polling `cancel`.
+template <typename Use>
+void for_each_green_point(std::span<const Vec2> cage, std::span<const Vec2> points,
+                          std::span<const CageLocation> locations, std::span<const int> branches,
+                          const std::atomic<bool>* cancel, Use&& use) {
+  const std::size_t n = cage.size();
+  parallel_for_blocks(
+      0, points.size(), points_per_block(n, 512),
+      [&](std::size_t begin, std::size_t end) {
+        std::vector<double> phi(n), psi(n);
+        for (std::size_t p = begin; p < end; ++p) {
+          green_branch_coordinates(cage, points[p], locations[p], branches[p], phi, psi);
+          use(p, phi, psi);
+        }
+      },
+      cancel);
+}
+
+}  // namespace
 
 CoordinateTable build_green_point_coordinates(std::span<const Vec2> cage,
                                               std::span<const Vec2> points,
                                               std::span<const CageLocation> locations,
-                                              std::span<const int> branches) {
+                                              std::span<const int> branches,
+                                              const std::atomic<bool>* cancel) {
   if (locations.size() != points.size() || branches.size() != points.size()) {
     throw std::invalid_argument("build_green_point_coordinates: one location and branch per point");
   }
@@ -30,26 +63,25 @@ CoordinateTable build_green_point_coordinates(std::span<const Vec2> cage,
   table.cage_size = cage.size();
   table.points.assign(points.begin(), points.end());
   const std::size_t n = cage.size();
-  table.phi.assign(points.size() * n, 0.0f);
-  table.psi.assign(points.size() * n, 0.0f);
+  fill_polled(table.phi, points.size() * n, 0.0f, cancel);
+  fill_polled(table.psi, points.size() * n, 0.0f, cancel);
   table.green_branches.assign(branches.begin(), branches.end());
-  parallel_for_blocks(0, points.size(), 512, [&](std::size_t begin, std::size_t end) {
-    std::vector<double> phi(n), psi(n);
-    for (std::size_t p = begin; p < end; ++p) {
-      green_branch_coordinates(cage, points[p], locations[p], branches[p], phi, psi);
-      std::copy(phi.begin(), phi.end(), table.phi.begin() + std::ptrdiff_t(p * n));
-      std::copy(psi.begin(), psi.end(), table.psi.begin() + std::ptrdiff_t(p * n));
-    }
-  });
+  for_each_green_point(
+      cage, points, locations, branches, cancel,
+      [&](std::size_t p, const std::vector<double>& phi, const std::vector<double>& psi) {
+        std::copy(phi.begin(), phi.end(), table.phi.begin() + std::ptrdiff_t(p * n));
+        std::copy(psi.begin(), psi.end(), table.psi.begin() + std::ptrdiff_t(p * n));
+      });
   return table;
 }
 
 CoordinateTable build_point_coordinates(CoordinateMethod method, std::span<const Vec2> cage,
-                                        std::span<const Vec2> points) {
+                                        std::span<const Vec2> points,
+                                        const std::atomic<bool>* cancel) {
   if (method == CoordinateMethod::green) {
     const std::vector<CageLocation> locations(points.size());
     const std::vector<int> branches(points.size(), kGreenInterior);
-    return build_green_point_coordinates(cage, points, locations, branches);
+    return build_green_point_coordinates(cage, points, locations, branches, cancel);
   }
   if (method != CoordinateMethod::mean_value) {
     throw std::invalid_argument(
@@ -60,15 +92,18 @@ CoordinateTable build_point_coordinates(CoordinateMethod method, std::span<const
   table.point_count = points.size();
   table.cage_size = cage.size();
   table.points.assign(points.begin(), points.end());
-  table.phi.assign(points.size() * cage.size(), 0.0f);
+  fill_polled(table.phi, points.size() * cage.size(), 0.0f, cancel);
   const std::size_t n = cage.size();
-  parallel_for_blocks(0, points.size(), 1024, [&](std::size_t begin, std::size_t end) {
-    std::vector<double> c(n);
-    for (std::size_t p = begin; p < end; ++p) {
-      mean_value_coordinates(cage, points[p], c);
-      std::copy(c.begin(), c.end(), table.phi.begin() + std::ptrdiff_t(p * n));
-    }
-  });
+  parallel_for_blocks(
+      0, points.size(), points_per_block(n, 1024),
+      [&](std::size_t begin, std::size_t end) {
+        std::vector<double> c(n);
+        for (std::size_t p = begin; p < end; ++p) {
+          mean_value_coordinates(cage, points[p], c);
+          std::copy(c.begin(), c.end(), table.phi.begin() + std::ptrdiff_t(p * n));
+        }
+      },
+      cancel);
   return table;
 }
 
@@ -145,7 +180,8 @@ std::vector<Vec2> green_normal_displacement(std::span<const Vec2> rest, std::spa
 // s_j scaling its largest vertex move to 1 px, so the expansion's bound (kRelativeError × the
 // largest displacement) is 10⁻⁶ of the direction's own scale.
 void fill_mean_value_basis_maps(const PoseBasis& basis, std::span<const Vec2> cage,
-                                std::span<const Vec2> points, std::vector<float>& maps) {
+                                std::span<const Vec2> points, std::vector<float>& maps,
+                                const std::atomic<bool>* cancel) {
   const std::size_t n = cage.size(), d = basis.dimension();
   std::vector<std::vector<Vec2>> poses(d, std::vector<Vec2>(cage.begin(), cage.end()));
   std::vector<double> scale(d, 1.0);
@@ -159,17 +195,20 @@ void fill_mean_value_basis_maps(const PoseBasis& basis, std::span<const Vec2> ca
   }
   const Box2 box = bounding_box(points);
   const MeanValueMaps field(cage, poses, box.lo, box.hi);
-  parallel_for_blocks(0, points.size(), 512, [&](std::size_t begin, std::size_t end) {
-    std::vector<double> values(2 * d);
-    for (std::size_t p = begin; p < end; ++p) {
-      field.evaluate(points[p], values);
-      float* out = maps.data() + p * 2 * d;
-      for (std::size_t j = 0; j < d; ++j) {
-        out[2 * j] = float((values[2 * j] - points[p].x) / scale[j]);
-        out[2 * j + 1] = float((values[2 * j + 1] - points[p].y) / scale[j]);
-      }
-    }
-  });
+  parallel_for_blocks(
+      0, points.size(), points_per_block(n, 512),
+      [&](std::size_t begin, std::size_t end) {
+        std::vector<double> values(2 * d);
+        for (std::size_t p = begin; p < end; ++p) {
+          field.evaluate(points[p], values);
+          float* out = maps.data() + p * 2 * d;
+          for (std::size_t j = 0; j < d; ++j) {
+            out[2 * j] = float((values[2 * j] - points[p].x) / scale[j]);
+            out[2 * j + 1] = float((values[2 * j + 1] - points[p].y) / scale[j]);
+          }
+        }
+      },
+      cancel);
 }
 
 }  // namespace
@@ -177,7 +216,8 @@ void fill_mean_value_basis_maps(const PoseBasis& basis, std::span<const Vec2> ca
 CoordinateTable build_basis_point_maps(CoordinateMethod method, const PoseBasis& basis,
                                        std::span<const Vec2> cage, std::span<const Vec2> points,
                                        std::span<const CageLocation> locations,
-                                       std::span<const int> branches) {
+                                       std::span<const int> branches,
+                                       const std::atomic<bool>* cancel) {
   const bool green = method == CoordinateMethod::green;
   if (method == CoordinateMethod::harmonic || basis.cage_size != cage.size() ||
       (green && (locations.size() != points.size() || branches.size() != points.size()))) {
@@ -191,11 +231,11 @@ CoordinateTable build_basis_point_maps(CoordinateMethod method, const PoseBasis&
   table.points.assign(points.begin(), points.end());
   if (green) table.green_branches.assign(branches.begin(), branches.end());
   table.basis = basis;
-  table.basis_maps.assign(points.size() * 2 * d, 0.0f);
+  fill_polled(table.basis_maps, points.size() * 2 * d, 0.0f, cancel);
   // A rest-only (or affine-only) timeline has no direction: nothing to evaluate.
   if (d == 0 || points.empty()) return table;
   if (!green) {
-    fill_mean_value_basis_maps(basis, cage, points, table.basis_maps);
+    fill_mean_value_basis_maps(basis, cage, points, table.basis_maps, cancel);
     return table;
   }
   // Green's normal term per direction, once.
@@ -203,27 +243,25 @@ CoordinateTable build_basis_point_maps(CoordinateMethod method, const PoseBasis&
   for (std::size_t j = 0; j < d; ++j) {
     normal_moves.push_back(green_normal_displacement(cage, basis.direction(j)));
   }
-  parallel_for_blocks(0, points.size(), 512, [&](std::size_t begin, std::size_t end) {
-    std::vector<double> phi(n), psi(n);
-    for (std::size_t p = begin; p < end; ++p) {
-      green_branch_coordinates(cage, points[p], locations[p], branches[p], phi, psi);
-      float* out = table.basis_maps.data() + p * 2 * d;
-      for (std::size_t j = 0; j < d; ++j) {
-        const std::span<const double> q = basis.direction(j);
-        double x = 0.0, y = 0.0;
-        for (std::size_t i = 0; i < n; ++i) {
-          x += phi[i] * q[2 * i];
-          y += phi[i] * q[2 * i + 1];
+  for_each_green_point(
+      cage, points, locations, branches, cancel,
+      [&](std::size_t p, const std::vector<double>& phi, const std::vector<double>& psi) {
+        float* out = table.basis_maps.data() + p * 2 * d;
+        for (std::size_t j = 0; j < d; ++j) {
+          const std::span<const double> q = basis.direction(j);
+          double x = 0.0, y = 0.0;
+          for (std::size_t i = 0; i < n; ++i) {
+            x += phi[i] * q[2 * i];
+            y += phi[i] * q[2 * i + 1];
+          }
+          for (std::size_t k = 0; k < n; ++k) {
+            x += psi[k] * normal_moves[j][k].x;
+            y += psi[k] * normal_moves[j][k].y;
+          }
+          out[2 * j] = float(x);
+          out[2 * j + 1] = float(y);
         }
-        for (std::size_t k = 0; k < n; ++k) {
-          x += psi[k] * normal_moves[j][k].x;
-          y += psi[k] * normal_moves[j][k].y;
-        }
-        out[2 * j] = float(x);
-        out[2 * j + 1] = float(y);
-      }
-    }
-  });
+      });
   return table;
 }
 

@@ -2,14 +2,15 @@
 /// Coordinates of a fixed set of points (the rest mesh's vertices) against the rest cage,
 /// computed once per render, and their use per frame: deformed point = table × pose.
 
+#include <atomic>
 #include <cstddef>
 #include <optional>
 #include <span>
 #include <vector>
 
+#include "morphox/settings.h"
 #include "renderer/deform/pose_basis.h"
 #include "renderer/mesh/rest_mesh.h"
-#include "morphox/settings.h"
 
 namespace morphox {
 
@@ -57,9 +58,11 @@ std::size_t coordinate_table_bytes(CoordinateMethod method, std::size_t points,
                                    std::size_t cage_size, const PoseBasis* basis = nullptr);
 
 /// Mean-value (or raw Green: φ and ψ) coordinates of every point against `cage` (user order),
-/// in parallel.
+/// in parallel. The builders here throw Cancelled once `cancel` (core/cancel.h) is set, polled
+/// per block of points of a few milliseconds' work whatever the cage size.
 CoordinateTable build_point_coordinates(CoordinateMethod method, std::span<const Vec2> cage,
-                                        std::span<const Vec2> points);
+                                        std::span<const Vec2> points,
+                                        const std::atomic<bool>* cancel = nullptr);
 
 /// Green coordinates of the partial-cage map (green_map.h) for mesh vertices, in parallel:
 /// point p uses branch branches[p] (kGreenInterior, an open edge, or kGreenNotDrawn: zeros) and
@@ -68,7 +71,8 @@ CoordinateTable build_point_coordinates(CoordinateMethod method, std::span<const
 CoordinateTable build_green_point_coordinates(std::span<const Vec2> cage,
                                               std::span<const Vec2> points,
                                               std::span<const CageLocation> locations,
-                                              std::span<const int> branches);
+                                              std::span<const int> branches,
+                                              const std::atomic<bool>* cancel = nullptr);
 
 /// The pose-basis table of mean value (or Green, with `locations` and `branches` as for
 /// build_green_point_coordinates) coordinates at `points`, in parallel: Green evaluates each
@@ -77,7 +81,8 @@ CoordinateTable build_green_point_coordinates(std::span<const Vec2> cage,
 CoordinateTable build_basis_point_maps(CoordinateMethod method, const PoseBasis& basis,
                                        std::span<const Vec2> cage, std::span<const Vec2> points,
                                        std::span<const CageLocation> locations = {},
-                                       std::span<const int> branches = {});
+                                       std::span<const int> branches = {},
+                                       const std::atomic<bool>* cancel = nullptr);
 
 /// Whether deform_points can give `pose`: always for the coordinate form, inside the basis's
 /// span for the pose-basis form.

@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <map>
 #include <utility>
 
+#include "core/cancel.h"
 #include "core/parallel.h"
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/mesh/triangle_locator.h"
@@ -275,6 +277,22 @@ TEST(Harmonic, RejectsBadInput) {
   EXPECT_THROW(solver.solve(std::vector<double>(3), 1), std::invalid_argument);
   mesh.cage_location.pop_back();
   EXPECT_THROW(HarmonicSolver(mesh, cage.size()), std::invalid_argument);
+}
+
+// HarmonicSolver polls its cancellation flag while it assembles and factorizes and in every
+// solve: set, they throw Cancelled; unset, the solves are those of a solver without a flag.
+TEST(Harmonic, ACancelFlagStopsTheFactorizationAndTheSolves) {
+  const Cage cage = scaled(kP7, 100.0);
+  const RestMesh mesh = interior_mesh(cage, 8.0);
+  const std::size_t n = cage.size();
+  std::atomic<bool> cancel{true};
+  EXPECT_THROW(HarmonicSolver(mesh, n, &cancel), Cancelled);
+  cancel = false;
+  const HarmonicSolver solver(mesh, n, &cancel);
+  const std::vector<float> plain = harmonic_coordinates_float(mesh, n);
+  EXPECT_EQ(harmonic_coordinates_float(solver), plain);
+  cancel = true;
+  EXPECT_THROW(harmonic_coordinates_float(solver), Cancelled);
 }
 
 }  // namespace

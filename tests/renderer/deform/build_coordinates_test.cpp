@@ -5,9 +5,15 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <string>
+#include <string_view>
+#include <vector>
 
+#include "core/cancel.h"
 #include "renderer/deform/green_map.h"
+#include "renderer/deform/pose_basis.h"
 #include "renderer/render/prepare.h"
 #include "tests/test_support.h"
 
@@ -107,6 +113,43 @@ TEST(BuildCoordinates, GreenTakesTheMeshSplitPerBranch) {
   EXPECT_EQ(table.psi, direct.psi);
   // Green coordinates reproduce the identity inside the cage and beyond the open edges.
   EXPECT_LT(rest_pose_error(table, scene.cage, mesh.vertices), 1e-6);
+}
+
+// Every method's table polls CoordinateOptions::cancel: set, the build throws Cancelled instead
+// of returning a table (the coordinate form and the pose-basis form alike), and the steps it
+// announces name what runs: the per-point evaluation, or the harmonic factorization and solve.
+TEST(BuildCoordinates, ACancelFlagStopsEveryMethodAndTheStepsAreNamed) {
+  for (const CoordinateMethod method :
+       {CoordinateMethod::mean_value, CoordinateMethod::green, CoordinateMethod::harmonic}) {
+    SCOPED_TRACE(int(method));
+    const Scene scene = scene_for(method);
+    RestMesh mesh = build_rest_mesh(scene.cage, mesh_options_for(scene, 96, 72));
+    const std::vector<int> branches = method == CoordinateMethod::green
+                                          ? split_green_branches(mesh, scene.cage, {})
+                                          : std::vector<int>{};
+    // A basis of one direction (a vertex moved right), for the pose-basis form.
+    Pose moved = scene.cage;
+    moved[2].x += 5.0;
+    for (const bool basis : {false, true}) {
+      CoordinateOptions options = options_of(scene);
+      if (basis) {
+        options.basis =
+            pose_basis(scene.cage, std::vector<Pose>{moved}, method != CoordinateMethod::green);
+      }
+      std::vector<std::string> steps;
+      options.on_step = [&](std::string_view step) { steps.emplace_back(step); };
+      build_coordinates(scene.cage, mesh, options, branches);
+      const std::vector<std::string> expected =
+          method == CoordinateMethod::harmonic
+              ? std::vector<std::string>{"harmonic ordering", "harmonic factorization",
+                                         "harmonic solve"}
+              : std::vector<std::string>{"coordinates"};
+      EXPECT_EQ(steps, expected);
+      std::atomic<bool> cancel{true};
+      options.cancel = &cancel;
+      EXPECT_THROW(build_coordinates(scene.cage, mesh, options, branches), Cancelled) << basis;
+    }
+  }
 }
 
 }  // namespace
