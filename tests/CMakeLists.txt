@@ -10,6 +10,11 @@
 add_library(morphox_test_support INTERFACE)
 # libzip: tests/layered_files.h writes OpenRaster files.
 target_link_libraries(morphox_test_support INTERFACE morphox_public GTest::gtest PkgConfig::LIBZIP)
+# What tests/test_support.h's kSanitized says: timings of an instrumented build (and of the
+# instrumented morphox the CLI tests run) say nothing about a release build's.
+if(MORPHOX_SANITIZE)
+  target_compile_definitions(morphox_test_support INTERFACE MORPHOX_SANITIZED=1)
+endif()
 
 function(morphox_add_test_layer target)
   cmake_parse_arguments(PARSE_ARGV 1 arg "READS_FILES" "FOLDER" "LINK;SOURCES")

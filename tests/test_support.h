@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -16,6 +17,15 @@
 #include "morphox/scene.h"
 
 namespace morphox::testing {
+
+/// True when the suite is built with sanitizers (-DMORPHOX_SANITIZE, the sanitized_suite CTest
+/// entry), which also instrument the morphox the CLI tests run: tests skip assertions on how
+/// long something takes there, and keep every other.
+#ifdef MORPHOX_SANITIZED
+inline constexpr bool kSanitized = true;
+#else
+inline constexpr bool kSanitized = false;
+#endif
 
 /// A smooth, non-symmetric test image with varying alpha (linear, premultiplied).
 inline Image pattern_image(int width, int height) {
@@ -76,6 +86,17 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+/// The names in folder `dir`, sorted (none if it does not exist).
+inline std::vector<std::string> files_in(const std::filesystem::path& dir) {
+  std::vector<std::string> names;
+  if (!std::filesystem::exists(dir)) return names;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    names.push_back(e.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
 
 inline double max_abs_difference(const Image& a, const Image& b) {
   double m = 0.0;

@@ -1,6 +1,7 @@
 #include "renderer/cache/coordinate_cache.h"
 
 #include "core/cache_file.h"
+#include "core/cancel.h"
 #include "renderer/deform/green_map.h"
 #include "renderer/deform/pose_basis.h"
 
@@ -56,8 +57,16 @@ std::string key_inputs(const CoordinateCacheKey& key) {
   return std::move(w.bytes());
 }
 
-std::string payload(const RestMesh& mesh, const CoordinateTable& table) {
-  ByteWriter w;
+std::string payload(const RestMesh& mesh, const CoordinateTable& table,
+                    const std::atomic<bool>* cancel) {
+  ByteWriter w(cancel);
+  // Every vector with its u64 length; CageLocation as i32 + f64.
+  w.reserve(128 + mesh.vertices.size() * sizeof(Vec2) +
+            mesh.triangles.size() * (sizeof(mesh.triangles[0]) + 1) +
+            mesh.cage_location.size() * 12 +
+            (table.phi.size() + table.psi.size() + table.basis_maps.size()) * sizeof(float) +
+            table.green_branches.size() * 4 +
+            (table.basis ? table.basis->directions.size() * sizeof(double) : 0));
   w.put_vector(mesh.vertices);
   w.put_vector(mesh.triangles);
   // Field by field: CageLocation has padding, whose bytes would make equal entries differ.
@@ -84,8 +93,9 @@ std::string payload(const RestMesh& mesh, const CoordinateTable& table) {
   return std::move(w.bytes());
 }
 
-bool read_payload(std::string_view bytes, RestMesh& mesh, CoordinateTable& table) {
-  ByteReader r(bytes);
+bool read_payload(std::string_view bytes, RestMesh& mesh, CoordinateTable& table,
+                  const std::atomic<bool>* cancel) {
+  ByteReader r(bytes, cancel);
   std::vector<std::uint8_t> inside;
   std::int32_t method = 0;
   std::uint64_t points = 0, cage_size = 0;
@@ -152,7 +162,8 @@ bool read_payload(std::string_view bytes, RestMesh& mesh, CoordinateTable& table
 // belongs to the key's method and cage, every vertex and coordinate is finite, and every
 // index stays in bounds. An entry failing this is corrupt (written by a faulty program, or
 // altered with its checksum recomputed).
-bool fits_key(const CoordinateCacheKey& key, const RestMesh& mesh, const CoordinateTable& table) {
+bool fits_key(const CoordinateCacheKey& key, const RestMesh& mesh, const CoordinateTable& table,
+              const std::atomic<bool>* cancel) {
   const std::span<const Vec2> cage = key.rest_cage;
   const std::size_t n = cage.size();
   if (table.method != key.coordinates->method || table.cage_size != n || mesh.vertices.size() < n ||
@@ -179,9 +190,12 @@ bool fits_key(const CoordinateCacheKey& key, const RestMesh& mesh, const Coordin
                 table.basis->directions != basis->directions)) {
     return false;
   }
+  // Polled per few million values: a table can hold a billion.
+  constexpr std::size_t kPollValues = std::size_t(1) << 22;
   for (const std::vector<float>* values : {&table.phi, &table.psi, &table.basis_maps}) {
-    for (float v : *values) {
-      if (!std::isfinite(v)) return false;
+    for (std::size_t k = 0; k < values->size(); ++k) {
+      if (k % kPollValues == 0) throw_if_cancelled(cancel);
+      if (!std::isfinite((*values)[k])) return false;
     }
   }
   if (table.basis) {
@@ -217,25 +231,28 @@ std::string coordinate_cache_file_name(const CoordinateCacheKey& key) {
 }
 
 bool load_cached_coordinates(CoordinateCache& cache, const CoordinateCacheKey& key_of_scene,
-                             RestMesh& mesh, CoordinateTable& table) {
+                             RestMesh& mesh, CoordinateTable& table,
+                             const std::atomic<bool>* cancel) {
   const fs::path file = fs::path(cache.dir) / coordinate_cache_file_name(key_of_scene);
   std::string bytes;
-  cache.lookup = read_cache_file(file, bytes);
+  cache.lookup = read_cache_file(file, bytes, cancel);
   if (cache.lookup != CacheLookup::hit) return false;
-  cache.lookup = read_coordinate_cache_entry(bytes, key_of_scene, mesh, table);
+  cache.lookup = read_coordinate_cache_entry(bytes, key_of_scene, mesh, table, cancel);
   return cache.lookup == CacheLookup::hit;
 }
 
 CacheLookup read_coordinate_cache_entry(std::string_view file_bytes,
                                         const CoordinateCacheKey& key_of_scene, RestMesh& mesh,
-                                        CoordinateTable& table) {
+                                        CoordinateTable& table, const std::atomic<bool>* cancel) {
   std::string_view body;
-  const CacheLookup lookup = parse_cache_entry(file_bytes, kFormat, key_inputs(key_of_scene), body);
+  const CacheLookup lookup =
+      parse_cache_entry(file_bytes, kFormat, key_inputs(key_of_scene), body, cancel);
   if (lookup != CacheLookup::hit) return lookup;
   RestMesh loaded_mesh;
   CoordinateTable loaded_table;
-  if (!read_payload(body, loaded_mesh, loaded_table) ||
-      !fits_key(key_of_scene, loaded_mesh, loaded_table)) {
+  throw_if_cancelled(cancel);
+  if (!read_payload(body, loaded_mesh, loaded_table, cancel) ||
+      !fits_key(key_of_scene, loaded_mesh, loaded_table, cancel)) {
     return CacheLookup::corrupt;
   }
   mesh = std::move(loaded_mesh);
@@ -244,13 +261,18 @@ CacheLookup read_coordinate_cache_entry(std::string_view file_bytes,
 }
 
 void store_cached_coordinates(CoordinateCache& cache, const CoordinateCacheKey& key,
-                              const RestMesh& mesh, const CoordinateTable& table) {
+                              const RestMesh& mesh, const CoordinateTable& table,
+                              const std::atomic<bool>* cancel) {
   cache.stored = false;
   try {
     const fs::path file = fs::path(cache.dir) / coordinate_cache_file_name(key);
-    cache.store_error =
-        write_cache_entry(file, cache_entry_bytes(kFormat, key_inputs(key), payload(mesh, table)));
+    throw_if_cancelled(cancel);
+    const std::string entry =
+        cache_entry_bytes(kFormat, key_inputs(key), payload(mesh, table, cancel), cancel);
+    cache.store_error = write_cache_entry(file, entry, cancel);
     cache.stored = cache.store_error.empty();
+  } catch (const Cancelled&) {
+    throw;                             // not a failure of the cache: the caller stops
   } catch (const std::exception& e) {  // e.g. no memory for the entry's bytes: skip the store
     cache.store_error = "cannot store an entry in '" + cache.dir + "': " + e.what();
   }

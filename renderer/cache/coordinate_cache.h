@@ -10,6 +10,7 @@
 /// ignored and rebuilt. Files are written to a temp name in the folder and renamed into place,
 /// so concurrent writers on many nodes never expose a partial file.
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 
@@ -53,19 +54,24 @@ struct CoordinateCacheKey {
 std::string coordinate_cache_file_name(const CoordinateCacheKey& key);
 
 /// Loads mesh and table if `cache.dir` holds a valid entry; sets cache.lookup. Never throws
-/// for a bad entry (it is reported as mismatch or corrupt and the caller rebuilds).
+/// for a bad entry (it is reported as mismatch or corrupt and the caller rebuilds). Throws
+/// Cancelled once `cancel` (core/cancel.h) is set, polled every few megabytes read or checked.
 bool load_cached_coordinates(CoordinateCache& cache, const CoordinateCacheKey& key, RestMesh& mesh,
-                             CoordinateTable& table);
+                             CoordinateTable& table, const std::atomic<bool>* cancel = nullptr);
 
 /// What load_cached_coordinates makes of an entry file's bytes for `key`: hit (mesh and table
 /// set), mismatch or corrupt (both left alone). It reads the file and calls this; the fuzz
 /// target tools/fuzz/fuzz_coordinate_cache.cpp gives it bytes.
 CacheLookup read_coordinate_cache_entry(std::string_view file_bytes, const CoordinateCacheKey& key,
-                                        RestMesh& mesh, CoordinateTable& table);
+                                        RestMesh& mesh, CoordinateTable& table,
+                                        const std::atomic<bool>* cancel = nullptr);
 
 /// Writes the entry atomically (temp file + rename). Failures are recorded in
 /// cache.store_error, not thrown: a render never fails because its cache could not be written.
+/// Once `cancel` is set it throws Cancelled, the temp file removed: the folder then holds the
+/// entries it held before, each whole.
 void store_cached_coordinates(CoordinateCache& cache, const CoordinateCacheKey& key,
-                              const RestMesh& mesh, const CoordinateTable& table);
+                              const RestMesh& mesh, const CoordinateTable& table,
+                              const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace morphox

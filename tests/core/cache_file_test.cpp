@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -100,6 +101,47 @@ TEST(CacheFile, AWriteThatCannotHappenSaysWhyAndLeavesNothing) {
   std::size_t files = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path() / "taken")) ++files;
   EXPECT_EQ(files, 1u);
+}
+
+// An entry is megabytes to gigabytes: writing, reading and hashing it poll the cancellation
+// flag. Set, each stops with Cancelled; a write leaves neither the entry nor its temp file,
+// and the entry already there stays whole.
+TEST(CacheFile, ACancelledWriteOrReadStopsAndLeavesTheFolderAsItWas) {
+  testing::TempDir dir;
+  const fs::path file = dir.path() / "entry.bin";
+  const std::string payload(3 * kCachePollBytes, 'p');
+  const std::string entry = cache_entry_bytes(kTest, "key", payload);
+  ASSERT_EQ(write_cache_entry(file, entry), "");
+  std::atomic<bool> cancel{true};
+  EXPECT_THROW(cache_entry_bytes(kTest, "key", payload, &cancel), Cancelled);
+  EXPECT_THROW(fnv1a(payload, kFnv1aBasis, &cancel), Cancelled);
+  const std::string other = cache_entry_bytes(kTest, "key", std::string(payload.size(), 'q'));
+  EXPECT_THROW(write_cache_entry(file, other, &cancel), Cancelled);
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir.path())) {
+    names.push_back(e.path().filename().string());
+  }
+  EXPECT_EQ(names, std::vector<std::string>{"entry.bin"});
+  EXPECT_EQ(read_bytes(file), entry);
+  std::string bytes;
+  std::string_view body;
+  EXPECT_THROW(read_cache_entry(file, kTest, "key", bytes, body, &cancel), Cancelled);
+  // Unset, the same calls do their work.
+  cancel = false;
+  EXPECT_EQ(read_cache_entry(file, kTest, "key", bytes, body, &cancel), CacheLookup::hit);
+  EXPECT_EQ(body, payload);
+  std::vector<float> values(kCachePollBytes, 1.5f);  // 4 pieces of kCachePollBytes
+  ByteWriter w(&cancel);
+  w.put_vector(values);
+  std::vector<float> back;
+  ByteReader r(w.bytes(), &cancel);
+  ASSERT_TRUE(r.get_vector(back));
+  EXPECT_EQ(back, values);
+  cancel = true;
+  ByteReader cancelled(w.bytes(), &cancel);
+  EXPECT_THROW(cancelled.get_vector(back), Cancelled);
+  ByteWriter stopped(&cancel);
+  EXPECT_THROW(stopped.put_vector(values), Cancelled);
 }
 
 }  // namespace

@@ -82,17 +82,6 @@ inline void read_output(int fd, std::string& out, bool first_line) {
   }
 }
 
-/// The names in folder `dir`, sorted (none if it does not exist).
-inline std::vector<std::string> files_in(const std::filesystem::path& dir) {
-  std::vector<std::string> names;
-  if (!std::filesystem::exists(dir)) return names;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    names.push_back(e.path().filename().string());
-  }
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
 inline std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);

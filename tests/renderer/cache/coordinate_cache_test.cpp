@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <string_view>
 
 #include <cstring>
 #include <filesystem>
@@ -100,6 +102,43 @@ TEST(CoordinateCache, MissStoresAndTheNextPrepareHitsWithIdenticalData) {
   EXPECT_EQ(second.lookup, CacheLookup::hit);
   EXPECT_FALSE(second.stored);
   expect_same(built, loaded);
+}
+
+// A prepare cancelled while it stores its entry leaves the folder as it was (no entry, no temp
+// file), and one cancelled while loading stops in the load: the entry is never left partial
+// under its name, and the next prepare stores and hits as usual.
+TEST(CoordinateCache, CancellingWhileStoringOrLoadingLeavesTheCacheValid) {
+  TempDir dir;
+  const Scene scene = cached_scene();
+  std::atomic<bool> cancel{false};
+  CoordinateCache cache;
+  cache.dir = dir.file("cache");
+  PrepareControl control;
+  control.cache = &cache;
+  control.cancel = &cancel;
+  control.on_step = [&](std::string_view step) {
+    if (step == "coordinate cache store") cancel = true;
+  };
+  EXPECT_THROW(prepare_scene(scene, testing::pattern_image(48, 40), control), Cancelled);
+  EXPECT_TRUE(testing::files_in(dir.path() / "cache").empty());
+
+  cancel = false;
+  control.on_step = {};
+  const PreparedScene stored = prepare_scene(scene, testing::pattern_image(48, 40), control);
+  EXPECT_TRUE(cache.stored) << cache.store_error;
+  const std::filesystem::path entry = only_entry(dir);
+  const std::string bytes = read_bytes(entry);
+  cancel = true;
+  const RenderPlan plan = plan_render(scene, {48, 40}, 0);
+  RestMesh mesh;
+  CoordinateTable table;
+  EXPECT_THROW(load_cached_coordinates(cache, plan.cache_key(), mesh, table, &cancel), Cancelled);
+  EXPECT_TRUE(mesh.vertices.empty());
+  EXPECT_EQ(read_bytes(entry), bytes);
+  cancel = false;
+  const PreparedScene loaded = prepare_scene(scene, testing::pattern_image(48, 40), control);
+  EXPECT_EQ(cache.lookup, CacheLookup::hit);
+  expect_same(stored, loaded);
 }
 
 TEST(CoordinateCache, KeyCoversEverythingThatShapesTheMeshAndTable) {
