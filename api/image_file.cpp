@@ -4,22 +4,24 @@
 
 namespace morphox {
 
-Image read_image(const std::filesystem::path& path, const std::string& colour_space) {
-  return read_source_image(path.string(), colour_space);
-}
-
-AlphaPlane read_alpha(const std::filesystem::path& path, const std::string& colour_space) {
-  return read_source_alpha(path.string(), colour_space);
-}
-
 Image read_image(const std::filesystem::path& path, const std::string& colour_space,
-                 const std::string& layer) {
-  return read_source_image(path.string(), colour_space, layer);
+                 const std::atomic<bool>* cancel) {
+  return read_source_image(path.string(), colour_space, "", cancel);
 }
 
 AlphaPlane read_alpha(const std::filesystem::path& path, const std::string& colour_space,
-                      const std::string& layer) {
-  return read_source_alpha(path.string(), colour_space, layer);
+                      const std::atomic<bool>* cancel) {
+  return read_source_alpha(path.string(), colour_space, "", cancel);
+}
+
+Image read_image(const std::filesystem::path& path, const std::string& colour_space,
+                 const std::string& layer, const std::atomic<bool>* cancel) {
+  return read_source_image(path.string(), colour_space, layer, cancel);
+}
+
+AlphaPlane read_alpha(const std::filesystem::path& path, const std::string& colour_space,
+                      const std::string& layer, const std::atomic<bool>* cancel) {
+  return read_source_alpha(path.string(), colour_space, layer, cancel);
 }
 
 void write_frame(const Image& image, const std::filesystem::path& path,

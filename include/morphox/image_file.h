@@ -1,6 +1,7 @@
 #pragma once
 /// Reading images and writing frames.
 
+#include <atomic>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -31,16 +32,20 @@ struct FrameWriteSettings {
 /// to linear light and premultiplied RGBA (grey expanded, missing alpha = 1). colour_space: the
 /// space of the file's values (an OIIO built-in name such as sRGB, linear, Rec709, Gamma2.2, or
 /// with $OCIO set a name of that config); empty = the file's own tag, else sRGB for integer
-/// files and linear for float ones. Throws ImageIoError.
+/// files and linear for float ones. Throws ImageIoError, and Cancelled once `cancel` is set
+/// (PNG and EXR are decoded a few dozen rows at a time; other formats are read whole first).
 MORPHOX_API Image read_image(const std::filesystem::path& path,
-                             const std::string& colour_space = "");
+                             const std::string& colour_space = "",
+                             const std::atomic<bool>* cancel = nullptr);
 
 /// The alpha channel of read_image(path, colour_space) alone: the same values and the same
 /// errors, in a quarter of the memory (4 bytes a pixel). PNG and EXR files are read without
 /// their colour channels (a PNG a row at a time, so that an 8192² file needs its 256 MiB alpha
-/// plane and a row); other formats are read whole and their alpha kept. Throws ImageIoError.
+/// plane and a row); other formats are read whole and their alpha kept. Throws ImageIoError,
+/// and Cancelled as read_image does.
 MORPHOX_API AlphaPlane read_alpha(const std::filesystem::path& path,
-                                  const std::string& colour_space = "");
+                                  const std::string& colour_space = "",
+                                  const std::atomic<bool>* cancel = nullptr);
 
 /// One layer of a layered image file (read_image_layers).
 struct ImageLayerInfo {
@@ -84,13 +89,14 @@ MORPHOX_API std::optional<LayeredImageInfo> read_image_layers(const std::filesys
 /// masks are not applied). Throws ImageIoError when `path` is not a layered file, has no layer
 /// of that name (the message lists those it has) or two, or the layer has no pixels. An empty
 /// `layer` is read_image(path, colour_space): a PSD's flattened composite; an OpenRaster file,
-/// which has none to read, is refused.
+/// which has none to read, is refused. A layer is read whole, then `cancel` checked.
 MORPHOX_API Image read_image(const std::filesystem::path& path, const std::string& colour_space,
-                             const std::string& layer);
+                             const std::string& layer, const std::atomic<bool>* cancel = nullptr);
 
 /// read_alpha for one layer of a layered image file, as read_image(path, colour_space, layer).
 MORPHOX_API AlphaPlane read_alpha(const std::filesystem::path& path,
-                                  const std::string& colour_space, const std::string& layer);
+                                  const std::string& colour_space, const std::string& layer,
+                                  const std::atomic<bool>* cancel = nullptr);
 
 /// Writes `image` (linear, premultiplied) to `path`, whose extension picks the format: .png,
 /// .tif and .jpg sRGB with straight alpha at settings.depth (8 or 16 bits; .jpg 8), .exr linear

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <vector>
 
+#include "core/cancel.h"
 #include "core/output_format.h"
 #include "renderer/image/display_encoding.h"
 #include "renderer/image/exr_file.h"
@@ -84,7 +85,8 @@ bool exr_direct(const std::string& requested) {
 
 // The PNG's samples as read_source_image gives them; nothing for a text chunk naming an
 // OpenColorIO space.
-std::optional<Image> png_source(const PngPixels& png, const std::string& requested) {
+std::optional<Image> png_source(const PngPixels& png, const std::string& requested,
+                                const std::atomic<bool>* cancel) {
   const std::optional<TransferFunction> transfer = png_transfer(png, requested);
   if (!transfer) return std::nullopt;
   const int n = png.channels;
@@ -92,7 +94,10 @@ std::optional<Image> png_source(const PngPixels& png, const std::string& request
   const int alpha = (n == 2 || n == 4) ? n - 1 : -1;
   Image image = Image::uninitialised(png.width, png.height);
   const std::size_t pixels = std::size_t(png.width) * std::size_t(png.height);
+  // Linearising costs a power per sample: polled per few rows' worth of pixels.
+  constexpr std::size_t kPixelsPerPoll = std::size_t(1) << 16;
   for (std::size_t i = 0; i < pixels; ++i) {
+    if (i % kPixelsPerPoll == 0) throw_if_cancelled(cancel);
     const float* s = png.samples.data() + i * std::size_t(n);
     float* d = image.pixels().data() + 4 * i;
     d[0] = s[0];
@@ -111,9 +116,10 @@ std::optional<Image> png_source(const PngPixels& png, const std::string& request
 }
 
 std::optional<Image> read_png_source(std::istream& in, const std::string& path,
-                                     const std::string& requested) {
+                                     const std::string& requested,
+                                     const std::atomic<bool>* cancel) {
   if (!png_direct(requested)) return std::nullopt;
-  return png_source(read_png(in, path), requested);
+  return png_source(read_png(in, path, cancel), requested, cancel);
 }
 
 // The alpha plane of a PNG read for `requested`, nothing when the module must convert it.
@@ -123,9 +129,10 @@ std::optional<AlphaPlane> png_alpha(PngPixels png, const std::string& requested)
 }
 
 std::optional<Image> read_exr_source(std::istream& in, const std::string& path,
-                                     const std::string& requested) {
+                                     const std::string& requested,
+                                     const std::atomic<bool>* cancel) {
   if (!exr_direct(requested)) return std::nullopt;
-  return read_exr(in, path);
+  return read_exr(in, path, cancel);
 }
 
 // write_png / write_exr into the staged output for `path` (a temp file beside it, or a stream
@@ -138,6 +145,9 @@ bool write_staged(const std::string& path, bool sequential, const std::atomic<bo
   const std::string& temp = output.write_path();
   try {
     write(temp);
+  } catch (const Cancelled&) {  // the encoder polls `cancel`: the frame is not written
+    output.abandon();
+    return false;
   } catch (const ImageIoError& e) {
     output.abandon();
     // Name the frame's path rather than the temp file's, which is gone.
@@ -150,25 +160,25 @@ bool write_staged(const std::string& path, bool sequential, const std::atomic<bo
 }
 
 void write_png_frame(const std::string& temp, const Image& image, const FrameWriteSettings& s,
-                     const Compression& compression) {
+                     const Compression& compression, const std::atomic<bool>* cancel) {
   if (image.pixels().size() != std::size_t(image.width()) * std::size_t(image.height()) * 4) {
     throw ImageIoError(temp + ": the RGBA frame does not match its size");
   }
   if (s.depth == OutputDepth::uint16) {
-    const std::vector<std::uint16_t> pixels = to_display_srgb16(image);
+    const std::vector<std::uint16_t> pixels = to_display_srgb16(image, cancel);
     // The OIIO module's colour conversion tags the image before its own attributes are set.
     write_png(temp, image.width(), image.height(), 16, pixels.data(), compression, kDateTime,
-              {{"oiio:ColorSpace", "sRGB"}, {"Software", kSoftware}});
+              {{"oiio:ColorSpace", "sRGB"}, {"Software", kSoftware}}, cancel);
   } else {
     const std::vector<std::uint8_t> pixels = to_display_srgb8(image);
     write_png(temp, image.width(), image.height(), 8, pixels.data(), compression, kDateTime,
-              {{"Software", kSoftware}, {"oiio:ColorSpace", "sRGB"}});
+              {{"Software", kSoftware}, {"oiio:ColorSpace", "sRGB"}}, cancel);
   }
 }
 
 void write_exr_frame(const std::string& temp, const Image& image, const FrameWriteSettings& s,
                      const Compression& compression, std::span<const DataLayer> layers,
-                     std::span<const HeaderAttribute> attributes) {
+                     std::span<const HeaderAttribute> attributes, const std::atomic<bool>* cancel) {
   const std::size_t pixels = std::size_t(image.width()) * std::size_t(image.height());
   const bool rgba = !image.pixels().empty();
   if (rgba && image.pixels().size() != pixels * 4) {
@@ -205,18 +215,19 @@ void write_exr_frame(const std::string& temp, const Image& image, const FrameWri
   header.date_time = kDateTime;
   header.threads = s.encoder_threads;
   header.attributes = attributes;
-  write_exr(temp, header, channels);
+  write_exr(temp, header, channels, cancel);
 }
 
 }  // namespace
 
 std::optional<Image> read_source_image(std::istream& in, const std::string& path,
-                                       const std::string& colour_space) {
+                                       const std::string& colour_space,
+                                       const std::atomic<bool>* cancel) {
   switch (sniff(in)) {
     case FileKind::png:
-      return read_png_source(in, path, colour_space);
+      return read_png_source(in, path, colour_space, cancel);
     case FileKind::exr:
-      return read_exr_source(in, path, colour_space);
+      return read_exr_source(in, path, colour_space, cancel);
     case FileKind::other:
       break;
   }
@@ -224,43 +235,48 @@ std::optional<Image> read_source_image(std::istream& in, const std::string& path
 }
 
 std::optional<AlphaPlane> read_source_alpha(std::istream& in, const std::string& path,
-                                            const std::string& colour_space) {
+                                            const std::string& colour_space,
+                                            const std::atomic<bool>* cancel) {
   switch (sniff(in)) {
     case FileKind::png:
       if (!png_direct(colour_space)) return std::nullopt;
-      return png_alpha(read_png_alpha(in, path), colour_space);
+      return png_alpha(read_png_alpha(in, path, cancel), colour_space);
     case FileKind::exr:
       if (!exr_direct(colour_space)) return std::nullopt;
-      return read_exr_alpha(in, path);
+      return read_exr_alpha(in, path, cancel);
     case FileKind::other:
       break;
   }
   return std::nullopt;
 }
 
-std::optional<Image> read_source_image(const std::string& path, const std::string& colour_space) {
+std::optional<Image> read_source_image(const std::string& path, const std::string& colour_space,
+                                       const std::atomic<bool>* cancel) {
   std::ifstream in = open_source(path);
-  return read_source_image(in, path, colour_space);
+  return read_source_image(in, path, colour_space, cancel);
 }
 
 std::optional<AlphaPlane> read_source_alpha(const std::string& path,
-                                            const std::string& colour_space) {
+                                            const std::string& colour_space,
+                                            const std::atomic<bool>* cancel) {
   std::ifstream in = open_source(path);
-  return read_source_alpha(in, path, colour_space);
+  return read_source_alpha(in, path, colour_space, cancel);
 }
 
 std::optional<Image> read_png_bytes_source(std::string_view bytes, const std::string& name,
-                                           const std::string& colour_space) {
+                                           const std::string& colour_space,
+                                           const std::atomic<bool>* cancel) {
   if (!png_direct(colour_space)) return std::nullopt;
   std::istringstream in{std::string(bytes)};
-  return png_source(read_png(in, name), colour_space);
+  return png_source(read_png(in, name, cancel), colour_space, cancel);
 }
 
 std::optional<AlphaPlane> read_png_bytes_alpha(std::string_view bytes, const std::string& name,
-                                               const std::string& colour_space) {
+                                               const std::string& colour_space,
+                                               const std::atomic<bool>* cancel) {
   if (!png_direct(colour_space)) return std::nullopt;
   std::istringstream in{std::string(bytes)};
-  return png_alpha(read_png_alpha(in, name), colour_space);
+  return png_alpha(read_png_alpha(in, name, cancel), colour_space);
 }
 
 bool knows_colour_space(const std::string& name) {
@@ -288,9 +304,9 @@ bool write_frame(const std::string& path, const Image& image, const FrameWriteSe
   // libpng writes front to back; OpenEXR seeks back to its offset table.
   return write_staged(path, /*sequential=*/!exr, cancel, [&](const std::string& temp) {
     if (exr) {
-      write_exr_frame(temp, image, settings, *compression, layers, attributes);
+      write_exr_frame(temp, image, settings, *compression, layers, attributes, cancel);
     } else {
-      write_png_frame(temp, image, settings, *compression);
+      write_png_frame(temp, image, settings, *compression, cancel);
     }
   });
 }

@@ -18,27 +18,34 @@ namespace morphox::direct_io {
 
 /// read_source_image for a PNG or EXR file (recognised by its first bytes, whatever its
 /// extension); nothing if the file or the colour space is one this path leaves to OIIO.
-std::optional<Image> read_source_image(const std::string& path, const std::string& colour_space);
+/// `cancel` (core/cancel.h): Cancelled is thrown within a few dozen rows of it being set.
+std::optional<Image> read_source_image(const std::string& path, const std::string& colour_space,
+                                       const std::atomic<bool>* cancel = nullptr);
 
 /// read_source_alpha for the files read_source_image above reads (and only those): the alpha
 /// values it would give, without the colour channels (PNG a row at a time).
 std::optional<AlphaPlane> read_source_alpha(const std::string& path,
-                                            const std::string& colour_space);
+                                            const std::string& colour_space,
+                                            const std::atomic<bool>* cancel = nullptr);
 
 /// The same two of a file in a seekable stream, from its current position (what the path
 /// forms read; the fuzz targets tools/fuzz/fuzz_png.cpp and fuzz_exr.cpp give them bytes).
 /// `name` is the file's name in messages.
 std::optional<Image> read_source_image(std::istream& in, const std::string& name,
-                                       const std::string& colour_space);
+                                       const std::string& colour_space,
+                                       const std::atomic<bool>* cancel = nullptr);
 std::optional<AlphaPlane> read_source_alpha(std::istream& in, const std::string& name,
-                                            const std::string& colour_space);
+                                            const std::string& colour_space,
+                                            const std::atomic<bool>* cancel = nullptr);
 
 /// The same two for a PNG file's bytes in memory (an OpenRaster layer), named `name` in
 /// messages: nothing if the colour space (or the file's own tag) is one left to OIIO.
 std::optional<Image> read_png_bytes_source(std::string_view bytes, const std::string& name,
-                                           const std::string& colour_space);
+                                           const std::string& colour_space,
+                                           const std::atomic<bool>* cancel = nullptr);
 std::optional<AlphaPlane> read_png_bytes_alpha(std::string_view bytes, const std::string& name,
-                                               const std::string& colour_space);
+                                               const std::string& colour_space,
+                                               const std::atomic<bool>* cancel = nullptr);
 
 /// Whether colour_space_error accepts `name` without OIIO: a built-in name
 /// (transfer_function.h) while $OCIO is unset.

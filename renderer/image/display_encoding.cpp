@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "core/cancel.h"
 #include "renderer/image/transfer_function.h"
 
 namespace morphox {
@@ -63,9 +64,10 @@ std::vector<std::uint8_t> to_display_srgb8(const Image& image) {
   return out;
 }
 
-std::vector<std::uint16_t> to_display_srgb16(const Image& image) {
+std::vector<std::uint16_t> to_display_srgb16(const Image& image, const std::atomic<bool>* cancel) {
   std::vector<std::uint16_t> out(image.pixels().size());
   for (std::size_t i = 0; i < image.pixels().size(); i += 4) {
+    if (i % (4 << 16) == 0) throw_if_cancelled(cancel);
     const float* p = image.pixels().data() + i;
     const float a = p[3];
     for (int c = 0; c < 3; ++c) {

@@ -18,6 +18,7 @@
 
 #include <Imath/half.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -26,6 +27,7 @@
 #include <mutex>
 #include <vector>
 
+#include "core/cancel.h"
 #include "core/output_format.h"
 #include "renderer/image/image_header.h"
 #include "renderer/image/image_limits.h"
@@ -133,7 +135,7 @@ class StdInputStream : public Imf::IStream {
 }  // namespace
 
 void write_exr(const std::string& path, const ExrWriteHeader& h,
-               std::span<const ExrChannel> channels) {
+               std::span<const ExrChannel> channels, const std::atomic<bool>* cancel) {
   Imf::Header header(h.width, h.height);
   if (h.x != 0 || h.y != 0) {
     const Imath::Box2i window(Imath::V2i(h.x, h.y),
@@ -172,6 +174,7 @@ void write_exr(const std::string& path, const ExrWriteHeader& h,
   for (const ExrChannel& c : channels) {
     header.channels().insert(c.name, Imf::Channel(c.half ? Imf::HALF : Imf::FLOAT));
     if (c.half) {
+      throw_if_cancelled(cancel);
       std::vector<Imath::half>& plane = planes.emplace_back(pixels);
       for (std::size_t i = 0; i < pixels; ++i) plane[i] = Imath::half(c.values[i * c.stride]);
       frame.insert(c.name, Imf::Slice::Make(Imf::HALF, plane.data(), window, sizeof(Imath::half),
@@ -188,7 +191,12 @@ void write_exr(const std::string& path, const ExrWriteHeader& h,
     use_global_threads(h.threads);
     Imf::OutputFile out(stream, header, Imf::globalThreadCount());
     out.setFrameBuffer(frame);
-    out.writePixels(h.height);
+    for (int y = 0; y < h.height; y += kExrRowsPerPoll) {
+      throw_if_cancelled(cancel);
+      out.writePixels(std::min(kExrRowsPerPoll, h.height - y));
+    }
+  } catch (const Cancelled&) {
+    throw;
   } catch (const std::exception& e) {
     throw ImageIoError("cannot write '" + path +
                        "': " + (stream.error() ? std::strerror(stream.error()) : e.what()));
@@ -210,7 +218,7 @@ namespace {
 // once the size is known. False for a layout left to OIIO.
 template <typename Allocate>
 bool read_exr_into(std::istream& in, const std::string& path, bool alpha_only, std::size_t stride,
-                   Allocate&& allocate, bool& grey) {
+                   Allocate&& allocate, bool& grey, const std::atomic<bool>* cancel) {
   // The size from our own header reader first: OpenEXR allocates its offset table from the
   // data window before reading a pixel.
   const std::istream::pos_type start = in.tellg();
@@ -267,8 +275,13 @@ bool read_exr_into(std::istream& in, const std::string& path, bool alpha_only, s
     }
     Imf::InputPart part(parts, 0);
     part.setFrameBuffer(frame);
-    part.readPixels(window.min.y, window.max.y);
+    for (int y = window.min.y; y <= window.max.y; y += kExrRowsPerPoll) {
+      throw_if_cancelled(cancel);
+      part.readPixels(y, std::min(window.max.y, y + kExrRowsPerPoll - 1));
+    }
     return true;
+  } catch (const Cancelled&) {
+    throw;
   } catch (const std::exception& e) {
     throw ImageIoError(path + ": not a readable OpenEXR file (" + e.what() + ")");
   }
@@ -276,7 +289,8 @@ bool read_exr_into(std::istream& in, const std::string& path, bool alpha_only, s
 
 }  // namespace
 
-std::optional<Image> read_exr(std::istream& in, const std::string& path) {
+std::optional<Image> read_exr(std::istream& in, const std::string& path,
+                              const std::atomic<bool>* cancel) {
   Image image;
   bool grey = false;
   const bool read = read_exr_into(
@@ -285,7 +299,7 @@ std::optional<Image> read_exr(std::istream& in, const std::string& path) {
         image = Image::uninitialised(width, height);
         return image.pixels().data();
       },
-      grey);
+      grey, cancel);
   if (!read) return std::nullopt;
   if (grey) {
     for (std::size_t i = 0; i < image.pixels().size(); i += 4) {
@@ -295,7 +309,8 @@ std::optional<Image> read_exr(std::istream& in, const std::string& path) {
   return image;
 }
 
-std::optional<AlphaPlane> read_exr_alpha(std::istream& in, const std::string& path) {
+std::optional<AlphaPlane> read_exr_alpha(std::istream& in, const std::string& path,
+                                         const std::atomic<bool>* cancel) {
   AlphaPlane plane;
   bool grey = false;
   const bool read = read_exr_into(
@@ -306,22 +321,22 @@ std::optional<AlphaPlane> read_exr_alpha(std::istream& in, const std::string& pa
         plane.alpha.resize(std::size_t(width) * std::size_t(height));
         return plane.alpha.data();
       },
-      grey);
+      grey, cancel);
   if (!read) return std::nullopt;
   return plane;
 }
 
 // A file that cannot be opened is left to OIIO, which says why.
-std::optional<Image> read_exr(const std::string& path) {
+std::optional<Image> read_exr(const std::string& path, const std::atomic<bool>* cancel) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
-  return read_exr(in, path);
+  return read_exr(in, path, cancel);
 }
 
-std::optional<AlphaPlane> read_exr_alpha(const std::string& path) {
+std::optional<AlphaPlane> read_exr_alpha(const std::string& path, const std::atomic<bool>* cancel) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
-  return read_exr_alpha(in, path);
+  return read_exr_alpha(in, path, cancel);
 }
 
 }  // namespace morphox

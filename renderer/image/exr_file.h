@@ -4,6 +4,7 @@
 /// interpretation, for the direct path of direct_io.h. Failures throw ImageIoError naming the
 /// file.
 
+#include <atomic>
 #include <istream>
 #include <optional>
 #include <span>
@@ -39,23 +40,32 @@ struct ExrWriteHeader {
 };
 
 /// Writes a single-part scanline file. Every write is checked, including the offset table
-/// OpenEXR writes when the file is closed (its destructor would swallow that error).
+/// OpenEXR writes when the file is closed (its destructor would swallow that error). Written
+/// (and read, below) in bands of kExrRowsPerPoll rows, whole chunks of every compression, so
+/// the bytes do not depend on it: once `cancel` (core/cancel.h) is set, Cancelled is thrown
+/// after the band in progress (the caller removes what was written).
 void write_exr(const std::string& path, const ExrWriteHeader& header,
-               std::span<const ExrChannel> channels);
+               std::span<const ExrChannel> channels, const std::atomic<bool>* cancel = nullptr);
+
+/// Rows per band: a multiple of the scanlines per chunk of every compression (1, 16, 32, 256).
+inline constexpr int kExrRowsPerPoll = 256;
 
 /// A linear EXR as premultiplied RGBA (grey copied to RGB, missing alpha = 1), the data window
 /// being the image (as OIIO reads it). Nothing if the file is an EXR this reader leaves to
 /// OIIO: other channel layouts (layers only, chroma, subsampled, integer), deep or multi-part
 /// files, or a header naming its own colour space.
-std::optional<Image> read_exr(const std::string& path);
+std::optional<Image> read_exr(const std::string& path, const std::atomic<bool>* cancel = nullptr);
 
 /// read_exr's alpha alone (1 where the file has no A), the same values, for the same files.
-std::optional<AlphaPlane> read_exr_alpha(const std::string& path);
+std::optional<AlphaPlane> read_exr_alpha(const std::string& path,
+                                         const std::atomic<bool>* cancel = nullptr);
 
 /// read_exr and read_exr_alpha of an EXR in a seekable stream, from its current position to
 /// its end (what the path forms read; the fuzz target tools/fuzz/fuzz_exr.cpp gives them
 /// bytes). `name` is the file's name in messages.
-std::optional<Image> read_exr(std::istream& in, const std::string& name);
-std::optional<AlphaPlane> read_exr_alpha(std::istream& in, const std::string& name);
+std::optional<Image> read_exr(std::istream& in, const std::string& name,
+                             const std::atomic<bool>* cancel = nullptr);
+std::optional<AlphaPlane> read_exr_alpha(std::istream& in, const std::string& name,
+                                         const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace morphox

@@ -36,15 +36,18 @@ void configure_image_library();
 /// - layer: one layer of a layered file by its name (Scene::image_layer; layered_image.h):
 ///   its own rectangle of pixels; empty = the file's single image (a PSD's composite; an
 ///   OpenRaster file, which has none, is refused).
+/// - cancel (core/cancel.h): PNG and EXR files are decoded a few dozen rows at a time and
+///   Cancelled is thrown once it is set; other formats and layers are read whole, then checked.
 Image read_source_image(const std::string& path, const std::string& colour_space = "",
-                        const std::string& layer = "");
+                        const std::string& layer = "", const std::atomic<bool>* cancel = nullptr);
 
 /// The alpha channel of read_source_image(path, colour_space), the same values and the same
 /// errors, reading no more of the file than it needs: a PNG or EXR without its colour
 /// channels (4 bytes a pixel instead of 16; a PNG a row at a time), other formats whole
 /// through the module.
 AlphaPlane read_source_alpha(const std::string& path, const std::string& colour_space = "",
-                             const std::string& layer = "");
+                             const std::string& layer = "",
+                             const std::atomic<bool>* cancel = nullptr);
 
 /// Empty if read_source_image can convert from colour space `name`: OIIO's built-in names
 /// (linear, sRGB, Rec709, GammaX.Y such as Gamma2.2; case-insensitive) and, when $OCIO names a
@@ -91,7 +94,9 @@ struct HeaderAttribute {
 /// a regular file (or a link's final target) through a temp name beside it renamed into place, a
 /// FIFO or character device in place; on any failure the temp file is removed and ImageIoError is
 /// thrown. If `cancel` becomes true before the rename, the temp file is removed and the frame is
-/// not written (returns false).
+/// not written (returns false); PNG and EXR encoders poll it every few dozen rows (and the
+/// 16-bit sRGB conversion every 65536 pixels), so that a cancelled 8K frame stops within
+/// milliseconds, not after its encode.
 bool write_frame(const std::string& path, const Image& image, const FrameWriteSettings& settings,
                  const std::atomic<bool>* cancel = nullptr, std::span<const DataLayer> layers = {},
                  std::span<const HeaderAttribute> attributes = {});

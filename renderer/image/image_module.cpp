@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/cancel.h"
 #include "core/output_format.h"
 #include "renderer/image/direct_io.h"
 #include "renderer/image/image_header.h"
@@ -135,22 +136,32 @@ void configure_image_library() {
 }
 
 Image read_source_image(const std::string& path, const std::string& colour_space,
-                        const std::string& layer) {
-  if (!layer.empty()) return read_layer_image(path, colour_space, layer);
-  if (std::optional<Image> image = direct_io::read_source_image(path, colour_space)) return *image;
+                        const std::string& layer, const std::atomic<bool>* cancel) {
+  if (!layer.empty()) {
+    Image image = read_layer_image(path, colour_space, layer);
+    throw_if_cancelled(cancel);  // read in one call
+    return image;
+  }
+  if (std::optional<Image> image = direct_io::read_source_image(path, colour_space, cancel)) {
+    return std::move(*image);
+  }
   // Any other format: its header's size checked first (OIIO would allocate what it claims).
   read_image_size(path);
-  return image_module::table("read image '" + path + "'").read_source_image(path, colour_space);
+  Image image =
+      image_module::table("read image '" + path + "'").read_source_image(path, colour_space);
+  throw_if_cancelled(cancel);  // OIIO reads it in one call
+  return image;
 }
 
 AlphaPlane read_source_alpha(const std::string& path, const std::string& colour_space,
-                             const std::string& layer) {
-  if (std::optional<AlphaPlane> alpha = layer.empty()
-                                            ? direct_io::read_source_alpha(path, colour_space)
-                                            : read_layer_alpha(path, colour_space, layer)) {
+                             const std::string& layer, const std::atomic<bool>* cancel) {
+  if (std::optional<AlphaPlane> alpha =
+          layer.empty() ? direct_io::read_source_alpha(path, colour_space, cancel)
+                        : read_layer_alpha(path, colour_space, layer)) {
+    throw_if_cancelled(cancel);
     return std::move(*alpha);
   }
-  const Image image = read_source_image(path, colour_space, layer);
+  const Image image = read_source_image(path, colour_space, layer, cancel);
   AlphaPlane plane{image.width(), image.height(), {}};
   plane.alpha.resize(std::size_t(image.width()) * std::size_t(image.height()));
   for (std::size_t i = 0; i < plane.alpha.size(); ++i) plane.alpha[i] = image.pixels()[4 * i + 3];

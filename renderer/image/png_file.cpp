@@ -11,7 +11,9 @@
 #include <memory>
 #include <optional>
 
+#include "core/cancel.h"
 #include "core/memory_policy.h"
+#include "morphox/detail/default_init_allocator.h"
 #include "morphox/settings.h"
 #include "renderer/image/image_header.h"
 #include "renderer/image/image_io.h"
@@ -121,9 +123,25 @@ void read_stream(png_structp png, png_bytep data, std::size_t length) {
   }
 }
 
-bool read_rows(png_structp png, png_infop info, png_bytep* rows) {
+// Rows decoded or encoded between two polls of the cancellation flag: milliseconds even for
+// 16-bit rows 16384 pixels wide.
+constexpr png_uint_32 kRowsPerPoll = 32;
+
+// png_read_image, a row at a time over each of the `passes` (7 for an interlaced file), as
+// libpng's own loop does, polling `cancel`: false on a libpng error, true with `cancelled` set
+// when it stopped for the flag.
+bool read_rows(png_structp png, png_infop info, png_bytep* rows, png_uint_32 height, int passes,
+               const std::atomic<bool>* cancel, bool& cancelled) {
   if (setjmp(png_jmpbuf(png))) return false;
-  png_read_image(png, rows);
+  for (int pass = 0; pass < passes; ++pass) {
+    for (png_uint_32 y = 0; y < height; ++y) {
+      if (y % kRowsPerPoll == 0 && is_cancelled(cancel)) {
+        cancelled = true;
+        return true;
+      }
+      png_read_row(png, rows[y], nullptr);
+    }
+  }
   png_read_end(png, info);
   return true;
 }
@@ -150,7 +168,7 @@ struct WriteParams {
 };
 
 bool write_all(png_structp png, png_infop info, std::FILE* file, const WriteParams& p,
-               png_bytep* rows) {
+               png_bytep* rows, const std::atomic<bool>* cancel, bool& cancelled) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_init_io(png, file);
   png_set_IHDR(png, info, png_uint_32(p.width), png_uint_32(p.height), p.bit_depth,
@@ -166,7 +184,14 @@ bool write_all(png_structp png, png_infop info, std::FILE* file, const WritePara
   if (p.text_count > 0) png_set_text(png, info, p.texts, p.text_count);
   png_write_info(png, info);
   if (p.bit_depth == 16) png_set_swap(png);
-  png_write_image(png, rows);
+  // png_write_image's loop (one pass: not interlaced), polling `cancel`.
+  for (int y = 0; y < p.height; ++y) {
+    if (png_uint_32(y) % kRowsPerPoll == 0 && is_cancelled(cancel)) {
+      cancelled = true;
+      return true;
+    }
+    png_write_row(png, rows[y]);
+  }
   png_write_end(png, nullptr);
   return true;
 }
@@ -208,7 +233,8 @@ int png_filter(PngFilter f) {
 // read_png, or with `alpha_only` only the alpha samples (channels 1; all 1 when the file has
 // no alpha), a row at a time for a non-interlaced file so that no more than a row of the
 // other samples is ever held.
-PngPixels read_png_samples(std::istream& in, const std::string& path, bool alpha_only) {
+PngPixels read_png_samples(std::istream& in, const std::string& path, bool alpha_only,
+                           const std::atomic<bool>* cancel) {
   // The claimed size first, in our words: libpng refuses sides over 1,000,000 itself, but only
   // as "Invalid IHDR data".
   const std::istream::pos_type start = in.tellg();
@@ -273,73 +299,89 @@ PngPixels read_png_samples(std::istream& in, const std::string& path, bool alpha
                      : 1.0f;
   };
   const bool by_row = alpha_only && interlace == 1;
-  // Not zeroed: libpng writes every byte before a read succeeds, so that a file whose header
-  // claims far more pixels than it holds touches no more memory than the rows it has (a
-  // zeroed buffer cost a 90-byte file 150 MB and 0.9 s; up to 2 GiB at the size limit).
-  const auto bytes = std::make_unique_for_overwrite<unsigned char[]>(row_samples * sample_bytes *
-                                                                     (by_row ? 1 : height));
+  // Not zeroed: libpng writes every byte before a read succeeds (a failed read throws), so
+  // that a file whose header claims far more pixels than it holds touches no more memory than
+  // the rows it has (a zeroed buffer cost a 90-byte file 150 MB and 0.9 s; up to 2 GiB at the
+  // size limit), and an 8K image costs no pass over hundreds of megabytes between two polls of
+  // `cancel`.
+  std::vector<unsigned char, detail::DefaultInitAllocator<unsigned char>> bytes(
+      row_samples * sample_bytes * (by_row ? 1 : height));
   if (by_row) {
     // Appended row by row into storage advised for huge pages: no zeroing, few page faults.
     out.samples.reserve(std::size_t(width) * height);
     advise_huge_pages(out.samples.data(), std::size_t(width) * height * sizeof(float));
     std::vector<float> alpha(width);
     for (png_uint_32 y = 0; y < height; ++y) {
-      if (!read_one_row(png, bytes.get())) throw fail("reading its pixels");
-      for (png_uint_32 x = 0; x < width; ++x) alpha[x] = alpha_at(bytes.get(), x);
+      if (y % kRowsPerPoll == 0) throw_if_cancelled(cancel);
+      if (!read_one_row(png, bytes.data())) throw fail("reading its pixels");
+      for (png_uint_32 x = 0; x < width; ++x) alpha[x] = alpha_at(bytes.data(), x);
       out.samples.insert(out.samples.end(), alpha.begin(), alpha.end());
     }
     if (!read_end(png, info)) throw fail("reading its pixels");
     return out;
   }
   std::vector<png_bytep> rows(height);
-  for (png_uint_32 y = 0; y < height; ++y) rows[y] = bytes.get() + y * row_samples * sample_bytes;
-  if (!read_rows(png, info, rows.data())) throw fail("reading its pixels");
+  for (png_uint_32 y = 0; y < height; ++y) rows[y] = bytes.data() + y * row_samples * sample_bytes;
+  bool cancelled = false;
+  if (!read_rows(png, info, rows.data(), height, interlace, cancel, cancelled)) {
+    throw fail("reading its pixels");
+  }
+  if (cancelled) throw Cancelled();
+  // The conversions below, a million samples at a time between polls of `cancel`.
+  auto convert_all = [&](std::size_t count, auto&& convert_one) {
+    constexpr std::size_t kSamplesPerPoll = std::size_t(1) << 20;
+    out.samples.reserve(count);  // grown (its pages touched) a piece at a time
+    for (std::size_t start = 0; start < count; start += kSamplesPerPoll) {
+      throw_if_cancelled(cancel);
+      const std::size_t end = std::min(count, start + kSamplesPerPoll);
+      out.samples.resize(end);
+      for (std::size_t i = start; i < end; ++i) out.samples[i] = convert_one(i);
+    }
+  };
   if (alpha_only) {
-    out.samples.resize(std::size_t(width) * height);
-    for (std::size_t i = 0; i < out.samples.size(); ++i) out.samples[i] = alpha_at(bytes.get(), i);
+    convert_all(std::size_t(width) * height,
+                [&](std::size_t i) { return alpha_at(bytes.data(), i); });
     return out;
   }
-  out.samples.resize(row_samples * height);
   if (bit_depth == 16) {
-    const auto* s = reinterpret_cast<const std::uint16_t*>(bytes.get());
-    for (std::size_t i = 0; i < out.samples.size(); ++i) {
-      out.samples[i] = float(s[i]) * (1.0f / 65535.0f);
-    }
+    const auto* s = reinterpret_cast<const std::uint16_t*>(bytes.data());
+    convert_all(row_samples * height,
+                [s](std::size_t i) { return float(s[i]) * (1.0f / 65535.0f); });
   } else {
-    for (std::size_t i = 0; i < out.samples.size(); ++i) {
-      out.samples[i] = float(bytes[i]) * (1.0f / 255.0f);
-    }
+    const unsigned char* b = bytes.data();
+    convert_all(row_samples * height, [b](std::size_t i) { return float(b[i]) * (1.0f / 255.0f); });
   }
   return out;
 }
 
-PngPixels read_png_file(const std::string& path, bool alpha_only) {
+PngPixels read_png_file(const std::string& path, bool alpha_only, const std::atomic<bool>* cancel) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ImageIoError("cannot open '" + path + "': " + std::strerror(errno));
-  return read_png_samples(in, path, alpha_only);
+  return read_png_samples(in, path, alpha_only, cancel);
 }
 
 }  // namespace
 
-PngPixels read_png(const std::string& path) {
-  return read_png_file(path, false);
+PngPixels read_png(const std::string& path, const std::atomic<bool>* cancel) {
+  return read_png_file(path, false, cancel);
 }
 
-PngPixels read_png_alpha(const std::string& path) {
-  return read_png_file(path, true);
+PngPixels read_png_alpha(const std::string& path, const std::atomic<bool>* cancel) {
+  return read_png_file(path, true, cancel);
 }
 
-PngPixels read_png(std::istream& in, const std::string& name) {
-  return read_png_samples(in, name, false);
+PngPixels read_png(std::istream& in, const std::string& name, const std::atomic<bool>* cancel) {
+  return read_png_samples(in, name, false, cancel);
 }
 
-PngPixels read_png_alpha(std::istream& in, const std::string& name) {
-  return read_png_samples(in, name, true);
+PngPixels read_png_alpha(std::istream& in, const std::string& name,
+                         const std::atomic<bool>* cancel) {
+  return read_png_samples(in, name, true, cancel);
 }
 
 void write_png(const std::string& path, int width, int height, int bit_depth, const void* pixels,
                const Compression& compression, const std::string& date_time,
-               const std::vector<PngTextChunk>& texts) {
+               const std::vector<PngTextChunk>& texts, const std::atomic<bool>* cancel) {
   WriteParams p{};
   p.width = width;
   p.height = height;
@@ -379,9 +421,11 @@ void write_png(const std::string& path, int width, int height, int bit_depth, co
     throw ImageIoError(path + ": cannot set up libpng");
   }
   errno = 0;
-  const bool ok = write_all(png, info, file.get(), p, rows.data());
+  bool cancelled = false;
+  const bool ok = write_all(png, info, file.get(), p, rows.data(), cancel, cancelled);
   png_destroy_write_struct(&png, &info);
   const int write_errno = errno;
+  if (ok && cancelled) throw Cancelled();  // the file closes; the caller removes it
   if (!ok) {
     throw ImageIoError("cannot write '" + path +
                        "': " + (write_errno ? std::strerror(write_errno) : error.message));

@@ -13,9 +13,11 @@
 #include <OpenImageIO/imageio.h>
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -277,6 +279,36 @@ TEST(DirectIo, ExrValuesAreOiios) {
     ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data()));
     ASSERT_TRUE(out->close());
     expect_same_pixels(path);
+  }
+}
+
+// The encoders and decoders poll their cancellation flag every few dozen rows: set, a write
+// returns false with nothing left (no frame, no temp file) and a read throws Cancelled, for
+// 8- and 16-bit PNG and for EXR; unset, they work as without one.
+TEST(DirectIo, ACancelFlagStopsReadsAndWritesLeavingNoFile) {
+  TempDir dir;
+  const Image image = test_frame();
+  std::atomic<bool> cancel{false};
+  for (const auto& [name, depth] :
+       {std::pair{"a.png", OutputDepth::uint8}, std::pair{"b.png", OutputDepth::uint16},
+        std::pair{"c.exr", OutputDepth::half}}) {
+    SCOPED_TRACE(name);
+    FrameWriteSettings settings;
+    settings.depth = depth;
+    cancel = true;
+    EXPECT_FALSE(direct_io::write_frame(dir.file(name), image, settings, &cancel, {}));
+    EXPECT_TRUE(testing::files_in(dir.path()).empty());
+    cancel = false;
+    ASSERT_TRUE(direct_io::write_frame(dir.file(name), image, settings, &cancel, {}));
+    cancel = true;
+    EXPECT_THROW(direct_io::read_source_image(dir.file(name), "", &cancel), Cancelled);
+    EXPECT_THROW(direct_io::read_source_alpha(dir.file(name), "", &cancel), Cancelled);
+    cancel = false;
+    EXPECT_EQ(
+        testing::max_abs_difference(*direct_io::read_source_image(dir.file(name), "", &cancel),
+                                    *direct_io::read_source_image(dir.file(name), "")),
+        0.0);
+    std::filesystem::remove(dir.file(name));
   }
 }
 
