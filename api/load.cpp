@@ -44,7 +44,9 @@ Scene finish(SceneLoadResult result, const LoadOptions& options,
   }
   if (!result.ok()) throw SceneError(std::move(result.errors));
   const TraceCache cache{trace_cache_dir(options.cache_dir)};
-  if (std::vector<Diagnostic> errors = resolve_traced_cage(result.scene, cache); !errors.empty()) {
+  if (std::vector<Diagnostic> errors =
+          resolve_traced_cage(result.scene, cache, {options.cancel, options.on_step});
+      !errors.empty()) {
     throw SceneError(std::move(errors));
   }
   return std::move(result.scene);

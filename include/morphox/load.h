@@ -1,7 +1,9 @@
 #pragma once
 /// Loading scenes (docs/scene-format.md).
 
+#include <atomic>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -30,13 +32,19 @@ struct LoadOptions {
   /// folder = that folder (the CLI's `render --cache DIR`, beside the coordinate cache); an
   /// empty path = no cache. A cache that cannot be read or written only costs the trace.
   std::optional<std::filesystem::path> cache_dir;
+  /// Set from any thread to stop a traced cage's reading and tracing (TraceOptions::cancel):
+  /// load_scene then throws Cancelled.
+  const std::atomic<bool>* cancel = nullptr;
+  /// Called as a traced cage's steps start ("reading image alpha", "tracing"), for progress
+  /// display.
+  std::function<void(std::string_view step)> on_step;
 };
 
 /// Loads, overrides, validates and completes the scene at `path` ("-" reads standard input):
 /// defaults filled, relative paths resolved against the scene's folder, and a traced cage
 /// (`cage: {trace: …}`) traced from the image's alpha, or read from options.cache_dir's
 /// entry for the same alpha and trace options (bit for bit the same cage). Throws SceneError
-/// listing every problem (file, line, column, field, message).
+/// listing every problem (file, line, column, field, message), Cancelled (options.cancel).
 MORPHOX_API Scene load_scene(const std::filesystem::path& path, const LoadOptions& options = {});
 
 /// Same, for scene text. `origin` names the text in diagnostics; relative paths in it resolve

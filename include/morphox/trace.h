@@ -1,6 +1,7 @@
 #pragma once
 /// Tracing a cage from an image's alpha (docs/tracing.md).
 
+#include <atomic>
 #include <optional>
 #include <vector>
 
@@ -27,6 +28,10 @@ struct TraceOptions {
   std::optional<int> vertices;
   /// Trace only the largest shape (most visible pixels) instead of bridging all of them.
   bool largest = false;
+  /// Set from any thread to stop: polled between the trace's steps (a 4096² image's take a
+  /// few hundredths of a second each); trace_cage then throws Cancelled. Not part of the
+  /// result (nor of the traced-cage cache's key).
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct TracedCage {

@@ -231,15 +231,20 @@ TracedCage cached_trace(const Alpha& image, const TraceOptions& options, const T
         return cached;
       }
     }
+  } catch (const Cancelled&) {
+    throw;
   } catch (const std::exception& e) {  // no memory for the key or the entry: just trace
     result.store_error = std::string("cannot use the cache: ") + e.what();
     return trace_cage(image, options);
   }
   TracedCage traced = trace_cage(image, options);
   try {
-    result.store_error = write_cache_entry(file, cache_entry_bytes(kFormat, key, payload(traced)));
+    result.store_error =
+        write_cache_entry(file, cache_entry_bytes(kFormat, key, payload(traced)), options.cancel);
     result.stored = result.store_error.empty();
     if (result.stored) bound_entries(cache);
+  } catch (const Cancelled&) {
+    throw;
   } catch (const std::exception& e) {
     result.store_error = "cannot store an entry in '" + cache.dir.string() + "': " + e.what();
   }

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/cancel.h"
 #include "core/geometry.h"
 #include "renderer/trace/cage_polish.h"
 #include "renderer/trace/cage_regions.h"
@@ -77,16 +78,24 @@ struct Shared {
 // keep every promise (safeguards: docs/tracing.md).
 Attempt trace_once(Shared& shared, double tolerance) {
   const TraceOptions& options = shared.options;
+  // Polled between the steps, each a few hundredths of a second at 4096².
+  auto poll = [&] { throw_if_cancelled(options.cancel); };
+  poll();
   const int pad = int(std::ceil(options.margin + tolerance / 2)) + 3;
   const Frame frame = trace::make_frame(shared.mask, pad);
   for (int lattice = lattice_cells(tolerance);; lattice /= 2) {
     const double simplification = simplification_tolerance(tolerance, lattice);
+    poll();
     const std::optional<Regions> regions =
         trace::grow(frame, options.margin, outline_gap(simplification, lattice), lattice, true,
                     &shared.bridging);
     if (!regions) continue;
-    std::vector<Vec2> cage =
-        trace::simplify(trace::trace_boundary(regions->outline), simplification);
+    poll();
+    const std::vector<std::array<std::int64_t, 2>> outline =
+        trace::trace_boundary(regions->outline);
+    poll();
+    std::vector<Vec2> cage = trace::simplify(outline, simplification);
+    poll();
     if (!trace::contains_required(cage, regions->required)) {
       if (lattice > 1) continue;
       throw std::logic_error("trace_cage: the cage misses a required cell");
@@ -99,8 +108,10 @@ Attempt trace_once(Shared& shared, double tolerance) {
     for (const auto& [a, b] : regions->bridge_lines) {
       bridge_lines.push_back({to_pixels(a), to_pixels(b)});
     }
+    poll();
     const trace::CageBounds bounds(shared.rim, std::move(bridge_lines), options.margin,
                                    options.margin + tolerance + 1.0);
+    poll();
     const double lattice_px = double(lattice) / kFine;
     trace::merge_short_edges(cage, bounds, min_edge_for(tolerance), lattice_px);
     trace::start_at_top_left(cage);
@@ -193,7 +204,9 @@ TracedCage trace_alpha(const float* alpha, std::size_t stride, int width, int he
     throw TraceError(error);
   }
   if (!alpha && width > 0 && height > 0) throw TraceError("the image has no pixels to trace");
+  throw_if_cancelled(options.cancel);
   PixelMask mask = trace::visible_pixels(alpha, stride, width, height, options.alpha);
+  throw_if_cancelled(options.cancel);
   if (mask.count == 0) {
     throw TraceError("no pixel has alpha above " + number_text(options.alpha) +
                      " (the image is fully transparent there), so there is no shape to trace");
@@ -202,6 +215,7 @@ TracedCage trace_alpha(const float* alpha, std::size_t stride, int width, int he
   int shapes_before = 0;
   if (options.largest) mask = largest_shape(mask, options.margin, shapes_before);
   result.visible_pixels = mask.count;
+  throw_if_cancelled(options.cancel);
 
   Shared shared{
       mask, options, std::make_shared<const trace::RunGrid>(trace::rim_of(mask.runs)), {}};

@@ -28,8 +28,12 @@ std::vector<Diagnostic> trace_into(const Scene& scene, const std::string& prefix
                                    const std::string& image_path, SourceLocation image_location,
                                    const std::string& colorspace, const std::string& image_layer,
                                    CageTrace& trace, const TraceCache& cache,
-                                   std::vector<Vec2>& cage) {
-  const TraceOptions options = trace_options_for(trace);
+                                   std::vector<Vec2>& cage, const TraceControl& control) {
+  TraceOptions options = trace_options_for(trace);
+  options.cancel = control.cancel;
+  auto step = [&](std::string_view name) {
+    if (control.on_step) control.on_step(name);
+  };
   const std::string at = prefix + "cage.trace";
   if (const std::string error = trace_options_error(options); !error.empty()) {
     // The message starts with the option's name: point at that option.
@@ -39,11 +43,13 @@ std::vector<Diagnostic> trace_into(const Scene& scene, const std::string& prefix
   const auto start = std::chrono::steady_clock::now();
   AlphaPlane alpha;  // the trace reads nothing else of the image
   try {
-    alpha = read_source_alpha(image_path, colorspace, image_layer);
+    step("reading image alpha");
+    alpha = read_source_alpha(image_path, colorspace, image_layer, control.cancel);
   } catch (const ImageIoError& e) {
     return {{scene.file, image_location, prefix + "image: " + e.what()}};
   }
   try {
+    step("tracing");
     cage = trace_cage_cached(alpha, options, cache).vertices;
   } catch (const TraceError& e) {
     return {{scene.file, location_of(scene, at),
@@ -68,12 +74,13 @@ std::optional<Diagnostic> layer_pick_diagnostic(const Scene& scene, std::size_t 
 
 }  // namespace
 
-std::vector<Diagnostic> resolve_traced_cage(Scene& scene, const TraceCache& cache) {
+std::vector<Diagnostic> resolve_traced_cage(Scene& scene, const TraceCache& cache,
+                                            const TraceControl& control) {
   bool traced = false;
   if (scene.cage_trace && scene.cage.empty()) {
     if (std::vector<Diagnostic> errors =
             trace_into(scene, "", scene.image, scene.image_location, scene.image_colorspace,
-                       scene.image_layer, *scene.cage_trace, cache, scene.cage);
+                       scene.image_layer, *scene.cage_trace, cache, scene.cage, control);
         !errors.empty()) {
       return errors;
     }
@@ -91,7 +98,7 @@ std::vector<Diagnostic> resolve_traced_cage(Scene& scene, const TraceCache& cach
     const std::string prefix = "layers[" + std::to_string(i) + "].";
     std::vector<Diagnostic> errors =
         trace_into(scene, prefix, layer.image, layer.image_location, layer.image_colorspace,
-                   layer.image_layer, *layer.cage_trace, cache, layer.cage);
+                   layer.image_layer, *layer.cage_trace, cache, layer.cage, control);
     problems.insert(problems.end(), errors.begin(), errors.end());
     traced = true;
   }

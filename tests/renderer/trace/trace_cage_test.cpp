@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -40,6 +41,20 @@ TEST(TraceCage, ContainsEveryVisiblePixelWithTheMarginAndStaysWithinTheBound) {
       expect_cage_bounds(cage.vertices, image, kVisibleAlpha, margin, margin + tolerance + 1.0);
     }
   }
+}
+
+// The trace polls TraceOptions::cancel between its steps: set, it throws Cancelled in either
+// mode (a tolerance, or the search for a vertex count); unset, the cage is the same as without.
+TEST(TraceCage, ACancelFlagStopsTheTrace) {
+  const Image image = alpha_image(96, 80, blob(46, 40, 24));
+  std::atomic<bool> cancel{false};
+  TraceOptions options;
+  options.cancel = &cancel;
+  EXPECT_EQ(trace_cage(image, options).vertices, trace_cage(image, TraceOptions{}).vertices);
+  cancel = true;
+  EXPECT_THROW(trace_cage(image, options), Cancelled);
+  options.vertices = 12;
+  EXPECT_THROW(trace_cage(image, options), Cancelled);
 }
 
 TEST(TraceCage, LargerToleranceNeedsFewerVerticesAndEdgesAreNotSlivers) {

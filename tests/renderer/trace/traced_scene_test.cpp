@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <fstream>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include "renderer/image/image_io.h"
 #include "renderer/render/frame_renderer.h"
@@ -47,6 +51,29 @@ TEST(TracedScene, LoadsTheOptionsAndTracesOnResolve) {
   const TracedCage direct = trace_cage(source, trace_options_for(*scene.cage_trace));
   EXPECT_EQ(scene.cage, direct.vertices);
   testing::expect_cage_bounds(scene.cage, source, kVisibleAlpha, 3.0, 4.5);
+}
+
+// resolve_traced_cage announces its steps and stops with Cancelled in the one whose start sets
+// the flag: reading the alpha, or tracing (which would otherwise finish and fill the cage).
+TEST(TracedScene, ACancelFlagStopsTheReadOrTheTrace) {
+  TempDir dir;
+  std::vector<std::string> steps;
+  TraceControl control;
+  control.on_step = [&](std::string_view step) { steps.emplace_back(step); };
+  SceneLoadResult loaded = traced_scene(dir, "{trace: {vertices: 12}}");
+  ASSERT_TRUE(loaded.ok());
+  ASSERT_TRUE(resolve_traced_cage(loaded.scene, TraceCache{}, control).empty());
+  EXPECT_EQ(steps, (std::vector<std::string>{"reading image alpha", "tracing"}));
+  for (const char* stop_at : {"reading image alpha", "tracing"}) {
+    std::atomic<bool> cancel{false};
+    control.cancel = &cancel;
+    control.on_step = [&](std::string_view step) {
+      if (step == stop_at) cancel = true;
+    };
+    SceneLoadResult again = traced_scene(dir, "{trace: {vertices: 12}}");
+    EXPECT_THROW(resolve_traced_cage(again.scene, TraceCache{}, control), Cancelled) << stop_at;
+    EXPECT_TRUE(again.scene.cage.empty());
+  }
 }
 
 TEST(TracedScene, ExplicitCagesAreUntouched) {
