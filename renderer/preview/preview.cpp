@@ -190,7 +190,9 @@ PreviewReport write_preview(const PreparedScene& prepared, const std::vector<int
           frame_done(i);
         },
         cancel);
-    if (!report.cancelled) write_frame(path, contact_sheet(tiles, frames, columns), {});
+    if (!report.cancelled) {
+      report.cancelled = !write_frame(path, contact_sheet(tiles, frames, columns), {}, cancel);
+    }
   } else if (*kind == PreviewKind::gif) {
     // OIIO asks for frames in order; render them a batch at a time as it does.
     std::vector<Image> batch;
@@ -224,7 +226,7 @@ PreviewReport write_preview(const PreparedScene& prepared, const std::vector<int
           frame_done(i);
         },
         cancel);
-    if (!report.cancelled) pipe.finish();
+    if (!report.cancelled) report.cancelled = !pipe.finish(cancel);
   }
   return report;
 }

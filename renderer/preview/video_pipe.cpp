@@ -156,10 +156,15 @@ void VideoPipe::stop() {
   input_ = -1;
 }
 
-void VideoPipe::finish() {
+bool VideoPipe::finish(const std::atomic<bool>* cancel) {
   stop();
   int status = 0;
-  while (::waitpid(child_, &status, 0) < 0 && errno == EINTR) {
+  // ffmpeg encodes what it still holds and rewrites the file (+faststart): polled meanwhile.
+  while (true) {
+    const pid_t done = ::waitpid(child_, &status, WNOHANG);
+    if (done == child_ || (done < 0 && errno != EINTR)) break;
+    if (cancel && cancel->load()) return false;  // the destructor stops ffmpeg, removes the file
+    ::usleep(10000);
   }
   unregister_temp_writer(child_);
   child_ = -1;
@@ -172,6 +177,7 @@ void VideoPipe::finish() {
   if (const std::string problem = output_.commit(); !problem.empty()) {
     throw VideoError("cannot write '" + path_ + "' (from '" + temp + "'): " + problem);
   }
+  return true;
 }
 
 }  // namespace morphox

@@ -6,6 +6,7 @@
 
 #include <sys/types.h>
 
+#include <atomic>
 #include <stdexcept>
 #include <string>
 
@@ -36,8 +37,9 @@ class VideoPipe {
   /// Sends one frame (linear premultiplied, composited opaque; width × height).
   void write(const Image& frame);
   /// Ends the stream, waits for ffmpeg and renames its file into place; throws VideoError if
-  /// ffmpeg failed.
-  void finish();
+  /// ffmpeg failed. Returns false, nothing renamed, if `cancel` (core/cancel.h) is set while
+  /// ffmpeg finishes (the destructor then stops it and removes its file).
+  bool finish(const std::atomic<bool>* cancel = nullptr);
 
  private:
   void stop();

@@ -26,13 +26,16 @@ DeformedMesh place_mesh(const RestMesh& mesh, std::vector<Vec2> canvas_vertices,
 void claim_owners(DeformedMesh& deformed) {
   if (deformed.claimed()) return;
   deformed.start_claiming();
-  for_each_band(deformed.height, [&](std::size_t band, BandRows rows) {
-    const std::span<std::int32_t> owners(deformed.unclaim_rows(rows),
-                                         std::size_t(rows.row1 - rows.row0) * deformed.width);
-    for (std::uint32_t i : deformed.bands.band(band)) {
-      rasterize_triangle(deformed.snapped[i], deformed.width, rows.row0, rows.row1, owners);
-    }
-  });
+  for_each_band(
+      deformed.height,
+      [&](std::size_t band, BandRows rows) {
+        const std::span<std::int32_t> owners(deformed.unclaim_rows(rows),
+                                             std::size_t(rows.row1 - rows.row0) * deformed.width);
+        for (std::uint32_t i : deformed.bands.band(band)) {
+          rasterize_triangle(deformed.snapped[i], deformed.width, rows.row0, rows.row1, owners);
+        }
+      },
+      deformed.cancel);
 }
 
 std::vector<Vec2> deformed_canvas_vertices(const PreparedScene& prepared, const Pose& pose,
@@ -47,15 +50,18 @@ std::vector<Vec2> deformed_canvas_vertices(const PreparedScene& prepared, const 
   return vertices;
 }
 
-DeformedMesh deformed_mesh(const PreparedScene& prepared, const Pose& pose, Vec2 shift) {
+DeformedMesh deformed_mesh(const PreparedScene& prepared, const Pose& pose, Vec2 shift,
+                           const std::atomic<bool>* cancel) {
   const RenderSettings& settings = prepared.settings;
   if (settings.mapping != Mapping::forward) {
     throw std::invalid_argument("deformed_mesh: needs coordinates.mapping: forward");
   }
-  return place_mesh(prepared.mesh, deformed_canvas_vertices(prepared, pose, shift),
-                    settings.canvas_width, settings.canvas_height,
-                    settings.exterior == Exterior::deform, prepared.drawn_triangles,
-                    prepared.boundary_edges);
+  DeformedMesh placed = place_mesh(prepared.mesh, deformed_canvas_vertices(prepared, pose, shift),
+                                   settings.canvas_width, settings.canvas_height,
+                                   settings.exterior == Exterior::deform, prepared.drawn_triangles,
+                                   prepared.boundary_edges);
+  placed.cancel = cancel;
+  return placed;
 }
 
 }  // namespace morphox

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -46,11 +47,13 @@ inline BandRows band_rows(std::size_t band, int height) {
 }
 
 /// Calls body(band, band_rows(band, height)) for every band of a `height`-row canvas, possibly
-/// concurrently (one task per band).
+/// concurrently (one task per band). `cancel` (core/cancel.h) is polled before each band
+/// (milliseconds of work even at 8K): set, Cancelled is thrown.
 template <typename Body>
-void for_each_band(int height, Body body) {
-  parallel_for(0, band_count(height),
-               [&](std::size_t band) { body(band, band_rows(band, height)); });
+void for_each_band(int height, Body body, const std::atomic<bool>* cancel = nullptr) {
+  parallel_for(
+      0, band_count(height), [&](std::size_t band) { body(band, band_rows(band, height)); },
+      cancel);
 }
 
 /// A mesh placed on a width × height canvas (place_mesh), and the owner of every pixel centre
@@ -75,6 +78,8 @@ struct DeformedMesh {
   /// kNoOwner where none does. Every pass shows that triangle's map at the pixel. Found while
   /// the mesh is drawn (draw_mesh, the data passes) or by claim_owners; empty before.
   Owners owners;
+  /// Polled by everything that draws it, per band (for_each_band); may be null.
+  const std::atomic<bool>* cancel = nullptr;
 
   /// Whether `owners` has been found.
   bool claimed() const { return owners.size() == std::size_t(width) * std::size_t(height); }
@@ -149,8 +154,8 @@ std::vector<Vec2> deformed_canvas_vertices(const PreparedScene& prepared, const 
 
 /// The prepared mesh deformed to `pose`, shifted by `shift` and placed on the scene's canvas,
 /// drawn as the settings say (exterior, Green's drawn triangles, the boundary edges). Forward
-/// mapping only (throws std::invalid_argument otherwise).
+/// mapping only (throws std::invalid_argument otherwise). `cancel` goes to DeformedMesh::cancel.
 DeformedMesh deformed_mesh(const PreparedScene& prepared, const Pose& pose,
-                           Vec2 shift = {0.0, 0.0});
+                           Vec2 shift = {0.0, 0.0}, const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace morphox

@@ -63,12 +63,14 @@ FramePasses render_data_passes(const PreparedScene& prepared, DeformedMesh& defo
   return planes;
 }
 
-RenderedFrame render_frame_with_passes(const PreparedScene& prepared, double frame) {
-  return render_frame_with_passes(prepared, frame, prepared.settings.passes);
+RenderedFrame render_frame_with_passes(const PreparedScene& prepared, double frame,
+                                       const std::atomic<bool>* cancel) {
+  return render_frame_with_passes(prepared, frame, prepared.settings.passes, cancel);
 }
 
 RenderedFrame render_frame_with_passes(const PreparedScene& prepared, double frame,
-                                       const std::vector<Pass>& passes) {
+                                       const std::vector<Pass>& passes,
+                                       const std::atomic<bool>* cancel) {
   const RenderSettings& settings = prepared.settings;
   RenderedFrame result;
   const bool want_rgba = wants_pass(passes, Pass::rgba);
@@ -76,16 +78,16 @@ RenderedFrame render_frame_with_passes(const PreparedScene& prepared, double fra
     result.rgba = Image::size_only(settings.canvas_width, settings.canvas_height);
   }
   if (!has_data_passes(passes)) {
-    if (want_rgba) result.rgba = render_frame(prepared, frame);
+    if (want_rgba) result.rgba = render_frame(prepared, frame, cancel);
     return result;
   }
   if (settings.mapping != Mapping::forward) {
     throw std::invalid_argument("data passes need coordinates.mapping: forward");
   }
-  DeformedMesh deformed = deformed_mesh(prepared, prepared.timeline.pose_at(frame));
+  DeformedMesh deformed = deformed_mesh(prepared, prepared.timeline.pose_at(frame), {}, cancel);
   // Unless motion blurred, the RGBA is this mesh drawn: in the same pass as st and motion.
   const bool same_pass = want_rgba && !settings.motion_blur.enabled();
-  if (want_rgba && !same_pass) result.rgba = render_frame(prepared, frame);
+  if (want_rgba && !same_pass) result.rgba = render_frame(prepared, frame, cancel);
   result.passes =
       render_data_passes(prepared, deformed, frame, passes, same_pass ? &result.rgba : nullptr);
   return result;

@@ -50,14 +50,17 @@ struct RenderedFrame {
   FramePasses passes;
 };
 
-/// The frame with the passes `prepared.settings.passes` asks for.
-RenderedFrame render_frame_with_passes(const PreparedScene& prepared, double frame);
+/// The frame with the passes `prepared.settings.passes` asks for. `cancel` (core/cancel.h) is
+/// polled per band of rows: set, Cancelled.
+RenderedFrame render_frame_with_passes(const PreparedScene& prepared, double frame,
+                                       const std::atomic<bool>* cancel = nullptr);
 
 /// The frame with the passes `passes` asks for instead. The data passes (and the RGBA, unless
 /// motion blurred) come from one deformed mesh (deformed_mesh of the pose at `frame`), drawn
 /// once.
 RenderedFrame render_frame_with_passes(const PreparedScene& prepared, double frame,
-                                       const std::vector<Pass>& passes);
+                                       const std::vector<Pass>& passes,
+                                       const std::atomic<bool>* cancel = nullptr);
 
 /// The data passes among `passes` (st, coverage, motion; rgba is ignored) of `deformed`, the
 /// prepared mesh deformed to the pose at `frame` (deformed_mesh; forward mapping), whose owners

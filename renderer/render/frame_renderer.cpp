@@ -2,16 +2,18 @@
 
 #include <vector>
 
+#include "core/cancel.h"
 #include "renderer/render/motion_blur.h"
 
 namespace morphox {
 
-Image render_frame(const PreparedScene& prepared, double frame) {
+Image render_frame(const PreparedScene& prepared, double frame, const std::atomic<bool>* cancel) {
   const std::vector<double> times = motion_blur_sample_times(prepared.settings.motion_blur, frame);
-  if (times.size() == 1) return render_pose(prepared, prepared.timeline.pose_at(frame));
+  if (times.size() == 1) return render_pose(prepared, prepared.timeline.pose_at(frame), {}, cancel);
   Image sum;
   for (double t : times) {
-    Image image = render_pose(prepared, prepared.timeline.pose_at(t));
+    throw_if_cancelled(cancel);
+    Image image = render_pose(prepared, prepared.timeline.pose_at(t), {}, cancel);
     if (sum.pixels().empty()) {
       sum = std::move(image);
       continue;

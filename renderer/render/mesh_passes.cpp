@@ -34,26 +34,30 @@ void draw_mesh_passes(DeformedMesh& deformed, std::span<const Vec2> source_verti
                       const MeshPassTargets& targets) {
   const int width = deformed.width;
   deformed.start_claiming();
-  for_each_band(deformed.height, [&](std::size_t band, BandRows rows) {
-    std::int32_t* const owners = deformed.unclaim_rows(rows);
-    with_pass_set(targets, [&](auto st, auto motion) {
-      for (std::uint32_t i : deformed.bands.band(band)) {
-        const SnappedTriangle& triangle = deformed.snapped[i];
-        const std::int32_t key = triangle.key;
-        const TrianglePasses<decltype(st)::value, decltype(motion)::value> passes(
-            targets, deformed, source_vertices, key);
-        for_each_claimed_span(triangle, rows.row0, rows.row1, [&](int row, int first, int last) {
-          std::int32_t* const line = owners + std::size_t(row - rows.row0) * width;
-          for (int col = first; col < last; ++col) {
-            if (claim_pixel(line[col], key)) passes.write(col, row);
+  for_each_band(
+      deformed.height,
+      [&](std::size_t band, BandRows rows) {
+        std::int32_t* const owners = deformed.unclaim_rows(rows);
+        with_pass_set(targets, [&](auto st, auto motion) {
+          for (std::uint32_t i : deformed.bands.band(band)) {
+            const SnappedTriangle& triangle = deformed.snapped[i];
+            const std::int32_t key = triangle.key;
+            const TrianglePasses<decltype(st)::value, decltype(motion)::value> passes(
+                targets, deformed, source_vertices, key);
+            for_each_claimed_span(
+                triangle, rows.row0, rows.row1, [&](int row, int first, int last) {
+                  std::int32_t* const line = owners + std::size_t(row - rows.row0) * width;
+                  for (int col = first; col < last; ++col) {
+                    if (claim_pixel(line[col], key)) passes.write(col, row);
+                  }
+                });
           }
         });
-      }
-    });
-    const std::size_t first = std::size_t(rows.row0) * width;
-    for_each_unowned(deformed, rows, [&](std::size_t i) { targets.clear(first + i); });
-    write_band_coverage(targets, deformed, band, rows);
-  });
+        const std::size_t first = std::size_t(rows.row0) * width;
+        for_each_unowned(deformed, rows, [&](std::size_t i) { targets.clear(first + i); });
+        write_band_coverage(targets, deformed, band, rows);
+      },
+      deformed.cancel);
 }
 
 }  // namespace morphox::render_detail

@@ -7,8 +7,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "renderer/image/image_view.h"
 #include "morphox/image.h"
+#include "renderer/image/image_view.h"
 #include "renderer/raster/adaptive_filter.h"
 #include "renderer/raster/coverage_cells.h"
 #include "renderer/raster/ewa.h"
@@ -126,7 +126,8 @@ void soften_edges(std::span<const BoundarySegment> segments,
 Image draw_mesh(const PreparedScene& prepared, DeformedMesh& deformed,
                 std::span<const Vec2> source_vertices, const MeshPassTargets* passes = nullptr);
 
-// The canvas for `pose`, inverse mapping (inverse_render.cpp).
-Image render_inverse(const PreparedScene& prepared, const Pose& pose);
+// The canvas for `pose`, inverse mapping (inverse_render.cpp); `cancel` polled per band of rows.
+Image render_inverse(const PreparedScene& prepared, const Pose& pose,
+                     const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace morphox::render_detail

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "core/atomic_file.h"
+#include "core/cancel.h"
 #include "core/parallel.h"
 #include "renderer/image/image_io.h"
 #include "renderer/render/frame_passes.h"
@@ -77,12 +78,13 @@ SequenceReport render_sequence(const PreparedScene& prepared, const SequenceJob&
   const FrameRendering render = [&](double frame) {
     FrameToWrite out;
     if (has_data_passes(settings.passes)) {
-      auto rendered = std::make_shared<RenderedFrame>(render_frame_with_passes(prepared, frame));
+      auto rendered =
+          std::make_shared<RenderedFrame>(render_frame_with_passes(prepared, frame, job.cancel));
       out.rgba = std::move(rendered->rgba);
       out.layers = exr_layers(rendered->passes);
       out.storage = std::move(rendered);
     } else {
-      out.rgba = render_frame(prepared, frame);
+      out.rgba = render_frame(prepared, frame, job.cancel);
     }
     return out;
   };
@@ -152,6 +154,8 @@ SequenceReport render_sequence(const FrameRendering& render, const SequenceJob& 
                             rendered.layers, rendered.attributes);
         timing.encode_seconds = phase.lap();
       }
+    } catch (const Cancelled&) {  // the encoder stopped for options.cancel: not a failure
+      return;
     } catch (...) {  // named with its frame and file below (a full disk fails one frame)
       failures[i] = std::current_exception();
       failed = true;

@@ -2,12 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
+#include "core/cancel.h"
 #include "core/parallel.h"
 #include "core/polygon.h"
 #include "renderer/raster/sampling.h"
+#include "renderer/render/frame_passes.h"
 #include "tests/test_support.h"
 
 namespace morphox {
@@ -133,8 +137,9 @@ TEST(FrameRenderer, OneAndTwoThreadsGiveIdenticalBytesEvenWithFolds) {
       two = render_pose(prepared, pose);
     }
     ASSERT_EQ(one.pixels().size(), two.pixels().size());
-    EXPECT_EQ(std::memcmp(one.pixels().data(), two.pixels().data(), one.pixels().size() * sizeof(float)),
-              0);
+    EXPECT_EQ(
+        std::memcmp(one.pixels().data(), two.pixels().data(), one.pixels().size() * sizeof(float)),
+        0);
   }
 }
 
@@ -201,6 +206,35 @@ TEST(FrameRenderer, InverseMappingAgreesWithForwardForAffinePoses) {
     }
   }
   EXPECT_GT(compared, 1000);
+}
+
+// A frame polls its cancellation flag per band of rows, in every renderer: forward (with and
+// without data passes), inverse mean value and inverse harmonic (whose pose mesh and solve
+// poll it too). Set, the frame throws Cancelled; unset, it is the frame rendered without one.
+TEST(FrameRenderer, ACancelFlagStopsTheFrameInEveryRenderer) {
+  const Image source = pattern_image(64, 48);
+  std::atomic<bool> cancel{false};
+  for (const auto& [mapping, method] : {std::pair{Mapping::forward, CoordinateMethod::mean_value},
+                                        std::pair{Mapping::inverse, CoordinateMethod::mean_value},
+                                        std::pair{Mapping::inverse, CoordinateMethod::harmonic}}) {
+    SCOPED_TRACE(int(mapping) * 10 + int(method));
+    Scene scene = make_scene(arrow_cage(), Exterior::clear, Filter::bilinear);
+    scene.coordinates.mapping = mapping;
+    scene.coordinates.method = method;
+    const PreparedScene prepared = prepare_scene(scene, source);
+    const Pose pose = transformed(scene.cage, kRotateScaleShift);
+    cancel = false;
+    EXPECT_EQ(
+        max_abs_difference(render_pose(prepared, pose, {}, &cancel), render_pose(prepared, pose)),
+        0.0);
+    cancel = true;
+    EXPECT_THROW(render_pose(prepared, pose, {}, &cancel), Cancelled);
+    EXPECT_THROW(render_frame(prepared, 1.0, &cancel), Cancelled);
+    if (mapping == Mapping::forward) {
+      EXPECT_THROW(render_frame_with_passes(prepared, 1.0, {Pass::rgba, Pass::st}, &cancel),
+                   Cancelled);
+    }
+  }
 }
 
 TEST(FrameRenderer, CanvasOffsetAndBackgroundAreApplied) {
