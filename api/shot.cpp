@@ -135,8 +135,12 @@ Shot prepare(const Scene& scene, const PrepareOptions& options) {
   for (const Layer& layer : scene.layers) {
     if (layer.cage_trace) times.trace += layer.cage_trace->seconds;
   }
-  const PrepareControl control{options.cache_dir.empty() ? nullptr : &cache, &times,
-                               options.memory_limit, options.on_phase, options.cancel};
+  const PrepareControl control{options.cache_dir.empty() ? nullptr : &cache,
+                               &times,
+                               options.memory_limit,
+                               options.on_phase,
+                               options.cancel,
+                               options.on_step};
   const Stopwatch preparing;
   const bool cache_used = !options.cache_dir.empty();
   if (!scene.layers.empty()) {

@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "morphox/errors.h"
@@ -38,7 +39,19 @@ struct PrepareOptions {
   std::filesystem::path cache_dir;
   /// Called as each phase starts, on the calling thread.
   std::function<void(PreparePhase)> on_phase;
-  /// Set from any thread to stop: checked between the phases; prepare then throws Cancelled.
+  /// Called on the calling thread as each step of the phases starts, with its name, for
+  /// progress display (the names may change between versions): "reading image", "mip pyramid",
+  /// "coordinate cache load", "mesh: size field", "mesh: seeds", "mesh: triangulation",
+  /// "mesh: refinement round N", "mesh: numbering", "coordinates" (or "harmonic ordering",
+  /// "harmonic factorization" and "harmonic solve"), "coordinate cache store".
+  std::function<void(std::string_view step)> on_step;
+  /// Set from any thread to stop: polled between the phases and within each, every few
+  /// milliseconds of work; prepare then throws Cancelled, having removed its temp files (a
+  /// cache entry being written never appears under its name). Two library calls cannot be
+  /// interrupted and run to their end first: CGAL's insertion of the mesh's seeds into its
+  /// triangulation (about a second for a mesh of a million vertices) and Eigen's numeric
+  /// factorization of a harmonic scene (seconds for a mesh of half a million; docs/performance.md,
+  /// "Signals"). The `morphox` program ends itself a second after a signal in either.
   const std::atomic<bool>* cancel = nullptr;
 };
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/cancel.h"
 #include "renderer/cache/coordinate_cache.h"
 #include "renderer/deform/build_coordinates.h"
 #include "renderer/deform/green_map.h"
@@ -36,15 +37,31 @@ PreparedScene prepare_scene(const Scene& scene) {
 namespace {
 
 void enter(const PrepareControl& control, PreparePhase phase) {
-  if (control.cancel && control.cancel->load()) throw Cancelled();
+  throw_if_cancelled(control.cancel);
   if (control.on_phase) control.on_phase(phase);
+}
+
+// A step of a phase (PrepareOptions::on_step), after a poll.
+void step(const PrepareControl& control, std::string_view name) {
+  throw_if_cancelled(control.cancel);
+  if (control.on_step) control.on_step(name);
+}
+
+// What the steps of `control` become inside the mesher and the coordinate builders: their
+// names under `prefix` ("mesh: triangulation").
+std::function<void(std::string_view)> steps_under(const PrepareControl& control,
+                                                  std::string prefix) {
+  if (!control.on_step) return {};
+  return [&control, prefix = std::move(prefix)](std::string_view name) {
+    control.on_step(prefix + std::string(name));
+  };
 }
 
 }  // namespace
 
 PreparedScene prepare_scene(const Scene& scene, CoordinateCache* cache, PrepareTimes* times,
                             std::uint64_t memory_limit) {
-  return prepare_scene(scene, PrepareControl{cache, times, memory_limit, {}, nullptr});
+  return prepare_scene(scene, PrepareControl{cache, times, memory_limit, {}, nullptr, {}});
 }
 
 namespace {
@@ -64,14 +81,19 @@ PreparedScene prepare_planned(const Scene& scene, Image source, RenderPlan plan,
   prepared.estimate = plan.estimate;
   prepared.memory_limit = plan.memory_limit;
   const RenderSettings& settings = prepared.settings;
-  if (filter_uses_pyramid(settings.filter)) prepared.pyramid = build_mip_pyramid(prepared.source);
+  if (filter_uses_pyramid(settings.filter)) {
+    step(control, "mip pyramid");
+    prepared.pyramid = build_mip_pyramid(prepared.source);
+  }
   const bool forward = settings.mapping == Mapping::forward;
   const std::optional<PoseBasis>& basis = plan.coordinates.basis;
   const CoordinateCacheKey cache_key = plan.cache_key();
   bool loaded = false;
   if (forward && cache) {
+    step(control, "coordinate cache load");
     Stopwatch load;
-    loaded = load_cached_coordinates(*cache, cache_key, prepared.mesh, prepared.table);
+    loaded =
+        load_cached_coordinates(*cache, cache_key, prepared.mesh, prepared.table, control.cancel);
     spent.cache_load += load.seconds();
   }
   if (forward && !loaded) {
@@ -79,6 +101,8 @@ PreparedScene prepare_planned(const Scene& scene, Image source, RenderPlan plan,
     Stopwatch phase;
     MeshOptions options = plan.mesh;
     add_pose_maps(options, settings.rest_cage);
+    options.cancel = control.cancel;
+    options.on_step = steps_under(control, "mesh: ");
     // What is left of the budget once the source and the frames are counted bounds the
     // mesh (and so its table): refining past it stops before the memory is spent.
     const MemoryEstimate& e = prepared.estimate;
@@ -112,11 +136,14 @@ PreparedScene prepare_planned(const Scene& scene, Image source, RenderPlan plan,
         settings.method == CoordinateMethod::green
             ? split_green_branches(prepared.mesh, settings.rest_cage, settings.green_open_edges)
             : std::vector<int>{};
-    prepared.table =
-        build_coordinates(settings.rest_cage, prepared.mesh, plan.coordinates, branches);
+    CoordinateOptions coordinates = plan.coordinates;
+    coordinates.cancel = control.cancel;
+    coordinates.on_step = steps_under(control, "");
+    prepared.table = build_coordinates(settings.rest_cage, prepared.mesh, coordinates, branches);
     spent.coordinates += phase.lap();
     if (cache) {
-      store_cached_coordinates(*cache, cache_key, prepared.mesh, prepared.table);
+      step(control, "coordinate cache store");
+      store_cached_coordinates(*cache, cache_key, prepared.mesh, prepared.table, control.cancel);
       spent.cache_store += phase.lap();
     }
   }
@@ -146,10 +173,12 @@ PreparedScene prepare_scene(const Scene& scene, const PrepareControl& control) {
     throw SceneError({std::move(*preflight.plan->memory_problem)});
   }
   enter(control, PreparePhase::reading_image);
+  step(control, "reading image");
   Image source;
   const Stopwatch reading;
   try {
-    source = read_source_image(scene.image, scene.image_colorspace, scene.image_layer);
+    source = read_source_image(scene.image, scene.image_colorspace, scene.image_layer,
+                               control.cancel);
   } catch (const ImageIoError& e) {  // the reader says why only by throwing
     throw SceneError({Diagnostic{scene.file, scene.image_location,
                                  "cannot read image '" + scene.image + "': " + e.what()}});
@@ -171,7 +200,7 @@ PreparedScene prepare_scene(const Scene& scene, Image source) {
 PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* cache,
                             PrepareTimes* times, std::uint64_t memory_limit) {
   return prepare_scene(scene, std::move(source),
-                       PrepareControl{cache, times, memory_limit, {}, nullptr});
+                       PrepareControl{cache, times, memory_limit, {}, nullptr, {}});
 }
 
 PreparedScene prepare_scene(const Scene& scene, Image source, const PrepareControl& control) {

@@ -8,6 +8,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "morphox/image.h"
@@ -66,8 +67,12 @@ struct PrepareControl {
   std::uint64_t memory_limit = 0;
   /// Called as each phase starts.
   std::function<void(PreparePhase)> on_phase;
-  /// Checked between the phases: set, prepare_scene throws Cancelled.
+  /// Polled between the phases and within each (core/cancel.h): set, prepare_scene throws
+  /// Cancelled within milliseconds, but for CGAL's insertion of the mesh's seeds and Eigen's
+  /// numeric factorization, which run to their end first.
   const std::atomic<bool>* cancel = nullptr;
+  /// Called as each step starts (PrepareOptions::on_step).
+  std::function<void(std::string_view)> on_step;
 };
 
 /// prepare_scene, with every failure but a SceneError or Cancelled rethrown as a

@@ -6,10 +6,15 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <string>
+#include <string_view>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "morphox/image_file.h"
@@ -101,6 +106,78 @@ TEST(ApiShot, PhasesAreReportedInOrderAndCancellingStopsPreparing) {
     if (p == PreparePhase::building_mesh) cancel = true;
   };
   EXPECT_THROW(prepare(scene, options), Cancelled);
+}
+
+// A scene whose prepare takes long enough to cancel in the middle of its steps: a 1024 × 768
+// source, a 160-vertex wobbly ellipse and a Green map deformed into a circle (its mesh is
+// refined for that pose), with the coordinate cache in `dir`.
+Scene long_prepare_scene(const testing::TempDir& dir) {
+  write_frame(testing::pattern_image(1024, 768), dir.file("big.png"));
+  std::string cage = "[";
+  for (int i = 0; i < 160; ++i) {
+    const double a = 2.0 * 3.141592653589793 * i / 160.0;
+    const double r = 1.0 + 0.06 * std::sin(7.0 * a);
+    cage += (i ? ", [" : "[") + std::to_string(512.0 + 460.0 * r * std::cos(a)) + ", " +
+            std::to_string(384.0 + 340.0 * r * std::sin(a)) + "]";
+  }
+  cage += "]";
+  return load_scene_string("morphox: 1\nimage: big.png\ncage: " + cage +
+                               "\ncoordinates: {method: green}\n"
+                               "timeline:\n  frames: 1-2\n  keys:\n    - {frame: 1, pose: rest}\n"
+                               "    - {frame: 2, pose: {from: rest, circle: {center: [512, 384], "
+                               "radius: 330}}}\noutput: {path: out/f.####.png}\n",
+                           dir.file("scene.yaml"));
+}
+
+// PrepareOptions::cancel reaches every step: set as a step starts, prepare throws Cancelled
+// and announces no later step, and a step that takes long uncancelled stops in a fraction of
+// that time (not timed under the sanitizers; nor the triangulation, CGAL's insertion of the
+// seeds, which cannot be interrupted).
+TEST(ApiShot, CancellingAsAStepStartsStopsPrepareInThatStep) {
+  const testing::TempDir dir;
+  const Scene scene = long_prepare_scene(dir);
+  using Clock = std::chrono::steady_clock;
+  PrepareOptions options;
+  options.cache_dir = dir.file("cache");
+  std::vector<std::pair<std::string, Clock::time_point>> steps;
+  options.on_step = [&](std::string_view step) { steps.emplace_back(step, Clock::now()); };
+  prepare(scene, options);
+  const Clock::time_point done = Clock::now();
+  ASSERT_GE(steps.size(), 8u);
+  EXPECT_EQ(steps.front().first, "reading image");
+  EXPECT_EQ(steps.back().first, "coordinate cache store");
+  std::filesystem::remove_all(dir.file("cache"));
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const std::string& name = steps[k].first;
+    if (name.starts_with("mesh: refinement round") && name != "mesh: refinement round 1") {
+      continue;  // the later rounds are short
+    }
+    const double uncancelled =
+        std::chrono::duration<double>((k + 1 < steps.size() ? steps[k + 1].second : done) -
+                                      steps[k].second)
+            .count();
+    std::atomic<bool> cancel{false};
+    std::vector<std::string> seen;
+    Clock::time_point flagged;
+    options.cancel = &cancel;
+    options.on_step = [&](std::string_view step) {
+      seen.emplace_back(step);
+      if (step == name) {
+        flagged = Clock::now();
+        cancel = true;
+      }
+    };
+    EXPECT_THROW(prepare(scene, options), Cancelled) << name;
+    const double stopped = std::chrono::duration<double>(Clock::now() - flagged).count();
+    ASSERT_FALSE(seen.empty());
+    EXPECT_EQ(seen.back(), name);
+    if (!testing::kSanitized && uncancelled > 0.08 && name != "mesh: triangulation") {
+      EXPECT_LT(stopped, 0.5 * uncancelled) << name << ": " << uncancelled << " s uncancelled";
+    }
+    RecordProperty(name, std::to_string(stopped) + " s of " + std::to_string(uncancelled));
+    // Nothing half-written: the cancelled prepare left no entry and no temp file.
+    EXPECT_TRUE(testing::files_in(dir.file("cache")).empty()) << name;
+  }
 }
 
 TEST(ApiShot, RenderSequenceWritesTheFramesOfRender) {
