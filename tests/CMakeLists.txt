@@ -184,6 +184,7 @@ morphox_add_test_layer(morphox_tests_tools FOLDER tools READS_FILES SOURCES
   cli_ocio_test.cpp
   cli_outputs_test.cpp
   cli_preview_test.cpp
+  cli_signals_test.cpp
   cli_test.cpp
   cli_trace_test.cpp
   cli_traced_example_test.cpp

@@ -48,16 +48,17 @@ inline CommandResult run_cli(const std::string& args, const TempDir& dir,
 }
 
 /// Starts `morphox ARGS…` with its standard output on a pipe, whose read end is returned in
-/// `out_fd`, and its standard error discarded; returns its pid (-1 on failure). For tests that
-/// signal a render while it runs.
-inline pid_t spawn_cli(const std::vector<std::string>& args, int& out_fd) {
+/// `out_fd`, and its standard error discarded (or, with `with_stderr`, on the same pipe);
+/// returns its pid (-1 on failure). For tests that signal a render while it runs.
+inline pid_t spawn_cli(const std::vector<std::string>& args, int& out_fd,
+                       bool with_stderr = false) {
   int pipe_fds[2];
   if (::pipe(pipe_fds) != 0) return -1;
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::dup2(pipe_fds[1], STDOUT_FILENO);
     const int null_fd = ::open("/dev/null", O_WRONLY);
-    ::dup2(null_fd, STDERR_FILENO);
+    ::dup2(with_stderr ? pipe_fds[1] : null_fd, STDERR_FILENO);
     ::close(pipe_fds[0]);
     ::close(pipe_fds[1]);
     std::vector<char*> argv{const_cast<char*>(MORPHOX_BINARY)};

@@ -11,6 +11,7 @@
 #include "morphox/trace.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
+#include "tools/morphox/signals.h"
 
 namespace morphox::cli {
 namespace {
@@ -18,9 +19,10 @@ namespace {
 struct CageOptions {
   std::string image;
   TraceOptions trace;
-  std::string output;   // -o FILE; empty = standard output
-  bool yaml = false;    // a `cage: [...]` line instead of "x y" lines
-  std::string preview;  // --preview PNG
+  std::string output;    // -o FILE; empty = standard output
+  bool yaml = false;     // a `cage: [...]` line instead of "x y" lines
+  std::string preview;   // --preview PNG
+  bool verbose = false;  // -v: each step as it starts
 };
 
 std::string cage_text(const TracedCage& cage, const CageOptions& o) {
@@ -36,7 +38,11 @@ std::string cage_text(const TracedCage& cage, const CageOptions& o) {
 int run_cage(const CageOptions& o) {
   Image source;
   TracedCage cage;
-  if (!trace_image_or_report(o.image, o.trace, source, cage)) return kExitUsage;
+  TraceOptions trace = o.trace;
+  trace.cancel = &install_cancel_handlers();
+  if (!trace_image_or_report(o.image, trace, source, cage, step_reporter(o.verbose))) {
+    return kExitUsage;
+  }
   const std::string text = cage_text(cage, o);
   if (o.output.empty()) {
     std::cout << text;
@@ -82,6 +88,7 @@ Command add_cage_command(CLI::App& app) {
                   "Write the cage here (\"x y\" lines, as coords --cage; - = standard output)");
   sub->add_flag("--yaml", o->yaml, "Print a 'cage: [...]' line for a scene instead");
   sub->add_option("--preview", o->preview, "Also draw the cage, vertices numbered, over the image");
+  sub->add_flag("-v,--verbose", o->verbose, "Print each step (reading, tracing) as it starts");
   return [o] { return run_cage(*o); };
 }
 

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -13,8 +14,27 @@
 #include "morphox/frames.h"
 #include "morphox/image_file.h"
 #include "morphox/load.h"
+#include "tools/morphox/signals.h"
 
 namespace morphox::cli {
+namespace {
+
+// The program's start, near enough: static objects are made before main runs.
+const std::chrono::steady_clock::time_point g_started = std::chrono::steady_clock::now();
+
+}  // namespace
+
+std::function<void(std::string_view)> step_reporter(bool verbose) {
+  return [verbose](std::string_view step) {
+    set_current_step(step);
+    if (!verbose) return;
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - g_started).count();
+    char at[32];
+    std::snprintf(at, sizeof at, "%.3f", seconds);
+    std::cerr << "morphox: at " << at << " s: " << step << "\n" << std::flush;
+  };
+}
 
 void print_diagnostics(const std::vector<Diagnostic>& diagnostics) {
   for (const Diagnostic& d : diagnostics) std::cerr << format_diagnostic(d) << "\n";
@@ -29,6 +49,8 @@ std::optional<Scene> load_scene_or_report(const std::string& path,
   try {
     LoadOptions options;
     options.overrides = overrides;
+    options.cancel = &install_cancel_handlers();
+    options.on_step = step_reporter(false);
     return load_scene(path, options);  // `cage: {trace: …}` traced: every command sees it
   } catch (const SceneError& e) {
     print_diagnostics(e.diagnostics());
@@ -92,10 +114,12 @@ std::string cage_points_text(const std::vector<Vec2>& cage) {
 }
 
 bool trace_image_or_report(const std::string& image, const TraceOptions& options, Image& source,
-                           TracedCage& cage) {
+                           TracedCage& cage, const std::function<void(std::string_view)>& on_step) {
   try {
-    const AlphaPlane alpha = read_alpha(image);  // the trace reads nothing else
+    if (on_step) on_step("reading image alpha");
+    const AlphaPlane alpha = read_alpha(image, "", options.cancel);  // the trace reads nothing else
     source = Image::size_only(alpha.width, alpha.height);
+    if (on_step) on_step("tracing");
     cage = trace_cage(alpha, options);
     return true;
   } catch (const ImageIoError& e) {

@@ -2,8 +2,10 @@
 // Helpers shared by the subcommands: loading a scene with its diagnostics, exit codes.
 
 #include <exception>
+#include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "morphox/diagnostic.h"
@@ -26,8 +28,14 @@ constexpr int kExitUsage = 2;
 /// Prints every diagnostic to stderr.
 void print_diagnostics(const std::vector<Diagnostic>& diagnostics);
 
+/// What a command does with the library's steps (PrepareOptions::on_step, LoadOptions::on_step):
+/// records each for the signal watchdog (signals.h) and, with `verbose`, prints
+/// `morphox: at 1.234 s: STEP` (seconds since the program started) on standard error.
+std::function<void(std::string_view)> step_reporter(bool verbose);
+
 /// Loads and validates a scene ("-" = standard input); prints errors and returns nullopt
-/// on failure.
+/// on failure. A traced cage's steps go to step_reporter(false), and its tracing stops when
+/// SIGINT or SIGTERM arrives (Cancelled, which main turns into the signal's exit code).
 std::optional<Scene> load_scene_or_report(const std::string& path);
 
 /// Same, with `--set KEY=VALUE` overrides applied (LoadOptions::overrides).
@@ -62,8 +70,10 @@ std::string cage_points_text(const std::vector<Vec2>& cage);
 /// Reads `image`'s alpha and traces its cage (`morphox cage`, `morphox init`), `source` its size
 /// only (Image::size_only); prints the problem and returns false for an unreadable image, bad
 /// options or nothing to trace (exit 2).
+/// `options.cancel` stops it (Cancelled); `on_step` is told "reading image alpha" and "tracing".
 bool trace_image_or_report(const std::string& image, const TraceOptions& options, Image& source,
-                           TracedCage& cage);
+                           TracedCage& cage,
+                           const std::function<void(std::string_view)>& on_step = {});
 
 /// Writes `text` to `path` ("-" = standard output) as write_file_atomically does (a temp
 /// name renamed onto a regular file or a link's target, a FIFO or device written in place);

@@ -20,6 +20,7 @@
 #include "morphox/trace.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
+#include "tools/morphox/signals.h"
 
 namespace morphox::cli {
 namespace {
@@ -332,9 +333,12 @@ int run_init(const InitOptions& o) {
   TraceOptions trace;
   trace.margin = o.margin;
   trace.vertices = o.vertices;
+  trace.cancel = &install_cancel_handlers();
   Image source;
   TracedCage cage;
-  if (!trace_image_or_report(o.image, trace, source, cage)) return kExitUsage;
+  if (!trace_image_or_report(o.image, trace, source, cage, step_reporter(false))) {
+    return kExitUsage;
+  }
   // The image as the scene names it: relative to the scene's folder.
   const fs::path scene_dir = fs::absolute(o.output).parent_path();
   const std::string image_path =

@@ -8,6 +8,7 @@
 #include "morphox/morphox.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
+#include "tools/morphox/signals.h"
 
 int main(int argc, char** argv) {
   morphox::keep_large_allocations_for_reuse();
@@ -38,8 +39,19 @@ int main(int argc, char** argv) {
   }
   for (auto& [sub, run] : commands) {
     if (!sub->parsed()) continue;
+    // Every command stops on SIGINT / SIGTERM with 130 / 143: the library polls the flag, and
+    // the watchdog ends what does not within a second, its temp files removed (signals.h).
+    install_cancel_handlers();
     const morphox::WorkerThreadsJoin join_workers_before_exit;  // after the command, not --help
-    return run();
+    int code = kExitFailure;
+    try {
+      code = run();
+    } catch (const morphox::Cancelled&) {
+      // Thrown where a command did not expect it (a traced cage's load): the signal's code.
+    }
+    // A command interrupted by a signal exits with its code, whatever it found to report.
+    if (const int signalled = exit_code_for_signal(); signalled != 0) return signalled;
+    return code;
   }
   return kExitUsage;
 }

@@ -63,6 +63,7 @@ int run_preview(const PreviewOptions& o) {
       return kExitFailure;
     }
   }
+  const std::atomic<bool>& cancel = install_cancel_handlers();
   std::optional<Scene> scene = load_single_image_scene_or_report(o.scene, o.overrides, "preview");
   if (!scene) return kExitUsage;
   std::optional<std::vector<int>> frames = frames_or_report(*scene, o.frames);
@@ -81,7 +82,6 @@ int run_preview(const PreviewOptions& o) {
   }
 
   ThreadLimit limit(o.threads);
-  const std::atomic<bool>& cancel = install_cancel_handlers();
   ProgressReporter progress(resolve_progress_style(o.progress), false);
   settings.scale = o.scale;
   settings.onion = o.onion;
@@ -89,7 +89,11 @@ int run_preview(const PreviewOptions& o) {
   settings.cancel = &cancel;
   settings.on_frame_done = [&](const FrameDone& frame) { progress.frame_done(frame); };
   try {
-    const Shot shot = prepare(*scene);
+    PrepareOptions preparing;
+    preparing.cancel = &cancel;
+    preparing.on_step = step_reporter(false);
+    const Shot shot = prepare(*scene, preparing);
+    set_current_step("preview frames");
     progress.start();
     const Rational fps = scene->timeline.fps;
     if (*kind == PreviewKind::gif && fps.numerator > 50 * fps.denominator) {
@@ -104,6 +108,9 @@ int run_preview(const PreviewOptions& o) {
               << report.height << (*kind == PreviewKind::sheet ? " tiles" : "") << ", written to "
               << o.output << "\n";
     return kExitOk;
+  } catch (const Cancelled&) {
+    progress.finish();
+    return exit_code_for_signal();
   } catch (const SceneError& e) {
     progress.finish();
     print_diagnostics(e.diagnostics());

@@ -210,11 +210,17 @@ int run_render(const RenderOptions& o) {
     print_error("--output '" + o.output + "' is not a .png, .exr, .tif or .jpg path");
     return kExitUsage;
   }
+  // -v prints each step of loading and preparing as it starts (step_reporter).
+  const std::function<void(std::string_view)> on_step = step_reporter(o.verbose && !o.quiet);
   Scene scene;
   try {
     LoadOptions load{o.overrides, o.output, std::nullopt};
     if (!o.cache.empty()) load.cache_dir = o.cache;  // the traced cage's cache too
+    load.cancel = &cancel;
+    load.on_step = on_step;
     scene = load_scene(o.scene, load);
+  } catch (const Cancelled&) {
+    return exit_code_for_signal();
   } catch (const SceneError& e) {
     print_diagnostics(e.diagnostics());
     return kExitUsage;
@@ -264,11 +270,13 @@ int run_render(const RenderOptions& o) {
   preparing.memory_limit = o.memory_limit;
   preparing.cache_dir = o.cache;
   preparing.cancel = &cancel;
+  preparing.on_step = on_step;
   bool frames_started = false;
   try {
     const Shot shot = prepare(scene, preparing);
     print_prepared(o, shot.report());
     if (cancel.load()) return exit_code_for_signal();
+    on_step("frames");
     progress.start();
     frames_started = true;
     sequence.cancel = &cancel;

@@ -11,6 +11,7 @@
 #include "morphox/verify.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
+#include "tools/morphox/signals.h"
 
 namespace morphox::cli {
 namespace {
@@ -32,7 +33,12 @@ int run_verify(const VerifyOptions& o) {
   }
   FrameVerification result;
   try {
-    result = verify(prepare(*scene), o.frame);
+    PrepareOptions preparing;
+    preparing.cancel = &install_cancel_handlers();
+    preparing.on_step = step_reporter(false);
+    result = verify(prepare(*scene, preparing), o.frame);
+  } catch (const Cancelled&) {
+    return exit_code_for_signal();
   } catch (const SceneError& e) {
     print_diagnostics(e.diagnostics());
     return kExitUsage;
