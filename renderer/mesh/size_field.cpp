@@ -190,9 +190,13 @@ void SizeField::build_hessian_grid(std::span<const Vec2> cage, const RefinementC
   const std::size_t n = std::size_t(criterion.count);
   const std::size_t nodes = std::size_t(columns) * rows;
   auto node_position = [&](int x, int y) { return Vec2{lo.x + g * x, lo.y + g * y}; };
+  // Each node evaluates the criterion, O(cage size): blocks of a few milliseconds between two
+  // polls of `cancel`, whatever the cage (the values do not depend on the blocking).
+  const std::size_t nodes_per_block = std::clamp<std::size_t>(
+      (std::size_t(1) << 18) / std::max<std::size_t>(cage.size(), 1), 1, 256);
   std::vector<double> c = huge_page_vector<double>(nodes * n);
   parallel_for_blocks(
-      0, nodes, 256,
+      0, nodes, nodes_per_block,
       [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
           criterion.values(node_position(int(k % columns), int(k / columns)),
@@ -204,51 +208,55 @@ void SizeField::build_hessian_grid(std::span<const Vec2> cage, const RefinementC
   const EdgeDistance edge_distance(cage, 1.5 * g);
   hessian_h_.assign(nodes, spacing_);
   const double g2 = g * g;
-  parallel_for_blocks(0, nodes, 256, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) {
-      const int x = int(k % columns), y = int(k / columns);
-      if (x == 0 || y == 0 || x == columns - 1 || y == rows - 1) continue;
-      if (edge_distance.at(node_position(x, y)) < 1.45 * g) continue;
-      if (!coordinate_check_at(node_position(x, y))) continue;
-      // Pose maps of a cage-interior mesh: the map outside the cage is never drawn, and its
-      // Hessians there (mean value coordinates of a non-convex cage outside it) are huge —
-      // through the grading sweep they would shrink the sizes inside.
-      if (criterion.positions && interior_only_ && !point_in_polygon(cage, node_position(x, y))) {
-        continue;
-      }
-      const double* m = c.data() + k * n;
-      const double* l = m - n;
-      const double* r = m + n;
-      const double* u = m - columns * n;
-      const double* d = m + columns * n;
-      const double* ul = u - n;
-      const double* ur = u + n;
-      const double* dl = d - n;
-      const double* dr = d + n;
-      // Coordinates: Σ_i ρ(∇²c_i); pose maps: max_p ρ(∇²F_p,x) + ρ(∇²F_p,y).
-      double total = 0.0, pair = 0.0;
-      for (std::size_t i = 0; i < n; ++i) {
-        const double hxx = (l[i] + r[i] - 2.0 * m[i]) / g2;
-        const double hyy = (u[i] + d[i] - 2.0 * m[i]) / g2;
-        const double hxy = (dr[i] + ul[i] - ur[i] - dl[i]) / (4.0 * g2);
-        const double mean = 0.5 * (hxx + hyy);
-        const double half = std::hypot(0.5 * (hxx - hyy), hxy);
-        const double radius = std::abs(mean) + half;  // spectral radius of the 2×2 Hessian
-        if (!criterion.positions) {
-          total += radius;
-        } else if (i % 2 == 0) {
-          pair = radius;
-        } else {
-          total = std::max(total, pair + radius);
+  parallel_for_blocks(
+      0, nodes, nodes_per_block,
+      [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+          const int x = int(k % columns), y = int(k / columns);
+          if (x == 0 || y == 0 || x == columns - 1 || y == rows - 1) continue;
+          if (edge_distance.at(node_position(x, y)) < 1.45 * g) continue;
+          if (!coordinate_check_at(node_position(x, y))) continue;
+          // Pose maps of a cage-interior mesh: the map outside the cage is never drawn, and its
+          // Hessians there (mean value coordinates of a non-convex cage outside it) are huge —
+          // through the grading sweep they would shrink the sizes inside.
+          if (criterion.positions && interior_only_ &&
+              !point_in_polygon(cage, node_position(x, y))) {
+            continue;
+          }
+          const double* m = c.data() + k * n;
+          const double* l = m - n;
+          const double* r = m + n;
+          const double* u = m - columns * n;
+          const double* d = m + columns * n;
+          const double* ul = u - n;
+          const double* ur = u + n;
+          const double* dl = d - n;
+          const double* dr = d + n;
+          // Coordinates: Σ_i ρ(∇²c_i); pose maps: max_p ρ(∇²F_p,x) + ρ(∇²F_p,y).
+          double total = 0.0, pair = 0.0;
+          for (std::size_t i = 0; i < n; ++i) {
+            const double hxx = (l[i] + r[i] - 2.0 * m[i]) / g2;
+            const double hyy = (u[i] + d[i] - 2.0 * m[i]) / g2;
+            const double hxy = (dr[i] + ul[i] - ur[i] - dl[i]) / (4.0 * g2);
+            const double mean = 0.5 * (hxx + hyy);
+            const double half = std::hypot(0.5 * (hxx - hyy), hxy);
+            const double radius = std::abs(mean) + half;  // spectral radius of the 2×2 Hessian
+            if (!criterion.positions) {
+              total += radius;
+            } else if (i % 2 == 0) {
+              pair = radius;
+            } else {
+              total = std::max(total, pair + radius);
+            }
+          }
+          const double safety = criterion.positions ? kMapSafety : kSafety;
+          if (total > 0.0) {
+            hessian_h_[k] = std::clamp(std::sqrt(8.0 * criterion.tolerance / (safety * total)),
+                                       floor_, spacing_);
+          }
         }
-      }
-      const double safety = criterion.positions ? kMapSafety : kSafety;
-      if (total > 0.0) {
-        hessian_h_[k] =
-            std::clamp(std::sqrt(8.0 * criterion.tolerance / (safety * total)), floor_, spacing_);
-      }
-    }
-  });
+      },
+      cancel);
   // Lipschitz (kGrade) in both directions: forward and backward chamfer sweeps.
   const double straight = kGrade * g, diagonal = kGrade * g * std::sqrt(2.0);
   auto at = [&](int x, int y) -> double& { return hessian_h_[std::size_t(y) * columns + x]; };

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/cache_file.h"
+#include "core/cancel.h"
 #include "core/polygon.h"
 #include "renderer/trace/trace_cage.h"
 
@@ -51,9 +52,11 @@ struct AlphaView {
   std::size_t size() const { return values ? std::size_t(width) * std::size_t(height) : 0; }
 };
 
-Hash128 alpha_hash(const AlphaView& alpha) {
+// Polls `cancel` every million values (an 8192² plane takes a good part of a second).
+Hash128 alpha_hash(const AlphaView& alpha, const std::atomic<bool>* cancel) {
   Hash128 hash = (Hash128(0x6c62272e07bb0142ull) << 64) | 0x62b821756295c58dull;
   for (std::size_t i = 0; i < alpha.size(); ++i) {
+    if (i % (std::size_t(1) << 20) == 0) throw_if_cancelled(cancel);
     unsigned char bytes[sizeof(float)];
     std::memcpy(bytes, alpha.values + i * alpha.stride, sizeof bytes);
     for (unsigned char c : bytes) {
@@ -74,7 +77,7 @@ std::string key_inputs(const AlphaView& image, const TraceOptions& options) {
   w.put(std::uint64_t(CGAL_VERSION_NR));
   w.put(std::int32_t(image.width));
   w.put(std::int32_t(image.height));
-  const Hash128 hash = alpha_hash(image);
+  const Hash128 hash = alpha_hash(image, options.cancel);
   w.put(std::uint64_t(hash >> 64));
   w.put(std::uint64_t(hash));
   w.put(options.alpha);
