@@ -51,6 +51,7 @@ std::optional<Scene> load_scene_or_report(const std::string& path,
     options.overrides = overrides;
     options.cancel = &install_cancel_handlers();
     options.on_step = step_reporter(false);
+    options.on_step("loading scene");
     return load_scene(path, options);  // `cage: {trace: …}` traced: every command sees it
   } catch (const SceneError& e) {
     print_diagnostics(e.diagnostics());

@@ -218,6 +218,7 @@ int run_render(const RenderOptions& o) {
     if (!o.cache.empty()) load.cache_dir = o.cache;  // the traced cage's cache too
     load.cancel = &cancel;
     load.on_step = on_step;
+    on_step("loading scene");  // reading, checking and tracing it
     scene = load_scene(o.scene, load);
   } catch (const Cancelled&) {
     return exit_code_for_signal();
