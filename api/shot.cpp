@@ -86,24 +86,28 @@ std::vector<std::string> Shot::layers() const {
   return names;
 }
 
-Image Shot::render(int frame) const {
+Image Shot::render(int frame, const std::atomic<bool>* cancel) const {
   if (impl_->layered) {
-    return impl_->run([&] { return render_shot_frame(*impl_->layered, double(frame)); });
+    return impl_->run(
+        [&] { return render_shot_frame(*impl_->layered, double(frame), {}, cancel); });
   }
-  return impl_->run([&] { return render_frame(impl_->prepared, double(frame)); });
+  return impl_->run([&] { return render_frame(impl_->prepared, double(frame), cancel); });
 }
 
-Image Shot::render_layer(int frame, const std::string& name) const {
+Image Shot::render_layer(int frame, const std::string& name,
+                         const std::atomic<bool>* cancel) const {
   const LayerSelection solo = solo_layer(*impl_, name);
-  return impl_->run([&] { return render_shot_frame(*impl_->layered, double(frame), solo); });
+  return impl_->run(
+      [&] { return render_shot_frame(*impl_->layered, double(frame), solo, cancel); });
 }
 
-FramePlanes Shot::render_passes(int frame) const {
+FramePlanes Shot::render_passes(int frame, const std::atomic<bool>* cancel) const {
   const std::vector<Pass> data{Pass::st, Pass::coverage, Pass::motion};
   FramePlanes planes;
   if (impl_->layered) {
-    ShotFrame rendered = impl_->run(
-        [&] { return render_shot_frame_with_passes(*impl_->layered, double(frame), data); });
+    ShotFrame rendered = impl_->run([&] {
+      return render_shot_frame_with_passes(*impl_->layered, double(frame), data, {}, cancel);
+    });
     planes.width = rendered.rgba.width();
     planes.height = rendered.rgba.height();
     planes.planes = std::move(rendered.planes);
@@ -114,7 +118,7 @@ FramePlanes Shot::render_passes(int frame) const {
     throw std::logic_error("render_passes: data passes need the forward mapping");
   }
   const RenderedFrame rendered =
-      impl_->run([&] { return render_frame_with_passes(prepared, double(frame), data); });
+      impl_->run([&] { return render_frame_with_passes(prepared, double(frame), data, cancel); });
   planes.width = rendered.passes.width;
   planes.height = rendered.passes.height;
   for (const DataLayer& layer : exr_layers(rendered.passes)) {
@@ -188,11 +192,11 @@ SequenceReport render_sequence(const Shot& shot, const std::vector<int>& frames,
   const FrameRendering render = [&](double frame) {
     FrameToWrite out;
     if (!extra) {
-      out.rgba = render_shot_frame(layered, frame, selection);
+      out.rgba = render_shot_frame(layered, frame, selection, options.cancel);
       return out;
     }
     auto rendered = std::make_shared<ShotFrame>(
-        render_shot_frame_with_passes(layered, frame, passes, selection));
+        render_shot_frame_with_passes(layered, frame, passes, selection, options.cancel));
     out.rgba = std::move(rendered->rgba);
     out.layers = rendered->exr_layers();
     out.attributes = rendered->attributes;

@@ -106,13 +106,15 @@ class MORPHOX_API Shot {
 
   /// The frame's RGBA, as the scene's frames are written (motion blur included): linear,
   /// premultiplied float, canvas().width × canvas().height. Any frame number, also outside
-  /// frames() (the timeline holds its first and last keys).
-  Image render(int frame) const;
+  /// frames() (the timeline holds its first and last keys). `cancel` (set from any thread) is
+  /// polled per band of rows: set, render throws Cancelled (errors.h). The same for the calls
+  /// below.
+  Image render(int frame, const std::atomic<bool>* cancel = nullptr) const;
 
   /// The frame's st, coverage and motion planes (docs/passes.md), of the pose at `frame`.
   /// Forward mapping only: throws std::logic_error for `mapping: inverse`. A shot of layers
   /// gives each layer's planes, named `<layer>.st`, `<layer>.coverage`, `<layer>.forward`.
-  FramePlanes render_passes(int frame) const;
+  FramePlanes render_passes(int frame, const std::atomic<bool>* cancel = nullptr) const;
 
   /// The names of a shot's layers, in the scene's list order; empty for a single-image scene.
   std::vector<std::string> layers() const;
@@ -120,7 +122,8 @@ class MORPHOX_API Shot {
   /// Layer `name` of a shot alone at `frame` (as `render --layer`): after its opacity, on a
   /// transparent canvas of canvas()'s size, placed by its parents. Throws
   /// std::invalid_argument for a name the shot does not have (or a single-image scene).
-  Image render_layer(int frame, const std::string& name) const;
+  Image render_layer(int frame, const std::string& name,
+                     const std::atomic<bool>* cancel = nullptr) const;
 
   struct Impl;
   /// For the library's own use.

@@ -102,7 +102,8 @@ struct CroppedMesh {
   PixelRect rect;
 };
 
-CroppedMesh crop_layer_mesh(const PreparedShot& shot, std::size_t i, const LayerPlacement& placed) {
+CroppedMesh crop_layer_mesh(const PreparedShot& shot, std::size_t i, const LayerPlacement& placed,
+                            const std::atomic<bool>* cancel) {
   const PreparedScene& prepared = shot.layers[i].prepared;
   const int width = shot.window.width, height = shot.window.height;
   std::vector<Vec2> vertices = deformed_canvas_vertices(prepared, placed.pose, placed.shift);
@@ -116,20 +117,23 @@ CroppedMesh crop_layer_mesh(const PreparedShot& shot, std::size_t i, const Layer
   const Vec2 corner{double(rect.x0), double(rect.y0)};
   for (Vec2& v : vertices) v = v - corner;
   const RenderSettings& settings = prepared.settings;
-  return {place_mesh(prepared.mesh, std::move(vertices), rect.width(), rect.height(),
-                     settings.exterior == Exterior::deform, prepared.drawn_triangles,
-                     prepared.boundary_edges),
-          rect};
+  CroppedMesh cropped{place_mesh(prepared.mesh, std::move(vertices), rect.width(), rect.height(),
+                                 settings.exterior == Exterior::deform, prepared.drawn_triangles,
+                                 prepared.boundary_edges),
+                      rect};
+  cropped.deformed.cancel = cancel;
+  return cropped;
 }
 
 // Layer i drawn alone at `placed` (crop_layer_mesh; inverse mapping draws the whole window).
-LayerImage draw_layer(const PreparedShot& shot, std::size_t i, const LayerPlacement& placed) {
+LayerImage draw_layer(const PreparedShot& shot, std::size_t i, const LayerPlacement& placed,
+                      const std::atomic<bool>* cancel) {
   const PreparedScene& prepared = shot.layers[i].prepared;
   if (prepared.settings.mapping != Mapping::forward) {
-    return {render_pose(prepared, placed.pose, placed.shift),
+    return {render_pose(prepared, placed.pose, placed.shift, cancel),
             {0, 0, shot.window.width, shot.window.height}};
   }
-  CroppedMesh cropped = crop_layer_mesh(shot, i, placed);
+  CroppedMesh cropped = crop_layer_mesh(shot, i, placed, cancel);
   if (cropped.rect.width() == 0) return {};
   return {render_detail::draw_mesh(prepared, cropped.deformed, prepared.mesh.vertices),
           cropped.rect};
@@ -193,13 +197,14 @@ SampleLayers start_sample(const PreparedShot& shot, double time, LayerSelection 
 }
 
 SampleLayers draw_layers(const PreparedShot& shot, double time, LayerSelection selection,
-                         const std::vector<LayerPlacement>& placed) {
+                         const std::vector<LayerPlacement>& placed,
+                         const std::atomic<bool>* cancel) {
   std::vector<LayerAtTime> at;
   SampleLayers sample = start_sample(shot, time, selection, at);
   // Layers in parallel (each parallel inside too): frames alone may leave cores idle.
   parallel_for(0, sample.order.size(), [&](std::size_t k) {
     const std::size_t i = sample.order[k];
-    LayerImage image = draw_layer(shot, i, placed[i]);
+    LayerImage image = draw_layer(shot, i, placed[i], cancel);
     scale_pixels(image.image, at[i].opacity);
     sample.images[i] = std::move(image);
   });
@@ -240,11 +245,12 @@ void add_visible_coverage(const SampleLayers& sample, std::vector<std::vector<fl
 
 }  // namespace
 
-Image render_shot_frame(const PreparedShot& shot, double frame, LayerSelection selection) {
+Image render_shot_frame(const PreparedShot& shot, double frame, LayerSelection selection,
+                        const std::atomic<bool>* cancel) {
   const std::vector<double> times = motion_blur_sample_times(shot.scene.output.motion_blur, frame);
   Image sum;
   for (double t : times) {
-    const SampleLayers sample = draw_layers(shot, t, selection, place_layers(shot, t));
+    const SampleLayers sample = draw_layers(shot, t, selection, place_layers(shot, t), cancel);
     Image image = composite(shot, sample, selection);
     if (sum.pixels().empty()) {
       sum = std::move(image);
@@ -305,10 +311,10 @@ FramePasses::Plane expand_plane(const FramePasses::Plane& part, PixelRect rect, 
 // window; with `rgba`, its RGBA drawn in the same pass over its (cropped) mesh.
 FramePasses layer_data_passes(const PreparedShot& shot, std::size_t i, const LayerPlacement& now,
                               const LayerPlacement& next, const std::vector<Pass>& passes,
-                              LayerImage* rgba) {
+                              LayerImage* rgba, const std::atomic<bool>* cancel) {
   const PreparedScene& prepared = shot.layers[i].prepared;
   const int width = shot.window.width, height = shot.window.height;
-  CroppedMesh cropped = crop_layer_mesh(shot, i, now);
+  CroppedMesh cropped = crop_layer_mesh(shot, i, now, cancel);
   const PixelRect rect = cropped.rect;
   if (rect.width() == 0) return zero_passes(passes, width, height);
   std::vector<Vec2> moved;
@@ -347,7 +353,8 @@ PassPlane rgba_plane(const std::string& name, const Image& image) {
 }  // namespace
 
 ShotFrame render_shot_frame_with_passes(const PreparedShot& shot, double frame,
-                                        const std::vector<Pass>& passes, LayerSelection selection) {
+                                        const std::vector<Pass>& passes, LayerSelection selection,
+                                        const std::atomic<bool>* cancel) {
   const int width = shot.window.width;
   const int height = shot.window.height;
   const std::size_t pixels = std::size_t(width) * std::size_t(height);
@@ -380,7 +387,7 @@ ShotFrame render_shot_frame_with_passes(const PreparedShot& shot, double frame,
       }
       LayerImage rgba;
       layer_passes[i] = layer_data_passes(shot, i, now[i], next.empty() ? now[i] : next[i], data,
-                                          blurred ? nullptr : &rgba);
+                                          blurred ? nullptr : &rgba, cancel);
       scale_pixels(rgba.image, at[i].opacity);
       sample.images[i] = std::move(rgba);
     });
@@ -393,7 +400,8 @@ ShotFrame render_shot_frame_with_passes(const PreparedShot& shot, double frame,
   for (std::vector<float>& c : coverage) c.assign(pixels, 0.0f);
   for (double t : times) {
     const SampleLayers sample =
-        at_frame ? std::move(*at_frame) : draw_layers(shot, t, selection, place_layers(shot, t));
+        at_frame ? std::move(*at_frame)
+                 : draw_layers(shot, t, selection, place_layers(shot, t), cancel);
     at_frame.reset();
     if (want_rgba) {
       Image image = composite(shot, sample, selection);

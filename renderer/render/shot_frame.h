@@ -4,6 +4,7 @@
 /// premultiplied `over` in linear light onto the background; motion blur averages composited
 /// frames; the `layers` and `cryptomatte` outputs for compositors.
 
+#include <atomic>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -46,8 +47,9 @@ struct LayerSelection {
 };
 
 /// The frame's composite RGBA (motion blur included): linear, premultiplied float, the
-/// window's size.
-Image render_shot_frame(const PreparedShot& shot, double frame, LayerSelection selection = {});
+/// window's size. `cancel` (core/cancel.h) is polled per band of rows: set, Cancelled.
+Image render_shot_frame(const PreparedShot& shot, double frame, LayerSelection selection = {},
+                        const std::atomic<bool>* cancel = nullptr);
 
 /// A frame with the outputs `passes` asks for: the composite (rgba), each layer alone
 /// (`layers`: `<name>.R/G/B/A`, after its opacity, unoccluded), each layer's data passes
@@ -65,7 +67,8 @@ struct ShotFrame {
 /// than the solo one) still get their channels, zero, so that every frame has the same ones.
 ShotFrame render_shot_frame_with_passes(const PreparedShot& shot, double frame,
                                         const std::vector<Pass>& passes,
-                                        LayerSelection selection = {});
+                                        LayerSelection selection = {},
+                                        const std::atomic<bool>* cancel = nullptr);
 
 /// The Cryptomatte layer name of a shot's ID matte.
 inline constexpr const char* kCryptomatteLayer = "CryptoObject";

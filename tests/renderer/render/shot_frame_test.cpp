@@ -6,10 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include "morphox/errors.h"
 #include "renderer/composite/cryptomatte.h"
 #include "renderer/coordinates/mean_value.h"
 #include "renderer/image/image_io.h"
@@ -126,6 +128,22 @@ TEST(ShotFrame, CompositeIsTheOverOfTheLayersRenderedAloneInTheirKeyedOrder) {
     }
     EXPECT_LE(testing::max_abs_difference(composite, expected), 1e-6) << "frame " << frame;
   }
+}
+
+TEST(ShotFrame, ACancelledFrameThrowsAndAnUnsetFlagChangesNothing) {
+  const TempDir dir;
+  write_shot_sources(dir);
+  const PreparedShot shot = prepare_in(dir, kShot);
+  std::atomic<bool> cancel{false};
+  EXPECT_EQ(testing::max_abs_difference(render_shot_frame(shot, 3, {}, &cancel),
+                                        render_shot_frame(shot, 3)),
+            0.0);
+  cancel = true;
+  EXPECT_THROW(render_shot_frame(shot, 3, {}, &cancel), Cancelled);
+  EXPECT_THROW(render_shot_frame(shot, 3, LayerSelection{1}, &cancel), Cancelled);
+  EXPECT_THROW(render_shot_frame_with_passes(shot, 3, {Pass::rgba, Pass::st, Pass::cryptomatte},
+                                             {}, &cancel),
+               Cancelled);
 }
 
 TEST(ShotFrame, ALayerAloneIsAfterItsOpacityOnATransparentCanvas) {
