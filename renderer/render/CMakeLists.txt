@@ -3,4 +3,4 @@ morphox_add_layer(morphox_render
     draw_band_bicubic.cpp draw_band_bilinear.cpp draw_band_ewa.cpp draw_band_nearest.cpp
     draw_mesh.cpp frame_passes.cpp frame_renderer.cpp inverse_render.cpp memory_estimate.cpp
     mesh_passes.cpp motion_blur.cpp preflight.cpp prepare.cpp refinement_poses.cpp render_pose.cpp
-    render_settings.cpp sequence.cpp canvas_fit.cpp layered_shot.cpp shot_frame.cpp)
+    render_settings.cpp sequence.cpp canvas_fit.cpp layer_placement.cpp layered_shot.cpp shot_frame.cpp)

@@ -7,57 +7,11 @@
 
 #include "morphox/errors.h"
 #include "morphox/load.h"
-#include "renderer/image/image_io.h"
 #include "renderer/render/canvas_fit.h"
 #include "scene/layers.h"
 
 namespace morphox {
 namespace {
-
-// The layer's image rectangle as its cage: a layer without a cage is drawn through the same
-// mesh renderer as any other (filter, antialiased edges, passes) and carried by its parent.
-void give_image_rectangle_cage(Scene& layer) {
-  ImageSize size;
-  try {
-    size = read_image_size(layer.image, layer.image_layer);
-  } catch (const ImageIoError& e) {
-    throw SceneError({Diagnostic{layer.file, layer.image_location,
-                                 "cannot read image '" + layer.image + "': " + e.what(), "image"}});
-  }
-  const double w = size.width;
-  const double h = size.height;
-  layer.cage = {{0.0, 0.0}, {w, 0.0}, {w, h}, {0.0, h}};
-  layer.coordinates = CoordinateSettings{};
-  // Nothing lies outside the rectangle to draw.
-  layer.coordinates.exterior = Exterior::clear;
-}
-
-// Parents before their children, else the list order.
-std::vector<std::size_t> placement_order(const std::vector<PreparedLayer>& layers) {
-  std::vector<std::size_t> order;
-  std::vector<bool> placed(layers.size(), false);
-  while (order.size() < layers.size()) {
-    const std::size_t before = order.size();
-    for (std::size_t i = 0; i < layers.size(); ++i) {
-      if (placed[i]) continue;
-      const std::size_t p = layers[i].parent;
-      if (p != kNoParent && !placed[p]) continue;
-      placed[i] = true;
-      order.push_back(i);
-    }
-    // Validation refuses cycles; a scene built in code that has one is refused here.
-    if (order.size() == before) throw std::invalid_argument("the layers' parents form a cycle");
-  }
-  return order;
-}
-
-// Layer `index` of `shot` as the scene prepare_scene builds: canvas offset 0 (the shot places
-// it), the window's size once known.
-Scene layer_render_scene(const Scene& shot, std::size_t index) {
-  Scene scene = layer_scene(shot, index);
-  if (!shot.layers[index].has_cage()) give_image_rectangle_cage(scene);
-  return scene;
-}
 
 // prepare_scene_explained names the scene; a shot's failure also names the layer.
 PreparedScene prepare_layer(const Scene& shot, const Scene& scene, std::size_t index,
@@ -113,15 +67,11 @@ PreparedShot prepare_layered_shot(const Scene& shot, const PrepareControl& contr
     layer.prepared = prepare_layer(shot, scenes[i], i, control);
     prepared.layers.push_back(std::move(layer));
   }
-  for (std::size_t i = 0; i < shot.layers.size(); ++i) {
-    if (shot.layers[i].parent.empty()) continue;
-    const std::optional<std::size_t> p = find_layer(prepared, shot.layers[i].parent);
-    if (!p)
-      throw std::invalid_argument("layer '" + shot.layers[i].name + "': no parent layer '" +
-                                  shot.layers[i].parent + "'");
-    prepared.layers[i].parent = *p;
+  std::vector<LayerMotion> motion;
+  for (const PreparedLayer& layer : prepared.layers) {
+    motion.push_back({layer.prepared.timeline, layer.prepared.settings.rest_cage});
   }
-  prepared.placement_order = placement_order(prepared.layers);
+  prepared.motion = shot_motion(shot, std::move(motion));
   if (shot.canvas.fit) {
     prepared.window = fit_window(prepared);
   } else {

@@ -6,19 +6,16 @@
 
 #include <array>
 #include <cstddef>
-#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "morphox/scene.h"
 #include "morphox/vec2.h"
+#include "renderer/render/layer_placement.h"
 #include "renderer/render/prepare.h"
 
 namespace morphox {
-
-/// No parent (PreparedLayer::parent).
-inline constexpr std::size_t kNoParent = std::numeric_limits<std::size_t>::max();
 
 /// One layer of a prepared shot.
 struct PreparedLayer {
@@ -28,7 +25,6 @@ struct PreparedLayer {
   /// its image's rectangle as its cage (mean value coordinates, no keys), so that a parent can
   /// carry it like any other.
   PreparedScene prepared;
-  std::size_t parent = kNoParent;  ///< index into PreparedShot::layers
 };
 
 /// The output window on the shot's canvas: output pixel (0, 0) is canvas pixel `origin`
@@ -43,8 +39,7 @@ struct ShotWindow {
 struct PreparedShot {
   Scene scene;                        ///< the shot as loaded
   std::vector<PreparedLayer> layers;  ///< scene.layers' order
-  /// Layer indices with every parent before its children (the order they are placed in).
-  std::vector<std::size_t> placement_order;
+  ShotMotion motion;  ///< what places the layers per frame (their prepared timelines)
   ShotWindow window;
   std::array<float, 4> background{0.0f, 0.0f, 0.0f, 0.0f};  ///< canvas.background
 };

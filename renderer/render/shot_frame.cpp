@@ -7,7 +7,6 @@
 
 #include "core/parallel.h"
 #include "renderer/composite/cryptomatte.h"
-#include "renderer/coordinates/mean_value.h"
 #include "renderer/render/canvas_fit.h"
 #include "renderer/render/deformed_mesh.h"
 #include "renderer/render/frame_passes.h"
@@ -18,43 +17,8 @@
 
 namespace morphox {
 
-Vec2 mean_value_map(std::span<const Vec2> rest, std::span<const Vec2> posed, Vec2 point) {
-  std::vector<double> lambda(rest.size());
-  mean_value_coordinates(rest, point, lambda);
-  Vec2 out{0.0, 0.0};
-  for (std::size_t i = 0; i < rest.size(); ++i) out += lambda[i] * posed[i];
-  return out;
-}
-
 std::vector<LayerPlacement> place_layers(const PreparedShot& shot, double time) {
-  std::vector<LayerPlacement> placed(shot.layers.size());
-  for (std::size_t i : shot.placement_order) {
-    const PreparedLayer& layer = shot.layers[i];
-    const Pose own = layer.prepared.timeline.pose_at(time);
-    const Vec2 offset = value_at(shot.scene.layers[i].offset, time);
-    LayerPlacement& p = placed[i];
-    if (layer.parent == kNoParent) {
-      p.offset = offset;
-      p.pose = own;
-      p.cage = own;
-      for (Vec2& v : p.cage) v += offset;
-    } else {
-      // In the parent's rest space (its source pixels), then carried by its map of this time.
-      const LayerPlacement& up = placed[layer.parent];
-      const std::vector<Vec2>& rest = shot.layers[layer.parent].prepared.settings.rest_cage;
-      p.offset = up.offset + offset;
-      p.cage.resize(own.size());
-      p.pose.resize(own.size());
-      for (std::size_t k = 0; k < own.size(); ++k) {
-        p.cage[k] = mean_value_map(rest, up.cage, own[k] + offset);
-        // Drawn as pose + shift: the pose stays near the layer's own source pixels, where
-        // the table's displacement form is most precise.
-        p.pose[k] = p.cage[k] - p.offset;
-      }
-    }
-    p.shift = p.offset - shot.window.origin;
-  }
-  return placed;
+  return place_layers(shot.scene, shot.motion, time, shot.window.origin);
 }
 
 namespace {

@@ -13,31 +13,13 @@
 #include "morphox/image.h"
 #include "morphox/shot.h"
 #include "renderer/image/image_io.h"
+#include "renderer/render/layer_placement.h"
 #include "renderer/render/layered_shot.h"
 
 namespace morphox {
 
-/// Where a layer is drawn at a time: its mesh deformed to `pose` and translated by `shift`
-/// onto the output window (render_pose, deformed_mesh). `cage` is its cage on the shot's canvas
-/// (what its children's cages are carried by).
-struct LayerPlacement {
-  Pose pose;
-  Vec2 shift{0.0, 0.0};
-  Pose cage;
-  /// Where the layer's source pixel (0, 0) lands on the canvas, parents' offsets included.
-  Vec2 offset{0.0, 0.0};
-};
-
-/// Every layer's placement at `time`: a layer without a parent at its own pose plus its
-/// offset; a layer with one at its own pose plus its offset in the parent's rest space, each
-/// vertex then carried by the mean value map from the parent's rest cage to the parent's cage
-/// at that time (docs/scene-format.md "Layers").
+/// Every layer's placement at `time` on the shot's output window (layer_placement.h).
 std::vector<LayerPlacement> place_layers(const PreparedShot& shot, double time);
-
-/// The mean value map from the cage `rest` to the cage `posed` (same vertex count) at `point`:
-/// Σ λ_i(point) posed_i with λ the mean value coordinates of `point` against `rest`, exact
-/// (double) everywhere in the plane.
-Vec2 mean_value_map(std::span<const Vec2> rest, std::span<const Vec2> posed, Vec2 point);
 
 /// Which layers a frame draws: all of them, or one alone (`render --layer`: on a transparent
 /// background, its parents placing it but not drawn).
