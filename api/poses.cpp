@@ -1,5 +1,8 @@
 #include "morphox/poses.h"
 
+#include <stdexcept>
+
+#include "renderer/render/layer_placement.h"
 #include "scene/timeline.h"
 
 namespace morphox {
@@ -18,6 +21,38 @@ PoseTimeline& PoseTimeline::operator=(PoseTimeline&&) noexcept = default;
 
 Pose PoseTimeline::pose_at(double frame) const {
   return impl_->timeline.pose_at(frame);
+}
+
+struct LayerPoses::Impl {
+  Scene shot;
+  ShotMotion motion;
+  std::vector<std::string> names;
+};
+
+LayerPoses::LayerPoses(const Scene& shot) {
+  if (shot.layers.empty()) throw std::invalid_argument("LayerPoses: the scene has no layers");
+  auto impl = std::make_shared<Impl>();
+  impl->shot = shot;
+  impl->motion = shot_motion(shot);
+  for (const Layer& layer : shot.layers) impl->names.push_back(layer.name);
+  impl_ = std::move(impl);
+}
+LayerPoses::~LayerPoses() = default;
+LayerPoses::LayerPoses(const LayerPoses&) = default;
+LayerPoses::LayerPoses(LayerPoses&&) noexcept = default;
+LayerPoses& LayerPoses::operator=(const LayerPoses&) = default;
+LayerPoses& LayerPoses::operator=(LayerPoses&&) noexcept = default;
+
+const std::vector<std::string>& LayerPoses::layers() const {
+  return impl_->names;
+}
+
+std::vector<Pose> LayerPoses::cages_at(double frame) const {
+  std::vector<Pose> cages;
+  for (LayerPlacement& placed : place_layers(impl_->shot, impl_->motion, frame)) {
+    cages.push_back(std::move(placed.cage));
+  }
+  return cages;
 }
 
 }  // namespace morphox

@@ -3,6 +3,8 @@
 /// docs/math.md §5).
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "morphox/export.h"
 #include "morphox/scene.h"
@@ -31,6 +33,36 @@ class MORPHOX_API PoseTimeline {
   /// and after the last, the nearest key's pose; empty when the scene has no keys. Depends only
   /// on the scene and the frame.
   Pose pose_at(double frame) const;
+
+ private:
+  struct Impl;
+  std::shared_ptr<const Impl> impl_;
+};
+
+/// A shot's layers on its canvas at any frame (docs/scene-format.md "Parents"): each layer's
+/// cage at its own pose plus its placed offset, a child's carried by its parent's mean value
+/// map. Built from the scene alone (its cages traced; a cage-less layer's image rectangle read
+/// from the file's header), without preparing it. Immutable: cages_at may be called from
+/// several threads at once, and copies share what was built.
+class MORPHOX_API LayerPoses {
+ public:
+  /// The layers of `shot` (a scene with `layers:`, as load_scene returns it). Throws
+  /// std::invalid_argument for a scene without layers, SceneError when a cage-less layer's
+  /// image size cannot be read.
+  explicit LayerPoses(const Scene& shot);
+  ~LayerPoses();
+  LayerPoses(const LayerPoses&);
+  LayerPoses(LayerPoses&&) noexcept;
+  LayerPoses& operator=(const LayerPoses&);
+  LayerPoses& operator=(LayerPoses&&) noexcept;
+
+  /// The layers' names, in the scene's order.
+  const std::vector<std::string>& layers() const;
+
+  /// Every layer's cage at `frame` (fractional frames allowed) in canvas pixels, in layers()
+  /// order, each in its user vertex order (a cage-less layer: its image rectangle's corners,
+  /// clockwise from (0, 0)). What `morphox poses` prints for a shot.
+  std::vector<Pose> cages_at(double frame) const;
 
  private:
   struct Impl;

@@ -3,11 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "morphox/load.h"
+#include "scene/layers.h"
 #include "scene/timeline.h"
 
 namespace morphox {
@@ -58,6 +61,47 @@ TEST(ApiPoses, KeysAreExactCopiesShareAndThreadsAgree) {
 
 TEST(ApiPoses, NoKeysNoPose) {
   EXPECT_TRUE(PoseTimeline(Scene{}).pose_at(1).empty());
+}
+
+TEST(ApiPoses, LayerPosesPlaceEachLayerOnTheCanvasWithItsParentsMotion) {
+  const Scene shot = load_scene(kExamples + "08_shot/scene.yaml");
+  const LayerPoses poses(shot);
+  ASSERT_EQ(poses.layers(), (std::vector<std::string>{"plate", "arm", "body", "head"}));
+  const PoseTimeline body(layer_scene(shot, 2));
+  const PoseTimeline arm(layer_scene(shot, 1));
+  for (double frame : {1.0, 17.5, 48.0}) {
+    const std::vector<Pose> cages = poses.cages_at(frame);
+    ASSERT_EQ(cages.size(), 4u);
+    // The plate: its image's rectangle, where it lies (offset 0).
+    ASSERT_EQ(cages[0].size(), 4u);
+    EXPECT_EQ(cages[0][2], (Vec2{640, 360}));
+    // The body, a root: its own pose plus its keyed offset.
+    const Vec2 offset = value_at(shot.layers[2].offset, frame);
+    const Pose own = body.pose_at(frame);
+    ASSERT_EQ(cages[2].size(), own.size());
+    for (std::size_t k = 0; k < own.size(); ++k) {
+      EXPECT_NEAR(cages[2][k].x, own[k].x + offset.x, 1e-9);
+      EXPECT_NEAR(cages[2][k].y, own[k].y + offset.y, 1e-9);
+    }
+  }
+  // At frame 1 and 48 the body is at rest, so its map carries the arm by the identity: the
+  // arm's own pose plus its offset and the body's.
+  for (double frame : {1.0, 48.0}) {
+    const Pose own = arm.pose_at(frame);
+    const Vec2 offset =
+        value_at(shot.layers[1].offset, frame) + value_at(shot.layers[2].offset, frame);
+    const Pose cage = poses.cages_at(frame)[1];
+    for (std::size_t k = 0; k < own.size(); ++k) {
+      EXPECT_NEAR(cage[k].x, own[k].x + offset.x, 1e-9) << frame;
+      EXPECT_NEAR(cage[k].y, own[k].y + offset.y, 1e-9) << frame;
+    }
+  }
+  // Squashed at frame 12, the body carries the arm off its own pose.
+  const Pose squashed = poses.cages_at(12)[1];
+  const Vec2 offset = value_at(shot.layers[1].offset, 12.0) + value_at(shot.layers[2].offset, 12.0);
+  EXPECT_GT(std::abs(squashed[2].y - (arm.pose_at(12)[2].y + offset.y)), 1.0);
+  EXPECT_THROW(LayerPoses(load_scene(kExamples + "01_star_to_circle/scene.yaml")),
+               std::invalid_argument);
 }
 
 }  // namespace

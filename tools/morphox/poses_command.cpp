@@ -1,8 +1,12 @@
-// `morphox poses SCENE`: prints the interpolated cage of every frame.
+// `morphox poses SCENE`: prints the interpolated cage of every frame (of a shot, every layer's
+// cage on the canvas, or one layer's with --layer).
 
 #include <cstdio>
 #include <memory>
+#include <string>
+#include <vector>
 
+#include "morphox/errors.h"
 #include "morphox/poses.h"
 #include "tools/morphox/commands.h"
 #include "tools/morphox/common.h"
@@ -13,14 +17,56 @@ namespace {
 struct PosesOptions {
   std::string scene;
   std::string frames;
+  std::string layer;                   // --layer NAME: that layer alone
   std::vector<std::string> overrides;  // --set KEY=VALUE
 };
 
+void print_cage(const Pose& cage) {
+  for (const Vec2& v : cage) std::printf(" %.17g %.17g", v.x, v.y);
+  std::printf("\n");
+}
+
+// A shot: each line `NAME FRAME x0 y0 …` in canvas pixels, or `FRAME x0 y0 …` of one layer.
+int print_layer_poses(const Scene& scene, const std::vector<int>& frames, const std::string& only) {
+  std::optional<LayerPoses> poses;
+  try {
+    poses.emplace(scene);
+  } catch (const SceneError& e) {
+    print_diagnostics(e.diagnostics());
+    return kExitUsage;
+  }
+  const std::vector<std::string>& names = poses->layers();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const Layer& layer = scene.layers[i];
+    if (layer.cage_trace && (only.empty() || only == names[i])) {
+      std::printf("# traced rest cage of %s: %s\n", names[i].c_str(),
+                  cage_points_text(layer.cage).c_str());
+    }
+  }
+  for (int frame : frames) {
+    const std::vector<Pose> cages = poses->cages_at(frame);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (!only.empty() && only != names[i]) continue;
+      if (only.empty()) std::printf("%s ", names[i].c_str());
+      std::printf("%d", frame);
+      print_cage(cages[i]);
+    }
+  }
+  return kExitOk;
+}
+
 int run_poses(const PosesOptions& o) {
-  std::optional<Scene> scene = load_single_image_scene_or_report(o.scene, o.overrides, "poses");
+  std::optional<Scene> scene = load_scene_or_report(o.scene, o.overrides);
   if (!scene) return kExitUsage;
+  if (!o.layer.empty()) {
+    if (const std::string problem = layer_flag_problem(*scene, o.layer); !problem.empty()) {
+      print_error("--layer " + o.layer + ": " + problem);
+      return kExitUsage;
+    }
+  }
   const std::optional<std::vector<int>> frames = frames_or_report(*scene, o.frames);
   if (!frames) return kExitUsage;
+  if (!scene->layers.empty()) return print_layer_poses(*scene, *frames, o.layer);
   // Built once: every interpolation mode (ARAP's triangulation and factorisation included).
   const PoseTimeline timeline(*scene);
   if (scene->cage_trace) {
@@ -28,8 +74,7 @@ int run_poses(const PosesOptions& o) {
   }
   for (int frame : *frames) {
     std::printf("%d", frame);
-    for (const Vec2& v : timeline.pose_at(frame)) std::printf(" %.17g %.17g", v.x, v.y);
-    std::printf("\n");
+    print_cage(timeline.pose_at(frame));
   }
   return kExitOk;
 }
@@ -42,6 +87,8 @@ Command add_poses_command(CLI::App& app) {
   sub->add_option("scene", options->scene, "Scene file (YAML), or - for standard input")
       ->required();
   sub->add_option("--frames", options->frames, "Frames to print: N, A-B, A-BxS, comma lists");
+  sub->add_option("--layer", options->layer,
+                  "A shot's layer: print its cage alone, in canvas pixels");
   add_set_option(*sub, options->overrides);
   return [options] { return run_poses(*options); };
 }
