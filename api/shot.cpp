@@ -15,16 +15,21 @@
 #include "renderer/render/stopwatch.h"
 
 namespace morphox {
-namespace {
 
-// The layer `name` of a shot, for render --layer and render_layer.
-LayerSelection solo_layer(const Shot::Impl& impl, const std::string& name) {
+std::size_t layer_index(const Shot::Impl& impl, const std::string& name) {
   if (!impl.layered) {
     throw std::invalid_argument("layer '" + name + "': the scene has no layers");
   }
   const std::optional<std::size_t> i = find_layer(*impl.layered, name);
   if (!i) throw std::invalid_argument("the shot has no layer named '" + name + "'");
-  return {i};
+  return *i;
+}
+
+namespace {
+
+// The layer `name` of a shot, for render --layer and render_layer.
+LayerSelection solo_layer(const Shot::Impl& impl, const std::string& name) {
+  return {layer_index(impl, name)};
 }
 
 // A shot's report: the phases summed over its layers (one report's times, kept by prepare),

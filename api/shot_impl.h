@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "core/parallel.h"
 #include "morphox/shot.h"
@@ -28,5 +29,9 @@ struct Shot::Impl {
     return std::move(*result);
   }
 };
+
+/// The index of a shot's layer `name`. Throws std::invalid_argument for a name the shot does
+/// not have, or a single-image scene.
+std::size_t layer_index(const Shot::Impl& impl, const std::string& name);
 
 }  // namespace morphox

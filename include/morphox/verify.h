@@ -2,6 +2,7 @@
 /// Checking a rendered frame against the exact deformation.
 
 #include <cstddef>
+#include <string>
 
 #include "morphox/export.h"
 #include "morphox/shot.h"
@@ -20,6 +21,14 @@ struct FrameVerification {
 /// exact formula; harmonic: the FEM solution; green: the partial-cage map of x's branch):
 /// what the mesh approximation costs (README "Checking the map"). Forward mapping only:
 /// throws std::logic_error for `mapping: inverse`. Deterministic for any thread count.
+/// A single-image scene only: throws std::invalid_argument for a shot of layers (verify each
+/// layer by its name, below).
 MORPHOX_API FrameVerification verify(const Shot& shot, int frame);
+
+/// The same for layer `layer` of a shot of layers, where the frame places it (its offset, its
+/// parents' deformation): |F(x) − y| in output pixels, F the layer's exact map at its placed
+/// pose. Throws std::invalid_argument for a name the shot does not have (or a single-image
+/// scene), std::logic_error for a layer with `mapping: inverse`.
+MORPHOX_API FrameVerification verify(const Shot& shot, int frame, const std::string& layer);
 
 }  // namespace morphox

@@ -12,10 +12,14 @@
 namespace morphox {
 
 FrameVerification verify_frame(const PreparedScene& prepared, double frame) {
-  const Pose pose = prepared.timeline.pose_at(frame);
-  DeformedMesh deformed = deformed_mesh(prepared, pose);
-  const FramePasses passes = render_data_passes(prepared, deformed, frame, {Pass::st});
-  const Vec2 offset = prepared.settings.canvas_offset;
+  return verify_pose(prepared, prepared.timeline.pose_at(frame));
+}
+
+FrameVerification verify_pose(const PreparedScene& prepared, const Pose& pose, Vec2 shift) {
+  DeformedMesh deformed = deformed_mesh(prepared, pose, shift);
+  const FramePasses passes =
+      render_data_passes(prepared, deformed, std::span<const Vec2>{}, {Pass::st});
+  const Vec2 offset = prepared.settings.canvas_offset + shift;
   const ExactMap exact(prepared.settings.coordinate_spec());
   const int width = passes.width, height = passes.height;
   const double source_w = prepared.source.width(), source_h = prepared.source.height();

@@ -19,4 +19,9 @@ namespace morphox {
 /// prepare_scene of the same scene). Deterministic for any thread count.
 FrameVerification verify_frame(const PreparedScene& prepared, double frame);
 
+/// The same for the cage `pose` drawn translated by `shift` canvas pixels (a shot's layer where
+/// place_layers puts it: F is then followed by that translation).
+FrameVerification verify_pose(const PreparedScene& prepared, const Pose& pose,
+                              Vec2 shift = {0.0, 0.0});
+
 }  // namespace morphox

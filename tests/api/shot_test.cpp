@@ -312,5 +312,18 @@ TEST(ApiShot, VerifyMeasuresTheMapError) {
   EXPECT_LE(v.median_px, v.max_px);
 }
 
+TEST(ApiShot, VerifyMeasuresEachLayersMapWhereTheFramePlacesIt) {
+  const Shot shot =
+      prepare(load_scene(std::string(MORPHOX_SOURCE_DIR) + "/examples/08_shot/scene.yaml"));
+  for (const std::string& name : shot.layers()) {
+    const FrameVerification v = verify(shot, 20, name);
+    EXPECT_GT(v.pixels, 500u) << name;
+    EXPECT_LT(v.max_px, 0.1) << name;
+  }
+  EXPECT_THROW(verify(shot, 20), std::invalid_argument);
+  EXPECT_THROW(verify(shot, 20, "leg"), std::invalid_argument);
+  EXPECT_THROW(verify(prepare(load_scene(kStar)), 20, "body"), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace morphox

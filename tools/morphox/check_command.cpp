@@ -23,24 +23,6 @@ std::string compression_json(const CheckReport& report) {
   return report.compression ? "\"" + spelling(*report.compression) + "\"" : "null";
 }
 
-// JSON text for a string: quotes, backslashes and control characters escaped.
-std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (unsigned char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += char(c);
-    } else if (c < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-      out += escaped;
-    } else {
-      out += char(c);
-    }
-  }
-  return out + "\"";
-}
-
 template <typename T, typename F>
 std::string json_list(const std::vector<T>& items, F&& format) {
   std::string out = "[";

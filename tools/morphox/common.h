@@ -42,7 +42,7 @@ std::optional<Scene> load_scene_or_report(const std::string& path);
 std::optional<Scene> load_scene_or_report(const std::string& path,
                                           const std::vector<std::string>& overrides);
 
-/// Same, for a command that reads a single-image scene's cage (`poses`, `coords`, `fields`): a
+/// Same, for a command that reads a single-image scene's cage (`coords`, `fields`): a
 /// scene with layers is reported at `layers` (they do not read one yet) and nullopt returned.
 std::optional<Scene> load_single_image_scene_or_report(const std::string& path,
                                                        const std::vector<std::string>& overrides,
@@ -97,5 +97,8 @@ struct OutputPattern {
 /// output.path: …` for the scene's pattern, `morphox: error: --output 'PATTERN': …` for the flag's.
 void report_output_problem(const Scene& scene, const OutputPattern& output,
                            const std::string& problem);
+
+/// JSON text for a string: quotes, backslashes and control characters escaped.
+std::string json_string(std::string_view s);
 
 }  // namespace morphox::cli
