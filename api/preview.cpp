@@ -1,7 +1,5 @@
 #include "morphox/preview.h"
 
-#include <stdexcept>
-
 #include "api/shot_impl.h"
 #include "renderer/preview/preview.h"
 
@@ -9,11 +7,10 @@ namespace morphox {
 
 PreviewReport write_preview(const Shot& shot, const std::vector<int>& frames,
                             const std::string& path, const PreviewSettings& settings) {
-  if (shot.impl().layered) {
-    throw std::invalid_argument("write_preview: a shot of layers has no preview yet");
-  }
-  return shot.impl().run(
-      [&] { return write_preview(shot.impl().prepared, frames, path, settings); });
+  const Shot::Impl& impl = shot.impl();
+  const PreviewSubject subject =
+      impl.layered ? preview_subject(*impl.layered) : preview_subject(impl.prepared);
+  return impl.run([&] { return write_preview(subject, frames, path, settings); });
 }
 
 }  // namespace morphox

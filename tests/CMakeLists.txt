@@ -158,6 +158,7 @@ morphox_add_test_layer(morphox_tests_inspect FOLDER renderer/inspect SOURCES
   map_error_test.cpp
   verify_test.cpp)
 morphox_add_test_layer(morphox_tests_preview FOLDER renderer/preview SOURCES
+  preview_subject_test.cpp
   preview_test.cpp)
 morphox_add_test_layer(morphox_tests_api FOLDER api LINK morphox_api SOURCES
   check_test.cpp

@@ -1,2 +1,2 @@
 # Previews of a scene's animation: contact sheets, GIFs and videos through ffmpeg.
-morphox_add_layer(morphox_preview SOURCES preview.cpp video_pipe.cpp)
+morphox_add_layer(morphox_preview SOURCES preview.cpp preview_subject.cpp video_pipe.cpp)

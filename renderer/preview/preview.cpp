@@ -10,8 +10,6 @@
 #include "renderer/image/image_io.h"
 #include "renderer/overlay/overlay.h"
 #include "renderer/preview/video_pipe.h"
-#include "renderer/render/frame_renderer.h"
-#include "renderer/render/render_pose.h"
 
 namespace morphox {
 namespace {
@@ -36,41 +34,46 @@ void draw_outline(Image& image, const std::vector<Vec2>& points, double scale, V
 
 }  // namespace
 
-std::array<int, 2> preview_size(const PreparedScene& prepared, double scale) {
-  return {std::max(1, int(std::lround(prepared.settings.canvas_width * scale))),
-          std::max(1, int(std::lround(prepared.settings.canvas_height * scale)))};
+void draw_outlines(Image& image, const std::vector<PreviewOutline>& outlines, double scale,
+                   double width, Colour colour) {
+  for (const PreviewOutline& o : outlines) {
+    draw_outline(image, o.points, scale, o.offset, width, colour);
+  }
 }
 
-Image preview_frame(const PreparedScene& prepared, int frame, const PreviewLook& look) {
-  Image image = resized(render_frame(prepared, frame), look.scale);
+std::array<int, 2> preview_size(const PreviewSubject& subject, double scale) {
+  return {std::max(1, int(std::lround(subject.width * scale))),
+          std::max(1, int(std::lround(subject.height * scale)))};
+}
+
+Image preview_frame(const PreviewSubject& subject, int frame, const PreviewLook& look) {
+  Image image = resized(subject.render(frame), look.scale);
   put_over_checkerboard(image, 8);
-  const Vec2 offset = prepared.settings.canvas_offset;
-  if (look.overlay == PreviewOverlay::mesh && !prepared.mesh.triangles.empty()) {
-    const std::vector<Vec2> canvas =
-        deformed_canvas_vertices(prepared, prepared.timeline.pose_at(frame));
-    for (const auto& t : prepared.mesh.triangles) {
-      draw_outline(image, {canvas[t[0]], canvas[t[1]], canvas[t[2]]}, look.scale, {0, 0}, 0.6,
-                   kMesh);
+  if (look.overlay == PreviewOverlay::mesh) {
+    for (const PreviewMesh& mesh : subject.meshes(frame)) {
+      const std::vector<Vec2>& canvas = mesh.vertices;
+      for (const auto& t : mesh.triangles) {
+        draw_outline(image, {canvas[t[0]], canvas[t[1]], canvas[t[2]]}, look.scale, {0, 0}, 0.6,
+                     kMesh);
+      }
     }
   }
   for (int k = look.onion; k >= 1; --k) {
     const float alpha = 0.7f * float(look.onion - k + 1) / float(look.onion + 1);
     if (frame - k >= look.first_frame) {
-      draw_outline(image, prepared.timeline.pose_at(frame - k), look.scale, offset, 1.0,
-                   faded(kEarlier, alpha));
+      draw_outlines(image, subject.cages(frame - k), look.scale, 1.0, faded(kEarlier, alpha));
     }
     if (frame + k <= look.last_frame) {
-      draw_outline(image, prepared.timeline.pose_at(frame + k), look.scale, offset, 1.0,
-                   faded(kLater, alpha));
+      draw_outlines(image, subject.cages(frame + k), look.scale, 1.0, faded(kLater, alpha));
     }
   }
   if (look.overlay != PreviewOverlay::none) {
-    draw_outline(image, prepared.timeline.pose_at(frame), look.scale, offset, 1.5, kCage);
+    draw_outlines(image, subject.cages(frame), look.scale, 1.5, kCage);
   }
   return image;
 }
 
-bool render_preview_frames(const PreparedScene& prepared, const std::vector<int>& frames,
+bool render_preview_frames(const PreviewSubject& subject, const std::vector<int>& frames,
                            const PreviewLook& look,
                            const std::function<void(std::size_t, Image&&)>& sink,
                            const std::atomic<bool>* cancel) {
@@ -83,7 +86,7 @@ bool render_preview_frames(const PreparedScene& prepared, const std::vector<int>
     const std::size_t end = std::min(frames.size(), start + batch);
     images.assign(end - start, Image());
     parallel_for(start, end, [&](std::size_t i) {
-      images[i - start] = preview_frame(prepared, frames[i], look);
+      images[i - start] = preview_frame(subject, frames[i], look);
     });
     for (std::size_t i = start; i < end; ++i) sink(i, std::move(images[i - start]));
   }
@@ -139,13 +142,12 @@ constexpr double kFitWidth = 1280.0;
 
 // The look of the frames: the scale that fits kFitWidth unless one is given, the onion skins
 // kept within the frames previewed.
-PreviewLook look_for(const PreparedScene& prepared, const std::vector<int>& frames,
+PreviewLook look_for(const PreviewSubject& subject, const std::vector<int>& frames,
                      PreviewKind kind, int columns, const PreviewSettings& settings) {
   PreviewLook look;
   const double fit =
       kind == PreviewKind::sheet ? (kFitWidth - 4.0 * (columns + 1)) / columns : kFitWidth;
-  look.scale =
-      settings.scale > 0 ? settings.scale : std::min(1.0, fit / prepared.settings.canvas_width);
+  look.scale = settings.scale > 0 ? settings.scale : std::min(1.0, fit / subject.width);
   look.overlay = settings.overlay;
   look.onion = settings.onion;
   look.first_frame = *std::min_element(frames.begin(), frames.end());
@@ -155,7 +157,7 @@ PreviewLook look_for(const PreparedScene& prepared, const std::vector<int>& fram
 
 }  // namespace
 
-PreviewReport write_preview(const PreparedScene& prepared, const std::vector<int>& frames,
+PreviewReport write_preview(const PreviewSubject& subject, const std::vector<int>& frames,
                             const std::string& path, const PreviewSettings& settings) {
   const std::optional<PreviewKind> kind = preview_kind(path);
   if (!kind) {
@@ -170,8 +172,8 @@ PreviewReport write_preview(const PreparedScene& prepared, const std::vector<int
   const std::atomic<bool>* cancel = settings.cancel;
   const int total = int(frames.size());
   const int columns = settings.columns ? settings.columns : std::min(4, total);
-  const PreviewLook look = look_for(prepared, frames, *kind, columns, settings);
-  const auto [width, height] = preview_size(prepared, look.scale);
+  const PreviewLook look = look_for(subject, frames, *kind, columns, settings);
+  const auto [width, height] = preview_size(subject, look.scale);
   PreviewReport report{total, width, height, false};
   auto frame_done = [&](std::size_t i) {
     if (!settings.on_frame_done) return;
@@ -184,7 +186,7 @@ PreviewReport write_preview(const PreparedScene& prepared, const std::vector<int
   if (*kind == PreviewKind::sheet) {
     std::vector<Image> tiles(frames.size());
     report.cancelled = !render_preview_frames(
-        prepared, frames, look,
+        subject, frames, look,
         [&](std::size_t i, Image&& tile) {
           tiles[i] = std::move(tile);
           frame_done(i);
@@ -199,7 +201,7 @@ PreviewReport write_preview(const PreparedScene& prepared, const std::vector<int
     std::size_t batch_start = 0;
     const std::size_t batch_size = std::size_t(std::max(1, current_concurrency()));
     try {
-      write_animated_gif(path, width, height, total, prepared.settings.fps, [&](int i) {
+      write_animated_gif(path, width, height, total, subject.fps, [&](int i) {
         if (cancel && cancel->load()) throw Cancelled();
         if (std::size_t(i) >= batch_start + batch.size()) {
           batch_start = std::size_t(i);
@@ -207,7 +209,7 @@ PreviewReport write_preview(const PreparedScene& prepared, const std::vector<int
           const std::vector<int> part(frames.begin() + std::ptrdiff_t(batch_start),
                                       frames.begin() + std::ptrdiff_t(end));
           batch.assign(part.size(), Image());
-          render_preview_frames(prepared, part, look,
+          render_preview_frames(subject, part, look,
                                 [&](std::size_t k, Image&& image) { batch[k] = std::move(image); });
         }
         frame_done(std::size_t(i));
@@ -218,9 +220,9 @@ PreviewReport write_preview(const PreparedScene& prepared, const std::vector<int
     }
   } else {
     const std::string ffmpeg = settings.ffmpeg.empty() ? find_ffmpeg() : settings.ffmpeg;
-    VideoPipe pipe(ffmpeg, path, width, height, prepared.settings.fps);
+    VideoPipe pipe(ffmpeg, path, width, height, subject.fps);
     report.cancelled = !render_preview_frames(
-        prepared, frames, look,
+        subject, frames, look,
         [&](std::size_t i, Image&& image) {
           pipe.write(image);
           frame_done(i);

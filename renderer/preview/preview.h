@@ -1,6 +1,6 @@
 #pragma once
-/// Previews of a scene's animation for review (docs/preview.md): frames rendered by the same
-/// code as `render` (prepare_scene, render_frame), scaled, optionally with the deformed cage,
+/// Previews of a scene's or shot's animation for review (docs/preview.md): frames rendered by
+/// the same code as `render` (preview_subject.h), scaled, optionally with the deformed cage,
 /// the render mesh or onion-skinned cage outlines drawn over them, over a checkerboard.
 
 #include <array>
@@ -12,7 +12,7 @@
 
 #include "morphox/image.h"
 #include "morphox/preview.h"
-#include "renderer/render/prepare.h"
+#include "renderer/preview/preview_subject.h"
 
 namespace morphox {
 
@@ -28,17 +28,17 @@ struct PreviewLook {
   int last_frame = 1;
 };
 
-/// The size of a preview frame of `prepared` at `scale`: round(canvas size · scale), ≥ 1.
-std::array<int, 2> preview_size(const PreparedScene& prepared, double scale);
+/// The size of a preview frame of `subject` at `scale`: round(window size · scale), ≥ 1.
+std::array<int, 2> preview_size(const PreviewSubject& subject, double scale);
 
-/// Frame `frame` of `prepared`: render_frame, scaled, with the overlays of `look`, over a
-/// checkerboard (opaque). Forward mapping is needed for PreviewOverlay::mesh (the mesh is
-/// empty otherwise, and nothing is drawn).
-Image preview_frame(const PreparedScene& prepared, int frame, const PreviewLook& look);
+/// Frame `frame` of `subject`: its render, scaled, with the overlays of `look`, over a
+/// checkerboard (opaque). PreviewOverlay::mesh draws the meshes of the forward mapping (none
+/// for `mapping: inverse`).
+Image preview_frame(const PreviewSubject& subject, int frame, const PreviewLook& look);
 
 /// Renders preview_frame for every frame of `frames`, several at a time in parallel, and hands
 /// them to `sink(index, image)` in order; stops early (returns false) once `cancel` is set.
-bool render_preview_frames(const PreparedScene& prepared, const std::vector<int>& frames,
+bool render_preview_frames(const PreviewSubject& subject, const std::vector<int>& frames,
                            const PreviewLook& look,
                            const std::function<void(std::size_t, Image&&)>& sink,
                            const std::atomic<bool>* cancel = nullptr);
@@ -47,9 +47,9 @@ bool render_preview_frames(const PreparedScene& prepared, const std::vector<int>
 /// number in its top-left corner. All tiles must have one size.
 Image contact_sheet(const std::vector<Image>& tiles, const std::vector<int>& frames, int columns);
 
-/// The preview file of `frames` of `prepared` (write_preview of morphox/preview.h, which runs
+/// The preview file of `frames` of `subject` (write_preview of morphox/preview.h, which runs
 /// this in the shot's threads).
-PreviewReport write_preview(const PreparedScene& prepared, const std::vector<int>& frames,
+PreviewReport write_preview(const PreviewSubject& subject, const std::vector<int>& frames,
                             const std::string& path, const PreviewSettings& settings);
 
 }  // namespace morphox

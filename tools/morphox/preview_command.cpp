@@ -64,7 +64,7 @@ int run_preview(const PreviewOptions& o) {
     }
   }
   const std::atomic<bool>& cancel = install_cancel_handlers();
-  std::optional<Scene> scene = load_single_image_scene_or_report(o.scene, o.overrides, "preview");
+  std::optional<Scene> scene = load_scene_or_report(o.scene, o.overrides);
   if (!scene) return kExitUsage;
   std::optional<std::vector<int>> frames = frames_or_report(*scene, o.frames);
   if (!frames) return kExitUsage;

@@ -34,14 +34,14 @@ TEST(Preview, FramesAreTheRenderScaledOverACheckerboard) {
   const PreparedScene prepared = spinning_square();
   PreviewLook look;
   look.scale = 2.0;
-  const Image frame = preview_frame(prepared, 5, look);
+  const Image frame = preview_frame(preview_subject(prepared), 5, look);
   Image expected = resized(render_frame(prepared, 5), 2.0);
   put_over_checkerboard(expected, 8);
   EXPECT_TRUE(std::ranges::equal(frame.pixels(), expected.pixels()));
   look.overlay = PreviewOverlay::cage;
   look.onion = 2;
   look.last_frame = 9;
-  EXPECT_FALSE(std::ranges::equal(preview_frame(prepared, 5, look).pixels(), expected.pixels()));
+  EXPECT_FALSE(std::ranges::equal(preview_frame(preview_subject(prepared), 5, look).pixels(), expected.pixels()));
 }
 
 // The preview pixel nearest `p` (canvas px).
@@ -54,10 +54,10 @@ TEST(Preview, CageOverlayFollowsTheFramesCageAndOnionSkinsStayInRange) {
   PreviewLook look;
   look.scale = 2.0;
   look.overlay = PreviewOverlay::cage;
-  const Image frame = preview_frame(prepared, 5, look);
+  const Image frame = preview_frame(preview_subject(prepared), 5, look);
   PreviewLook plain;
   plain.scale = 2.0;
-  const Image bare = preview_frame(prepared, 5, plain);
+  const Image bare = preview_frame(preview_subject(prepared), 5, plain);
   const std::vector<Vec2> cage = prepared.timeline.pose_at(5);
   const std::vector<Vec2> rest = prepared.timeline.pose_at(1);
   for (std::size_t i = 0; i < cage.size(); ++i) {
@@ -78,9 +78,9 @@ TEST(Preview, CageOverlayFollowsTheFramesCageAndOnionSkinsStayInRange) {
   onion.onion = 2;
   onion.first_frame = 2;
   onion.last_frame = 2;
-  EXPECT_TRUE(std::ranges::equal(preview_frame(prepared, 2, onion).pixels(), preview_frame(prepared, 2, plain).pixels()));
+  EXPECT_TRUE(std::ranges::equal(preview_frame(preview_subject(prepared), 2, onion).pixels(), preview_frame(preview_subject(prepared), 2, plain).pixels()));
   onion.first_frame = 1;
-  EXPECT_FALSE(std::ranges::equal(preview_frame(prepared, 2, onion).pixels(), preview_frame(prepared, 2, plain).pixels()));
+  EXPECT_FALSE(std::ranges::equal(preview_frame(preview_subject(prepared), 2, onion).pixels(), preview_frame(preview_subject(prepared), 2, plain).pixels()));
 }
 
 TEST(Preview, FramesArriveInOrderAndMatchForAnyThreadCount) {
@@ -91,12 +91,12 @@ TEST(Preview, FramesArriveInOrderAndMatchForAnyThreadCount) {
   std::vector<std::vector<float>> serial, parallel;
   {
     ThreadLimit one(1);
-    render_preview_frames(prepared, frames, look, [&](std::size_t i, Image&& image) {
+    render_preview_frames(preview_subject(prepared), frames, look, [&](std::size_t i, Image&& image) {
       EXPECT_EQ(i, serial.size());
       serial.push_back({image.pixels().begin(), image.pixels().end()});
     });
   }
-  render_preview_frames(prepared, frames, look, [&](std::size_t i, Image&& image) {
+  render_preview_frames(preview_subject(prepared), frames, look, [&](std::size_t i, Image&& image) {
     EXPECT_EQ(i, parallel.size());
     parallel.push_back({image.pixels().begin(), image.pixels().end()});
   });
