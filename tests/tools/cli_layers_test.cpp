@@ -1,13 +1,16 @@
 // Scenes with layers at the command line: `check` (and `check --json`) lists each layer with
 // its image, cage, method, parent and offset; `render` renders the shot (or `--layer NAME`
-// alone); the commands that read a single image's cage refuse them at `layers` (exit 2).
+// alone); `poses`, `verify` and `preview` read every layer (or `--layer NAME`); the commands
+// that read a single image's cage (`fields`, `coords`) refuse them at `layers` (exit 2).
 // `canvas: {size: fit}` is fitted by check and render.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "renderer/image/image_io.h"
 #include "tests/tools/cli_support.h"
@@ -106,16 +109,100 @@ TEST(CliLayers, RenderWritesTheShotAndTheCommandsThatReadOneCageRefuseIt) {
     EXPECT_EQ(image.width(), 200) << path;
     EXPECT_EQ(image.height(), 100) << path;
   }
-  for (const std::string command : {"poses", "verify", "fields", "preview"}) {
-    const CommandResult r = testing::run_cli(command + " " + scene +
-                                                 (command == "fields"    ? " -o f.#.png"
-                                                  : command == "verify"  ? " --frame 1"
-                                                  : command == "preview" ? " -o p.png"
-                                                                         : ""),
-                                             dir);
+  for (const std::string command : {"fields", "coords"}) {
+    const CommandResult r =
+        testing::run_cli(command == "fields" ? "fields " + scene + " -o f.#.png"
+                                             : "coords --method mean-value --scene " + scene,
+                         dir);
     EXPECT_EQ(r.exit_code, 2) << command << r.err;
     EXPECT_NE(r.err.find(scene + ":4:3: error: layers: "), std::string::npos) << command << r.err;
   }
+}
+
+// The numbers of a `poses` line after its first `skip` words.
+std::vector<double> numbers_of(const std::string& line, int skip) {
+  std::istringstream in(line);
+  std::string word;
+  for (int i = 0; i < skip; ++i) in >> word;
+  std::vector<double> values;
+  double v = 0.0;
+  while (in >> v) values.push_back(v);
+  return values;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+TEST(CliLayers, PosesPrintEveryLayersCageOnTheCanvasOrOneWithLayer) {
+  TempDir dir;
+  const std::string scene = layered_scene(dir);
+  const CommandResult all = testing::run_cli("poses --frames 1-2 " + scene, dir);
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  const std::vector<std::string> lines = lines_of(all.out);
+  // The traced body's rest cage, then each frame's layers in the list order, named.
+  ASSERT_EQ(lines.size(), 7u) << all.out;
+  EXPECT_TRUE(lines[0].starts_with("# traced rest cage of body: ")) << lines[0];
+  EXPECT_EQ(lines[1], "plate 1 0 0 32 0 32 24 0 24");
+  EXPECT_TRUE(lines[2].starts_with("body 1 ")) << lines[2];
+  EXPECT_TRUE(lines[3].starts_with("arm 1 ")) << lines[3];
+  EXPECT_TRUE(lines[4].starts_with("plate 2 ")) << lines[4];
+  // The body (no keys) carries the arm by the identity: the arm's cage at its offset plus the
+  // body's, in canvas pixels.
+  const CommandResult arm = testing::run_cli("poses --layer arm --frames 1,5 " + scene, dir);
+  ASSERT_EQ(arm.exit_code, 0) << arm.err;
+  const std::vector<std::string> arm_lines = lines_of(arm.out);
+  ASSERT_EQ(arm_lines.size(), 2u) << arm.out;
+  const Vec2 at5 = Vec2{90, 40} + (4.0 / 9.0) * (Vec2{91, 38} - Vec2{90, 40});
+  const std::vector<std::vector<double>> expected = {
+      {160, 64, 180, 64, 180, 74},
+      {at5.x + 71, at5.y + 24, at5.x + 91, at5.y + 24, at5.x + 91, at5.y + 34}};
+  for (std::size_t f = 0; f < 2; ++f) {
+    EXPECT_TRUE(arm_lines[f].starts_with(f == 0 ? "1 " : "5 ")) << arm_lines[f];
+    const std::vector<double> got = numbers_of(arm_lines[f], 1);
+    ASSERT_EQ(got.size(), 6u) << arm_lines[f];
+    for (std::size_t k = 0; k < 6; ++k) EXPECT_NEAR(got[k], expected[f][k], 1e-9) << k;
+  }
+  const CommandResult unknown = testing::run_cli("poses --layer leg " + scene, dir);
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("--layer leg: the scene has no layer of that name"), std::string::npos)
+      << unknown.err;
+}
+
+TEST(CliLayers, VerifyChecksEachLayerOrOneWithLayer) {
+  TempDir dir;
+  const std::string scene = layered_scene(dir);
+  const CommandResult all = testing::run_cli("verify --frame 5 " + scene, dir);
+  ASSERT_EQ(all.exit_code, 0) << all.err << all.out;
+  const std::vector<std::string> lines = lines_of(all.out);
+  ASSERT_EQ(lines.size(), 3u) << all.out;
+  const char* names[] = {"plate", "body", "arm"};
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_TRUE(lines[i].starts_with("layer " + std::string(names[i]) + ", frame 5: ")) << lines[i];
+    EXPECT_TRUE(lines[i].ends_with(": ok")) << lines[i];
+  }
+  const CommandResult arm = testing::run_cli("verify --frame 5 --json --layer arm " + scene, dir);
+  ASSERT_EQ(arm.exit_code, 0) << arm.err;
+  EXPECT_TRUE(arm.out.starts_with("{\"layer\": \"arm\", \"frame\": 5, \"pixels\": ")) << arm.out;
+  EXPECT_EQ(std::count(arm.out.begin(), arm.out.end(), '\n'), 1);
+}
+
+TEST(CliLayers, PreviewDrawsTheShotWithEveryLayersCage) {
+  TempDir dir;
+  const std::string scene = layered_scene(dir);
+  const CommandResult plain =
+      testing::run_cli("preview --frames 1,5 -o " + dir.file("plain.png") + " " + scene, dir);
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const CommandResult caged = testing::run_cli(
+      "preview --frames 1,5 --overlay cage -o " + dir.file("caged.png") + " " + scene, dir);
+  ASSERT_EQ(caged.exit_code, 0) << caged.err;
+  const Image a = read_image(dir.file("plain.png"));
+  const Image b = read_image(dir.file("caged.png"));
+  ASSERT_EQ(a.width(), b.width());
+  EXPECT_GT(testing::max_abs_difference(a, b), 0.1);
 }
 
 TEST(CliLayers, RenderLayerRendersOneLayerAloneAndNamesTheLayersOtherwise) {
