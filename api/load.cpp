@@ -1,4 +1,5 @@
 #include "morphox/load.h"
+#include "morphox/scene_value.h"
 
 #include <filesystem>
 
@@ -68,6 +69,15 @@ Scene load_scene_string(std::string_view text, std::string_view origin,
   return finish(load_scene_string(std::string(text), overrides, std::string(origin),
                                   base_dir.empty() ? "." : base_dir),
                 options, output_override);
+}
+
+Scene load_scene_value(const SceneValue& value, std::string_view origin,
+                       const std::filesystem::path& base_dir, const LoadOptions& options) {
+  std::string output_override;
+  const std::vector<std::string> overrides = overrides_of(options, output_override);
+  const std::string base = base_dir.empty() ? "." : base_dir.string();
+  return finish(load_scene_document(value, overrides, std::string(origin), base), options,
+                output_override);
 }
 
 }  // namespace morphox

@@ -17,6 +17,7 @@ morphox_add_layer(morphox_scene
     scene_io.cpp
     scene_overrides.cpp
     scene_validate.cpp
+    scene_value.cpp
     timeline.cpp
     yaml_reader.cpp
   PRIVATE_LIBS yaml-cpp Eigen3::Eigen)

@@ -118,4 +118,14 @@ Scene layer_scene(const Scene& shot, std::size_t index) {
   return scene;
 }
 
+std::string shot_field(std::size_t index, const std::string& field) {
+  const std::string prefix = "layers[" + std::to_string(index) + "]";
+  if (field.empty()) return prefix;
+  if (field.starts_with("timeline.keys")) return prefix + "." + field.substr(9);
+  if (field.starts_with("timeline") || field.starts_with("output") || field.starts_with("canvas")) {
+    return field;
+  }
+  return prefix + "." + field;
+}
+
 }  // namespace morphox

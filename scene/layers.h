@@ -41,4 +41,9 @@ std::vector<std::size_t> layer_order_at(const Scene& scene, double frame);
 /// `layers[2].cage` → `cage`), so location_of finds them at the layer's fields.
 Scene layer_scene(const Scene& shot, std::size_t index);
 
+/// The path in the shot of field `field` of layer_scene(shot, index), the renaming above
+/// undone: `image` → `layers[2].image`, `timeline.keys[1]` → `layers[2].keys[1]`, "" →
+/// `layers[2]`; the shot's own fields (the rest of `timeline`, `output`, `canvas`) unchanged.
+std::string shot_field(std::size_t index, const std::string& field);
+
 }  // namespace morphox

@@ -15,6 +15,7 @@
 #include "scene/scene_defaults.h"
 #include "scene/scene_overrides.h"
 #include "scene/scene_validate.h"
+#include "scene/scene_value.h"
 #include "scene/yaml_reader.h"
 
 namespace morphox {
@@ -127,6 +128,61 @@ void read_scene(Reader& r, const YAML::Node& root) {
   }
 }
 
+// Loads the scene from `root`, the document of a file of `file_lines` lines: `overrides` are
+// applied to it, then it is read and validated.
+SceneLoadResult load_scene_root(YAML::Node root, int file_lines,
+                                const std::vector<std::string>& overrides, const std::string& file,
+                                const std::string& base_dir) {
+  SceneLoadResult result;
+  Scene& scene = result.scene;
+  scene.file = file;
+  scene.base_dir = base_dir;
+  UnparsedPaths unparsed;
+  const std::vector<OverrideLines> override_lines =
+      apply_overrides(root, overrides, file_lines + 2, result.errors);
+  if (!result.errors.empty()) return result;
+  Reader reader(scene, result.errors, unparsed);
+  reader.set_file_lines(file_lines);
+  read_scene(reader, root);
+  for (Diagnostic& d : validate_scene(scene, unparsed)) result.errors.push_back(std::move(d));
+  std::stable_sort(result.errors.begin(), result.errors.end(),
+                   [](const Diagnostic& a, const Diagnostic& b) {
+                     return std::pair(a.location.line, a.location.column) <
+                            std::pair(b.location.line, b.location.column);
+                   });
+  attribute_to_overrides(result.errors, override_lines);
+  return result;
+}
+
+// Every recorded position of the scene set to none (line 0), its fields kept: a scene loaded
+// from a document built in code has no file positions to report.
+void forget_locations(std::vector<Key>& keys) {
+  for (Key& key : keys) {
+    key.location = {};
+    key.pose.location = {};
+    for (PoseOperation& op : key.pose.operations) op.location = {};
+  }
+}
+
+template <typename T>
+void forget_locations(Keyed<T>& keyed) {
+  for (ValueKey<T>& key : keyed.keys) key.location = {};
+}
+
+void forget_locations(Scene& scene) {
+  for (auto& [path, at] : scene.locations) at = {};
+  scene.image_location = scene.cage_location = scene.output_location = {};
+  forget_locations(scene.timeline.keys);
+  for (Layer& layer : scene.layers) {
+    layer.location = layer.image_location = layer.cage_location = {};
+    forget_locations(layer.keys);
+    forget_locations(layer.offset);
+    forget_locations(layer.opacity);
+    forget_locations(layer.visible);
+  }
+  for (OrderKey& key : scene.order) key.location = {};
+}
+
 }  // namespace
 
 SourceLocation location_of(const Scene& scene, const std::string& path) {
@@ -149,32 +205,30 @@ SceneLoadResult load_scene_string(const std::string& text, const std::string& fi
 SceneLoadResult load_scene_string(const std::string& text,
                                   const std::vector<std::string>& overrides,
                                   const std::string& file, const std::string& base_dir) {
-  SceneLoadResult result;
-  Scene& scene = result.scene;
-  scene.file = file;
-  scene.base_dir = base_dir;
-  UnparsedPaths unparsed;
   YAML::Node root;
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
+    SceneLoadResult result;
+    result.scene.file = file;
+    result.scene.base_dir = base_dir;
     SourceLocation at = to_location(e.mark);
     result.errors.push_back({file, at, "invalid YAML: " + e.msg});
     return result;
   }
-  const std::vector<OverrideLines> override_lines =
-      apply_overrides(root, overrides, line_count(text) + 2, result.errors);
-  if (!result.errors.empty()) return result;
-  Reader reader(scene, result.errors, unparsed);
-  reader.set_file_lines(line_count(text));
-  read_scene(reader, root);
-  for (Diagnostic& d : validate_scene(scene, unparsed)) result.errors.push_back(std::move(d));
-  std::stable_sort(result.errors.begin(), result.errors.end(),
-                   [](const Diagnostic& a, const Diagnostic& b) {
-                     return std::pair(a.location.line, a.location.column) <
-                            std::pair(b.location.line, b.location.column);
-                   });
-  attribute_to_overrides(result.errors, override_lines);
+  return load_scene_root(root, line_count(text), overrides, file, base_dir);
+}
+
+SceneLoadResult load_scene_document(const SceneValue& value,
+                                    const std::vector<std::string>& overrides,
+                                    const std::string& file, const std::string& base_dir) {
+  // The document's nodes have no positions: yaml-cpp places every node built in code at line
+  // 1, column 1, so the document counts as one line and overrides are parsed from line 3 on.
+  SceneLoadResult result = load_scene_root(yaml_node_of(value), 1, overrides, file, base_dir);
+  for (Diagnostic& d : result.errors) {
+    if (d.file == file) d.location = {};
+  }
+  forget_locations(result.scene);
   return result;
 }
 

@@ -11,6 +11,8 @@
 
 namespace morphox {
 
+struct SceneValue;  // morphox/scene_value.h (not included: its load.h overloads these names)
+
 struct SceneLoadResult {
   Scene scene;
   std::vector<Diagnostic> errors;  ///< every problem found, in file order
@@ -39,6 +41,14 @@ SceneLoadResult load_scene_file(const std::string& path, const std::vector<std::
 SceneLoadResult load_scene_string(const std::string& text,
                                   const std::vector<std::string>& overrides,
                                   const std::string& file, const std::string& base_dir);
+
+/// Loads the scene document `value` (morphox/scene_value.h) as load_scene_string loads the
+/// same document's text, with `overrides`: diagnostics about the document are named `file`
+/// without a position (their field says where), and the scene's recorded locations are all
+/// line 0.
+SceneLoadResult load_scene_document(const SceneValue& value,
+                                    const std::vector<std::string>& overrides,
+                                    const std::string& file, const std::string& base_dir);
 
 // location_of (the recorded place of a field) is declared in morphox/load.h.
 

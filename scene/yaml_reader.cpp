@@ -79,6 +79,10 @@ void Reader::error(SourceLocation at, std::string message) {
   const std::size_t colon = message.find(": ");
   std::string field = colon == std::string::npos ? std::string() : message.substr(0, colon);
   if (field.find(' ') != std::string::npos) field.clear();
+  error(at, std::move(message), std::move(field));
+}
+
+void Reader::error(SourceLocation at, std::string message, std::string field) {
   errors_.push_back({scene_.file, at, std::move(message), std::move(field)});
 }
 
@@ -112,16 +116,17 @@ std::optional<Fields> Reader::map(const YAML::Node& node, SourceLocation at,
     const YAML::Node key_node = it->first;
     SourceLocation key_at = to_location(key_node.Mark());
     if (!key_node.IsScalar()) {
-      error(key_at, label(path) + ": keys must be plain words");
+      error(key_at, label(path) + ": keys must be plain words", path);
       continue;
     }
     Entry entry{key_node.Scalar(), key_node, it->second};
     auto first =
         std::find_if(seen.begin(), seen.end(), [&](const Entry& s) { return s.key == entry.key; });
     if (first != seen.end()) {
-      error(key_at, "duplicate key '" + entry.key + "' in " + label(path) +
-                        " (first given at line " +
-                        std::to_string(to_location(first->key_node.Mark()).line) + ")");
+      error(key_at,
+            "duplicate key '" + entry.key + "' in " + label(path) + " (first given at line " +
+                std::to_string(to_location(first->key_node.Mark()).line) + ")",
+            join_path(path, entry.key));
       continue;
     }
     seen.push_back(entry);
@@ -130,8 +135,10 @@ std::optional<Fields> Reader::map(const YAML::Node& node, SourceLocation at,
     if (!known) {
       std::string list;
       for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      error(key_at, "unknown key '" + entry.key + "' in " + label(path) +
-                        " (expected one of: " + list + ")");
+      error(
+          key_at,
+          "unknown key '" + entry.key + "' in " + label(path) + " (expected one of: " + list + ")",
+          join_path(path, entry.key));
       continue;
     }
     fields.entries.push_back(std::move(entry));
@@ -148,8 +155,10 @@ const Entry* Reader::required(const Fields& fields, std::string_view key,
                               const std::string& parent) {
   const Entry* e = fields.find(key);
   if (!e) {
-    error(fields.location, "missing required key '" + std::string(key) + "'" +
-                               (parent.empty() ? "" : " in " + parent));
+    error(
+        fields.location,
+        "missing required key '" + std::string(key) + "'" + (parent.empty() ? "" : " in " + parent),
+        join_path(parent, key));
     fail(join_path(parent, key));
   }
   return e;

@@ -75,7 +75,10 @@ class Reader {
   /// Whether `e` was written in the file rather than given by an override.
   bool from_file(const Entry& e) const;
 
+  /// Records a problem; its field is the path the message starts with ("timeline.fps: …").
   void error(SourceLocation at, std::string message);
+  /// Records a problem about `field`, for messages that do not start with its path.
+  void error(SourceLocation at, std::string message, std::string field);
   void record(const std::string& path, SourceLocation at);
 
   /// Marks a field as malformed so validation does not report follow-on problems about it.

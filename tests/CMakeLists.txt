@@ -171,6 +171,7 @@ morphox_add_test_layer(morphox_tests_api FOLDER api LINK morphox_api SOURCES
   poses_test.cpp
   preview_test.cpp
   report_test.cpp
+  scene_value_test.cpp
   shot_test.cpp)
 morphox_add_test_layer(morphox_tests_tools FOLDER tools READS_FILES SOURCES
   cli_errors_test.cpp

@@ -21,6 +21,7 @@
 #include "morphox/preview.h"
 #include "morphox/report.h"
 #include "morphox/scene.h"
+#include "morphox/scene_value.h"
 #include "morphox/sequence.h"
 #include "morphox/settings.h"
 #include "morphox/shot.h"

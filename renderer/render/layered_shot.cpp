@@ -13,6 +13,21 @@
 namespace morphox {
 namespace {
 
+// `work()`, its scene problems named by their fields in the shot: those of layer `index`'s
+// scene (layer_scene) name its fields (`image`), which the shot names `layers[2].image`.
+template <typename Work>
+auto for_layer(std::size_t index, Work&& work) {
+  try {
+    return work();
+  } catch (const SceneError& e) {
+    std::vector<Diagnostic> diagnostics = e.diagnostics();
+    for (Diagnostic& d : diagnostics) {
+      if (!d.field.empty()) d.field = shot_field(index, d.field);
+    }
+    throw SceneError(std::move(diagnostics));
+  }
+}
+
 // prepare_scene_explained names the scene; a shot's failure also names the layer.
 PreparedScene prepare_layer(const Scene& shot, const Scene& scene, std::size_t index,
                             const PrepareControl& control) {
@@ -30,11 +45,14 @@ void check_shot_budget(const Scene& shot, const std::vector<Scene>& scenes,
                        std::uint64_t memory_limit) {
   std::uint64_t total = 0;
   std::uint64_t limit = 0;
-  for (const Scene& scene : scenes) {
-    const Preflight preflight = preflight_scene(scene, SourceSize::header, memory_limit);
-    if (preflight.problem) throw SceneError({*preflight.problem});
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    const Preflight preflight = for_layer(i, [&] {
+      Preflight p = preflight_scene(scenes[i], SourceSize::header, memory_limit);
+      if (p.problem) throw SceneError({*p.problem});
+      if (p.plan && p.plan->memory_problem) throw SceneError({*p.plan->memory_problem});
+      return p;
+    });
     if (!preflight.plan) continue;  // sized when read; its own check then applies
-    if (preflight.plan->memory_problem) throw SceneError({*preflight.plan->memory_problem});
     total += preflight.plan->estimate.total();
     limit = preflight.plan->memory_limit;
   }
@@ -58,13 +76,13 @@ PreparedShot prepare_layered_shot(const Scene& shot, const PrepareControl& contr
   prepared.background = shot.canvas.background;
   std::vector<Scene> scenes;
   for (std::size_t i = 0; i < shot.layers.size(); ++i) {
-    scenes.push_back(layer_render_scene(shot, i));
+    scenes.push_back(for_layer(i, [&] { return layer_render_scene(shot, i); }));
   }
   check_shot_budget(shot, scenes, control.memory_limit);
   for (std::size_t i = 0; i < shot.layers.size(); ++i) {
     PreparedLayer layer;
     layer.name = shot.layers[i].name;
-    layer.prepared = prepare_layer(shot, scenes[i], i, control);
+    layer.prepared = for_layer(i, [&] { return prepare_layer(shot, scenes[i], i, control); });
     prepared.layers.push_back(std::move(layer));
   }
   std::vector<LayerMotion> motion;

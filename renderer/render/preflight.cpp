@@ -115,7 +115,8 @@ std::optional<Diagnostic> memory_budget_problem(const Scene& scene, const Memory
   return Diagnostic{scene.file, location,
                     field + ": the render would need about " + format_bytes(estimate.total()) +
                         " (" + detail + "), more than the memory limit of " + format_bytes(limit) +
-                        " (--memory-limit)"};
+                        " (--memory-limit)",
+                    field};
 }
 
 CoordinateCacheKey RenderPlan::cache_key() const {

@@ -181,7 +181,7 @@ PreparedScene prepare_scene(const Scene& scene, const PrepareControl& control) {
                                control.cancel);
   } catch (const ImageIoError& e) {  // the reader says why only by throwing
     throw SceneError({Diagnostic{scene.file, scene.image_location,
-                                 "cannot read image '" + scene.image + "': " + e.what()}});
+                                 "cannot read image '" + scene.image + "': " + e.what(), "image"}});
   }
   if (control.times) control.times->read += reading.seconds();
   // The header's plan, unless the pixels read have another size than it said.

@@ -38,7 +38,8 @@ std::vector<Diagnostic> trace_into(const Scene& scene, const std::string& prefix
   if (const std::string error = trace_options_error(options); !error.empty()) {
     // The message starts with the option's name: point at that option.
     const std::string option = error.substr(0, error.find(':'));
-    return {{scene.file, location_of(scene, at + "." + option), at + "." + error}};
+    return {
+        {scene.file, location_of(scene, at + "." + option), at + "." + error, at + "." + option}};
   }
   const auto start = std::chrono::steady_clock::now();
   AlphaPlane alpha;  // the trace reads nothing else of the image
@@ -46,14 +47,14 @@ std::vector<Diagnostic> trace_into(const Scene& scene, const std::string& prefix
     step("reading image alpha");
     alpha = read_source_alpha(image_path, colorspace, image_layer, control.cancel);
   } catch (const ImageIoError& e) {
-    return {{scene.file, image_location, prefix + "image: " + e.what()}};
+    return {{scene.file, image_location, prefix + "image: " + e.what(), prefix + "image"}};
   }
   try {
     step("tracing");
     cage = trace_cage_cached(alpha, options, cache).vertices;
   } catch (const TraceError& e) {
     return {{scene.file, location_of(scene, at),
-             at + ": cannot trace '" + image_path + "': " + e.what()}};
+             at + ": cannot trace '" + image_path + "': " + e.what(), at}};
   }
   trace.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return {};
