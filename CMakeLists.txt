@@ -21,6 +21,19 @@ option(MORPHOX_PRECOMPILE_HEADERS "Precompile CLI11 and GoogleTest for the targe
 option(MORPHOX_FUZZ "Build the libFuzzer targets of tools/fuzz (needs clang)" OFF)
 # -DMORPHOX_SANITIZE=address,undefined: every target built with those sanitizers.
 include(cmake/sanitize.cmake)
+# The `morphox` Python module (python/, docs/python.md): pybind11 and Debian's python3. Not in
+# instrumented builds (sanitizers, fuzzing): Python cannot load a module that needs their
+# runtime, and no test would run it there.
+if(MORPHOX_SANITIZE OR MORPHOX_FUZZ)
+  set(_morphox_python_default OFF)
+else()
+  set(_morphox_python_default ON)
+endif()
+option(MORPHOX_BUILD_PYTHON "Build the morphox Python module (needs pybind11 and python3-dev)"
+       ${_morphox_python_default})
+# Debian's interpreter, whose numpy and pytest setup.sh installs: a python3 earlier on PATH (a
+# pyenv, a virtualenv) may be another installation without them.
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
 
 find_package(yaml-cpp 0.7 REQUIRED)
 find_package(OpenImageIO 2.4 REQUIRED)
@@ -91,6 +104,9 @@ add_subdirectory(scene)
 add_subdirectory(renderer)
 add_subdirectory(api)
 add_subdirectory(tools)
+if(MORPHOX_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(MORPHOX_FUZZ)
   add_subdirectory(tools/fuzz)
 endif()

@@ -28,6 +28,8 @@ morphox_layer(morphox_api          api                  morphox_inspect morphox_
 # the public headers (it is linked to libmorphox.so).
 morphox_layer(morphox              tools/morphox        morphox_public)
 morphox_layer(morphox_make_examples tools/make_examples morphox_image)
+# The Python module, like the program, is built on libmorphox and the public headers alone.
+morphox_layer(morphox_python       python               morphox_public)
 morphox_layer(morphox_bench        tools/bench          morphox_inspect morphox_trace)
 # The fuzz targets; their seed writer also makes the tests' handmade PNGs
 # (tests/renderer/image/handmade_png.h).

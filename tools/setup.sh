@@ -41,7 +41,8 @@ if [[ ${MORPHOX_SANITIZED_SUITE:-} == 1 ]]; then
 fi
 
 # What the build and the tests need (ffmpeg: the preview video tests; libzip and pugixml:
-# OpenRaster files). Every library, header
+# OpenRaster files; pybind11, python3-dev, numpy and pytest: the Python module and its tests,
+# built for Debian's /usr/bin/python3). Every library, header
 # and CMake package the build finds must come from these packages or their dependencies (the
 # CTest entry `package_closure` checks it).
 packages=(
@@ -49,6 +50,7 @@ packages=(
   libopenimageio-dev libopenexr-dev libyaml-cpp-dev libtbb-dev libpng-dev
   libeigen3-dev libcgal-dev libcli11-dev libgtest-dev libgmock-dev libsleef-dev
   libzip-dev libpugixml-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest
   ffmpeg
 )
 if ((!ci)); then
