@@ -224,6 +224,17 @@ add_test(NAME slurm_array_render
 set_tests_properties(slurm_array_render PROPERTIES LABELS slurm TIMEOUT 300 RUN_SERIAL TRUE
                      SKIP_RETURN_CODE 77)
 
+# The Python module's tests (tests/python/, pytest from Debian's python3-pytest) against the
+# module of this build (build/python) and the morphox program (the CLI's frames they compare
+# with). No .pyc or pytest cache is written into the source tree.
+if(MORPHOX_BUILD_PYTHON)
+  add_test(NAME python_tests
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_tests PROPERTIES LABELS unit TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;MORPHOX_BINARY=$<TARGET_FILE:morphox>")
+endif()
+
 # No include reaches past the layer order (cmake/layers.cmake).
 add_test(NAME layer_order
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
@@ -238,10 +249,15 @@ set_tests_properties(layer_order_detects_upward_include PROPERTIES LABELS unit
 
 # The installed layout: `cmake --install` to a temporary prefix, then render from there and
 # compare with the build tree's frames. Run alone with `ctest --test-dir build -L install`.
+set(_install_python "")
+if(MORPHOX_BUILD_PYTHON)
+  set(_install_python -DPYTHON=${Python3_EXECUTABLE})  # the module is installed and tried too
+endif()
 add_test(NAME install_layout
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_MORPHOX=$<TARGET_FILE:morphox>
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_layout
+                 ${_install_python}
                  -P ${PROJECT_SOURCE_DIR}/tests/tools/install_test.cmake)
 set_tests_properties(install_layout PROPERTIES LABELS install TIMEOUT 120
                      FIXTURES_SETUP installed_prefix)
