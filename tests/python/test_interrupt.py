@@ -100,3 +100,34 @@ def test_other_threads_run_during_a_long_render():
     # The ticker wakes every millisecond or so while the render runs; with the GIL held it
     # could not run at all.
     assert len(during) > 0.2 * (end - start) / 0.001, (len(during), end - start)
+
+
+def test_an_exception_in_a_callback_stops_the_work_and_is_raised(tmp_path):
+    scene = morphox.load(STAR)
+    phases = []
+
+    def stop_at_the_mesh(phase):
+        phases.append(phase)
+        if phase == "building_mesh":
+            raise RuntimeError("enough")
+
+    scene.set("coordinates.mesh", "{map_tolerance: 0.004}")  # phases long enough to see
+    try:
+        scene.prepare(progress=stop_at_the_mesh)
+        raise AssertionError("prepare went on")
+    except RuntimeError as error:
+        assert str(error) == "enough"
+    assert "done" not in phases
+    scene = morphox.load(STAR)
+    scene.set("output.motion_blur", "{samples: 4, shutter: 0.5}")  # a second or two of frames
+    shot = scene.prepare()
+
+    def stop_after_one(frame):
+        raise ValueError(f"stop at {frame['frame']}")
+
+    try:
+        shot.write(path=str(tmp_path / "f.####.png"), progress=stop_after_one)
+        raise AssertionError("write went on")
+    except ValueError as error:
+        assert str(error).startswith("stop at")
+    assert len(list(tmp_path.glob("f.*.png"))) < 48
