@@ -3,7 +3,9 @@
 
 import os
 import pathlib
+import shutil
 import subprocess
+import tempfile
 
 import numpy as np
 import pytest
@@ -12,6 +14,17 @@ import morphox
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
+
+
+def pytest_configure(config):
+    # Traced cages are cached under $XDG_CACHE_HOME/morphox: a folder of the run's own (for the
+    # module and the CLI it runs), not the user's cache.
+    config.morphox_cache = tempfile.mkdtemp(prefix="morphox-python-tests-")
+    os.environ["XDG_CACHE_HOME"] = config.morphox_cache
+
+
+def pytest_unconfigure(config):
+    shutil.rmtree(config.morphox_cache, ignore_errors=True)
 
 
 def cli_binary() -> str:
