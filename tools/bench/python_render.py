@@ -10,9 +10,10 @@ Both sides render the same prepared Shot in the same process, in alternating rou
           the pybind11 call, the GIL released and taken back, the frame's buffer handed to a
           numpy array through a capsule, and the array freed.
 The figure is the median per call of each side over all rounds, and the median of the rounds'
-ratios; the same on a 64 x 64 frame gives the fixed cost of a call in microseconds. Like the morphox command and morphox_bench, the process keeps large freed blocks for
-reuse (keep_large_allocations_for_reuse; --no-reuse measures without it). It also reports the
-prepare once and N frames rendered from it: preparing is not repeated per frame.
+ratios; the same on a 64 x 64 frame gives the fixed cost of a call in microseconds. Like the
+morphox command and morphox_bench, the process keeps large freed blocks for reuse
+(keep_large_allocations_for_reuse; --no-reuse measures without it). It also reports the prepare
+once and N frames rendered from it: preparing is not repeated per frame.
 
     PYTHONPATH=build/python /usr/bin/python3 tools/bench/python_render.py [--rounds 7] [--calls 15]
 """
@@ -138,7 +139,8 @@ def main():
           f"{1e6 * (statistics.median(tiny_python) - statistics.median(tiny_cpp)):.1f} us "
           f"for the call, the GIL and the array")
     print(f"  prepare once {prepare_seconds:.3f} s, then {len(shot.frames)} frames rendered from "
-          f"it in {frames_seconds:.3f} s ({1e3 * frames_seconds / len(shot.frames):.2f} ms a frame)")
+          f"it in {frames_seconds:.3f} s "
+          f"({1e3 * frames_seconds / len(shot.frames):.2f} ms a frame)")
 
 
 if __name__ == "__main__":
