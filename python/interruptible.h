@@ -1,5 +1,5 @@
 #pragma once
-// Long library calls (prepare, render_sequence) without the GIL, stoppable by Ctrl-C.
+// Long library calls (prepare, render, render_sequence) without the GIL, stoppable by Ctrl-C.
 
 #include <pybind11/pybind11.h>
 

@@ -146,7 +146,8 @@ class Shot:
         motion u, v in pixels to the next frame), as docs/passes.md describes them. A shot
         of layers gives each layer's planes, named '<layer>.st' and so on (with `layer`, that
         layer's, unprefixed). Passes need the forward mapping (ValueError otherwise). The GIL
-        is released while rendering."""
+        is released while rendering; Ctrl-C (KeyboardInterrupt) stops it within a band of
+        rows."""
 
     def write(
         self,

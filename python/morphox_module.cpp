@@ -160,6 +160,17 @@ std::vector<int> frames_of(const Shot& shot, py::handle frames) {
   return frames.cast<std::vector<int>>();
 }
 
+// The frame (or one layer of it) without the GIL, stopped within a band of rows by Ctrl-C.
+Image render_image(const Shot& shot, int frame, const std::string& layer) {
+  std::atomic<bool> cancel = false;
+  return run_interruptible(
+      [&] {
+        return layer.empty() ? shot.render(frame, &cancel)
+                             : shot.render_layer(frame, layer, &cancel);
+      },
+      cancel, {});
+}
+
 // The frame's data passes as arrays named as the scene names passes: st (H, W, 2),
 // coverage (H, W), motion (H, W, 2); a shot's layers' as `<layer>.st` and so on.
 py::dict pass_arrays(const Shot& shot, int frame, const std::vector<std::string>& wanted,
@@ -173,14 +184,7 @@ py::dict pass_arrays(const Shot& shot, int frame, const std::vector<std::string>
     return std::find(wanted.begin(), wanted.end(), name) != wanted.end();
   };
   py::dict out;
-  if (wants("rgba")) {
-    Image rgba;
-    {
-      py::gil_scoped_release release;
-      rgba = layer.empty() ? shot.render(frame) : shot.render_layer(frame, layer);
-    }
-    out["rgba"] = image_array(std::move(rgba));
-  }
+  if (wants("rgba")) out["rgba"] = image_array(render_image(shot, frame, layer));
   if (!wants("st") && !wants("coverage") && !wants("motion")) return out;
   if (!layer.empty()) {
     const std::vector<std::string> names = shot.layers();
@@ -188,11 +192,9 @@ py::dict pass_arrays(const Shot& shot, int frame, const std::vector<std::string>
       throw py::value_error("the shot has no layer named '" + layer + "'");
     }
   }
-  FramePlanes planes;
-  {
-    py::gil_scoped_release release;
-    planes = shot.render_passes(frame);
-  }
+  std::atomic<bool> cancel = false;
+  FramePlanes planes =
+      run_interruptible([&] { return shot.render_passes(frame, &cancel); }, cancel, {});
   for (PassPlane& plane : planes.planes) {
     // "st", "body.st": the layer's name before the last dot.
     const std::size_t dot = plane.layer.rfind('.');
@@ -212,12 +214,7 @@ py::object render(const Shot& shot, int frame, std::optional<std::vector<std::st
                   std::optional<std::string> layer_arg) {
   const std::string layer = layer_arg.value_or("");
   if (passes) return pass_arrays(shot, frame, *passes, layer);
-  Image image;
-  {
-    py::gil_scoped_release release;
-    image = layer.empty() ? shot.render(frame) : shot.render_layer(frame, layer);
-  }
-  return image_array(std::move(image));
+  return image_array(render_image(shot, frame, layer));
 }
 
 py::dict frame_done_dict(const FrameDone& f) {

@@ -1,6 +1,6 @@
-"""Ctrl-C: SIGINT to a process in a long prepare or a long write raises KeyboardInterrupt
-there, promptly (prepare at its next check between phases, write between frames), and other
-Python threads run meanwhile (the GIL is released)."""
+"""Ctrl-C: SIGINT to a process in a long prepare, a long render or a long write raises
+KeyboardInterrupt there, promptly (prepare at its next check, a render within a band of rows,
+write between frames), and other Python threads run meanwhile (the GIL is released)."""
 
 import os
 import signal
@@ -23,6 +23,10 @@ for override in sys.argv[3:]:
 try:
     if sys.argv[2].startswith("prepare:"):  # prepare:CACHE_FOLDER
         scene.prepare(progress=lambda phase: print(phase, flush=True), cache=sys.argv[2][8:])
+    elif sys.argv[2].startswith("render:"):  # render:FRAME, one frame
+        shot = scene.prepare()
+        print("rendering", flush=True)
+        shot.render(int(sys.argv[2][7:]))
     else:
         shot = scene.prepare()
         print("prepared", flush=True)
@@ -72,6 +76,16 @@ def test_sigint_stops_a_long_write_within_a_second(tmp_path):
     written = sorted(tmp_path.glob("f.*.png"))
     assert 1 <= len(written) < 48
     assert not list(tmp_path.glob("*tmp*")), "a temp file was left"
+    assert seconds < 1.0, f"{seconds:.2f} s from SIGINT to exit"
+
+
+def test_sigint_stops_a_long_render_of_one_frame_within_a_second():
+    # 256 motion-blur samples of the inverse mapping: some ten seconds for the one frame.
+    lines, code, seconds = interrupt("rendering", STAR, "render:24",
+                                     "output.motion_blur={samples: 256, shutter: 0.5}",
+                                     "coordinates.mapping=inverse")
+    assert lines[-1] == "KeyboardInterrupt" and code == 130, lines
+    assert "finished" not in lines
     assert seconds < 1.0, f"{seconds:.2f} s from SIGINT to exit"
 
 
