@@ -155,7 +155,7 @@ std::vector<Vec2> deformed_canvas_vertices(const PreparedScene& prepared, const 
 /// The prepared mesh deformed to `pose`, shifted by `shift` and placed on the scene's canvas,
 /// drawn as the settings say (exterior, Green's drawn triangles, the boundary edges). Forward
 /// mapping only (throws std::invalid_argument otherwise). `cancel` goes to DeformedMesh::cancel.
-DeformedMesh deformed_mesh(const PreparedScene& prepared, const Pose& pose,
-                           Vec2 shift = {0.0, 0.0}, const std::atomic<bool>* cancel = nullptr);
+DeformedMesh deformed_mesh(const PreparedScene& prepared, const Pose& pose, Vec2 shift = {0.0, 0.0},
+                           const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace morphox

@@ -28,11 +28,18 @@ auto for_layer(std::size_t index, Work&& work) {
   }
 }
 
+// A layer with a parent is drawn at its parent's map of its poses, no combinations of its keys.
+bool carried(const Scene& shot, std::size_t index) {
+  return !shot.layers[index].parent.empty();
+}
+
 // prepare_scene_explained names the scene; a shot's failure also names the layer.
 PreparedScene prepare_layer(const Scene& shot, const Scene& scene, std::size_t index,
                             const PrepareControl& control) {
+  PrepareControl layer_control = control;
+  layer_control.poses_beyond_keys = carried(shot, index);
   try {
-    return prepare_scene_explained(scene, control);
+    return prepare_scene_explained(scene, layer_control);
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const SceneError*>(&e) || dynamic_cast<const Cancelled*>(&e)) throw;
     throw std::runtime_error("layer '" + shot.layers[index].name + "': " + e.what());
@@ -47,7 +54,7 @@ void check_shot_budget(const Scene& shot, const std::vector<Scene>& scenes,
   std::uint64_t limit = 0;
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const Preflight preflight = for_layer(i, [&] {
-      Preflight p = preflight_scene(scenes[i], SourceSize::header, memory_limit);
+      Preflight p = preflight_scene(scenes[i], SourceSize::header, memory_limit, carried(shot, i));
       if (p.problem) throw SceneError({*p.problem});
       if (p.plan && p.plan->memory_problem) throw SceneError({*p.plan->memory_problem});
       return p;

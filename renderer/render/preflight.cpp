@@ -123,7 +123,8 @@ CoordinateCacheKey RenderPlan::cache_key() const {
   return {settings.rest_cage, &mesh, &coordinates};
 }
 
-RenderPlan plan_render(const Scene& scene, ImageSize source, std::uint64_t memory_limit) {
+RenderPlan plan_render(const Scene& scene, ImageSize source, std::uint64_t memory_limit,
+                       bool poses_beyond_keys) {
   RenderPlan plan;
   plan.settings = resolve_render_settings(scene, source, scene.output.path);
   const RenderSettings& settings = plan.settings;
@@ -132,7 +133,7 @@ RenderPlan plan_render(const Scene& scene, ImageSize source, std::uint64_t memor
     plan.mesh = mesh_options_for(settings, refinement_poses_for(scene, settings, plan.timeline));
   }
   plan.coordinates = {settings.method, settings.green_open_edges,
-                      table_basis_for(settings, plan.timeline)};
+                      poses_beyond_keys ? std::nullopt : table_basis_for(settings, plan.timeline)};
   const std::optional<PoseBasis>& basis = plan.coordinates.basis;
   plan.estimate =
       estimate_memory(settings, plan.mesh.poses, current_concurrency(), basis ? &*basis : nullptr);
@@ -163,7 +164,8 @@ std::optional<Diagnostic> not_yet_renderable(const Scene& scene) {
   return std::nullopt;
 }
 
-Preflight preflight_scene(const Scene& scene, SourceSize size_from, std::uint64_t memory_limit) {
+Preflight preflight_scene(const Scene& scene, SourceSize size_from, std::uint64_t memory_limit,
+                          bool poses_beyond_keys) {
   Preflight result;
   if (std::optional<Diagnostic> problem = not_yet_renderable(scene)) {
     result.problem = std::move(problem);
@@ -172,9 +174,8 @@ Preflight preflight_scene(const Scene& scene, SourceSize size_from, std::uint64_
   // An unreadable image is the scene's problem, located at `image:` (the size readers say
   // why only by throwing; the header reader for a header no reader should be given).
   try {
-    result.source = size_from == SourceSize::any
-                        ? read_image_size(scene.image, scene.image_layer)
-                        : read_header_size(scene.image, scene.image_layer);
+    result.source = size_from == SourceSize::any ? read_image_size(scene.image, scene.image_layer)
+                                                 : read_header_size(scene.image, scene.image_layer);
   } catch (const ImageIoError& e) {
     result.problem = image_problem(scene, e.what());
     return result;
@@ -194,7 +195,9 @@ Preflight preflight_scene(const Scene& scene, SourceSize size_from, std::uint64_
       return result;
     }
   }
-  if (result.source) result.plan = plan_render(scene, *result.source, memory_limit);
+  if (result.source) {
+    result.plan = plan_render(scene, *result.source, memory_limit, poses_beyond_keys);
+  }
   return result;
 }
 

@@ -48,8 +48,12 @@ struct RenderPlan {
 
 /// Plans a render of `scene` (loaded, validated, its cage resolved) for a source of `source`
 /// size under `memory_limit` bytes (0 = default_memory_limit()): resolve_render_settings, the
-/// timeline, the refinement poses, the table's form and the estimate.
-RenderPlan plan_render(const Scene& scene, ImageSize source, std::uint64_t memory_limit);
+/// timeline, the refinement poses, the table's form and the estimate. `poses_beyond_keys`: the
+/// frames will be drawn at poses that are no combinations of the scene's keys (a shot's layer
+/// carried by its parent), so the table keeps its coordinate form (a pose basis spans only the
+/// keys; any other pose would be evaluated directly, a harmonic solve per frame).
+RenderPlan plan_render(const Scene& scene, ImageSize source, std::uint64_t memory_limit,
+                       bool poses_beyond_keys = false);
 
 /// How preflight_scene learns the source's size.
 enum class SourceSize {
@@ -82,8 +86,9 @@ std::optional<Diagnostic> not_yet_renderable(const Scene& scene);
 /// unreadable image, or a header beyond the limits, is the problem), image_colorspace, the size's
 /// limits (image_limits.h), then plan_render for that size. Throws ImageModuleError when a check
 /// needs the image module (a format other than PNG and EXR with SourceSize::any, an OCIO colour
-/// space) and it cannot be loaded.
-Preflight preflight_scene(const Scene& scene, SourceSize size_from, std::uint64_t memory_limit);
+/// space) and it cannot be loaded. `poses_beyond_keys` as for plan_render.
+Preflight preflight_scene(const Scene& scene, SourceSize size_from, std::uint64_t memory_limit,
+                          bool poses_beyond_keys = false);
 
 /// Why a render of `scene` whose memory `estimate` exceeds `limit` is refused, located at the
 /// responsible field (MemoryEstimate::responsible_field); nothing when it fits.

@@ -167,7 +167,8 @@ PreparedScene prepare_planned(const Scene& scene, Image source, RenderPlan plan,
 
 PreparedScene prepare_scene(const Scene& scene, const PrepareControl& control) {
   // Refused before the source is even read when its header gives the size.
-  Preflight preflight = preflight_scene(scene, SourceSize::header, control.memory_limit);
+  Preflight preflight =
+      preflight_scene(scene, SourceSize::header, control.memory_limit, control.poses_beyond_keys);
   if (preflight.problem) throw SceneError({std::move(*preflight.problem)});
   if (preflight.plan && preflight.plan->memory_problem) {
     throw SceneError({std::move(*preflight.plan->memory_problem)});
@@ -177,8 +178,8 @@ PreparedScene prepare_scene(const Scene& scene, const PrepareControl& control) {
   Image source;
   const Stopwatch reading;
   try {
-    source = read_source_image(scene.image, scene.image_colorspace, scene.image_layer,
-                               control.cancel);
+    source =
+        read_source_image(scene.image, scene.image_colorspace, scene.image_layer, control.cancel);
   } catch (const ImageIoError& e) {  // the reader says why only by throwing
     throw SceneError({Diagnostic{scene.file, scene.image_location,
                                  "cannot read image '" + scene.image + "': " + e.what(), "image"}});
@@ -189,7 +190,7 @@ PreparedScene prepare_scene(const Scene& scene, const PrepareControl& control) {
   RenderPlan plan = preflight.plan && preflight.source->width == size.width &&
                             preflight.source->height == size.height
                         ? std::move(*preflight.plan)
-                        : plan_render(scene, size, control.memory_limit);
+                        : plan_render(scene, size, control.memory_limit, control.poses_beyond_keys);
   return prepare_planned(scene, std::move(source), std::move(plan), control);
 }
 
@@ -205,7 +206,8 @@ PreparedScene prepare_scene(const Scene& scene, Image source, CoordinateCache* c
 
 PreparedScene prepare_scene(const Scene& scene, Image source, const PrepareControl& control) {
   if (std::optional<Diagnostic> problem = not_yet_renderable(scene)) throw SceneError({*problem});
-  RenderPlan plan = plan_render(scene, {source.width(), source.height()}, control.memory_limit);
+  RenderPlan plan = plan_render(scene, {source.width(), source.height()}, control.memory_limit,
+                                control.poses_beyond_keys);
   return prepare_planned(scene, std::move(source), std::move(plan), control);
 }
 

@@ -73,6 +73,9 @@ struct PrepareControl {
   const std::atomic<bool>* cancel = nullptr;
   /// Called as each step starts (PrepareOptions::on_step).
   std::function<void(std::string_view)> on_step;
+  /// The scene will be drawn at poses beyond its keys' combinations (a shot's layer carried by
+  /// its parent): its table is kept in coordinate form (plan_render).
+  bool poses_beyond_keys = false;
 };
 
 /// prepare_scene, with every failure but a SceneError or Cancelled rethrown as a

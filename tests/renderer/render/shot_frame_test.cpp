@@ -130,6 +130,39 @@ TEST(ShotFrame, CompositeIsTheOverOfTheLayersRenderedAloneInTheirKeyedOrder) {
   }
 }
 
+TEST(ShotFrame, ACarriedLayerKeepsItsTableInCoordinateForm) {
+  // A 48-vertex cage without keys: alone, its table is the smaller pose basis (no directions);
+  // carried by a parent its frames are no combinations of its keys, so it keeps coordinates.
+  const TempDir dir;
+  write_shot_sources(dir);
+  std::string ring = "[";
+  for (int k = 0; k < 48; ++k) {
+    const double a = 2.0 * 3.141592653589793 * k / 48;
+    ring += (k ? ", [" : "[") + std::to_string(32 + 30 * std::cos(a)) + ", " +
+            std::to_string(24 + 22 * std::sin(a)) + "]";
+  }
+  ring += "]";
+  const PreparedShot shot = prepare_in(dir,
+                                       "morphox: 1\n"
+                                       "canvas: {size: [200, 120]}\n"
+                                       "layers:\n"
+                                       "  - name: root\n"
+                                       "    image: body.exr\n"
+                                       "    cage: " +
+                                           ring +
+                                           "\n"
+                                           "  - name: child\n"
+                                           "    image: body.exr\n"
+                                           "    offset: [80, 10]\n"
+                                           "    parent: root\n"
+                                           "    cage: " +
+                                           ring +
+                                           "\n"
+                                           "timeline: {frames: 1-2}\n");
+  EXPECT_TRUE(shot.layers[0].prepared.table.basis.has_value());
+  EXPECT_FALSE(shot.layers[1].prepared.table.basis.has_value());
+}
+
 TEST(ShotFrame, ACancelledFrameThrowsAndAnUnsetFlagChangesNothing) {
   const TempDir dir;
   write_shot_sources(dir);
@@ -141,8 +174,8 @@ TEST(ShotFrame, ACancelledFrameThrowsAndAnUnsetFlagChangesNothing) {
   cancel = true;
   EXPECT_THROW(render_shot_frame(shot, 3, {}, &cancel), Cancelled);
   EXPECT_THROW(render_shot_frame(shot, 3, LayerSelection{1}, &cancel), Cancelled);
-  EXPECT_THROW(render_shot_frame_with_passes(shot, 3, {Pass::rgba, Pass::st, Pass::cryptomatte},
-                                             {}, &cancel),
+  EXPECT_THROW(render_shot_frame_with_passes(shot, 3, {Pass::rgba, Pass::st, Pass::cryptomatte}, {},
+                                             &cancel),
                Cancelled);
 }
 
