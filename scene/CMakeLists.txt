@@ -1,6 +1,7 @@
 morphox_add_layer(morphox_scene
   SOURCES
     arap_interpolation.cpp
+    bone_heat.cpp
     diagnostic.cpp
     easing.cpp
     frame_spec.cpp
@@ -12,12 +13,16 @@ morphox_add_layer(morphox_scene
     read_output.cpp
     read_pose.cpp
     read_settings.cpp
+    read_skeleton.cpp
     read_timeline.cpp
     scene_defaults.cpp
     scene_io.cpp
     scene_overrides.cpp
     scene_validate.cpp
     scene_value.cpp
+    skeleton.cpp
+    skeleton_validate.cpp
+    skinning.cpp
     timeline.cpp
     yaml_reader.cpp
   PRIVATE_LIBS yaml-cpp Eigen3::Eigen)

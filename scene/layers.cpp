@@ -80,6 +80,11 @@ std::string layer_name_problem(const std::string& name) {
   return "";
 }
 
+bool layer_is_skinned(const Scene& shot, std::size_t index) {
+  const Layer& layer = shot.layers.at(index);
+  return shot.skeleton && layer.has_cage() && layer.parent.empty() && layer.attach.empty();
+}
+
 Scene layer_scene(const Scene& shot, std::size_t index) {
   const Layer& layer = shot.layers.at(index);
   Scene scene;
@@ -103,10 +108,16 @@ Scene layer_scene(const Scene& shot, std::size_t index) {
   scene.timeline.keys = layer.keys;
   scene.output = shot.output;
   scene.output_location = shot.output_location;
+  if (layer_is_skinned(shot, index)) {
+    scene.skeleton = shot.skeleton;
+    scene.weights = layer.weights;
+    scene.skinned = true;
+    scene.skin_offset = layer.offset;
+  }
   const std::string prefix = "layers[" + std::to_string(index) + "]";
   for (const auto& [path, at] : shot.locations) {
     if (path == "" || path.starts_with("timeline") || path.starts_with("output") ||
-        path.starts_with("canvas")) {
+        path.starts_with("canvas") || path.starts_with("skeleton")) {
       scene.locations[path] = at;
     } else if (path == prefix) {
       scene.locations[""] = at;
@@ -122,7 +133,8 @@ std::string shot_field(std::size_t index, const std::string& field) {
   const std::string prefix = "layers[" + std::to_string(index) + "]";
   if (field.empty()) return prefix;
   if (field.starts_with("timeline.keys")) return prefix + "." + field.substr(9);
-  if (field.starts_with("timeline") || field.starts_with("output") || field.starts_with("canvas")) {
+  if (field.starts_with("timeline") || field.starts_with("output") || field.starts_with("canvas") ||
+      field.starts_with("skeleton")) {
     return field;
   }
   return prefix + "." + field;

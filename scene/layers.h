@@ -32,13 +32,18 @@ std::vector<std::size_t> layer_order_at(const Scene& scene, double frame);
 
 // layer_name_problem(name), the rules for names, is public: morphox/load.h.
 
+/// Whether the shot's skeleton skins layer `index`: the shot has one, and the layer a cage and
+/// neither `parent` nor `attach`.
+bool layer_is_skinned(const Scene& shot, std::size_t index);
+
 /// Layer `index` of `shot` as a single-image scene: its image, colour space, image layer
 /// (`layer:` → Scene::image_layer), cage (or trace),
 /// groups, coordinates, sampling and keys, with the shot's file, folder, fps, frames,
-/// interpolation, canvas size and output. The canvas offset is [0, 0] and the background
-/// transparent: placing the layer (offset, parent, opacity, visibility, order) is the
-/// compositor's. Locations are the layer's, renamed (`layers[2].keys[1]` → `timeline.keys[1]`,
-/// `layers[2].cage` → `cage`), so location_of finds them at the layer's fields.
+/// interpolation, canvas size and output; for a skinned layer (layer_is_skinned) the shot's
+/// skeleton, the layer's weights and its offset as Scene::skin_offset. The canvas offset is [0, 0]
+/// and the background transparent: placing the layer (offset, parent, opacity, visibility, order)
+/// is the compositor's. Locations are the layer's, renamed (`layers[2].keys[1]` →
+/// `timeline.keys[1]`, `layers[2].cage` → `cage`), so location_of finds them at the layer's fields.
 Scene layer_scene(const Scene& shot, std::size_t index);
 
 /// The path in the shot of field `field` of layer_scene(shot, index), the renaming above

@@ -43,9 +43,10 @@ void read_keyed(Reader& r, const Entry& e, const std::string& path, bool eased, 
 
 void read_layer(Reader& r, const YAML::Node& node, const std::string& path, Layer& layer) {
   layer.location = to_location(node.Mark());
-  auto f = r.map(node, layer.location, path,
-                 {"name", "image", "layer", "image_colorspace", "cage", "groups", "coordinates",
-                  "sampling", "keys", "offset", "opacity", "visible", "parent"});
+  auto f =
+      r.map(node, layer.location, path,
+            {"name", "image", "layer", "image_colorspace", "cage", "groups", "coordinates",
+             "sampling", "keys", "offset", "opacity", "visible", "parent", "attach", "weights"});
   if (!f) return;
   const auto at = [&](std::string_view key) { return join_path(path, key); };
   if (const Entry* name = r.required(*f, "name", path)) r.text(*name, at("name"), layer.name);
@@ -66,7 +67,7 @@ void read_layer(Reader& r, const YAML::Node& node, const std::string& path, Laye
   const Entry* cage = f->find("cage");
   if (cage) read_cage_at(r, *cage, at("cage"), layer.cage, layer.cage_location, layer.cage_trace);
   // What only a cage uses is refused on a layer without one rather than ignored.
-  for (const char* needs_cage : {"groups", "coordinates", "keys"}) {
+  for (const char* needs_cage : {"groups", "coordinates", "keys", "weights"}) {
     const Entry* entry = f->find(needs_cage);
     if (!entry || cage) continue;
     r.error(to_location(entry->key_node.Mark()),
@@ -82,6 +83,7 @@ void read_layer(Reader& r, const YAML::Node& node, const std::string& path, Laye
       read_coordinates_at(r, *e, at("coordinates"), layer.coordinates);
     }
     if (const Entry* e = f->find("keys")) read_keys_at(r, *e, at("keys"), layer.keys);
+    if (const Entry* e = f->find("weights")) read_weights_at(r, *e, at("weights"), layer.weights);
   }
   if (const Entry* e = f->find("sampling")) read_sampling_at(r, *e, at("sampling"), layer.sampling);
 
@@ -111,6 +113,12 @@ void read_layer(Reader& r, const YAML::Node& node, const std::string& path, Laye
     if (r.text(*parent, at("parent"), layer.parent) && layer.parent.empty()) {
       r.error(parent->where(), at("parent") + ": must not be empty (leave the key out for none)");
       r.fail(at("parent"));
+    }
+  }
+  if (const Entry* attach = f->find("attach")) {
+    if (r.text(*attach, at("attach"), layer.attach) && layer.attach.empty()) {
+      r.error(attach->where(), at("attach") + ": must not be empty (leave the key out for none)");
+      r.fail(at("attach"));
     }
   }
 }

@@ -42,6 +42,15 @@ void read_keys_at(Reader& r, const Entry& e, const std::string& path, std::vecto
 /// A segment's `ease:` (a CSS keyword or [x1, y1, x2, y2]).
 bool read_ease(Reader& r, const Entry& e, const std::string& path, Easing& out);
 
+/// A key's `interpolation`, `ease`, `tension`, `continuity` and `bias` (pose and skeleton keys).
+void read_segment_shape(Reader& r, const Fields& f, const std::string& path,
+                        std::optional<Interpolation>& interpolation, Easing& ease,
+                        TcbParameters& tcb);
+/// `skeleton:` (Scene::skeleton; read_skeleton.cpp).
+void read_skeleton(Reader& r, const Entry& e);
+/// `weights:` at `path` (the top level's or a layer's).
+void read_weights_at(Reader& r, const Entry& e, const std::string& path, SkinWeights& out);
+
 /// A key's `pose:` (rest, previous, a vertex list or a map of operations).
 void read_pose(Reader& r, const Entry& e, const std::string& path, PoseSpec& pose);
 

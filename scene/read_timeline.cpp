@@ -102,6 +102,29 @@ bool read_ease(Reader& r, const Entry& e, const std::string& path, Easing& out) 
   return r.fail(path);
 }
 
+void read_segment_shape(Reader& r, const Fields& f, const std::string& path,
+                        std::optional<Interpolation>& interpolation, Easing& ease,
+                        TcbParameters& tcb) {
+  if (const Entry* interp = f.find("interpolation")) {
+    Interpolation value = Interpolation::linear;
+    if (r.choice(*interp, join_path(path, "interpolation"), value)) interpolation = value;
+  }
+  if (const Entry* e = f.find("ease")) read_ease(r, *e, join_path(path, "ease"), ease);
+  auto parameter = [&](const char* name, double& out) {
+    const Entry* entry = f.find(name);
+    if (!entry) return;
+    const std::string p = join_path(path, name);
+    if (!r.number(*entry, p, out)) return;
+    if (out < -1.0 || out > 1.0) {
+      r.error(entry->where(), p + ": must lie in [-1, 1], got " + entry->value.Scalar());
+      r.fail(p);
+    }
+  };
+  parameter("tension", tcb.tension);
+  parameter("continuity", tcb.continuity);
+  parameter("bias", tcb.bias);
+}
+
 namespace {
 
 void read_key(Reader& r, const YAML::Node& node, const std::string& path, Key& key) {
@@ -115,26 +138,7 @@ void read_key(Reader& r, const YAML::Node& node, const std::string& path, Key& k
   if (const Entry* pose = r.required(*f, "pose", path)) {
     read_pose(r, *pose, join_path(path, "pose"), key.pose);
   }
-  if (const Entry* interp = f->find("interpolation")) {
-    Interpolation value = Interpolation::linear;
-    if (r.choice(*interp, join_path(path, "interpolation"), value)) {
-      key.interpolation = value;
-    }
-  }
-  if (const Entry* ease = f->find("ease")) read_ease(r, *ease, join_path(path, "ease"), key.ease);
-  auto tcb = [&](const char* name, double& out) {
-    const Entry* entry = f->find(name);
-    if (!entry) return;
-    const std::string p = join_path(path, name);
-    if (!r.number(*entry, p, out)) return;
-    if (out < -1.0 || out > 1.0) {
-      r.error(entry->where(), p + ": must lie in [-1, 1], got " + entry->value.Scalar());
-      r.fail(p);
-    }
-  };
-  tcb("tension", key.tcb.tension);
-  tcb("continuity", key.tcb.continuity);
-  tcb("bias", key.tcb.bias);
+  read_segment_shape(r, *f, path, key.interpolation, key.ease, key.tcb);
 }
 
 }  // namespace

@@ -33,12 +33,18 @@ std::vector<int> default_frames(const std::vector<Key>& keys) {
 }
 
 std::vector<int> scene_default_frames(const Scene& scene) {
-  if (scene.layers.empty()) return default_frames(scene.timeline.keys);
+  const bool rig_keys = scene.skeleton && !scene.skeleton->keys.empty();
+  if (scene.layers.empty() && !rig_keys) return default_frames(scene.timeline.keys);
   std::optional<std::pair<int, int>> range;
   auto add = [&](int frame) {
     range = range ? std::pair(std::min(range->first, frame), std::max(range->second, frame))
                   : std::pair(frame, frame);
   };
+  // The skeleton's keys count as any key of the scene.
+  if (rig_keys) {
+    for (const SkeletonKey& key : scene.skeleton->keys) add(key.frame);
+  }
+  for (const Key& key : scene.timeline.keys) add(key.frame);
   for (const Layer& layer : scene.layers) {
     for (const Key& key : layer.keys) add(key.frame);
     for (const auto& key : layer.offset.keys) add(key.frame);

@@ -22,7 +22,8 @@ std::vector<int> default_frames(const std::vector<Key>& keys);
 
 /// The same for a scene with layers: every frame from the first to the last frame keyed
 /// anywhere in the shot (the layers' pose, offset, opacity and visible keys, the order's keys);
-/// frame 1 when nothing is keyed. For a scene without layers, default_frames(timeline.keys).
+/// frame 1 when nothing is keyed. The skeleton's keys count too. For a scene without layers
+/// or skeleton keys, default_frames(timeline.keys).
 std::vector<int> scene_default_frames(const Scene& scene);
 
 }  // namespace morphox

@@ -37,6 +37,7 @@ void read_single_image_fields(Reader& r, const Fields& f) {
   if (const Entry* e = f.find("groups")) read_groups(r, *e);
   if (const Entry* e = f.find("coordinates")) read_coordinates(r, *e);
   if (const Entry* e = f.find("sampling")) read_sampling(r, *e);
+  if (const Entry* e = f.find("weights")) read_weights_at(r, *e, "weights", scene.weights);
 }
 
 // With `layers:`, what belongs to each layer is an error at its key; so are the timeline's keys
@@ -50,7 +51,7 @@ void refuse_single_image_fields(Reader& r, const Fields& f) {
     r.fail(path);
   };
   for (const char* key :
-       {"image", "image_colorspace", "cage", "groups", "coordinates", "sampling"}) {
+       {"image", "image_colorspace", "cage", "groups", "coordinates", "sampling", "weights"}) {
     if (const Entry* e = f.find(key)) refuse(e->key_node, key);
   }
   auto refuse_inside = [&](const char* section, const char* key) {
@@ -76,7 +77,7 @@ void read_scene(Reader& r, const YAML::Node& root) {
   }
   auto f = r.map(root, to_location(root.Mark()), "",
                  {"morphox", "image", "image_colorspace", "canvas", "cage", "groups", "coordinates",
-                  "sampling", "timeline", "output", "layers", "order"});
+                  "sampling", "timeline", "output", "layers", "order", "skeleton", "weights"});
   if (!f) {
     r.fail("cage");
     return;
@@ -104,6 +105,12 @@ void read_scene(Reader& r, const YAML::Node& root) {
   if (const Entry* e = f->find("timeline")) read_timeline(r, *e);
   if (const Entry* e = f->find("output")) read_output(r, *e);
   if (layers) read_layers(r, *layers);
+  if (const Entry* e = f->find("skeleton")) read_skeleton(r, *e);
+  if (scene.skeleton && !layers) {
+    // Bones are in canvas pixels: the cage's source pixels sit at the canvas offset.
+    scene.skinned = true;
+    scene.skin_offset.value = scene.canvas.offset;
+  }
   if (const Entry* order = f->find("order")) {
     if (layers) {
       read_order(r, *order);
@@ -181,6 +188,11 @@ void forget_locations(Scene& scene) {
     forget_locations(layer.visible);
   }
   for (OrderKey& key : scene.order) key.location = {};
+  if (scene.skeleton) {
+    scene.skeleton->location = {};
+    for (Bone& bone : scene.skeleton->bones) bone.location = {};
+    for (SkeletonKey& key : scene.skeleton->keys) key.location = {};
+  }
 }
 
 }  // namespace

@@ -417,7 +417,7 @@ std::vector<Diagnostic> validate_layers(const Scene& scene, Checker& c) {
   return c.take();
 }
 
-std::vector<Diagnostic> validate_scene(const Scene& scene, const UnparsedPaths& unparsed) {
+static std::vector<Diagnostic> validate_parts(const Scene& scene, const UnparsedPaths& unparsed) {
   Checker c(scene, unparsed);
   if (!scene.layers.empty()) return validate_layers(scene, c);
   if (!c.parsed("layers")) return c.take();  // `layers:` written, but malformed
@@ -427,6 +427,12 @@ std::vector<Diagnostic> validate_scene(const Scene& scene, const UnparsedPaths& 
   // Resolving poses needs consistent keys, groups and vertex counts.
   if (c.clean()) check_key_pose_range(part, c);
   return c.take();
+}
+
+std::vector<Diagnostic> validate_scene(const Scene& scene, const UnparsedPaths& unparsed) {
+  std::vector<Diagnostic> errors = validate_parts(scene, unparsed);
+  for (Diagnostic& d : validate_skeleton(scene, unparsed)) errors.push_back(std::move(d));
+  return errors;
 }
 
 std::vector<Diagnostic> validate_scene(const Scene& scene) {

@@ -23,4 +23,8 @@ constexpr double kMaxCoordinate = 1e6;
 
 std::vector<Diagnostic> validate_scene(const Scene& scene, const UnparsedPaths& unparsed);
 
+/// The skeleton's checks (skeleton_validate.cpp): bone names and parents (unknown, cycles),
+/// bones of zero length, key frames, bones named by keys, weights and `attach`.
+std::vector<Diagnostic> validate_skeleton(const Scene& scene, const UnparsedPaths& unparsed);
+
 }  // namespace morphox

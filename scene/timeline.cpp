@@ -7,6 +7,7 @@
 #include "scene/easing.h"
 #include "scene/hermite.h"
 #include "scene/pose_ops.h"
+#include "scene/skinning.h"
 
 namespace morphox {
 
@@ -74,9 +75,17 @@ TimelineEvaluator::TimelineEvaluator(const Scene& scene, std::vector<Pose> key_p
     auto arap = std::make_shared<ArapInterpolation>(rest_, key_poses_);
     if (arap->usable()) arap_ = std::move(arap);
   }
+  if (scene.skinned && scene.skeleton && !rest_.empty()) {
+    skin_ = std::make_shared<const Skinning>(scene);
+  }
 }
 
 Pose TimelineEvaluator::pose_at(double frame) const {
+  if (!skin_) return keyed_pose_at(frame);
+  return skin_->apply(keyed_pose_at(frame), frame);
+}
+
+Pose TimelineEvaluator::keyed_pose_at(double frame) const {
   const std::size_t count = key_poses_.size();
   if (count == 0) return rest_;
   if (frame <= times_[0]) return key_poses_[0];

@@ -9,6 +9,7 @@
 namespace morphox {
 
 class ArapInterpolation;
+class Skinning;
 
 /// Resolves every key's pose expression (from rest / previous / key, explicit vertices,
 /// operations) into vertex positions. Index i belongs to scene.timeline.keys[i].
@@ -44,16 +45,24 @@ class TimelineEvaluator {
 
   /// The cage at `frame` (fractional frames allowed, for motion blur). Before the first key
   /// and after the last, the nearest key's pose is held; at a key frame, the key's pose exactly.
+  /// A skinned scene (Scene::skinned) has its rest cage skinned by the skeleton at `frame`,
+  /// then the keyed pose's offsets from rest added (Skinning::apply).
   Pose pose_at(double frame) const;
+
+  /// The skinning of a skinned scene, else null.
+  const Skinning* skinning() const { return skin_.get(); }
 
   const std::vector<Pose>& key_poses() const { return key_poses_; }
 
   /// Whether every pose_at is an affine combination of the key poses (weights summing to 1,
   /// the same for every vertex): step, linear, catmull-rom and tcb segments with any easing
-  /// are; an ARAP segment is not.
-  bool poses_are_key_combinations() const { return arap_ == nullptr; }
+  /// are; an ARAP segment is not, nor a skinned pose (docs/math.md §4.8).
+  bool poses_are_key_combinations() const { return arap_ == nullptr && skin_ == nullptr; }
 
  private:
+  // The keyed vertex pose alone (no skinning).
+  Pose keyed_pose_at(double frame) const;
+
   struct Segment {
     Interpolation interpolation = Interpolation::linear;
     Easing ease;
@@ -65,6 +74,7 @@ class TimelineEvaluator {
   std::vector<Pose> key_poses_;                    // per key
   std::vector<std::vector<double>> channels_;      // per key: x0, y0, x1, y1, …
   std::shared_ptr<const ArapInterpolation> arap_;  // set when some segment uses arap
+  std::shared_ptr<const Skinning> skin_;           // set for a skinned scene
 };
 
 /// The cage at `frame`: TimelineEvaluator(scene, key_poses).pose_at(frame). Convenient for

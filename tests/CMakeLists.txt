@@ -70,12 +70,15 @@ morphox_add_test_layer(morphox_tests_scene FOLDER scene SOURCES
   read_output_test.cpp
   read_pose_test.cpp
   read_settings_test.cpp
+  read_skeleton_test.cpp
   read_timeline_test.cpp
   scene_defaults_test.cpp
   scene_harmonic_test.cpp
   scene_io_test.cpp
   scene_overrides_test.cpp
   scene_validate_test.cpp
+  skeleton_test.cpp
+  skinning_test.cpp
   timeline_modes_test.cpp
   timeline_test.cpp
   yaml_reader_test.cpp)
@@ -150,6 +153,7 @@ morphox_add_test_layer(morphox_tests_render FOLDER renderer/render READS_FILES S
   render_pose_test.cpp
   render_settings_test.cpp
   sequence_test.cpp
+  layer_placement_test.cpp
   shot_frame_test.cpp
   triangle_passes_test.cpp)
 morphox_add_test_layer(morphox_tests_inspect FOLDER renderer/inspect SOURCES

@@ -157,6 +157,75 @@ struct Keyed {
   std::vector<ValueKey<T>> keys;  ///< strictly increasing frames; empty = the constant `value`
 };
 
+/// One bone of a skeleton (`skeleton.bones`, docs/scene-format.md "Skeleton"), at rest, in
+/// canvas pixels.
+struct Bone {
+  std::string name;    ///< unique among the bones, as a layer name
+  std::string parent;  ///< the bone it is carried by; empty = a root
+  Vec2 head{};         ///< the point it rotates and scales about
+  Vec2 tail{};         ///< head → tail is "along" the bone (not the same point as head)
+  SourceLocation location;
+};
+
+/// A bone's keyed transform relative to rest: scale (along the bone and across it) and
+/// rotation about the rest head, then translation.
+struct BoneTransform {
+  double rotate = 0.0;       ///< degrees, counter-clockwise on screen
+  Vec2 translate{0.0, 0.0};  ///< canvas pixels
+  Vec2 scale{1.0, 1.0};      ///< along the rest bone, across it
+};
+
+/// A two-bone IK constraint (`skeleton.ik`): rotates `bones[0]` (the parent) and `bones[1]`
+/// (its child) so that the child's tail reaches the keyed target.
+struct IkChain {
+  std::string name;
+  std::array<std::string, 2> bones;
+  bool clockwise = true;  ///< `bend:` the side the joint bends to, on screen
+  SourceLocation location;
+};
+
+/// An IK constraint's keyed values: the target in canvas pixels and the blend from the FK
+/// rotations (0) to the IK ones (1).
+struct IkTarget {
+  Vec2 target{0.0, 0.0};
+  double mix = 1.0;
+};
+
+/// One key of `skeleton.keys`: a whole skeleton pose (bones not named are at rest; IK
+/// constraints not named have mix 0).
+struct SkeletonKey {
+  int frame = 1;
+  std::map<std::string, BoneTransform> bones;
+  std::map<std::string, IkTarget> ik;
+  /// As Key::interpolation (unset = the timeline's; `arap` is refused here, and as the
+  /// timeline's default it means linear for bones).
+  std::optional<Interpolation> interpolation;
+  Easing ease;
+  TcbParameters tcb;
+  SourceLocation location;
+};
+
+/// `skeleton:` (shot level, or in a single-image scene).
+struct Skeleton {
+  std::vector<Bone> bones;        ///< file order
+  std::vector<IkChain> ik;        ///< solved in file order, after forward kinematics
+  std::vector<SkeletonKey> keys;  ///< strictly increasing frames
+  SourceLocation location;
+};
+
+/// `weights:` of a skinned cage (docs/scene-format.md "Skeleton"): automatic weights, each
+/// vertex's overridden by an explicit list or by its group's single bone.
+struct SkinWeights {
+  /// Bone heat weights for the vertices not given explicitly; false: every vertex must be.
+  bool automatic = true;
+  /// Vertex index (user order) → bone name → weight ≥ 0 (normalised to sum 1; the sum must be
+  /// positive).
+  std::map<int, std::map<std::string, double>> vertices;
+  /// Group name → bone: the group's vertices weighted 1 to that bone (a vertex listed in
+  /// `vertices` keeps that list).
+  std::map<std::string, std::string> groups;
+};
+
 /// One part of a layered shot (`layers:` in the scene, docs/scene-format.md "Layers"): an image
 /// with its own cage, coordinates and keys, placed on the canvas by `offset`. The fields named
 /// as Scene's mean what they mean there, in the layer's own source pixels.
@@ -195,6 +264,11 @@ struct Layer {
   Keyed<bool> visible{true, {}};
   /// The name of the layer whose deformation this one rides on; empty = none.
   std::string parent;
+  /// `attach: BONE`: the layer follows that bone's transform rigidly; empty = none.
+  std::string attach;
+  /// How the skeleton skins the cage (a layer with a cage and no parent or attach, in a scene
+  /// with a skeleton).
+  SkinWeights weights;
 
   bool has_cage() const { return !cage.empty() || cage_trace.has_value(); }
 };
@@ -246,6 +320,17 @@ struct Scene {
   std::vector<Layer> layers;
   /// Draw-order keys, frames strictly increasing; empty = the order of `layers` at every frame.
   std::vector<OrderKey> order;
+
+  /// `skeleton:`; unset = no rig (the scene behaves as without one).
+  std::optional<Skeleton> skeleton;
+  /// A single-image scene's `weights:` (a layer's own in a layer_scene).
+  SkinWeights weights;
+  /// Whether the cage of this single-image scene is skinned by `skeleton` (set by the loader
+  /// for a single-image scene with a skeleton, and by layer_scene for a skinned layer).
+  bool skinned = false;
+  /// Canvas position of the skinned cage's source pixel (0, 0) (canvas.offset for a
+  /// single-image scene; the layer's offset in a layer_scene): bones are in canvas pixels.
+  Keyed<Vec2> skin_offset;
 
   /// Where each field was written, by its path in the file: "coordinates.method",
   /// "timeline.keys[2].pose.move.3", "output.passes[1]" (sequence indices count from 0).

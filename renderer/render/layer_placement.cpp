@@ -72,6 +72,17 @@ ShotMotion shot_motion(const Scene& shot, std::vector<LayerMotion> layers) {
     }
   }
   ShotMotion motion;
+  if (shot.skeleton) {
+    motion.skeleton =
+        std::make_shared<const SkeletonEvaluator>(*shot.skeleton, shot.timeline.interpolation);
+    for (std::size_t i = 0; i < shot.layers.size(); ++i) {
+      const std::string& bone = shot.layers[i].attach;
+      layers[i].attach = bone.empty() ? -1 : motion.skeleton->bone_index(bone);
+      if (!bone.empty() && layers[i].attach < 0) {
+        throw std::invalid_argument("layer '" + shot.layers[i].name + "': no bone '" + bone + "'");
+      }
+    }
+  }
   motion.placement_order = placement_order(layers);
   motion.layers = std::move(layers);
   return motion;
@@ -89,12 +100,24 @@ ShotMotion shot_motion(const Scene& shot) {
 std::vector<LayerPlacement> place_layers(const Scene& shot, const ShotMotion& motion, double time,
                                          Vec2 window_origin) {
   std::vector<LayerPlacement> placed(motion.layers.size());
+  std::vector<BoneMatrix> bones;
+  if (motion.skeleton) bones = motion.skeleton->world_at(time);
   for (std::size_t i : motion.placement_order) {
     const LayerMotion& layer = motion.layers[i];
     const Pose own = layer.timeline.pose_at(time);
     const Vec2 offset = value_at(shot.layers[i].offset, time);
     LayerPlacement& p = placed[i];
-    if (layer.parent == kNoParent) {
+    if (layer.attach >= 0) {
+      // Rigid on the bone, in canvas pixels; drawn as pose + shift like a child.
+      const BoneMatrix& bone = bones.at(std::size_t(layer.attach));
+      p.offset = offset;
+      p.cage.resize(own.size());
+      p.pose.resize(own.size());
+      for (std::size_t k = 0; k < own.size(); ++k) {
+        p.cage[k] = bone(own[k] + offset);
+        p.pose[k] = p.cage[k] - p.offset;
+      }
+    } else if (layer.parent == kNoParent) {
       p.offset = offset;
       p.pose = own;
       p.cage = own;

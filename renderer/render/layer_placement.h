@@ -8,11 +8,13 @@
 
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <span>
 #include <vector>
 
 #include "morphox/scene.h"
 #include "morphox/vec2.h"
+#include "scene/skeleton.h"
 #include "scene/timeline.h"
 
 namespace morphox {
@@ -32,6 +34,9 @@ struct LayerMotion {
   TimelineEvaluator timeline;   ///< its own keys, in its source pixels
   std::vector<Vec2> rest_cage;  ///< in its source pixels
   std::size_t parent = kNoParent;
+  /// `attach:`: the bone (index into the skeleton) whose world map carries the layer rigidly;
+  /// -1 = none.
+  int attach = -1;
 };
 
 /// What moves every layer of a shot.
@@ -39,11 +44,13 @@ struct ShotMotion {
   std::vector<LayerMotion> layers;  ///< the scene's layer order
   /// Layer indices with every parent before its children (the order they are placed in).
   std::vector<std::size_t> placement_order;
+  /// The shot's skeleton (shared: skinned layers' timelines hold their own); null = none.
+  std::shared_ptr<const SkeletonEvaluator> skeleton;
 };
 
 /// The motion of `shot`'s layers from `layers[i]`'s timeline and rest cage (a prepared shot's:
-/// parent and order are resolved here). Throws std::invalid_argument for an unknown parent or
-/// a cycle (which validation refuses first, located).
+/// parent, attached bone and order are resolved here). Throws std::invalid_argument for an unknown
+/// parent or a cycle (which validation refuses first, located).
 ShotMotion shot_motion(const Scene& shot, std::vector<LayerMotion> layers);
 
 /// The same from the scene alone (its cages traced): each layer's layer_render_scene and
@@ -61,8 +68,9 @@ struct LayerPlacement {
   Vec2 offset{0.0, 0.0};
 };
 
-/// Every layer's placement at `time`, for an output window whose pixel (0, 0) is canvas pixel
-/// `window_origin`.
+/// Every layer's placement at `time` (an attached layer: its own pose plus offset, carried by
+/// its bone's world map; a skinned one is skinned by its timeline), for an output window whose
+/// pixel (0, 0) is canvas pixel `window_origin`.
 std::vector<LayerPlacement> place_layers(const Scene& shot, const ShotMotion& motion, double time,
                                          Vec2 window_origin = {0.0, 0.0});
 

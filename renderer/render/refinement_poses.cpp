@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "scene/skinning.h"
+
 namespace morphox {
 namespace {
 
@@ -33,8 +35,17 @@ std::vector<Pose> refinement_poses(const Scene& scene, const TimelineEvaluator& 
     if (std::find(poses.begin(), poses.end(), pose) != poses.end()) return;
     poses.push_back(std::move(pose));
   };
-  for (const Pose& pose : key_poses) {
-    if (int(poses.size()) < kMaxRefinementPoses) add(pose);
+  const Skinning* skin = timeline.skinning();
+  for (std::size_t k = 0; k < key_poses.size(); ++k) {
+    // Skinned, a key's cage is its pose on the skeleton of its frame.
+    if (int(poses.size()) < kMaxRefinementPoses) {
+      add(skin ? timeline.pose_at(double(keys[k].frame)) : key_poses[k]);
+    }
+  }
+  if (skin) {
+    // The rig moves the cage between its keys along rotations: sampled as curved segments.
+    for (double frame : skin->sample_frames(kSamplesPerCurvedSegment))
+      sample_frames.push_back(frame);
   }
   const std::size_t room = std::size_t(std::max(0, kMaxRefinementPoses - int(poses.size())));
   if (!sample_frames.empty() && room > 0) {

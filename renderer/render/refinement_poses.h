@@ -17,10 +17,12 @@ inline constexpr int kSamplesPerCurvedSegment = 8;
 /// The key poses of `timeline`, and, inside every segment whose poses are not a convex
 /// combination of its two keys — catmull-rom, tcb and arap segments, and linear ones whose
 /// easing overshoots (a Bézier y outside [0, 1]) — kSamplesPerCurvedSegment poses at evenly
-/// spaced fractional frames. A linear segment needs no samples: its map is (1 − s)·F_a + s·F_b
-/// and so is the map's interpolation error, which therefore never exceeds the keys' worst case.
-/// Exact duplicates and poses equal to the rest cage are dropped (their error is the
-/// others' or zero); at most kMaxRefinementPoses are kept (samples thinned evenly first). With
+/// spaced fractional frames; for a skinned scene (TimelineEvaluator::skinning), the cages at
+/// the vertex keys' frames, and the skeleton's key frames and kSamplesPerCurvedSegment frames
+/// inside each of its moving segments as samples. A linear segment needs no samples: its map is (1
+/// − s)·F_a + s·F_b and so is the map's interpolation error, which therefore never exceeds the
+/// keys' worst case. Exact duplicates and poses equal to the rest cage are dropped (their error is
+/// the others' or zero); at most kMaxRefinementPoses are kept (samples thinned evenly first). With
 /// no pose left (no keys, or only rest poses) the result is empty: such a scene is meshed with
 /// the pose-independent coordinate criterion, so any pose rendered from it (render_pose) keeps
 /// the accuracy of that criterion.
