@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "renderer/render/layer_placement.h"
+#include "scene/skeleton.h"
 #include "scene/timeline.h"
 
 namespace morphox {
@@ -53,6 +54,31 @@ std::vector<Pose> LayerPoses::cages_at(double frame) const {
     cages.push_back(std::move(placed.cage));
   }
   return cages;
+}
+
+struct BonePoses::Impl {
+  SkeletonEvaluator skeleton;
+};
+
+BonePoses::BonePoses(const Scene& scene) {
+  if (!scene.skeleton) throw std::invalid_argument("BonePoses: the scene has no skeleton");
+  impl_ = std::make_shared<const Impl>(
+      Impl{SkeletonEvaluator(*scene.skeleton, scene.timeline.interpolation)});
+}
+BonePoses::~BonePoses() = default;
+BonePoses::BonePoses(const BonePoses&) = default;
+BonePoses::BonePoses(BonePoses&&) noexcept = default;
+BonePoses& BonePoses::operator=(const BonePoses&) = default;
+BonePoses& BonePoses::operator=(BonePoses&&) noexcept = default;
+
+std::vector<BonePose> BonePoses::bones_at(double frame) const {
+  const std::vector<Bone>& bones = impl_->skeleton.bones();
+  const std::vector<BoneMatrix> world = impl_->skeleton.world_at(frame);
+  std::vector<BonePose> out;
+  for (std::size_t b = 0; b < bones.size(); ++b) {
+    out.push_back({bones[b].name, world[b](bones[b].head), world[b](bones[b].tail)});
+  }
+  return out;
 }
 
 }  // namespace morphox

@@ -69,4 +69,33 @@ class MORPHOX_API LayerPoses {
   std::shared_ptr<const Impl> impl_;
 };
 
+/// One bone of a skeleton at a frame, in canvas pixels.
+struct BonePose {
+  std::string name;
+  Vec2 head;
+  Vec2 tail;
+};
+
+/// A scene's skeleton at any frame (docs/scene-format.md "Skeleton"): every bone's head and
+/// tail after forward kinematics and IK. Immutable; copies share what was built.
+class MORPHOX_API BonePoses {
+ public:
+  /// The skeleton of `scene` (one load_scene returned). Throws std::invalid_argument for a
+  /// scene without `skeleton:`.
+  explicit BonePoses(const Scene& scene);
+  ~BonePoses();
+  BonePoses(const BonePoses&);
+  BonePoses(BonePoses&&) noexcept;
+  BonePoses& operator=(const BonePoses&);
+  BonePoses& operator=(BonePoses&&) noexcept;
+
+  /// Every bone at `frame` (fractional frames allowed), in the file's order. What
+  /// `morphox poses --bones` prints.
+  std::vector<BonePose> bones_at(double frame) const;
+
+ private:
+  struct Impl;
+  std::shared_ptr<const Impl> impl_;
+};
+
 }  // namespace morphox

@@ -18,6 +18,7 @@ struct PosesOptions {
   std::string scene;
   std::string frames;
   std::string layer;                   // --layer NAME: that layer alone
+  bool bones = false;                  // --bones: the skeleton instead of the cages
   std::vector<std::string> overrides;  // --set KEY=VALUE
 };
 
@@ -55,9 +56,34 @@ int print_layer_poses(const Scene& scene, const std::vector<int>& frames, const 
   return kExitOk;
 }
 
+// `FRAME NAME hx hy tx ty` per bone and frame, canvas pixels.
+int print_bone_poses(const Scene& scene, const std::vector<int>& frames) {
+  if (!scene.skeleton) {
+    print_error("--bones: the scene has no skeleton");
+    return kExitUsage;
+  }
+  const BonePoses bones(scene);
+  for (int frame : frames) {
+    for (const BonePose& bone : bones.bones_at(frame)) {
+      std::printf("%d %s %.17g %.17g %.17g %.17g\n", frame, bone.name.c_str(), bone.head.x,
+                  bone.head.y, bone.tail.x, bone.tail.y);
+    }
+  }
+  return kExitOk;
+}
+
 int run_poses(const PosesOptions& o) {
   std::optional<Scene> scene = load_scene_or_report(o.scene, o.overrides);
   if (!scene) return kExitUsage;
+  if (o.bones) {
+    if (!o.layer.empty()) {
+      print_error("--bones: bones are the shot's; --layer does not apply");
+      return kExitUsage;
+    }
+    const std::optional<std::vector<int>> frames = frames_or_report(*scene, o.frames);
+    if (!frames) return kExitUsage;
+    return print_bone_poses(*scene, *frames);
+  }
   if (!o.layer.empty()) {
     if (const std::string problem = layer_flag_problem(*scene, o.layer); !problem.empty()) {
       print_error("--layer " + o.layer + ": " + problem);
@@ -89,6 +115,8 @@ Command add_poses_command(CLI::App& app) {
   sub->add_option("--frames", options->frames, "Frames to print: N, A-B, A-BxS, comma lists");
   sub->add_option("--layer", options->layer,
                   "A shot's layer: print its cage alone, in canvas pixels");
+  sub->add_flag("--bones", options->bones,
+                "Print the skeleton instead: FRAME NAME hx hy tx ty per bone, canvas pixels");
   add_set_option(*sub, options->overrides);
   return [options] { return run_poses(*options); };
 }
