@@ -28,9 +28,10 @@ auto for_layer(std::size_t index, Work&& work) {
   }
 }
 
-// A layer with a parent is drawn at its parent's map of its poses, no combinations of its keys.
+// A layer with a parent is drawn at its parent's map of its poses, one attached to a bone at
+// the bone's transform of them: no combinations of its keys.
 bool carried(const Scene& shot, std::size_t index) {
-  return !shot.layers[index].parent.empty();
+  return !shot.layers[index].parent.empty() || !shot.layers[index].attach.empty();
 }
 
 // prepare_scene_explained names the scene; a shot's failure also names the layer.
