@@ -143,13 +143,15 @@ void check_keys(const Skeleton& skeleton, SkeletonChecker& c) {
       }
       previous = key.frame;
     }
-    for (const auto& [name, transform] : key.bones) {
+    for (const auto& entry : key.bones) {
+      const std::string& name = entry.first;  // a reference, not a binding: lambdas capture it
       const std::string p = path + ".bones." + name;
       const bool known = std::any_of(skeleton.bones.begin(), skeleton.bones.end(),
                                      [&](const Bone& b) { return b.name == name; });
       if (!known) c.error(p, p + ": no bone named '" + name + "'");
     }
-    for (const auto& [name, target] : key.ik) {
+    for (const auto& entry : key.ik) {
+      const std::string& name = entry.first;
       const std::string p = path + ".ik." + name;
       const bool known = std::any_of(skeleton.ik.begin(), skeleton.ik.end(),
                                      [&](const IkChain& chain) { return chain.name == name; });
